@@ -1,0 +1,49 @@
+import tseslint from 'typescript-eslint'
+
+export default tseslint.config(
+  { ignores: ['dist/**', 'dist-single/**', 'node_modules/**', 'test-results/**', 'playwright-report/**'] },
+  ...tseslint.configs.recommended,
+  {
+    rules: {
+      '@typescript-eslint/no-unused-vars': ['error', { argsIgnorePattern: '^_', varsIgnorePattern: '^_' }],
+      // Nothing from a URL or a field may become HTML: text goes in as text.
+      'no-restricted-properties': [
+        'error',
+        { property: 'innerHTML', message: 'Use textContent or el(); nothing may be injected as HTML.' },
+        { property: 'outerHTML', message: 'Use textContent or el(); nothing may be injected as HTML.' },
+      ],
+      'no-restricted-syntax': [
+        'error',
+        {
+          selector: "AssignmentExpression > MemberExpression.left[property.name='innerHTML']",
+          message: 'Use textContent or el(); nothing may be injected as HTML.',
+        },
+      ],
+    },
+  },
+  {
+    // The math core is pure TypeScript: no three.js, no gl-matrix, no DOM.
+    files: ['src/math/**/*.ts'],
+    languageOptions: { globals: {} },
+    rules: {
+      'no-restricted-imports': [
+        'error',
+        {
+          patterns: [
+            { group: ['three', 'three/*'], message: 'src/math must not import three.js.' },
+            { group: ['gl-matrix', 'gl-matrix/*'], message: 'src/math must not import gl-matrix.' },
+            { group: ['../app/*', '../ui/*', '../render/*', '../scenes/*'], message: 'src/math must not depend on the app.' },
+          ],
+        },
+      ],
+      'no-restricted-globals': [
+        'error',
+        { name: 'window', message: 'src/math must not touch the DOM.' },
+        { name: 'document', message: 'src/math must not touch the DOM.' },
+        { name: 'navigator', message: 'src/math must not touch the DOM.' },
+        { name: 'HTMLElement', message: 'src/math must not touch the DOM.' },
+        { name: 'requestAnimationFrame', message: 'src/math must not touch the DOM.' },
+      ],
+    },
+  },
+)

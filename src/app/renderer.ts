@@ -1,0 +1,176 @@
+/**
+ * The page's one WebGL renderer.
+ *
+ * Browsers allow about eight WebGL contexts a page, so every scene and every side-by-side
+ * view draws through this one (three.js manual, "Multiple Canvases, Multiple Scenes"): the
+ * canvas is fixed over the viewport, transparent and click-through, and each view is a DOM
+ * element whose rectangle we render into with a scissor test. Views get their pointer events
+ * themselves (OrbitControls etc. attach to view.element).
+ *
+ * It renders on demand: `requestRender()` schedules one frame; `animate(callback)` keeps a
+ * frame loop running only while some callback is registered. The canvas is resized by a
+ * ResizeObserver, with the device pixel ratio capped at MAX_PIXEL_RATIO.
+ */
+import { WebGLRenderer, PerspectiveCamera, OrthographicCamera, type Camera, type Scene } from 'three'
+
+/** Above 2 the extra pixels cost fill rate on a lecture-hall laptop and are not seen from the back row. */
+export const MAX_PIXEL_RATIO = 2
+
+export interface View {
+  /** The element whose on-screen rectangle the view fills; it receives the pointer events. */
+  readonly element: HTMLElement
+  scene: Scene
+  camera: Camera
+  /** Called before the view is drawn, with its size in CSS pixels. */
+  beforeRender?(width: number, height: number): void
+}
+
+export type FrameCallback = (deltaSeconds: number, timeSeconds: number) => void
+
+export class SharedRenderer {
+  readonly three: WebGLRenderer
+  readonly canvas: HTMLCanvasElement
+  private readonly views = new Set<View>()
+  private readonly frameCallbacks = new Set<FrameCallback>()
+  private readonly lostListeners = new Set<() => void>()
+  private readonly restoredListeners = new Set<() => void>()
+  private readonly viewObserver: ResizeObserver
+  private readonly canvasObserver: ResizeObserver
+  private frameRequest = 0
+  private lastFrameTime = 0
+  private lost = false
+  /** Frames drawn so far (tests wait on it). */
+  framesRendered = 0
+
+  /** Returns null where the browser cannot give a WebGL2 context. */
+  static create(): SharedRenderer | null {
+    try {
+      const probe = document.createElement('canvas')
+      if (!probe.getContext('webgl2')) return null
+      return new SharedRenderer()
+    } catch {
+      return null
+    }
+  }
+
+  private constructor() {
+    this.canvas = document.createElement('canvas')
+    this.canvas.className = 'shared-canvas'
+    this.canvas.setAttribute('aria-hidden', 'true')
+    document.body.appendChild(this.canvas)
+    this.three = new WebGLRenderer({ canvas: this.canvas, antialias: true, alpha: true })
+    this.three.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO))
+    this.three.setScissorTest(true)
+    this.canvasObserver = new ResizeObserver(() => this.resizeCanvas())
+    this.canvasObserver.observe(this.canvas)
+    this.viewObserver = new ResizeObserver(() => this.requestRender())
+    this.resizeCanvas()
+    this.canvas.addEventListener('webglcontextlost', this.handleLost)
+    this.canvas.addEventListener('webglcontextrestored', this.handleRestored)
+    window.addEventListener('scroll', this.requestRender, { passive: true, capture: true })
+  }
+
+  get contextLost(): boolean {
+    return this.lost
+  }
+
+  /** Adds a view; returns the function that removes it. */
+  addView(view: View): () => void {
+    this.views.add(view)
+    this.viewObserver.observe(view.element)
+    this.requestRender()
+    return () => {
+      this.views.delete(view)
+      this.viewObserver.unobserve(view.element)
+      this.requestRender()
+    }
+  }
+
+  /** Calls `callback` every animation frame (then draws) until the returned function is called. */
+  animate(callback: FrameCallback): () => void {
+    this.frameCallbacks.add(callback)
+    this.requestRender()
+    return () => {
+      this.frameCallbacks.delete(callback)
+    }
+  }
+
+  readonly requestRender = (): void => {
+    if (this.frameRequest === 0) this.frameRequest = requestAnimationFrame(this.frame)
+  }
+
+  onContextLost(listener: () => void): () => void {
+    this.lostListeners.add(listener)
+    return () => this.lostListeners.delete(listener)
+  }
+
+  onContextRestored(listener: () => void): () => void {
+    this.restoredListeners.add(listener)
+    return () => this.restoredListeners.delete(listener)
+  }
+
+  /** Draws every view now (also used by tests and screenshots). */
+  renderNow(): void {
+    if (this.lost) return
+    const renderer = this.three
+    const viewportHeight = this.canvas.clientHeight
+    renderer.setScissorTest(false)
+    renderer.setClearColor(0x000000, 0)
+    renderer.clear()
+    renderer.setScissorTest(true)
+    for (const view of this.views) {
+      const rect = view.element.getBoundingClientRect()
+      if (rect.width <= 0 || rect.height <= 0) continue
+      if (rect.bottom < 0 || rect.top > viewportHeight || rect.right < 0 || rect.left > this.canvas.clientWidth) continue
+      const bottom = viewportHeight - rect.bottom
+      renderer.setViewport(rect.left, bottom, rect.width, rect.height)
+      renderer.setScissor(rect.left, bottom, rect.width, rect.height)
+      const camera = view.camera
+      if (camera instanceof PerspectiveCamera) {
+        const aspect = rect.width / rect.height
+        if (camera.aspect !== aspect) {
+          camera.aspect = aspect
+          camera.updateProjectionMatrix()
+        }
+      } else if (camera instanceof OrthographicCamera) {
+        camera.updateProjectionMatrix()
+      }
+      view.beforeRender?.(rect.width, rect.height)
+      renderer.render(view.scene, camera)
+    }
+    this.framesRendered++
+  }
+
+  private readonly frame = (time: number): void => {
+    this.frameRequest = 0
+    const delta = this.lastFrameTime ? Math.min((time - this.lastFrameTime) / 1000, 0.1) : 1 / 60
+    this.lastFrameTime = time
+    if (this.frameCallbacks.size > 0) {
+      for (const callback of [...this.frameCallbacks]) callback(delta, time / 1000)
+    }
+    this.renderNow()
+    if (this.frameCallbacks.size > 0) this.requestRender()
+    else this.lastFrameTime = 0
+  }
+
+  private resizeCanvas(): void {
+    const width = this.canvas.clientWidth
+    const height = this.canvas.clientHeight
+    if (width === 0 || height === 0) return
+    this.three.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO))
+    this.three.setSize(width, height, false)
+    this.renderNow()
+  }
+
+  private readonly handleLost = (event: Event): void => {
+    event.preventDefault() // tells the browser we want the context back
+    this.lost = true
+    for (const listener of [...this.lostListeners]) listener()
+  }
+
+  private readonly handleRestored = (): void => {
+    this.lost = false
+    for (const listener of [...this.restoredListeners]) listener()
+    this.requestRender()
+  }
+}

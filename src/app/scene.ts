@@ -1,0 +1,66 @@
+/**
+ * The one interface every scene implements.
+ *
+ * A scene is a folder in src/scenes/<id>/ whose index.ts default-exports a SceneDefinition.
+ * The shell (src/app/shell.ts) owns the page: it decodes the scene's state from the URL,
+ * mounts the scene into an element, writes the state back to the URL when the scene reports
+ * a change, and disposes the scene when it is left. On a language switch or a restored WebGL
+ * context the shell disposes the scene and mounts it again from its current state, so a
+ * scene never has to handle either itself.
+ */
+import type { Lang } from './i18n'
+import type { SharedRenderer } from './renderer'
+
+/** What a codec returns: the decoded state, and the names of parameters that were invalid. */
+export interface Decoded<State> {
+  state: State
+  /** Parameter names that were present but invalid; the shell shows a notice and uses the defaults for them. */
+  invalid: string[]
+}
+
+export interface SceneContext<State> {
+  /** The element the scene owns: build controls, readouts and view elements inside it. */
+  readonly root: HTMLElement
+  readonly lang: Lang
+  readonly renderer: SharedRenderer
+  /** True inside an iframe with ?embed=1: no chrome, small sizes (down to 360×300). */
+  readonly embed: boolean
+  /** prefers-reduced-motion: do not autoplay; jump instead of animating where that is natural. */
+  readonly reducedMotion: boolean
+  /** Report the new state; the shell writes it to the URL (history.replaceState). */
+  stateChanged(state: State): void
+  /** Show a short message to the user (not as HTML). */
+  notify(message: string): void
+}
+
+export interface SceneInstance {
+  /** Labels of the presets, in order; keys 1–9 call applyPreset(index). */
+  readonly presets?: readonly string[]
+  applyPreset?(index: number): void
+  /** Space. */
+  togglePlay?(): void
+  /** ← / →. */
+  step?(direction: 1 | -1): void
+  /** Extra lines for the help overlay (e.g. "r: reset"). */
+  readonly shortcuts?: readonly { key: string; label: string }[]
+  /** Extra keys the scene handles; return true if handled. Called only when focus is not in a field. */
+  onKey?(event: KeyboardEvent): boolean
+  /**
+   * A JSON-serialisable snapshot of what the scene shows (readouts, state), for browser tests
+   * and the exercise checker. Exposed as window.animationLab.inspect().
+   */
+  inspect(): unknown
+  /** Frees everything: three.js geometries, materials, textures, views, listeners, animation frames, observers. */
+  dispose(): void
+}
+
+export interface SceneDefinition<State> {
+  readonly id: string
+  /** The scene's state as a fresh object. */
+  defaults(): State
+  /** Decodes the URL parameters (shell parameters like lang/embed are removed first). */
+  decode(params: URLSearchParams): Decoded<State>
+  /** Encodes the state; only parameters that differ from the defaults need to appear. */
+  encode(state: State): URLSearchParams
+  mount(context: SceneContext<State>, state: State): SceneInstance
+}

@@ -1,0 +1,129 @@
+/**
+ * A standard 3D view: scene, camera, lights, orbit controls, and a view on the shared renderer.
+ * Every scene can build its views with this, so they look alike and clean up alike.
+ */
+import {
+  AmbientLight,
+  ArrowHelper,
+  CanvasTexture,
+  Color,
+  DirectionalLight,
+  Group,
+  PerspectiveCamera,
+  Scene,
+  Sprite,
+  SpriteMaterial,
+  Vector3,
+} from 'three'
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js'
+import type { SharedRenderer, View } from '../app/renderer'
+import { disposeObject } from './dispose'
+
+/** Light and neutral: projectors wash out dark backgrounds, and the axis colours stay saturated on it. */
+export const STAGE_BACKGROUND = 0xf3f5f9
+
+/** Axis colours used everywhere (x red, y green, z blue), matching the CSS variables --x, --y, --z. */
+export const AXIS_COLORS = { x: 0xd62728, y: 0x1f9e3a, z: 0x1f5fbf } as const
+
+export interface StageOptions {
+  cameraPosition?: [number, number, number]
+  target?: [number, number, number]
+  /** The camera's up direction; the aircraft scenes use z up, like the lecture's roll-pitch-yaw frame. */
+  up?: [number, number, number]
+  fov?: number
+  /** Orbit controls on the view element (mouse, touch, keyboard arrows when focused); default true. */
+  controls?: boolean
+  background?: number
+}
+
+export interface Stage {
+  readonly scene: Scene
+  readonly camera: PerspectiveCamera
+  readonly controls: OrbitControls | null
+  readonly view: View
+  /** Redraws once (use after changing the scene while nothing animates). */
+  requestRender(): void
+  /** Removes the view and disposes everything in the scene. */
+  dispose(): void
+}
+
+export function createStage(renderer: SharedRenderer, element: HTMLElement, options: StageOptions = {}): Stage {
+  const scene = new Scene()
+  scene.background = new Color(options.background ?? STAGE_BACKGROUND)
+  const camera = new PerspectiveCamera(options.fov ?? 45, 1, 0.01, 1000)
+  if (options.up) camera.up.set(...options.up)
+  camera.position.set(...(options.cameraPosition ?? [4, 3, 5]))
+  const target = new Vector3(...(options.target ?? [0, 0, 0]))
+  camera.lookAt(target)
+  scene.add(new AmbientLight(0xffffff, 1.2))
+  const sun = new DirectionalLight(0xffffff, 2.2)
+  sun.position.set(3, 5, 4)
+  scene.add(sun)
+  const fill = new DirectionalLight(0xffffff, 0.8)
+  fill.position.set(-4, -2, -3)
+  scene.add(fill)
+
+  let controls: OrbitControls | null = null
+  if (options.controls !== false) {
+    controls = new OrbitControls(camera, element)
+    controls.target.copy(target)
+    controls.enableDamping = false
+    controls.update()
+    controls.addEventListener('change', renderer.requestRender)
+  }
+  const view: View = { element, scene, camera }
+  const removeView = renderer.addView(view)
+  return {
+    scene,
+    camera,
+    controls,
+    view,
+    requestRender: renderer.requestRender,
+    dispose() {
+      removeView()
+      controls?.removeEventListener('change', renderer.requestRender)
+      controls?.dispose()
+      for (const child of [...scene.children]) disposeObject(child)
+    },
+  }
+}
+
+/** A text label that always faces the camera (a sprite with a canvas texture). */
+export function createLabel(text: string, color = '#111', size = 0.35): Sprite {
+  const canvas = document.createElement('canvas')
+  canvas.width = 128
+  canvas.height = 64
+  const context = canvas.getContext('2d')
+  if (context) {
+    context.font = 'bold 44px system-ui, sans-serif'
+    context.textAlign = 'center'
+    context.textBaseline = 'middle'
+    context.lineWidth = 6
+    context.strokeStyle = 'rgba(255,255,255,0.9)'
+    context.strokeText(text, 64, 34)
+    context.fillStyle = color
+    context.fillText(text, 64, 34)
+  }
+  const texture = new CanvasTexture(canvas)
+  const sprite = new Sprite(new SpriteMaterial({ map: texture, depthTest: false, transparent: true }))
+  sprite.scale.set(size * 2, size, 1)
+  sprite.renderOrder = 10
+  return sprite
+}
+
+/** Three coloured arrows with labels; `names` overrides the labels (e.g. x′, y′, z′ for local axes). */
+export function createAxes(length = 1.5, names: [string, string, string] = ['x', 'y', 'z']): Group {
+  const group = new Group()
+  const directions: [Vector3, number, string][] = [
+    [new Vector3(1, 0, 0), AXIS_COLORS.x, '#b01e1e'],
+    [new Vector3(0, 1, 0), AXIS_COLORS.y, '#167a2c'],
+    [new Vector3(0, 0, 1), AXIS_COLORS.z, '#1a4f9e'],
+  ]
+  directions.forEach(([direction, color, css], i) => {
+    group.add(new ArrowHelper(direction, new Vector3(), length, color, length * 0.12, length * 0.06))
+    const label = createLabel(names[i], css)
+    label.position.copy(direction).multiplyScalar(length * 1.12)
+    group.add(label)
+  })
+  return group
+}

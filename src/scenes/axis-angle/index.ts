@@ -1,0 +1,3 @@
+import { comingSoon } from '../../app/placeholder'
+
+export default comingSoon('axis-angle')

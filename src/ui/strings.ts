@@ -1,0 +1,29 @@
+import { defineStrings } from '../app/i18n'
+
+/** Strings shared by the controls of every scene. */
+export const controlStrings = defineStrings({
+  pl: {
+    notANumber: 'To nie jest liczba: „{text}”. Zostaje poprzednia wartość.',
+    empty: 'Pole jest puste. Zostaje poprzednia wartość.',
+    tooSmall: 'Najmniejsza dozwolona wartość to {min}. Zostaje poprzednia wartość.',
+    tooLarge: 'Największa dozwolona wartość to {max}. Zostaje poprzednia wartość.',
+    notInteger: 'Potrzebna jest liczba całkowita. Zostaje poprzednia wartość.',
+    play: 'Odtwarzaj',
+    pause: 'Pauza',
+    step: 'Krok',
+    reset: 'Od nowa',
+    presets: 'Przykłady',
+  },
+  en: {
+    notANumber: 'Not a number: “{text}”. The previous value stays.',
+    empty: 'The field is empty. The previous value stays.',
+    tooSmall: 'The smallest allowed value is {min}. The previous value stays.',
+    tooLarge: 'The largest allowed value is {max}. The previous value stays.',
+    notInteger: 'A whole number is needed. The previous value stays.',
+    play: 'Play',
+    pause: 'Pause',
+    step: 'Step',
+    reset: 'Reset',
+    presets: 'Presets',
+  },
+})

@@ -1,0 +1,96 @@
+/**
+ * The shared browser-test fixture: every test fails on a console error, an uncaught page
+ * error, or a request that leaves 127.0.0.1 (the app must make no network request at run time).
+ */
+import { test as base, expect, type Page } from '@playwright/test'
+
+export interface PageWatch {
+  consoleErrors: string[]
+  offHostRequests: string[]
+}
+
+function isLocal(url: string): boolean {
+  if (url.startsWith('data:') || url.startsWith('blob:') || url.startsWith('file:') || url.startsWith('about:')) return true
+  try {
+    return new URL(url).hostname === '127.0.0.1'
+  } catch {
+    return false
+  }
+}
+
+export const test = base.extend<{ watch: PageWatch }>({
+  watch: [
+    async ({ page }, use) => {
+      const watch: PageWatch = { consoleErrors: [], offHostRequests: [] }
+      page.on('console', (message) => {
+        if (message.type() === 'error') watch.consoleErrors.push(message.text())
+      })
+      page.on('pageerror', (error) => watch.consoleErrors.push(`pageerror: ${error.message}`))
+      page.on('request', (request) => {
+        if (!isLocal(request.url())) watch.offHostRequests.push(request.url())
+      })
+      await use(watch)
+      expect(watch.consoleErrors, 'console errors').toEqual([])
+      expect(watch.offHostRequests, 'requests off 127.0.0.1').toEqual([])
+    },
+    { auto: true },
+  ],
+})
+
+export { expect }
+
+/** Opens a route (e.g. 'moon?step=5') and waits until its scene is mounted. */
+export async function openScene(page: Page, route: string, options: { lang?: 'pl' | 'en'; embed?: boolean } = {}): Promise<void> {
+  const [path, query = ''] = route.split('?')
+  const params = new URLSearchParams(query)
+  params.set('lang', options.lang ?? 'en')
+  if (options.embed) params.set('embed', '1')
+  await page.goto(`./#/${path}?${params.toString()}`)
+  await page.waitForFunction((id) => document.body.dataset.scene === id && document.body.dataset.ready === 'true', path)
+}
+
+/** Draws every view now and waits for the next frame, so a screenshot shows the current state. */
+export async function settle(page: Page): Promise<void> {
+  await page.evaluate(
+    () =>
+      new Promise<void>((resolve) => {
+        window.animationLab?.renderNow()
+        requestAnimationFrame(() => requestAnimationFrame(() => resolve()))
+      }),
+  )
+}
+
+/** The inspect() snapshot of the mounted scene. */
+export async function inspect<T = Record<string, unknown>>(page: Page): Promise<T> {
+  return (await page.evaluate(() => window.animationLab?.inspect())) as T
+}
+
+/**
+ * The standard deviation of the luminance of a screenshot of `selector` (default: the first
+ * .view): a blank or single-colour canvas gives ~0, a drawn scene gives several units.
+ */
+export async function pixelSpread(page: Page, selector = '.view'): Promise<number> {
+  await settle(page)
+  const png = await page.locator(selector).first().screenshot()
+  return page.evaluate(async (base64) => {
+    const image = new Image()
+    image.src = `data:image/png;base64,${base64}`
+    await image.decode()
+    const canvas = document.createElement('canvas')
+    canvas.width = image.width
+    canvas.height = image.height
+    const context = canvas.getContext('2d')!
+    context.drawImage(image, 0, 0)
+    const { data } = context.getImageData(0, 0, image.width, image.height)
+    let sum = 0
+    let sumSquares = 0
+    const n = data.length / 4
+    for (let i = 0; i < data.length; i += 4) {
+      const y = 0.2126 * data[i] + 0.7152 * data[i + 1] + 0.0722 * data[i + 2]
+      sum += y
+      sumSquares += y * y
+    }
+    const mean = sum / n
+    return Math.sqrt(Math.max(0, sumSquares / n - mean * mean))
+  }, png.toString('base64'))
+}

@@ -1,0 +1,37 @@
+/// <reference types="vitest/config" />
+import { defineConfig, type Plugin } from 'vite'
+import { viteSingleFile } from 'vite-plugin-singlefile'
+
+/**
+ * KaTeX's CSS lists every font in woff2, woff and ttf. Every browser we target reads woff2,
+ * so the single-file build keeps only that and inlines it (the other formats would triple
+ * the file and never be fetched).
+ */
+function keepOnlyWoff2(): Plugin {
+  return {
+    name: 'animation-lab:katex-woff2-only',
+    enforce: 'pre',
+    transform(code, id) {
+      if (!id.includes('katex') || !id.endsWith('.css')) return null
+      return code.replace(/,\s*url\([^)]*\.(woff|ttf)\)\s*format\(["'](woff|truetype)["']\)/g, '')
+    },
+  }
+}
+
+export default defineConfig(({ mode }) => {
+  const single = mode === 'single'
+  return {
+    // Relative paths: the build runs from any folder of a static server.
+    base: './',
+    build: single
+      ? { outDir: 'dist-single', assetsInlineLimit: 100_000_000, cssCodeSplit: false, chunkSizeWarningLimit: 4000 }
+      : { outDir: 'dist', chunkSizeWarningLimit: 800 },
+    plugins: single ? [keepOnlyWoff2(), viteSingleFile({ removeViteModuleLoader: true })] : [],
+    server: { host: '127.0.0.1' },
+    preview: { host: '127.0.0.1', port: 4173, strictPort: true },
+    test: {
+      include: ['tests/**/*.test.ts'],
+      environment: 'node',
+    },
+  }
+})
