@@ -1,7 +1,10 @@
 import { defineConfig } from '@playwright/test'
 import { CHROMIUM_ARGS, findChromium } from './tests/browser/chromium'
 
-const PORT = 4173
+// Overridable so that several people (or helpers) can test at once on one machine:
+// PW_PORT=4181 DIST_DIR=/tmp/dist-x npx playwright test tests/browser/x.spec.ts
+const PORT = Number(process.env.PW_PORT ?? 4173)
+const DIST_DIR = process.env.DIST_DIR ?? 'dist'
 
 export default defineConfig({
   testDir: 'tests/browser',
@@ -20,7 +23,7 @@ export default defineConfig({
   },
   // Playwright starts the preview server in its own process group and kills the group afterwards.
   webServer: {
-    command: `npx vite preview --host 127.0.0.1 --port ${PORT} --strictPort`,
+    command: `npx vite preview --host 127.0.0.1 --port ${PORT} --strictPort --outDir ${DIST_DIR}`,
     url: `http://127.0.0.1:${PORT}/`,
     reuseExistingServer: false,
     timeout: 60_000,
