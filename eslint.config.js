@@ -32,7 +32,10 @@ export default tseslint.config(
           patterns: [
             { group: ['three', 'three/*'], message: 'src/math must not import three.js.' },
             { group: ['gl-matrix', 'gl-matrix/*'], message: 'src/math must not import gl-matrix.' },
-            { group: ['../app/*', '../ui/*', '../render/*', '../scenes/*'], message: 'src/math must not depend on the app.' },
+            {
+              group: ['../app/*', '../ui/*', '../render/*', '../scenes/*'],
+              message: 'src/math must not depend on the app.',
+            },
           ],
         },
       ],

@@ -6,6 +6,15 @@ import { CHROMIUM_ARGS, findChromium } from './tests/browser/chromium'
 const PORT = Number(process.env.PW_PORT ?? 4173)
 const DIST_DIR = process.env.DIST_DIR ?? 'dist'
 
+function chromiumOrExit(): string {
+  try {
+    return findChromium()
+  } catch (error) {
+    console.error((error as Error).message) // one clear line, no stack trace
+    process.exit(1)
+  }
+}
+
 export default defineConfig({
   testDir: 'tests/browser',
   testMatch: '**/*.spec.ts',
@@ -18,7 +27,7 @@ export default defineConfig({
   use: {
     baseURL: `http://127.0.0.1:${PORT}/`,
     viewport: { width: 1280, height: 720 },
-    launchOptions: { executablePath: findChromium(), args: CHROMIUM_ARGS },
+    launchOptions: { executablePath: chromiumOrExit(), args: CHROMIUM_ARGS },
     serviceWorkers: 'block',
   },
   // Playwright starts the preview server in its own process group and kills the group afterwards.

@@ -18,17 +18,43 @@ function keepOnlyWoff2(): Plugin {
   }
 }
 
+/**
+ * The preview server (and so every browser test) serves the app under the strict policy a
+ * course platform may use: scripts only from the same origin, no eval, nothing from elsewhere.
+ */
+export const CONTENT_SECURITY_POLICY = [
+  "default-src 'self'",
+  "script-src 'self'",
+  "style-src 'self' 'unsafe-inline'",
+  "img-src 'self' data: blob:",
+  "font-src 'self' data:",
+  "connect-src 'self'",
+  "object-src 'none'",
+  "base-uri 'self'",
+  'frame-ancestors *',
+].join('; ')
+
 export default defineConfig(({ mode }) => {
   const single = mode === 'single'
   return {
     // Relative paths: the build runs from any folder of a static server.
     base: './',
     build: single
-      ? { outDir: 'dist-single', assetsInlineLimit: 100_000_000, cssCodeSplit: false, chunkSizeWarningLimit: 4000 }
+      ? {
+          outDir: 'dist-single',
+          assetsInlineLimit: 100_000_000,
+          cssCodeSplit: false,
+          chunkSizeWarningLimit: 4000,
+        }
       : { outDir: 'dist', chunkSizeWarningLimit: 800 },
     plugins: single ? [keepOnlyWoff2(), viteSingleFile({ removeViteModuleLoader: true })] : [],
     server: { host: '127.0.0.1' },
-    preview: { host: '127.0.0.1', port: 4173, strictPort: true },
+    preview: {
+      host: '127.0.0.1',
+      port: 4173,
+      strictPort: true,
+      headers: { 'Content-Security-Policy': CONTENT_SECURITY_POLICY },
+    },
     test: {
       include: ['tests/**/*.test.ts'],
       environment: 'node',

@@ -36,7 +36,8 @@ function calibrate(candidate: Candidate, targetMs: number): number {
   let iterations = 1
   for (;;) {
     const ms = timeOnce(candidate, iterations)
-    if (ms >= targetMs / 4 || iterations > 1e9) return Math.max(1, Math.round((iterations * targetMs) / Math.max(ms, 1e-3)))
+    if (ms >= targetMs / 4 || iterations > 1e9)
+      return Math.max(1, Math.round((iterations * targetMs) / Math.max(ms, 1e-3)))
     iterations *= 4
   }
 }

@@ -24,7 +24,8 @@ export function translator<K extends string>(strings: Strings<K>, lang: Lang): T
   const table = strings[lang]
   return (key, vars) => {
     let text = table[key] ?? strings.en[key] ?? key
-    if (vars) for (const [name, value] of Object.entries(vars)) text = text.split(`{${name}}`).join(String(value))
+    if (vars)
+      for (const [name, value] of Object.entries(vars)) text = text.split(`{${name}}`).join(String(value))
     return text
   }
 }
@@ -36,7 +37,11 @@ export function isLang(value: unknown): value is Lang {
 const STORAGE_KEY = 'animation-lab:lang'
 
 /** `?lang=` (in the page query or in the hash query) wins, then the remembered choice, then the browser. */
-export function chooseLang(params: URLSearchParams, storage: Pick<Storage, 'getItem'> | null, browserLang: string): Lang {
+export function chooseLang(
+  params: URLSearchParams,
+  storage: Pick<Storage, 'getItem'> | null,
+  browserLang: string,
+): Lang {
   const fromUrl = params.get('lang')
   if (isLang(fromUrl)) return fromUrl
   try {
@@ -57,7 +62,17 @@ export function rememberLang(lang: Lang, storage: Pick<Storage, 'setItem'> | nul
 }
 
 const SUPERSCRIPT: Record<string, string> = {
-  '-': '⁻', '0': '⁰', '1': '¹', '2': '²', '3': '³', '4': '⁴', '5': '⁵', '6': '⁶', '7': '⁷', '8': '⁸', '9': '⁹',
+  '-': '⁻',
+  '0': '⁰',
+  '1': '¹',
+  '2': '²',
+  '3': '³',
+  '4': '⁴',
+  '5': '⁵',
+  '6': '⁶',
+  '7': '⁷',
+  '8': '⁸',
+  '9': '⁹',
 }
 
 /**
@@ -84,7 +99,10 @@ export function formatNumber(value: number, lang: Lang, digits = 3): string {
 
 /** Parses a number typed by a person: accepts a decimal comma and a true minus sign; returns NaN otherwise. */
 export function parseNumber(text: string): number {
-  const cleaned = text.trim().replace(/\u2212/g, '-').replace(',', '.')
+  const cleaned = text
+    .trim()
+    .replace(/\u2212/g, '-')
+    .replace(',', '.')
   if (!/^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$/.test(cleaned)) return NaN
   return Number(cleaned)
 }

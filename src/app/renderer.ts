@@ -121,7 +121,13 @@ export class SharedRenderer {
     for (const view of this.views) {
       const rect = view.element.getBoundingClientRect()
       if (rect.width <= 0 || rect.height <= 0) continue
-      if (rect.bottom < 0 || rect.top > viewportHeight || rect.right < 0 || rect.left > this.canvas.clientWidth) continue
+      if (
+        rect.bottom < 0 ||
+        rect.top > viewportHeight ||
+        rect.right < 0 ||
+        rect.left > this.canvas.clientWidth
+      )
+        continue
       const bottom = viewportHeight - rect.bottom
       renderer.setViewport(rect.left, bottom, rect.width, rect.height)
       renderer.setScissor(rect.left, bottom, rect.width, rect.height)

@@ -55,7 +55,11 @@ function safeParams(text: string): URLSearchParams {
 }
 
 /** Builds `#/path?scene&shell`, leaving out empty parts. */
-export function formatRoute(path: string, sceneParams: URLSearchParams, shellParams: URLSearchParams): string {
+export function formatRoute(
+  path: string,
+  sceneParams: URLSearchParams,
+  shellParams: URLSearchParams,
+): string {
   const query = new URLSearchParams(sceneParams)
   for (const [name, value] of shellParams) query.set(name, value)
   const text = query.toString().replace(/%2C/gi, ',')

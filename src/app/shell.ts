@@ -157,7 +157,12 @@ export class Shell {
     }
   }
 
-  private mount(entry: SceneEntry, definition: SceneDefinition<unknown>, state: unknown, route?: Route): void {
+  private mount(
+    entry: SceneEntry,
+    definition: SceneDefinition<unknown>,
+    state: unknown,
+    route?: Route,
+  ): void {
     const title = this.t(`${entry.id}.title` as ShellKey)
     document.title = `${title} · ${this.t('appTitle')}`
     const root = el('div', { className: `scene-root scene-${entry.id}` })
@@ -250,7 +255,10 @@ export class Shell {
       'aria-pressed': String(document.documentElement.classList.contains('lecture')),
       class: 'lecture-toggle',
     })
-    const helpButton = button('?', () => this.toggleHelp(), { 'aria-label': this.t('help'), class: 'help-toggle' })
+    const helpButton = button('?', () => this.toggleHelp(), {
+      'aria-label': this.t('help'),
+      class: 'help-toggle',
+    })
     const home = el('a', { className: 'app-title', text: this.t('appTitle'), attrs: { href: '#/' } })
     const nav = el(
       'nav',
@@ -259,7 +267,11 @@ export class Shell {
         el('a', { text: this.t(`${scene.id}.title` as ShellKey), attrs: { href: `#/${scene.id}` } }),
       ),
     )
-    this.chrome.replaceChildren(home, nav, el('div', { className: 'chrome-actions' }, [lectureButton, languageButton, helpButton]))
+    this.chrome.replaceChildren(
+      home,
+      nav,
+      el('div', { className: 'chrome-actions' }, [lectureButton, languageButton, helpButton]),
+    )
     this.markCurrentNav()
   }
 
@@ -285,7 +297,10 @@ export class Shell {
               el('a', { className: 'scene-card', attrs: { href: `#/${scene.id}` } }, [
                 el('img', { attrs: { src: thumbnails[scene.id], alt: '', width: '160', height: '100' } }),
                 el('span', { className: 'scene-card-title', text: this.t(`${scene.id}.title` as ShellKey) }),
-                el('span', { className: 'scene-card-summary', text: this.t(`${scene.id}.summary` as ShellKey) }),
+                el('span', {
+                  className: 'scene-card-summary',
+                  text: this.t(`${scene.id}.summary` as ShellKey),
+                }),
               ]),
             ]),
           ),
@@ -401,12 +416,14 @@ export class Shell {
         ]
       : []
     const closeButton = button(t('close'), () => this.toggleHelp())
-    const dialog = el('div', { className: 'help-dialog', attrs: { role: 'dialog', 'aria-modal': 'true', 'aria-labelledby': 'help-title' } }, [
-      el('h2', { text: t('helpTitle'), attrs: { id: 'help-title' } }),
-      table,
-      ...presets,
-      closeButton,
-    ])
+    const dialog = el(
+      'div',
+      {
+        className: 'help-dialog',
+        attrs: { role: 'dialog', 'aria-modal': 'true', 'aria-labelledby': 'help-title' },
+      },
+      [el('h2', { text: t('helpTitle'), attrs: { id: 'help-title' } }), table, ...presets, closeButton],
+    )
     document.body.append(dialog)
     this.helpDialog = dialog
     closeButton.focus()

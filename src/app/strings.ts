@@ -39,7 +39,8 @@ export const shellStrings = defineStrings({
     'moon.title': 'Akumulacja błędów zaokrągleń',
     'moon.summary': 'Księżyc krąży wokół Ziemi: trzy sposoby liczenia obrotu i narastający błąd.',
     'orthonormalization.title': 'Ortonormalizacja',
-    'orthonormalization.summary': 'Naprawa macierzy obrotu zepsutej przez zaokrąglenia: wiersze, kolumny, Gram–Schmidt.',
+    'orthonormalization.summary':
+      'Naprawa macierzy obrotu zepsutej przez zaokrąglenia: wiersze, kolumny, Gram–Schmidt.',
     'scale.title': 'Problemy skalowania',
     'scale.summary': 'Lotnisko tysiące kilometrów od początku układu: precyzja float32 i lokalne układy.',
     'gimbal.title': 'Ustalone osie i blokada przegubu',
@@ -88,13 +89,17 @@ export const shellStrings = defineStrings({
     contextLost: 'The WebGL context was lost (the graphics card was reset). Waiting for it to come back…',
     dismiss: 'Dismiss message',
     'moon.title': 'Accumulation of rounding errors',
-    'moon.summary': 'The moon orbits the earth: three ways to compute the rotation, and the error that builds up.',
+    'moon.summary':
+      'The moon orbits the earth: three ways to compute the rotation, and the error that builds up.',
     'orthonormalization.title': 'Orthonormalization',
-    'orthonormalization.summary': 'Repairing a rotation matrix broken by rounding: rows, columns, Gram–Schmidt.',
+    'orthonormalization.summary':
+      'Repairing a rotation matrix broken by rounding: rows, columns, Gram–Schmidt.',
     'scale.title': 'Scale problems',
-    'scale.summary': 'An airport thousands of kilometres from the origin: float32 precision and local origins.',
+    'scale.summary':
+      'An airport thousands of kilometres from the origin: float32 precision and local origins.',
     'gimbal.title': 'Fixed angles and gimbal lock',
-    'gimbal.summary': 'An aircraft in a gimbal: three angles, the order of the axes, and the lost degree of freedom.',
+    'gimbal.summary':
+      'An aircraft in a gimbal: three angles, the order of the axes, and the lost degree of freedom.',
     'euler.title': 'Euler angles',
     'euler.summary': 'Rotations about the local axes, step by step: local x-y-z is global z-y-x.',
     'axis-angle.title': 'Axis and angle',

@@ -40,8 +40,18 @@ export class DisposeBag {
     handler: (event: HTMLElementEventMap[K]) => void,
     options?: AddEventListenerOptions,
   ): void
-  listen(target: EventTarget, type: string, handler: (event: Event) => void, options?: AddEventListenerOptions): void
-  listen(target: EventTarget, type: string, handler: (event: Event) => void, options?: AddEventListenerOptions): void {
+  listen(
+    target: EventTarget,
+    type: string,
+    handler: (event: Event) => void,
+    options?: AddEventListenerOptions,
+  ): void
+  listen(
+    target: EventTarget,
+    type: string,
+    handler: (event: Event) => void,
+    options?: AddEventListenerOptions,
+  ): void {
     target.addEventListener(type, handler, options)
     this.undo.push(() => target.removeEventListener(type, handler, options))
   }

@@ -47,7 +47,11 @@ export interface Stage {
   dispose(): void
 }
 
-export function createStage(renderer: SharedRenderer, element: HTMLElement, options: StageOptions = {}): Stage {
+export function createStage(
+  renderer: SharedRenderer,
+  element: HTMLElement,
+  options: StageOptions = {},
+): Stage {
   const scene = new Scene()
   scene.background = new Color(options.background ?? STAGE_BACKGROUND)
   const camera = new PerspectiveCamera(options.fov ?? 45, 1, 0.01, 1000)

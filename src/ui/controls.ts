@@ -60,8 +60,13 @@ export interface TextFieldOptions<T> {
 /** A labelled text field with a parser and an error message beside it. */
 export function textField<T>(options: TextFieldOptions<T>): FieldHandle<T> {
   const id = uniqueId('field')
-  const input = el('input', { attrs: { id, type: 'text', autocomplete: 'off', spellcheck: 'false', ...options.inputAttrs } })
-  const error = el('span', { className: 'field-error', attrs: { id: `${id}-error`, role: 'alert', 'aria-live': 'polite' } })
+  const input = el('input', {
+    attrs: { id, type: 'text', autocomplete: 'off', spellcheck: 'false', ...options.inputAttrs },
+  })
+  const error = el('span', {
+    className: 'field-error',
+    attrs: { id: `${id}-error`, role: 'alert', 'aria-live': 'polite' },
+  })
   const label = el('label', { text: options.label, attrs: { for: id } })
   const element = el('div', { className: `field ${options.className ?? ''}`.trim() }, [label, input, error])
   let current = options.value
@@ -118,8 +123,10 @@ export function parseNumberField(text: string, rules: NumberRules, lang: Lang): 
   const value = parseNumber(text)
   if (!Number.isFinite(value)) return { ok: false, message: t('notANumber', { text: shown }) }
   if (rules.integer && !Number.isInteger(value)) return { ok: false, message: t('notInteger') }
-  if (rules.min !== undefined && value < rules.min) return { ok: false, message: t('tooSmall', { min: rules.min }) }
-  if (rules.max !== undefined && value > rules.max) return { ok: false, message: t('tooLarge', { max: rules.max }) }
+  if (rules.min !== undefined && value < rules.min)
+    return { ok: false, message: t('tooSmall', { min: rules.min }) }
+  if (rules.max !== undefined && value > rules.max)
+    return { ok: false, message: t('tooLarge', { max: rules.max }) }
   return { ok: true, value }
 }
 
@@ -214,7 +221,11 @@ export function selectField<T extends string>(
   return { element, select, set: (value) => (select.value = value) }
 }
 
-export function button(label: string, onClick: () => void, attrs: Record<string, string> = {}): HTMLButtonElement {
+export function button(
+  label: string,
+  onClick: () => void,
+  attrs: Record<string, string> = {},
+): HTMLButtonElement {
   const b = el('button', { text: label, attrs: { type: 'button', ...attrs } })
   b.addEventListener('click', onClick)
   return b

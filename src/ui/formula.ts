@@ -7,7 +7,9 @@ type Katex = typeof import('katex').default
 let katexPromise: Promise<Katex> | null = null
 
 function loadKatex(): Promise<Katex> {
-  katexPromise ??= Promise.all([import('katex'), import('katex/dist/katex.min.css')]).then(([module]) => module.default)
+  katexPromise ??= Promise.all([import('katex'), import('katex/dist/katex.min.css')]).then(
+    ([module]) => module.default,
+  )
   return katexPromise
 }
 

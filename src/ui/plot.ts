@@ -6,6 +6,8 @@ export type UPlotModule = typeof import('uplot')
 let uplotPromise: Promise<UPlotModule> | null = null
 
 export function loadUPlot(): Promise<UPlotModule> {
-  uplotPromise ??= Promise.all([import('uplot'), import('uplot/dist/uPlot.min.css')]).then(([module]) => module.default as unknown as UPlotModule)
+  uplotPromise ??= Promise.all([import('uplot'), import('uplot/dist/uPlot.min.css')]).then(
+    ([module]) => module.default as unknown as UPlotModule,
+  )
   return uplotPromise
 }

@@ -10,7 +10,13 @@ export interface PageWatch {
 }
 
 function isLocal(url: string): boolean {
-  if (url.startsWith('data:') || url.startsWith('blob:') || url.startsWith('file:') || url.startsWith('about:')) return true
+  if (
+    url.startsWith('data:') ||
+    url.startsWith('blob:') ||
+    url.startsWith('file:') ||
+    url.startsWith('about:')
+  )
+    return true
   try {
     return new URL(url).hostname === '127.0.0.1'
   } catch {
@@ -40,13 +46,20 @@ export const test = base.extend<{ watch: PageWatch }>({
 export { expect }
 
 /** Opens a route (e.g. 'moon?step=5') and waits until its scene is mounted. */
-export async function openScene(page: Page, route: string, options: { lang?: 'pl' | 'en'; embed?: boolean } = {}): Promise<void> {
+export async function openScene(
+  page: Page,
+  route: string,
+  options: { lang?: 'pl' | 'en'; embed?: boolean } = {},
+): Promise<void> {
   const [path, query = ''] = route.split('?')
   const params = new URLSearchParams(query)
   params.set('lang', options.lang ?? 'en')
   if (options.embed) params.set('embed', '1')
   await page.goto(`./#/${path}?${params.toString()}`)
-  await page.waitForFunction((id) => document.body.dataset.scene === id && document.body.dataset.ready === 'true', path)
+  await page.waitForFunction(
+    (id) => document.body.dataset.scene === id && document.body.dataset.ready === 'true',
+    path,
+  )
 }
 
 /** Draws every view now and waits for the next frame, so a screenshot shows the current state. */

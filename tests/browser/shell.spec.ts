@@ -5,7 +5,9 @@ test('the home page lists every scene in the lecture order, in both languages', 
   await page.goto('./#/?lang=en')
   const titles = page.locator('.scene-card-title')
   await expect(titles).toHaveCount(SCENE_IDS.length)
-  const hrefs = await page.locator('.scene-card').evaluateAll((links) => links.map((a) => a.getAttribute('href')))
+  const hrefs = await page
+    .locator('.scene-card')
+    .evaluateAll((links) => links.map((a) => a.getAttribute('href')))
   expect(hrefs).toEqual(SCENE_IDS.map((id) => `#/${id}`))
   await expect(titles.first()).toHaveText('Accumulation of rounding errors')
   await page.getByRole('button', { name: /Switch to Polish/ }).click()

@@ -1,0 +1,95 @@
+import { describe, expect, it } from 'vitest'
+import { chooseLang, formatNumber, parseNumber, type Strings } from '../../src/app/i18n'
+
+// Every dictionary in the app: the shell's, the controls', and each scene's strings.ts.
+const modules = import.meta.glob<Record<string, unknown>>('../../src/**/strings.ts', { eager: true })
+
+function dictionaries(): [string, Strings<string>][] {
+  const found: [string, Strings<string>][] = []
+  for (const [file, module] of Object.entries(modules)) {
+    for (const [name, value] of Object.entries(module)) {
+      if (value && typeof value === 'object' && 'pl' in value && 'en' in value) {
+        found.push([`${file}:${name}`, value as Strings<string>])
+      }
+    }
+  }
+  return found
+}
+
+describe('dictionaries', () => {
+  it('finds the shell and control dictionaries at least', () => {
+    const names = dictionaries().map(([name]) => name)
+    expect(names.some((n) => n.includes('app/strings.ts:shellStrings'))).toBe(true)
+    expect(names.some((n) => n.includes('ui/strings.ts:controlStrings'))).toBe(true)
+  })
+
+  it.each(dictionaries())(
+    '%s has the same keys in Polish and English, and no empty strings',
+    (_name, strings) => {
+      expect(Object.keys(strings.pl).sort()).toEqual(Object.keys(strings.en).sort())
+      for (const lang of ['pl', 'en'] as const) {
+        for (const [key, text] of Object.entries(strings[lang])) {
+          expect(typeof text, `${lang}.${key}`).toBe('string')
+          expect((text as string).trim().length, `${lang}.${key} is empty`).toBeGreaterThan(0)
+        }
+      }
+    },
+  )
+
+  it('uses the lecture’s Polish terms in the shell', async () => {
+    const { shellStrings } = await import('../../src/app/strings')
+    const polish = Object.values(shellStrings.pl).join(' ')
+    for (const term of [
+      'Kąty Eulera',
+      'Kwaterniony',
+      'Ortonormalizacja',
+      'blokada przegubu',
+      'Kąt i oś obrotu',
+    ]) {
+      expect(polish.toLowerCase()).toContain(term.toLowerCase())
+    }
+  })
+})
+
+describe('language choice', () => {
+  const storage = (value: string | null) => ({ getItem: () => value })
+  it('prefers ?lang, then the remembered choice, then the browser', () => {
+    expect(chooseLang(new URLSearchParams('lang=en'), storage('pl'), 'pl-PL')).toBe('en')
+    expect(chooseLang(new URLSearchParams(''), storage('en'), 'pl-PL')).toBe('en')
+    expect(chooseLang(new URLSearchParams(''), storage(null), 'pl-PL')).toBe('pl')
+    expect(chooseLang(new URLSearchParams('lang=xx'), storage('garbage'), 'de')).toBe('en')
+  })
+  it('survives blocked storage', () => {
+    const blocked = {
+      getItem: () => {
+        throw new Error('SecurityError')
+      },
+    }
+    expect(chooseLang(new URLSearchParams(''), blocked, 'pl')).toBe('pl')
+  })
+})
+
+describe('numbers on screen', () => {
+  it('uses a decimal comma in Polish and a true minus sign', () => {
+    expect(formatNumber(-22.5, 'pl', 1)).toBe('−22,5')
+    expect(formatNumber(32.96, 'en', 2)).toBe('32.96')
+  })
+  it('never shows NaN or -0', () => {
+    expect(formatNumber(NaN, 'en')).toBe('—')
+    expect(formatNumber(Infinity, 'en')).toBe('∞')
+    expect(formatNumber(-1e-12, 'en', 3)).not.toContain('−0.000')
+    expect(formatNumber(-0, 'en', 2)).toBe('0.00')
+  })
+  it('switches to powers of ten for tiny and huge magnitudes', () => {
+    expect(formatNumber(6.25e-5, 'en', 3)).toBe('6.25·10⁻⁵')
+    expect(formatNumber(1.5e9, 'pl', 2)).toBe('1,5·10⁹')
+  })
+  it('parses what people type, and nothing else', () => {
+    expect(parseNumber('2,5')).toBe(2.5)
+    expect(parseNumber(' −3 ')).toBe(-3)
+    expect(parseNumber('1e-3')).toBe(0.001)
+    for (const bad of ['', 'abc', '1..2', '0x10', 'Infinity', 'NaN', '<b>1</b>', '1 2'])
+      expect(parseNumber(bad)).toBeNaN()
+    expect(parseNumber('1e400')).toBe(Infinity) // the fields reject it as "not a number" (not finite)
+  })
+})

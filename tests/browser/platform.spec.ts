@@ -1,0 +1,102 @@
+/**
+ * The platform every scene stands on: context loss, no WebGL, the single-file build, the
+ * strict Content-Security-Policy, accessibility, lecture mode.
+ */
+import { existsSync } from 'node:fs'
+import { resolve } from 'node:path'
+import { pathToFileURL } from 'node:url'
+import AxeBuilder from '@axe-core/playwright'
+import { SCENE_IDS } from './scene-ids'
+import { test, expect, openScene, pixelSpread } from './fixtures'
+
+/** Below this the screenshot is one flat colour; a drawn scene is far above it. */
+const NOT_BLANK = 5
+
+test('every response carries the strict Content-Security-Policy, and the app runs under it', async ({
+  page,
+}) => {
+  const response = await page.goto('./#/?lang=en')
+  const policy = response?.headers()['content-security-policy'] ?? ''
+  expect(policy).toContain("script-src 'self'")
+  expect(policy).not.toContain('unsafe-eval')
+  await expect(page.locator('.scene-card')).toHaveCount(SCENE_IDS.length)
+  // Any CSP violation would be a console error, which the fixture turns into a failure.
+})
+
+for (const id of SCENE_IDS) {
+  test(`#/${id} survives a lost WebGL context and renders again`, async ({ page }) => {
+    await openScene(page, id)
+    const hasView = (await page.locator('.view').count()) > 0
+    if (hasView) expect(await pixelSpread(page)).toBeGreaterThan(NOT_BLANK)
+    expect(await page.evaluate(() => window.animationLab!.loseContext())).toBe(true)
+    await expect(page.locator('.context-lost')).toBeVisible()
+    await expect(page.locator('.context-lost')).toContainText('WebGL')
+    await page.evaluate(() => window.animationLab!.restoreContext())
+    await expect(page.locator('.context-lost')).toBeHidden()
+    await page.waitForFunction(() => document.body.dataset.ready === 'true')
+    const before = await page.evaluate(() => window.animationLab!.framesRendered())
+    await page.evaluate(() => window.animationLab!.renderNow())
+    expect(await page.evaluate(() => window.animationLab!.framesRendered())).toBeGreaterThan(before)
+    if (hasView) expect(await pixelSpread(page)).toBeGreaterThan(NOT_BLANK)
+  })
+}
+
+test('without WebGL the page says so clearly, in the UI language', async ({ page }) => {
+  await page.addInitScript(() => {
+    const original = HTMLCanvasElement.prototype.getContext
+    HTMLCanvasElement.prototype.getContext = function (
+      this: HTMLCanvasElement,
+      type: string,
+      ...rest: unknown[]
+    ) {
+      if (type.startsWith('webgl')) return null
+      return (original as (...args: unknown[]) => RenderingContext | null).call(this, type, ...rest)
+    } as typeof original
+  })
+  await page.goto('./#/gimbal?lang=en')
+  await expect(page.getByRole('alert').filter({ hasText: 'WebGL2' })).toBeVisible()
+  await page.goto('./#/gimbal?lang=pl')
+  await expect(page.getByRole('alert').filter({ hasText: 'WebGL2' })).toContainText('przeglądarka')
+})
+
+test('lecture mode switches to the high-contrast theme with large type', async ({ page }) => {
+  await page.goto('./#/?lang=en')
+  const size = () => page.evaluate(() => parseFloat(getComputedStyle(document.documentElement).fontSize))
+  const normal = await size()
+  await page.getByRole('button', { name: /Lecture mode/ }).click()
+  await expect(page.locator('html')).toHaveClass(/lecture/)
+  expect(await size()).toBeGreaterThan(normal * 1.2)
+})
+
+test('the single-file build renders from file:// with no network request', async ({ page }) => {
+  const file = resolve('dist-single/index.html')
+  test.skip(!existsSync(file), 'run npm run build:single first (npm test does)')
+  const requests: string[] = []
+  page.on('request', (request) => {
+    if (!request.url().startsWith('file:') && !request.url().startsWith('data:')) requests.push(request.url())
+  })
+  await page.goto(`${pathToFileURL(file).href}#/?lang=en`)
+  await expect(page.locator('.scene-card')).toHaveCount(SCENE_IDS.length)
+  for (const id of SCENE_IDS) {
+    await page.goto(`${pathToFileURL(file).href}#/${id}?lang=en`)
+    await page.waitForFunction(
+      (scene) => document.body.dataset.scene === scene && document.body.dataset.ready === 'true',
+      id,
+    )
+    if ((await page.locator('.view').count()) > 0) expect(await pixelSpread(page)).toBeGreaterThan(NOT_BLANK)
+  }
+  expect(requests).toEqual([])
+})
+
+const axePages = ['', ...SCENE_IDS]
+for (const id of axePages) {
+  test(`axe finds no serious or critical accessibility violation on #/${id}`, async ({ page }) => {
+    if (id) await openScene(page, id)
+    else await page.goto('./#/?lang=en')
+    const results = await new AxeBuilder({ page }).exclude('.shared-canvas').analyze()
+    const serious = results.violations
+      .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+      .map((v) => `${v.id}: ${v.help} (${v.nodes.map((n) => n.target.join(' ')).join(', ')})`)
+    expect(serious).toEqual([])
+  })
+}
