@@ -14,6 +14,14 @@ import type { SceneDefinition, SceneInstance } from './scene'
 import { shellStrings, type ShellKey } from './strings'
 import { el, button } from '../ui/controls'
 import { thumbnails } from './thumbnails'
+import type { ExerciseDefinition } from './exercise'
+import { createExercisePanel, type ExercisePanel, type ExerciseSelection } from './exercise-panel'
+import { MAX_SEED } from './exercise'
+
+/** Each scene's exercises, loaded with the scene (src/scenes/<id>/exercises.ts). */
+const exerciseModules = import.meta.glob<{ exercises: readonly ExerciseDefinition[] }>(
+  '../scenes/*/exercises.ts',
+)
 
 interface Mounted {
   entry: SceneEntry
@@ -31,6 +39,7 @@ export interface TestHook {
   loseContext(): boolean
   restoreContext(): boolean
   renderNow(): void
+  exercise(): unknown
 }
 
 declare global {
@@ -51,6 +60,7 @@ export class Shell {
   private readonly notices: HTMLElement
   private readonly overlay: HTMLElement
   private helpDialog: HTMLElement | null = null
+  private exercisePanel: ExercisePanel | null = null
   private loseContextExtension: WEBGL_lose_context | null = null
 
   /** Undefined until the first scene needs it; null where there is no WebGL2. */
@@ -201,6 +211,52 @@ export class Shell {
       root.replaceChildren(this.messageCard(this.t('sceneFailed')))
     }
     if (route) this.writeUrl()
+    void this.mountExercises(mounted, page)
+  }
+
+  private async mountExercises(mounted: Mounted, page: HTMLElement): Promise<void> {
+    this.exercisePanel = null
+    const load = exerciseModules[`../scenes/${mounted.entry.id}/exercises.ts`]
+    if (!load) return
+    let definitions: readonly ExerciseDefinition[]
+    try {
+      definitions = (await load()).exercises
+    } catch (error) {
+      console.warn('exercises failed to load', error)
+      return
+    }
+    if (this.mounted !== mounted || definitions.length === 0) return
+    const route = parseRoute(location.hash, location.search)
+    const exercise = Number(route.shellParams.get('exercise'))
+    const seed = Number(route.shellParams.get('seed'))
+    const selection: ExerciseSelection = {
+      exercise:
+        Number.isInteger(exercise) && exercise >= 1 && exercise <= definitions.length ? exercise : null,
+      seed: Number.isInteger(seed) && seed >= 1 && seed <= MAX_SEED ? seed : 1,
+    }
+    const panel = createExercisePanel({
+      sceneId: mounted.entry.id,
+      lang: this.lang,
+      definitions,
+      selection,
+      onSelect: (next) => {
+        const current = parseRoute(location.hash, location.search)
+        if (next.exercise === null) {
+          current.shellParams.delete('exercise')
+          current.shellParams.delete('seed')
+        } else {
+          current.shellParams.set('exercise', String(next.exercise))
+          current.shellParams.set('seed', String(next.seed))
+        }
+        history.replaceState(
+          history.state,
+          '',
+          formatRoute(current.path, current.sceneParams, current.shellParams),
+        )
+      },
+    })
+    this.exercisePanel = panel
+    page.append(panel.element)
   }
 
   private unmount(): void {
@@ -501,6 +557,7 @@ export class Shell {
         return true
       },
       renderNow: () => this.renderer?.renderNow(),
+      exercise: () => this.exercisePanel?.inspect() ?? null,
     }
   }
 }

@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest'
 import { chooseLang, formatNumber, parseNumber, type Strings } from '../../src/app/i18n'
 
 // Every dictionary in the app: the shell's, the controls', and each scene's strings.ts.
-const modules = import.meta.glob<Record<string, unknown>>('../../src/**/strings.ts', { eager: true })
+const modules = import.meta.glob<Record<string, unknown>>('../../src/**/*strings.ts', { eager: true })
 
 function dictionaries(): [string, Strings<string>][] {
   const found: [string, Strings<string>][] = []

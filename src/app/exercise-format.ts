@@ -1,0 +1,25 @@
+/** Formatting shared by the exercises: quaternions and vectors as the lecture writes them. */
+import { formatNumber, type Lang } from './i18n'
+
+/** A number with up to `digits` decimals and no trailing zeros (−41, 0.25, 0.333). */
+export function short(value: number, lang: Lang, digits = 3): string {
+  const text = formatNumber(value, lang, digits)
+  return text.includes('·10') ? text : text.replace(/([.,]\d*?)0+$/, '$1').replace(/[.,]$/, '')
+}
+
+/** [s, x, y, z] as the lecture writes it: [2, −2i + 3j − 4k]. */
+export function formatQuat(q: ArrayLike<number>, lang: Lang, digits = 3): string {
+  const part = (value: number, unit: string, first: boolean): string => {
+    const magnitude = short(Math.abs(value), lang, digits)
+    const sign = value < 0 ? '−' : first ? '' : '+'
+    return first ? `${sign}${magnitude}${unit}` : ` ${sign} ${magnitude}${unit}`
+  }
+  return `[${short(q[0], lang, digits)}, ${part(q[1], 'i', true)}${part(q[2], 'j', false)}${part(q[3], 'k', false)}]`
+}
+
+/** (x, y, z). */
+export function formatVec(v: ArrayLike<number>, lang: Lang, digits = 3): string {
+  return `(${Array.from(v, (x) => short(x, lang, digits)).join(lang === 'pl' ? '; ' : ', ')})`
+}
+
+export const DEG = Math.PI / 180

@@ -1,0 +1,83 @@
+/**
+ * Student exercises: 2–4 per scene, each with automatic checking, hints and a worked solution.
+ *
+ * An exercise is a function of a seed: the same `#/quaternions?exercise=2&seed=17` gives every
+ * student the same numbers, so a lecturer can hand out one variant and check the answers.
+ * Each scene's exercises live in src/scenes/<id>/exercises.ts (strings beside them in
+ * exercise-strings.ts); the shell shows them below the scene (src/app/exercise-panel.ts).
+ */
+import type { Lang } from './i18n'
+
+export interface AnswerField {
+  id: string
+  label: string
+  /** The expected value; used by the default check. */
+  expected?: number
+  /** How far off an answer may be and still count (the numbers are rounded for people). */
+  tolerance?: number
+  /** A unit after the field, e.g. "°". */
+  unit?: string
+}
+
+export interface Exercise {
+  title: string
+  /** The task, as plain text (lines). */
+  prompt: string[]
+  /** An optional formula shown with the task (TeX). */
+  tex?: string
+  answers: AnswerField[]
+  /** Hints, revealed one at a time. */
+  hints: string[]
+  /** The worked solution, step by step (lines of text). */
+  solution: string[]
+  /**
+   * Checks the answers; by default each field must be within its tolerance of its expected
+   * value. Exercises with many right answers (e.g. "find angles that lock the gimbal") override it.
+   */
+  check?(values: Record<string, number>): Record<string, boolean>
+}
+
+export interface ExerciseDefinition {
+  /** Builds the variant of this seed in this language. */
+  create(seed: number, lang: Lang): Exercise
+}
+
+/** The default check: every field within tolerance of its expected value. */
+export function checkAnswers(exercise: Exercise, values: Record<string, number>): Record<string, boolean> {
+  if (exercise.check) return exercise.check(values)
+  const result: Record<string, boolean> = {}
+  for (const field of exercise.answers) {
+    const value = values[field.id]
+    const expected = field.expected ?? NaN
+    result[field.id] = Number.isFinite(value) && Math.abs(value - expected) <= (field.tolerance ?? 1e-6)
+  }
+  return result
+}
+
+/**
+ * A small seeded generator (mulberry32, Tommy Ettinger's public-domain design): the same seed
+ * gives the same variant in every browser. Not for anything secret.
+ */
+export function seededRandom(seed: number): () => number {
+  let state = seed >>> 0 || 0x9e3779b9
+  return () => {
+    state = (state + 0x6d2b79f5) >>> 0
+    let t = state
+    t = Math.imul(t ^ (t >>> 15), t | 1)
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61)
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296
+  }
+}
+
+/** A whole number in [min, max] from the generator. */
+export function randomInt(random: () => number, min: number, max: number): number {
+  return min + Math.floor(random() * (max - min + 1))
+}
+
+/** One of the items. */
+export function pick<T>(random: () => number, items: readonly T[]): T {
+  return items[Math.floor(random() * items.length)]
+}
+
+/** Seeds are small positive integers, easy to read out in a lecture hall. */
+export const MAX_SEED = 9999

@@ -1,0 +1,97 @@
+/** Exercises for #/euler: Euler angles as reversed fixed angles; the nose after local turns. */
+import { angles, mat3 } from '../../math'
+import type { Order } from '../../math'
+import { pick, randomInt, seededRandom, type ExerciseDefinition } from '../../app/exercise'
+import { DEG, formatVec } from '../../app/exercise-format'
+import { translator } from '../../app/i18n'
+import { eulerExerciseStrings } from './exercise-strings'
+
+const dashed = (order: string): string => order.split('').join('-')
+const reversedOrder = (order: Order): Order => order.split('').reverse().join('') as Order
+
+const reverse: ExerciseDefinition = {
+  create(seed, lang) {
+    const t = translator(eulerExerciseStrings, lang)
+    const random = seededRandom(seed * 41 + 9)
+    const order = seed === 1 ? 'xyz' : pick(random, angles.TAIT_BRYAN_ORDERS)
+    const abc = [randomInt(random, -8, 8) * 10, randomInt(random, -8, 8) * 10, randomInt(random, -8, 8) * 10]
+    const reversed = reversedOrder(order)
+    const answer = [abc[2], abc[1], abc[0]]
+    const keys = ['first', 'second', 'third'] as const
+    return {
+      title: t('reverseTitle'),
+      prompt: [t('reversePrompt', { order: dashed(order), abc: abc.join(', '), reversed: dashed(reversed) })],
+      answers: keys.map((key, i) => ({
+        id: key,
+        label: t(key, { axis: reversed[i] }),
+        unit: '°',
+        expected: answer[i],
+        tolerance: 0.5,
+      })),
+      // Any angles naming the same orientation count, not just the reversed list.
+      check(values) {
+        const given = keys.map((k) => values[k])
+        if (!given.every(Number.isFinite))
+          return Object.fromEntries(keys.map((k) => [k, Number.isFinite(values[k])]))
+        const target = angles.toQuat(
+          abc.map((v) => v * DEG),
+          order,
+          'euler',
+        )
+        const candidate = angles.toQuat(
+          given.map((v) => v * DEG),
+          reversed,
+          'fixed',
+        )
+        const dot = Math.abs(target.reduce((sum, c, i) => sum + c * candidate[i], 0))
+        const right = dot > Math.cos(0.25 * DEG) // within half a degree of rotation
+        return { first: right, second: right, third: right }
+      },
+      hints: [t('reverseHint1'), t('reverseHint2')],
+      solution: [
+        t('reverseStep1', {
+          order: dashed(order),
+          a1: order[0],
+          a2: order[1],
+          a3: order[2],
+          v1: abc[0],
+          v2: abc[1],
+          v3: abc[2],
+        }),
+        t('reverseStep2', { a1: order[0], a2: order[1], a3: order[2], v1: abc[0], v2: abc[1], v3: abc[2] }),
+        t('reverseStep3', { reversed: dashed(reversed), answer: answer.join(', ') }),
+      ],
+    }
+  },
+}
+
+const nose: ExerciseDefinition = {
+  create(seed, lang) {
+    const t = translator(eulerExerciseStrings, lang)
+    const random = seededRandom(seed * 43 + 2)
+    const choices = [0, 30, 45, 60, 90, -45, -90]
+    const abc = [pick(random, choices), pick(random, choices), pick(random, choices)]
+    const [a, b, c] = abc.map((v) => v * DEG)
+    const afterZ = mat3.apply(mat3.rotationZ(c), [1, 0, 0])
+    const afterY = mat3.apply(mat3.rotationY(b), afterZ)
+    const result = mat3.apply(mat3.rotationX(a), afterY)
+    return {
+      title: t('noseTitle'),
+      prompt: [t('nosePrompt', { abc: abc.join(', ') })],
+      answers: (['noseX', 'noseY', 'noseZ'] as const).map((id, i) => ({
+        id,
+        label: t(id),
+        expected: mat3.column(angles.toMat3([a, b, c], 'xyz', 'euler'), 0)[i],
+        tolerance: 0.01,
+      })),
+      hints: [t('noseHint1'), t('noseHint2')],
+      solution: [
+        t('noseStep1', { afterZ: formatVec(afterZ, lang) }),
+        t('noseStep2', { afterY: formatVec(afterY, lang) }),
+        t('noseStep3', { result: formatVec(result, lang) }),
+      ],
+    }
+  },
+}
+
+export const exercises: readonly ExerciseDefinition[] = [reverse, nose]

@@ -1,0 +1,172 @@
+import { describe, expect, it } from 'vitest'
+import { Euler, Quaternion } from 'three'
+import { checkAnswers, seededRandom, type ExerciseDefinition } from '../../src/app/exercise'
+import { LANGS } from '../../src/app/i18n'
+
+const modules = import.meta.glob<{ exercises: readonly ExerciseDefinition[] }>(
+  '../../src/scenes/*/exercises.ts',
+  {
+    eager: true,
+  },
+)
+const byScene = Object.fromEntries(
+  Object.entries(modules).map(([file, module]) => [file.split('/').at(-2)!, module.exercises]),
+)
+const DEG = Math.PI / 180
+
+describe('every exercise of every scene', () => {
+  it('exists for each scene, 2–4 per scene', () => {
+    for (const id of [
+      'moon',
+      'orthonormalization',
+      'scale',
+      'gimbal',
+      'euler',
+      'axis-angle',
+      'quaternions',
+      'interpolation',
+    ]) {
+      expect(byScene[id]?.length ?? 0, id).toBeGreaterThanOrEqual(2)
+      expect(byScene[id].length, id).toBeLessThanOrEqual(4)
+    }
+  })
+
+  for (const [scene, exercises] of Object.entries(byScene)) {
+    exercises.forEach((definition, index) => {
+      it(`${scene} #${index + 1}: every seed gives complete text, finite answers, and a check that can fail`, () => {
+        for (let seed = 1; seed <= 40; seed++) {
+          for (const lang of LANGS) {
+            const exercise = definition.create(seed, lang)
+            const text = [exercise.title, ...exercise.prompt, ...exercise.hints, ...exercise.solution].join(
+              '\n',
+            )
+            expect(text, `${scene} ${seed} ${lang}`).not.toMatch(/NaN|undefined|\{[a-zA-Z0-9]+\}/)
+            expect(exercise.hints.length).toBeGreaterThan(0)
+            expect(exercise.solution.length).toBeGreaterThan(0)
+            const right: Record<string, number> = {}
+            const wrong: Record<string, number> = {}
+            for (const field of exercise.answers) {
+              const expected = field.expected ?? 0
+              expect(Number.isFinite(expected), `${field.id}`).toBe(true)
+              right[field.id] = expected
+              wrong[field.id] = expected * 3 + 1000 * (field.tolerance ?? 1) + 77.7
+            }
+            const graded = checkAnswers(exercise, right)
+            const graded2 = checkAnswers(exercise, wrong)
+            // The expected answers pass; answers far off fail at least one field.
+            expect(Object.values(graded).every(Boolean), `${scene} #${index + 1} seed ${seed}`).toBe(true)
+            expect(
+              Object.values(graded2).some((ok) => !ok),
+              `${scene} #${index + 1} seed ${seed}`,
+            ).toBe(true)
+            // Letters typed into a field arrive as NaN and never count.
+            const garbage = Object.fromEntries(exercise.answers.map((f) => [f.id, NaN]))
+            expect(Object.values(checkAnswers(exercise, garbage)).every(Boolean)).toBe(false)
+          }
+        }
+      })
+    })
+  }
+
+  it('the same seed gives the same variant, another seed usually another', () => {
+    const product = byScene.quaternions[0]
+    expect(product.create(17, 'en')).toEqual(product.create(17, 'en'))
+    const prompts = new Set(Array.from({ length: 20 }, (_, i) => product.create(i + 2, 'en').prompt.join()))
+    expect(prompts.size).toBeGreaterThan(15)
+  })
+
+  it('the seeded generator is uniform enough', () => {
+    const random = seededRandom(42)
+    const counts = [0, 0, 0, 0]
+    for (let i = 0; i < 40000; i++) counts[Math.floor(random() * 4)]++
+    for (const c of counts) expect(Math.abs(c - 10000)).toBeLessThan(400)
+  })
+})
+
+describe('variant 1 is the lecture’s own example', () => {
+  const expected = (scene: string, n: number, lang: 'pl' | 'en' = 'en') =>
+    byScene[scene][n - 1].create(1, lang).answers.map((a) => a.expected)
+
+  it('quaternions: qb·qa = [−41, −8, 17, −12] (lecture)', () => {
+    expect(expected('quaternions', 1)).toEqual([-41, -8, 17, -12])
+  })
+  it('interpolation: the angle midpoint is (45, 67.5, 45), 22.5° from the start; slerp halfway is 22.5° (lecture)', () => {
+    expect(expected('interpolation', 1)).toEqual([45, 67.5, 45])
+    expect(expected('interpolation', 2)[0]).toBeCloseTo(22.5, 6)
+    expect(expected('interpolation', 3)[0]).toBeCloseTo(22.5, 6)
+  })
+  it('gimbal: (90, 90, 90) is (0, 90, 0) (lecture)', () => {
+    expect(expected('gimbal', 3)[0]).toBe(0)
+  })
+  it('scale: float32 spacing at 1000 km is 6.25 cm (lecture); 1 cm holds to 2^17 m', () => {
+    expect(expected('scale', 1)[0]).toBeCloseTo(6.25, 10)
+    expect(expected('scale', 2)[0]).toBeCloseTo(131.072, 9)
+  })
+  it('moon: 5° a frame is 72 frames an orbit', () => {
+    expect(expected('moon', 1)[0]).toBe(72)
+  })
+  it('orthonormalization: the slide-literal recipe gives det −1 (erratum)', () => {
+    for (let seed = 1; seed < 20; seed++) {
+      expect(byScene.orthonormalization[2].create(seed, 'en').answers[0].expected).toBeCloseTo(-1, 12)
+    }
+  })
+  it('axis-angle: 90° about x then 90° about y is one turn of 120°', () => {
+    expect(expected('axis-angle', 3)[0]).toBeCloseTo(120, 9)
+  })
+})
+
+describe('answers agree with three.js', () => {
+  it('euler: the reversed fixed angles name the Euler orientation (three.js intrinsic Euler)', () => {
+    const reverse = byScene.euler[0]
+    for (let seed = 1; seed <= 40; seed++) {
+      const exercise = reverse.create(seed, 'en')
+      const prompt = exercise.prompt[0]
+      const [, order] = /order ([xyz]-[xyz]-[xyz])/.exec(prompt)!
+      const abc = /\((-?\d+), (-?\d+), (-?\d+)\)°/.exec(prompt)!.slice(1).map(Number)
+      // three.js Euler(a, b, c, 'XYZ') is intrinsic: R = Rx(a)·Ry(b)·Rz(c), the Euler angles of the lecture.
+      // Its arguments are the angles about x, y and z whatever the order, so place each by its axis.
+      const axes = order.split('-')
+      const about = (axis: string) => abc[axes.indexOf(axis)] * DEG
+      const threeOrder = axes.join('').toUpperCase() as 'XYZ'
+      const target = new Quaternion().setFromEuler(new Euler(about('x'), about('y'), about('z'), threeOrder))
+      // Fixed angles in the reversed order: turn about the first global axis, then the second, then the third.
+      const reversed = order.split('-').reverse()
+      const answer = exercise.answers.map((a) => a.expected!)
+      const q = new Quaternion()
+      reversed.forEach((axis, i) => {
+        const turn = new Quaternion().setFromEuler(
+          new Euler(
+            axis === 'x' ? answer[i] * DEG : 0,
+            axis === 'y' ? answer[i] * DEG : 0,
+            axis === 'z' ? answer[i] * DEG : 0,
+          ),
+        )
+        q.premultiply(turn)
+      })
+      expect(Math.abs(q.dot(target))).toBeCloseTo(1, 12)
+    }
+  })
+
+  it('gimbal: the nose direction matches three.js (fixed x-y-z = three.js intrinsic ZYX)', () => {
+    for (let seed = 1; seed <= 40; seed++) {
+      const exercise = byScene.gimbal[1].create(seed, 'en')
+      const abc = /\((-?\d+), (-?\d+), (-?\d+)\)°/.exec(exercise.prompt[0])!.slice(1).map(Number)
+      const euler = new Euler(abc[0] * DEG, abc[1] * DEG, abc[2] * DEG, 'ZYX')
+      const nose = new Quaternion().setFromEuler(euler)
+      const v = new (class {
+        x = 1
+        y = 0
+        z = 0
+      })()
+      const rotated = { ...v }
+      // v' = q v q*, written out with three.js's quaternion algebra
+      const p = new Quaternion(v.x, v.y, v.z, 0)
+      const r = nose.clone().multiply(p).multiply(nose.clone().conjugate())
+      Object.assign(rotated, { x: r.x, y: r.y, z: r.z })
+      const expected = exercise.answers.map((a) => a.expected!)
+      expect(expected[0]).toBeCloseTo(rotated.x, 12)
+      expect(expected[1]).toBeCloseTo(rotated.y, 12)
+      expect(expected[2]).toBeCloseTo(rotated.z, 12)
+    }
+  })
+})
