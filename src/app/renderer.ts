@@ -41,6 +41,8 @@ export class SharedRenderer {
   private lost = false
   /** Frames drawn so far (tests wait on it). */
   framesRendered = 0
+  /** performance.now() of the first frame drawn (the benchmark's "first frame"). */
+  firstFrameAt = 0
 
   /** Returns null where the browser cannot give a WebGL2 context. */
   static create(): SharedRenderer | null {
@@ -145,6 +147,7 @@ export class SharedRenderer {
       renderer.render(view.scene, camera)
     }
     this.framesRendered++
+    if (this.firstFrameAt === 0 && this.views.size > 0) this.firstFrameAt = performance.now()
   }
 
   private readonly frame = (time: number): void => {

@@ -40,6 +40,10 @@ export interface TestHook {
   restoreContext(): boolean
   renderNow(): void
   exercise(): unknown
+  /** performance.now() of the first frame the renderer drew; 0 before it. */
+  firstFrameAt(): number
+  /** The WebGL context, for benchmarks (a 1-pixel readPixels waits for the GPU). */
+  gl(): WebGLRenderingContext | WebGL2RenderingContext | null
 }
 
 declare global {
@@ -558,6 +562,8 @@ export class Shell {
       },
       renderNow: () => this.renderer?.renderNow(),
       exercise: () => this.exercisePanel?.inspect() ?? null,
+      firstFrameAt: () => this.renderer?.firstFrameAt ?? 0,
+      gl: () => this.renderer?.three.getContext() ?? null,
     }
   }
 }
