@@ -152,7 +152,7 @@ export class Shell {
         this.notify(this.t('invalidParams', { names: decoded.invalid.map((n) => n.slice(0, 30)).join(', ') }))
       }
     } catch (error) {
-      console.warn('state decoding failed', error)
+      console.error('state decoding failed', error)
       state = definition.defaults()
       this.notify(this.t('invalidParams', { names: [...route.sceneParams.keys()].join(', ').slice(0, 80) }))
     }
@@ -211,8 +211,10 @@ export class Shell {
       )
       document.body.dataset.ready = 'true'
     } catch (error) {
-      console.warn('scene failed to mount', error)
+      // An error, not a warning: a scene that cannot mount is a bug, and the tests must see it.
+      console.error('scene failed to mount', error)
       root.replaceChildren(this.messageCard(this.t('sceneFailed')))
+      document.body.dataset.ready = 'error'
     }
     if (route) this.writeUrl()
     void this.mountExercises(mounted, page)
@@ -272,7 +274,7 @@ export class Shell {
       try {
         mounted.instance.dispose()
       } catch (error) {
-        console.warn('scene failed to dispose', error)
+        console.error('scene failed to dispose', error)
       }
     }
   }
@@ -294,7 +296,7 @@ export class Shell {
     try {
       sceneParams = mounted.definition.encode(mounted.state)
     } catch (error) {
-      console.warn('state encoding failed', error)
+      console.error('state encoding failed', error)
       return
     }
     const hash = formatRoute(mounted.entry.id, sceneParams, route.shellParams)
