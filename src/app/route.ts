@@ -14,6 +14,8 @@ export interface Route {
   sceneParams: URLSearchParams
   /** The shell's parameters (lang, embed, …), from the hash query or the page query. */
   shellParams: URLSearchParams
+  /** The hash was longer than MAX_HASH_LENGTH: its parameters were dropped. */
+  tooLong: boolean
 }
 
 /** Longer than any real state; a longer hash is hostile or broken, and is ignored. */
@@ -26,7 +28,9 @@ export function parseRoute(hash: string, search = ''): Route {
     const value = pageQuery.get(name)
     if (value !== null) shellParams.set(name, value)
   }
-  const text = hash.length > MAX_HASH_LENGTH ? '' : hash.replace(/^#\/?/, '')
+  const tooLong = hash.length > MAX_HASH_LENGTH
+  // A hash that long is hostile or broken: keep only a short path, drop its parameters.
+  const text = tooLong ? hash.replace(/^#\/?/, '').split('?')[0].slice(0, 100) : hash.replace(/^#\/?/, '')
   const queryStart = text.indexOf('?')
   const path = safeDecode(queryStart < 0 ? text : text.slice(0, queryStart)).replace(/\/+$/, '')
   const query = safeParams(queryStart < 0 ? '' : text.slice(queryStart + 1))
@@ -35,7 +39,7 @@ export function parseRoute(hash: string, search = ''): Route {
     if ((SHELL_PARAMS as readonly string[]).includes(name)) shellParams.set(name, value)
     else sceneParams.append(name, value)
   }
-  return { path, sceneParams, shellParams }
+  return { path, sceneParams, shellParams, tooLong }
 }
 
 function safeDecode(text: string): string {

@@ -123,6 +123,7 @@ export class Shell {
     this.applyShellParams(route)
     this.unmount()
     this.clearNotices()
+    if (route.tooLong) this.notify(this.t('addressTooLong'))
     if (route.path === '') {
       this.renderHome()
       return

@@ -21,8 +21,12 @@ describe('routes', () => {
     expect(parseRoute('#/').path).toBe('')
     expect(parseRoute('#').path).toBe('')
   })
-  it('ignores an absurdly long hash', () => {
-    expect(parseRoute(`#/moon?x=${'9'.repeat(MAX_HASH_LENGTH)}`).path).toBe('')
+  it('keeps the path of an absurdly long hash but drops its parameters', () => {
+    const route = parseRoute(`#/moon?x=${'9'.repeat(MAX_HASH_LENGTH)}`)
+    expect(route.path).toBe('moon')
+    expect(route.tooLong).toBe(true)
+    expect([...route.sceneParams.keys()]).toEqual([])
+    expect(parseRoute('#/moon?x=1').tooLong).toBe(false)
   })
   it('round-trips any parameters', () => {
     fc.assert(

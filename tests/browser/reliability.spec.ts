@@ -17,7 +17,7 @@ const HOSTILE = [
   'Infinity',
   '-Infinity',
   '1e400',
-  '9'.repeat(5000),
+  '9'.repeat(3000), // longer than any parameter, shorter than the longest address
   '<img src=x onerror=alert(1)>',
   '"><script>alert(1)</script>',
   '1,,2',
@@ -110,6 +110,9 @@ for (const id of SCENE_IDS) {
         expect(await page.locator('img[src="x"]').count()).toBe(0)
       }
     }
+    // An address longer than any real one keeps the scene and drops the parameters, with a notice.
+    await goHash(page, `#/${id}?${names[0] ?? 'x'}=${'7'.repeat(5000)}&lang=en`)
+    await expect(page.locator('.notice')).toContainText('too long')
   })
 
   test(`#/${id}: hostile text in every field leaves the state as it was, with a message beside the field`, async ({
