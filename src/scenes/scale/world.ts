@@ -1,0 +1,234 @@
+/**
+ * A small flight-simulator world: an airport with centimetre detail, built in its own local frame (metres, y up,
+ * the person marker at the local origin), and placed at a distance from the world origin in one of two ways:
+ *
+ * - world coordinates in the vertex buffers (the flight-sim database of the lecture): each Float32Array holds
+ *   origin + local, rounded to the float32 grid at |origin|, and the mesh sits at the world origin;
+ * - a local data set with its own origin (the remedy): the buffers hold the local coordinates and the mesh's
+ *   position is the origin, which three.js folds into the model-view matrix in float64 on the CPU.
+ *
+ * Everything of one kind is merged into one geometry with vertex colours (three draw calls for the whole world).
+ */
+import {
+  BoxGeometry,
+  BufferAttribute,
+  BufferGeometry,
+  CapsuleGeometry,
+  Color,
+  CylinderGeometry,
+  Group,
+  Matrix4,
+  Mesh,
+  MeshLambertMaterial,
+  PlaneGeometry,
+  SphereGeometry,
+  type Material,
+  type Vector3,
+} from 'three'
+import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js'
+import { createAircraft } from '../../render/aircraft'
+import { disposeObject } from '../../render/dispose'
+import { writeVertexBuffer } from './model'
+
+export const WORLD_COLORS = {
+  grass: 0x7da95a,
+  concrete: 0xc4c7cb,
+  taxiway: 0xa9adb3,
+  asphalt: 0x4b4f55,
+  marking: 0xf7f7f2,
+  taxiLine: 0xf2b705,
+  hangar: 0x8d9bb0,
+  hangarDoor: 0x5b6778,
+  tower: 0xd9d4c7,
+  towerCab: 0x2f4f6f,
+  boardLight: 0xf4f4f0,
+  boardDark: 0x202428,
+  crate: 0xa8743f,
+  ruler: 0xf2c94c,
+  tick: 0x111111,
+  person: 0xff6a00,
+  stripe: 0xf5f5f5,
+  head: 0xe9b98a,
+  legs: 0x2c3e63,
+} as const
+
+/** Where things are, in the airport's local frame (metres). The camera looks at the person from a few metres. */
+export const LAYOUT = {
+  ground: 0.04, // the apron's top: the person stands on it
+  camera: [0.55, 1.55, 3.1] as const,
+  target: [0.1, 0.6, 0.5] as const,
+  rulerCentre: [0.2, 0.6, 1.9] as const,
+} as const
+
+/** One merged mesh and its vertices relative to the airport's origin (exact float32 numbers, small). */
+export interface WorldPart {
+  readonly mesh: Mesh
+  readonly local: Float32Array
+}
+
+export interface Airport {
+  readonly group: Group
+  readonly terrain: WorldPart
+  readonly ruler: WorldPart
+  readonly marker: WorldPart
+  /** Writes the vertex buffers for an airport at `origin`: world coordinates, or local ones with the mesh at origin. */
+  place(origin: Vector3, localOrigin: boolean): void
+  dispose(): void
+}
+
+/** A geometry, moved into place, without uv and index, with one vertex colour. */
+function piece(geometry: BufferGeometry, color: number, matrix?: Matrix4): BufferGeometry {
+  const source = geometry.index ? geometry.toNonIndexed() : geometry
+  if (source !== geometry) geometry.dispose()
+  if (matrix) source.applyMatrix4(matrix)
+  source.deleteAttribute('uv')
+  const count = source.getAttribute('position').count
+  const colors = new Float32Array(count * 3)
+  const c = new Color(color)
+  for (let i = 0; i < count; i++) colors.set([c.r, c.g, c.b], i * 3)
+  source.setAttribute('color', new BufferAttribute(colors, 3))
+  return source
+}
+
+const at = (x: number, y: number, z: number): Matrix4 => new Matrix4().makeTranslation(x, y, z)
+
+/** A box with its centre at (x, y, z). */
+function box(
+  w: number,
+  h: number,
+  d: number,
+  x: number,
+  y: number,
+  z: number,
+  color: number,
+): BufferGeometry {
+  return piece(new BoxGeometry(w, h, d), color, at(x, y, z))
+}
+
+function merge(pieces: BufferGeometry[]): BufferGeometry {
+  const merged = mergeGeometries(pieces, false)
+  for (const p of pieces) p.dispose()
+  if (!merged) throw new Error('scale: the world pieces have different attributes')
+  return merged
+}
+
+function terrainPieces(): BufferGeometry[] {
+  const c = WORLD_COLORS
+  const pieces: BufferGeometry[] = []
+  // The grass in 100 m cells: as two 4 km triangles it lost to the apron 4 cm above it in the software rasterizer
+  // (SwiftShader); smaller triangles keep the interpolated depth honest.
+  pieces.push(
+    piece(new PlaneGeometry(4000, 4000, 40, 40), c.grass, new Matrix4().makeRotationX(-Math.PI / 2)),
+  )
+  // Apron (the person stands on it), taxiway, runway 2 km × 45 m.
+  pieces.push(box(120, 0.04, 60, 0, 0.02, -10, c.concrete))
+  pieces.push(box(23, 0.04, 14, 40, 0.02, -46, c.taxiway))
+  const runwayZ = -75
+  pieces.push(box(2000, 0.06, 45, 0, 0.03, runwayZ, c.asphalt))
+  const top = 0.065
+  // Centreline dashes: 30 m long, 0.9 m wide, every 50 m; edge lines; threshold "piano keys" at both ends.
+  for (let x = -925; x <= 925; x += 50) pieces.push(box(30, 0.01, 0.9, x, top, runwayZ, c.marking))
+  for (const side of [-1, 1]) pieces.push(box(1990, 0.01, 0.9, 0, top, runwayZ + side * 21.5, c.marking))
+  for (const end of [-1, 1]) {
+    for (let k = 0; k < 12; k++) {
+      const z = runwayZ - 19.8 + k * 3.6 + (k >= 6 ? 3.6 : 0) - 1.8
+      pieces.push(box(30, 0.01, 1.8, end * 970, top, z, c.marking))
+    }
+  }
+  // Yellow taxi lines, 15 cm wide: along the taxiway and across the apron, passing in front of the person.
+  pieces.push(box(0.15, 0.005, 50, 40, 0.0425, -28, c.taxiLine))
+  pieces.push(box(90, 0.005, 0.15, -5, 0.0425, -3, c.taxiLine))
+  // Hangar and tower.
+  pieces.push(box(40, 12, 25, -50, 6, -34, c.hangar))
+  pieces.push(box(30, 9, 0.3, -50, 4.5, -21.4, c.hangarDoor))
+  pieces.push(piece(new CylinderGeometry(2.5, 3, 20, 16), c.tower, at(22, 10, -34)))
+  pieces.push(piece(new CylinderGeometry(4, 3.5, 3, 16), c.towerCab, at(22, 21.5, -34)))
+  // A 2 m × 2 m chequered mat of 10 cm squares in front of the person.
+  pieces.push(box(2, 0.004, 2, 0, 0.042, 0.9, c.boardLight))
+  for (let i = 0; i < 20; i++)
+    for (let j = 0; j < 20; j++)
+      if ((i + j) % 2 === 0)
+        pieces.push(box(0.1, 0.002, 0.1, -0.95 + 0.1 * i, 0.0445, -0.05 + 0.1 * j, c.boardDark))
+  // A parked aircraft (the shared model, z up, scaled to ~9.5 m), turned to the world's y up and baked in.
+  const aircraft = createAircraft()
+  const object = aircraft.object
+  object.scale.setScalar(3.5)
+  object.rotation.set(-Math.PI / 2, 0, 0.6)
+  object.position.set(-7, LAYOUT.ground + 0.75, -15)
+  object.updateMatrixWorld(true)
+  object.traverse((node) => {
+    const mesh = node as Mesh
+    if (!mesh.isMesh) return
+    const color = (mesh.material as Material & { color: Color }).color.getHex()
+    pieces.push(piece(mesh.geometry.clone(), color, mesh.matrixWorld))
+  })
+  aircraft.dispose()
+  return pieces
+}
+
+function rulerPieces(): BufferGeometry[] {
+  const c = WORLD_COLORS
+  const [rx, ry, rz] = LAYOUT.rulerCentre
+  const pieces: BufferGeometry[] = []
+  // A crate to rest on, then a 1 m ruler along x (the far-off coordinate) with ticks every centimetre.
+  pieces.push(box(1.12, ry - LAYOUT.ground, 0.3, rx, LAYOUT.ground + (ry - LAYOUT.ground) / 2, rz, c.crate))
+  pieces.push(box(1.04, 0.006, 0.06, rx, ry + 0.003, rz, c.ruler))
+  for (let i = 0; i <= 100; i++) {
+    const length = i % 10 === 0 ? 0.035 : i % 5 === 0 ? 0.022 : 0.012
+    pieces.push(box(0.0015, 0.0012, length, rx - 0.5 + 0.01 * i, ry + 0.0066, rz - 0.03 + length / 2, c.tick))
+  }
+  return pieces
+}
+
+function markerPieces(): BufferGeometry[] {
+  const c = WORLD_COLORS
+  const g = LAYOUT.ground
+  return [
+    // Legs, a hi-vis body with a reflective stripe, a head: 1.78 m tall.
+    box(0.13, 0.8, 0.16, -0.08, g + 0.4, 0, c.legs),
+    box(0.13, 0.8, 0.16, 0.08, g + 0.4, 0, c.legs),
+    piece(new CapsuleGeometry(0.2, 0.35, 6, 20), c.person, at(0, g + 1.12, 0)),
+    piece(new CylinderGeometry(0.205, 0.205, 0.06, 20, 1, true), c.stripe, at(0, g + 1.1, 0)),
+    piece(new SphereGeometry(0.12, 20, 14), c.head, at(0, g + 1.64, 0)),
+  ]
+}
+
+export function createAirport(): Airport {
+  const group = new Group()
+  group.name = 'airport'
+  const material = new MeshLambertMaterial({ vertexColors: true })
+  const part = (pieces: BufferGeometry[]): WorldPart => {
+    const geometry = merge(pieces)
+    const positions = geometry.getAttribute('position') as BufferAttribute
+    const local = new Float32Array(positions.array as Float32Array)
+    const mesh = new Mesh(geometry, material)
+    mesh.matrixAutoUpdate = true
+    group.add(mesh)
+    return { mesh, local }
+  }
+  const terrain = part(terrainPieces())
+  const ruler = part(rulerPieces())
+  const marker = part(markerPieces())
+  const parts = [terrain, ruler, marker]
+  return {
+    group,
+    terrain,
+    ruler,
+    marker,
+    place(origin, localOrigin) {
+      const o = [origin.x, origin.y, origin.z]
+      for (const { mesh, local } of parts) {
+        const attribute = mesh.geometry.getAttribute('position') as BufferAttribute
+        writeVertexBuffer(attribute.array as Float32Array, local, o, localOrigin)
+        attribute.needsUpdate = true
+        mesh.geometry.computeBoundingSphere()
+        if (localOrigin) mesh.position.copy(origin)
+        else mesh.position.set(0, 0, 0)
+        mesh.updateMatrixWorld()
+      }
+    },
+    dispose() {
+      disposeObject(group)
+    },
+  }
+}

@@ -1,0 +1,124 @@
+import { test, expect, openScene, inspect, pixelSpread, settle } from './fixtures'
+
+interface Snapshot {
+  input: { orthonormalityError: number; determinant: number }
+  shown: { step: number; orthonormalityError: number; determinant: number }
+  rows: { orthonormalityError: number; determinant: number; matrix: number[] }
+  columns: { orthonormalityError: number; determinant: number; matrix: number[] }
+  rowsMinusColumns: number
+  repairs: { by: string; method: string; orthonormalityError: number; angleToTrue: number | null }[]
+  mirror: boolean
+  state: { step: number; seed: number; method: string }
+}
+
+test('orthonormalizing a noisy matrix brings ‖RᵀR − I‖ down to rounding level; rows ≠ columns', async ({
+  page,
+}) => {
+  await openScene(page, 'orthonormalization')
+  expect(await pixelSpread(page)).toBeGreaterThan(5)
+  const s = await inspect<Snapshot>(page)
+  expect(s.input.orthonormalityError).toBeGreaterThan(0.05)
+  expect(s.shown.step).toBe(3)
+  expect(s.shown.orthonormalityError).toBeLessThan(1e-14)
+  expect(s.rows.orthonormalityError).toBeLessThan(1e-14)
+  expect(s.columns.orthonormalityError).toBeLessThan(1e-14)
+  expect(s.rows.determinant).toBeCloseTo(1, 12)
+  expect(s.rowsMinusColumns).toBeGreaterThan(1e-3)
+  // The big readout shows the rounding-level number in the page, not only in inspect().
+  await expect(page.locator('.ortho-big output').nth(1)).toContainText('10⁻')
+  await page.screenshot({ path: 'screenshots/orthonormalization-en.png' })
+})
+
+test('the erratum as a step: the slide’s row1 × row3 gives det −1 (a mirror), row3 × row1 gives +1', async ({
+  page,
+}) => {
+  await openScene(page, 'orthonormalization?step=2', { lang: 'pl' })
+  await page.locator('select').filter({ hasText: 'dosłownie ze slajdu' }).selectOption('slide-literal')
+  let s = await inspect<Snapshot>(page)
+  expect(s.shown.step).toBe(2)
+  expect(s.mirror).toBe(false)
+  await page.getByRole('button', { name: 'Krok ▶' }).click()
+  s = await inspect<Snapshot>(page)
+  expect(s.shown.step).toBe(3)
+  expect(s.shown.determinant).toBeCloseTo(-1, 12)
+  expect(s.mirror).toBe(true)
+  await expect(page.locator('.ortho-mirror')).toBeVisible()
+  await expect(page.locator('.note.ortho-erratum')).toContainText('Uwaga')
+  await page.evaluate(() => window.scrollTo(0, 0))
+  await settle(page)
+  await page.screenshot({ path: 'screenshots/orthonormalization-erratum-pl.png' })
+  await page.locator('select').filter({ hasText: 'dosłownie ze slajdu' }).selectOption('lecture')
+  s = await inspect<Snapshot>(page)
+  expect(s.shown.determinant).toBeCloseTo(1, 12)
+  expect(s.mirror).toBe(false)
+  await expect(page.locator('.ortho-mirror')).toBeHidden()
+  expect(page.url()).not.toContain('step=') // step 3 is the default, so the URL leaves it out
+  expect(page.url()).not.toContain('method=')
+})
+
+test('steps with the arrow keys, presets with digits, and the moon preset', async ({ page }) => {
+  await openScene(page, 'orthonormalization')
+  await page.locator('.view').focus()
+  await page.keyboard.press('3') // step by step
+  expect((await inspect<Snapshot>(page)).state.step).toBe(0)
+  await page.keyboard.press('ArrowRight')
+  await page.keyboard.press('ArrowRight')
+  expect((await inspect<Snapshot>(page)).state.step).toBe(2)
+  await page.keyboard.press('5') // the moon, float32, 10 000 frames
+  const s = await inspect<Snapshot>(page)
+  expect(s.input.orthonormalityError).toBeGreaterThan(1e-5)
+  expect(s.input.orthonormalityError).toBeLessThan(1e-2)
+  expect(s.shown.orthonormalityError).toBeLessThan(1e-14)
+  // Its repairs land within a fraction of a degree of the true Ry(N·5°).
+  for (const r of s.repairs) expect(r.angleToTrue!).toBeLessThan(0.01)
+})
+
+test('R·S: Gram–Schmidt on the columns recovers R; the row recipe does not', async ({ page }) => {
+  await openScene(page, 'orthonormalization?source=scaled&noise=0')
+  const s = await inspect<Snapshot>(page)
+  const gsColumns = s.repairs.find((r) => r.by === 'columns' && r.method === 'gram-schmidt')!
+  const lectureRows = s.repairs.find((r) => r.by === 'rows' && r.method === 'lecture')!
+  expect(gsColumns.angleToTrue!).toBeLessThan(1e-6)
+  expect(lectureRows.angleToTrue!).toBeGreaterThan(0.05)
+  await expect(page.locator('.note.ortho-shear')).toBeVisible()
+})
+
+test('a letter in a matrix cell gets a message and leaves the state as it was', async ({ page }) => {
+  await openScene(page, 'orthonormalization')
+  const before = await inspect<Snapshot>(page)
+  const cell = page.getByLabel('A, row 1, column 2')
+  await cell.fill('0.3x')
+  await cell.press('Enter')
+  await expect(page.locator('.ortho-grid + .field-error')).toContainText('Not a number')
+  expect((await inspect<Snapshot>(page)).input).toEqual(before.input)
+  await cell.fill('0,25')
+  await cell.press('Enter')
+  await expect(page.locator('.ortho-grid + .field-error')).toBeEmpty()
+  expect(page.url()).toContain('m=')
+})
+
+test('embed mode at 360×300, Polish, cleanup on leave, and a lost WebGL context', async ({ page }) => {
+  await page.setViewportSize({ width: 360, height: 300 })
+  await openScene(page, 'orthonormalization', { lang: 'pl', embed: true })
+  expect(await pixelSpread(page)).toBeGreaterThan(5)
+  await page.screenshot({ path: 'screenshots/orthonormalization-embed-pl.png' })
+  await page.setViewportSize({ width: 1280, height: 720 })
+  const baseline = await page.evaluate(() => window.animationLab!.memory())
+  await page.evaluate(() => (location.hash = '#/?lang=en'))
+  await page.waitForFunction(() => document.body.dataset.scene === 'home')
+  await openScene(page, 'orthonormalization')
+  await page.evaluate(() => (location.hash = '#/?lang=en'))
+  await page.waitForFunction(() => document.body.dataset.scene === 'home')
+  const after = await page.evaluate(() => window.animationLab!.memory())
+  expect(after.geometries).toBeLessThanOrEqual(baseline.geometries)
+  expect(after.geometries).toBe(0)
+  expect(after.textures).toBe(0)
+  // A lost WebGL context: the shell re-mounts the scene from its state.
+  await openScene(page, 'orthonormalization?step=1')
+  expect(await page.evaluate(() => window.animationLab!.loseContext())).toBe(true)
+  await page.waitForTimeout(100)
+  await page.evaluate(() => window.animationLab!.restoreContext())
+  await page.waitForFunction(() => document.body.dataset.ready === 'true')
+  expect((await inspect<Snapshot>(page)).state.step).toBe(1)
+  expect(await pixelSpread(page)).toBeGreaterThan(5)
+})

@@ -1,0 +1,238 @@
+import { describe, expect, it } from 'vitest'
+import fc from 'fast-check'
+import { Matrix3, Matrix4, Quaternion, Vector3 } from 'three'
+import { mat3, orthonormalize } from '../../src/math'
+import {
+  COMPARED,
+  DEG,
+  frobeniusDistance,
+  moonExact,
+  moonMatrix,
+  noiseMatrix,
+  perturb,
+  recipeSteps,
+  repair,
+  rotationAngleBetween,
+  scaledRotation,
+  seededRandom,
+  type Method,
+} from '../../src/scenes/orthonormalization/model'
+
+/** A rotation from three.js (an independent implementation), as a row-major 3×3. */
+function threeRotation(axis: [number, number, number], angleDeg: number): number[] {
+  const q = new Quaternion().setFromAxisAngle(new Vector3(...axis).normalize(), angleDeg * DEG)
+  const e = new Matrix3().setFromMatrix4(new Matrix4().makeRotationFromQuaternion(q)).elements // column-major
+  return [e[0], e[3], e[6], e[1], e[4], e[7], e[2], e[5], e[8]]
+}
+
+const noisy = perturb(threeRotation([1, 2, 3], 40), 0.1, 7)
+
+describe('seeded noise', () => {
+  it('is reproducible for a seed and differs between seeds', () => {
+    expect(noiseMatrix(42)).toEqual(noiseMatrix(42))
+    expect(frobeniusDistance(noiseMatrix(42), noiseMatrix(43))).toBeGreaterThan(0.1)
+  })
+  it('stays within [−1, 1) and is roughly uniform', () => {
+    const random = seededRandom(1)
+    let sum = 0
+    let min = 1
+    let max = 0
+    for (let i = 0; i < 20000; i++) {
+      const x = random()
+      sum += x
+      min = Math.min(min, x)
+      max = Math.max(max, x)
+    }
+    expect(min).toBeGreaterThanOrEqual(0)
+    expect(max).toBeLessThan(1)
+    expect(min).toBeLessThan(0.01)
+    expect(max).toBeGreaterThan(0.99)
+    expect(sum / 20000).toBeCloseTo(0.5, 1)
+  })
+  it('moves every entry by at most the amplitude', () => {
+    const base = mat3.identity()
+    const m = perturb(base, 0.05, 3)
+    for (let i = 0; i < 9; i++) expect(Math.abs(m[i] - base[i])).toBeLessThanOrEqual(0.05)
+    expect(perturb(base, 0, 3)).toEqual(base)
+  })
+})
+
+describe('R from the moon (lecture method (b))', () => {
+  it('in float64 stays a rotation and lands on Ry(N·5°)', () => {
+    const r = moonMatrix(1000, 52)
+    expect(mat3.orthonormalityError(r)).toBeLessThan(1e-12)
+    expect(frobeniusDistance(r, moonExact(1000))).toBeLessThan(1e-12)
+  })
+  it('after 72 frames (one orbit) float64 is back at the identity', () => {
+    expect(frobeniusDistance(moonMatrix(72, 52), mat3.identity())).toBeLessThan(1e-13)
+  })
+  it('in float32 drifts to ‖RᵀR − I‖ of the order the digest reports (~6e-4) over long runs', () => {
+    const error = mat3.orthonormalityError(moonMatrix(20000, 23))
+    expect(error).toBeGreaterThan(1e-4)
+    expect(error).toBeLessThan(2e-3)
+  })
+  it('with fewer mantissa bits drifts much further', () => {
+    expect(mat3.orthonormalityError(moonMatrix(1000, 10))).toBeGreaterThan(
+      100 * mat3.orthonormalityError(moonMatrix(1000, 23)),
+    )
+  })
+  it('float32 is exactly what a Math.fround loop written out by hand gives', () => {
+    const f = Math.fround
+    const c = f(Math.cos(5 * DEG))
+    const s = f(Math.sin(5 * DEG))
+    // Ry = [c 0 s; 0 1 0; −s 0 c], rounded; R·Ry with each product and sum rounded, zeros included.
+    const ry = [c, 0, s, 0, 1, 0, -s, 0, c]
+    let r = [1, 0, 0, 0, 1, 0, 0, 0, 1]
+    for (let n = 0; n < 300; n++) {
+      const next = new Array<number>(9)
+      for (let i = 0; i < 3; i++)
+        for (let j = 0; j < 3; j++)
+          next[3 * i + j] = f(
+            f(f(r[3 * i] * ry[j]) + f(r[3 * i + 1] * ry[3 + j])) + f(r[3 * i + 2] * ry[6 + j]),
+          )
+      r = next
+    }
+    expect(moonMatrix(300, 23)).toEqual(r)
+  })
+})
+
+describe('the recipe, step by step', () => {
+  for (const by of ['rows', 'columns'] as const)
+    for (const method of ['lecture', 'slide-literal', 'gram-schmidt'] as Method[])
+      for (const scale of ['unit', 'first', 'mean'] as const)
+        it(`ends where orthonormalize() ends (${by}, ${method}, ${scale})`, () => {
+          const steps = recipeSteps(noisy, { by, method, scale })
+          expect(steps).toHaveLength(4)
+          expect(steps[0]).toEqual(noisy)
+          expect(frobeniusDistance(steps[3], orthonormalize(noisy, { by, method, scale }))).toBeLessThan(
+            1e-14,
+          )
+        })
+
+  it('step 1 changes only the first row; step 2 only the third; step 3 only the second (lecture, rows)', () => {
+    const [m0, m1, m2, m3] = recipeSteps(noisy, { by: 'rows', method: 'lecture', scale: 'unit' })
+    const changedRows = (a: number[], b: number[]): number[] =>
+      [0, 1, 2].filter(
+        (r) =>
+          frobeniusDistance(
+            mat3.row(a, r).concat(0, 0, 0, 0, 0, 0),
+            mat3.row(b, r).concat(0, 0, 0, 0, 0, 0),
+          ) > 0,
+      )
+    expect(changedRows(m0, m1)).toEqual([0])
+    expect(changedRows(m1, m2)).toEqual([2])
+    expect(changedRows(m2, m3)).toEqual([1])
+  })
+
+  it('the erratum: the slide’s row1 × row3 gives det −1, row3 × row1 gives +1', () => {
+    const slide = recipeSteps(noisy, { by: 'rows', method: 'slide-literal', scale: 'unit' })[3]
+    const lecture = recipeSteps(noisy, { by: 'rows', method: 'lecture', scale: 'unit' })[3]
+    expect(mat3.determinant(slide)).toBeCloseTo(-1, 14)
+    expect(mat3.determinant(lecture)).toBeCloseTo(1, 14)
+    // The mirror differs only in the sign of the second row.
+    expect(mat3.row(slide, 1).map((x) => -x)).toEqual(mat3.row(lecture, 1).map((x) => x + 0))
+  })
+})
+
+describe('repairs', () => {
+  it('bring ‖RᵀR − I‖ down to rounding level, with det +1', () => {
+    expect(mat3.orthonormalityError(noisy)).toBeGreaterThan(0.05)
+    for (const { by, method } of COMPARED) {
+      const r = repair(noisy, by, method, 'unit', null)
+      expect(r.orthonormalityError).toBeLessThan(1e-14)
+      expect(r.determinant).toBeCloseTo(1, 14)
+    }
+  })
+  it('rows and columns give different results on a noisy matrix (lecture)', () => {
+    const rows = repair(noisy, 'rows', 'lecture', 'unit', null).matrix
+    const columns = repair(noisy, 'columns', 'lecture', 'unit', null).matrix
+    expect(frobeniusDistance(rows, columns)).toBeGreaterThan(0.01)
+  })
+  it('the uniform-scale variants keep a uniform scale of 2', () => {
+    const m = perturb(
+      threeRotation([0, 0, 1], 30).map((x) => 2 * x),
+      0.01,
+      5,
+    )
+    for (const scale of ['first', 'mean'] as const) {
+      const r = repair(m, 'rows', 'lecture', scale, null)
+      expect(mat3.determinant(r.matrix)).toBeCloseTo(8, 0)
+      expect(r.orthonormalityError).toBeLessThan(1e-14)
+    }
+    const mean = repair(m, 'rows', 'lecture', 'mean', null).matrix
+    expect(Math.hypot(...mat3.row(mean, 2))).toBeCloseTo(
+      (Math.hypot(...mat3.row(m, 0)) + Math.hypot(...mat3.row(m, 1)) + Math.hypot(...mat3.row(m, 2))) / 3,
+      14,
+    )
+  })
+  it('repairing the moon’s float32 R gives a rotation a few 1e-4 rad or less from the true Ry', () => {
+    const truth = moonExact(20000)
+    const r = repair(moonMatrix(20000, 23), 'rows', 'lecture', 'unit', truth)
+    expect(r.orthonormalityError).toBeLessThan(1e-14)
+    expect(r.angleToTrue).toBeLessThan(2e-3)
+  })
+})
+
+describe('rotation with non-uniform scale', () => {
+  const anglesDeg = [10, 45, 90]
+  const scale = [2, 1, 0.5]
+  const truth = scaledRotation(anglesDeg, [1, 1, 1], 'RS')
+
+  it('scale first (R·S): Gram–Schmidt on the columns recovers R exactly; the row recipe does not', () => {
+    const m = scaledRotation(anglesDeg, scale, 'RS')
+    expect(repair(m, 'columns', 'gram-schmidt', 'unit', truth).angleToTrue).toBeLessThan(1e-7)
+    expect(frobeniusDistance(repair(m, 'columns', 'gram-schmidt', 'unit', truth).matrix, truth)).toBeLessThan(
+      1e-14,
+    )
+    expect(repair(m, 'rows', 'lecture', 'unit', truth).angleToTrue).toBeGreaterThan(5 * DEG)
+    expect(repair(m, 'rows', 'gram-schmidt', 'unit', truth).angleToTrue).toBeGreaterThan(5 * DEG)
+  })
+  it('rotation first (S·R): now the rows recover R and the columns do not — the matrix alone cannot say which', () => {
+    const m = scaledRotation(anglesDeg, scale, 'SR')
+    expect(frobeniusDistance(repair(m, 'rows', 'gram-schmidt', 'unit', truth).matrix, truth)).toBeLessThan(
+      1e-14,
+    )
+    expect(repair(m, 'columns', 'gram-schmidt', 'unit', truth).angleToTrue).toBeGreaterThan(5 * DEG)
+  })
+  it('a shear applied first (R·H, H upper triangular) is also undone by Gram–Schmidt on the columns (QR)', () => {
+    const shear = [1, 0.6, 0, 0, 1, 0.3, 0, 0, 1]
+    const m = mat3.multiply(truth, shear)
+    expect(frobeniusDistance(repair(m, 'columns', 'gram-schmidt', 'unit', truth).matrix, truth)).toBeLessThan(
+      1e-14,
+    )
+  })
+})
+
+describe('rotationAngleBetween', () => {
+  it('matches the angle of three.js rotations', () => {
+    expect(rotationAngleBetween(threeRotation([1, 1, 0], 30), mat3.identity())).toBeCloseTo(30 * DEG, 12)
+    expect(rotationAngleBetween(threeRotation([0, 1, 0], 10), threeRotation([0, 1, 0], 35))).toBeCloseTo(
+      25 * DEG,
+      12,
+    )
+  })
+  it('is NaN for a reflection', () => {
+    expect(rotationAngleBetween([1, 0, 0, 0, -1, 0, 0, 0, 1], mat3.identity())).toBeNaN()
+  })
+})
+
+describe('the lecture’s recipe and Gram–Schmidt in 3D (a property, over random matrices)', () => {
+  it('agree when det M > 0 and differ only in the sign of the last vector when det M < 0', () => {
+    const entry = fc.integer({ min: -2000, max: 2000 }).map((n) => n / 1000)
+    fc.assert(
+      fc.property(
+        fc.array(entry, { minLength: 9, maxLength: 9 }),
+        fc.constantFrom('rows' as const, 'columns' as const),
+        (m, by) => {
+          const det = mat3.determinant(m)
+          fc.pre(Math.abs(det) > 1e-3)
+          const lecture = orthonormalize(m, { by, method: 'lecture' })
+          const gs = orthonormalize(m, { by, method: 'gram-schmidt' })
+          if (det > 0) return frobeniusDistance(lecture, gs) < 1e-9
+          return Math.abs(mat3.determinant(gs) + 1) < 1e-9 && Math.abs(mat3.determinant(lecture) - 1) < 1e-9
+        },
+      ),
+      { numRuns: 2000 },
+    )
+  })
+})
