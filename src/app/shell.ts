@@ -23,6 +23,9 @@ const exerciseModules = import.meta.glob<{ exercises: readonly ExerciseDefinitio
   '../scenes/*/exercises.ts',
 )
 
+/** Long enough to merge a drag's reports, short enough that a quick reload keeps the last change. */
+const URL_WRITE_DELAY_MS = 120
+
 interface Mounted {
   entry: SceneEntry
   definition: SceneDefinition<unknown>
@@ -65,6 +68,7 @@ export class Shell {
   private readonly overlay: HTMLElement
   private helpDialog: HTMLElement | null = null
   private exercisePanel: ExercisePanel | null = null
+  private urlTimer: ReturnType<typeof setTimeout> | undefined = undefined
   private loseContextExtension: WEBGL_lose_context | null = null
 
   /** Undefined until the first scene needs it; null where there is no WebGL2. */
@@ -217,7 +221,7 @@ export class Shell {
       root.replaceChildren(this.messageCard(this.t('sceneFailed')))
       document.body.dataset.ready = 'error'
     }
-    if (route) this.writeUrl()
+    if (route) this.writeUrlNow()
     void this.mountExercises(mounted, page)
   }
 
@@ -267,6 +271,7 @@ export class Shell {
   }
 
   private unmount(): void {
+    if (this.mounted) this.flushUrl()
     const mounted = this.mounted
     this.mounted = null
     delete document.body.dataset.ready
@@ -288,11 +293,30 @@ export class Shell {
     this.mount(mounted.entry, mounted.definition, mounted.state)
   }
 
-  /** The URL follows the state: a reload or a shared link restores the same view. */
+  /**
+   * The URL follows the state: a reload or a shared link restores the same view. Scenes report
+   * every slider step and drag, and browsers throttle history.replaceState, so the write waits
+   * URL_WRITE_DELAY_MS for the changes to settle; the last change always lands.
+   */
   private writeUrl(): void {
+    clearTimeout(this.urlTimer)
+    this.urlTimer = setTimeout(() => this.writeUrlNow(), URL_WRITE_DELAY_MS)
+  }
+
+  /** Writes a pending change now (before a remount); nothing if none is pending. */
+  private flushUrl(): void {
+    if (this.urlTimer === undefined) return
+    clearTimeout(this.urlTimer)
+    this.writeUrlNow()
+  }
+
+  private writeUrlNow(): void {
+    this.urlTimer = undefined
     const mounted = this.mounted
     if (!mounted) return
     const route = parseRoute(location.hash, location.search)
+    // The person has navigated elsewhere meanwhile: that address wins.
+    if (route.path !== mounted.entry.id) return
     let sceneParams: URLSearchParams
     try {
       sceneParams = mounted.definition.encode(mounted.state)

@@ -18,6 +18,7 @@ import {
   SphereGeometry,
   Vector3,
 } from 'three'
+import { disposeObject } from './dispose'
 
 export const AIRCRAFT_COLORS = {
   body: 0xe8ebf0,
@@ -70,7 +71,10 @@ export function createAircraft(options: { bodyColor?: number; opacity?: number }
   nose.position.x = 1.25
   group.add(nose)
 
-  const cockpit = new Mesh(new SphereGeometry(0.13, 16, 10, 0, Math.PI * 2, 0, Math.PI / 2), material(AIRCRAFT_COLORS.cockpit))
+  const cockpit = new Mesh(
+    new SphereGeometry(0.13, 16, 10, 0, Math.PI * 2, 0, Math.PI / 2),
+    material(AIRCRAFT_COLORS.cockpit),
+  )
   cockpit.scale.set(2.0, 1, 0.9)
   cockpit.position.set(0.62, 0, 0.1)
   group.add(cockpit)
@@ -102,14 +106,7 @@ export function createAircraft(options: { bodyColor?: number; opacity?: number }
   return {
     object: group,
     dispose() {
-      group.traverse((node) => {
-        const mesh = node as Mesh
-        if (mesh.isMesh) {
-          mesh.geometry.dispose()
-          ;(mesh.material as MeshStandardMaterial).dispose()
-        }
-      })
-      group.removeFromParent()
+      disposeObject(group) // also frees anything a scene attached to it (labels, axes)
     },
   }
 }

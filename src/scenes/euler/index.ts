@@ -152,11 +152,11 @@ const definition: SceneDefinition<EulerState> = {
     // ----- layout -----
     const localElement = el('div', {
       className: 'view euler-view',
-      attrs: { tabindex: '0', 'aria-label': t('localView') },
+      attrs: { tabindex: '0', role: 'img', 'aria-label': t('localView') },
     })
     const globalElement = el('div', {
       className: 'view euler-view',
-      attrs: { tabindex: '0', 'aria-label': t('globalView') },
+      attrs: { tabindex: '0', role: 'img', 'aria-label': t('globalView') },
     })
     const localCaption = el('div', { className: 'view-overlay view-caption euler-caption' })
     const globalCaption = el('div', { className: 'view-overlay view-caption euler-caption' })
@@ -174,7 +174,14 @@ const definition: SceneDefinition<EulerState> = {
       el('div', { className: 'views euler-views' }, [localElement, globalElement]),
       el('div', { className: 'row euler-steps' }, [resetButton, previousButton, playButton, nextButton]),
       el('h2', { text: t('derivation') }),
-      derivationTable,
+      el(
+        'div',
+        {
+          className: 'euler-derivation-scroll',
+          attrs: { tabindex: '0', role: 'group', 'aria-label': t('derivation') },
+        },
+        [derivationTable],
+      ),
       conclusion,
     ])
     const panel = el('div', { className: 'panel euler-panel' })
@@ -232,7 +239,7 @@ const definition: SceneDefinition<EulerState> = {
     const matrixCells = Array.from({ length: 9 }, () => el('span'))
     const matrixElement = el(
       'div',
-      { className: 'matrix', attrs: { 'aria-label': t('matrix') } },
+      { className: 'matrix', attrs: { role: 'group', 'aria-label': t('matrix') } },
       matrixCells,
     )
     const lockNote = el('p', { className: 'note euler-lock-note' })
@@ -301,11 +308,16 @@ const definition: SceneDefinition<EulerState> = {
         el('th', { text: t('derivationGlobal', { order: dash(reversedOrder(state.order)) }) }),
       ])
       shown.rows = [0, 1, 2].map((n) => {
-        const localCell = el('td', { className: 'euler-formula' })
-        const globalCell = el('td', { className: 'euler-formula' })
-        void renderFormula(localCell, tex.local[n]).catch(() => {})
-        void renderFormula(globalCell, tex.global[n]).catch(() => {})
-        return el('tr', {}, [el('th', { text: String(n + 1) }), localCell, globalCell])
+        // The formulas go in spans: the table's wrapper scrolls (and takes the keyboard) when it is too wide.
+        const localFormula = el('span')
+        const globalFormula = el('span')
+        void renderFormula(localFormula, tex.local[n]).catch(() => {})
+        void renderFormula(globalFormula, tex.global[n]).catch(() => {})
+        return el('tr', {}, [
+          el('th', { text: String(n + 1) }),
+          el('td', { className: 'euler-formula' }, [localFormula]),
+          el('td', { className: 'euler-formula' }, [globalFormula]),
+        ])
       })
       derivationTable.replaceChildren(el('thead', {}, [head]), el('tbody', {}, shown.rows))
       conclusion.textContent = t('conclusion', {

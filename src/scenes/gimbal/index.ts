@@ -68,7 +68,8 @@ const definition: SceneDefinition<GimbalState> = {
     // ----- layout -----
     const viewElement = el('div', {
       className: 'view gimbal-view',
-      attrs: { tabindex: '0', 'aria-label': t('view') },
+      // An application: it takes pointer drags and keys itself.
+      attrs: { tabindex: '0', role: 'application', 'aria-label': t('view') },
     })
     const angleOverlay = el('div', {
       className: 'view-overlay gimbal-angles',
@@ -78,6 +79,14 @@ const definition: SceneDefinition<GimbalState> = {
     const demoCaption = el('div', {
       className: 'view-overlay gimbal-demo-caption',
       attrs: { 'aria-live': 'polite' },
+    })
+    // The big angle readout: three lines made once, their text updated on every change.
+    const angleLines = [0, 1, 2].map(() => {
+      const value = el('span')
+      const axis = el('span', { className: 'gimbal-angle-axis' })
+      const line = el('div', { className: 'gimbal-angle-line' }, [value, axis])
+      angleOverlay.append(line)
+      return { line, value, axis }
     })
     viewElement.append(angleOverlay, lockBanner, demoCaption)
     const panel = el('div', { className: 'panel gimbal-panel' })
@@ -157,11 +166,11 @@ const definition: SceneDefinition<GimbalState> = {
         showSelection()
       }),
     )
-    const formulaElement = el('div', { className: 'gimbal-formula', attrs: { 'aria-label': t('formula') } })
+    const formulaElement = el('div', { className: 'gimbal-formula', attrs: { tabindex: '0' } })
     const matrixCells = Array.from({ length: 9 }, () => el('span', { text: '' }))
     const matrixElement = el(
       'div',
-      { className: 'matrix gimbal-matrix', attrs: { 'aria-label': t('matrix') } },
+      { className: 'matrix gimbal-matrix', attrs: { role: 'group', 'aria-label': t('matrix') } },
       matrixCells,
     )
     const quaternionReadout = readout(t('quaternion'), 'gimbal-quaternion')
@@ -270,14 +279,11 @@ const definition: SceneDefinition<GimbalState> = {
       })
       orderSelect.set(state.order)
       kindSelect.set(state.kind)
-      angleOverlay.replaceChildren(
-        ...[0, 1, 2].map((n) =>
-          el('div', { className: `gimbal-angle-line axis-${state.order[n]}` }, [
-            `${SYMBOLS[n]} = ${degrees(state.angles[n])}°`,
-            el('span', { className: 'gimbal-angle-axis', text: ` (${state.order[n]})` }),
-          ]),
-        ),
-      )
+      angleLines.forEach(({ line, value, axis }, n) => {
+        line.className = `gimbal-angle-line axis-${state.order[n]}`
+        value.textContent = `${SYMBOLS[n]} = ${degrees(state.angles[n])}°`
+        axis.textContent = ` (${state.order[n]})`
+      })
 
       derived.matrix.forEach((value, i) => (matrixCells[i].textContent = displayNumber(value, lang, 3)))
       quaternionReadout.set(
