@@ -11,6 +11,7 @@ import {
   Group,
   PerspectiveCamera,
   Scene,
+  SRGBColorSpace,
   Sprite,
   SpriteMaterial,
   Vector3,
@@ -109,6 +110,7 @@ export function createLabel(text: string, color = '#111', size = 0.35): Sprite {
     context.fillText(text, 64, 34)
   }
   const texture = new CanvasTexture(canvas)
+  texture.colorSpace = SRGBColorSpace // the canvas is drawn in sRGB; without this the colours wash out
   const sprite = new Sprite(new SpriteMaterial({ map: texture, depthTest: false, transparent: true }))
   sprite.scale.set(size * 2, size, 1)
   sprite.renderOrder = 10

@@ -118,10 +118,9 @@ export interface NumberRules {
 /** Parses a typed number with a clear message for each way it can be wrong. */
 export function parseNumberField(text: string, rules: NumberRules, lang: Lang): ParseResult<number> {
   const t = translator(controlStrings, lang)
-  const shown = text.length > 40 ? `${text.slice(0, 40)}…` : text
   if (text.trim() === '') return { ok: false, message: t('empty') }
   const value = parseNumber(text)
-  if (!Number.isFinite(value)) return { ok: false, message: t('notANumber', { text: shown }) }
+  if (!Number.isFinite(value)) return { ok: false, message: t('notANumber') }
   if (rules.integer && !Number.isInteger(value)) return { ok: false, message: t('notInteger') }
   if (rules.min !== undefined && value < rules.min)
     return { ok: false, message: t('tooSmall', { min: rules.min }) }

@@ -3,7 +3,7 @@ import { defineStrings } from '../app/i18n'
 /** Strings shared by the controls of every scene. */
 export const controlStrings = defineStrings({
   pl: {
-    notANumber: 'To nie jest liczba: „{text}”. Zostaje poprzednia wartość.',
+    notANumber: 'To nie jest liczba. Zostaje poprzednia wartość.',
     empty: 'Pole jest puste. Zostaje poprzednia wartość.',
     tooSmall: 'Najmniejsza dozwolona wartość to {min}. Zostaje poprzednia wartość.',
     tooLarge: 'Największa dozwolona wartość to {max}. Zostaje poprzednia wartość.',
@@ -15,7 +15,7 @@ export const controlStrings = defineStrings({
     presets: 'Przykłady',
   },
   en: {
-    notANumber: 'Not a number: “{text}”. The previous value stays.',
+    notANumber: 'Not a number. The previous value stays.',
     empty: 'The field is empty. The previous value stays.',
     tooSmall: 'The smallest allowed value is {min}. The previous value stays.',
     tooLarge: 'The largest allowed value is {max}. The previous value stays.',

@@ -362,17 +362,15 @@ const definition: SceneDefinition<State> = {
             ? t('explainSquare', { a: row })
             : t('explainPair', { a: row, b: column, p: product, q: reverse })
       explanation.textContent = text
-      loadButtonHolder.replaceChildren(
-        button(
-          t('loadIntoCalculator', { a: row, b: column }).replace(/q_a/, 'qa').replace(/q_b/, 'qb'),
-          () => {
-            state.qa = [...UNIT_QUATERNIONS[row]]
-            state.qb = [...UNIT_QUATERNIONS[column]]
-            syncFields()
-            update()
-          },
-        ),
-      )
+      const label = t('loadIntoCalculator', { a: row, b: column })
+      const load = button(label, () => {
+        state.qa = [...UNIT_QUATERNIONS[row]]
+        state.qb = [...UNIT_QUATERNIONS[column]]
+        syncFields()
+        update()
+      })
+      load.replaceChildren(...rich(label))
+      loadButtonHolder.replaceChildren(load)
     }
     const unitTable = el('table', { className: 'data quat-units' }, [
       el('caption', { text: t('tableCaption') }),
@@ -604,7 +602,7 @@ const definition: SceneDefinition<State> = {
     const rInverse = readoutLine(t('rotatedInverse'), 'big inverse')
     const matrixGrid = el('div', {
       className: 'matrix quat-rotation-matrix',
-      attrs: { role: 'table', 'aria-label': t('matrix') },
+      attrs: { role: 'group', 'aria-label': t('matrix') },
     })
     const rMatrixPoint = readoutLine(t('matrixTimesPoint'))
     const rNegative = readoutLine(t('negativeQ'))
@@ -717,7 +715,8 @@ const definition: SceneDefinition<State> = {
       key: 'steps' | 'matrix',
       tex: string,
     ): void => {
-      if (cache[key] === tex) return
+      // KaTeX loads on first use: not at all while only the rotation part is shown.
+      if (cache[key] === tex || state.part !== 'algebra') return
       cache[key] = tex
       renderFormula(target, tex, true).catch(() => {
         target.textContent = tex
@@ -832,7 +831,11 @@ const definition: SceneDefinition<State> = {
       for (const part of ['algebra', 'rotation'] as const)
         partButtons[part].setAttribute('aria-pressed', String(state.part === part))
       algebra.hidden = state.part !== 'algebra'
-      rotation.hidden = state.part !== 'rotation'
+      // The rotation part (and its 3D view) leaves the page while the algebra is shown: a hidden .view would be
+      // an invisible canvas for anyone looking for the scene's view, and the renderer skips detached views.
+      if (state.part === 'rotation') {
+        if (!rotation.isConnected) lab.append(rotation)
+      } else rotation.remove()
       try {
         renderAlgebra()
         renderRotation()
@@ -914,7 +917,7 @@ const definition: SceneDefinition<State> = {
             thetaDegrees: 90,
             axis2: [0, 1, 0],
             theta2Degrees: 90,
-            point: [0, 1, 0],
+            point: [0, 0.6, 0.8],
             showComposition: true,
           }),
       },

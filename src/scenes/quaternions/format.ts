@@ -1,0 +1,148 @@
+/**
+ * Numbers and formulas for the quaternion lab's screen (pure: strings only, no DOM).
+ * Integers show exactly (the slide's example is all integers); other values with up to 4 decimals, or in
+ * scientific notation when very large or very small; a true minus sign and, in Polish, a decimal comma.
+ */
+import { formatNumber, type Lang } from '../../app/i18n'
+import type { ProductSteps } from './algebra'
+
+/** Beyond this an integer is shown in scientific notation, like any other large number. */
+const EXACT_INTEGER_LIMIT = 1e9
+const DECIMALS = 4
+
+export function displayNumber(value: number, lang: Lang): string {
+  if (!Number.isFinite(value)) return formatNumber(value, lang, DECIMALS) // "—" or "∞": never the word NaN
+  const magnitude = Math.abs(value)
+  if (Number.isInteger(value) && magnitude < EXACT_INTEGER_LIMIT)
+    return String(value === 0 ? 0 : value).replace('-', '\u2212')
+  if (magnitude >= 1e7 || magnitude < 10 ** -DECIMALS) return formatNumber(value, lang, DECIMALS)
+  let text = value.toFixed(DECIMALS).replace(/\.?0+$/, '')
+  if (Number(text) === 0) text = '0'
+  text = text.replace('-', '\u2212')
+  return lang === 'pl' ? text.replace('.', ',') : text
+}
+
+const separator = (lang: Lang): string => (lang === 'pl' ? '; ' : ', ')
+
+/** [s, x, y, z] as "[−41, −4, 9, −20]" (Polish: "[−41; −4; 9; −20]"). */
+export function displayQuaternion(q: ArrayLike<number>, lang: Lang): string {
+  return `[${Array.from(q, (v) => displayNumber(v, lang)).join(separator(lang))}]`
+}
+
+/** A vector as "(0, 1, 0)" (Polish: "(0; 1; 0)"). */
+export function displayVector(v: ArrayLike<number>, lang: Lang): string {
+  return `(${Array.from(v, (c) => displayNumber(c, lang)).join(separator(lang))})`
+}
+
+/** s + xi + yj + zk as "−41 − 4i + 9j − 20k" (zero terms left out; "0" for zero). */
+export function displayHamilton(q: ArrayLike<number>, lang: Lang): string {
+  const names = ['', 'i', 'j', 'k']
+  let out = ''
+  for (let index = 0; index < 4; index++) {
+    const value = q[index]
+    const text = displayNumber(Math.abs(value), lang)
+    if (text === '0') continue
+    const coefficient = index > 0 && text === '1' ? '' : text
+    const negative = value < 0
+    out +=
+      out === ''
+        ? `${negative ? '\u2212' : ''}${coefficient}${names[index]}`
+        : ` ${negative ? '\u2212' : '+'} ${coefficient}${names[index]}`
+  }
+  return out === '' ? '0' : out
+}
+
+// ----- TeX (KaTeX) -----
+
+/** A number in TeX: "-2", "0{,}5" in Polish, "1.2\cdot 10^{-5}". */
+export function texNumber(value: number, lang: Lang): string {
+  const text = displayNumber(value, lang).replace(/\u2212/g, '-')
+  const scientific = /^(-?[\d.,]+)·10(.*)$/.exec(text)
+  const fromSuperscript = (s: string): string =>
+    s.replace(/[⁻⁰¹²³⁴⁵⁶⁷⁸⁹]/g, (ch) => String('⁻⁰¹²³⁴⁵⁶⁷⁸⁹'.indexOf(ch) - 1).replace('-1', '-'))
+  const body = scientific ? `${scientific[1]}\\cdot 10^{${fromSuperscript(scientific[2])}}` : text
+  return body.replace(/,/g, '{,}')
+}
+
+/** A factor in a product: negative numbers in parentheses, as the slide writes them. */
+function factor(value: number, lang: Lang): string {
+  const t = texNumber(value, lang)
+  return t.startsWith('-') ? `(${t})` : t
+}
+
+/** xi + yj + zk in TeX, zero terms left out. */
+export function texVectorPart(v: ArrayLike<number>, lang: Lang): string {
+  const names = ['i', 'j', 'k']
+  let out = ''
+  for (let index = 0; index < 3; index++) {
+    const text = texNumber(Math.abs(v[index]), lang)
+    if (text === '0') continue
+    const coefficient = text === '1' ? '' : text
+    const negative = v[index] < 0
+    out +=
+      out === ''
+        ? `${negative ? '-' : ''}${coefficient}${names[index]}`
+        : ` ${negative ? '-' : '+'} ${coefficient}${names[index]}`
+  }
+  return out === '' ? '0' : out
+}
+
+/** The names in a product "first · second", e.g. ['a', 'b'] for qa·qb, ['b', 'a'] for qb·qa. */
+export type FactorNames = readonly [string, string]
+
+/**
+ * The product worked as the slide works it (lecture, "Kwaterniony", the qa qb example):
+ * s = s_a s_b − a·b with the numbers, a × b in its determinant form, then v = s_a b + s_b a + a × b.
+ */
+export function productTex(steps: ProductSteps, names: FactorNames, lang: Lang): string {
+  const [p, q] = names
+  const [sa, ax, ay, az] = steps.a
+  const [sb, bx, by, bz] = steps.b
+  const f = (v: number): string => factor(v, lang)
+  const n = (v: number): string => texNumber(v, lang)
+  const bold = (name: string): string => `\\mathbf{${name}}`
+  // Juxtaposition for parenthesized factors, as the slide writes (−2)(−2); a dot between two plain numbers.
+  const times = (x: number, y: number): string => {
+    const left = f(x)
+    const right = f(y)
+    return left.endsWith(')') || right.startsWith('(') ? `${left}${right}` : `${left}\\cdot ${right}`
+  }
+  const dotSum = `${times(ax, bx)} + ${times(ay, by)} + ${times(az, bz)}`
+  const group = (v: ArrayLike<number>): string => `(${texVectorPart(v, lang)})`
+  const P = bold(p)
+  const Q = bold(q)
+  return [
+    '\\begin{aligned}',
+    `s &= s_${p} s_${q} - ${P}\\cdot ${Q} = ${times(sa, sb)} - \\big(${dotSum}\\big)\\\\`,
+    `&= ${n(steps.scalarProduct)} - ${f(steps.dot)} = ${n(steps.scalar)}\\\\[4pt]`,
+    `${P}\\times ${Q} &= \\big(${times(ay, bz)} - ${times(az, by)}\\big)i - \\big(${times(ax, bz)} - ${times(az, bx)}\\big)j\\\\`,
+    `&\\quad + \\big(${times(ax, by)} - ${times(ay, bx)}\\big)k = ${texVectorPart(steps.cross, lang)}\\\\[4pt]`,
+    `${bold('v')} &= s_${p}${Q} + s_${q}${P} + ${P}\\times ${Q}\\\\`,
+    `&= ${f(sa)}(${texVectorPart(steps.b.slice(1), lang)}) + ${f(sb)}(${texVectorPart(steps.a.slice(1), lang)}) + ${group(steps.cross)}\\\\`,
+    `&= ${group(steps.saB)} + ${group(steps.sbA)} + ${group(steps.cross)}\\\\`,
+    `&= ${texVectorPart(steps.vector, lang)}\\\\[4pt]`,
+    `q_${p} q_${q} &= [${n(steps.scalar)},\\ ${texVectorPart(steps.vector, lang)}]`,
+    '\\end{aligned}',
+  ].join('\n')
+}
+
+/** The lecture's matrix form: productMatrix(first) · second = first·second, with the numbers. */
+export function productMatrixTex(
+  matrix: readonly number[],
+  second: ArrayLike<number>,
+  product: ArrayLike<number>,
+  lang: Lang,
+): string {
+  const n = (v: number): string => texNumber(v, lang)
+  const rows = [0, 1, 2, 3]
+    .map((r) =>
+      matrix
+        .slice(4 * r, 4 * r + 4)
+        .map(n)
+        .join(' & '),
+    )
+    .join('\\\\ ')
+  const column = (v: ArrayLike<number>): string =>
+    `\\begin{bmatrix}${Array.from(v, n).join('\\\\ ')}\\end{bmatrix}`
+  return `\\begin{bmatrix}${rows}\\end{bmatrix}${column(second)} = ${column(product)}`
+}

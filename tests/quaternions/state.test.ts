@@ -1,0 +1,85 @@
+import fc from 'fast-check'
+import { describe, expect, it } from 'vitest'
+import { decode, defaults, encode, type State } from '../../src/scenes/quaternions/state'
+
+const roundTrip = (state: State): State => decode(encode(state)).state
+
+describe('the URL codec', () => {
+  it('writes nothing for the defaults (the slide’s example) and reads them back', () => {
+    expect(encode(defaults()).toString()).toBe('')
+    expect(decode(new URLSearchParams())).toEqual({ state: defaults(), invalid: [] })
+  })
+
+  it('round-trips every state (quaternions exactly, axes to 1e-9)', () => {
+    const component = fc.oneof(
+      fc.integer({ min: -100, max: 100 }),
+      fc.double({ min: -1e6, max: 1e6, noNaN: true }),
+    )
+    const q = fc
+      .tuple(component, component, component, component)
+      .filter((v) => v.some((c) => Math.abs(c) >= 1e-6))
+    const unit = fc
+      .tuple(
+        fc.double({ min: -1, max: 1, noNaN: true }),
+        fc.double({ min: -1, max: 1, noNaN: true }),
+        fc.double({ min: -1, max: 1, noNaN: true }),
+      )
+      .filter((v) => Math.hypot(...v) > 0.1)
+      .map((v) => v.map((c) => c / Math.hypot(...v)))
+    const angle = fc.integer({ min: -360, max: 360 })
+    const pointComponent = fc.double({ min: -2, max: 2, noNaN: true }).map((v) => Number(v.toFixed(3)) + 0)
+    const state = fc.record({
+      part: fc.constantFrom('algebra' as const, 'rotation' as const),
+      qa: q.map((v) => v.map((c) => (Math.abs(c) < 1e-6 ? 0 : c))),
+      qb: q.map((v) => v.map((c) => (Math.abs(c) < 1e-6 ? 0 : c))),
+      lambda: fc.integer({ min: -1000, max: 1000 }),
+      axis: unit,
+      thetaDegrees: angle,
+      point: fc.tuple(pointComponent, pointComponent, pointComponent),
+      axis2: unit,
+      theta2Degrees: angle,
+      showComposition: fc.boolean(),
+    })
+    fc.assert(
+      fc.property(state, (s) => {
+        const back = roundTrip(s)
+        expect(decode(encode(s)).invalid).toEqual([])
+        expect(back.qa).toEqual(s.qa)
+        expect(back.qb).toEqual(s.qb)
+        expect(back.part).toBe(s.part)
+        expect(back.thetaDegrees).toBe(s.thetaDegrees)
+        expect(back.showComposition).toBe(s.showComposition)
+        for (let i = 0; i < 3; i++) {
+          expect(Math.abs(back.axis[i] - s.axis[i])).toBeLessThan(1e-9)
+          expect(Math.abs(back.axis2[i] - s.axis2[i])).toBeLessThan(1e-9)
+          expect(back.point[i]).toBe(s.point[i])
+        }
+      }),
+      { numRuns: 500 },
+    )
+  })
+
+  it.each([
+    ['qa', '0,0,0,0'],
+    ['qa', 'NaN,1,2,3'],
+    ['qb', '1e400,0,0,0'],
+    ['qb', '1,2,3'],
+    ['qa', '1e-9,0,0,0'],
+    ['axis', '0,0,0'],
+    ['axis', 'Infinity,0,0'],
+    ['thetaDeg', '1e400'],
+    ['thetaDeg', '720'],
+    ['p', '5,0,0'],
+    ['part', '<script>alert(1)</script>'],
+    ['compose', 'maybe'],
+    ['lambda', 'x'],
+  ])('a broken %s=%s gives the default and is reported', (name, value) => {
+    const decoded = decode(new URLSearchParams({ [name]: value }))
+    expect(decoded.invalid).toContain(name)
+    expect(decoded.state).toEqual(defaults())
+  })
+
+  it('normalizes an axis given at any length', () => {
+    expect(decode(new URLSearchParams({ axis: '0,0,5' })).state.axis).toEqual([0, 0, 1])
+  })
+})
