@@ -5,6 +5,9 @@
  * so machine noise hits them alike; we report the median of the rounds and the ratio of
  * each candidate's throughput to the baseline's. Absolute numbers vary by up to 50% between
  * runs on this kind of machine; the ratios are what to read.
+ *
+ * Time is the process's own CPU time (process.cpuUsage), not the wall clock, so other jobs on
+ * the machine do not count against a candidate; the candidates here are single-threaded.
  */
 
 export interface Candidate {
@@ -25,10 +28,12 @@ export function consume(value: unknown): void {
   sink = value
 }
 
+/** Milliseconds of CPU time spent by this process in `candidate.run(iterations)`. */
 function timeOnce(candidate: Candidate, iterations: number): number {
-  const start = performance.now()
+  const start = process.cpuUsage()
   consume(candidate.run(iterations))
-  return performance.now() - start
+  const used = process.cpuUsage(start)
+  return (used.user + used.system) / 1000
 }
 
 /** Picks an iteration count so that one round takes about `targetMs`. */

@@ -85,7 +85,8 @@ const glMultiply = gl.quat.multiply,
   glSlerp = gl.quat.slerp,
   glFromEuler = gl.quat.fromEuler
 
-const options = { rounds: 9, roundMs: 60 }
+// Many short interleaved rounds rather than the default 7 × 60 ms: the median then survives a busy machine.
+const options = { rounds: 41, roundMs: 25 }
 
 compare(
   'quat multiply (Hamilton product a·b)',

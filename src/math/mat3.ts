@@ -1,0 +1,274 @@
+/**
+ * 3×3 matrices: 9 numbers, row-major (`m[3 * row + col]`), acting on column vectors: p' = M p.
+ * (three.js and gl-matrix store column-major: their `elements[3 * col + row]`.)
+ *
+ * Value-returning functions check their input (RangeError for NaN, ±Infinity or too-short arrays) and
+ * return a new `number[]`. The `…Into` variants are for hot loops: allocation-free, safe when `out`
+ * is one of the inputs, unchecked (NaN/±Infinity in the input propagate to `out`).
+ */
+import { assertFinite, assertFiniteNumber } from './check'
+import type { Mat3, Vec3, Writable } from './types'
+
+/** The identity matrix I. */
+export function identity(): Mat3 {
+  return [1, 0, 0, 0, 1, 0, 0, 0, 1]
+}
+
+/** The matrix with rows r0, r1, r2. */
+export function fromRows(r0: ArrayLike<number>, r1: ArrayLike<number>, r2: ArrayLike<number>): Mat3 {
+  assertFinite(r0, 3, 'mat3.fromRows', 'r0')
+  assertFinite(r1, 3, 'mat3.fromRows', 'r1')
+  assertFinite(r2, 3, 'mat3.fromRows', 'r2')
+  return [r0[0], r0[1], r0[2], r1[0], r1[1], r1[2], r2[0], r2[1], r2[2]]
+}
+
+/** The matrix with columns c0, c1, c2. */
+export function fromColumns(c0: ArrayLike<number>, c1: ArrayLike<number>, c2: ArrayLike<number>): Mat3 {
+  assertFinite(c0, 3, 'mat3.fromColumns', 'c0')
+  assertFinite(c1, 3, 'mat3.fromColumns', 'c1')
+  assertFinite(c2, 3, 'mat3.fromColumns', 'c2')
+  return [c0[0], c1[0], c2[0], c0[1], c1[1], c2[1], c0[2], c1[2], c2[2]]
+}
+
+/** Row i (0, 1 or 2) of m, as a new Vec3. */
+export function row(m: ArrayLike<number>, i: number): Vec3 {
+  assertFinite(m, 9, 'mat3.row', 'm')
+  if (i !== 0 && i !== 1 && i !== 2) throw new RangeError(`mat3.row: row index ${i} is not 0, 1 or 2`)
+  return [m[3 * i], m[3 * i + 1], m[3 * i + 2]]
+}
+
+/** Column j (0, 1 or 2) of m, as a new Vec3. */
+export function column(m: ArrayLike<number>, j: number): Vec3 {
+  assertFinite(m, 9, 'mat3.column', 'm')
+  if (j !== 0 && j !== 1 && j !== 2) throw new RangeError(`mat3.column: column index ${j} is not 0, 1 or 2`)
+  return [m[j], m[3 + j], m[6 + j]]
+}
+
+/** A copy of m as a plain array (checked). */
+export function clone(m: ArrayLike<number>): Mat3 {
+  assertFinite(m, 9, 'mat3.clone', 'm')
+  return Array.from({ length: 9 }, (_, i) => m[i])
+}
+
+/** The product a·b (apply b first, then a). 27 multiplications (lecture: compare with 16 for quaternions). */
+export function multiply(a: ArrayLike<number>, b: ArrayLike<number>): Mat3 {
+  assertFinite(a, 9, 'mat3.multiply', 'a')
+  assertFinite(b, 9, 'mat3.multiply', 'b')
+  return multiplyInto(new Array<number>(9), a, b)
+}
+
+/** out = a·b, allocation-free; `out` may be `a` or `b`. Unchecked (NaN/±Infinity propagate). */
+export function multiplyInto<T extends Writable>(out: T, a: ArrayLike<number>, b: ArrayLike<number>): T {
+  const a00 = a[0],
+    a01 = a[1],
+    a02 = a[2],
+    a10 = a[3],
+    a11 = a[4],
+    a12 = a[5],
+    a20 = a[6],
+    a21 = a[7],
+    a22 = a[8]
+  const b00 = b[0],
+    b01 = b[1],
+    b02 = b[2],
+    b10 = b[3],
+    b11 = b[4],
+    b12 = b[5],
+    b20 = b[6],
+    b21 = b[7],
+    b22 = b[8]
+  out[0] = a00 * b00 + a01 * b10 + a02 * b20
+  out[1] = a00 * b01 + a01 * b11 + a02 * b21
+  out[2] = a00 * b02 + a01 * b12 + a02 * b22
+  out[3] = a10 * b00 + a11 * b10 + a12 * b20
+  out[4] = a10 * b01 + a11 * b11 + a12 * b21
+  out[5] = a10 * b02 + a11 * b12 + a12 * b22
+  out[6] = a20 * b00 + a21 * b10 + a22 * b20
+  out[7] = a20 * b01 + a21 * b11 + a22 * b21
+  out[8] = a20 * b02 + a21 * b12 + a22 * b22
+  return out
+}
+
+/** λ m. */
+export function multiplyScalar(m: ArrayLike<number>, lambda: number): Mat3 {
+  assertFinite(m, 9, 'mat3.multiplyScalar', 'm')
+  assertFiniteNumber(lambda, 'mat3.multiplyScalar', 'lambda')
+  return Array.from({ length: 9 }, (_, i) => lambda * m[i])
+}
+
+/** The transpose mᵀ (for a rotation matrix, its inverse). */
+export function transpose(m: ArrayLike<number>): Mat3 {
+  assertFinite(m, 9, 'mat3.transpose', 'm')
+  return transposeInto(new Array<number>(9), m)
+}
+
+/** out = mᵀ, allocation-free; `out` may be `m`. Unchecked. */
+export function transposeInto<T extends Writable>(out: T, m: ArrayLike<number>): T {
+  const m01 = m[1],
+    m02 = m[2],
+    m12 = m[5]
+  out[0] = m[0]
+  out[1] = m[3]
+  out[2] = m[6]
+  out[3] = m01
+  out[4] = m[4]
+  out[5] = m[7]
+  out[6] = m02
+  out[7] = m12
+  out[8] = m[8]
+  return out
+}
+
+/** det m (rule of Sarrus / cofactor expansion along the first row). +1 for a rotation, −1 for a reflection. */
+export function determinant(m: ArrayLike<number>): number {
+  assertFinite(m, 9, 'mat3.determinant', 'm')
+  return (
+    m[0] * (m[4] * m[8] - m[5] * m[7]) -
+    m[1] * (m[3] * m[8] - m[5] * m[6]) +
+    m[2] * (m[3] * m[7] - m[4] * m[6])
+  )
+}
+
+/** The matrix times a column vector: M v. */
+export function apply(m: ArrayLike<number>, v: ArrayLike<number>): Vec3 {
+  assertFinite(m, 9, 'mat3.apply', 'm')
+  assertFinite(v, 3, 'mat3.apply', 'v')
+  return applyInto([0, 0, 0], m, v)
+}
+
+/** out = M v, allocation-free; `out` may be `v`. Unchecked. */
+export function applyInto<T extends Writable>(out: T, m: ArrayLike<number>, v: ArrayLike<number>): T {
+  const x = v[0],
+    y = v[1],
+    z = v[2]
+  out[0] = m[0] * x + m[1] * y + m[2] * z
+  out[1] = m[3] * x + m[4] * y + m[5] * z
+  out[2] = m[6] * x + m[7] * y + m[8] * z
+  return out
+}
+
+/** out = Mᵀ v (for a rotation, the inverse rotation), allocation-free; `out` may be `v`. Unchecked. */
+export function applyTransposeInto<T extends Writable>(
+  out: T,
+  m: ArrayLike<number>,
+  v: ArrayLike<number>,
+): T {
+  const x = v[0],
+    y = v[1],
+    z = v[2]
+  out[0] = m[0] * x + m[3] * y + m[6] * z
+  out[1] = m[1] * x + m[4] * y + m[7] * z
+  out[2] = m[2] * x + m[5] * y + m[8] * z
+  return out
+}
+
+/**
+ * The orthonormality error ‖MᵀM − I‖_F (Frobenius norm): 0 for a rotation or reflection, and the
+ * measure of drift in the lecture's "Akumulacja błędów zaokrągleń" (incremental rotation).
+ */
+export function orthonormalityError(m: ArrayLike<number>): number {
+  assertFinite(m, 9, 'mat3.orthonormalityError', 'm')
+  let sum = 0
+  for (let i = 0; i < 3; i++) {
+    for (let j = 0; j < 3; j++) {
+      // (MᵀM)_ij = column i · column j
+      const g = m[i] * m[j] + m[3 + i] * m[3 + j] + m[6 + i] * m[6 + j] - (i === j ? 1 : 0)
+      sum += g * g
+    }
+  }
+  return Math.sqrt(sum)
+}
+
+/**
+ * Rx(θ), rotation by θ about the x axis (right-handed: y turns toward z):
+ * [1 0 0; 0 cos −sin; 0 sin cos] (lecture, elementary rotations).
+ */
+export function rotationX(theta: number): Mat3 {
+  assertFiniteNumber(theta, 'mat3.rotationX', 'theta')
+  return rotationAboutAxisIndexInto(new Array<number>(9), 0, theta)
+}
+
+/** Ry(θ), rotation by θ about the y axis (z turns toward x): [cos 0 sin; 0 1 0; −sin 0 cos]. */
+export function rotationY(theta: number): Mat3 {
+  assertFiniteNumber(theta, 'mat3.rotationY', 'theta')
+  return rotationAboutAxisIndexInto(new Array<number>(9), 1, theta)
+}
+
+/** Rz(θ), rotation by θ about the z axis (x turns toward y): [cos −sin 0; sin cos 0; 0 0 1]. */
+export function rotationZ(theta: number): Mat3 {
+  assertFiniteNumber(theta, 'mat3.rotationZ', 'theta')
+  return rotationAboutAxisIndexInto(new Array<number>(9), 2, theta)
+}
+
+/** out = Rx(θ), allocation-free. Unchecked (a non-finite θ gives NaN entries). */
+export function rotationXInto<T extends Writable>(out: T, theta: number): T {
+  return rotationAboutAxisIndexInto(out, 0, theta)
+}
+/** out = Ry(θ), allocation-free. Unchecked (a non-finite θ gives NaN entries). */
+export function rotationYInto<T extends Writable>(out: T, theta: number): T {
+  return rotationAboutAxisIndexInto(out, 1, theta)
+}
+/** out = Rz(θ), allocation-free. Unchecked (a non-finite θ gives NaN entries). */
+export function rotationZInto<T extends Writable>(out: T, theta: number): T {
+  return rotationAboutAxisIndexInto(out, 2, theta)
+}
+
+/**
+ * out = the elementary rotation by θ about axis `k` (0 = x, 1 = y, 2 = z). With u = k+1, w = k+2 (mod 3):
+ * R[u][u] = R[w][w] = cos θ, R[w][u] = sin θ, R[u][w] = −sin θ, R[k][k] = 1.
+ * @internal used by angles.ts
+ */
+export function rotationAboutAxisIndexInto<T extends Writable>(out: T, k: number, theta: number): T {
+  const c = Math.cos(theta),
+    s = Math.sin(theta)
+  const u = (k + 1) % 3,
+    w = (k + 2) % 3
+  for (let i = 0; i < 9; i++) out[i] = 0
+  out[4 * k] = 1
+  out[4 * u] = c
+  out[4 * w] = c
+  out[3 * w + u] = s
+  out[3 * u + w] = -s
+  return out
+}
+
+/**
+ * R_B(θ): rotation by θ about an arbitrary axis B (normalized here), right-handed. Rodrigues' formula
+ * R = cos θ I + sin θ [b]× + (1 − cos θ) b bᵀ (lecture, "Kąt i oś obrotu": R_B; Parent, ch. 2).
+ * RangeError for the zero axis, NaN or ±Infinity.
+ */
+export function rotationAxis(axis: ArrayLike<number>, theta: number): Mat3 {
+  assertFinite(axis, 3, 'mat3.rotationAxis', 'axis')
+  assertFiniteNumber(theta, 'mat3.rotationAxis', 'theta')
+  const n = Math.hypot(axis[0], axis[1], axis[2])
+  if (n === 0) throw new RangeError('mat3.rotationAxis: the zero vector is not a rotation axis')
+  return rotationUnitAxisInto(new Array<number>(9), axis[0] / n, axis[1] / n, axis[2] / n, theta)
+}
+
+/**
+ * out = R_B(θ) for a unit axis (x, y, z) (not normalized here: pass a unit vector), allocation-free.
+ * Rodrigues' formula, as {@link rotationAxis}. Unchecked.
+ */
+export function rotationUnitAxisInto<T extends Writable>(
+  out: T,
+  x: number,
+  y: number,
+  z: number,
+  theta: number,
+): T {
+  const c = Math.cos(theta),
+    s = Math.sin(theta)
+  // 1 − cos θ = 2 sin²(θ/2): no cancellation for small θ (an angle of 1e-8 keeps its digits).
+  const h = Math.sin(theta / 2)
+  const t = 2 * h * h
+  out[0] = c + t * x * x
+  out[1] = t * x * y - s * z
+  out[2] = t * x * z + s * y
+  out[3] = t * x * y + s * z
+  out[4] = c + t * y * y
+  out[5] = t * y * z - s * x
+  out[6] = t * x * z - s * y
+  out[7] = t * y * z + s * x
+  out[8] = c + t * z * z
+  return out
+}

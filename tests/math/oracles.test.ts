@@ -1,0 +1,272 @@
+/** three.js and gl-matrix (float64) agree with the math core on random inputs, for everything they implement. */
+import fc from 'fast-check'
+import { describe, expect, it } from 'vitest'
+import { angles, axisAngle, mat3, quat, type Order } from '../../src/math'
+import {
+  angleArb,
+  axisArb,
+  expectAnglesClose,
+  expectClose,
+  expectSameRotation,
+  quatArb,
+  real,
+  unitQuatArb,
+  vec3Arb,
+} from './helpers'
+import {
+  THREE,
+  fromGlMat3,
+  fromGlQuat,
+  fromThreeEuler,
+  fromThreeMatrix3,
+  fromThreeMatrix4,
+  fromThreeQuat,
+  gl,
+  glMat3,
+  toGlQuat,
+  toThreeEuler,
+  toThreeMatrix3,
+  toThreeMatrix4,
+  toThreeQuat,
+} from './oracles'
+
+const RUNS = { numRuns: 1500 }
+const mat3Arb = fc.array(real(-3, 3), { minLength: 9, maxLength: 9 })
+const tArb = real(0, 1)
+
+describe('the conversions themselves', () => {
+  it('three and gl-matrix read [x, y, z, w] and column-major as we assume', () => {
+    // 90° about z in both: w = cos 45°, z = sin 45°; the matrix takes x to y
+    const tq = new THREE.Quaternion().setFromAxisAngle(new THREE.Vector3(0, 0, 1), Math.PI / 2)
+    expectClose(fromThreeQuat(tq), [Math.SQRT1_2, 0, 0, Math.SQRT1_2], 2.3e-16)
+    const gq = gl.quat.setAxisAngle(gl.quat.create(), [0, 0, 1], Math.PI / 2)
+    expectClose(fromGlQuat(gq), [Math.SQRT1_2, 0, 0, Math.SQRT1_2], 2.3e-16)
+    expectClose(
+      fromThreeMatrix4(new THREE.Matrix4().makeRotationZ(Math.PI / 2)),
+      [0, -1, 0, 1, 0, 0, 0, 0, 1],
+      1e-16,
+    )
+    expectClose(fromGlMat3(gl.mat3.fromQuat(gl.mat3.create(), gq)), [0, -1, 0, 1, 0, 0, 0, 0, 1], 1e-15)
+    expect(Array.isArray(gl.quat.create())).toBe(true) // float64, not Float32Array
+  })
+})
+
+describe('quaternions against three.js and gl-matrix', () => {
+  it('multiply', () => {
+    fc.assert(
+      fc.property(quatArb, quatArb, (a, b) => {
+        const ours = quat.multiply(a, b)
+        expectClose(
+          fromThreeQuat(new THREE.Quaternion().multiplyQuaternions(toThreeQuat(a), toThreeQuat(b))),
+          ours,
+          1e-13,
+        )
+        expectClose(fromGlQuat(gl.quat.multiply(gl.quat.create(), toGlQuat(a), toGlQuat(b))), ours, 1e-13)
+      }),
+      RUNS,
+    )
+  })
+  it('rotate a point (q p q⁻¹)', () => {
+    fc.assert(
+      fc.property(unitQuatArb, vec3Arb, (q, p) => {
+        const ours = quat.rotate(q, p)
+        const t = new THREE.Vector3(p[0], p[1], p[2]).applyQuaternion(toThreeQuat(q))
+        expectClose([t.x, t.y, t.z], ours, 1e-13)
+        expectClose(gl.vec3.transformQuat(gl.vec3.create(), p, toGlQuat(q)) as number[], ours, 1e-13)
+      }),
+      RUNS,
+    )
+  })
+  it('toMat3', () => {
+    fc.assert(
+      fc.property(unitQuatArb, (q) => {
+        const ours = quat.toMat3(q)
+        // two float64 computations of entries up to 1 in size: they agree to a few ulps (2.2e-16 each)
+        expectClose(
+          fromThreeMatrix4(new THREE.Matrix4().makeRotationFromQuaternion(toThreeQuat(q))),
+          ours,
+          2e-15,
+        )
+        expectClose(fromGlMat3(gl.mat3.fromQuat(gl.mat3.create(), toGlQuat(q))), ours, 2e-15)
+      }),
+      RUNS,
+    )
+  })
+  it('fromMat3 (up to sign)', () => {
+    fc.assert(
+      fc.property(unitQuatArb, (q) => {
+        const M = quat.toMat3(q)
+        const ours = quat.fromMat3(M)
+        expectSameRotation(
+          fromThreeQuat(new THREE.Quaternion().setFromRotationMatrix(toThreeMatrix4(M))),
+          ours,
+          2e-15,
+        )
+        expectSameRotation(fromGlQuat(gl.quat.fromMat3(gl.quat.create(), glMat3(M))), ours, 2e-15)
+      }),
+      RUNS,
+    )
+  })
+  it('fromAxisAngle', () => {
+    fc.assert(
+      fc.property(axisArb, angleArb, (axis, theta) => {
+        const ours = quat.fromAxisAngle(axis, theta)
+        const t = new THREE.Quaternion().setFromAxisAngle(new THREE.Vector3(axis[0], axis[1], axis[2]), theta)
+        expectClose(fromThreeQuat(t), ours, 7e-16)
+        expectClose(fromGlQuat(gl.quat.setAxisAngle(gl.quat.create(), axis, theta)), ours, 7e-16)
+      }),
+      RUNS,
+    )
+  })
+  it('conjugate, inverse, norm, normalize', () => {
+    fc.assert(
+      fc.property(quatArb, (q) => {
+        expectClose(fromGlQuat(gl.quat.conjugate(gl.quat.create(), toGlQuat(q))), quat.conjugate(q), 0)
+        expectClose(
+          fromGlQuat(gl.quat.invert(gl.quat.create(), toGlQuat(q))),
+          quat.inverse(q),
+          4e-16 / quat.norm(q),
+        ) // |q⁻¹| = 1/|q|
+        expect(Math.abs(gl.quat.length(toGlQuat(q)) - quat.norm(q))).toBeLessThan(1e-14)
+        expectClose(fromGlQuat(gl.quat.normalize(gl.quat.create(), toGlQuat(q))), quat.normalize(q), 7e-16)
+        expectClose(fromThreeQuat(toThreeQuat(q).normalize()), quat.normalize(q), 7e-16)
+        expectClose(fromThreeQuat(toThreeQuat(q).conjugate()), quat.conjugate(q), 0)
+      }),
+      RUNS,
+    )
+  })
+  it('slerp (away from nearly equal inputs, where three switches to nlerp and gl-matrix to lerp)', () => {
+    fc.assert(
+      fc.property(unitQuatArb, unitQuatArb, tArb, (a, b, t) => {
+        fc.pre(Math.abs(quat.dot(a, b)) < 0.999)
+        const ours = quat.slerp(a, b, t)
+        expectClose(
+          fromThreeQuat(new THREE.Quaternion().slerpQuaternions(toThreeQuat(a), toThreeQuat(b), t)),
+          ours,
+          1e-13,
+        )
+        expectClose(fromGlQuat(gl.quat.slerp(gl.quat.create(), toGlQuat(a), toGlQuat(b), t)), ours, 1e-13)
+      }),
+      RUNS,
+    )
+  })
+  it('angleBetween (three angleTo, gl-matrix getAngle), away from 0 where their acos loses digits', () => {
+    fc.assert(
+      fc.property(unitQuatArb, unitQuatArb, (a, b) => {
+        const ours = quat.angleBetween(a, b)
+        fc.pre(ours > 1e-3 && ours < Math.PI - 1e-3)
+        expect(Math.abs(toThreeQuat(a).angleTo(toThreeQuat(b)) - ours)).toBeLessThan(1e-12)
+        expect(Math.abs(gl.quat.getAngle(toGlQuat(a), toGlQuat(b)) - ours)).toBeLessThan(1e-12)
+      }),
+      RUNS,
+    )
+  })
+  it('axisAngle.fromQuat against gl-matrix getAxisAngle (for s > 0, where its angle is in [0, π])', () => {
+    fc.assert(
+      fc.property(unitQuatArb, (q0) => {
+        const q = q0[0] < 0 ? q0.map((x) => -x) : q0
+        const ours = axisAngle.fromQuat(q)
+        fc.pre(ours.angle > 0.1) // below, its 2·acos(w) loses digits (see accuracy.test.ts)
+        const axis = gl.vec3.create()
+        const angle = gl.quat.getAxisAngle(axis, toGlQuat(q))
+        expect(Math.abs(angle - ours.angle)).toBeLessThan(1e-13)
+        expectClose(axis as number[], ours.axis, 1e-13)
+      }),
+      RUNS,
+    )
+  })
+})
+
+describe('matrices against three.js and gl-matrix', () => {
+  it('multiply, transpose, determinant, apply', () => {
+    fc.assert(
+      fc.property(mat3Arb, mat3Arb, vec3Arb, (a, b, v) => {
+        const ab = mat3.multiply(a, b)
+        expectClose(
+          fromThreeMatrix3(new THREE.Matrix3().multiplyMatrices(toThreeMatrix3(a), toThreeMatrix3(b))),
+          ab,
+          1e-13,
+        )
+        expectClose(fromGlMat3(gl.mat3.multiply(gl.mat3.create(), glMat3(a), glMat3(b))), ab, 1e-13)
+        expectClose(fromThreeMatrix3(toThreeMatrix3(a).transpose()), mat3.transpose(a), 0)
+        expectClose(fromGlMat3(gl.mat3.transpose(gl.mat3.create(), glMat3(a))), mat3.transpose(a), 0)
+        expect(Math.abs(toThreeMatrix3(a).determinant() - mat3.determinant(a))).toBeLessThan(1e-12)
+        expect(Math.abs(gl.mat3.determinant(glMat3(a)) - mat3.determinant(a))).toBeLessThan(1e-12)
+        const t = new THREE.Vector3(v[0], v[1], v[2]).applyMatrix3(toThreeMatrix3(a))
+        expectClose([t.x, t.y, t.z], mat3.apply(a, v), 1e-13)
+        expectClose(
+          gl.vec3.transformMat3(gl.vec3.create(), v, glMat3(a)) as number[],
+          mat3.apply(a, v),
+          1e-13,
+        )
+      }),
+      RUNS,
+    )
+  })
+  it('rotationX/Y/Z and rotationAxis (R_B)', () => {
+    fc.assert(
+      fc.property(axisArb, angleArb, (axis, theta) => {
+        expectClose(fromThreeMatrix4(new THREE.Matrix4().makeRotationX(theta)), mat3.rotationX(theta), 0)
+        expectClose(fromThreeMatrix4(new THREE.Matrix4().makeRotationY(theta)), mat3.rotationY(theta), 0)
+        expectClose(fromThreeMatrix4(new THREE.Matrix4().makeRotationZ(theta)), mat3.rotationZ(theta), 0)
+        const t = new THREE.Matrix4().makeRotationAxis(new THREE.Vector3(axis[0], axis[1], axis[2]), theta)
+        expectClose(fromThreeMatrix4(t), mat3.rotationAxis(axis, theta), 2e-15)
+        const g = gl.mat4.fromRotation(gl.mat4.create(), theta, axis)
+        expectClose(
+          [g[0], g[4], g[8], g[1], g[5], g[9], g[2], g[6], g[10]],
+          mat3.rotationAxis(axis, theta),
+          2e-15,
+        )
+      }),
+      RUNS,
+    )
+  })
+})
+
+describe('Euler angles against three.js (its 6 intrinsic orders) and gl-matrix quat.fromEuler', () => {
+  const orders = angles.TAIT_BRYAN_ORDERS as Order[]
+  const abcArb = fc.tuple(angleArb, real(-Math.PI / 2, Math.PI / 2), angleArb).map((t) => [...t])
+  it("three's Euler 'XYZ' is our 'euler' 'xyz', and our 'fixed' ijk is its kji with the angles reversed", () => {
+    fc.assert(
+      fc.property(fc.constantFrom(...orders), abcArb, (order, abc) => {
+        const ours = angles.toMat3(abc, order, 'euler')
+        expectClose(
+          fromThreeMatrix4(new THREE.Matrix4().makeRotationFromEuler(toThreeEuler(abc, order))),
+          ours,
+          1e-15,
+        )
+        const q = angles.toQuat(abc, order, 'euler')
+        expectSameRotation(
+          fromThreeQuat(new THREE.Quaternion().setFromEuler(toThreeEuler(abc, order))),
+          q,
+          1e-15,
+        )
+        const reversed = [...order].reverse().join('') as Order
+        const fixed = angles.toMat3([abc[2], abc[1], abc[0]], reversed, 'fixed')
+        expectClose(fixed, ours, 1e-15)
+        // gl-matrix: degrees, intrinsic order, angles by axis
+        const byAxis: Record<string, number> = {}
+        for (let n = 0; n < 3; n++) byAxis[order[n]] = (abc[n] * 180) / Math.PI
+        const g = gl.quat.fromEuler(gl.quat.create(), byAxis.x, byAxis.y, byAxis.z, order as never)
+        expectSameRotation(fromGlQuat(g), q, 1e-15)
+      }),
+      RUNS,
+    )
+  })
+  it('fromMat3 agrees with Euler.setFromRotationMatrix on the same branch, away from the lock', () => {
+    fc.assert(
+      fc.property(fc.constantFrom(...orders), abcArb, (order, abc) => {
+        fc.pre(angles.gimbalLock(abc, order, 'euler').distance > 1e-2)
+        const M = angles.toMat3(abc, order, 'euler')
+        const ours = angles.fromMat3(M, order, 'euler')
+        const e = new THREE.Euler().setFromRotationMatrix(
+          toThreeMatrix4(M),
+          order.toUpperCase() as THREE.EulerOrder,
+        )
+        // asin in three: b loses ~√ε near the lock; 1e-2 away it has ~1e-13. (three may say −π where we say π.)
+        expectAnglesClose(fromThreeEuler(e, order), ours, 1e-12)
+      }),
+      RUNS,
+    )
+  })
+})

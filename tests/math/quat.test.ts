@@ -1,0 +1,277 @@
+/** Quaternion properties (fast-check, thousands of random inputs) and the out-parameter variants. */
+import fc from 'fast-check'
+import { describe, expect, it } from 'vitest'
+import { mat3, quat } from '../../src/math'
+import {
+  RUNS,
+  angleArb,
+  axisArb,
+  det,
+  expectClose,
+  expectSameRotation,
+  mul,
+  mulVec,
+  norm,
+  quatArb,
+  transposed,
+  unitQuatArb,
+  vec3Arb,
+  MATRIX_ENTRY_TOL,
+} from './helpers'
+
+const I3 = [1, 0, 0, 0, 1, 0, 0, 0, 1]
+
+describe('quaternion algebra (properties)', () => {
+  it('|ab| = |a||b|', () => {
+    fc.assert(
+      fc.property(quatArb, quatArb, (a, b) => {
+        const lhs = quat.norm(quat.multiply(a, b))
+        expect(Math.abs(lhs - quat.norm(a) * quat.norm(b))).toBeLessThanOrEqual(1e-14 * lhs)
+      }),
+      RUNS,
+    )
+  })
+  it('(ab)* = b* a*', () => {
+    fc.assert(
+      fc.property(quatArb, quatArb, (a, b) => {
+        // the same sums of products in another order: a few ulps of |a||b|
+        const tol = 4 * Number.EPSILON * quat.norm(a) * quat.norm(b)
+        expectClose(
+          quat.conjugate(quat.multiply(a, b)),
+          quat.multiply(quat.conjugate(b), quat.conjugate(a)),
+          tol,
+        )
+      }),
+      RUNS,
+    )
+  })
+  it('q q⁻¹ = q⁻¹ q = 1', () => {
+    fc.assert(
+      fc.property(quatArb, (q) => {
+        expectClose(quat.multiply(q, quat.inverse(q)), [1, 0, 0, 0], 1e-15)
+        expectClose(quat.multiply(quat.inverse(q), q), [1, 0, 0, 0], 1e-15)
+      }),
+      RUNS,
+    )
+  })
+  it('the product is associative and the 4×4 form agrees with it', () => {
+    fc.assert(
+      fc.property(quatArb, quatArb, quatArb, (a, b, c) => {
+        const abc = quat.multiply(quat.multiply(a, b), c)
+        expectClose(abc, quat.multiply(a, quat.multiply(b, c)), 1e-12 * quat.norm(abc) + 1e-13)
+        const M = quat.productMatrix(a)
+        const viaMatrix = [0, 1, 2, 3].map((i) => [0, 1, 2, 3].reduce((s, j) => s + M[4 * i + j] * b[j], 0))
+        expectClose(viaMatrix, quat.multiply(a, b), 1e-13)
+      }),
+      RUNS,
+    )
+  })
+  it('normalize gives |q| = 1 and keeps the direction', () => {
+    fc.assert(
+      fc.property(quatArb, (q) => {
+        const n = quat.normalize(q)
+        expect(Math.abs(norm(n) - 1)).toBeLessThan(7e-16)
+        expectClose(
+          n.map((x) => x * quat.norm(q)),
+          q,
+          1e-14,
+        )
+      }),
+      RUNS,
+    )
+  })
+})
+
+describe('rotation (properties)', () => {
+  it('rotation preserves length and angles; q and −q rotate alike; any non-zero scale of q rotates alike', () => {
+    fc.assert(
+      fc.property(
+        unitQuatArb,
+        vec3Arb,
+        vec3Arb,
+        fc.double({ min: 0.01, max: 100, noNaN: true }),
+        (q, p, r, k) => {
+          const qp = quat.rotate(q, p),
+            qr = quat.rotate(q, r)
+          expect(Math.abs(norm(qp) - norm(p))).toBeLessThan(8 * Number.EPSILON * Math.max(1, norm(p)))
+          const dot = (u: number[], v: number[]) => u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
+          expect(Math.abs(dot(qp, qr) - dot(p, r))).toBeLessThan(1e-12)
+          expectClose(quat.rotate(quat.negate(q), p), qp, 1e-14)
+          expectClose(quat.rotate(quat.scale(q, k), p), qp, 1e-13)
+        },
+      ),
+      RUNS,
+    )
+  })
+  it('rotations compose: rotate(q2·q1, p) = rotate(q2, rotate(q1, p))', () => {
+    fc.assert(
+      fc.property(unitQuatArb, unitQuatArb, vec3Arb, (q1, q2, p) => {
+        expectClose(quat.rotate(quat.compose(q1, q2), p), quat.rotate(q2, quat.rotate(q1, p)), 1e-13)
+      }),
+      RUNS,
+    )
+  })
+  it('q⁻¹ p q undoes q p q⁻¹ and equals rotating by −θ', () => {
+    fc.assert(
+      fc.property(axisArb, angleArb, vec3Arb, (axis, theta, p) => {
+        const q = quat.fromAxisAngle(axis, theta)
+        expectClose(quat.rotateInverse(q, quat.rotate(q, p)), p, 1e-13)
+        expectClose(quat.rotateInverse(q, p), quat.rotate(quat.fromAxisAngle(axis, -theta), p), 1e-13)
+      }),
+      RUNS,
+    )
+  })
+  it('toMat3 is a rotation (orthonormal, det +1) and M p = q p q⁻¹, for any non-zero q', () => {
+    fc.assert(
+      fc.property(quatArb, vec3Arb, (q, p) => {
+        const M = quat.toMat3(q)
+        expectClose(mul(transposed(M), M), I3, 2e-15) // entries near ±1 carry ~1 ulp (2.2e-16) each
+        expect(Math.abs(det(M) - 1)).toBeLessThan(2e-15)
+        expectClose(mulVec(M, p), quat.rotate(q, p), 1e-13)
+      }),
+      RUNS,
+    )
+  })
+  it('the axis of fromAxisAngle is fixed by the rotation, and Rodrigues R_B(θ) agrees', () => {
+    fc.assert(
+      fc.property(axisArb, angleArb, fc.double({ min: 0.1, max: 10, noNaN: true }), (axis, theta, k) => {
+        const q = quat.fromAxisAngle(
+          axis.map((x) => k * x),
+          theta,
+        )
+        expect(Math.abs(norm(q) - 1)).toBeLessThan(7e-16)
+        expectClose(quat.rotate(q, axis), axis, 1e-15)
+        expectClose(quat.toMat3(q), mat3.rotationAxis(axis, theta), 2e-15)
+      }),
+      RUNS,
+    )
+  })
+  it('fromMat3(toMat3(q)) = ±q/|q|, with s ≥ 0; toMat3(fromMat3(M)) = M', () => {
+    fc.assert(
+      fc.property(quatArb, (q) => {
+        const M = quat.toMat3(q)
+        const back = quat.fromMat3(M)
+        expect(back[0]).toBeGreaterThanOrEqual(0)
+        expect(Math.abs(norm(back) - 1)).toBeLessThan(7e-16)
+        expectSameRotation(back, quat.normalize(q), 1e-15)
+        expectClose(quat.toMat3(back), M, MATRIX_ENTRY_TOL)
+      }),
+      RUNS,
+    )
+  })
+})
+
+describe('slerp (properties)', () => {
+  const tArb = fc.double({ min: 0, max: 1, noNaN: true })
+  it('unit norm, the endpoints, constant angular speed and the shorter arc', () => {
+    fc.assert(
+      fc.property(unitQuatArb, unitQuatArb, tArb, tArb, (a, b, t1, t2) => {
+        const q1 = quat.slerp(a, b, t1),
+          q2 = quat.slerp(a, b, t2)
+        expect(Math.abs(norm(q1) - 1)).toBeLessThan(1e-15)
+        expectClose(quat.slerp(a, b, 0), a, 7e-16) // a itself, up to its own normalization
+        expectSameRotation(quat.slerp(a, b, 1), b, 1e-15)
+        const total = quat.angleBetween(a, b) // in [0, π]: the shorter arc
+        expect(total).toBeLessThanOrEqual(Math.PI)
+        // constant angular speed along the shorter arc: the angle covered is proportional to Δt
+        expect(Math.abs(quat.angleBetween(q1, q2) - Math.abs(t2 - t1) * total)).toBeLessThan(2e-14)
+        expect(Math.abs(quat.angleBetween(a, q1) - t1 * total)).toBeLessThan(2e-14)
+      }),
+      RUNS,
+    )
+  })
+  it('slerp(a, b, t) = a (a⁻¹b)^t: the rotation a then t·(the relative rotation)', () => {
+    fc.assert(
+      fc.property(unitQuatArb, unitQuatArb, tArb, (a, b, t) => {
+        let rel = quat.multiply(quat.conjugate(a), b)
+        if (rel[0] < 0) rel = quat.negate(rel) // shorter arc
+        const half = Math.atan2(Math.hypot(rel[1], rel[2], rel[3]), rel[0])
+        const v = Math.hypot(rel[1], rel[2], rel[3])
+        const power =
+          v === 0
+            ? [1, 0, 0, 0]
+            : [Math.cos(t * half), ...rel.slice(1).map((x) => (x / v) * Math.sin(t * half))]
+        expectSameRotation(quat.slerp(a, b, t), quat.multiply(a, power), 2e-15)
+      }),
+      RUNS,
+    )
+  })
+  it('without the sign flip the path is the long way round when a·b < 0', () => {
+    fc.assert(
+      fc.property(unitQuatArb, unitQuatArb, (a, b) => {
+        fc.pre(quat.dot(a, b) < -0.01)
+        const shortMid = quat.slerp(a, b, 0.5)
+        const longMid = quat.slerp(a, b, 0.5, { shortest: false })
+        const total = quat.angleBetween(a, b)
+        expect(Math.abs(quat.angleBetween(a, shortMid) - total / 2)).toBeLessThan(1e-13)
+        // the long way covers 2π − total of rotation, so its midpoint is (2π − total)/2 from a (≥ π/2)
+        expect(
+          Math.abs(quat.angleBetween(a, longMid) - Math.min(Math.PI - total / 2, total / 2 + Math.PI)),
+        ).toBeLessThan(1e-13)
+        // (within SLERP_PARALLEL_EPSILON of −a the documented great circle is used, off b by up to that much)
+        expectClose(quat.slerp(a, b, 1, { shortest: false }), b, 1e-15 + quat.SLERP_PARALLEL_EPSILON)
+      }),
+      RUNS,
+    )
+  })
+  it('nlerp follows the same path, but not at constant speed', () => {
+    const a = [1, 0, 0, 0],
+      b = quat.fromAxisAngle([0, 0, 1], 2.5)
+    for (const t of [0.25, 0.5, 0.75]) {
+      const n = quat.nlerp(a, b, t),
+        s = quat.slerp(a, b, t)
+      expect(Math.abs(n[1]) + Math.abs(n[2])).toBe(0) // still about z
+      if (t === 0.5) expectSameRotation(n, s, 1e-15)
+      else expect(Math.abs(quat.angleBetween(a, n) - t * 2.5)).toBeGreaterThan(0.05)
+    }
+  })
+})
+
+describe('out-parameter variants: equal to the value functions, and safe when out aliases an input', () => {
+  it('multiplyInto, composeInto, normalizeInto, fromAxisAngleInto', () => {
+    fc.assert(
+      fc.property(quatArb, quatArb, axisArb, angleArb, (a, b, axis, theta) => {
+        const ab = quat.multiply(a, b)
+        expect(quat.multiplyInto([0, 0, 0, 0], a, b)).toEqual(ab)
+        expect(quat.multiplyInto([...a], [...a], b)).toEqual(ab) // fresh copies, to alias below
+        const a1 = [...a]
+        expect(quat.multiplyInto(a1, a1, b)).toEqual(ab)
+        const b1 = [...b]
+        expect(quat.multiplyInto(b1, a, b1)).toEqual(ab)
+        const a2 = [...a]
+        expect(quat.multiplyInto(a2, a2, a2)).toEqual(quat.multiply(a, a))
+        const f = new Float64Array(a)
+        expect(Array.from(quat.composeInto(f, b, f))).toEqual(quat.compose(b, a))
+        // the Into variants use √(Σx²) where the value functions use Math.hypot: equal to an ulp
+        const n = [...a]
+        const nInto = quat.normalizeInto([0, 0, 0, 0], a)
+        expect(quat.normalizeInto(n, n)).toEqual(nInto)
+        expectClose(nInto, quat.normalize(a), 7e-16)
+        expectClose(quat.fromAxisAngleInto([0, 0, 0, 0], axis, theta), quat.fromAxisAngle(axis, theta), 7e-16)
+      }),
+      { numRuns: 500 },
+    )
+  })
+  it('rotateInto, rotateInverseInto, toMat3Into, fromMat3Into, slerpInto', () => {
+    fc.assert(
+      fc.property(quatArb, quatArb, vec3Arb, fc.double({ min: 0, max: 1, noNaN: true }), (a, b, p, t) => {
+        const p1 = [...p]
+        expect(quat.rotateInto(p1, a, p1)).toEqual(quat.rotate(a, p))
+        const p2 = [...p]
+        expect(quat.rotateInverseInto(p2, a, p2)).toEqual(quat.rotateInverse(a, p))
+        expect(quat.toMat3Into(new Array(9), a)).toEqual(quat.toMat3(a))
+        const M = quat.toMat3(a)
+        expect(quat.fromMat3Into([0, 0, 0, 0], M)).toEqual(quat.fromMat3(M))
+        const s = quat.slerp(a, b, t)
+        const a1 = [...a]
+        expect(quat.slerpInto(a1, a1, b, t)).toEqual(s)
+        const b1 = [...b]
+        expect(quat.slerpInto(b1, a, b1, t)).toEqual(s)
+        expect(Array.from(quat.slerpInto(new Float64Array(4), a, b, t, false))).toEqual(
+          quat.slerp(a, b, t, { shortest: false }),
+        )
+      }),
+      { numRuns: 500 },
+    )
+  })
+})
