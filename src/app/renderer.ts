@@ -70,6 +70,8 @@ export class SharedRenderer {
     this.canvas.addEventListener('webglcontextlost', this.handleLost)
     this.canvas.addEventListener('webglcontextrestored', this.handleRestored)
     window.addEventListener('scroll', this.requestRender, { passive: true, capture: true })
+    // A view that moves without resizing (a <details> opening above it) must be redrawn too.
+    document.addEventListener('toggle', this.requestRender, { capture: true })
   }
 
   get contextLost(): boolean {

@@ -36,8 +36,12 @@ import {
 import { strings } from './strings'
 import { createMoonView, type MoonView } from './view'
 
-/** Work per animation frame: leaves the page responsive on a lecture-hall laptop (60 fps frames are 16.7 ms). */
-const SLICE_MS = 10
+/**
+ * Work per animation frame (60 fps frames are 16.7 ms): while playing, the views must still be drawn; during a
+ * jump only the progress bar changes, so the slice can take most of the frame and the page still answers.
+ */
+const SLICE_MS = 8
+const JUMP_SLICE_MS = 14
 /** Point-steps between two looks at the clock. */
 const SLICE_UNITS = 20_000
 /** While playing, the URL follows the frame at most this often (browsers throttle history.replaceState). */
@@ -97,33 +101,43 @@ const definition: SceneDefinition<MoonState> = {
     >
     const codeBlocks = {} as Record<MethodId, HTMLElement>
     const codeLines = {} as Record<MethodId, HTMLElement[]>
-    const viewHeight = context.embed ? 'max(150px, 34vh)' : 'min(36vh, 330px)'
+    const viewHeight = context.embed ? 'max(140px, 30vh)' : 'min(34vh, 320px)'
     for (const method of METHODS) {
-      const numbers = el('div', { className: 'mono', attrs: { style: 'font-size:1.05rem;line-height:1.3' } })
+      const numbers = el('div', {
+        className: 'mono',
+        attrs: { style: `font-size:${context.embed ? '0.75rem' : '1.05rem'};line-height:1.3` },
+      })
       const status = el('div', { attrs: { style: 'font-weight:600;color:#b3261e' } })
       const magnified = el('div', { attrs: { style: 'font-weight:600' } })
       overlays[method] = { numbers, status, magnified }
-      const caption = el(
+      // Title and numbers above the view, not over it: the moon passes every corner of the picture.
+      const header = el(
         'div',
         {
-          className: 'view-overlay view-caption',
-          attrs: { style: `border-left:6px solid ${METHOD_COLORS[method]}` },
-        },
-        [el('div', { text: shortName[method] }), numbers, magnified, status],
-      )
-      const viewElement = el(
-        'div',
-        {
-          className: 'view',
+          className: 'moon-card-header',
           attrs: {
-            tabindex: '0',
-            role: 'img',
-            'aria-label': t('view', { method: methodName[method] }),
-            style: `height:${viewHeight};min-height:150px`,
+            style: `border-left:8px solid ${METHOD_COLORS[method]};padding:0.1rem 0.5rem;margin-bottom:0.25rem`,
           },
         },
-        [caption],
+        [
+          el('div', {
+            text: context.embed ? `(${method})` : shortName[method],
+            attrs: { style: 'font-weight:700', title: methodName[method] },
+          }),
+          numbers,
+          magnified,
+          status,
+        ],
       )
+      const viewElement = el('div', {
+        className: 'view',
+        attrs: {
+          tabindex: '0',
+          role: 'img',
+          'aria-label': t('view', { method: methodName[method] }),
+          style: `height:${viewHeight};min-height:140px`,
+        },
+      })
       const code = el('pre', {
         className: 'pseudocode',
         attrs: { 'aria-label': t('pseudocode', { method: shortName[method] }) },
@@ -136,7 +150,7 @@ const definition: SceneDefinition<MoonState> = {
         }),
         code,
       ])
-      cards.push(el('div', { className: `moon-card moon-card-${method}` }, [viewElement, details]))
+      cards.push(el('div', { className: `moon-card moon-card-${method}` }, [header, viewElement, details]))
     }
     const viewsGrid = el(
       'div',
@@ -159,6 +173,8 @@ const definition: SceneDefinition<MoonState> = {
       el('summary', { text: t('plotTitle') }),
       plotBox,
     ])
+    // Opening or closing a <details> moves the views without resizing them: redraw them where they now are.
+    bag.listen(viewsGrid, 'toggle', () => context.renderer.requestRender(), { capture: true })
     const scaleNote = el('p', {
       text: t('notToScale'),
       attrs: { style: 'margin:0.3rem 0;font-size:0.85rem;color:var(--muted)' },
@@ -313,7 +329,7 @@ const definition: SceneDefinition<MoonState> = {
             'tr',
             {},
             [t('method'), t('radiusError'), t('shapeError'), t('orthoError'), t('det')].map((h) =>
-              el('th', { text: h, attrs: { scope: 'col' } }),
+              el('th', { text: h, attrs: { scope: 'col', style: 'padding:0.15rem 0.3rem' } }),
             ),
           ),
         ]),
@@ -321,7 +337,9 @@ const definition: SceneDefinition<MoonState> = {
           'tbody',
           {},
           METHODS.map((method) => {
-            cells[method] = [0, 1, 2, 3].map(() => el('td', { className: 'mono' }))
+            cells[method] = [0, 1, 2, 3].map(() =>
+              el('td', { className: 'mono', attrs: { style: 'padding:0.15rem 0.3rem' } }),
+            )
             return el('tr', { className: `moon-row-${method}` }, [
               el('th', {
                 text: `(${method})`,
@@ -354,7 +372,7 @@ const definition: SceneDefinition<MoonState> = {
       bySelect.element,
       magnifySelect.element,
       el('h3', { text: t('readoutsTitle') }),
-      table,
+      el('div', { attrs: { style: 'overflow-x:auto' } }, [table]),
       el('p', { text: t('shapeHint'), attrs: { style: 'margin:0;font-size:0.8rem;color:var(--muted)' } }),
       statusList,
       el('p', { className: 'note', text: t('noteC') }),
@@ -500,8 +518,7 @@ const definition: SceneDefinition<MoonState> = {
           state.magnify,
         )
         const o = overlays[method]
-        o.numbers.textContent = `|P|−r ${num(m.radius[method])} r\n${t('shapeError')} ${num(m.shape[method])} r`
-        o.numbers.style.whiteSpace = 'pre'
+        o.numbers.textContent = `|P|−r ${num(m.radius[method])} r · ${t('shapeError')} ${num(m.shape[method])} r`
         o.magnified.textContent = state.magnify > 1 ? t('magnified', { factor: num(state.magnify, 0) }) : ''
         const overflow = method === 'c' ? null : sim.overflow[method]
         o.status.textContent =
@@ -544,7 +561,8 @@ const definition: SceneDefinition<MoonState> = {
       if (disposed) return
       if (!job && playing) startJob(sim.frame + state.speed, 'play')
       if (job) {
-        const deadline = performance.now() + SLICE_MS
+        const deadline =
+          performance.now() + (jobKind === 'jump' || jobKind === 'seek' ? JUMP_SLICE_MS : SLICE_MS)
         while (!job.run(SLICE_UNITS) && performance.now() < deadline);
         if (job.done) {
           const kind = jobKind

@@ -1,0 +1,143 @@
+/**
+ * The moon scene's loops (src/scenes/moon/simulation.ts), in steps·points per second, side by side with the same
+ * loop written with gl-matrix and with a hand-inlined Float64Array loop (the practical limit, the baseline).
+ * One iteration = one frame of all 2523 points. The step is 0.37° so that (a)'s rounded orbits do not turn
+ * periodic during the run (at 5° they do, and then (a) skips ahead along its cycle: not a fair speed).
+ */
+import { glMatrix, mat3 as glMat3, vec3 as glVec3 } from 'gl-matrix'
+import { mat3, precision } from '../src/math'
+import {
+  createMoonMesh,
+  MoonSimulation,
+  rotationYRounded,
+  rounding,
+  transformPointsInto,
+  type PrecisionKind,
+} from '../src/scenes/moon/simulation'
+import { compare, type Candidate } from './harness'
+
+const STEP = 0.37
+const mesh = createMoonMesh()
+const n = mesh.pointCount
+const rdy = mat3.rotationY((STEP * Math.PI) / 180)
+
+/** Hand-inlined: P′ = Rdy·P′ over a Float64Array, every frame. */
+function baseline(): Candidate {
+  const points = new Float64Array(mesh.points)
+  const [m0, m1, m2, m3, m4, m5, m6, m7, m8] = rdy
+  return {
+    name: 'hand-inlined Float64Array (a)',
+    run(frames) {
+      for (let f = 0; f < frames; f++) {
+        for (let i = 0; i < points.length; i += 3) {
+          const x = points[i],
+            y = points[i + 1],
+            z = points[i + 2]
+          points[i] = m0 * x + m1 * y + m2 * z
+          points[i + 1] = m3 * x + m4 * y + m5 * z
+          points[i + 2] = m6 * x + m7 * y + m8 * z
+        }
+      }
+      return points[0]
+    },
+  }
+}
+
+/** The same loop with gl-matrix: vec3.forEach(…, vec3.transformMat3, Rdy) every frame, float64 storage. */
+function glMatrixLoop(): Candidate {
+  glMatrix.setMatrixArrayType(Array)
+  const points = new Float64Array(mesh.points)
+  const m = glMat3.fromValues(rdy[0], rdy[3], rdy[6], rdy[1], rdy[4], rdy[7], rdy[2], rdy[5], rdy[8])
+  return {
+    name: 'gl-matrix vec3.forEach (a)',
+    run(frames) {
+      for (let f = 0; f < frames; f++) glVec3.forEach(points, 0, 0, 0, glVec3.transformMat3 as never, m)
+      return points[0]
+    },
+  }
+}
+
+function methodA(kind: PrecisionKind, bits = 8): Candidate {
+  const sim = new MoonSimulation(
+    { precision: kind, bits, stepDegrees: STEP, repairEvery: 0, repairBy: 'rows' },
+    mesh,
+  )
+  return {
+    name: `scene (a) ${kind === 'bits' ? `${bits} bits` : kind}`,
+    run(frames) {
+      sim.advanceNow(sim.frame + frames, { record: false })
+      return sim.pointsA[0]
+    },
+  }
+}
+
+/** (b) as the slide runs it: P′ = R·P for every point, then R = R·Rdy, every frame. */
+function methodB(kind: PrecisionKind, bits = 8): Candidate {
+  const r = rounding(kind, bits)
+  const initial = Float64Array.from(mesh.points, r.round)
+  const out = new Float64Array(initial.length)
+  const R = Float64Array.from(mat3.identity())
+  const step = rotationYRounded(new Float64Array(9), (STEP * Math.PI) / 180, r)
+  return {
+    name: `scene (b) ${kind === 'bits' ? `${bits} bits` : kind}`,
+    run(frames) {
+      for (let f = 0; f < frames; f++) {
+        transformPointsInto(out, R, initial, r)
+        precision.multiplyMat3Into(R, R, step, r.round)
+      }
+      return out[0]
+    },
+  }
+}
+
+function methodC(): Candidate {
+  const r = rounding('float64', 52)
+  const out = new Float64Array(mesh.points.length)
+  const R = new Float64Array(9)
+  let frame = 0
+  return {
+    name: 'scene (c) float64',
+    run(frames) {
+      for (let f = 0; f < frames; f++, frame++) {
+        rotationYRounded(R, (((frame * STEP) % 360) * Math.PI) / 180, r)
+        transformPointsInto(out, R, mesh.points, r)
+      }
+      return out[0]
+    },
+  }
+}
+
+function methodD(): Candidate {
+  const initial = Float32Array.from(mesh.points)
+  const out = new Float32Array(initial.length)
+  const R = new Float32Array([1, 0, 0, 0, 1, 0, 0, 0, 1])
+  const step = new Float32Array([rdy[0], rdy[3], rdy[6], rdy[1], rdy[4], rdy[7], rdy[2], rdy[5], rdy[8]])
+  return {
+    name: 'scene (d) gl-matrix float32',
+    run(frames) {
+      for (let f = 0; f < frames; f++) {
+        out.set(initial)
+        glVec3.forEach(out, 0, 0, 0, glVec3.transformMat3 as never, R)
+        glMat3.multiply(R, R, step)
+      }
+      return out[0]
+    },
+  }
+}
+
+compare(
+  `moon: one frame of ${n} points (ratio to the hand-inlined float64 loop)`,
+  [
+    baseline(),
+    glMatrixLoop(),
+    methodA('float64'),
+    methodB('float64'),
+    methodC(),
+    methodD(),
+    methodA('float32'),
+    methodB('float32'),
+    methodA('bits', 8),
+    methodB('bits', 8),
+  ],
+  { unit: 'step·point', workPerIteration: n },
+)

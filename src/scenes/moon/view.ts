@@ -1,0 +1,133 @@
+/**
+ * One method's 3D view: the earth at the origin, the exact orbit, the exact moon as a grey wire sphere, and the
+ * method's moon as a shaded mesh whose vertices are the simulation's points (optionally with the errors magnified).
+ */
+import {
+  BufferAttribute,
+  BufferGeometry,
+  Color,
+  LineBasicMaterial,
+  LineLoop,
+  LineSegments,
+  Mesh,
+  MeshStandardMaterial,
+  SphereGeometry,
+  WireframeGeometry,
+} from 'three'
+import type { SharedRenderer } from '../../app/renderer'
+import { createStage, type Stage } from '../../render/stage'
+import type { MoonMesh } from './simulation'
+
+export const EARTH_RADIUS = 0.3
+/** Beyond this distance from the origin (in r) a point is off the picture; the moon is hidden and the overlay says why. */
+export const MAX_DRAWN_DISTANCE = 50
+
+export interface MoonView {
+  readonly stage: Stage
+  /**
+   * Shows `points` (the method's); with magnify > 1 their errors against exact = Ry(θ)·initial are drawn magnify
+   * times larger (in distance from the axis, phase and height).
+   * Returns false (and hides the moon) when a point is not finite or off the picture.
+   */
+  show(points: ArrayLike<number>, initial: ArrayLike<number>, theta: number, magnify: number): boolean
+  dispose(): void
+}
+
+export function createMoonView(
+  renderer: SharedRenderer,
+  element: HTMLElement,
+  mesh: MoonMesh,
+  color: string,
+): MoonView {
+  // From 50° above the orbit plane, 3 r away: the orbit (radius r plus the moon) fills a 4:3 view with a margin.
+  const stage = createStage(renderer, element, { cameraPosition: [0, 2.3, 1.93], target: [0, 0, 0], fov: 42 })
+  const { scene } = stage
+
+  const earth = new Mesh(
+    new SphereGeometry(EARTH_RADIUS, 32, 16),
+    new MeshStandardMaterial({ color: 0x4b5563, roughness: 0.8 }),
+  )
+  scene.add(earth)
+
+  const orbitPoints = new Float32Array(3 * 256)
+  for (let i = 0; i < 256; i++) {
+    const a = (2 * Math.PI * i) / 256
+    orbitPoints[3 * i] = mesh.orbitRadius * Math.cos(a)
+    orbitPoints[3 * i + 2] = -mesh.orbitRadius * Math.sin(a)
+  }
+  const orbitGeometry = new BufferGeometry()
+  orbitGeometry.setAttribute('position', new BufferAttribute(orbitPoints, 3))
+  scene.add(new LineLoop(orbitGeometry, new LineBasicMaterial({ color: 0x6b7280 })))
+
+  const ghostSphere = new SphereGeometry(mesh.moonRadius, 18, 9)
+  const ghost = new LineSegments(
+    new WireframeGeometry(ghostSphere),
+    new LineBasicMaterial({ color: 0x6b7280, transparent: true, opacity: 0.55 }),
+  )
+  ghostSphere.dispose()
+  scene.add(ghost)
+
+  const positions = new Float32Array(mesh.points.length)
+  const geometry = new BufferGeometry()
+  const positionAttribute = new BufferAttribute(positions, 3)
+  geometry.setAttribute('position', positionAttribute)
+  geometry.setIndex(new BufferAttribute(mesh.triangles, 1))
+  const moon = new Mesh(
+    geometry,
+    new MeshStandardMaterial({ color: new Color(color), roughness: 0.55, metalness: 0 }),
+  )
+  // Culling would need a bounding sphere of points that may be wild; the moon is always near the orbit or hidden.
+  moon.frustumCulled = false
+  scene.add(moon)
+
+  return {
+    stage,
+    show(points, initial, theta, magnify) {
+      const c = Math.cos(theta),
+        s = Math.sin(theta)
+      const r = mesh.orbitRadius
+      ghost.position.set(c * r, 0, -s * r)
+      let ok = true
+      for (let i = 0; i < positions.length; i += 3) {
+        let x = points[i],
+          y = points[i + 1],
+          z = points[i + 2]
+        if (magnify !== 1) {
+          // Magnify the error in cylindrical coordinates about the orbit's axis (y): distance from the axis, phase
+          // and height each m times further from the exact point. A moon that lags stays on its orbit, m times
+          // further behind; one that shrinks is drawn m times smaller (linear magnification would fling a lag
+          // off along the tangent).
+          const x0 = initial[i],
+            y0 = initial[i + 1],
+            z0 = initial[i + 2]
+          const ex = c * x0 + s * z0,
+            ez = -s * x0 + c * z0
+          const exactRadius = Math.hypot(ex, ez),
+            exactPhase = Math.atan2(ez, ex)
+          let phase = Math.atan2(z, x) - exactPhase
+          if (phase > Math.PI) phase -= 2 * Math.PI
+          else if (phase < -Math.PI) phase += 2 * Math.PI
+          const radius = exactRadius + magnify * (Math.hypot(x, z) - exactRadius)
+          const drawnPhase = exactPhase + magnify * phase
+          x = radius * Math.cos(drawnPhase)
+          z = radius * Math.sin(drawnPhase)
+          y = y0 + magnify * (y - y0)
+        }
+        if (!(Math.abs(x) + Math.abs(y) + Math.abs(z) < MAX_DRAWN_DISTANCE)) ok = false
+        positions[i] = x
+        positions[i + 1] = y
+        positions[i + 2] = z
+      }
+      moon.visible = ok
+      if (ok) {
+        positionAttribute.needsUpdate = true
+        geometry.computeVertexNormals()
+      }
+      stage.requestRender()
+      return ok
+    },
+    dispose() {
+      stage.dispose()
+    },
+  }
+}

@@ -1,0 +1,351 @@
+/**
+ * The moon simulation against the lecture's pseudocode run literally, frame by frame (written here with the math
+ * core's rounding arithmetic and gl-matrix, not with the scene's kernels), against closed forms, and against the
+ * digest's claims (DIGEST §1).
+ */
+import fc from 'fast-check'
+import { mat3 as glMat3, vec3 as glVec3 } from 'gl-matrix'
+import { describe, expect, it } from 'vitest'
+import { orthonormalize, precision } from '../../src/math'
+import {
+  createMoonMesh,
+  ErrorHistory,
+  MoonSimulation,
+  orthonormalizeInPlace,
+  type MoonMesh,
+  type SimulationSettings,
+} from '../../src/scenes/moon/simulation'
+
+const DEG = Math.PI / 180
+const settings = (overrides: Partial<SimulationSettings> = {}): SimulationSettings => ({
+  precision: 'float64',
+  bits: 8,
+  stepDegrees: 5,
+  repairEvery: 0,
+  repairBy: 'rows',
+  ...overrides,
+})
+
+/** The slide's Ry(θ), written out here: [cos 0 sin; 0 1 0; −sin 0 cos]. */
+function ry(theta: number): number[] {
+  const c = Math.cos(theta),
+    s = Math.sin(theta)
+  return [c, 0, s, 0, 1, 0, -s, 0, c]
+}
+
+function rounderFor(s: SimulationSettings): (x: number) => number {
+  if (s.precision === 'float64') return (x) => x
+  if (s.precision === 'float32') return Math.fround
+  return precision.makeRounder(s.bits)
+}
+
+/** Methods (a), (b), (c), (d) exactly as the slides' pseudocode, one frame at a time. */
+function literal(mesh: MoonMesh, s: SimulationSettings, frames: number) {
+  const round = rounderFor(s)
+  const initial = Array.from(mesh.points, round)
+  const n = mesh.pointCount
+  const rdy = ry(s.stepDegrees * DEG).map(round)
+  // (a)
+  const a = initial.slice()
+  const lengths = Array.from({ length: n }, (_, i) =>
+    Math.hypot(initial[3 * i], initial[3 * i + 1], initial[3 * i + 2]),
+  )
+  // (b)
+  let R = [1, 0, 0, 0, 1, 0, 0, 0, 1]
+  // (d) gl-matrix, column-major Float32Array
+  const D = glMat3.create()
+  const c = Math.cos(s.stepDegrees * DEG),
+    sn = Math.sin(s.stepDegrees * DEG)
+  const rdyD = glMat3.fromValues(c, 0, -sn, 0, 1, 0, sn, 0, c)
+  const p = [0, 0, 0]
+  for (let frame = 1; frame <= frames; frame++) {
+    for (let i = 0; i < n; i++) {
+      precision.applyMat3Into(p, rdy, a.slice(3 * i, 3 * i + 3), round)
+      a[3 * i] = p[0]
+      a[3 * i + 1] = p[1]
+      a[3 * i + 2] = p[2]
+    }
+    R = precision.multiplyMat3Into(new Array(9), R, rdy, round)
+    glMat3.multiply(D, D, rdyD)
+    if (s.repairEvery > 0 && frame % s.repairEvery === 0) {
+      for (let i = 0; i < n; i++) {
+        const length = Math.hypot(a[3 * i], a[3 * i + 1], a[3 * i + 2])
+        const k = lengths[i] / length
+        for (let j = 0; j < 3; j++) a[3 * i + j] = round(a[3 * i + j] * k)
+      }
+      R = orthonormalize(R, { by: s.repairBy }).map(round)
+      const rowMajorD = [0, 1, 2].flatMap((row) => [D[row], D[3 + row], D[6 + row]])
+      const repaired = orthonormalize(rowMajorD, { by: s.repairBy })
+      for (let row = 0; row < 3; row++)
+        for (let col = 0; col < 3; col++) D[3 * col + row] = repaired[3 * row + col]
+    }
+  }
+  const b = new Array(3 * n)
+  for (let i = 0; i < n; i++) {
+    precision.applyMat3Into(p, R, initial.slice(3 * i, 3 * i + 3), round)
+    b.splice(3 * i, 3, ...p)
+  }
+  const Rc = ry(((frames * s.stepDegrees) % 360) * DEG).map(round)
+  const cPoints = new Array(3 * n)
+  for (let i = 0; i < n; i++) {
+    precision.applyMat3Into(p, Rc, initial.slice(3 * i, 3 * i + 3), round)
+    cPoints.splice(3 * i, 3, ...p)
+  }
+  const dPoints = Float32Array.from(mesh.points)
+  glVec3.forEach(dPoints, 0, 0, 0, glVec3.transformMat3 as never, D)
+  return { a, R, b, c: cPoints, D, d: dPoints }
+}
+
+const small = createMoonMesh(1, 0.2, 4, 6)
+const moon = createMoonMesh()
+
+describe('the moon mesh', () => {
+  it('is a sphere of a few thousand points about (r, 0, 0), the centre first', () => {
+    expect(moon.pointCount).toBe(2523)
+    expect(Array.from(moon.points.slice(0, 3))).toEqual([1, 0, 0])
+    for (let i = 1; i < moon.pointCount; i++) {
+      const d = Math.hypot(moon.points[3 * i] - 1, moon.points[3 * i + 1], moon.points[3 * i + 2])
+      expect(d).toBeCloseTo(0.2, 14)
+    }
+  })
+
+  it('has outward-facing triangles over every surface point', () => {
+    const used = new Set<number>()
+    const P = moon.points
+    for (let t = 0; t < moon.triangles.length; t += 3) {
+      const [i, j, k] = [moon.triangles[t], moon.triangles[t + 1], moon.triangles[t + 2]]
+      ;[i, j, k].forEach((v) => used.add(v))
+      const u = [P[3 * j] - P[3 * i], P[3 * j + 1] - P[3 * i + 1], P[3 * j + 2] - P[3 * i + 2]]
+      const v = [P[3 * k] - P[3 * i], P[3 * k + 1] - P[3 * i + 1], P[3 * k + 2] - P[3 * i + 2]]
+      const normal = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
+      const out = [P[3 * i] - 1, P[3 * i + 1], P[3 * i + 2]]
+      expect(normal[0] * out[0] + normal[1] * out[1] + normal[2] * out[2]).toBeGreaterThan(0)
+    }
+    expect(used.has(0)).toBe(false)
+    expect(used.size).toBe(moon.pointCount - 1)
+  })
+})
+
+describe('the simulation equals the slides’ loops run frame by frame', () => {
+  const check = (s: SimulationSettings, frames: number, chunks: number[]): void => {
+    const sim = new MoonSimulation(s, small)
+    // In several advances, each in small slices, as the scene runs it.
+    for (const target of [...chunks.filter((c) => c < frames), frames]) {
+      const job = sim.advance(target)
+      while (!job.run(7));
+    }
+    const ref = literal(small, s, frames)
+    expect(Array.from(sim.pointsA)).toEqual(ref.a)
+    expect(Array.from(sim.matrixB)).toEqual(ref.R)
+    expect(Array.from(sim.pointsB())).toEqual(ref.b)
+    expect(Array.from(sim.pointsC())).toEqual(ref.c)
+    expect(Array.from(sim.matrixD)).toEqual(Array.from(ref.D))
+    expect(Array.from(sim.pointsD())).toEqual(Array.from(ref.d))
+  }
+
+  it('at 5°/frame in float64, float32 and 8 bits, past the point where (a) turns periodic', () => {
+    check(settings(), 3000, [1, 100])
+    check(settings({ precision: 'float32' }), 2000, [500])
+    check(settings({ precision: 'bits', bits: 8 }), 20_000, [17, 1000])
+    // The skipping along a stored cycle was used (otherwise this test would not test it).
+    const sim = new MoonSimulation(settings({ precision: 'bits', bits: 8 }), small)
+    sim.advanceNow(20_000)
+    expect(sim.periodicity.a).not.toBeNull()
+  })
+
+  it('for random precisions, steps, lengths and repairs', () => {
+    fc.assert(
+      fc.property(
+        fc.constantFrom<SimulationSettings['precision']>('float64', 'float32', 'bits'),
+        fc.integer({ min: 4, max: 30 }),
+        fc.constantFrom(5, 1, 7.5, 0.37, 30, 120),
+        fc.integer({ min: 0, max: 1500 }),
+        fc.constantFrom(0, 0, 1, 7, 64),
+        fc.constantFrom<SimulationSettings['repairBy']>('rows', 'columns'),
+        fc.integer({ min: 0, max: 1500 }),
+        (kind, bits, step, frames, repairEvery, repairBy, chunk) => {
+          check(settings({ precision: kind, bits, stepDegrees: step, repairEvery, repairBy }), frames, [
+            chunk,
+          ])
+        },
+      ),
+      { numRuns: 40 },
+    )
+  })
+})
+
+describe('closed forms', () => {
+  it('(c) at frame n is the exact rotation by n·5° (float64), also at frame 10⁷', () => {
+    const sim = new MoonSimulation(settings(), small)
+    for (const n of [0, 1, 18, 36, 71, 72, 1e7 + 18]) {
+      sim.frame = n // (c) depends on n alone
+      const c = sim.pointsC()
+      const R = ry(((n * 5) % 360) * DEG)
+      for (let i = 0; i < small.pointCount; i++) {
+        const [x, y, z] = [small.points[3 * i], small.points[3 * i + 1], small.points[3 * i + 2]]
+        expect(Math.abs(c[3 * i] - (R[0] * x + R[2] * z))).toBeLessThan(1e-15)
+        expect(c[3 * i + 1]).toBe(y)
+        expect(Math.abs(c[3 * i + 2] - (R[6] * x + R[8] * z))).toBeLessThan(1e-15)
+      }
+    }
+    // 90° (18 frames) takes the centre (r, 0, 0) to (0, 0, −r).
+    sim.frame = 18
+    const c = sim.pointsC()
+    expect(Math.abs(c[0])).toBeLessThan(1e-16)
+    expect(c[2]).toBeCloseTo(-1, 15)
+  })
+
+  it('after one orbit (72 frames) every method is back at the start, up to its rounding', () => {
+    const sim = new MoonSimulation(settings(), moon)
+    sim.advanceNow(72)
+    const m = sim.measure()
+    for (const method of ['a', 'b', 'c'] as const) expect(m.shape[method]).toBeLessThan(1e-13)
+    expect(m.shape.d).toBeLessThan(1e-5) // float32 storage
+  })
+})
+
+describe('the digest’s claims (DIGEST §1)', () => {
+  it('float64: (a) and (b) drift, but only at the level of ~1e-9 r or below', () => {
+    const sim = new MoonSimulation(settings(), moon)
+    sim.advanceNow(7200) // 100 orbits
+    const m = sim.measure()
+    // Measured here: 1.3e-14 r (the iteration becomes periodic after 11 orbits, so it stops there).
+    for (const method of ['a', 'b'] as const) {
+      expect(Math.abs(m.radius[method])).toBeLessThan(1e-9)
+      expect(m.shape[method]).toBeLessThan(1e-9)
+    }
+    expect(m.shape.a).toBeGreaterThan(1e-15)
+    expect(m.orthonormality.b).toBeGreaterThan(1e-16)
+    expect(m.orthonormality.b).toBeLessThan(1e-9)
+  })
+
+  it('float32 after 1000 orbits: measurable drift, ‖RᵀR − I‖ ~ 6e-4 and |P| − r ~ 2e-4 r for (b); (c) at rounding', () => {
+    const sim = new MoonSimulation(settings({ precision: 'float32' }), moon)
+    sim.advanceNow(72_000)
+    const m = sim.measure()
+    expect(m.orthonormality.b).toBeGreaterThan(2e-4)
+    expect(m.orthonormality.b).toBeLessThan(1.5e-3)
+    expect(Math.abs(m.radius.b)).toBeGreaterThan(5e-5)
+    expect(Math.abs(m.radius.b)).toBeLessThan(1e-3)
+    // (a): the digest says ~1e-5 r; measured here 2.0e-4 r for the centre. Measurable, below a pixel on screen.
+    expect(Math.abs(m.radius.a)).toBeGreaterThan(1e-6)
+    expect(Math.abs(m.radius.a)).toBeLessThan(1e-3)
+    const u = 2 ** -24
+    expect(m.shape.c).toBeLessThan(8 * u * 1.25)
+  })
+
+  it('at 5°/frame the rounded iteration becomes periodic within 10–133 orbits, so the error stops growing', () => {
+    for (const kind of ['float64', 'float32'] as const) {
+      const sim = new MoonSimulation(settings({ precision: kind }), moon)
+      sim.advanceNow(20_000)
+      const period = sim.periodicity.b
+      expect(period).not.toBeNull()
+      const early = sim.measure().radius.b
+      sim.advanceNow(20_000 + 100 * period!)
+      expect(sim.measure().radius.b).toBe(early)
+    }
+    // (a)'s points are parked on their cycles only when that saves enough work, so the run must be long.
+    const sim = new MoonSimulation(settings(), moon)
+    sim.advanceNow(100_000)
+    const period = sim.periodicity.a
+    expect(period).not.toBeNull()
+    expect(period! / 72).toBeGreaterThanOrEqual(10)
+    expect(period! / 72).toBeLessThanOrEqual(133)
+  })
+
+  it('at 8 bits (a) and (b) drift far beyond rounding while (c) stays within it', () => {
+    const sim = new MoonSimulation(settings({ precision: 'bits', bits: 8 }), moon)
+    sim.advanceNow(720)
+    const m = sim.measure()
+    const u = 2 ** -9
+    expect(m.shape.a).toBeGreaterThan(20 * u)
+    expect(m.shape.b).toBeGreaterThan(20 * u)
+    expect(m.shape.c).toBeLessThan(8 * u * 1.25)
+    expect(Math.abs(m.radius.c)).toBeLessThan(4 * u)
+  })
+})
+
+describe('repair', () => {
+  it('the local orthonormalization equals the math core’s, bit for bit, on rows and on columns', () => {
+    fc.assert(
+      fc.property(
+        fc.array(fc.double({ min: -1, max: 1, noNaN: true }), { minLength: 9, maxLength: 9 }),
+        (noise) => {
+          const m = ry(0.3).map((v, i) => v + 0.05 * noise[i])
+          for (const by of ['rows', 'columns'] as const) {
+            const mine = Float64Array.from(m)
+            expect(orthonormalizeInPlace(mine, by)).toBe(true)
+            expect(Array.from(mine)).toEqual(orthonormalize(m, { by }))
+          }
+        },
+      ),
+    )
+    const zero = Float64Array.from([0, 0, 0, 0, 1, 0, 0, 0, 1])
+    expect(orthonormalizeInPlace(zero, 'rows')).toBe(false)
+    expect(Array.from(zero)).toEqual([0, 0, 0, 0, 1, 0, 0, 0, 1])
+    expect(orthonormalizeInPlace(Float64Array.from([NaN, 0, 0, 0, 1, 0, 0, 0, 1]), 'rows')).toBe(false)
+  })
+
+  it('brings ‖RᵀR − I‖ down to rounding level and keeps (a) on its sphere', () => {
+    const bits = 10
+    const u = 2 ** -(bits + 1)
+    const drifting = new MoonSimulation(settings({ precision: 'bits', bits }), moon)
+    drifting.advanceNow(700)
+    const repaired = new MoonSimulation(settings({ precision: 'bits', bits, repairEvery: 10 }), moon)
+    repaired.advanceNow(700)
+    const before = drifting.measure()
+    const after = repaired.measure()
+    expect(before.orthonormality.b).toBeGreaterThan(50 * u)
+    expect(after.orthonormality.b).toBeLessThan(6 * u)
+    expect(Math.abs(after.determinant.b - 1)).toBeLessThan(6 * u)
+    expect(Math.abs(after.radius.a)).toBeLessThan(4 * u)
+    expect(Math.abs(before.radius.a)).toBeGreaterThan(10 * u)
+  })
+})
+
+describe('long runs', () => {
+  it('4 bits for 10⁷ frames: finite values or a reported overflow, never a silent NaN', () => {
+    const sim = new MoonSimulation(settings({ precision: 'bits', bits: 4 }), createMoonMesh(1, 0.2, 3, 4))
+    const job = sim.advance(1e7)
+    let slices = 0
+    while (!job.run(200_000)) slices++
+    expect(slices).toBeGreaterThan(10) // it was cut into slices, so the page can stay responsive
+    expect(sim.frame).toBe(1e7)
+    const m = sim.measure()
+    for (const method of ['a', 'b'] as const) {
+      const finite = Number.isFinite(m.shape[method])
+      expect(finite || (sim.overflow[method] !== null && sim.overflow[method]! < 1e7)).toBe(true)
+    }
+    expect(Number.isFinite(m.shape.c)).toBe(true)
+    expect(Number.isFinite(m.shape.d)).toBe(true)
+  })
+
+  it('the history stays bounded, on multiples of a power-of-two stride, in order', () => {
+    const history = new ErrorHistory(64)
+    const row = new Float64Array(10)
+    for (const last of [10, 100, 1000, 123_457]) {
+      const stride = history.prepare(last)
+      const from = history.length ? history.frames[history.length - 1] : 0
+      for (let f = Math.ceil((from + 1) / stride) * stride; f <= last; f += stride)
+        history.push(f, row.fill(f))
+      expect(history.length).toBeLessThanOrEqual(64)
+      expect(Math.log2(history.stride) % 1).toBe(0)
+      for (let i = 0; i < history.length; i++) {
+        expect(history.frames[i] % history.stride).toBe(0)
+        if (i > 0) expect(history.frames[i]).toBeGreaterThan(history.frames[i - 1])
+        expect(history.values[3][i]).toBe(history.frames[i])
+      }
+      expect(history.frames[history.length - 1]).toBeGreaterThan(last - 2 * history.stride)
+    }
+  })
+
+  it('a cancelled advance leaves the simulation as it was', () => {
+    const sim = new MoonSimulation(settings({ precision: 'float32' }), small)
+    sim.advanceNow(100)
+    const before = Array.from(sim.pointsA)
+    const job = sim.advance(100_000)
+    job.run(1000) // then dropped
+    expect(sim.frame).toBe(100)
+    expect(Array.from(sim.pointsA)).toEqual(before)
+  })
+})
