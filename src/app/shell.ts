@@ -271,7 +271,9 @@ export class Shell {
   }
 
   private unmount(): void {
-    if (this.mounted) this.flushUrl()
+    // A write still pending is stale once the person navigates: the new address wins.
+    clearTimeout(this.urlTimer)
+    this.urlTimer = undefined
     const mounted = this.mounted
     this.mounted = null
     delete document.body.dataset.ready
@@ -289,6 +291,7 @@ export class Shell {
   private remount(): void {
     const mounted = this.mounted
     if (!mounted) return
+    this.flushUrl()
     this.unmount()
     this.mount(mounted.entry, mounted.definition, mounted.state)
   }

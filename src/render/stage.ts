@@ -95,24 +95,29 @@ export function createStage(
 
 /** A text label that always faces the camera (a sprite with a canvas texture). */
 export function createLabel(text: string, color = '#111', size = 0.35): Sprite {
+  const font = 'bold 44px system-ui, sans-serif'
   const canvas = document.createElement('canvas')
-  canvas.width = 128
+  const measure = canvas.getContext('2d')
+  if (measure) measure.font = font
+  // The canvas fits the text (a fixed width cut longer labels such as "oś obrotu").
+  const textWidth = measure ? measure.measureText(text).width : 100
+  canvas.width = Math.max(128, Math.ceil(textWidth + 24))
   canvas.height = 64
   const context = canvas.getContext('2d')
   if (context) {
-    context.font = 'bold 44px system-ui, sans-serif'
+    context.font = font
     context.textAlign = 'center'
     context.textBaseline = 'middle'
     context.lineWidth = 6
     context.strokeStyle = 'rgba(255,255,255,0.9)'
-    context.strokeText(text, 64, 34)
+    context.strokeText(text, canvas.width / 2, 34)
     context.fillStyle = color
-    context.fillText(text, 64, 34)
+    context.fillText(text, canvas.width / 2, 34)
   }
   const texture = new CanvasTexture(canvas)
   texture.colorSpace = SRGBColorSpace // the canvas is drawn in sRGB; without this the colours wash out
   const sprite = new Sprite(new SpriteMaterial({ map: texture, depthTest: false, transparent: true }))
-  sprite.scale.set(size * 2, size, 1)
+  sprite.scale.set((size * canvas.width) / 64, size, 1)
   sprite.renderOrder = 10
   return sprite
 }

@@ -80,11 +80,31 @@ export async function inspect<T = Record<string, unknown>>(page: Page): Promise<
 
 /**
  * The standard deviation of the luminance of a screenshot of `selector` (default: the first
- * .view): a blank or single-colour canvas gives ~0, a drawn scene gives several units.
+ * .view): a blank or single-colour canvas gives ~0, a drawn scene gives several units. With
+ * `center`, only the middle of the view counts, so overlays at its edges cannot pass for a scene.
  */
-export async function pixelSpread(page: Page, selector = '.view'): Promise<number> {
+export async function pixelSpread(
+  page: Page,
+  selector = '.view',
+  options: { center?: boolean } = {},
+): Promise<number> {
   await settle(page)
-  const png = await page.locator(selector).first().screenshot()
+  const locator = page.locator(selector).first()
+  let png: Buffer
+  const box = options.center ? await locator.boundingBox() : null
+  if (box) {
+    // The middle of the view only: text overlays at its edges cannot make a blank canvas pass.
+    png = await page.screenshot({
+      clip: {
+        x: box.x + box.width * 0.25,
+        y: box.y + box.height * 0.25,
+        width: box.width * 0.5,
+        height: box.height * 0.4,
+      },
+    })
+  } else {
+    png = await locator.screenshot()
+  }
   return page.evaluate(async (base64) => {
     const image = new Image()
     image.src = `data:image/png;base64,${base64}`

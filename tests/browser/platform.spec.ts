@@ -27,7 +27,7 @@ for (const id of SCENE_IDS) {
   test(`#/${id} survives a lost WebGL context and renders again`, async ({ page }) => {
     await openScene(page, id)
     const hasView = (await page.locator('.view').count()) > 0
-    if (hasView) expect(await pixelSpread(page)).toBeGreaterThan(NOT_BLANK)
+    if (hasView) expect(await pixelSpread(page, '.view', { center: true })).toBeGreaterThan(NOT_BLANK)
     expect(await page.evaluate(() => window.animationLab!.loseContext())).toBe(true)
     await expect(page.locator('.context-lost')).toBeVisible()
     await expect(page.locator('.context-lost')).toContainText('WebGL')
@@ -37,7 +37,7 @@ for (const id of SCENE_IDS) {
     const before = await page.evaluate(() => window.animationLab!.framesRendered())
     await page.evaluate(() => window.animationLab!.renderNow())
     expect(await page.evaluate(() => window.animationLab!.framesRendered())).toBeGreaterThan(before)
-    if (hasView) expect(await pixelSpread(page)).toBeGreaterThan(NOT_BLANK)
+    if (hasView) expect(await pixelSpread(page, '.view', { center: true })).toBeGreaterThan(NOT_BLANK)
   })
 }
 
@@ -83,7 +83,9 @@ test('the single-file build renders from file:// with no network request', async
       (scene) => document.body.dataset.scene === scene && document.body.dataset.ready === 'true',
       id,
     )
-    if ((await page.locator('.view').count()) > 0) expect(await pixelSpread(page)).toBeGreaterThan(NOT_BLANK)
+    if ((await page.locator('.view').count()) > 0) {
+      expect(await pixelSpread(page, '.view', { center: true })).toBeGreaterThan(NOT_BLANK)
+    }
   }
   expect(requests).toEqual([])
 })

@@ -77,7 +77,7 @@ const COLORS = {
 } as const
 const TRAIL_RADIUS = 1.7
 const NOSE_BODY = [AIRCRAFT_POINTS.noseTip.x, AIRCRAFT_POINTS.noseTip.y, AIRCRAFT_POINTS.noseTip.z]
-const CAMERA_POSITION: [number, number, number] = [4.6, 4.4, 2.9]
+const CAMERA_POSITION: [number, number, number] = [5.6, 5.2, 3.4]
 /** Playback: one pass of k from 0 to 1 in four seconds. */
 const PASS_SECONDS = 4
 
@@ -510,7 +510,7 @@ const definition: SceneDefinition<AxisAngleState> = {
       ]
       methodTable.replaceChildren(
         el('tr', {}, [
-          el('th', { text: '' }),
+          el('th', { text: t('colMethod') }),
           el('th', { text: t('fromStart') }),
           el('th', { text: t('toEnd') }),
         ]),

@@ -26,7 +26,7 @@ import { createAircraft, AIRCRAFT_POINTS, type Aircraft } from '../../render/air
 import { toThreeQuaternion } from '../../render/convert'
 import { el, numberField, selectField, button, checkbox, type FieldHandle } from '../../ui/controls'
 import { loadUPlot } from '../../ui/plot'
-import type { Order } from '../../math'
+import { angles, quat, type Order } from '../../math'
 import { strings } from './strings'
 import {
   ANGLE_LIMIT_DEGREES,
@@ -69,7 +69,11 @@ const WING_BODY = [
   AIRCRAFT_POINTS.rightWingTip.y,
   AIRCRAFT_POINTS.rightWingTip.z,
 ]
-const CAMERA_POSITION: [number, number, number] = [5.4, 2.2, 2.6]
+const CAMERA_POSITION: [number, number, number] = [6.2, 2.5, 3.0]
+/** Dragging a keyframe: a 300-pixel drag turns it by about 86°. */
+const DRAG_RADIANS_PER_PIXEL = 0.005
+
+type DragTarget = 'camera' | 'from' | 'to'
 
 /** Up to two decimals, trailing zeros dropped: 67.5 shows as "67.5", 45 as "45", 32.96 as "32.96". */
 /** Rounding noise far below the shown digits (e.g. 7·10⁻¹⁷ for an exact 0) reads as 0. */
@@ -231,6 +235,22 @@ const definition: SceneDefinition<InterpolationState> = {
       ],
       onChange: (layout) => setState({ layout }, false, true),
     })
+    let dragTarget: DragTarget = 'camera'
+    let dragging = false
+    const dragSelect = selectField<DragTarget>({
+      label: t('dragTurns'),
+      value: dragTarget,
+      options: [
+        { value: 'camera', label: t('dragCamera') },
+        { value: 'from', label: t('dragStart') },
+        { value: 'to', label: t('dragEnd') },
+      ],
+      onChange: (target) => {
+        dragTarget = target
+        for (const record of viewRecords)
+          if (record.stage.controls) record.stage.controls.enabled = target === 'camera'
+      },
+    })
     const speedField = numberField({
       label: t('speed'),
       value: state.speed,
@@ -259,6 +279,8 @@ const definition: SceneDefinition<InterpolationState> = {
       nlerpToggle.element,
       trailsToggle.element,
       layoutSelect.element,
+      dragSelect.element,
+      el('p', { className: 'drag-hint', text: t('dragHint') }),
       el('h2', { text: t('time') }),
       speedField.element,
       loopToggle.element,
@@ -324,6 +346,60 @@ const definition: SceneDefinition<InterpolationState> = {
       return line
     }
 
+    /**
+     * Dragging in a view turns the start or the end keyframe (when chosen in the panel): horizontal motion turns it
+     * about the camera's up direction, vertical motion about the camera's right direction, both through the origin.
+     * The keyframe's quaternion is accumulated during the drag and its fixed angles are read back by the math core.
+     */
+    const attachKeyframeDrag = (element: HTMLElement, stage: Stage): void => {
+      let last: { x: number; y: number } | null = null
+      let keyframe: number[] = [1, 0, 0, 0]
+      const onDown = (event: PointerEvent): void => {
+        if (dragTarget === 'camera' || !event.isPrimary) return
+        setPlaying(false)
+        element.setPointerCapture(event.pointerId)
+        last = { x: event.clientX, y: event.clientY }
+        keyframe = [...(dragTarget === 'from' ? model.qFrom : model.qTo)]
+        dragging = true
+        event.preventDefault()
+      }
+      const onMove = (event: PointerEvent): void => {
+        if (!last || dragTarget === 'camera') return
+        const dx = event.clientX - last.x
+        const dy = event.clientY - last.y
+        if (dx === 0 && dy === 0) return
+        last = { x: event.clientX, y: event.clientY }
+        const camera = stage.camera.matrixWorld.elements
+        const right = [camera[0], camera[1], camera[2]]
+        const up = [camera[4], camera[5], camera[6]]
+        const turn = quat.multiply(
+          quat.fromAxisAngle(up, dx * DRAG_RADIANS_PER_PIXEL),
+          quat.fromAxisAngle(right, dy * DRAG_RADIANS_PER_PIXEL),
+        )
+        keyframe = quat.normalize(quat.multiply(turn, keyframe))
+        const degrees = angles
+          .fromQuat(keyframe, state.order, 'fixed')
+          .map((a) => Math.round((a / DEG) * 10) / 10)
+        setState(
+          dragTarget === 'from' ? { fromDegrees: degrees } : { toDegrees: degrees },
+          true,
+          false,
+          false,
+        )
+      }
+      const onUp = (): void => {
+        if (!last) return
+        last = null
+        dragging = false
+        void buildPlots()
+        context.stateChanged(state)
+      }
+      bag.listen(element, 'pointerdown', onDown)
+      bag.listen(element, 'pointermove', onMove)
+      bag.listen(element, 'pointerup', onUp)
+      bag.listen(element, 'pointercancel', onUp)
+    }
+
     const buildViews = (): void => {
       for (const record of viewRecords) record.stage.dispose()
       viewRecords = []
@@ -384,6 +460,8 @@ const definition: SceneDefinition<InterpolationState> = {
           for (const material of record.materials) material.resolution.set(width, height)
         }
         stage.controls?.addEventListener('change', () => syncCameras(record))
+        if (stage.controls) stage.controls.enabled = dragTarget === 'camera'
+        attachKeyframeDrag(element, stage)
         viewRecords.push(record)
       }
       rebuildTrails()
@@ -688,7 +766,7 @@ const definition: SceneDefinition<InterpolationState> = {
       if (keyframes || rebuild) {
         if (rebuild) buildViews()
         else rebuildTrails()
-        void buildPlots()
+        if (!dragging) void buildPlots()
         updateKeyframeInfo()
         syncControls()
       }

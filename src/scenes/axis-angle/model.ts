@@ -1,0 +1,284 @@
+/**
+ * The axis–angle scene's pure logic (lecture, "Kąt i oś obrotu"): Euler's rotation theorem (1776) between two
+ * orientations, the axis as longitude and latitude, the lecture's interpolation of axis–angle pairs beside slerp,
+ * and the composition of two rotations via quaternions. No three.js, no DOM: unit-tested in node (tests/axis-angle).
+ *
+ * Frames: z is up, as on the aircraft stages. Latitude is the angle above the xy-plane (+90° is +z); longitude is
+ * the angle about +z from +x towards +y. Angles are degrees in the state and radians everywhere else.
+ */
+import { angles, axisAngle, quat, vec3, type Order, type Quat, type Vec3 } from '../../math'
+import { ParamReader, formatParamNumber, formatParamNumbers } from '../../app/params'
+import type { Decoded } from '../../app/scene'
+
+export const DEG = Math.PI / 180
+export const ANGLE_LIMIT_DEGREES = 720
+export const K_STEP = 0.05
+export const ORDER_CHOICES: readonly Order[] = angles.ORDERS
+/** Trails sample k at this many segments. */
+export const SAMPLE_SEGMENTS = 96
+
+export interface AxisAngleState {
+  /** Orientation A as fixed angles (degrees) about the axes of `order`. */
+  fromDegrees: number[]
+  /** Orientation B, likewise. */
+  toDegrees: number[]
+  order: Order
+  /** How far along: the single turn by k·θ, the interpolations at k, the composition at k. */
+  k: number
+  /** Composition: rotation 1 (first) and rotation 2 (second), each an axis (any length, not zero) and an angle in degrees. */
+  firstAxis: number[]
+  firstAngleDegrees: number
+  secondAxis: number[]
+  secondAngleDegrees: number
+  loop: boolean
+}
+
+export function defaults(): AxisAngleState {
+  return {
+    fromDegrees: [0, 90, 0],
+    toDegrees: [90, 45, 90],
+    order: 'xyz',
+    k: 0.5,
+    firstAxis: [1, 0, 0],
+    firstAngleDegrees: 90,
+    secondAxis: [0, 1, 0],
+    secondAngleDegrees: 90,
+    loop: true,
+  }
+}
+
+export interface Preset {
+  readonly id: 'slide' | 'aircraft' | 'oblique' | 'opposite' | 'halfTurn'
+  readonly fromDegrees: number[]
+  readonly toDegrees: number[]
+}
+
+export const PRESETS: readonly Preset[] = [
+  // The interpolation slide: "the second is the first turned 45° about the x axis".
+  { id: 'slide', fromDegrees: [0, 90, 0], toDegrees: [90, 45, 90] },
+  // The slides' aircraft: from the initial pose to the angles (10, 45, 90).
+  { id: 'aircraft', fromDegrees: [0, 0, 0], toDegrees: [10, 45, 90] },
+  // 90° about x to 90° about y: 120° about (−1, 1, 1)/√3.
+  { id: 'oblique', fromDegrees: [90, 0, 0], toDegrees: [0, 90, 0] },
+  // 170° about x and 170° about −x: opposite axes, so the lecture's axis interpolation swings through 180°.
+  { id: 'opposite', fromDegrees: [170, 0, 0], toDegrees: [-170, 0, 0] },
+  { id: 'halfTurn', fromDegrees: [0, 0, 0], toDegrees: [90, 0, 180] },
+]
+
+export function decode(params: URLSearchParams): Decoded<AxisAngleState> {
+  const read = new ParamReader(params)
+  const base = defaults()
+  const angleRange = { min: -ANGLE_LIMIT_DEGREES, max: ANGLE_LIMIT_DEGREES }
+  const axis = (name: string, fallback: number[]): number[] => {
+    const value = read.numbers(name, fallback, { min: -1e6, max: 1e6 })
+    if (Math.hypot(value[0], value[1], value[2]) > 0) return value
+    read.invalid.push(name)
+    return [...fallback]
+  }
+  return read.result({
+    fromDegrees: read.numbers('from', base.fromDegrees, angleRange),
+    toDegrees: read.numbers('to', base.toDegrees, angleRange),
+    order: read.choice('order', ORDER_CHOICES, base.order),
+    k: read.number('k', base.k, { min: 0, max: 1 }),
+    firstAxis: axis('axis1', base.firstAxis),
+    firstAngleDegrees: read.number('angle1', base.firstAngleDegrees, angleRange),
+    secondAxis: axis('axis2', base.secondAxis),
+    secondAngleDegrees: read.number('angle2', base.secondAngleDegrees, angleRange),
+    loop: read.boolean('loop', base.loop),
+  })
+}
+
+export function encode(state: AxisAngleState): URLSearchParams {
+  const base = defaults()
+  const params = new URLSearchParams()
+  params.set('from', formatParamNumbers(state.fromDegrees))
+  params.set('to', formatParamNumbers(state.toDegrees))
+  params.set('k', formatParamNumber(state.k))
+  if (state.order !== base.order) params.set('order', state.order)
+  const same = (a: number[], b: number[]): boolean => a.every((v, i) => v === b[i])
+  if (!same(state.firstAxis, base.firstAxis)) params.set('axis1', formatParamNumbers(state.firstAxis))
+  if (state.firstAngleDegrees !== base.firstAngleDegrees)
+    params.set('angle1', formatParamNumber(state.firstAngleDegrees))
+  if (!same(state.secondAxis, base.secondAxis)) params.set('axis2', formatParamNumbers(state.secondAxis))
+  if (state.secondAngleDegrees !== base.secondAngleDegrees)
+    params.set('angle2', formatParamNumber(state.secondAngleDegrees))
+  if (state.loop !== base.loop) params.set('loop', state.loop ? '1' : '0')
+  return params
+}
+
+/**
+ * Longitude and latitude of an axis with z up (radians). The math core's axisAngle.toSpherical measures them with
+ * y up; the proper rotation (x, y, z) ↦ (x, z, −y) takes our z-up frame to its y-up frame, so its latitude above the
+ * xz-plane is ours above the xy-plane and its longitude (about +y from +x, +90° at −z) is ours about +z (+90° at +y).
+ */
+export function sphericalZUp(axis: ArrayLike<number>): { longitude: number; latitude: number } {
+  return axisAngle.toSpherical([axis[0], axis[2], -axis[1]])
+}
+
+export interface AxisAnglePair {
+  axis: Vec3
+  angle: number
+}
+
+/** Euler's theorem between A and B: the one rotation R with R·A = B, i.e. q = q_B·q_A⁻¹. */
+export class EulerTurn {
+  readonly qFrom: Quat
+  readonly qTo: Quat
+  /** The rotation from A to B (axis unit, angle in [0, π]). */
+  readonly turn: AxisAnglePair
+  readonly spherical: { longitude: number; latitude: number }
+  /** The lecture's interpolation works on the orientations themselves, each as one rotation from the initial pose. */
+  readonly first: AxisAnglePair
+  readonly second: AxisAnglePair
+  /** B = A₁ × A₂ and φ = ∠(A₁, A₂) (the slide's arccos, computed as atan2 for accuracy). */
+  readonly lectureB: Vec3
+  readonly lecturePhi: number
+
+  constructor(
+    fromDegrees: readonly number[],
+    toDegrees: readonly number[],
+    readonly order: Order,
+  ) {
+    this.qFrom = angles.toQuat(
+      fromDegrees.map((a) => a * DEG),
+      order,
+      'fixed',
+    )
+    this.qTo = angles.toQuat(
+      toDegrees.map((a) => a * DEG),
+      order,
+      'fixed',
+    )
+    this.turn = axisAngle.fromQuat(quat.multiply(this.qTo, quat.inverse(this.qFrom)))
+    this.spherical = sphericalZUp(this.turn.axis)
+    this.first = axisAngle.fromQuat(this.qFrom)
+    this.second = axisAngle.fromQuat(this.qTo)
+    this.lectureB = vec3.cross(this.first.axis, this.second.axis)
+    this.lecturePhi = Math.atan2(vec3.length(this.lectureB), vec3.dot(this.first.axis, this.second.axis))
+  }
+
+  /** The orientation after turning A by k·θ about the axis: R_axis(kθ)·A. At k = 1 it is B. */
+  turnedAt(k: number): Quat {
+    return quat.compose(this.qFrom, quat.fromAxisAngle(this.turn.axis, k * this.turn.angle))
+  }
+
+  /** The lecture's interpolation at k: A_k = R_B(kφ)A₁, θ_k = (1 − k)θ₁ + kθ₂, as an axis–angle pair and a quaternion. */
+  lectureAt(k: number): AxisAnglePair & { quaternion: Quat } {
+    const { axis, angle } = axisAngle.interpolate(
+      this.first.axis,
+      this.first.angle,
+      this.second.axis,
+      this.second.angle,
+      k,
+    )
+    return { axis, angle, quaternion: quat.fromAxisAngle(axis, angle) }
+  }
+
+  slerpAt(k: number): Quat {
+    return quat.slerp(this.qFrom, this.qTo, k)
+  }
+
+  /** Nose-direction trails (unit sphere, (SAMPLE_SEGMENTS + 1) × 3) of the single turn, the lecture's method, slerp. */
+  trails(noseBody: readonly number[]): { turn: Float64Array; lecture: Float64Array; slerp: Float64Array } {
+    const n = SAMPLE_SEGMENTS
+    const nose = vec3.normalize(noseBody)
+    const result = {
+      turn: new Float64Array(3 * (n + 1)),
+      lecture: new Float64Array(3 * (n + 1)),
+      slerp: new Float64Array(3 * (n + 1)),
+    }
+    for (let i = 0; i <= n; i++) {
+      const k = i / n
+      result.turn.set(quat.rotate(this.turnedAt(k), nose), 3 * i)
+      result.lecture.set(quat.rotate(this.lectureAt(k).quaternion, nose), 3 * i)
+      result.slerp.set(quat.rotate(this.slerpAt(k), nose), 3 * i)
+    }
+    return result
+  }
+
+  /** The largest angle between the lecture's interpolation and slerp over k (radians), sampled. */
+  maxLectureDeviation(): number {
+    let max = 0
+    for (let i = 0; i <= SAMPLE_SEGMENTS; i++) {
+      const k = i / SAMPLE_SEGMENTS
+      max = Math.max(max, quat.angleBetween(this.lectureAt(k).quaternion, this.slerpAt(k)))
+    }
+    return max
+  }
+}
+
+/** Two rotations in a row (first q₁, then q₂) and their single equivalent, q₂·q₁ (lecture, "Kwaterniony"). */
+export interface Composition {
+  q1: Quat
+  q2: Quat
+  /** q₂·q₁: q₁ first. */
+  product: Quat
+  equivalent: AxisAnglePair
+  /** q₁·q₂ (the other order), a different rotation in general: the product does not commute. */
+  otherOrder: AxisAnglePair
+  /** The tempting shortcut of adding the rotation vectors θ₁A₁ + θ₂A₂, and how far it lands from the truth. */
+  naive: AxisAnglePair
+  naiveErrorRadians: number
+}
+
+export function compose(
+  firstAxis: readonly number[],
+  firstAngle: number,
+  secondAxis: readonly number[],
+  secondAngle: number,
+): Composition {
+  const q1 = quat.fromAxisAngle(firstAxis, firstAngle)
+  const q2 = quat.fromAxisAngle(secondAxis, secondAngle)
+  const product = quat.compose(q1, q2)
+  const a1 = vec3.normalize(firstAxis)
+  const a2 = vec3.normalize(secondAxis)
+  const sum = vec3.add(vec3.scale(a1, firstAngle), vec3.scale(a2, secondAngle))
+  const sumLength = vec3.length(sum)
+  const naive: AxisAnglePair =
+    sumLength === 0
+      ? { axis: [1, 0, 0], angle: 0 }
+      : { axis: vec3.scale(sum, 1 / sumLength), angle: sumLength }
+  const naiveQuat = quat.fromAxisAngle(naive.axis, naive.angle)
+  return {
+    q1,
+    q2,
+    product,
+    equivalent: axisAngle.fromQuat(product),
+    otherOrder: axisAngle.fromQuat(quat.multiply(q1, q2)),
+    naive,
+    naiveErrorRadians: quat.angleBetween(naiveQuat, product),
+  }
+}
+
+/** The composition at k for the animation: k ∈ [0, ½] turns by rotation 1, k ∈ [½, 1] then by rotation 2. */
+export function compositionAt(
+  c: Composition,
+  firstAxis: readonly number[],
+  firstAngle: number,
+  secondAxis: readonly number[],
+  secondAngle: number,
+  k: number,
+): { stepwise: Quat; single: Quat } {
+  const first = quat.fromAxisAngle(firstAxis, Math.min(1, 2 * k) * firstAngle)
+  const second = quat.fromAxisAngle(secondAxis, Math.max(0, 2 * k - 1) * secondAngle)
+  return {
+    stepwise: quat.compose(first, second),
+    single: quat.fromAxisAngle(c.equivalent.axis, k * c.equivalent.angle),
+  }
+}
+
+/** Parses "x, y, z" (commas, semicolons or spaces; a decimal comma is allowed with semicolons) into a non-zero axis. */
+export function parseAxis(
+  text: string,
+): { ok: true; value: number[] } | { ok: false; reason: 'format' | 'zero' } {
+  const cleaned = text.trim().replace(/\u2212/g, '-')
+  if (cleaned.length === 0 || cleaned.length > 120) return { ok: false, reason: 'format' }
+  const parts = cleaned.includes(';')
+    ? cleaned.split(';').map((p) => p.trim().replace(',', '.'))
+    : cleaned.split(/[,\s]+/).filter((p) => p !== '')
+  if (parts.length !== 3) return { ok: false, reason: 'format' }
+  const values = parts.map((p) => (/^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$/.test(p) ? Number(p) : NaN))
+  if (!values.every((v) => Number.isFinite(v) && Math.abs(v) <= 1e6)) return { ok: false, reason: 'format' }
+  if (Math.hypot(values[0], values[1], values[2]) === 0) return { ok: false, reason: 'zero' }
+  return { ok: true, value: values }
+}

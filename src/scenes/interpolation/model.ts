@@ -1,0 +1,433 @@
+/**
+ * The interpolation scene's pure logic: the state and its URL codec, the four ways to interpolate between two
+ * orientations given as fixed angles, and everything derived from them (readouts, trails, speed plots).
+ * No three.js, no DOM: unit-tested in node (tests/interpolation).
+ *
+ * The methods (lecture, "Reprezentacja z ustalonymi osiami", "Kąt i oś obrotu"; Shoemake 1985 for slerp):
+ * - `lerp`: the naive interpolation of the three fixed angles, (1 − t)·abc₁ + t·abc₂ (what the lecture warns about);
+ * - `slerp`: spherical linear interpolation of the unit quaternions, on the shorter arc unless `shortest` is off;
+ * - `axisAngle`: the lecture's interpolation of the two orientations written as axis–angle pairs (A₁, θ₁), (A₂, θ₂):
+ *   B = A₁ × A₂, φ = ∠(A₁, A₂), A_k = R_B(kφ) A₁, θ_k = (1 − k)θ₁ + kθ₂;
+ * - `nlerp`: normalize((1 − t) q₁ + t q₂): slerp's path at a varying speed.
+ *
+ * Angles are in degrees in the state (the UI edge) and radians everywhere else; the names say which.
+ */
+import { angles, axisAngle, quat, type Order, type Quat, type Vec3 } from '../../math'
+import { ParamReader, formatParamNumber, formatParamNumbers } from '../../app/params'
+import type { Decoded } from '../../app/scene'
+
+export type Method = 'lerp' | 'slerp' | 'axisAngle' | 'nlerp'
+/** Always shown first: the two methods the lecture compares. */
+export const METHODS: readonly Method[] = ['lerp', 'slerp', 'axisAngle', 'nlerp']
+
+export type Layout = 'side' | 'overlay'
+
+export interface InterpolationState {
+  /** Start orientation as fixed angles in degrees, about the axes of `order`, in the order written. */
+  fromDegrees: number[]
+  /** End orientation, likewise. */
+  toDegrees: number[]
+  order: Order
+  /** The interpolation parameter, in [0, 1]. */
+  t: number
+  /** Show the lecture's axis–angle interpolation as a third method. */
+  showAxisAngle: boolean
+  /** Show nlerp as a further method. */
+  showNlerp: boolean
+  /** slerp (and nlerp) take the shorter arc: replace q₂ by −q₂ when q₁·q₂ < 0. */
+  shortest: boolean
+  layout: Layout
+  trails: boolean
+  /** Playback speed, in passes of t from 0 to 1 per ten seconds. */
+  speed: number
+  loop: boolean
+}
+
+export const DEG = Math.PI / 180
+/** Angles a person types or a URL carries stay within two turns either way; more is surely a typo. */
+export const ANGLE_LIMIT_DEGREES = 720
+export const SPEED_RANGE = { min: 0.5, max: 20 } as const
+/** ← / → move t by this much: 20 steps from start to end, so t = 0.5 is reachable. */
+export const T_STEP = 0.05
+/** Trails and plots sample t at this many segments: smooth on a projector, and cheap to recompute on every edit. */
+export const SAMPLE_SEGMENTS = 120
+
+export const ORDER_CHOICES: readonly Order[] = angles.ORDERS
+
+/** The slide's example (lecture, "Reprezentacja z ustalonymi osiami"): (0, 90, 0) → (90, 45, 90), order x-y-z. */
+export const SLIDE_FROM = [0, 90, 0]
+export const SLIDE_TO = [90, 45, 90]
+
+export function defaults(): InterpolationState {
+  return {
+    fromDegrees: [...SLIDE_FROM],
+    toDegrees: [...SLIDE_TO],
+    order: 'xyz',
+    t: 0.5,
+    showAxisAngle: false,
+    showNlerp: false,
+    shortest: true,
+    layout: 'side',
+    trails: true,
+    speed: 2.5,
+    loop: true,
+  }
+}
+
+export function decode(params: URLSearchParams): Decoded<InterpolationState> {
+  const read = new ParamReader(params)
+  const base = defaults()
+  const angleRange = { min: -ANGLE_LIMIT_DEGREES, max: ANGLE_LIMIT_DEGREES }
+  const shown = read.has('show') ? parseShown(params.get('show') ?? '') : null
+  if (shown === null && read.has('show')) read.invalid.push('show')
+  return read.result({
+    fromDegrees: read.numbers('from', base.fromDegrees, angleRange),
+    toDegrees: read.numbers('to', base.toDegrees, angleRange),
+    order: read.choice('order', ORDER_CHOICES, base.order),
+    t: read.number('t', base.t, { min: 0, max: 1 }),
+    showAxisAngle: shown ? shown.includes('axisAngle') : base.showAxisAngle,
+    showNlerp: shown ? shown.includes('nlerp') : base.showNlerp,
+    shortest: read.boolean('shortest', base.shortest),
+    layout: read.choice('layout', ['side', 'overlay'] as const, base.layout),
+    trails: read.boolean('trails', base.trails),
+    speed: read.number('speed', base.speed, SPEED_RANGE),
+    loop: read.boolean('loop', base.loop),
+  })
+}
+
+/** `show=axisAngle,nlerp` (the two always-present methods may be listed too); null if empty or a name is unknown. */
+function parseShown(text: string): Method[] | null {
+  if (text === '' || text.length > 60) return null
+  const names = text.split(',')
+  return names.every((name) => (METHODS as readonly string[]).includes(name)) ? (names as Method[]) : null
+}
+
+export function encode(state: InterpolationState): URLSearchParams {
+  const params = new URLSearchParams()
+  const base = defaults()
+  // The keyframes and t always appear, so a copied link says what it shows.
+  params.set('from', formatParamNumbers(state.fromDegrees))
+  params.set('to', formatParamNumbers(state.toDegrees))
+  params.set('t', formatParamNumber(state.t))
+  if (state.order !== base.order) params.set('order', state.order)
+  const extra = [state.showAxisAngle ? 'axisAngle' : '', state.showNlerp ? 'nlerp' : ''].filter(Boolean)
+  if (extra.length > 0) params.set('show', extra.join(','))
+  if (state.shortest !== base.shortest) params.set('shortest', state.shortest ? '1' : '0')
+  if (state.layout !== base.layout) params.set('layout', state.layout)
+  if (state.trails !== base.trails) params.set('trails', state.trails ? '1' : '0')
+  if (state.speed !== base.speed) params.set('speed', formatParamNumber(state.speed))
+  if (state.loop !== base.loop) params.set('loop', state.loop ? '1' : '0')
+  return params
+}
+
+/** The methods on screen, in their fixed order. */
+export function shownMethods(state: Pick<InterpolationState, 'showAxisAngle' | 'showNlerp'>): Method[] {
+  return METHODS.filter(
+    (m) => m === 'lerp' || m === 'slerp' || (m === 'axisAngle' ? state.showAxisAngle : state.showNlerp),
+  )
+}
+
+// ----- presets -----
+
+export interface Preset {
+  readonly id: 'slide' | 'renamed' | 'nearLock' | 'wrap' | 'random'
+  readonly fromDegrees: number[]
+  readonly toDegrees: number[]
+}
+
+export const PRESETS: readonly Preset[] = [
+  { id: 'slide', fromDegrees: SLIDE_FROM, toDegrees: SLIDE_TO },
+  // At β = 90°, Rz(γ)·Ry(90°)·Rx(α) = Rz(γ − α)·Ry(90°): (90, 90, 90) names the same start as (0, 90, 0) (DIGEST §4).
+  { id: 'renamed', fromDegrees: [90, 90, 90], toDegrees: SLIDE_TO },
+  // β = 80° is near the lock: these orientations are 20° apart, yet α and γ each sweep 180°.
+  { id: 'nearLock', fromDegrees: [-90, 80, 90], toDegrees: [90, 80, -90] },
+  // 340° apart as numbers, 20° apart as orientations (a 20° turn about x).
+  { id: 'wrap', fromDegrees: [170, 0, 0], toDegrees: [-170, 0, 0] },
+  { id: 'random', fromDegrees: [0, 0, 0], toDegrees: [0, 0, 0] },
+]
+
+/** mulberry32 (T. Ettinger): a tiny seeded generator, so a "random" preset is reproducible. */
+export function seededRandom(seed: number): () => number {
+  let a = seed >>> 0
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0
+    let r = Math.imul(a ^ (a >>> 15), 1 | a)
+    r = (r + Math.imul(r ^ (r >>> 7), 61 | r)) ^ r
+    return ((r ^ (r >>> 14)) >>> 0) / 4294967296
+  }
+}
+
+/** A random pair of keyframes in whole degrees: outer angles in [−180, 180), middle angle in [−90, 90]. */
+export function randomPair(seed: number): { fromDegrees: number[]; toDegrees: number[] } {
+  const next = seededRandom(seed)
+  const one = (): number[] => [
+    Math.floor(next() * 360) - 180,
+    Math.floor(next() * 181) - 90,
+    Math.floor(next() * 360) - 180,
+  ]
+  return { fromDegrees: one(), toDegrees: one() }
+}
+
+// ----- the interpolation -----
+
+export interface MethodSample {
+  /** The fixed angles shown for this method at t, in degrees: for lerp the interpolated angles themselves, for the
+   * others the math core's extraction (angles.fromQuat) on its documented branch. */
+  anglesDegrees: Vec3
+  /** The unit quaternion [s, x, y, z] of the orientation at t. */
+  quaternion: Quat
+  fromStartDegrees: number
+  toEndDegrees: number
+}
+
+export interface Trail {
+  /** Points on the unit sphere, (SAMPLE_SEGMENTS + 1) × 3, in t order: the direction of the body point at each t. */
+  nose: Float64Array
+  wing: Float64Array
+  /** Arc lengths on the unit sphere, in degrees. */
+  noseLengthDegrees: number
+  wingLengthDegrees: number
+}
+
+export interface MethodCurves {
+  /** t of the samples, (SAMPLE_SEGMENTS + 1). */
+  t: Float64Array
+  fromStartDegrees: Float64Array
+  toEndDegrees: Float64Array
+  /** The angular speed on each segment, in degrees per unit of t: angle(q(tᵢ), q(tᵢ₊₁)) / Δt, at the segment midpoints. */
+  speedT: Float64Array
+  speedDegrees: Float64Array
+  /** The total rotation travelled (sum of the segment angles), in degrees. */
+  travelDegrees: number
+  trail: Trail
+}
+
+export interface SpeedSummary {
+  mean: number
+  min: number
+  max: number
+  /** max |speed − mean| over the segments, in degrees per unit t. */
+  maxDeviation: number
+}
+
+/**
+ * One pair of keyframes, with the quantities every method needs precomputed. Evaluating an orientation at t is
+ * allocation-free for lerp, slerp and nlerp (the axis–angle method calls the math core's value-returning
+ * axisAngle.interpolate).
+ */
+export class Interpolation {
+  readonly fromRadians: Vec3
+  readonly toRadians: Vec3
+  readonly qFrom: Quat
+  readonly qTo: Quat
+  /** q₁·q₂: negative means q₂ and −q₂ lie on opposite sides, and the shorter arc needs the flip. */
+  readonly dot: number
+  /** The axis–angle pairs of the two orientations (each as one rotation from the initial pose). */
+  readonly axisAngleFrom: { axis: Vec3; angle: number }
+  readonly axisAngleTo: { axis: Vec3; angle: number }
+  private readonly scratchAngles: number[] = [0, 0, 0]
+
+  constructor(
+    fromDegrees: readonly number[],
+    toDegrees: readonly number[],
+    readonly order: Order,
+    readonly shortest: boolean,
+  ) {
+    this.fromRadians = fromDegrees.map((a) => a * DEG)
+    this.toRadians = toDegrees.map((a) => a * DEG)
+    this.qFrom = angles.toQuat(this.fromRadians, order, 'fixed')
+    this.qTo = angles.toQuat(this.toRadians, order, 'fixed')
+    this.dot = quat.dot(this.qFrom, this.qTo)
+    this.axisAngleFrom = axisAngle.fromQuat(this.qFrom)
+    this.axisAngleTo = axisAngle.fromQuat(this.qTo)
+  }
+
+  /** Whether slerp replaces q₂ by −q₂ (only when the shorter arc is asked for). */
+  get flipped(): boolean {
+    return this.shortest && this.dot < 0
+  }
+
+  /** The angle between the two orientations, in radians, in [0, π]. */
+  get separation(): number {
+    return quat.angleBetween(this.qFrom, this.qTo)
+  }
+
+  /** The rotation angle slerp travels, in radians: the separation, or 2π minus it without the sign flip when q₁·q₂ < 0. */
+  get slerpTravel(): number {
+    const angle = this.separation
+    return !this.shortest && this.dot < 0 ? 2 * Math.PI - angle : angle
+  }
+
+  /** The method's fixed angles at t (radians) into `out`: lerp's own angles, or the extraction for the others. */
+  anglesInto(out: number[], method: Method, t: number, q: Quat): number[] {
+    if (method === 'lerp') {
+      for (let i = 0; i < 3; i++) out[i] = (1 - t) * this.fromRadians[i] + t * this.toRadians[i]
+      return out
+    }
+    return angles.fromQuatInto(out, q, this.order, 'fixed')
+  }
+
+  /** The unit quaternion of the method's orientation at t into `out`. */
+  orientationInto(out: Quat, method: Method, t: number): Quat {
+    switch (method) {
+      case 'lerp': {
+        const abc = this.scratchAngles
+        for (let i = 0; i < 3; i++) abc[i] = (1 - t) * this.fromRadians[i] + t * this.toRadians[i]
+        return angles.toQuatInto(out, abc, this.order, 'fixed')
+      }
+      case 'slerp':
+        return quat.slerpInto(out, this.qFrom, this.qTo, t, this.shortest)
+      case 'nlerp': {
+        const sign = this.flipped ? -1 : 1
+        let n = 0
+        for (let i = 0; i < 4; i++) {
+          out[i] = (1 - t) * this.qFrom[i] + t * sign * this.qTo[i]
+          n += out[i] * out[i]
+        }
+        // The blend is zero only for q₂ = −q₁ at t = ½ without the flip: the same orientation, so keep q₁.
+        if (n < 1e-24) return copyQuat(out, this.qFrom)
+        return quat.normalizeInto(out, out)
+      }
+      case 'axisAngle': {
+        const { axis, angle } = axisAngle.interpolate(
+          this.axisAngleFrom.axis,
+          this.axisAngleFrom.angle,
+          this.axisAngleTo.axis,
+          this.axisAngleTo.angle,
+          t,
+        )
+        return quat.fromAxisAngleInto(out, axis, angle)
+      }
+    }
+  }
+
+  /** The readouts of one method at t. */
+  sample(method: Method, t: number): MethodSample {
+    const q = this.orientationInto([0, 0, 0, 0], method, t)
+    const abc = this.anglesInto([0, 0, 0], method, t, q)
+    return {
+      anglesDegrees: abc.map(toDegrees),
+      quaternion: q,
+      fromStartDegrees: quat.angleBetween(this.qFrom, q) / DEG,
+      toEndDegrees: quat.angleBetween(q, this.qTo) / DEG,
+    }
+  }
+
+  /**
+   * The method's curves over t: angle from the start and to the end, the angular speed on each segment, and the
+   * trails of two body points (given in the body frame; only their directions matter).
+   */
+  curves(method: Method, noseBody: readonly number[], wingBody: readonly number[]): MethodCurves {
+    const n = SAMPLE_SEGMENTS
+    const t = new Float64Array(n + 1)
+    const fromStart = new Float64Array(n + 1)
+    const toEnd = new Float64Array(n + 1)
+    const speedT = new Float64Array(n)
+    const speed = new Float64Array(n)
+    const nose = new Float64Array(3 * (n + 1))
+    const wing = new Float64Array(3 * (n + 1))
+    const noseUnit = unit(noseBody)
+    const wingUnit = unit(wingBody)
+    const q = [0, 0, 0, 0]
+    const previous = [0, 0, 0, 0]
+    const point = [0, 0, 0]
+    let travel = 0
+    for (let i = 0; i <= n; i++) {
+      const ti = i / n
+      t[i] = ti
+      this.orientationInto(q, method, ti)
+      fromStart[i] = quat.angleBetween(this.qFrom, q) / DEG
+      toEnd[i] = quat.angleBetween(q, this.qTo) / DEG
+      quat.rotateInto(point, q, noseUnit)
+      nose.set(point, 3 * i)
+      quat.rotateInto(point, q, wingUnit)
+      wing.set(point, 3 * i)
+      if (i > 0) {
+        const step = quat.angleBetween(previous, q) / DEG
+        travel += step
+        speedT[i - 1] = (i - 0.5) / n
+        speed[i - 1] = step * n
+      }
+      copyQuat(previous, q)
+    }
+    return {
+      t,
+      fromStartDegrees: fromStart,
+      toEndDegrees: toEnd,
+      speedT,
+      speedDegrees: speed,
+      travelDegrees: travel,
+      trail: { nose, wing, noseLengthDegrees: arcLength(nose), wingLengthDegrees: arcLength(wing) },
+    }
+  }
+}
+
+export function summarizeSpeed(speed: ArrayLike<number>): SpeedSummary {
+  let sum = 0,
+    min = Infinity,
+    max = -Infinity
+  for (let i = 0; i < speed.length; i++) {
+    sum += speed[i]
+    min = Math.min(min, speed[i])
+    max = Math.max(max, speed[i])
+  }
+  const mean = sum / speed.length
+  return { mean, min, max, maxDeviation: Math.max(max - mean, mean - min) }
+}
+
+/** The largest distance (in degrees on the unit sphere) between corresponding points of two trails. */
+export function maxTrailSeparation(a: Float64Array, b: Float64Array): number {
+  let max = 0
+  for (let i = 0; i < a.length; i += 3) max = Math.max(max, angleBetweenPoints(a, i, b, i))
+  return max / DEG
+}
+
+/** The angle between the points at a[i…i+2] and b[j…j+2], by atan2(|a × b|, a·b): accurate near 0 (acos is not). */
+function angleBetweenPoints(a: Float64Array, i: number, b: Float64Array, j: number): number {
+  const dot = a[i] * b[j] + a[i + 1] * b[j + 1] + a[i + 2] * b[j + 2]
+  const cross = Math.hypot(
+    a[i + 1] * b[j + 2] - a[i + 2] * b[j + 1],
+    a[i + 2] * b[j] - a[i] * b[j + 2],
+    a[i] * b[j + 1] - a[i + 1] * b[j],
+  )
+  return Math.atan2(cross, dot)
+}
+
+/** Whether an orientation given by fixed angles is in (or within `toleranceDegrees` of) gimbal lock. */
+export function nearGimbalLock(
+  abcDegrees: readonly number[],
+  order: Order,
+  toleranceDegrees = 1e-9,
+): boolean {
+  return (
+    angles.gimbalLock(
+      abcDegrees.map((a) => a * DEG),
+      order,
+      'fixed',
+    ).distance <=
+    toleranceDegrees * DEG
+  )
+}
+
+function toDegrees(radians: number): number {
+  return radians / DEG
+}
+
+function copyQuat(out: number[], q: ArrayLike<number>): number[] {
+  out[0] = q[0]
+  out[1] = q[1]
+  out[2] = q[2]
+  out[3] = q[3]
+  return out
+}
+
+function unit(v: readonly number[]): number[] {
+  const n = Math.hypot(v[0], v[1], v[2])
+  return [v[0] / n, v[1] / n, v[2] / n]
+}
+
+function arcLength(points: Float64Array): number {
+  let length = 0
+  for (let i = 3; i < points.length; i += 3) length += angleBetweenPoints(points, i - 3, points, i)
+  return length / DEG
+}
