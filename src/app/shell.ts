@@ -23,9 +23,6 @@ const exerciseModules = import.meta.glob<{ exercises: readonly ExerciseDefinitio
   '../scenes/*/exercises.ts',
 )
 
-/** Long enough to merge a drag's reports, short enough that a quick reload keeps the last change. */
-const URL_WRITE_DELAY_MS = 120
-
 interface Mounted {
   entry: SceneEntry
   definition: SceneDefinition<unknown>
@@ -68,7 +65,6 @@ export class Shell {
   private readonly overlay: HTMLElement
   private helpDialog: HTMLElement | null = null
   private exercisePanel: ExercisePanel | null = null
-  private urlTimer: ReturnType<typeof setTimeout> | undefined = undefined
   private loseContextExtension: WEBGL_lose_context | null = null
 
   /** Undefined until the first scene needs it; null where there is no WebGL2. */
@@ -271,9 +267,6 @@ export class Shell {
   }
 
   private unmount(): void {
-    // A write still pending is stale once the person navigates: the new address wins.
-    clearTimeout(this.urlTimer)
-    this.urlTimer = undefined
     const mounted = this.mounted
     this.mounted = null
     delete document.body.dataset.ready
@@ -291,30 +284,20 @@ export class Shell {
   private remount(): void {
     const mounted = this.mounted
     if (!mounted) return
-    this.flushUrl()
     this.unmount()
     this.mount(mounted.entry, mounted.definition, mounted.state)
   }
 
   /**
-   * The URL follows the state: a reload or a shared link restores the same view. Scenes report
-   * every slider step and drag, and browsers throttle history.replaceState, so the write waits
-   * URL_WRITE_DELAY_MS for the changes to settle; the last change always lands.
+   * The URL follows the state: a reload or a shared link restores the same view. Browsers
+   * throttle history.replaceState, so scenes report drags and animation at a bounded rate
+   * (docs/scenes.md); each report is written at once, so a reload never loses the last one.
    */
   private writeUrl(): void {
-    clearTimeout(this.urlTimer)
-    this.urlTimer = setTimeout(() => this.writeUrlNow(), URL_WRITE_DELAY_MS)
-  }
-
-  /** Writes a pending change now (before a remount); nothing if none is pending. */
-  private flushUrl(): void {
-    if (this.urlTimer === undefined) return
-    clearTimeout(this.urlTimer)
     this.writeUrlNow()
   }
 
   private writeUrlNow(): void {
-    this.urlTimer = undefined
     const mounted = this.mounted
     if (!mounted) return
     const route = parseRoute(location.hash, location.search)

@@ -1,5 +1,5 @@
 import type { Page } from '@playwright/test'
-import { test, expect, openScene, inspect, settle } from './fixtures'
+import { test, expect, openScene, inspect, pixelSpread, settle } from './fixtures'
 
 interface Snapshot {
   state: Record<string, unknown> & { k: number; fromDegrees: number[]; firstAxis: number[] }
@@ -42,44 +42,9 @@ async function openHome(page: Page): Promise<void> {
   )
 }
 
-/**
- * The luminance spread of the middle of a view (its central half, away from the text overlays), so that a blank
- * canvas under a caption cannot pass as drawn.
- */
-async function centerSpread(page: Page, selector: string): Promise<number> {
-  const view = page.locator(selector)
-  await view.scrollIntoViewIfNeeded()
-  await settle(page)
-  const box = (await view.boundingBox())!
-  const png = await page.screenshot({
-    clip: {
-      x: box.x + box.width * 0.25,
-      y: box.y + box.height * 0.25,
-      width: box.width * 0.5,
-      height: box.height * 0.4,
-    },
-  })
-  return page.evaluate(async (base64) => {
-    const image = new Image()
-    image.src = `data:image/png;base64,${base64}`
-    await image.decode()
-    const canvas = document.createElement('canvas')
-    canvas.width = image.width
-    canvas.height = image.height
-    const context = canvas.getContext('2d')!
-    context.drawImage(image, 0, 0)
-    const { data } = context.getImageData(0, 0, image.width, image.height)
-    let sum = 0
-    let sumSquares = 0
-    for (let i = 0; i < data.length; i += 4) {
-      const y = 0.2126 * data[i] + 0.7152 * data[i + 1] + 0.0722 * data[i + 2]
-      sum += y
-      sumSquares += y * y
-    }
-    const n = data.length / 4
-    return Math.sqrt(Math.max(0, sumSquares / n - (sum / n) ** 2))
-  }, png.toString('base64'))
-}
+/** The luminance spread of the middle of a view, away from its text overlays (see fixtures.ts). */
+const centerSpread = (page: Page, selector: string): Promise<number> =>
+  pixelSpread(page, selector, { center: true })
 
 test('Euler’s theorem on the slide pair: one 45° turn about x, drawn and animated', async ({ page }) => {
   await openScene(page, SLIDE)

@@ -55,7 +55,12 @@ export async function openScene(
   const params = new URLSearchParams(query)
   params.set('lang', options.lang ?? 'en')
   if (options.embed) params.set('embed', '1')
-  await page.goto(`./#/${path}?${params.toString()}`)
+  const target = `./#/${path}?${params.toString()}`
+  // A hash change keeps the document: clear the ready mark so the wait below sees the new mount.
+  const sameDocument = page.url().startsWith('http')
+  if (sameDocument) await page.evaluate(() => delete document.body.dataset.ready)
+  if (sameDocument && new URL(target, page.url()).href === page.url()) await page.reload()
+  else await page.goto(target)
   await page.waitForFunction(
     (id) => document.body.dataset.scene === id && document.body.dataset.ready === 'true',
     path,
@@ -88,8 +93,9 @@ export async function pixelSpread(
   selector = '.view',
   options: { center?: boolean } = {},
 ): Promise<number> {
-  await settle(page)
   const locator = page.locator(selector).first()
+  if (options.center) await locator.scrollIntoViewIfNeeded()
+  await settle(page)
   let png: Buffer
   const box = options.center ? await locator.boundingBox() : null
   if (box) {

@@ -25,7 +25,12 @@ const HOSTILE = [
 ]
 
 async function goHash(page: Page, hash: string): Promise<void> {
-  await page.evaluate((h) => (location.hash = h), hash)
+  // Clear the ready mark first, so that the wait below sees the new mount, not the old one.
+  await page.evaluate((h) => {
+    if (location.hash === h) return
+    delete document.body.dataset.ready
+    location.hash = h
+  }, hash)
   const path = hash.replace(/^#\/?/, '').split('?')[0]
   await page.waitForFunction(
     (id) =>

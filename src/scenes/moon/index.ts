@@ -485,10 +485,10 @@ const definition: SceneDefinition<MoonState> = {
 
     const showProgress = (): void => {
       if (!job || jobKind === 'play' || jobKind === 'step') {
-        progressRow.style.display = 'none'
+        progressRow.hidden = true
         return
       }
-      progressRow.style.display = ''
+      progressRow.hidden = false
       progressBar.value = job.progress
       progressText.textContent = t('computing', {
         percent: Math.floor(100 * job.progress),
