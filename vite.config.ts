@@ -58,6 +58,7 @@ export default defineConfig(({ mode }) => {
     test: {
       include: ['tests/**/*.test.ts'],
       environment: 'node',
+      setupFiles: ['tests/setup.ts'],
     },
   }
 })

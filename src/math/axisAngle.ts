@@ -4,7 +4,7 @@
  *
  * Errors: RangeError for NaN/±Infinity, too-short arrays and zero axes.
  */
-import { assertFinite, assertFiniteNumber, wrapAtan2 } from './check'
+import { assertFinite, assertFiniteNumber, tinyRescale, unitVector, wrapAtan2 } from './check'
 import { fromMat3 as quatFromMat3, fromAxisAngle as quatFromAxisAngle } from './quat'
 import { rotationAxis } from './mat3'
 import type { Mat3, Quat, Vec3 } from './types'
@@ -25,13 +25,16 @@ export function fromQuat(q: ArrayLike<number>): { axis: Vec3; angle: number } {
     x = sign * q[1],
     y = sign * q[2],
     z = sign * q[3]
-  const v = Math.hypot(x, y, z)
+  // An exact power-of-two rescale keeps a subnormal vector part from losing its direction.
+  const k = tinyRescale(Math.max(Math.abs(s), Math.abs(x), Math.abs(y), Math.abs(z)))
+  const v = Math.hypot(x * k, y * k, z * k)
   if (v === 0) {
     if (s === 0)
       throw new RangeError('axisAngle.fromQuat: the zero quaternion [0, 0, 0, 0] is not a rotation')
     return { axis: [...IDENTITY_AXIS], angle: 0 }
   }
-  return { axis: [x / v, y / v, z / v], angle: 2 * Math.atan2(v, s) }
+  const axis = unitVector(x, y, z, 'axisAngle.fromQuat: no axis')
+  return { axis, angle: 2 * Math.atan2(v, s * k) }
 }
 
 /** The unit quaternion of the rotation by `angle` about `axis` (normalized here); same as quat.fromAxisAngle. */

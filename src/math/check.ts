@@ -38,3 +38,28 @@ export function assertFiniteNumber(x: number, fn: string, what: string): void {
 export function wrapAtan2(angle: number): number {
   return angle === -Math.PI ? Math.PI : angle + 0 // `+ 0` turns −0 into +0
 }
+
+/**
+ * Below this, a vector's largest component is scaled up by TINY_RESCALE before the vector is
+ * normalized. With subnormal components (below 2⁻¹⁰²²) the norm itself keeps only a few bits, so
+ * v/‖v‖ can miss unit length by 40% (fast-check found [0, 5e-324, 5e-324] → (0, 1, 1)).
+ * Scaling by a power of two is exact, so normal inputs are untouched and tiny ones become normal.
+ */
+export const TINY_COMPONENT = 2 ** -900
+export const TINY_RESCALE = 2 ** 900
+
+/** The exact power-of-two factor that brings a vector whose largest |component| is `largest` out of the subnormal range. */
+export function tinyRescale(largest: number): number {
+  return largest < TINY_COMPONENT ? TINY_RESCALE : 1
+}
+
+/** The unit vector along (x, y, z), exact-scaled first if tiny; throws `message` for the zero vector. */
+export function unitVector(x: number, y: number, z: number, message: string): [number, number, number] {
+  const k = tinyRescale(Math.max(Math.abs(x), Math.abs(y), Math.abs(z)))
+  const xs = x * k,
+    ys = y * k,
+    zs = z * k
+  const n = Math.hypot(xs, ys, zs)
+  if (n === 0) throw new RangeError(message)
+  return [xs / n, ys / n, zs / n]
+}

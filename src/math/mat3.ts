@@ -6,7 +6,7 @@
  * return a new `number[]`. The `…Into` variants are for hot loops: allocation-free, safe when `out`
  * is one of the inputs, unchecked (NaN/±Infinity in the input propagate to `out`).
  */
-import { assertFinite, assertFiniteNumber } from './check'
+import { assertFinite, assertFiniteNumber, unitVector } from './check'
 import type { Mat3, Vec3, Writable } from './types'
 
 /** The identity matrix I. */
@@ -240,9 +240,13 @@ export function rotationAboutAxisIndexInto<T extends Writable>(out: T, k: number
 export function rotationAxis(axis: ArrayLike<number>, theta: number): Mat3 {
   assertFinite(axis, 3, 'mat3.rotationAxis', 'axis')
   assertFiniteNumber(theta, 'mat3.rotationAxis', 'theta')
-  const n = Math.hypot(axis[0], axis[1], axis[2])
-  if (n === 0) throw new RangeError('mat3.rotationAxis: the zero vector is not a rotation axis')
-  return rotationUnitAxisInto(new Array<number>(9), axis[0] / n, axis[1] / n, axis[2] / n, theta)
+  const [x, y, z] = unitVector(
+    axis[0],
+    axis[1],
+    axis[2],
+    'mat3.rotationAxis: the zero vector is not a rotation axis',
+  )
+  return rotationUnitAxisInto(new Array<number>(9), x, y, z, theta)
 }
 
 /**

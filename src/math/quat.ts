@@ -10,7 +10,7 @@
  * are allocation-free and safe when `out` is one of the inputs. Where they divide by |q|² they check it, so a zero or
  * non-finite quaternion is a RangeError there too; otherwise they do not check, and NaN/±Infinity propagate to `out`.
  */
-import { assertFinite, assertFiniteNumber } from './check'
+import { assertFinite, assertFiniteNumber, tinyRescale, unitVector } from './check'
 import type { Mat3, Quat, Vec3, Writable } from './types'
 
 /**
@@ -157,9 +157,10 @@ export function norm(q: ArrayLike<number>): number {
 /** q/|q| (lecture: q' = q/|q|). RangeError for the zero quaternion, NaN and ±Infinity. */
 export function normalize(q: ArrayLike<number>): Quat {
   assertFinite(q, 4, 'quat.normalize', 'q')
-  const n = Math.hypot(q[0], q[1], q[2], q[3])
+  const k = tinyRescale(Math.max(Math.abs(q[0]), Math.abs(q[1]), Math.abs(q[2]), Math.abs(q[3])))
+  const n = Math.hypot(q[0] * k, q[1] * k, q[2] * k, q[3] * k)
   if (n === 0) throw new RangeError('quat.normalize: the zero quaternion [0, 0, 0, 0] has no direction')
-  return [q[0] / n, q[1] / n, q[2] / n, q[3] / n]
+  return [(q[0] * k) / n, (q[1] * k) / n, (q[2] * k) / n, (q[3] * k) / n]
 }
 
 /** out = q/|q|, allocation-free; `out` may be `q`. RangeError for zero, NaN/±Infinity and |q| outside ~1e-154…1e154. */
@@ -186,10 +187,14 @@ export function inverse(q: ArrayLike<number>): Quat {
 export function fromAxisAngle(axis: ArrayLike<number>, theta: number): Quat {
   assertFinite(axis, 3, 'quat.fromAxisAngle', 'axis')
   assertFiniteNumber(theta, 'quat.fromAxisAngle', 'theta')
-  const n = Math.hypot(axis[0], axis[1], axis[2])
-  if (n === 0) throw new RangeError('quat.fromAxisAngle: the zero vector is not a rotation axis')
-  const s = Math.sin(theta / 2) / n
-  return [Math.cos(theta / 2), s * axis[0], s * axis[1], s * axis[2]]
+  const [x, y, z] = unitVector(
+    axis[0],
+    axis[1],
+    axis[2],
+    'quat.fromAxisAngle: the zero vector is not a rotation axis',
+  )
+  const s = Math.sin(theta / 2)
+  return [Math.cos(theta / 2), s * x, s * y, s * z]
 }
 
 /** out = {@link fromAxisAngle}(axis, θ), allocation-free. RangeError for the zero axis; NaN/±Infinity give NaN entries. */

@@ -2,7 +2,7 @@
  * 3-vectors `[x, y, z]` (float64). The value-returning functions check their input (RangeError for
  * NaN, ±Infinity or too-short arrays) and return a new `number[]`.
  */
-import { assertFinite, assertFiniteNumber } from './check'
+import { assertFinite, assertFiniteNumber, unitVector } from './check'
 import type { Vec3, Writable } from './types'
 
 /** The vector `[x, y, z]`. */
@@ -80,7 +80,5 @@ export function distance(a: ArrayLike<number>, b: ArrayLike<number>): number {
 /** v / ‖v‖. RangeError for the zero vector (it has no direction) and for NaN/±Infinity. */
 export function normalize(v: ArrayLike<number>): Vec3 {
   assertFinite(v, 3, 'vec3.normalize', 'v')
-  const n = Math.hypot(v[0], v[1], v[2]) // hypot: no underflow for tiny vectors
-  if (n === 0) throw new RangeError('vec3.normalize: the zero vector has no direction')
-  return [v[0] / n, v[1] / n, v[2] / n]
+  return unitVector(v[0], v[1], v[2], 'vec3.normalize: the zero vector has no direction')
 }

@@ -290,3 +290,24 @@ describe('NaN and Infinity inputs', () => {
     expect(() => orthonormalize([1, 0, 0, 2, 0, 0, 0, 0, 1])).toThrow(RangeError) // parallel rows
   })
 })
+
+describe('subnormal components (found by fast-check)', () => {
+  // A vector part of two smallest subnormals: its norm keeps too few bits to normalize by directly.
+  const q = [-1, 0, 5e-324, 5e-324]
+  it('axisAngle.fromQuat still gives a unit axis, along −(0, 1, 1)/√2 once s ≥ 0', () => {
+    const { axis, angle } = axisAngle.fromQuat(q)
+    expect(Math.hypot(axis[0], axis[1], axis[2])).toBeCloseTo(1, 15)
+    expect(axis[1]).toBeCloseTo(-Math.SQRT1_2, 15)
+    expect(axis[2]).toBeCloseTo(-Math.SQRT1_2, 15)
+    expect(angle).toBeLessThan(1e-300)
+  })
+  it('vec3.normalize, quat.normalize, quat.fromAxisAngle and mat3.rotationAxis give unit results', () => {
+    const v = vec3.normalize([0, 5e-324, 5e-324])
+    expect(Math.hypot(v[0], v[1], v[2])).toBeCloseTo(1, 15)
+    const n = quat.normalize([0, 0, 5e-324, 5e-324])
+    expect(Math.hypot(n[0], n[1], n[2], n[3])).toBeCloseTo(1, 15)
+    const r = quat.fromAxisAngle([0, 5e-324, 5e-324], 1)
+    expect(quat.norm(r)).toBeCloseTo(1, 15)
+    expect(mat3.orthonormalityError(mat3.rotationAxis([5e-324, 0, 5e-324], 1))).toBeLessThan(1e-15)
+  })
+})
