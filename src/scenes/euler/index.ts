@@ -44,13 +44,12 @@ import {
 } from './model'
 import { strings } from './strings'
 import './euler.css'
+import { throttle } from '../../app/throttle'
 
 const SYMBOLS = ['α', 'β', 'γ'] as const
 const AXIS_INDEX: Record<string, number> = { x: 0, y: 1, z: 2 }
 const UNIT = [new Vector3(1, 0, 0), new Vector3(0, 1, 0), new Vector3(0, 0, 1)] as const
 const Y_UP = new Vector3(0, 1, 0)
-/** URL updates come at most this often (sliders and the animation change the state every frame). */
-const REPORT_DELAY_MS = 150
 
 interface SideView {
   readonly stage: Stage
@@ -265,27 +264,9 @@ const definition: SceneDefinition<EulerState> = {
     )
 
     // ----- state → view -----
-    // Report at once, then at most once per REPORT_DELAY_MS while changes keep coming (the last one always lands).
-    let reportTimer = 0
-    let lastReport = -Infinity
-    const report = (): void => {
-      const now = performance.now()
-      if (now - lastReport >= REPORT_DELAY_MS && reportTimer === 0) {
-        lastReport = now
-        context.stateChanged(state)
-        return
-      }
-      if (reportTimer !== 0) return
-      reportTimer = window.setTimeout(
-        () => {
-          reportTimer = 0
-          lastReport = performance.now()
-          context.stateChanged(state)
-        },
-        Math.max(0, lastReport + REPORT_DELAY_MS - now),
-      )
-    }
-    bag.add(() => window.clearTimeout(reportTimer))
+    // Report at once, then at most every REPORT_INTERVAL_MS while changes keep coming (the last one always lands).
+    const report = throttle(() => context.stateChanged(state))
+    bag.add(report.cancel)
     const shown = { order: '' as string, rows: [] as HTMLTableRowElement[] }
     const format = (value: number, digits: number): string =>
       formatNumber(Math.abs(value) < 0.5 * 10 ** -digits ? 0 : value, lang, digits)

@@ -42,14 +42,13 @@ import {
 } from './model'
 import { strings } from './strings'
 import './gimbal.css'
+import { throttle } from '../../app/throttle'
 
 const SYMBOLS = ['α', 'β', 'γ'] as const
 /** The aircraft's grab sphere: a press inside it turns the aircraft, outside it turns the camera. */
 const GRAB_RADIUS = 1.5
 /** The arcball's radius as a share of the view's shorter side. */
 const ARCBALL_SHARE = 0.42
-/** URL updates come at most this often (sliders, drags and animations change the state every frame). */
-const REPORT_DELAY_MS = 150
 
 const definition: SceneDefinition<GimbalState> = {
   id: 'gimbal',
@@ -232,27 +231,9 @@ const definition: SceneDefinition<GimbalState> = {
     // ----- state → view -----
     let shownNesting = `${state.order}:${state.kind}`
     let shownFormula = ''
-    // Report at once, then at most once per REPORT_DELAY_MS while changes keep coming (the last one always lands).
-    let reportTimer = 0
-    let lastReport = -Infinity
-    const report = (): void => {
-      const now = performance.now()
-      if (now - lastReport >= REPORT_DELAY_MS && reportTimer === 0) {
-        lastReport = now
-        context.stateChanged(state)
-        return
-      }
-      if (reportTimer !== 0) return
-      reportTimer = window.setTimeout(
-        () => {
-          reportTimer = 0
-          lastReport = performance.now()
-          context.stateChanged(state)
-        },
-        Math.max(0, lastReport + REPORT_DELAY_MS - now),
-      )
-    }
-    bag.add(() => window.clearTimeout(reportTimer))
+    // Report at once, then at most every REPORT_INTERVAL_MS while changes keep coming (the last one always lands).
+    const report = throttle(() => context.stateChanged(state))
+    bag.add(report.cancel)
 
     const degrees = (value: number, digits = 1): string => formatNumber(value, lang, digits)
 
