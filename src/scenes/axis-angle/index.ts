@@ -58,6 +58,7 @@ import {
   type Composition,
 } from './model'
 import './axis-angle.css'
+import { createParameterPlayer } from '../../ui/player'
 
 const COLORS = {
   axis: 0x7b2cbf,
@@ -585,35 +586,19 @@ const definition: SceneDefinition<AxisAngleState> = {
     }
 
     // ----- time -----
-    let stopAnimation: (() => void) | null = null
-    const setPlaying = (on: boolean): void => {
-      if (on === (stopAnimation !== null)) return
-      if (on) {
-        if (state.k >= 1) state = { ...state, k: 0 }
-        stopAnimation = context.renderer.animate((delta) => {
-          let next = state.k + delta / PASS_SECONDS
-          if (next >= 1) {
-            if (state.loop) next -= Math.floor(next)
-            else {
-              next = 1
-              setPlaying(false)
-            }
-          }
-          setState({ k: next }, false, false)
-        })
-      } else {
-        stopAnimation?.()
-        stopAnimation = null
-        context.stateChanged(state)
-      }
-      playButton.textContent = on ? t('pause') : t('play')
-      playButton.setAttribute('aria-pressed', String(on))
-    }
-    const togglePlay = (): void => setPlaying(stopAnimation === null)
-    bag.add(() => {
-      stopAnimation?.()
-      stopAnimation = null
+    const player = createParameterPlayer({
+      renderer: context.renderer,
+      button: playButton,
+      labels: { play: t('play'), pause: t('pause') },
+      get: () => state.k,
+      set: (k) => setState({ k }, false, false),
+      rate: () => 1 / PASS_SECONDS,
+      loop: () => state.loop,
+      onStop: () => context.stateChanged(state),
     })
+    const setPlaying = player.setPlaying
+    const togglePlay = player.toggle
+    bag.add(() => player.dispose())
     bag.listen(kSlider, 'input', () => {
       setPlaying(false)
       setState({ k: Number(kSlider.value) })
@@ -661,7 +646,7 @@ const definition: SceneDefinition<AxisAngleState> = {
         const spherical = sphericalZUp(turn.turn.axis)
         return {
           state,
-          playing: stopAnimation !== null,
+          playing: player.playing,
           turn: {
             axis: turn.turn.axis,
             angleDegrees: turn.turn.angle / DEG,

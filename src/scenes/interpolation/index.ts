@@ -52,6 +52,7 @@ import {
   type MethodCurves,
 } from './model'
 import './interpolation.css'
+import { createParameterPlayer } from '../../ui/player'
 
 /** Colours per method (also in interpolation.css): saturated enough for a projector, distinct for colour-blind eyes. */
 const METHOD_COLORS: Record<Method, { line: number; css: string; body: number }> = {
@@ -775,36 +776,20 @@ const definition: SceneDefinition<InterpolationState> = {
     }
 
     // ----- time -----
-    let stopAnimation: (() => void) | null = null
-    const setPlaying = (on: boolean): void => {
-      if (on === (stopAnimation !== null)) return
-      if (on) {
-        if (state.t >= 1) state = { ...state, t: 0 }
-        stopAnimation = context.renderer.animate((delta) => {
-          let next = state.t + (delta * state.speed) / 10
-          if (next >= 1) {
-            if (state.loop) next -= Math.floor(next)
-            else {
-              next = 1
-              setPlaying(false)
-            }
-          }
-          // While playing the URL is not rewritten every frame; pausing reports the state.
-          setState({ t: next }, false, false, false)
-        })
-      } else {
-        stopAnimation?.()
-        stopAnimation = null
-        context.stateChanged(state)
-      }
-      playButton.textContent = on ? t('pause') : t('play')
-      playButton.setAttribute('aria-pressed', String(on))
-    }
-    const togglePlay = (): void => setPlaying(stopAnimation === null)
-    bag.add(() => {
-      stopAnimation?.()
-      stopAnimation = null
+    const player = createParameterPlayer({
+      renderer: context.renderer,
+      button: playButton,
+      labels: { play: t('play'), pause: t('pause') },
+      get: () => state.t,
+      // While playing the URL is not rewritten every frame; pausing reports the state.
+      set: (value) => setState({ t: value }, false, false, false),
+      rate: () => state.speed / 10,
+      loop: () => state.loop,
+      onStop: () => context.stateChanged(state),
     })
+    const setPlaying = player.setPlaying
+    const togglePlay = player.toggle
+    bag.add(() => player.dispose())
     bag.listen(tSlider, 'input', () => {
       setPlaying(false)
       setState({ t: Number(tSlider.value) })
@@ -863,7 +848,7 @@ const definition: SceneDefinition<InterpolationState> = {
         state,
         shownMethods: methods,
         views: viewRecords.length,
-        playing: stopAnimation !== null,
+        playing: player.playing,
         separationDegrees: model.separation / DEG,
         shortestArc: { dot: model.dot, flipped: model.flipped, slerpTravelDegrees: model.slerpTravel / DEG },
         slerpSpeedMaxDeviation: summarizeSpeed(curves.get('slerp')!.speedDegrees).maxDeviation,
