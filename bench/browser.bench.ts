@@ -17,17 +17,8 @@ import { join } from 'node:path'
 import { gzipSync } from 'node:zlib'
 import { chromium, type Page } from '@playwright/test'
 import { CHROMIUM_ARGS, findChromium } from '../tests/browser/chromium'
+import { SCENE_IDS } from '../tests/browser/scene-ids'
 
-const SCENES = [
-  'moon',
-  'orthonormalization',
-  'scale',
-  'gimbal',
-  'euler',
-  'axis-angle',
-  'quaternions',
-  'interpolation',
-]
 const APP_PORT = 4301
 const CUBE_PORT = 4302
 const FIRST_FRAME_RUNS = 5
@@ -87,7 +78,7 @@ const cubeKb = gzipKilobytes(cubeDir, cubeManifest, closure(cubeManifest, [entry
 const loadKb: Record<string, number> = {
   home: gzipKilobytes(appDir, appManifest, closure(appManifest, [appEntry])),
 }
-for (const id of SCENES) {
+for (const id of SCENE_IDS) {
   const roots = [appEntry, rendererKey, sceneKey(id)].filter((k): k is string => Boolean(k))
   loadKb[id] = gzipKilobytes(appDir, appManifest, closure(appManifest, roots))
 }
@@ -196,10 +187,10 @@ try {
   const first: Record<string, number[]> = { cube: [] }
   for (let run = 0; run < FIRST_FRAME_RUNS; run++) {
     first.cube.push(await firstFrame(page, cubeUrl))
-    for (const id of SCENES) (first[id] ??= []).push(await firstFrame(page, sceneUrl(id)))
+    for (const id of SCENE_IDS) (first[id] ??= []).push(await firstFrame(page, sceneUrl(id)))
   }
   const cost: Record<string, { total: number; js: number }> = { cube: await frameCost(page, cubeUrl) }
-  for (const id of SCENES) cost[id] = await frameCost(page, sceneUrl(id))
+  for (const id of SCENE_IDS) cost[id] = await frameCost(page, sceneUrl(id))
   const cubeAgain = await frameCost(page, cubeUrl)
   cost.cube = { total: (cost.cube.total + cubeAgain.total) / 2, js: (cost.cube.js + cubeAgain.js) / 2 }
   await context.close()
@@ -218,7 +209,7 @@ try {
   console.log(
     `  ${'home'.padEnd(20)}${pad(loadKb.home.toFixed(1), 11)}${pad((loadKb.home / cubeKb).toFixed(2), 7)}`,
   )
-  for (const id of SCENES) {
+  for (const id of SCENE_IDS) {
     const ff = median(first[id])
     console.log(
       `  ${('#/' + id).padEnd(20)}${pad(loadKb[id].toFixed(1), 11)}${pad((loadKb[id] / cubeKb).toFixed(2), 7)}` +

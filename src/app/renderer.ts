@@ -11,7 +11,7 @@
  * frame loop running only while some callback is registered. The canvas is resized by a
  * ResizeObserver, with the device pixel ratio capped at MAX_PIXEL_RATIO.
  */
-import { WebGLRenderer, PerspectiveCamera, OrthographicCamera, type Camera, type Scene } from 'three'
+import { WebGLRenderer, PerspectiveCamera, type Camera, type Scene } from 'three'
 
 /** Above 2 the extra pixels cost fill rate on a lecture-hall laptop and are not seen from the back row. */
 export const MAX_PIXEL_RATIO = 2
@@ -142,8 +142,6 @@ export class SharedRenderer {
           camera.aspect = aspect
           camera.updateProjectionMatrix()
         }
-      } else if (camera instanceof OrthographicCamera) {
-        camera.updateProjectionMatrix()
       }
       view.beforeRender?.(rect.width, rect.height)
       renderer.render(view.scene, camera)

@@ -14,9 +14,8 @@ import type { SceneDefinition, SceneInstance } from './scene'
 import { shellStrings, type ShellKey } from './strings'
 import { el, button } from '../ui/controls'
 import { thumbnails } from './thumbnails'
-import type { ExerciseDefinition } from './exercise'
-import { createExercisePanel, type ExercisePanel, type ExerciseSelection } from './exercise-panel'
-import { MAX_SEED } from './exercise'
+import type { ExercisePanel, ExerciseSelection } from './exercise-panel'
+import { MAX_SEED, type ExerciseDefinition } from './exercise'
 
 /** Each scene's exercises, loaded with the scene (src/scenes/<id>/exercises.ts). */
 const exerciseModules = import.meta.glob<{ exercises: readonly ExerciseDefinition[] }>(
@@ -217,7 +216,7 @@ export class Shell {
       root.replaceChildren(this.messageCard(this.t('sceneFailed')))
       document.body.dataset.ready = 'error'
     }
-    if (route) this.writeUrlNow()
+    if (route) this.writeUrl()
     void this.mountExercises(mounted, page)
   }
 
@@ -225,9 +224,13 @@ export class Shell {
     this.exercisePanel = null
     const load = exerciseModules[`../scenes/${mounted.entry.id}/exercises.ts`]
     if (!load) return
+    // The panel and the exercises load with the scene, not with the home page.
     let definitions: readonly ExerciseDefinition[]
+    let createExercisePanel: typeof import('./exercise-panel').createExercisePanel
     try {
-      definitions = (await load()).exercises
+      const [module, panelModule] = await Promise.all([load(), import('./exercise-panel')])
+      definitions = module.exercises
+      createExercisePanel = panelModule.createExercisePanel
     } catch (error) {
       console.warn('exercises failed to load', error)
       return
@@ -294,10 +297,6 @@ export class Shell {
    * (docs/scenes.md); each report is written at once, so a reload never loses the last one.
    */
   private writeUrl(): void {
-    this.writeUrlNow()
-  }
-
-  private writeUrlNow(): void {
     const mounted = this.mounted
     if (!mounted) return
     const route = parseRoute(location.hash, location.search)

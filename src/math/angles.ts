@@ -64,20 +64,7 @@ const AXIS_INDEX: Record<string, number> = { x: 0, y: 1, z: 2 }
  * V8's fast properties; sequenceOf rejects anything inherited (e.g. 'toString'), which has no `parity`.
  */
 const SEQUENCES = { fixed: {}, euler: {} } as Record<AngleKind, Record<Order, Sequence>>
-for (const order of [
-  'xyz',
-  'xzy',
-  'yxz',
-  'yzx',
-  'zxy',
-  'zyx',
-  'xyx',
-  'xzx',
-  'yxy',
-  'yzy',
-  'zxz',
-  'zyz',
-] as Order[]) {
+for (const order of ORDERS) {
   for (const kind of ['fixed', 'euler'] as AngleKind[]) {
     const axes = [...order].map((c) => AXIS_INDEX[c])
     // fixed: R = R_k(c) R_j(b) R_i(a), i.e. the Euler sequence k, j, i with the angles reversed.

@@ -1,5 +1,5 @@
 import { Euler, Quaternion } from 'three'
-import { test, expect, openScene, inspect, pixelSpread, settle } from './fixtures'
+import { test, expect, openScene, inspect, pixelSpread, settle, sameOrientation } from './fixtures'
 
 interface EulerSnapshot {
   angles: number[]
@@ -17,10 +17,6 @@ interface EulerSnapshot {
 }
 
 const DEG = Math.PI / 180
-
-function sameOrientation(a: number[], b: number[]): number {
-  return Math.abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3])
-}
 
 test('played step by step, Euler x-y-z (local) and fixed z-y-x (global) end equal, and equal three.js', async ({
   page,

@@ -133,3 +133,8 @@ export async function pixelSpread(
     return Math.sqrt(Math.max(0, sumSquares / n - mean * mean))
   }, png.toString('base64'))
 }
+
+/** |q1·q2| for unit quaternions [s, x, y, z]: 1 when they name the same orientation (q and −q do). */
+export function sameOrientation(a: ArrayLike<number>, b: ArrayLike<number>): number {
+  return Math.abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3])
+}

@@ -1,5 +1,5 @@
 import { Euler, Quaternion } from 'three'
-import { test, expect, openScene, inspect, pixelSpread, settle } from './fixtures'
+import { test, expect, openScene, inspect, pixelSpread, settle, sameOrientation } from './fixtures'
 
 interface GimbalSnapshot {
   angles: number[]
@@ -15,11 +15,6 @@ interface GimbalSnapshot {
 }
 
 const DEG = Math.PI / 180
-
-/** |q1·q2| for unit quaternions: 1 when they are the same orientation (q and −q are). */
-function sameOrientation(a: number[], b: number[]): number {
-  return Math.abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3])
-}
 
 test("the slide's (10, 45, 90) pose matches three.js's Euler 'ZYX' (= fixed x-y-z, R = Rz·Ry·Rx)", async ({
   page,
