@@ -117,7 +117,7 @@ export const strings = defineStrings({
     shortcutRotation: 'obrót q p q⁻¹',
     shortcutAngle: '← → kąt θ o 5°',
     play: '▶ Obracaj',
-    pause: '⏸ Pauza',
+    pause: '‖ Pauza',
   },
   en: {
     parts: 'Part',
@@ -233,6 +233,6 @@ export const strings = defineStrings({
     shortcutRotation: 'rotation q p q⁻¹',
     shortcutAngle: '← → the angle θ by 5°',
     play: '▶ Turn',
-    pause: '⏸ Pause',
+    pause: '‖ Pause',
   },
 })
