@@ -18,6 +18,44 @@ export default tseslint.config(
           selector: "AssignmentExpression > MemberExpression.left[property.name='innerHTML']",
           message: 'Use textContent or el(); nothing may be injected as HTML.',
         },
+        {
+          // style-src 'self' blocks style attributes: use a class, or element.style (the CSSOM).
+          selector: "Property[key.name='attrs'] > ObjectExpression > Property[key.name='style']",
+          message: 'No inline style attributes (the CSP blocks them): use a class or element.style.',
+        },
+        {
+          selector: "CallExpression[callee.property.name='setAttribute'][arguments.0.value='style']",
+          message: 'No inline style attributes (the CSP blocks them): use a class or element.style.',
+        },
+      ],
+    },
+  },
+  {
+    // A scene's state (codec, presets, limits) and model (pure logic) are testable in Node: no three.js, no DOM.
+    files: ['src/scenes/*/model.ts', 'src/scenes/*/state.ts'],
+    rules: {
+      'no-restricted-imports': [
+        'error',
+        {
+          patterns: [
+            {
+              group: ['three', 'three/*'],
+              message: "A scene's model.ts and state.ts must not import three.js.",
+            },
+            {
+              group: ['**/render/*', '**/ui/*', './view', './panel', './index'],
+              message: "A scene's model.ts and state.ts must not depend on the DOM or the view.",
+            },
+          ],
+        },
+      ],
+      'no-restricted-globals': [
+        'error',
+        { name: 'window', message: "A scene's model.ts and state.ts must not touch the DOM." },
+        { name: 'document', message: "A scene's model.ts and state.ts must not touch the DOM." },
+        { name: 'navigator', message: "A scene's model.ts and state.ts must not touch the DOM." },
+        { name: 'HTMLElement', message: "A scene's model.ts and state.ts must not touch the DOM." },
+        { name: 'requestAnimationFrame', message: "A scene's model.ts and state.ts must not touch the DOM." },
       ],
     },
   },

@@ -10,6 +10,7 @@
  */
 import type { Lang } from './i18n'
 import type { SharedRenderer } from './renderer'
+import type { SceneFrame } from '../ui/scene-frame'
 
 /** What a codec returns: the decoded state, and the names of parameters that were invalid. */
 export interface Decoded<State> {
@@ -19,15 +20,24 @@ export interface Decoded<State> {
 }
 
 export interface SceneContext<State> {
-  /** The element the scene owns: build controls, readouts and view elements inside it. */
+  /** The element the scene owns (it holds the frame). */
   readonly root: HTMLElement
+  /**
+   * The scene's layout (src/ui/scene-frame.ts): views, toolbar, readouts, controls, notes. Put every
+   * element in one of its regions; the shell shows them as the presentation (page, lecture, embed,
+   * phone) needs.
+   */
+  readonly frame: SceneFrame
   readonly lang: Lang
   readonly renderer: SharedRenderer
   /** True inside an iframe with ?embed=1: no chrome, small sizes (down to 360×300). */
   readonly embed: boolean
   /** prefers-reduced-motion: do not autoplay; jump instead of animating where that is natural. */
   readonly reducedMotion: boolean
-  /** Report the new state; the shell writes it to the URL (history.replaceState). */
+  /**
+   * Report the new state, as often as it changes (every frame is fine): the shell writes it to the URL
+   * through one throttled writer (src/app/url-writer.ts) and flushes it when the scene is left.
+   */
   stateChanged(state: State): void
   /** Show a short message to the user (not as HTML). */
   notify(message: string): void
@@ -37,7 +47,7 @@ export interface SceneInstance {
   /** Labels of the presets, in order; keys 1–9 call applyPreset(index). */
   readonly presets?: readonly string[]
   applyPreset?(index: number): void
-  /** Space. */
+  /** Space, and the toolbar's play button if the scene has none of its own. */
   togglePlay?(): void
   /** ← / →. */
   step?(direction: 1 | -1): void

@@ -13,7 +13,8 @@ import { formatRoute, parseRoute, type Route } from './route'
 import type { SceneDefinition, SceneInstance } from './scene'
 import { shellStrings, type ShellKey } from './strings'
 import { el, button } from '../ui/controls'
-import { thumbnails } from './thumbnails'
+import { createUrlWriter } from './url-writer'
+import { createSceneFrame, type SceneFrame } from '../ui/scene-frame'
 import type { ExercisePanel, ExerciseSelection } from './exercise-panel'
 import { MAX_SEED, type ExerciseDefinition } from './exercise'
 
@@ -28,6 +29,7 @@ interface Mounted {
   state: unknown
   instance: SceneInstance | null
   root: HTMLElement
+  frame: SceneFrame
 }
 
 export interface TestHook {
@@ -65,6 +67,8 @@ export class Shell {
   private helpDialog: HTMLElement | null = null
   private exercisePanel: ExercisePanel | null = null
   private loseContextExtension: WEBGL_lose_context | null = null
+  /** The one writer of the address: scenes report every change, the URL follows at most every 150 ms. */
+  private readonly urlWriter = createUrlWriter(() => this.writeUrl())
 
   /** Undefined until the first scene needs it; null where there is no WebGL2. */
   private renderer: SharedRenderer | null | undefined = undefined
@@ -86,8 +90,15 @@ export class Shell {
     this.overlay = el('div', { className: 'context-lost', attrs: { role: 'alert', hidden: '' } })
     document.body.append(this.chrome, this.notices, this.main, this.overlay)
 
-    window.addEventListener('hashchange', () => void this.showRoute())
+    window.addEventListener('hashchange', () => {
+      // The new address wins over a report still pending for the old one.
+      this.urlWriter.cancel()
+      void this.showRoute()
+    })
     window.addEventListener('keydown', this.handleKey)
+    // Before a link inside the app changes the address, and before the page goes, the last report lands.
+    document.addEventListener('click', this.flushBeforeLink, { capture: true })
+    window.addEventListener('pagehide', () => this.urlWriter.flush())
     this.installTestHook()
     this.renderChrome()
     void this.showRoute()
@@ -177,16 +188,21 @@ export class Shell {
     state: unknown,
     route?: Route,
   ): void {
-    const title = this.t(`${entry.id}.title` as ShellKey)
+    const title = entry.meta.title[this.lang]
     document.title = `${title} · ${this.t('appTitle')}`
-    const root = el('div', { className: `scene-root scene-${entry.id}` })
+    const frame = createSceneFrame(entry.id, {
+      tabs: { controls: this.t('tabControls'), notes: this.t('tabNotes'), exercise: this.t('tabExercise') },
+      panel: this.t('panel'),
+    })
+    const root = el('div', { className: `scene-root scene-${entry.id}` }, [frame.element])
     const page = el('section', { className: 'scene-page', attrs: { 'aria-labelledby': 'scene-title' } }, [
       el('h1', { className: 'scene-title', text: title, attrs: { id: 'scene-title' } }),
       root,
     ])
     this.main.replaceChildren(page)
+    this.chrome.querySelector('.chrome-scene-title')?.replaceChildren(title)
     document.body.dataset.scene = entry.id
-    const mounted: Mounted = { entry, definition, state, instance: null, root }
+    const mounted: Mounted = { entry, definition, state, instance: null, root, frame }
     this.mounted = mounted
     if (!this.renderer) {
       root.append(this.messageCard(this.t('noWebgl')))
@@ -196,6 +212,7 @@ export class Shell {
       mounted.instance = definition.mount(
         {
           root,
+          frame,
           lang: this.lang,
           renderer: this.renderer,
           embed: this.embed,
@@ -203,12 +220,13 @@ export class Shell {
           stateChanged: (next) => {
             if (this.mounted !== mounted) return
             mounted.state = next
-            this.writeUrl()
+            this.urlWriter.schedule()
           },
           notify: (message) => this.notify(message),
         },
         state,
       )
+      this.buildShellTools(mounted)
       document.body.dataset.ready = 'true'
     } catch (error) {
       // An error, not a warning: a scene that cannot mount is a bug, and the tests must see it.
@@ -216,11 +234,99 @@ export class Shell {
       root.replaceChildren(this.messageCard(this.t('sceneFailed')))
       document.body.dataset.ready = 'error'
     }
+    // One write at mount: the address shows the state as decoded (defaults filled in, bad values gone).
+    this.urlWriter.cancel()
     if (route) this.writeUrl()
-    void this.mountExercises(mounted, page)
+    void this.mountExercises(mounted)
   }
 
-  private async mountExercises(mounted: Mounted, page: HTMLElement): Promise<void> {
+  /** The shell's part of the toolbar: presets, fullscreen, the side panel, and (embedded) the link out. */
+  private buildShellTools(mounted: Mounted): void {
+    const instance = mounted.instance
+    const tools: HTMLElement[] = []
+    if (instance?.presets?.length && instance.applyPreset) {
+      const placeholder = el('option', { text: `${this.t('presets')}…`, attrs: { value: '' } })
+      const select = el(
+        'select',
+        { className: 'preset-select', attrs: { 'aria-label': this.t('presetsLabel') } },
+        [
+          placeholder,
+          ...instance.presets.map((label, index) =>
+            el('option', {
+              text: index < 9 ? `${index + 1}. ${label}` : label,
+              attrs: { value: String(index) },
+            }),
+          ),
+        ],
+      )
+      select.addEventListener('change', () => {
+        const index = select.value === '' ? -1 : Number(select.value)
+        select.value = '' // the list is a menu of actions, not a setting: it shows its name again
+        if (Number.isInteger(index) && index >= 0) instance.applyPreset?.(index)
+      })
+      tools.push(select)
+    }
+    tools.push(
+      button('⛶', () => this.toggleFullscreen(), {
+        class: 'tool-fullscreen',
+        'aria-label': this.t('fullscreenLabel'),
+        title: this.t('fullscreenLabel'),
+      }),
+    )
+    const panelButton = button(this.t('panelButton'), () => this.togglePanel(), {
+      class: 'tool-panel',
+      'aria-controls': `${mounted.entry.id}-panel`,
+      'aria-expanded': String(this.panelOpen()),
+      title: this.t('panelLabel'),
+    })
+    tools.push(panelButton)
+    if (this.embed) {
+      const link = el('a', {
+        className: 'tool-open-app',
+        text: this.t('openInApp'),
+        attrs: { href: this.appAddress(), target: '_blank', rel: 'noopener' },
+      })
+      // The state changes after the link is made: it points at the current state when it is used.
+      const refresh = (): void => link.setAttribute('href', this.appAddress())
+      link.addEventListener('pointerdown', refresh)
+      link.addEventListener('focus', refresh)
+      link.addEventListener('click', refresh)
+      tools.push(link)
+    }
+    mounted.frame.shellTools.replaceChildren(...tools)
+  }
+
+  /** The full app at this scene's current state: the same address without embed=1. */
+  private appAddress(): string {
+    this.urlWriter.flush()
+    const route = parseRoute(location.hash, location.search)
+    route.shellParams.delete('embed')
+    const search = new URLSearchParams(location.search)
+    search.delete('embed')
+    const query = search.toString()
+    return `${location.pathname}${query ? `?${query}` : ''}${formatRoute(route.path, route.sceneParams, route.shellParams)}`
+  }
+
+  /** Lecture: the side panel is open unless collapsed (c). Embedded: the drawer is closed unless opened. */
+  private panelOpen(): boolean {
+    const root = document.documentElement
+    return this.embed ? root.classList.contains('drawer-open') : !root.classList.contains('side-collapsed')
+  }
+
+  private togglePanel(open = !this.panelOpen()): void {
+    const root = document.documentElement
+    if (this.embed) root.classList.toggle('drawer-open', open)
+    else root.classList.toggle('side-collapsed', !open)
+    this.main.querySelector('.tool-panel')?.setAttribute('aria-expanded', String(open))
+    this.renderer?.requestRender()
+  }
+
+  private readonly flushBeforeLink = (event: MouseEvent): void => {
+    const link = (event.target as Element | null)?.closest?.('a[href^="#"]')
+    if (link) this.urlWriter.flush()
+  }
+
+  private async mountExercises(mounted: Mounted): Promise<void> {
     this.exercisePanel = null
     const load = exerciseModules[`../scenes/${mounted.entry.id}/exercises.ts`]
     if (!load) return
@@ -244,6 +350,8 @@ export class Shell {
         Number.isInteger(exercise) && exercise >= 1 && exercise <= definitions.length ? exercise : null,
       seed: Number.isInteger(seed) && seed >= 1 && seed <= MAX_SEED ? seed : 1,
     }
+    // Embedded, the exercise is there only when the address asks for one.
+    if (this.embed && selection.exercise === null) return
     const panel = createExercisePanel({
       sceneId: mounted.entry.id,
       lang: this.lang,
@@ -266,7 +374,11 @@ export class Shell {
       },
     })
     this.exercisePanel = panel
-    page.append(panel.element)
+    mounted.frame.exercise.append(panel.element)
+    if (selection.exercise !== null) {
+      mounted.frame.showTab('exercise')
+      if (this.embed) this.togglePanel(true)
+    }
   }
 
   private unmount(): void {
@@ -281,20 +393,21 @@ export class Shell {
         console.error('scene failed to dispose', error)
       }
     }
+    mounted?.frame.dispose()
   }
 
   /** Disposes the scene and mounts it again from its current state. */
   private remount(): void {
     const mounted = this.mounted
     if (!mounted) return
+    this.urlWriter.flush()
     this.unmount()
     this.mount(mounted.entry, mounted.definition, mounted.state)
   }
 
   /**
-   * The URL follows the state: a reload or a shared link restores the same view. Browsers
-   * throttle history.replaceState, so scenes report drags and animation at a bounded rate
-   * (docs/scenes.md); each report is written at once, so a reload never loses the last one.
+   * The URL follows the state: a reload or a shared link restores the same view. Called through
+   * the url writer (at most every 150 ms while reports keep coming, and always the last one).
    */
   private writeUrl(): void {
     const mounted = this.mounted
@@ -334,13 +447,35 @@ export class Shell {
     const home = el('a', { className: 'app-title', text: this.t('appTitle'), attrs: { href: '#/' } })
     const nav = el(
       'nav',
-      { className: 'scene-nav', attrs: { 'aria-label': this.t('home') } },
-      SCENES.map((scene) =>
-        el('a', { text: this.t(`${scene.id}.title` as ShellKey), attrs: { href: `#/${scene.id}` } }),
-      ),
+      { className: 'scene-nav', attrs: { 'aria-label': this.t('home'), id: 'scene-nav' } },
+      SCENES.map((scene) => el('a', { text: scene.meta.title[this.lang], attrs: { href: `#/${scene.id}` } })),
     )
+    // On a phone the list of scenes folds into a menu.
+    const menuButton = button(
+      '☰',
+      () => {
+        const open = this.chrome.classList.toggle('menu-open')
+        menuButton.setAttribute('aria-expanded', String(open))
+      },
+      {
+        class: 'menu-toggle',
+        'aria-label': this.t('menu'),
+        'aria-controls': 'scene-nav',
+        'aria-expanded': 'false',
+      },
+    )
+    nav.addEventListener('click', () => {
+      this.chrome.classList.remove('menu-open')
+      menuButton.setAttribute('aria-expanded', 'false')
+    })
+    const sceneTitle = el('span', {
+      className: 'chrome-scene-title',
+      text: this.mounted ? this.mounted.entry.meta.title[this.lang] : '',
+    })
     this.chrome.replaceChildren(
+      menuButton,
       home,
+      sceneTitle,
       nav,
       el('div', { className: 'chrome-actions' }, [lectureButton, languageButton, helpButton]),
     )
@@ -357,6 +492,7 @@ export class Shell {
 
   private renderHome(): void {
     document.title = `${this.t('appTitle')} · ${this.t('appSubtitle')}`
+    this.chrome.querySelector('.chrome-scene-title')?.replaceChildren()
     document.body.dataset.scene = 'home'
     const part = (name: SceneEntry['part'], heading: ShellKey): HTMLElement =>
       el('section', { className: 'home-part' }, [
@@ -367,12 +503,9 @@ export class Shell {
           SCENES.filter((s) => s.part === name).map((scene) =>
             el('li', {}, [
               el('a', { className: 'scene-card', attrs: { href: `#/${scene.id}` } }, [
-                el('img', { attrs: { src: thumbnails[scene.id], alt: '', width: '160', height: '100' } }),
-                el('span', { className: 'scene-card-title', text: this.t(`${scene.id}.title` as ShellKey) }),
-                el('span', {
-                  className: 'scene-card-summary',
-                  text: this.t(`${scene.id}.summary` as ShellKey),
-                }),
+                el('img', { attrs: { src: scene.meta.thumbnail, alt: '', width: '160', height: '100' } }),
+                el('span', { className: 'scene-card-title', text: scene.meta.title[this.lang] }),
+                el('span', { className: 'scene-card-summary', text: scene.meta.summary[this.lang] }),
               ]),
             ]),
           ),
@@ -466,6 +599,7 @@ export class Shell {
       ['← →', t('keyStep')],
       ['1–9', t('keyPresets')],
       ['f', t('keyFullscreen')],
+      ['c', t('keyPanel')],
       ['l', t('keyLanguage')],
       ['?', t('keyHelp')],
       ['Esc', t('keyEscape')],
@@ -528,6 +662,10 @@ export class Shell {
         break
       case 'f':
         this.toggleFullscreen()
+        break
+      case 'c':
+        if (!this.mounted) return
+        this.togglePanel()
         break
       case 'l':
         this.switchLanguage()

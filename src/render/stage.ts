@@ -35,6 +35,12 @@ export interface StageOptions {
   /** Orbit controls on the view element (mouse, touch, keyboard arrows when focused); default true. */
   controls?: boolean
   background?: number
+  /**
+   * Frame a sphere of this radius (about `target`) for any aspect ratio: before each draw whose aspect
+   * changed, the camera moves along its line of sight to where the sphere fits both the vertical and
+   * the horizontal field of view. A zoom the person made is kept as a ratio to that distance.
+   */
+  fitRadius?: number
 }
 
 export interface Stage {
@@ -77,6 +83,23 @@ export function createStage(
     controls.addEventListener('change', renderer.requestRender)
   }
   const view: View = { element, scene, camera }
+  if (options.fitRadius !== undefined) {
+    const radius = options.fitRadius
+    let fitted = { aspect: 0, distance: 0 }
+    const offset = new Vector3()
+    view.beforeRender = (width, height) => {
+      const aspect = width / height
+      if (aspect === fitted.aspect || !(aspect > 0)) return
+      const distance = fitDistance(radius, camera.fov, aspect)
+      const pivot = controls?.target ?? target
+      offset.subVectors(camera.position, pivot)
+      const zoom = fitted.distance > 0 ? offset.length() / fitted.distance : 1
+      offset.setLength(distance * zoom)
+      camera.position.copy(pivot).add(offset)
+      camera.lookAt(pivot)
+      fitted = { aspect, distance }
+    }
+  }
   const removeView = renderer.addView(view)
   return {
     scene,
@@ -91,6 +114,17 @@ export function createStage(
       for (const child of [...scene.children]) disposeObject(child)
     },
   }
+}
+
+/**
+ * The camera distance at which a sphere of `radius` fits a perspective view of vertical field of view
+ * `fovDegrees` and this aspect ratio: r / sin(φ/2), with φ the narrower of the vertical and the
+ * horizontal field of view (tan(φh/2) = aspect · tan(φv/2)).
+ */
+export function fitDistance(radius: number, fovDegrees: number, aspect: number): number {
+  const vertical = (fovDegrees * Math.PI) / 180
+  const horizontal = 2 * Math.atan(Math.tan(vertical / 2) * aspect)
+  return radius / Math.sin(Math.min(vertical, horizontal) / 2)
 }
 
 /** A text label that always faces the camera (a sprite with a canvas texture). */

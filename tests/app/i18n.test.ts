@@ -36,9 +36,9 @@ describe('dictionaries', () => {
     },
   )
 
-  it('uses the lecture’s Polish terms in the shell', async () => {
-    const { shellStrings } = await import('../../src/app/strings')
-    const polish = Object.values(shellStrings.pl).join(' ')
+  it('uses the lecture’s Polish terms in the scene titles and summaries', async () => {
+    const { SCENES } = await import('../../src/app/registry')
+    const polish = SCENES.map((scene) => `${scene.meta.title.pl} ${scene.meta.summary.pl}`).join(' ')
     for (const term of [
       'Kąty Eulera',
       'Kwaterniony',

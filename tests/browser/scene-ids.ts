@@ -1,11 +1,2 @@
-/** The routes in the lecture's order (kept apart from src/ so the tests state it independently). */
-export const SCENE_IDS = [
-  'moon',
-  'orthonormalization',
-  'scale',
-  'gimbal',
-  'euler',
-  'axis-angle',
-  'quaternions',
-  'interpolation',
-] as const
+/** The routes in the lecture's order: the registry's own list (src/app/scene-order.ts). */
+export { SCENE_ORDER as SCENE_IDS } from '../../src/app/scene-order'

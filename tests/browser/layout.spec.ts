@@ -1,0 +1,209 @@
+/**
+ * The scene frame fits where the app is used (issue: one scene frame, four presentations).
+ *
+ * For every scene, in each presentation and at each size the issue names, it measures:
+ * - the page's scroll height against the window's height (lecture and embed never scroll);
+ * - each .view rectangle against the viewport (wholly inside it);
+ * - the views' share of the viewport's area (lecture: at least half);
+ * - captions: each band under a view is at most 15% of the view's height, and nothing but the
+ *   view's own overlays sits over a view;
+ * - lecture text is at least 20 px; embedded, the toolbar is in view with its link out.
+ * Run one scene: npx playwright test layout -g moon
+ */
+import type { Page } from '@playwright/test'
+import { SCENE_IDS } from './scene-ids'
+import { test, expect, openScene, settle } from './fixtures'
+
+/** The state each scene is measured in: its first 3D part (the quaternion lab opens on its algebra). */
+const ROUTE: Record<string, string> = { quaternions: 'quaternions?part=rotation' }
+const routeOf = (id: string): string => ROUTE[id] ?? id
+
+const LECTURE_SIZES = [
+  [1024, 768],
+  [1280, 720],
+  [1366, 768],
+  [1920, 1080],
+] as const
+const EMBED_SIZES = [
+  [360, 300],
+  [640, 400],
+  [900, 600],
+] as const
+const PHONE = [390, 844] as const
+
+interface Measure {
+  scrollHeight: number
+  innerHeight: number
+  innerWidth: number
+  views: { left: number; top: number; right: number; bottom: number; width: number; height: number }[]
+  bands: { band: number; view: number }[]
+  smallText: string[]
+  covered: string[]
+}
+
+async function measure(page: Page): Promise<Measure> {
+  await settle(page)
+  return page.evaluate(() => {
+    const views = [...document.querySelectorAll<HTMLElement>('.view')]
+      .filter((view) => view.getClientRects().length > 0)
+      .map((view) => {
+        const r = view.getBoundingClientRect()
+        return {
+          left: r.left,
+          top: r.top,
+          right: r.right,
+          bottom: r.bottom,
+          width: r.width,
+          height: r.height,
+        }
+      })
+    const bands = [...document.querySelectorAll<HTMLElement>('.view-cell')]
+      .map((cell) => {
+        const view = cell.querySelector<HTMLElement>('.view')
+        const band = cell.querySelector<HTMLElement>('.view-band')
+        return {
+          band: band && band.getClientRects().length ? band.getBoundingClientRect().height : 0,
+          view: view ? view.getBoundingClientRect().height : 0,
+        }
+      })
+      .filter((entry) => entry.view > 0)
+    // Text under 20 px in lecture mode: every visible element that directly holds text (KaTeX's
+    // sub- and superscripts excepted; they are part of a formula set at ≥ 20 px).
+    const smallText: string[] = []
+    if (document.documentElement.classList.contains('lecture')) {
+      const walker = document.createTreeWalker(document.querySelector('.main')!, NodeFilter.SHOW_TEXT)
+      for (let node = walker.nextNode(); node; node = walker.nextNode()) {
+        const parent = node.parentElement
+        if (!parent || !node.textContent?.trim() || parent.closest('.katex, [hidden], .scene-title')) continue
+        if (parent.getClientRects().length === 0) continue
+        const size = parseFloat(getComputedStyle(parent).fontSize)
+        if (size < 19.5)
+          smallText.push(
+            `${parent.className || parent.tagName}: ${size}px "${node.textContent.trim().slice(0, 30)}"`,
+          )
+      }
+    }
+    // Anything drawn over a view that is not the view's own overlay: probe a 5×5 grid of points.
+    const covered: string[] = []
+    for (const view of document.querySelectorAll<HTMLElement>('.view')) {
+      const r = view.getBoundingClientRect()
+      if (r.width === 0) continue
+      for (let i = 1; i <= 5; i++)
+        for (let j = 1; j <= 5; j++) {
+          const x = r.left + (r.width * i) / 6
+          const y = r.top + (r.height * j) / 6
+          if (x < 0 || y < 0 || x >= innerWidth || y >= innerHeight) continue
+          const hit = document.elementFromPoint(x, y)
+          if (!hit || view.contains(hit) || hit === view) continue
+          if (hit.closest('.frame-panel, .help-dialog, .notices, .notice')) continue // a drawer or dialog the person opened
+          covered.push(
+            `${(hit as HTMLElement).className || hit.tagName} over ${view.getAttribute('aria-label')}`,
+          )
+        }
+    }
+    return {
+      scrollHeight: document.documentElement.scrollHeight,
+      innerHeight,
+      innerWidth,
+      views,
+      bands,
+      smallText: smallText.slice(0, 5),
+      covered: [...new Set(covered)].slice(0, 5),
+    }
+  })
+}
+
+function expectInside(m: Measure, label: string): void {
+  expect(m.views.length, `${label}: views shown`).toBeGreaterThan(0)
+  for (const v of m.views) {
+    expect(v.left, `${label}: view left`).toBeGreaterThanOrEqual(-0.5)
+    expect(v.top, `${label}: view top`).toBeGreaterThanOrEqual(-0.5)
+    expect(v.right, `${label}: view right`).toBeLessThanOrEqual(m.innerWidth + 0.5)
+    expect(v.bottom, `${label}: view bottom`).toBeLessThanOrEqual(m.innerHeight + 0.5)
+  }
+}
+
+const share = (m: Measure): number =>
+  m.views.reduce((sum, v) => sum + v.width * v.height, 0) / (m.innerWidth * m.innerHeight)
+
+for (const id of SCENE_IDS) {
+  test.describe(`#/${id} layout`, () => {
+    for (const [width, height] of LECTURE_SIZES) {
+      test(`lecture ${width}×${height}`, async ({ page }) => {
+        await page.setViewportSize({ width, height })
+        for (const lang of ['pl', 'en'] as const) {
+          await openScene(page, `${routeOf(id)}${routeOf(id).includes('?') ? '&' : '?'}lecture=1`, { lang })
+          const m = await measure(page)
+          const label = `${id} lecture ${width}×${height} ${lang}`
+          expect(m.scrollHeight, `${label}: page scrolls`).toBeLessThanOrEqual(m.innerHeight + 1)
+          expectInside(m, label)
+          expect(share(m), `${label}: views' share of the viewport`).toBeGreaterThanOrEqual(0.5)
+          for (const b of m.bands)
+            expect(b.band, `${label}: caption band`).toBeLessThanOrEqual(0.15 * b.view + 0.5)
+          expect(m.smallText, `${label}: text under 20 px`).toEqual([])
+          expect(m.covered, `${label}: something over a view`).toEqual([])
+          if (width === 1920 || width === 1024)
+            await page.screenshot({ path: `screenshots/layout-${id}-lecture-${width}-${lang}.png` })
+        }
+        // c collapses the side panel and the views take its room; c again brings it back.
+        const before = share(await measure(page))
+        await page.locator('.frame-views .view').first().focus()
+        await page.keyboard.press('c')
+        const collapsed = await measure(page)
+        expect(share(collapsed)).toBeGreaterThan(before)
+        expectInside(collapsed, `${id} lecture collapsed`)
+        await page.keyboard.press('c')
+        await expect(page.locator('.frame-panel')).toBeVisible()
+      })
+    }
+
+    for (const [width, height] of EMBED_SIZES) {
+      test(`embed ${width}×${height}`, async ({ page }) => {
+        await page.setViewportSize({ width, height })
+        for (const lang of ['pl', 'en'] as const) {
+          await openScene(page, routeOf(id), { lang, embed: true })
+          const m = await measure(page)
+          const label = `${id} embed ${width}×${height} ${lang}`
+          expect(m.scrollHeight, `${label}: the frame scrolls`).toBeLessThanOrEqual(m.innerHeight + 1)
+          expectInside(m, label)
+          expect(m.covered, `${label}: something over a view`).toEqual([])
+          const toolbar = await page.locator('.frame-toolbar').boundingBox()
+          expect(toolbar, `${label}: toolbar`).not.toBeNull()
+          expect(toolbar!.y + toolbar!.height).toBeLessThanOrEqual(height + 0.5)
+          expect(toolbar!.x + toolbar!.width).toBeLessThanOrEqual(width + 0.5)
+          const link = page.locator('.tool-open-app')
+          await expect(link).toBeVisible()
+          await expect(link).toHaveAttribute('target', '_blank')
+          expect(await link.getAttribute('href')).not.toContain('embed=1')
+          // No exercise was asked for: no exercise panel.
+          await expect(page.locator('.exercises')).toHaveCount(0)
+          await page.screenshot({ path: `screenshots/layout-${id}-embed-${width}-${lang}.png` })
+        }
+      })
+    }
+
+    test('phone 390×844', async ({ page }) => {
+      await page.setViewportSize({ width: PHONE[0], height: PHONE[1] })
+      for (const lang of ['pl', 'en'] as const) {
+        await openScene(page, routeOf(id), { lang })
+        const m = await measure(page)
+        const label = `${id} phone ${lang}`
+        const header = await page.locator('.chrome').boundingBox()
+        expect(header!.height, `${label}: header`).toBeLessThanOrEqual(64)
+        expectInside(m, label)
+        const top = Math.min(...m.views.map((v) => v.top))
+        const bottom = Math.max(...m.views.map((v) => v.bottom))
+        expect(top, `${label}: the view comes first`).toBeLessThanOrEqual(header!.height + 80)
+        expect(bottom - top, `${label}: views' height`).toBeLessThanOrEqual(0.6 * PHONE[1] + 1)
+        expect(m.covered, `${label}: something over a view`).toEqual([])
+        await page.screenshot({ path: `screenshots/layout-${id}-phone-${lang}.png` })
+      }
+    })
+  })
+}
+
+test('an exercise asked for in an embed opens in the drawer', async ({ page }) => {
+  await page.setViewportSize({ width: 900, height: 600 })
+  await openScene(page, 'gimbal?exercise=1&seed=7', { embed: true })
+  await expect(page.locator('.exercises')).toBeVisible()
+})
