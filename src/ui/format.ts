@@ -5,7 +5,7 @@
  * - Polish writes a decimal comma, so the items of a tuple are separated by semicolons:
  *   "(45; 67,5; 45)"; English writes "(45, 67.5, 45)".
  * - Floating-point noise is shown as 0: a component smaller than NOISE_RELATIVE of the largest
- *   magnitude shown beside it (or than NOISE_ABSOLUTE on its own) is rounding residue, such as
+ *   magnitude shown beside it (or of the `scale` a lone value is given) is rounding residue, such as
  *   cos(90°) = 6.123·10⁻¹⁷, not a value the lecture would write.
  * - NaN shows as "—" and infinities as "∞", so garbage never reads as a number.
  */
@@ -20,14 +20,16 @@ export { formatNumber }
  * (its precision readouts go down to about 10⁻⁶ r).
  */
 export const NOISE_RELATIVE = 1e-12
-/** An absolute floor for a lone value (cos 90° = 6.123·10⁻¹⁷ on its own): the same 10⁻¹² of a unit quantity. */
-export const NOISE_ABSOLUTE = 1e-12
 
-/** The value, or 0 where it is floating-point noise against `scale` (the largest magnitude shown beside it). */
-export function denoise(value: number, scale = 1): number {
-  if (!Number.isFinite(value)) return value
-  const floor = Math.max(NOISE_ABSOLUTE * Math.min(1, scale), NOISE_RELATIVE * scale)
-  return Math.abs(value) < floor ? 0 : value
+/**
+ * The value, or 0 where it is floating-point noise against `scale`: the largest magnitude shown beside
+ * it (a tuple's, a matrix's), or for a lone value the size of the quantity (1 for a cosine or a unit
+ * quaternion's component). A lone value with no scale is never cleaned: an error of 10⁻¹⁵ r is the
+ * moon scene's message, not noise.
+ */
+export function denoise(value: number, scale: number): number {
+  if (!Number.isFinite(value) || !(scale > 0)) return value
+  return Math.abs(value) < NOISE_RELATIVE * scale ? 0 : value
 }
 
 /** The separator between the items of a tuple: "; " in Polish (decimal comma), ", " in English. */
@@ -43,14 +45,14 @@ export interface NumberFormat {
    * the slides write angles and the quaternion lab writes its exact integers.
    */
   style?: 'fixed' | 'trim'
-  /** The largest magnitude shown beside this value, for the noise floor (default: the value itself). */
+  /** The largest magnitude shown beside this value, or the quantity's size, for the noise floor (default: none). */
   scale?: number
 }
 
 /** A number for the screen: the UI's decimal mark, a true minus, noise as 0. */
 export function formatValue(value: number, lang: Lang, options: NumberFormat = {}): string {
   const digits = options.digits ?? 3
-  const clean = denoise(value, options.scale ?? Math.abs(value))
+  const clean = options.scale === undefined ? value : denoise(value, options.scale)
   let text = formatNumber(clean, lang, digits)
   if (options.style === 'trim' && !text.includes('·') && /[.,]/.test(text)) {
     text = text.replace(/[.,]?0+$/, '')
