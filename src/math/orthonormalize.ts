@@ -5,6 +5,18 @@
 import { assertFinite } from './check'
 import type { Mat3 } from './types'
 
+/**
+ * Two rows (columns) count as parallel, with no orthonormal repair, when what is left of the second after
+ * taking out the first (the cross product, or the Gram–Schmidt residual) is below 8ε of their lengths'
+ * product. Why 8ε: for exactly parallel a and b (b = 3a, say) each component a_i·b_j − a_j·b_i of the cross
+ * product is computed with two rounded products and one rounded difference, an error of at most
+ * γ₂·2|a_i b_j| ≤ 2.01u·2|a||b|, so |a × b| ≤ √3 · 4.02u |a||b| ≈ 7u|a||b| = 3.5ε|a||b| of pure noise; the
+ * unit vector e₁ = a/|a| adds another γ₃ ≈ 3u relative. 8ε = 16u is above that noise with a margin of two,
+ * and still 10¹⁴ times below any pair of rows that is really not parallel (sin of the angle ≥ 10⁻¹²…).
+ * An exact zero test (n > 0), which the noise gets past, returned rows of ±0.577 as if they were a result.
+ */
+export const PARALLEL_TOLERANCE = 8 * Number.EPSILON
+
 /** Options of {@link orthonormalize}. */
 export interface OrthonormalizeOptions {
   /** Work on the rows (default, as on the slide) or the columns. The two usually give different results. */
@@ -57,9 +69,10 @@ export function orthonormalize(m: ArrayLike<number>, options: OrthonormalizeOpti
       ? [0, 1, 2].map((r) => [m[3 * r], m[3 * r + 1], m[3 * r + 2]])
       : [0, 1, 2].map((c) => [m[c], m[3 + c], m[6 + c]])
   const lengths = v.map((u) => Math.hypot(u[0], u[1], u[2]))
-  const unit = (u: number[], what: string): number[] => {
+  /** u / |u|; `reference` is the size u would have if the vectors were not parallel (their lengths' product). */
+  const unit = (u: number[], what: string, reference = 0): number[] => {
     const n = Math.hypot(u[0], u[1], u[2])
-    if (!(n > 0))
+    if (!(n > PARALLEL_TOLERANCE * reference) || !(n > 0))
       throw new RangeError(`${fn}: ${what} is zero (or the ${by} are parallel); nothing to orthonormalize`)
     return [u[0] / n, u[1] / n, u[2] / n]
   }
@@ -77,15 +90,16 @@ export function orthonormalize(m: ArrayLike<number>, options: OrthonormalizeOpti
     e2 = unit(
       [v[1][0] - d12 * e1[0], v[1][1] - d12 * e1[1], v[1][2] - d12 * e1[2]],
       `${name} 2 minus its part along ${name} 1`,
+      lengths[1],
     )
     let w = v[2]
     const d13 = dot(w, e1)
     w = [w[0] - d13 * e1[0], w[1] - d13 * e1[1], w[2] - d13 * e1[2]]
     const d23 = dot(w, e2)
     w = [w[0] - d23 * e2[0], w[1] - d23 * e2[1], w[2] - d23 * e2[2]]
-    e3 = unit(w, `${name} 3 minus its parts along ${name}s 1 and 2`)
+    e3 = unit(w, `${name} 3 minus its parts along ${name}s 1 and 2`, lengths[2])
   } else {
-    e3 = unit(cross(e1, v[1]), `${name} 1 × ${name} 2`)
+    e3 = unit(cross(e1, v[1]), `${name} 1 × ${name} 2`, lengths[1])
     // Erratum (see above): row3 × row1, not the slide's row1 × row3.
     e2 = unit(method === 'lecture' ? cross(e3, e1) : cross(e1, e3), `${name} 3 × ${name} 1`)
   }

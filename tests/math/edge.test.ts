@@ -289,6 +289,29 @@ describe('NaN and Infinity inputs', () => {
     expect(() => orthonormalize([0, 0, 0, 0, 1, 0, 0, 0, 1])).toThrow(RangeError)
     expect(() => orthonormalize([1, 0, 0, 2, 0, 0, 0, 0, 1])).toThrow(RangeError) // parallel rows
   })
+  it('rows parallel but for rounding noise: RangeError by every method, not a made-up frame', () => {
+    // Issue 14's cases: row 2 = 3 × row 1 in decimal (0.3, 2.1, 0.9 are not exactly 3 × 0.1, 0.7, 0.3 in binary),
+    // and three equal rows.
+    const nearlyParallel = [0.1, 0.7, 0.3, 0.3, 2.1, 0.9, 0, 0, 1]
+    const equalRows = [5, 5, 5, 5, 5, 5, 5, 5, 5]
+    for (const method of ['lecture', 'slide-literal', 'gram-schmidt'] as const) {
+      for (const by of ['rows', 'columns'] as const) {
+        if (by === 'rows') expect(() => orthonormalize(nearlyParallel, { method, by })).toThrow(/parallel/)
+        expect(() => orthonormalize(equalRows, { method, by })).toThrow(/parallel/)
+      }
+    }
+    // The residue rounding leaves really is above an exact zero test: it was let through before.
+    const [a, b] = [nearlyParallel.slice(0, 3), nearlyParallel.slice(3, 6)]
+    const cross = Math.hypot(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+    expect(cross).toBeGreaterThan(0)
+  })
+  it('rows at a small but real angle are still repaired', () => {
+    // sin of the angle between rows 1 and 2 is 10⁻⁶, 10⁸ times above the tolerance.
+    const m = [1, 0, 0, 1, 1e-6, 0, 0, 0, 1]
+    const r = orthonormalize(m)
+    expect(r[4]).toBeCloseTo(1, 12)
+    expect(mat3.determinant(r)).toBeCloseTo(1, 12)
+  })
 })
 
 describe('subnormal components (found by fast-check)', () => {
