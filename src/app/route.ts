@@ -16,18 +16,41 @@ export interface Route {
   shellParams: URLSearchParams
   /** The hash was longer than MAX_HASH_LENGTH: its parameters were dropped. */
   tooLong: boolean
+  /** Shell parameters that were present but invalid; they were dropped (the shell shows a notice). */
+  invalidShell: string[]
+}
+
+/** The largest exercise seed (src/app/exercise.ts MAX_SEED) and exercise number the address may name. */
+const MAX_SEED_VALUE = 9999
+const MAX_EXERCISE = 99
+const positiveInteger = (max: number) => (value: string) =>
+  /^[1-9][0-9]{0,5}$/.test(value) && Number(value) <= max
+
+/**
+ * What each shell parameter may be. A value that fails is dropped, so a hostile or broken value is
+ * neither acted on nor copied back into the address. (exercise and seed are checked again against the
+ * scene's exercises when they load.)
+ */
+export const SHELL_PARAM_RULES: Record<(typeof SHELL_PARAMS)[number], (value: string) => boolean> = {
+  lang: (value) => value === 'pl' || value === 'en',
+  embed: (value) => value === '0' || value === '1',
+  lecture: (value) => value === '0' || value === '1',
+  exercise: positiveInteger(MAX_EXERCISE),
+  seed: positiveInteger(MAX_SEED_VALUE),
 }
 
 /** Longer than any real state; a longer hash is hostile or broken, and is ignored. */
 export const MAX_HASH_LENGTH = 4000
 
+/**
+ * One rule for repeated parameters, in the shell and in the scenes alike: the first value in a query
+ * wins (URLSearchParams.get, which the scenes' ParamReader uses). A shell parameter in the hash wins
+ * over the same one in the page query (the hash is what the app writes).
+ */
 export function parseRoute(hash: string, search = ''): Route {
   const shellParams = new URLSearchParams()
   const pageQuery = safeParams(search.replace(/^\?/, ''))
-  for (const name of SHELL_PARAMS) {
-    const value = pageQuery.get(name)
-    if (value !== null) shellParams.set(name, value)
-  }
+  const invalid = new Set<string>()
   const tooLong = hash.length > MAX_HASH_LENGTH
   // A hash that long is hostile or broken: keep only a short path, drop its parameters.
   const text = tooLong ? hash.replace(/^#\/?/, '').split('?')[0].slice(0, 100) : hash.replace(/^#\/?/, '')
@@ -36,10 +59,15 @@ export function parseRoute(hash: string, search = ''): Route {
   const query = safeParams(queryStart < 0 ? '' : text.slice(queryStart + 1))
   const sceneParams = new URLSearchParams()
   for (const [name, value] of query) {
-    if ((SHELL_PARAMS as readonly string[]).includes(name)) shellParams.set(name, value)
-    else sceneParams.append(name, value)
+    if (!(SHELL_PARAMS as readonly string[]).includes(name)) sceneParams.append(name, value)
   }
-  return { path, sceneParams, shellParams, tooLong }
+  for (const name of SHELL_PARAMS) {
+    const value = query.get(name) ?? pageQuery.get(name)
+    if (value === null) continue
+    if (SHELL_PARAM_RULES[name](value)) shellParams.set(name, value)
+    else invalid.add(name)
+  }
+  return { path, sceneParams, shellParams, tooLong, invalidShell: [...invalid] }
 }
 
 function safeDecode(text: string): string {

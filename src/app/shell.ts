@@ -67,6 +67,8 @@ export class Shell {
   private helpDialog: HTMLElement | null = null
   private exercisePanel: ExercisePanel | null = null
   private loseContextExtension: WEBGL_lose_context | null = null
+  /** The address the page shows (after the shell's own replaceState writes too). */
+  private shownAddress = ''
   /** The one writer of the address: scenes report every change, the URL follows at most every 150 ms. */
   private readonly urlWriter = createUrlWriter(() => this.writeUrl())
 
@@ -90,11 +92,17 @@ export class Shell {
     this.overlay = el('div', { className: 'context-lost', attrs: { role: 'alert', hidden: '' } })
     document.body.append(this.chrome, this.notices, this.main, this.overlay)
 
-    window.addEventListener('hashchange', () => {
+    // Back and Forward: a traversal between entries that differ in more than the hash (a language moved
+    // from the page query into the hash) fires popstate without hashchange, so both are heard; the
+    // address shown decides whether anything is to be done.
+    const follow = (): void => {
+      if (location.href === this.shownAddress) return
       // The new address wins over a report still pending for the old one.
       this.urlWriter.cancel()
       void this.showRoute()
-    })
+    }
+    window.addEventListener('hashchange', follow)
+    window.addEventListener('popstate', follow)
     window.addEventListener('keydown', this.handleKey)
     // Before a link inside the app changes the address, and before the page goes, the last report lands.
     document.addEventListener('click', this.flushBeforeLink, { capture: true })
@@ -128,12 +136,15 @@ export class Shell {
   }
 
   private async showRoute(): Promise<void> {
+    this.shownAddress = location.href
     const route = parseRoute(location.hash, location.search)
     const ticket = ++this.navigation
     this.applyShellParams(route)
     this.unmount()
     this.clearNotices()
     if (route.tooLong) this.notify(this.t('addressTooLong'))
+    if (route.invalidShell.length > 0)
+      this.notify(this.t('invalidParams', { names: route.invalidShell.join(', ') }))
     if (route.path === '') {
       this.renderHome()
       return
@@ -366,11 +377,7 @@ export class Shell {
           current.shellParams.set('exercise', String(next.exercise))
           current.shellParams.set('seed', String(next.seed))
         }
-        history.replaceState(
-          history.state,
-          '',
-          formatRoute(current.path, current.sceneParams, current.shellParams),
-        )
+        this.replaceAddress(formatRoute(current.path, current.sceneParams, current.shellParams))
       },
     })
     this.exercisePanel = panel
@@ -423,7 +430,13 @@ export class Shell {
       return
     }
     const hash = formatRoute(mounted.entry.id, sceneParams, route.shellParams)
-    if (hash !== location.hash) history.replaceState(history.state, '', hash)
+    if (hash !== location.hash) this.replaceAddress(hash)
+  }
+
+  /** The shell's one way to rewrite the address in place (no new history entry). */
+  private replaceAddress(url: string): void {
+    history.replaceState(history.state, '', url)
+    this.shownAddress = location.href
   }
 
   // ----- the page -----
@@ -559,9 +572,7 @@ export class Shell {
       const search = new URLSearchParams(location.search)
       search.delete('lang')
       const query = search.toString()
-      history.replaceState(
-        history.state,
-        '',
+      this.replaceAddress(
         `${location.pathname}${query ? `?${query}` : ''}${formatRoute(route.path, route.sceneParams, route.shellParams)}`,
       )
     }
@@ -594,18 +605,24 @@ export class Shell {
       return
     }
     const t = this.t
-    const rows: [string, string][] = [
-      [t('keySpace'), t('keyPlay')],
-      ['← →', t('keyStep')],
-      ['1–9', t('keyPresets')],
-      ['f', t('keyFullscreen')],
-      ['c', t('keyPanel')],
-      ['l', t('keyLanguage')],
-      ['?', t('keyHelp')],
-      ['Esc', t('keyEscape')],
-    ]
     const instance = this.mounted?.instance
-    for (const shortcut of instance?.shortcuts ?? []) rows.push([shortcut.key, shortcut.label])
+    const own = instance?.shortcuts ?? []
+    // The general keys this scene really has; a key the scene gives a meaning of its own is listed once, with it.
+    const general: [string, string, boolean][] = [
+      [t('keySpace'), t('keyPlay'), Boolean(instance?.togglePlay)],
+      ['← →', t('keyStep'), Boolean(instance?.step)],
+      ['1–9', t('keyPresets'), Boolean(instance?.presets?.length)],
+      ['f', t('keyFullscreen'), true],
+      ['c', t('keyPanel'), Boolean(this.mounted)],
+      ['l', t('keyLanguage'), true],
+      ['?', t('keyHelp'), true],
+      ['Esc', t('keyEscape'), true],
+    ]
+    const ownKeys = new Set(own.flatMap((shortcut) => shortcut.key.split(/\s+|\/|,/).filter(Boolean)))
+    const rows: [string, string][] = general
+      .filter(([key, , available]) => available && !key.split(' ').some((k) => ownKeys.has(k)))
+      .map(([key, label]) => [key, label])
+    for (const shortcut of own) rows.push([shortcut.key, withoutKey(shortcut.label, shortcut.key)])
     const table = el(
       'dl',
       { className: 'shortcut-list' },
@@ -630,9 +647,12 @@ export class Shell {
       },
       [el('h2', { text: t('helpTitle'), attrs: { id: 'help-title' } }), table, ...presets, closeButton],
     )
+    // The dialog opens at its top, with focus on the dialog itself (its heading and the general keys in view).
+    dialog.tabIndex = -1
     document.body.append(dialog)
     this.helpDialog = dialog
-    closeButton.focus()
+    dialog.scrollTop = 0
+    dialog.focus({ preventScroll: true })
   }
 
   private readonly handleKey = (event: KeyboardEvent): void => {
@@ -643,7 +663,15 @@ export class Shell {
       this.toggleHelp()
       return
     }
-    if (typing) return
+    if (typing) {
+      // Esc leaves the field (its value stays as committed) and gives the keys back to the scene.
+      if (event.key === 'Escape') {
+        ;(target as HTMLElement).blur()
+        this.main.querySelector<HTMLElement>('.frame-views .view, .view')?.focus({ preventScroll: true })
+        event.preventDefault()
+      }
+      return
+    }
     const instance = this.mounted?.instance
     if (instance?.onKey?.(event)) {
       event.preventDefault()
@@ -716,6 +744,12 @@ export class Shell {
       gl: () => this.renderer?.three.getContext() ?? null,
     }
   }
+}
+
+/** A shortcut's label without its key repeated at the start ("o: side by side" under the key o). */
+export function withoutKey(label: string, key: string): string {
+  const escaped = key.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')
+  return label.replace(new RegExp(`^${escaped}\\s*[:—–-]\\s*`), '')
 }
 
 function safeStorage(): Storage | null {

@@ -8,6 +8,7 @@
  */
 import { formatNumber, parseNumber, translator, type Lang } from '../app/i18n'
 import { controlStrings } from './strings'
+import { formatValue } from './format'
 
 type Child = Node | string | null | undefined | false
 
@@ -90,6 +91,9 @@ export function textField<T>(options: TextFieldOptions<T>): FieldHandle<T> {
     }
     setError(null)
     current = result.value
+    // The field shows the value as the app writes it ("+5", " 5 " and "5." become "5"), unless the
+    // person is still typing (commitOn 'input').
+    if (options.commitOn !== 'input') input.value = options.format(current)
     options.onChange(current)
   }
   input.addEventListener(options.commitOn === 'input' ? 'input' : 'change', commit)
@@ -118,14 +122,20 @@ export interface NumberRules {
 /** Parses a typed number with a clear message for each way it can be wrong. */
 export function parseNumberField(text: string, rules: NumberRules, lang: Lang): ParseResult<number> {
   const t = translator(controlStrings, lang)
+  // Limits in the UI's notation: "−360", "0,5".
+  const min = rules.min === undefined ? '' : formatValue(rules.min, lang, { digits: 6, style: 'trim' })
+  const max = rules.max === undefined ? '' : formatValue(rules.max, lang, { digits: 6, style: 'trim' })
   if (text.trim() === '') return { ok: false, message: t('empty') }
   const value = parseNumber(text)
+  // A number too large for float64 (1e400, 3000 digits) reads as ±Infinity: say what the limit is.
+  if (value === Infinity)
+    return { ok: false, message: rules.max !== undefined ? t('tooLarge', { max }) : t('tooLargeAny') }
+  if (value === -Infinity)
+    return { ok: false, message: rules.min !== undefined ? t('tooSmall', { min }) : t('tooLargeAny') }
   if (!Number.isFinite(value)) return { ok: false, message: t('notANumber') }
   if (rules.integer && !Number.isInteger(value)) return { ok: false, message: t('notInteger') }
-  if (rules.min !== undefined && value < rules.min)
-    return { ok: false, message: t('tooSmall', { min: rules.min }) }
-  if (rules.max !== undefined && value > rules.max)
-    return { ok: false, message: t('tooLarge', { max: rules.max }) }
+  if (rules.min !== undefined && value < rules.min) return { ok: false, message: t('tooSmall', { min }) }
+  if (rules.max !== undefined && value > rules.max) return { ok: false, message: t('tooLarge', { max }) }
   return { ok: true, value }
 }
 

@@ -13,6 +13,27 @@ describe('routes', () => {
     expect(route.shellParams.get('lang')).toBe('pl')
     expect(route.shellParams.get('embed')).toBe('1')
   })
+  it('drops invalid shell parameters and names them, so they are neither used nor written back', () => {
+    const route = parseRoute(`#/moon?lang=abc&embed=NaN&seed=${'9'.repeat(3000)}&lecture=1&exercise=2`)
+    expect(route.invalidShell.sort()).toEqual(['embed', 'lang', 'seed'])
+    expect([...route.shellParams]).toEqual([
+      ['lecture', '1'],
+      ['exercise', '2'],
+    ])
+    const hostile = parseRoute('#/moon?lang=%22%3E%3Cimg%20src%3Dx%3E')
+    expect(hostile.invalidShell).toEqual(['lang'])
+    expect(formatRoute(hostile.path, hostile.sceneParams, hostile.shellParams)).toBe('#/moon')
+    for (const bad of ['0', '-1', '1.5', '01', '100000', ' 1']) {
+      expect(parseRoute(`#/gimbal?seed=${encodeURIComponent(bad)}`).invalidShell).toEqual(['seed'])
+    }
+  })
+  it('takes the first of repeated parameters, in the shell as in the scenes', () => {
+    const route = parseRoute('#/gimbal?lang=pl&lang=en&angles=1,2,3&angles=4,5,6')
+    expect(route.shellParams.get('lang')).toBe('pl')
+    expect(new ParamReader(route.sceneParams).numbers('angles', [0, 0, 0])).toEqual([1, 2, 3])
+    // The hash wins over the page query.
+    expect(parseRoute('#/gimbal?lang=en', '?lang=pl').shellParams.get('lang')).toBe('en')
+  })
   it('takes shell parameters from the page query too', () => {
     expect(parseRoute('#/moon', '?lang=en').shellParams.get('lang')).toBe('en')
   })
