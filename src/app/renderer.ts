@@ -23,6 +23,9 @@ export interface View {
   camera: Camera
   /** Called before the view is drawn, with its size in CSS pixels. */
   beforeRender?(width: number, height: number): void
+  /** The camera as the person left it (orbit, zoom), to restore after a re-mount. */
+  saveCamera?(): unknown
+  restoreCamera?(saved: unknown): void
 }
 
 export type FrameCallback = (deltaSeconds: number, timeSeconds: number) => void
@@ -47,20 +50,23 @@ export class SharedRenderer {
   /** Returns null where the browser cannot give a WebGL2 context. */
   static create(): SharedRenderer | null {
     try {
-      const probe = document.createElement('canvas')
-      if (!probe.getContext('webgl2')) return null
-      return new SharedRenderer()
+      // The app makes the context itself and hands it to three.js: where there is none, three.js never
+      // tries (it would log a console error before the app could show its own message).
+      const canvas = document.createElement('canvas')
+      const context = canvas.getContext('webgl2', { antialias: true, alpha: true })
+      if (!context) return null
+      return new SharedRenderer(canvas, context)
     } catch {
       return null
     }
   }
 
-  private constructor() {
-    this.canvas = document.createElement('canvas')
+  private constructor(canvas: HTMLCanvasElement, context: WebGL2RenderingContext) {
+    this.canvas = canvas
     this.canvas.className = 'shared-canvas'
     this.canvas.setAttribute('aria-hidden', 'true')
     document.body.appendChild(this.canvas)
-    this.three = new WebGLRenderer({ canvas: this.canvas, antialias: true, alpha: true })
+    this.three = new WebGLRenderer({ canvas: this.canvas, context, antialias: true, alpha: true })
     this.three.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO))
     this.three.setScissorTest(true)
     this.canvasObserver = new ResizeObserver(() => this.resizeCanvas())
@@ -88,6 +94,24 @@ export class SharedRenderer {
       this.viewObserver.unobserve(view.element)
       this.requestRender()
     }
+  }
+
+  /**
+   * The cameras of the views, in the order the views were added: a language switch re-mounts the scene,
+   * and the person's orbit and zoom should survive it.
+   */
+  saveCameras(): unknown[] {
+    return [...this.views].map((view) => view.saveCamera?.())
+  }
+
+  /** Puts saved cameras back, view by view, where the new views are as many as the saved ones. */
+  restoreCameras(saved: readonly unknown[]): void {
+    const views = [...this.views]
+    if (views.length !== saved.length) return
+    views.forEach((view, index) => {
+      if (saved[index] !== undefined) view.restoreCamera?.(saved[index])
+    })
+    this.requestRender()
   }
 
   /** Calls `callback` every animation frame (then draws) until the returned function is called. */

@@ -47,8 +47,10 @@ export interface SceneInstance {
   /** Labels of the presets, in order; keys 1–9 call applyPreset(index). */
   readonly presets?: readonly string[]
   applyPreset?(index: number): void
-  /** Space, and the toolbar's play button if the scene has none of its own. */
+  /** Space. */
   togglePlay?(): void
+  /** Whether the scene is playing (a language switch re-mounts the scene and keeps it playing). */
+  readonly playing?: boolean
   /** ← / →. */
   step?(direction: 1 | -1): void
   /** Extra lines for the help overlay (e.g. "r: reset"). */

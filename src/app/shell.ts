@@ -123,10 +123,15 @@ export class Shell {
       .then((renderer) => {
         this.renderer = renderer
         if (renderer) {
-          renderer.onContextLost(() => this.showContextLost(true))
+          // The scene is disposed while the context is lost: deleting its buffers then is a no-op, where
+          // deleting them after the restore would name objects of the old context (a WebGL warning each).
+          renderer.onContextLost(() => {
+            this.showContextLost(true)
+            this.suspendForContextLoss()
+          })
           renderer.onContextRestored(() => {
             this.showContextLost(false)
-            this.remount()
+            this.resumeAfterContextLoss()
           })
           this.loseContextExtension = renderer.three.getContext().getExtension('WEBGL_lose_context')
         }
@@ -137,6 +142,7 @@ export class Shell {
 
   private async showRoute(): Promise<void> {
     this.shownAddress = location.href
+    this.suspended = null
     const route = parseRoute(location.hash, location.search)
     const ticket = ++this.navigation
     this.applyShellParams(route)
@@ -403,13 +409,38 @@ export class Shell {
     mounted?.frame.dispose()
   }
 
+  /** The scene to mount again when the WebGL context comes back. */
+  private suspended: Mounted | null = null
+
+  private suspendForContextLoss(): void {
+    const mounted = this.mounted
+    if (!mounted) return
+    this.urlWriter.flush()
+    this.unmount()
+    this.suspended = mounted
+  }
+
+  private resumeAfterContextLoss(): void {
+    const suspended = this.suspended
+    this.suspended = null
+    // Navigated elsewhere meanwhile: that route is shown already.
+    if (!suspended || this.mounted || parseRoute(location.hash).path !== suspended.entry.id) return
+    this.mount(suspended.entry, suspended.definition, suspended.state)
+  }
+
   /** Disposes the scene and mounts it again from its current state. */
   private remount(): void {
     const mounted = this.mounted
     if (!mounted) return
     this.urlWriter.flush()
+    // What the address does not hold survives too: the cameras as the person left them, and playing.
+    const cameras = this.renderer?.saveCameras() ?? []
+    const playing = mounted.instance?.playing === true
     this.unmount()
     this.mount(mounted.entry, mounted.definition, mounted.state)
+    this.renderer?.restoreCameras(cameras)
+    const instance = this.mounted?.instance
+    if (playing && instance?.togglePlay && instance.playing === false) instance.togglePlay()
   }
 
   /**

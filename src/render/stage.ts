@@ -83,9 +83,10 @@ export function createStage(
     controls.addEventListener('change', renderer.requestRender)
   }
   const view: View = { element, scene, camera }
+  /** The aspect and distance the camera was last fitted for (fitRadius), so a zoom is kept as a ratio. */
+  let fitted = { aspect: 0, distance: 0 }
   if (options.fitRadius !== undefined) {
     const radius = options.fitRadius
-    let fitted = { aspect: 0, distance: 0 }
     const offset = new Vector3()
     view.beforeRender = (width, height) => {
       const aspect = width / height
@@ -99,6 +100,25 @@ export function createStage(
       camera.lookAt(pivot)
       fitted = { aspect, distance }
     }
+  }
+  view.saveCamera = () => ({
+    position: camera.position.toArray(),
+    quaternion: camera.quaternion.toArray(),
+    target: (controls?.target ?? target).toArray(),
+    fitted: { ...fitted },
+  })
+  view.restoreCamera = (saved) => {
+    const camera0 = saved as {
+      position: [number, number, number]
+      quaternion: [number, number, number, number]
+      target: [number, number, number]
+      fitted: { aspect: number; distance: number }
+    }
+    camera.position.fromArray(camera0.position)
+    camera.quaternion.fromArray(camera0.quaternion)
+    controls?.target.fromArray(camera0.target)
+    fitted = { ...camera0.fitted }
+    controls?.update()
   }
   const removeView = renderer.addView(view)
   return {

@@ -25,6 +25,11 @@ test('every response carries the strict Content-Security-Policy, and the app run
 
 for (const id of SCENE_IDS) {
   test(`#/${id} survives a lost WebGL context and renders again`, async ({ page }) => {
+    const warnings: string[] = []
+    page.on('console', (message) => {
+      if (message.type() === 'warning' && /WebGL|GL_|context/i.test(message.text()))
+        warnings.push(message.text())
+    })
     await openScene(page, id)
     const hasView = (await page.locator('.view').count()) > 0
     if (hasView) expect(await pixelSpread(page, '.view', { center: true })).toBeGreaterThan(NOT_BLANK)
@@ -38,8 +43,33 @@ for (const id of SCENE_IDS) {
     await page.evaluate(() => window.animationLab!.renderNow())
     expect(await page.evaluate(() => window.animationLab!.framesRendered())).toBeGreaterThan(before)
     if (hasView) expect(await pixelSpread(page, '.view', { center: true })).toBeGreaterThan(NOT_BLANK)
+    // The old scene was disposed while the context was lost: no "object does not belong to this context".
+    expect(warnings).toEqual([])
   })
 }
+
+test('where the WebGL2 context cannot be made, the console stays clean and the page says so', async ({
+  page,
+}) => {
+  // The first webgl2 request succeeds and every later one fails: a context that three.js would have
+  // asked for itself would fail and log a console error (which the fixture turns into a failure).
+  await page.addInitScript(() => {
+    const original = HTMLCanvasElement.prototype.getContext
+    let webgl2Requests = 0
+    HTMLCanvasElement.prototype.getContext = function (
+      this: HTMLCanvasElement,
+      type: string,
+      ...rest: unknown[]
+    ) {
+      if (type === 'webgl2' && ++webgl2Requests > 1) return null
+      if (type === 'webgl') return null
+      return (original as (...args: unknown[]) => RenderingContext | null).call(this, type, ...rest)
+    } as typeof original
+  })
+  await page.goto('./#/gimbal?lang=en')
+  await page.waitForFunction(() => document.body.dataset.ready === 'true')
+  expect(await page.locator('.view').count()).toBeGreaterThan(0)
+})
 
 test('without WebGL the page says so clearly, in the UI language', async ({ page }) => {
   await page.addInitScript(() => {
