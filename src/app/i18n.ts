@@ -17,7 +17,11 @@ export function defineStrings<K extends string>(strings: Strings<K>): Strings<K>
   return strings
 }
 
-/** A translator for one dictionary in one language. `{name}` placeholders are filled from `vars`. */
+/**
+ * A translator for one dictionary in one language. `{name}` placeholders are filled from `vars`; a number
+ * is written as the language writes it (the true minus "−", Polish's decimal comma), never as JavaScript
+ * prints it ("-90", "0.25"). Format a number yourself where it needs fixed decimals.
+ */
 export type Translate<K extends string> = (key: K, vars?: Record<string, string | number>) => string
 
 export function translator<K extends string>(strings: Strings<K>, lang: Lang): Translate<K> {
@@ -25,9 +29,20 @@ export function translator<K extends string>(strings: Strings<K>, lang: Lang): T
   return (key, vars) => {
     let text = table[key] ?? strings.en[key] ?? key
     if (vars)
-      for (const [name, value] of Object.entries(vars)) text = text.split(`{${name}}`).join(String(value))
+      for (const [name, value] of Object.entries(vars))
+        text = text.split(`{${name}}`).join(typeof value === 'number' ? writeNumber(value, lang) : value)
     return text
   }
+}
+
+/** A number in a sentence: as many decimals as it has (up to 6), the true minus, the language's decimal mark. */
+export function writeNumber(value: number, lang: Lang): string {
+  if (!Number.isFinite(value)) return formatNumber(value, lang)
+  if (value !== 0 && (Math.abs(value) >= 1e7 || Math.abs(value) < 1e-6)) return formatNumber(value, lang, 3)
+  let text = String(Number(value.toFixed(6)))
+  if (text === '-0') text = '0'
+  text = text.replace(/^-/, '\u2212')
+  return lang === 'pl' ? text.replace('.', ',') : text
 }
 
 export function isLang(value: unknown): value is Lang {

@@ -1,5 +1,5 @@
 /**
- * A physical gimbal (przegub Cardana): three nested rings that carry an object, for any of the
+ * A physical gimbal (zawieszenie Cardana): three nested rings that carry an object, for any of the
  * 12 axis orders, fixed or Euler angles. Each ring turns about its own axis, on two pins held by
  * its parent ring (the outer ring's pins sit in a fixed stand), and is coloured by that axis
  * (x red, y green, z blue: AXIS_COLORS).

@@ -3,6 +3,9 @@ import { Euler, Quaternion } from 'three'
 import { checkAnswers, seededRandom, type ExerciseDefinition } from '../../src/app/exercise'
 import { LANGS } from '../../src/app/i18n'
 
+/** A number as the exercises write it (the true minus sign) read back. */
+const fromScreen = (text: string): number => Number(text.replace('−', '-'))
+
 const modules = import.meta.glob<{ exercises: readonly ExerciseDefinition[] }>(
   '../../src/scenes/*/exercises.ts',
   {
@@ -122,7 +125,7 @@ describe('answers agree with three.js', () => {
       const exercise = reverse.create(seed, 'en')
       const prompt = exercise.prompt[0]
       const [, order] = /order ([xyz]-[xyz]-[xyz])/.exec(prompt)!
-      const abc = /\((-?\d+), (-?\d+), (-?\d+)\)°/.exec(prompt)!.slice(1).map(Number)
+      const abc = /\(([−-]?\d+), ([−-]?\d+), ([−-]?\d+)\)°/.exec(prompt)!.slice(1).map(fromScreen)
       // three.js Euler(a, b, c, 'XYZ') is intrinsic: R = Rx(a)·Ry(b)·Rz(c), the Euler angles of the lecture.
       // Its arguments are the angles about x, y and z whatever the order, so place each by its axis.
       const axes = order.split('-')
@@ -150,7 +153,7 @@ describe('answers agree with three.js', () => {
   it('gimbal: the nose direction matches three.js (fixed x-y-z = three.js intrinsic ZYX)', () => {
     for (let seed = 1; seed <= 40; seed++) {
       const exercise = byScene.gimbal[1].create(seed, 'en')
-      const abc = /\((-?\d+), (-?\d+), (-?\d+)\)°/.exec(exercise.prompt[0])!.slice(1).map(Number)
+      const abc = /\(([−-]?\d+), ([−-]?\d+), ([−-]?\d+)\)°/.exec(exercise.prompt[0])!.slice(1).map(fromScreen)
       const euler = new Euler(abc[0] * DEG, abc[1] * DEG, abc[2] * DEG, 'ZYX')
       const nose = new Quaternion().setFromEuler(euler)
       const v = new (class {
@@ -169,4 +172,30 @@ describe('answers agree with three.js', () => {
       expect(expected[2]).toBeCloseTo(rotated.z, 12)
     }
   })
+})
+
+describe('the exercises write numbers as Polish and English readers expect', () => {
+  for (const [scene, exercises] of Object.entries(byScene)) {
+    it(`${scene}: a true minus, semicolons between the items of Polish tuples, brackets round a negative factor`, () => {
+      for (const [index, definition] of exercises.entries()) {
+        for (let seed = 1; seed <= 40; seed++) {
+          for (const lang of LANGS) {
+            const exercise = definition.create(seed, lang)
+            const texts = [exercise.title, ...exercise.prompt, ...exercise.hints, ...exercise.solution]
+            for (const text of texts) {
+              const where = `${scene} #${index + 1} seed ${seed} ${lang}: ${text}`
+              // A hyphen before a digit is a minus written wrong ("-45", "·-20"); "x-y-z" and "1-2-3" are orders.
+              expect(text, where).not.toMatch(/(^|[\s([·=+−,;])-\d/)
+              // A negative number right after a product or a minus sign needs brackets: "·(−20)", "− (−30)".
+              expect(text, where).not.toMatch(/[·]\s?−\d|\s−\s−\d/)
+              if (lang === 'pl') {
+                // "(45, 67,5, 45)": with the decimal comma, the items of a tuple take semicolons.
+                expect(text, where).not.toMatch(/[([]\s*[−]?\d+(,\d+)?, [−]?\d/)
+              }
+            }
+          }
+        }
+      }
+    })
+  }
 })

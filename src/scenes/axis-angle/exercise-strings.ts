@@ -10,7 +10,7 @@ export const axisAngleExerciseStrings = defineStrings({
     traceStep2: 'cos θ = (ślad − 1)/2 = {cos}, więc θ = {angle}°.',
     interpTitle: 'Interpolacja osi i kąta z wykładu',
     interpPrompt:
-      'Interpolujemy (A₁, θ₁) = ({a1}, {t1}°) do (A₂, θ₂) = ({a2}, {t2}°) dla k = {k}. Podaj φ (kąt między osiami) oraz θ_k, w stopniach.',
+      'Interpolujemy (A₁, θ₁) = ({a1}; {t1}°) do (A₂, θ₂) = ({a2}; {t2}°) dla k = {k}. Podaj φ (kąt między osiami) oraz θ_k, w stopniach.',
     interpHint1: 'φ = arccos(A₁·A₂ / (‖A₁‖‖A₂‖)).',
     interpHint2: 'θ_k = (1 − k)θ₁ + kθ₂; oś A_k = R_B(kφ)A₁, gdzie B = A₁ × A₂.',
     interpStep1: 'A₁·A₂ = {dot}, ‖A₁‖‖A₂‖ = {norms}, więc φ = {phi}°.',

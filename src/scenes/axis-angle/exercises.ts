@@ -1,7 +1,7 @@
 /** Exercises for #/axis-angle: the angle from the trace, the lecture's interpolation, composition. */
 import { axisAngle, quat, vec3 } from '../../math'
 import { pick, randomInt, seededRandom, type ExerciseDefinition } from '../../app/exercise'
-import { DEG, formatQuat, formatVec, short } from '../../app/exercise-format'
+import { DEG, factor, formatQuat, formatVec, short } from '../../app/exercise-format'
 import { translator } from '../../app/i18n'
 import { axisAngleExerciseStrings } from './exercise-strings'
 
@@ -66,7 +66,12 @@ const interpolation: ExerciseDefinition = {
       hints: [t('interpHint1'), t('interpHint2')],
       solution: [
         t('interpStep1', { dot: short(dot, lang), norms: short(norms, lang), phi: short(phi, lang, 2) }),
-        t('interpStep2', { k: short(k, lang), t1, t2, thetaK: short(result.angle / DEG, lang, 2) }),
+        t('interpStep2', {
+          k: short(k, lang),
+          t1: factor(t1, lang),
+          t2: factor(t2, lang),
+          thetaK: short(result.angle / DEG, lang, 2),
+        }),
       ],
     }
   },

@@ -10,7 +10,7 @@ export const meta: SceneMeta = {
     en: 'Axis and angle',
   },
   summary: {
-    pl: 'Twierdzenie Eulera: jedna oś i jeden kąt między dowolnymi dwiema orientacjami.',
+    pl: 'Twierdzenie Eulera: jedna oś i jeden kąt między dowolnymi dwoma położeniami kątowymi.',
     en: "Euler's theorem: one axis and one angle between any two orientations.",
   },
   thumbnail,

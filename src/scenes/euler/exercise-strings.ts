@@ -4,8 +4,8 @@ export const eulerExerciseStrings = defineStrings({
   pl: {
     reverseTitle: 'Kąty Eulera jako ustalone osie',
     reversePrompt:
-      'Obiekt obrócono kątami Eulera (osie lokalne) w kolejności {order}: ({abc})°. Te same obroty można opisać ustalonymi osiami (globalnymi) w kolejności {reversed}. Podaj kąty ustalone w tej kolejności.',
-    reverseHint1: 'Kąty Eulera x-y-z to ustalone kąty z-y-x: R″z(γ) R′y(β) Rx(α) = Rx(α) Ry(β) Rz(γ).',
+      'Obiekt obrócono kątami Eulera (osie lokalne) w kolejności {order}: ({abc})°. Te same obroty można opisać ustalonymi osiami (globalnymi) w kolejności {reversed}. Podaj kąty dla ustalonych osi w tej kolejności.',
+    reverseHint1: 'Kąty Eulera x-y-z to ustalone osie z-y-x: R″z(γ) R′y(β) Rx(α) = Rx(α) Ry(β) Rz(γ).',
     reverseHint2: 'Kolejność osi się odwraca, a wraz z nią kolejność kątów.',
     reverseStep1:
       'Eulera {order}: R = R{a1}({v1})·R{a2}({v2})·R{a3}({v3}) (osie lokalne, mnożenie w kolejności obrotów).',
@@ -14,18 +14,18 @@ export const eulerExerciseStrings = defineStrings({
     reverseStep3: 'Ustalone {reversed}: ({answer})°.',
     noseTitle: 'Nos po trzech obrotach lokalnych',
     nosePrompt:
-      'Samolot (nos wzdłuż x) obrócono kątami Eulera x-y-z (α, β, γ) = ({abc})°: najpierw wokół x, potem wokół nowej osi y′, potem wokół z″. Podaj kierunek nosa z dokładnością 0,01.',
+      'Samolot (dziób wzdłuż x) obrócono kątami Eulera x-y-z (α; β; γ) = ({abc})°: najpierw wokół x, potem wokół nowej osi y′, potem wokół z″. Podaj kierunek dzioba z dokładnością 0,01.',
     noseHint1: 'Kąty Eulera x-y-z dają R = Rx(α)·Ry(β)·Rz(γ).',
-    noseHint2: 'Kierunek nosa to R·(1, 0, 0), czyli pierwsza kolumna R.',
-    noseStep1: 'Rz(γ)·(1, 0, 0) = (cos γ, sin γ, 0) = {afterZ}.',
+    noseHint2: 'Kierunek dzioba to R·(1; 0; 0), czyli pierwsza kolumna R.',
+    noseStep1: 'Rz(γ)·(1; 0; 0) = (cos γ; sin γ; 0) = {afterZ}.',
     noseStep2: 'Ry(β) daje {afterY}.',
     noseStep3: 'Rx(α) daje {result}.',
     first: 'kąt wokół {axis} (1.)',
     second: 'kąt wokół {axis} (2.)',
     third: 'kąt wokół {axis} (3.)',
-    noseX: 'nos x',
-    noseY: 'nos y',
-    noseZ: 'nos z',
+    noseX: 'dziób x',
+    noseY: 'dziób y',
+    noseZ: 'dziób z',
   },
   en: {
     reverseTitle: 'Euler angles as fixed angles',

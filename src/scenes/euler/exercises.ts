@@ -2,7 +2,7 @@
 import { angles, mat3 } from '../../math'
 import type { Order } from '../../math'
 import { pick, randomInt, seededRandom, type ExerciseDefinition } from '../../app/exercise'
-import { DEG, formatVec } from '../../app/exercise-format'
+import { DEG, formatVec, list } from '../../app/exercise-format'
 import { translator } from '../../app/i18n'
 import { eulerExerciseStrings } from './exercise-strings'
 
@@ -20,7 +20,9 @@ const reverse: ExerciseDefinition = {
     const keys = ['first', 'second', 'third'] as const
     return {
       title: t('reverseTitle'),
-      prompt: [t('reversePrompt', { order: dashed(order), abc: abc.join(', '), reversed: dashed(reversed) })],
+      prompt: [
+        t('reversePrompt', { order: dashed(order), abc: list(abc, lang), reversed: dashed(reversed) }),
+      ],
       answers: keys.map((key, i) => ({
         id: key,
         label: t(key, { axis: reversed[i] }),
@@ -59,7 +61,7 @@ const reverse: ExerciseDefinition = {
           v3: abc[2],
         }),
         t('reverseStep2', { a1: order[0], a2: order[1], a3: order[2], v1: abc[0], v2: abc[1], v3: abc[2] }),
-        t('reverseStep3', { reversed: dashed(reversed), answer: answer.join(', ') }),
+        t('reverseStep3', { reversed: dashed(reversed), answer: list(answer, lang) }),
       ],
     }
   },
@@ -77,7 +79,7 @@ const nose: ExerciseDefinition = {
     const result = mat3.apply(mat3.rotationX(a), afterY)
     return {
       title: t('noseTitle'),
-      prompt: [t('nosePrompt', { abc: abc.join(', ') })],
+      prompt: [t('nosePrompt', { abc: list(abc, lang) })],
       answers: (['noseX', 'noseY', 'noseZ'] as const).map((id, i) => ({
         id,
         label: t(id),

@@ -2,7 +2,7 @@
 import { angles, mat3 } from '../../math'
 import type { Order } from '../../math'
 import { pick, randomInt, seededRandom, type ExerciseDefinition } from '../../app/exercise'
-import { DEG, formatVec, short } from '../../app/exercise-format'
+import { DEG, factor, formatVec, list, short } from '../../app/exercise-format'
 import { translator } from '../../app/i18n'
 import { gimbalExerciseStrings } from './exercise-strings'
 
@@ -47,7 +47,7 @@ const lock: ExerciseDefinition = {
       hints: [t('lockHint1'), t('lockHint2')],
       solution: [
         t('lockStep1', { middle: order[1], first: order[0], last: order[2] }),
-        t('lockStep2', { order: dashed(order), angle: lockAngle, example: `30, ${lockAngle}, 20` }),
+        t('lockStep2', { order: dashed(order), angle: lockAngle, example: list([30, lockAngle, 20], lang) }),
       ],
     }
   },
@@ -69,7 +69,7 @@ const nose: ExerciseDefinition = {
     const b = abc[1] * DEG
     return {
       title: t('noseTitle'),
-      prompt: [t('nosePrompt', { abc: abc.join(', ') })],
+      prompt: [t('nosePrompt', { abc: list(abc, lang) })],
       answers: (['noseX', 'noseY', 'noseZ'] as const).map((id, i) => ({
         id,
         label: t(id),
@@ -99,7 +99,10 @@ const rename: ExerciseDefinition = {
       answers: [{ id: 'g', label: t('gammaPrime'), unit: '°', expected, tolerance: 0.5 }],
       check: (values) => ({ g: Number.isFinite(values.g) && sameAngle(values.g, expected, 0.5) }),
       hints: [t('renameHint1'), t('renameHint2')],
-      solution: [t('renameStep1'), t('renameStep2', { a, c, result: short(expected, lang) })],
+      solution: [
+        t('renameStep1'),
+        t('renameStep2', { a: factor(a, lang), c: short(c, lang), result: short(expected, lang) }),
+      ],
     }
   },
 }

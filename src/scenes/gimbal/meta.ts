@@ -10,7 +10,7 @@ export const meta: SceneMeta = {
     en: 'Fixed angles and gimbal lock',
   },
   summary: {
-    pl: 'Samolot w przegubie Cardana: trzy kąty, kolejność osi i utracony stopień swobody.',
+    pl: 'Samolot w zawieszeniu Cardana: trzy kąty, kolejność osi i utracony stopień swobody.',
     en: 'An aircraft in a gimbal: three angles, the order of the axes, and the lost degree of freedom.',
   },
   thumbnail,

@@ -2,14 +2,14 @@ import { defineStrings } from '../../app/i18n'
 
 export const strings = defineStrings({
   pl: {
-    view: 'Samolot w przegubie Cardana: przeciągnij samolot, aby go obrócić; przeciągnij tło, aby obrócić kamerę',
+    view: 'Samolot w zawieszeniu Cardana: przeciągnij samolot, aby go obrócić; przeciągnij tło, aby obrócić kamerę',
     viewCaption: 'Przegub Cardana',
     presets: 'Przykłady z wykładu',
-    presetInitial: 'Położenie wyjściowe (0, 0, 0)',
-    presetSlide: 'Położenie z wykładu (10, 45, 90)',
-    presetLock: 'Blokada przegubu (30, 90, 60)',
-    presetInterpStart: 'Interpolacja: początek (0, 90, 0)',
-    presetInterpEnd: 'Interpolacja: koniec (90, 45, 90)',
+    presetInitial: 'Położenie wyjściowe (0; 0; 0)',
+    presetSlide: 'Położenie z wykładu (10; 45; 90)',
+    presetLock: 'Blokada przegubu (30; 90; 60)',
+    presetInterpStart: 'Interpolacja: początek (0; 90; 0)',
+    presetInterpEnd: 'Interpolacja: koniec (90; 45; 90)',
     order: 'Kolejność osi',
     kind: 'Rodzaj kątów',
     kindFixed: 'ustalone osie (globalne)',
@@ -26,8 +26,8 @@ export const strings = defineStrings({
     ringsWhyEuler:
       'Kąty Eulera: pierwszy obrót jest zewnętrzny, a każdy następny odbywa się wokół osi lokalnej, obróconej przez poprzednie.',
     matrix: 'Macierz obrotu R',
-    quaternion: 'Kwaternion [s, x, y, z]',
-    quaternionNote: 'q i −q to ta sama orientacja; pokazujemy q z s ≥ 0.',
+    quaternion: 'Kwaternion [s; x; y; z]',
+    quaternionNote: 'q i −q to to samo położenie kątowe; pokazujemy q z s ≥ 0.',
     formula: 'Wzór',
     lockTitle: 'Blokada przegubu',
     lockDistance: 'Odległość od blokady: {distance}° (kąt środkowy {middle}°, blokada przy {nearest}°)',
@@ -41,18 +41,17 @@ export const strings = defineStrings({
     demoFirst: 'Zmieniamy tylko {first}: samolot obraca się wokół osi zaznaczonej na pomarańczowo…',
     demoThird: 'Teraz tylko {third}: samolot obraca się wokół tej samej osi!',
     demoBoth:
-      'Obydwa naraz, jeden kompensuje drugi: pierścienie się obracają, a samolot stoi. Jedna orientacja, wiele nazw.',
+      'Obydwa naraz, jeden kompensuje drugi: pierścienie się obracają, a samolot stoi. Jedno położenie kątowe, wiele nazw.',
     demoDone: 'Koniec pokazu.',
-    namesTitle: 'Jedna orientacja, wiele nazw',
-    otherName: 'Ta sama orientacja ma też inną nazwę: {name}.',
+    namesTitle: 'Jedno położenie kątowe, wiele nazw',
+    otherName: 'To samo położenie kątowe ma też inną nazwę: {name}.',
     namesText:
-      'Te same trzy liczby opisują orientację tylko razem z kolejnością osi i rodzajem kątów. Jedna orientacja ma wiele nazw: np. w kolejnościach Taita–Bryana (α, β, γ) i (α + 180°, 180° − β, γ + 180°), a w blokadzie nieskończenie wiele. Przy β = 90° mamy Rz(γ)·Ry(90°)·Rx(α) = Rz(γ − α)·Ry(90°), więc (0, 90, 0) i (90, 90, 90) to ta sama orientacja.',
-    dragHint:
-      'Przeciągnij samolot (myszą lub palcem), aby go obrócić; kąty obliczamy z kwaternionu (angles.fromQuat).',
+      'Te same trzy liczby opisują położenie kątowe tylko razem z kolejnością osi i rodzajem kątów. Jedno położenie kątowe ma wiele nazw: np. w kolejnościach Taita–Bryana (α; β; γ) i (α + 180°; 180° − β; γ + 180°), a w blokadzie nieskończenie wiele. Przy β = 90° mamy Rz(γ)·Ry(90°)·Rx(α) = Rz(γ − α)·Ry(90°), więc (0; 90; 0) i (90; 90; 90) to to samo położenie kątowe.',
+    dragHint: 'Przeciągnij samolot (myszą lub palcem), aby go obrócić; kąty obliczamy z kwaternionu.',
     jumpNote:
-      'Kąty skoczyły: blisko blokady przegubu mała zmiana orientacji zmienia kąty zewnętrzne o dziesiątki stopni, a w samej blokadzie tylko ich suma lub różnica jest określona. Samolot obrócił się płynnie; zmieniła się tylko nazwa jego orientacji.',
+      'Kąty skoczyły: blisko blokady przegubu mała zmiana położenia kątowego zmienia kąty zewnętrzne o dziesiątki stopni, a w samej blokadzie tylko ich suma lub różnica jest określona. Samolot obrócił się płynnie; zmieniła się tylko nazwa jego orientacji.',
     interpNote:
-      'Położenie (0, 90, 0) to blokada przegubu. Położenie (90, 45, 90) powstaje z niego przez obrót o 45° wokół globalnej osi x. Interpolacja kątów daje w połowie (45, 67,5, 45), a prawdziwy środek drogi to (90, 67,5, 90) — nie (90, 22,5, 90), jak piszą slajdy (ta orientacja jest 67,5° od początku).',
+      'Położenie (0; 90; 0) to blokada przegubu. Położenie (90; 45; 90) powstaje z niego przez obrót o 45° wokół globalnej osi x. Interpolacja kątów daje w połowie (45; 67,5; 45), a prawdziwy środek drogi to (90; 67,5; 90) — nie (90; 22,5; 90), jak piszą slajdy (ta orientacja jest 67,5° od początku).',
     noteLabel: 'Uwaga:',
     keyAngleUp: 'poprzedni kąt',
     keyAngleDown: 'następny kąt',
@@ -106,8 +105,7 @@ export const strings = defineStrings({
     otherName: 'The same orientation also has another name: {name}.',
     namesText:
       'Three numbers name an orientation only together with the order of the axes and the kind of angles. One orientation has many names: e.g. in the Tait–Bryan orders (α, β, γ) and (α + 180°, 180° − β, γ + 180°), and at the lock infinitely many. At β = 90°, Rz(γ)·Ry(90°)·Rx(α) = Rz(γ − α)·Ry(90°), so (0, 90, 0) and (90, 90, 90) are the same orientation.',
-    dragHint:
-      'Drag the aircraft (mouse or finger) to turn it; the angles are computed from its quaternion (angles.fromQuat).',
+    dragHint: 'Drag the aircraft (mouse or finger) to turn it; the angles are computed from its quaternion.',
     jumpNote:
       'The angles jumped: near gimbal lock a small change of orientation changes the outer angles by tens of degrees, and at the lock only their sum or difference is determined. The aircraft turned smoothly; only the name of its orientation changed.',
     interpNote:

@@ -1,7 +1,7 @@
 /** Exercises for #/interpolation: the angle midpoint, its detour, and slerp's halfway angle. */
 import { angles, quat } from '../../math'
 import { pick, randomInt, seededRandom, type ExerciseDefinition } from '../../app/exercise'
-import { DEG, short } from '../../app/exercise-format'
+import { DEG, short, factor, list } from '../../app/exercise-format'
 import { translator } from '../../app/i18n'
 import { interpolationExerciseStrings } from './exercise-strings'
 
@@ -30,13 +30,18 @@ const midpoint: ExerciseDefinition = {
     const ids = ['alpha', 'beta', 'gamma'] as const
     return {
       title: t('midpointTitle'),
-      prompt: [t('midpointPrompt', { from: from.join(', '), to: to.join(', '), t: short(at, lang) })],
+      prompt: [t('midpointPrompt', { from: list(from, lang), to: list(to, lang), t: short(at, lang) })],
       answers: ids.map((id, i) => ({ id, label: t(id), unit: '°', expected: result[i], tolerance: 0.05 })),
       hints: [t('midpointHint1')],
       solution: [
-        t('midpointStep1', { t: short(at, lang), a1: from[0], a2: to[0], a: short(result[0], lang) }),
+        t('midpointStep1', {
+          t: short(at, lang),
+          a1: factor(from[0], lang),
+          a2: factor(to[0], lang),
+          a: short(result[0], lang),
+        }),
         t('midpointStep2', { b: short(result[1], lang), c: short(result[2], lang) }),
-        t('midpointStep3'),
+        t('midpointStep3', { t: short(at, lang) }),
       ],
     }
   },
@@ -50,11 +55,11 @@ const detour: ExerciseDefinition = {
     const fromStart = between(from, mid)
     return {
       title: t('detourTitle'),
-      prompt: [t('detourPrompt', { from: from.join(', '), to: to.join(', ') })],
+      prompt: [t('detourPrompt', { from: list(from, lang), to: list(to, lang) })],
       answers: [{ id: 'angle', label: t('angle'), unit: '°', expected: fromStart, tolerance: 0.5 }],
       hints: [t('detourHint1'), t('detourHint2')],
       solution: [
-        t('detourStep1', { mid: mid.map((v) => short(v, lang)).join(', ') }),
+        t('detourStep1', { mid: list(mid, lang) }),
         t('detourStep2', {
           fromStart: short(fromStart, lang, 2),
           toEnd: short(between(mid, to), lang, 2),
@@ -72,7 +77,7 @@ const total: ExerciseDefinition = {
     const whole = between(from, to)
     return {
       title: t('totalTitle'),
-      prompt: [t('totalPrompt', { from: from.join(', '), to: to.join(', ') })],
+      prompt: [t('totalPrompt', { from: list(from, lang), to: list(to, lang) })],
       answers: [{ id: 'angle', label: t('angle'), unit: '°', expected: whole / 2, tolerance: 0.5 }],
       hints: [t('totalHint1'), t('totalHint2')],
       solution: [

@@ -12,7 +12,7 @@ export const moonExerciseStrings = defineStrings({
     orbitStep2: 'Kąt w klatce {frame}: {frame}·{step} mod 360 = {angle}°.',
     driftTitle: 'Kiedy metoda (b) zgubi 1%?',
     driftPrompt:
-      'Metoda (b) (R = R·Rdy, {step}° na klatkę) liczy z mantysą {bits}-bitową, zaokrąglając po każdym działaniu. Po ilu klatkach promień księżyca |R·P| po raz pierwszy odbiega od r o co najmniej 1%? Wystarczy oszacowanie z dokładnością do czynnika 2; użyj sceny.',
+      'Metoda (b) (R = R·Rdy, {step}° na klatkę) liczy z mantysą {bits}-bitową, zaokrąglając po każdym działaniu. Po ilu klatkach odległość Księżyca od Ziemi |R·P| po raz pierwszy odbiega od r o co najmniej 1%? Wystarczy oszacowanie z dokładnością do czynnika 2; użyj sceny.',
     driftHint1: 'Ustaw w scenie precyzję {bits} bitów i krok {step}°, odtwarzaj i obserwuj |P| − r dla (b).',
     driftHint2: 'Błąd względny zaokrąglenia to ok. 2^−{bits}; narasta z każdą klatką, aż wzór się powtórzy.',
     driftStep1:

@@ -22,7 +22,7 @@ export const strings = defineStrings({
     frame: 'Klatka',
     angle: 'Kąt',
     orbits: 'Okrążenia',
-    play: 'Odtwórz',
+    play: 'Odtwarzaj',
     pause: 'Pauza',
     stepForward: 'Klatka →',
     stepBack: '← Klatka',
@@ -39,7 +39,7 @@ export const strings = defineStrings({
     bitsOption: 'k bitów mantysy (emulacja)',
     bits: 'Bity mantysy k',
     step: 'Krok obrotu na klatkę',
-    repair: 'Ortonormalizacja co N klatek (0 = wcale)',
+    repair: 'Ortonormalizacja co N klatek (0 = nigdy)',
     repairBy: 'Ortonormalizacja',
     rows: 'wierszy',
     columns: 'kolumn',
@@ -72,7 +72,7 @@ export const strings = defineStrings({
     repairLineA: 'co {n} klatek: rzutuj P′ z powrotem na sferę |P′| = |P|',
     repairLineB: 'co {n} klatek: R = ortonormalizacja R ({by})',
     noteC:
-      'Uwaga: w (c) kąt to całkowita liczba kroków n, a y = n·krok. Slajdowe „y = y+5” liczone w tej samej niskiej precyzji też by się kumulowało.',
+      'Uwaga: w (c) kąt to całkowita liczba kroków n, a y = n·krok. „y = y+5” ze slajdu, liczone w tej samej niskiej precyzji, też kumulowałoby błąd.',
     notePeriodic:
       'Uwaga: przy 5° na klatkę zaokrąglana iteracja po 10–133 okrążeniach staje się dokładnie okresowa, więc błąd przestaje rosnąć. Spróbuj mniejszego kroku.',
     noteRepair:

@@ -29,7 +29,7 @@ export const strings = defineStrings({
     noise: 'Szum ε',
     seed: 'Ziarno',
     newSeed: 'Nowe ziarno',
-    perturbFormula: 'M = A + ε·E(ziarno), każdy element E z [−1, 1)',
+    perturbFormula: 'M = A + ε·E(ziarno), każdy element E z [−1; 1)',
     repairHeading: '3. Poprawianie (ortonormalizacja)',
     by: 'Na',
     byRows: 'wierszach',

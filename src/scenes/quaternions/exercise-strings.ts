@@ -15,7 +15,7 @@ export const quaternionExerciseStrings = defineStrings({
     inverseHint2: '|q|² = s² + x² + y² + z².',
     inverseStep1: 'q* = {conj}.',
     inverseStep2: '|q|² = {n2}.',
-    inverseStep3: 'q⁻¹ = q*/|q|² = {result}. Sprawdzenie: q·q⁻¹ = [1, 0, 0, 0].',
+    inverseStep3: 'q⁻¹ = q*/|q|² = {result}. Sprawdzenie: q·q⁻¹ = [1; 0; 0; 0].',
     rotateTitle: 'Obrót punktu przez q p q⁻¹',
     rotatePrompt:
       'Obróć punkt p = {p} o kąt {angle}° wokół osi {axis}. Podaj p′ = q p q⁻¹ (dokładność 0,01).',

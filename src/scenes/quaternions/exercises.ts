@@ -77,7 +77,7 @@ const AXES: readonly { name: string; axis: number[] }[] = [
   { name: 'x', axis: [1, 0, 0] },
   { name: 'y', axis: [0, 1, 0] },
   { name: 'z', axis: [0, 0, 1] },
-  { name: '(1, 1, 1)/√3', axis: [1, 1, 1] },
+  { name: '√3', axis: [1, 1, 1] }, // (1, 1, 1)/√3, written in the UI language
 ]
 
 const rotation: ExerciseDefinition = {
@@ -93,7 +93,13 @@ const rotation: ExerciseDefinition = {
     const rotated = quat.rotate(q, p)
     return {
       title: t('rotateTitle'),
-      prompt: [t('rotatePrompt', { p: formatVec(p, lang), angle, axis: name })],
+      prompt: [
+        t('rotatePrompt', {
+          p: formatVec(p, lang),
+          angle,
+          axis: name.includes('√') ? `${formatVec(axis, lang)}/√3` : name,
+        }),
+      ],
       answers: (['pointX', 'pointY', 'pointZ'] as const).map((key, i) => ({
         id: key,
         label: t(key),

@@ -6,7 +6,7 @@ export const scaleExerciseStrings = defineStrings({
     spacingPrompt:
       'Wierzchołek lotniska leży {distance} km od początku układu i jest zapisany jako float32 (24 bity znaczące). Jaki jest odstęp między sąsiednimi liczbami float32 w tej odległości? Podaj go w centymetrach.',
     spacingHint1: 'Dla 2^e ≤ x < 2^(e+1) odstęp float32 wynosi 2^(e − 23).',
-    spacingHint2: 'Z wykładu: przy 1000 km to 6,25 cm, przy 10 000 km 1 m.',
+    spacingHint2: 'Dla porównania: przy 1000 km to 6,25 cm, przy 10 000 km 1 m.',
     spacingStep1: '{meters} m leży między 2^{e} a 2^{e1}.',
     spacingStep2: 'Odstęp = 2^({e} − 23) m = {cm} cm.',
     limitTitle: 'Jak daleko wystarczy float32?',

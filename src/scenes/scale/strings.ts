@@ -21,9 +21,9 @@ export const strings = defineStrings({
     readLargest: 'największa liczba w buforze wierzchołków',
     explainTitle: 'Dlaczego w wierzchołkach?',
     explain:
-      'Baza danych symulatora lotu trzyma współrzędne świata w buforach float32 (ok. 7 cyfr znaczących). Przy D = 1000 km sąsiednie liczby float32 dzielą 6,25 cm, przy 10 000 km — 1 m: wierzchołki przeskakują na tę siatkę, krawędzie robią się schodkowe, postać się deformuje, a obraz drga, gdy kamera się porusza. Sama odległość obiektu nie wystarczy, by to zobaczyć: three.js liczy macierze model-widok w float64 na CPU.',
+      'Baza danych symulatora lotu trzyma współrzędne świata w buforach float32 (ok. 7 cyfr znaczących). Przy D = 1000 km odstęp między sąsiednimi liczbami float32 wynosi 6,25 cm, przy 10 000 km — 1 m: wierzchołki przeskakują na tę siatkę, krawędzie robią się schodkowe, postać się deformuje, a obraz drga, gdy kamera się porusza. Sama odległość obiektu nie wystarczy, by to zobaczyć: three.js liczy macierze model-widok w float64 na CPU.',
     remedyExplain:
-      'Rozwiązanie z wykładu: podzielić bazę na zbiory danych lokalnych (np. lotnisko) z własnym początkiem układu. Wierzchołki są wtedy małymi liczbami względem początku lotniska, a przesunięcie o D odejmuje się w float64 na CPU (dziś: „floating origin”, renderowanie względem oka).',
+      'Rozwiązanie z wykładu: podzielić bazę na zbiory danych lokalnych (np. lotnisko) z własnym początkiem układu. Wierzchołki są wtedy małymi liczbami względem początku lotniska, a przesunięcie o D odejmuje się w float64 na CPU (dziś: pływający początek układu (ang. floating origin) i renderowanie względem oka).',
     errorHint:
       'Błąd: największa odległość wierzchołka postaci od jego właściwego miejsca w układzie kamery, przy arytmetyce float32 karty graficznej (emulowanej na CPU).',
     presetNear: 'D = 1 m: wszystko dokładne',
