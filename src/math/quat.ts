@@ -258,11 +258,10 @@ function rotateSigned<T extends Writable>(
     y = q[2],
     z = q[3]
   const n = s * s + x * x + y * y + z * z
-  let f = 2 // = 2/|q|²; as in toMat3Into, the division and range check only for q not unit to rounding
-  if (!(Math.abs(n - 1) <= UNIT_TOLERANCE)) {
-    if (!(n > 0 && n < Infinity)) normSquaredOrThrow(q, fn)
-    f = 2 / n
-  }
+  if (!(n > 0 && n < Infinity)) normSquaredOrThrow(q, fn)
+  // f = 2/|q|², always divided: skipping it for |q|² within UNIT_TOLERANCE of 1 would let 4 ulps of |q|² − 1 through
+  // (about 8ε·|p|), while one division keeps the result within ~28u·|p| worst case (tests/math/accuracy.test.ts).
+  const f = 2 / n
   const px = p[0],
     py = p[1],
     pz = p[2]

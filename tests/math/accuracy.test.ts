@@ -6,7 +6,7 @@ import fc from 'fast-check'
 import { describe, expect, it } from 'vitest'
 import { angles, axisAngle, quat } from '../../src/math'
 import { Q, dotQ } from './exact'
-import { expectClose, maxAbsDiff, quatArb, real, unitQuatArb, vec3Arb, MATRIX_ENTRY_TOL } from './helpers'
+import { U, expectClose, maxAbsDiff, quatArb, real, toMat3EntryBound, unitQuatArb, vec3Arb } from './helpers'
 import { THREE, fromThreeMatrix4, fromThreeQuat, gl, toGlQuat, toThreeMatrix4, toThreeQuat } from './oracles'
 
 /** The exact rotation matrix of q/|q| (the lecture's formula with 2/|q|²), rounded once. */
@@ -54,11 +54,11 @@ describe('against exact rational arithmetic', () => {
     EXACT_TIMEOUT_MS,
   )
   it(
-    'quat.toMat3 (any non-zero q) is within 1e-15 of the exact matrix of q/|q|',
+    'quat.toMat3 (any non-zero q) is within its derived bound (≤ 17u) of the exact matrix of q/|q|',
     () => {
       fc.assert(
         fc.property(fc.oneof(quatArb, unitQuatArb), (q) => {
-          expectClose(quat.toMat3(q), exactMat3(q), MATRIX_ENTRY_TOL)
+          expectClose(quat.toMat3(q), exactMat3(q), toMat3EntryBound(q, true))
         }),
         EXACT,
       )
@@ -66,13 +66,19 @@ describe('against exact rational arithmetic', () => {
     EXACT_TIMEOUT_MS,
   )
   it(
-    'quat.rotate is within 1e-15·|p| of the exact q p q⁻¹',
+    'quat.rotate is within 31u·|p| of the exact q p q⁻¹',
     () => {
       fc.assert(
         fc.property(fc.oneof(quatArb, unitQuatArb), vec3Arb, (q, p) => {
-          const M = exactMat3(q) // exact rotation of q/|q|, rounded: then M p has ~1 ulp more
+          const M = exactMat3(q) // exact rotation of q/|q|, rounded (u/2 per entry); M p exact, rounded once more
           const exact = [0, 1, 2].map((r) => dotQ([M[3 * r], M[3 * r + 1], M[3 * r + 2]], p).toNumber())
-          expectClose(quat.rotate(q, p), exact, 1e-15 * Math.max(1, Math.hypot(...p)))
+          // rotate: p + f(s·(v×p) + v×(v×p)), f = 2/|q|² (always divided, src/math/quat.ts). With â = |s|/|q|,
+          // b̂ = |v|/|q| (â² + b̂² = 1) and per component: v×p within γ₂b̂|p| (Cauchy–Schwarz on 2 products), v×(v×p)
+          // within γ₂b̂²|p| + b̂·√3γ₂b̂|p|, s·(v×p) within (γ₂ + u)âb̂|p|, their sum adds u(âb̂ + b̂²)|p|, f = fl(2/n)
+          // is relative γ₅ (n: γ₄), f·(…) adds u, so in units of u|p|: 20âb̂ + 24.9b̂² ≤ 28.4 (maximum over the
+          // circle: 12.45 + √(10² + 12.45²)); p + … adds u|p'ᵢ| ≤ u|p|. The reference adds (√3 + 1)u|p|/2 ≤ 1.4u|p|.
+          // Subnormal p: each rounding below 2⁻¹⁰²² errs by up to ½·2⁻¹⁰⁷⁴ absolutely; 16 of them is generous.
+          expectClose(quat.rotate(q, p), exact, 31 * U * Math.hypot(...p) + 16 * Number.MIN_VALUE)
         }),
         EXACT,
       )

@@ -6,11 +6,60 @@ import fc from 'fast-check'
 import { expect } from 'vitest'
 
 export const DEG = Math.PI / 180
+
 /**
- * Tolerance for the entries of a rotation matrix computed from a quaternion: each is 1 − (a + b) or a ± b of rounded
- * products, up to ~5 ulps of 1 (Number.EPSILON = 2.2e-16) away from the exact value. "About 1e-15".
+ * Error bounds in Higham's notation (Accuracy and Stability of Numerical Algorithms, 2nd ed., §3.1): u = 2⁻⁵³ is the
+ * unit roundoff of float64 (fl(a ∘ b) = (a ∘ b)(1 + δ), |δ| ≤ u; Number.EPSILON = 2u), and γₙ = nu/(1 − nu) bounds
+ * the relative error of n such roundings in a row. A sum of n products computed in any order is within
+ * γₙ·Σ|aᵢbᵢ| of the exact sum (Higham (3.5)). The bounds below are first order in u; the dropped O(u²) terms are
+ * below 1e-30 relative and covered by using γ rather than nu.
  */
-export const MATRIX_ENTRY_TOL = 6 * Number.EPSILON
+export const U = 2 ** -53
+export function gamma(n: number): number {
+  return (n * U) / (1 - n * U)
+}
+
+/**
+ * Entrywise error bound of quat.toMat3(q) against the exact rotation matrix of q/|q|, for any non-zero q.
+ * Let N = |q|² exactly and n its computed value (4 roundings of non-negative terms: n = N(1 + θ₄), |θ₄| ≤ γ₄).
+ * - fx = (2/|q|²)x carries a relative error ρ: when toMat3 divides (|n − 1| > 4ε), fx = fl(2x·fl(1/n)), so
+ *   ρ ≤ γ₄ + 2u ≤ γ₆; when it skips the division (|n − 1| ≤ 4ε, f taken as 1), ρ ≤ |n − 1| + γ₅.
+ * - xx = fl(x·fx) adds u; yy + zz adds u more (both terms ≥ 0, so relative); it is ≤ 2; then 1 − (yy + zz) adds
+ *   u·|entry| ≤ u. Diagonal: 2(ρ + 2u) + u = 2ρ + 5u.
+ * - xy − sz: terms relative ρ + u, and |xy| + |sz| ≤ (2/N)(|x||y| + |s||z|) ≤ 1; the difference adds u. Off-diagonal:
+ *   ρ + 2u, below the diagonal's.
+ * Against a reference that is the exact matrix rounded once, add u/2.
+ */
+export function toMat3EntryBound(q: ArrayLike<number>, roundedReference = false): number {
+  const n = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]
+  const rho = Math.abs(n - 1) <= 4 * Number.EPSILON ? Math.abs(n - 1) + gamma(5) : gamma(6)
+  return 2 * rho + 5 * U + (roundedReference ? U / 2 : 0)
+}
+
+/**
+ * Bound on the 2-norm distance from quat.fromMat3(M) to ±q̂ (the exact unit quaternion of the rotation R), when every
+ * entry of M is within e of R's. Shepperd's branch forms r = 4c·q̂ with |r| = 4|c| ≥ 2 (4c² ≥ 1, see fromMat3Into):
+ * the diagonal term 1 ± m₀₀ ± m₁₁ ± m₂₂ has 3 entry errors and 3 roundings of partial sums of size ≤ 2, 3, 4 (3e + 9u);
+ * each of the three off-diagonal sums or differences has 2 entry errors and one rounding of a value ≤ 2 (2e + 2u).
+ * Dividing by |r| ≥ 2 gives |Δq̂| ≤ √((3e + 9u)² + 3(2e + 2u)²)/2; normalizing (Σ of 4 squares γ₄, √, 1/·, ·) adds
+ * γ₄/2 + 3u per unit of length, 5u in all.
+ */
+export function fromMat3Bound(e: number): number {
+  return Math.hypot(3 * e + 9 * U, 2 * e + 2 * U, 2 * e + 2 * U, 2 * e + 2 * U) / 2 + 5 * U
+}
+
+/**
+ * quat.normalize(q) (rescale, Math.hypot, divide), and unitQuatArb (x/Math.hypot(q)): V8's hypot is within 1 ulp
+ * (≤ 2u relative), the division adds u, so each component is within 3u relative of q/|q| (rescaling by a power of 2
+ * is exact): 2-norm distance ≤ 3u.
+ */
+export const NORMALIZE_ERR = 3 * U
+
+/**
+ * Entries of a rotation matrix of a unit quaternion move by at most 4|Δq| when q moves by Δq along the sphere: the
+ * gradient of 1 − 2(y² + z²) is (0, 0, −4y, −4z), of 2(xy − sz) is (−2z, 2y, 2x, −2s); norms ≤ 4 and 2.
+ */
+export const MAT3_LIPSCHITZ = 4
 
 /** Largest absolute difference between two equally long arrays. */
 export function maxAbsDiff(a: ArrayLike<number>, b: ArrayLike<number>): number {

@@ -3,7 +3,10 @@ import fc from 'fast-check'
 import { describe, expect, it } from 'vitest'
 import { angles, axisAngle, mat3, quat, type Order } from '../../src/math'
 import {
+  NORMALIZE_ERR,
+  U,
   angleArb,
+  gamma,
   axisArb,
   expectAnglesClose,
   expectClose,
@@ -56,12 +59,14 @@ describe('quaternions against three.js and gl-matrix', () => {
     fc.assert(
       fc.property(quatArb, quatArb, (a, b) => {
         const ours = quat.multiply(a, b)
+        // each side sums the same 4 products in its own order: within γ₄Σ|aᵢbⱼ| ≤ γ₄|a||b| of the exact value
+        const tol = 2 * gamma(4) * quat.norm(a) * quat.norm(b)
         expectClose(
           fromThreeQuat(new THREE.Quaternion().multiplyQuaternions(toThreeQuat(a), toThreeQuat(b))),
           ours,
-          1e-13,
+          tol,
         )
-        expectClose(fromGlQuat(gl.quat.multiply(gl.quat.create(), toGlQuat(a), toGlQuat(b))), ours, 1e-13)
+        expectClose(fromGlQuat(gl.quat.multiply(gl.quat.create(), toGlQuat(a), toGlQuat(b))), ours, tol)
       }),
       RUNS,
     )
@@ -169,8 +174,19 @@ describe('quaternions against three.js and gl-matrix', () => {
         fc.pre(ours.angle > 0.1) // below, its 2·acos(w) loses digits (see accuracy.test.ts)
         const axis = gl.vec3.create()
         const angle = gl.quat.getAxisAngle(axis, toGlQuat(q))
-        expect(Math.abs(angle - ours.angle)).toBeLessThan(1e-13)
-        expectClose(axis as number[], ours.axis, 1e-13)
+        // The bound is mostly the oracle's (issue 15). q's components are within κ = NORMALIZE_ERR = 3u relative of
+        // the exact unit quaternion [cos θ/2, sin θ/2·â] (unitQuatArb normalizes with hypot). gl-matrix takes
+        // 2·acos(w): d(2 acos w)/dw = −2/sin(θ/2), so its angle is off by 2κ·cot(θ/2), plus acos's and the ×2's
+        // rounding (≤ 2u·π/2 each way, 2πu); ours, 2·atan2(|v|, s), is scale-free: 2κ + u from the perturbed ratio
+        // and 2πu from atan2. Its axis is v/sin(rad/2), and sin(θ/2 + κ·cot(θ/2)) = sin(θ/2)(1 + κ·cot²(θ/2)): with
+        // v's own κ, sin's and the division's u and acos's 2u, κ/sin²(θ/2) + 4u (θ/2 = 0.05 gives 389κ); ours (unit
+        // vector of the perturbed v) is within 2κ + 3u. First order: κ·cot² ≤ 400κ keeps the next terms below 1e-28.
+        const k = NORMALIZE_ERR
+        const half = ours.angle / 2
+        expect(Math.abs(angle - ours.angle)).toBeLessThan(
+          (2 * k) / Math.tan(half) + 2 * k + (1 + 4 * Math.PI) * U,
+        )
+        expectClose(axis as number[], ours.axis, k / Math.sin(half) ** 2 + 2 * k + 7 * U)
       }),
       RUNS,
     )

@@ -16,7 +16,11 @@ import {
   transposed,
   unitQuatArb,
   vec3Arb,
-  MATRIX_ENTRY_TOL,
+  MAT3_LIPSCHITZ,
+  NORMALIZE_ERR,
+  fromMat3Bound,
+  gamma,
+  toMat3EntryBound,
 } from './helpers'
 
 const I3 = [1, 0, 0, 0, 1, 0, 0, 0, 1]
@@ -58,10 +62,15 @@ describe('quaternion algebra (properties)', () => {
     fc.assert(
       fc.property(quatArb, quatArb, quatArb, (a, b, c) => {
         const abc = quat.multiply(quat.multiply(a, b), c)
-        expectClose(abc, quat.multiply(a, quat.multiply(b, c)), 1e-12 * quat.norm(abc) + 1e-13)
+        // Each component of a product is a sum of 4 products, within γ₄·Σ|aᵢbⱼ| ≤ γ₄|a||b| (Cauchy–Schwarz), so the
+        // computed ab is within 2γ₄|a||b| in 2-norm; times c that error grows by |c| (|xy| = |x||y|), and the second
+        // product adds γ₄|ab||c|: 3γ₄|a||b||c| per component, for either bracketing, 6γ₄|a||b||c| between them.
+        const nabc = quat.norm(a) * quat.norm(b) * quat.norm(c)
+        expectClose(abc, quat.multiply(a, quat.multiply(b, c)), 6 * gamma(4) * nabc)
         const M = quat.productMatrix(a)
         const viaMatrix = [0, 1, 2, 3].map((i) => [0, 1, 2, 3].reduce((s, j) => s + M[4 * i + j] * b[j], 0))
-        expectClose(viaMatrix, quat.multiply(a, b), 1e-13)
+        // the same 4 products summed in another order: each within γ₄|a||b| of the exact value
+        expectClose(viaMatrix, quat.multiply(a, b), 2 * gamma(4) * quat.norm(a) * quat.norm(b))
       }),
       RUNS,
     )
@@ -153,8 +162,13 @@ describe('rotation (properties)', () => {
         const back = quat.fromMat3(M)
         expect(back[0]).toBeGreaterThanOrEqual(0)
         expect(Math.abs(norm(back) - 1)).toBeLessThan(7e-16)
-        expectSameRotation(back, quat.normalize(q), 1e-15)
-        expectClose(quat.toMat3(back), M, MATRIX_ENTRY_TOL)
+        // M is within e = toMat3EntryBound(q) of the exact matrix; fromMat3 turns that into ≤ fromMat3Bound(e) in
+        // the quaternion, and normalize(q) is ≤ NORMALIZE_ERR from q/|q|.
+        const dq = fromMat3Bound(toMat3EntryBound(q))
+        expectSameRotation(back, quat.normalize(q), dq + NORMALIZE_ERR)
+        // toMat3(back) is within its own entry bound of back's exact matrix, that one within 4·dq of q's, and M within
+        // q's entry bound of that (issue 15: each side ~5 ulps from exact, so 6ε was too tight for their difference).
+        expectClose(quat.toMat3(back), M, toMat3EntryBound(back) + MAT3_LIPSCHITZ * dq + toMat3EntryBound(q))
       }),
       RUNS,
     )
