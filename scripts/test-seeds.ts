@@ -51,8 +51,13 @@ for (let i = 0; i < n; i++) {
       if (r.state === 'passed') passedTests++
       if (r.state !== 'failed') continue
       failedTests++
+      // fast-check's message (seed, path, counterexample), then the failing assertion it caught
       const msg = (r.errors ?? [])
-        .map((e) => e.message.split('\n').slice(0, 8).join('\n      '))
+        .map((e) => {
+          const lines = e.message.split('\n').filter((l) => l.trim() !== '' && !l.startsWith('Hint:'))
+          const cause = (e as { cause?: { message?: string } }).cause?.message
+          return [...lines.slice(0, 4), ...(cause ? cause.split('\n').slice(0, 3) : [])].join('\n      ')
+        })
         .join('\n      ')
       failures.push(`  ${relative(root, m.moduleId)} › ${t.fullName}\n      ${msg}`)
     }

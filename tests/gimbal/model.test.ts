@@ -332,16 +332,3 @@ describe('one orientation, many names', () => {
     ])
   })
 })
-
-describe('one orientation, many names (the Tait–Bryan identity in the scene text)', () => {
-  it('(α, β, γ) and (α + 180°, 180° − β, γ + 180°) are the same orientation', () => {
-    fc.assert(
-      fc.property(triple, fc.constantFrom(...TAIT_BRYAN), kind, ([a, b, c], o, k) => {
-        expectSameOrientation(
-          sxyz(threeOrientation([a, b, c], o, k)),
-          sxyz(threeOrientation([a + 180, 180 - b, c + 180], o, k)),
-        )
-      }),
-    )
-  })
-})

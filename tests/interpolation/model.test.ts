@@ -72,8 +72,13 @@ describe('the slide example (0, 90, 0) → (90, 45, 90), fixed x-y-z', () => {
     }
   })
 
-  it("the slide's (90, 22.5, 90) is 67.5° from the start", () => {
-    expect(angleBetweenThree(threeFixedXyz([0, 90, 0]), threeFixedXyz([90, 22.5, 90]))).toBeCloseTo(67.5, 6)
+  it("the slide's (90, 22.5, 90) is 67.5° from the start: the model's distances along that pair", () => {
+    // (90, 22.5, 90) is (0, 90, 0) turned 67.5° about the global x axis, so slerp covers 67.5° at constant speed
+    const pair = new Interpolation([0, 90, 0], [90, 22.5, 90], 'xyz', true)
+    for (const t of [0.5, 1]) {
+      expect(pair.sample('slerp', t).fromStartDegrees).toBeCloseTo(67.5 * t, 9)
+      expect(pair.sample('slerp', t).toEndDegrees).toBeCloseTo(67.5 * (1 - t), 9)
+    }
   })
 
   it('slerp has a constant angular speed equal to the 45° separation; lerp does not', () => {
@@ -93,7 +98,19 @@ describe('the slide example (0, 90, 0) → (90, 45, 90), fixed x-y-z', () => {
     const lerp = model.curves('lerp', NOSE, WING)
     expect(lerp.trail.noseLengthDegrees).toBeGreaterThan(46)
     expect(maxTrailSeparation(lerp.trail.nose, slerp.trail.nose)).toBeGreaterThan(5)
-    expect(maxTrailSeparation(slerp.trail.nose, slerp.trail.nose)).toBe(0)
+  })
+
+  it('maxTrailSeparation is the largest angle between matching points (closed form, any lengths)', () => {
+    // a: points on the equator at φᵢ; b: the same turned by δᵢ about z and scaled by 2 (only directions count)
+    const phi = [0, 40, 100, 200, 300],
+      delta = [0, 10, 35, 20, 179]
+    const a = new Float64Array(phi.flatMap((p) => [Math.cos(p * DEG), Math.sin(p * DEG), 0]))
+    const b = new Float64Array(
+      phi.flatMap((p, i) => [2 * Math.cos((p + delta[i]) * DEG), 2 * Math.sin((p + delta[i]) * DEG), 0]),
+    )
+    expect(maxTrailSeparation(a, b)).toBeCloseTo(179, 9)
+    expect(maxTrailSeparation(a.subarray(0, 12), b.subarray(0, 12))).toBeCloseTo(35, 9)
+    expect(maxTrailSeparation(b.subarray(0, 3), a.subarray(0, 3))).toBe(0)
   })
 
   it('every method starts at the start and ends at the end', () => {

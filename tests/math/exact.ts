@@ -42,9 +42,22 @@ export class Q {
     return g > 1n ? new Q(this.num / g, this.den / g) : this
   }
   /** The nearest double, to within ~2^-200 relative (ample for a reference). */
+  /** The nearest float64 (ties to even), also for subnormal results: the exact value rounded once. */
   toNumber(): number {
-    const shift = 400n
-    return Number((this.num << shift) / this.den) / 2 ** 400
+    if (this.num === 0n) return 0
+    const n = this.num < 0n ? -this.num : this.num
+    // e = ⌊log₂(n/den)⌋: the bit lengths give it or one more
+    let e = n.toString(2).length - this.den.toString(2).length
+    if (e >= 0 ? n < this.den << BigInt(e) : n << BigInt(-e) < this.den) e--
+    // 53 significant bits, or the fixed quantum 2⁻¹⁰⁷⁴ below 2⁻¹⁰²²
+    const shift = e < -1022 ? 1074 : 52 - e
+    const a = shift >= 0 ? n << BigInt(shift) : n
+    const b = shift >= 0 ? this.den : this.den << BigInt(-shift)
+    let m = a / b
+    const r2 = 2n * (a - m * b)
+    if (r2 > b || (r2 === b && (m & 1n) === 1n)) m++
+    const x = Number(m) * 2 ** -shift // m ≤ 2⁵³ and a power of 2: exact
+    return this.num < 0n ? -x : x
   }
 }
 function gcd(a: bigint, b: bigint): bigint {

@@ -99,6 +99,14 @@ function literal(mesh: MoonMesh, s: SimulationSettings, frames: number) {
 const small = createMoonMesh(1, 0.2, 4, 6)
 const moon = createMoonMesh()
 
+/**
+ * The three heaviest tests here (1000 float32 orbits, the periodicity search, 10⁷ 4-bit frames) took 0.8–1.0 s each on
+ * a quiet 2-core machine and 1.1–1.3 s with a second test process on the other core (measured with vitest, issue 15);
+ * a load average of 12 slows them ~4×, to ~5 s, right at vitest's 5 s default. 20 s is 3× over that and 15× over
+ * their usual time.
+ */
+const HEAVY_TIMEOUT_MS = 20_000
+
 describe('the moon mesh', () => {
   it('is a sphere of a few thousand points about (r, 0, 0), the centre first', () => {
     expect(moon.pointCount).toBe(2523)
@@ -219,39 +227,47 @@ describe('the digest’s claims (DIGEST §1)', () => {
     expect(m.orthonormality.b).toBeLessThan(1e-9)
   })
 
-  it('float32 after 1000 orbits: measurable drift, ‖RᵀR − I‖ ~ 6e-4 and |P| − r ~ 2e-4 r for (b); (c) at rounding', () => {
-    const sim = new MoonSimulation(settings({ precision: 'float32' }), moon)
-    sim.advanceNow(72_000)
-    const m = sim.measure()
-    expect(m.orthonormality.b).toBeGreaterThan(2e-4)
-    expect(m.orthonormality.b).toBeLessThan(1.5e-3)
-    expect(Math.abs(m.radius.b)).toBeGreaterThan(5e-5)
-    expect(Math.abs(m.radius.b)).toBeLessThan(1e-3)
-    // (a): the digest says ~1e-5 r; measured here 2.0e-4 r for the centre. Measurable, below a pixel on screen.
-    expect(Math.abs(m.radius.a)).toBeGreaterThan(1e-6)
-    expect(Math.abs(m.radius.a)).toBeLessThan(1e-3)
-    const u = 2 ** -24
-    expect(m.shape.c).toBeLessThan(8 * u * 1.25)
-  })
+  it(
+    'float32 after 1000 orbits: measurable drift, ‖RᵀR − I‖ ~ 6e-4 and |P| − r ~ 2e-4 r for (b); (c) at rounding',
+    () => {
+      const sim = new MoonSimulation(settings({ precision: 'float32' }), moon)
+      sim.advanceNow(72_000)
+      const m = sim.measure()
+      expect(m.orthonormality.b).toBeGreaterThan(2e-4)
+      expect(m.orthonormality.b).toBeLessThan(1.5e-3)
+      expect(Math.abs(m.radius.b)).toBeGreaterThan(5e-5)
+      expect(Math.abs(m.radius.b)).toBeLessThan(1e-3)
+      // (a): the digest says ~1e-5 r; measured here 2.0e-4 r for the centre. Measurable, below a pixel on screen.
+      expect(Math.abs(m.radius.a)).toBeGreaterThan(1e-6)
+      expect(Math.abs(m.radius.a)).toBeLessThan(1e-3)
+      const u = 2 ** -24
+      expect(m.shape.c).toBeLessThan(8 * u * 1.25)
+    },
+    HEAVY_TIMEOUT_MS,
+  )
 
-  it('at 5°/frame the rounded iteration becomes periodic within 10–133 orbits, so the error stops growing', () => {
-    for (const kind of ['float64', 'float32'] as const) {
-      const sim = new MoonSimulation(settings({ precision: kind }), moon)
-      sim.advanceNow(20_000)
-      const period = sim.periodicity.b
+  it(
+    'at 5°/frame the rounded iteration becomes periodic within 10–133 orbits, so the error stops growing',
+    () => {
+      for (const kind of ['float64', 'float32'] as const) {
+        const sim = new MoonSimulation(settings({ precision: kind }), moon)
+        sim.advanceNow(20_000)
+        const period = sim.periodicity.b
+        expect(period).not.toBeNull()
+        const early = sim.measure().radius.b
+        sim.advanceNow(20_000 + 100 * period!)
+        expect(sim.measure().radius.b).toBe(early)
+      }
+      // (a)'s points are parked on their cycles only when that saves enough work, so the run must be long.
+      const sim = new MoonSimulation(settings(), moon)
+      sim.advanceNow(100_000)
+      const period = sim.periodicity.a
       expect(period).not.toBeNull()
-      const early = sim.measure().radius.b
-      sim.advanceNow(20_000 + 100 * period!)
-      expect(sim.measure().radius.b).toBe(early)
-    }
-    // (a)'s points are parked on their cycles only when that saves enough work, so the run must be long.
-    const sim = new MoonSimulation(settings(), moon)
-    sim.advanceNow(100_000)
-    const period = sim.periodicity.a
-    expect(period).not.toBeNull()
-    expect(period! / 72).toBeGreaterThanOrEqual(10)
-    expect(period! / 72).toBeLessThanOrEqual(133)
-  })
+      expect(period! / 72).toBeGreaterThanOrEqual(10)
+      expect(period! / 72).toBeLessThanOrEqual(133)
+    },
+    HEAVY_TIMEOUT_MS,
+  )
 
   it('at 8 bits (a) and (b) drift far beyond rounding while (c) stays within it', () => {
     const sim = new MoonSimulation(settings({ precision: 'bits', bits: 8 }), moon)
@@ -304,21 +320,25 @@ describe('repair', () => {
 })
 
 describe('long runs', () => {
-  it('4 bits for 10⁷ frames: finite values or a reported overflow, never a silent NaN', () => {
-    const sim = new MoonSimulation(settings({ precision: 'bits', bits: 4 }), createMoonMesh(1, 0.2, 3, 4))
-    const job = sim.advance(1e7)
-    let slices = 0
-    while (!job.run(200_000)) slices++
-    expect(slices).toBeGreaterThan(10) // it was cut into slices, so the page can stay responsive
-    expect(sim.frame).toBe(1e7)
-    const m = sim.measure()
-    for (const method of ['a', 'b'] as const) {
-      const finite = Number.isFinite(m.shape[method])
-      expect(finite || (sim.overflow[method] !== null && sim.overflow[method]! < 1e7)).toBe(true)
-    }
-    expect(Number.isFinite(m.shape.c)).toBe(true)
-    expect(Number.isFinite(m.shape.d)).toBe(true)
-  })
+  it(
+    '4 bits for 10⁷ frames: finite values or a reported overflow, never a silent NaN',
+    () => {
+      const sim = new MoonSimulation(settings({ precision: 'bits', bits: 4 }), createMoonMesh(1, 0.2, 3, 4))
+      const job = sim.advance(1e7)
+      let slices = 0
+      while (!job.run(200_000)) slices++
+      expect(slices).toBeGreaterThan(10) // it was cut into slices, so the page can stay responsive
+      expect(sim.frame).toBe(1e7)
+      const m = sim.measure()
+      for (const method of ['a', 'b'] as const) {
+        const finite = Number.isFinite(m.shape[method])
+        expect(finite || (sim.overflow[method] !== null && sim.overflow[method]! < 1e7)).toBe(true)
+      }
+      expect(Number.isFinite(m.shape.c)).toBe(true)
+      expect(Number.isFinite(m.shape.d)).toBe(true)
+    },
+    HEAVY_TIMEOUT_MS,
+  )
 
   it('the history stays bounded, on multiples of a power-of-two stride, in order', () => {
     const history = new ErrorHistory(64)

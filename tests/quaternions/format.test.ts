@@ -71,5 +71,8 @@ describe('formulas', () => {
       }),
       { numRuns: 200 },
     )
-  })
+    // 400 KaTeX renders: 0.8 s on a quiet 2-core machine, 1.1 s with a second test process running; 4.4 s at a load
+    // average of 12 (issue 15), and it timed out at vitest's 5 s default once in a seed sweep with three test
+    // processes on 2 cores. 30 s is over 5× the worst seen.
+  }, 30_000)
 })
