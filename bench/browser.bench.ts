@@ -1,17 +1,20 @@
 /**
- * Load, first frame and frame cost of the home page and every scene, against a hello-cube
- * three.js page built with the same vite in the same run (bench/hello-cube). Everything is
- * measured side by side in this one run; read the ratios, not the milliseconds (software GL
- * varies by up to 50% between runs).
+ * Load, first frame and frame cost of every scene, against a hello-cube three.js page built with the
+ * same vite in the same run (bench/hello-cube). Everything is measured side by side in this one run;
+ * read the ratios, not the milliseconds (software GL varies by up to 50% between runs).
  *
- * - Load: the JavaScript a page needs before it can draw (entry + static imports, plus the
- *   scene's lazy chunk and its imports), gzipped, from vite's manifest.
+ * - Load: every JavaScript file the browser really fetched before the first frame with a view (its
+ *   Resource Timing entry ends before firstFrameAt()), gzipped. Chunks that arrive later (panels,
+ *   formulas, plots, exercises) do not count; chunks that arrive earlier count whatever a manifest says.
  * - First frame: performance.now() at the first frame drawn with a view, after a fresh load.
- * - Frame cost: renderNow() + a 1-pixel readPixels (which waits for the GPU) at 1280×720; the
- *   JS column is the time spent in renderNow() alone.
+ * - Frame cost: renderNow() + a 1-pixel readPixels (which waits for the GPU), with the scene playing
+ *   where it can (space), at 1280×720 and in lecture mode at 1920×1080. A frame that drew no view is
+ *   reported as such: it cannot be compared.
+ *
+ * At the end one table gives, per scene and measure, the goal, the ratio and pass or fail.
  */
 import { spawn, execFileSync, type ChildProcess } from 'node:child_process'
-import { mkdtempSync, readFileSync } from 'node:fs'
+import { existsSync, mkdtempSync, readFileSync } from 'node:fs'
 import { tmpdir } from 'node:os'
 import { join } from 'node:path'
 import { gzipSync } from 'node:zlib'
@@ -23,64 +26,26 @@ const APP_PORT = 4301
 const CUBE_PORT = 4302
 const FIRST_FRAME_RUNS = 5
 const FRAMES = 40
-
-interface ManifestChunk {
-  file: string
-  isEntry?: boolean
-  imports?: string[]
-  dynamicImports?: string[]
-  src?: string
-}
-type Manifest = Record<string, ManifestChunk>
+/** Where a scene's first part has no 3D view, the bench opens the part that has one. */
+const ROUTE: Record<string, string> = { quaternions: 'quaternions?part=rotation' }
+const GOALS = { load: 1.3, firstFrame: 1.5, frame: 2 } as const
 
 const work = mkdtempSync(join(tmpdir(), 'animation-lab-bench-'))
 const appDir = join(work, 'app')
 const cubeDir = join(work, 'cube')
 const vite = (args: string[]): void => {
-  execFileSync('npx', ['vite', 'build', ...args, '--manifest', '--logLevel', 'warn'], { stdio: 'inherit' })
+  execFileSync('npx', ['vite', 'build', ...args, '--logLevel', 'warn'], { stdio: 'inherit' })
 }
 vite(['--outDir', appDir, '--emptyOutDir'])
 vite(['bench/hello-cube', '--outDir', cubeDir, '--base', './', '--emptyOutDir'])
 
-function readManifest(dir: string): Manifest {
-  return JSON.parse(readFileSync(join(dir, '.vite', 'manifest.json'), 'utf8')) as Manifest
-}
-
-/** The chunk keys a page needs: the entry, optionally one dynamic import, and their static imports. */
-function closure(manifest: Manifest, roots: string[]): Set<string> {
-  const seen = new Set<string>()
-  const visit = (key: string): void => {
-    if (seen.has(key) || !manifest[key]) return
-    seen.add(key)
-    for (const next of manifest[key].imports ?? []) visit(next)
-  }
-  roots.forEach(visit)
-  return seen
-}
-
-function gzipKilobytes(dir: string, manifest: Manifest, keys: Set<string>): number {
-  let bytes = 0
-  for (const key of keys) {
-    const file = manifest[key].file
-    if (file.endsWith('.js')) bytes += gzipSync(readFileSync(join(dir, file))).length
-  }
-  return bytes / 1024
-}
-
-const appManifest = readManifest(appDir)
-const cubeManifest = readManifest(cubeDir)
-const entryKey = (m: Manifest): string => Object.keys(m).find((k) => m[k].isEntry)!
-const appEntry = entryKey(appManifest)
-const rendererKey = Object.keys(appManifest).find((k) => k.endsWith('src/app/renderer.ts'))
-const sceneKey = (id: string): string | undefined =>
-  Object.keys(appManifest).find((k) => k.endsWith(`src/scenes/${id}/index.ts`))
-const cubeKb = gzipKilobytes(cubeDir, cubeManifest, closure(cubeManifest, [entryKey(cubeManifest)]))
-const loadKb: Record<string, number> = {
-  home: gzipKilobytes(appDir, appManifest, closure(appManifest, [appEntry])),
-}
-for (const id of SCENE_IDS) {
-  const roots = [appEntry, rendererKey, sceneKey(id)].filter((k): k is string => Boolean(k))
-  loadKb[id] = gzipKilobytes(appDir, appManifest, closure(appManifest, roots))
+const gzipCache = new Map<string, number>()
+/** The gzipped size of a built file, by the path of its URL. */
+function gzipBytes(dir: string, url: string): number {
+  const path = join(dir, decodeURIComponent(new URL(url).pathname))
+  if (!existsSync(path)) return 0
+  if (!gzipCache.has(path)) gzipCache.set(path, gzipSync(readFileSync(path)).length)
+  return gzipCache.get(path)!
 }
 
 function serve(dir: string, port: number): ChildProcess {
@@ -128,97 +93,138 @@ async function waitForServer(port: number): Promise<void> {
 
 const median = (values: number[]): number => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)]
 
-/** Waits for the first frame with a view; false for a page that has no 3D view (a placeholder). */
-async function drawn(page: Page): Promise<boolean> {
-  await page.waitForFunction(
-    () => (window.animationLab?.firstFrameAt() ?? 0) > 0 || document.body.dataset.ready === 'true',
-    undefined,
-    { timeout: 60_000 },
-  )
-  if (!(await page.evaluate(() => document.querySelector('.view') !== null || !document.body.dataset.scene)))
-    return false
+async function drawn(page: Page): Promise<void> {
   await page.waitForFunction(() => (window.animationLab?.firstFrameAt() ?? 0) > 0, undefined, {
     timeout: 60_000,
   })
-  return true
 }
 
-async function firstFrame(page: Page, url: string): Promise<number> {
+/** A fresh load: the first frame's time, and the gzipped JavaScript fetched before it. */
+async function firstFrame(page: Page, url: string, dir: string): Promise<{ ms: number; kb: number }> {
   await page.goto('about:blank')
   await page.goto(url)
-  if (!(await drawn(page))) return NaN
-  return page.evaluate(() => window.animationLab!.firstFrameAt())
+  await drawn(page)
+  const { at, scripts } = await page.evaluate(() => {
+    const at = window.animationLab!.firstFrameAt()
+    const scripts = performance
+      .getEntriesByType('resource')
+      .filter((entry) => entry.name.endsWith('.js') && (entry as PerformanceResourceTiming).responseEnd <= at)
+      .map((entry) => entry.name)
+    // The entry module is the document's own script: it has no resource entry in some builds.
+    for (const script of document.querySelectorAll<HTMLScriptElement>('script[src]')) scripts.push(script.src)
+    return { at, scripts: [...new Set(scripts)] }
+  })
+  const kb = scripts.reduce((sum, script) => sum + gzipBytes(dir, script), 0) / 1024
+  return { ms: at, kb }
 }
 
-async function frameCost(page: Page, url: string): Promise<{ total: number; js: number }> {
+interface Cost {
+  total: number
+  views: number
+}
+
+async function frameCost(page: Page, url: string, play: boolean): Promise<Cost> {
+  await page.goto('about:blank')
   await page.goto(url)
-  if (!(await drawn(page))) return { total: NaN, js: NaN }
+  await drawn(page)
+  if (play) {
+    // Playing where the scene can: the frame loop's own work (simulation, readouts) counts too.
+    await page.evaluate(() => (document.querySelector('.frame-views .view') as HTMLElement | null)?.focus())
+    await page.keyboard.press(' ')
+    await page.waitForTimeout(300)
+  }
   return page.evaluate((frames) => {
     const hook = window.animationLab!
     const gl = hook.gl()!
     const pixel = new Uint8Array(4)
-    let js = 0
     const start = performance.now()
     for (let i = 0; i < frames; i++) {
-      const t0 = performance.now()
       hook.renderNow()
-      js += performance.now() - t0
       gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel)
     }
-    return { total: (performance.now() - start) / frames, js: js / frames }
+    return { total: (performance.now() - start) / frames, views: hook.viewsDrawn() }
   }, FRAMES)
 }
 
 try {
   await Promise.all([waitForServer(APP_PORT), waitForServer(CUBE_PORT)])
-  const context = await chromium.launchPersistentContext(
-    mkdtempSync(join(tmpdir(), 'animation-lab-chromium-')),
-    {
-      executablePath: findChromium(),
-      args: CHROMIUM_ARGS,
-      headless: true,
-      viewport: { width: 1280, height: 720 },
-    },
-  )
-  const page = await context.newPage()
+  const browser = await chromium.launch({
+    executablePath: findChromium(),
+    args: CHROMIUM_ARGS,
+    headless: true,
+  })
+  const page = await browser.newPage({ viewport: { width: 1280, height: 720 } })
   const cubeUrl = `http://127.0.0.1:${CUBE_PORT}/`
-  const sceneUrl = (id: string): string => `http://127.0.0.1:${APP_PORT}/#/${id}?lang=en`
-  // Interleave the cube and the scenes, so drift in the machine's speed hits them alike.
-  const first: Record<string, number[]> = { cube: [] }
-  for (let run = 0; run < FIRST_FRAME_RUNS; run++) {
-    first.cube.push(await firstFrame(page, cubeUrl))
-    for (const id of SCENE_IDS) (first[id] ??= []).push(await firstFrame(page, sceneUrl(id)))
-  }
-  const cost: Record<string, { total: number; js: number }> = { cube: await frameCost(page, cubeUrl) }
-  for (const id of SCENE_IDS) cost[id] = await frameCost(page, sceneUrl(id))
-  const cubeAgain = await frameCost(page, cubeUrl)
-  cost.cube = { total: (cost.cube.total + cubeAgain.total) / 2, js: (cost.cube.js + cubeAgain.js) / 2 }
-  await context.close()
+  const route = (id: string): string => ROUTE[id] ?? id
+  const sceneUrl = (id: string, extra = ''): string =>
+    `http://127.0.0.1:${APP_PORT}/#/${route(id)}${route(id).includes('?') ? '&' : '?'}lang=en${extra}`
 
-  const cubeFirst = median(first.cube)
+  // Interleave the cube and the scenes, so drift in the machine's speed hits them alike.
+  const first: Record<string, { ms: number; kb: number }[]> = { cube: [] }
+  for (let run = 0; run < FIRST_FRAME_RUNS; run++) {
+    first.cube.push(await firstFrame(page, cubeUrl, cubeDir))
+    for (const id of SCENE_IDS) (first[id] ??= []).push(await firstFrame(page, sceneUrl(id), appDir))
+  }
+  const cost: Record<string, Cost> = {}
+  const lecture: Record<string, Cost> = {}
+  const cubeCosts: number[] = []
+  cubeCosts.push((await frameCost(page, cubeUrl, false)).total)
+  for (const id of SCENE_IDS) cost[id] = await frameCost(page, sceneUrl(id), true)
+  cubeCosts.push((await frameCost(page, cubeUrl, false)).total)
+  await page.setViewportSize({ width: 1920, height: 1080 })
+  const cubeLecture = [(await frameCost(page, cubeUrl, false)).total]
+  for (const id of SCENE_IDS) lecture[id] = await frameCost(page, sceneUrl(id, '&lecture=1'), true)
+  cubeLecture.push((await frameCost(page, cubeUrl, false)).total)
+  await browser.close()
+
+  const cubeKb = median(first.cube.map((f) => f.kb))
+  const cubeFirst = median(first.cube.map((f) => f.ms))
+  const cubeFrame = (cubeCosts[0] + cubeCosts[1]) / 2
+  const cubeFrameLecture = (cubeLecture[0] + cubeLecture[1]) / 2
   const pad = (text: string, width: number): string => text.padStart(width)
   console.log('\nLoad, first frame and frame cost against a hello-cube three.js page (same vite, same run)')
   console.log(
-    `  ${'page'.padEnd(20)}${pad('JS gzip kB', 11)}${pad('×cube', 7)}${pad('1st frame ms', 13)}${pad('×cube', 7)}` +
-      `${pad('frame ms', 10)}${pad('×cube', 7)}${pad('JS ms/frame', 12)}`,
+    `  ${'page'.padEnd(18)}${pad('JS gzip kB', 11)}${pad('1st frame ms', 13)}${pad('frame ms', 10)}${pad('views', 6)}` +
+      `${pad('lecture ms', 11)}${pad('views', 6)}`,
   )
   console.log(
-    `  ${'hello cube'.padEnd(20)}${pad(cubeKb.toFixed(1), 11)}${pad('1.00', 7)}${pad(cubeFirst.toFixed(0), 13)}${pad('1.00', 7)}` +
-      `${pad(cost.cube.total.toFixed(2), 10)}${pad('1.00', 7)}${pad(cost.cube.js.toFixed(2), 12)}`,
-  )
-  console.log(
-    `  ${'home'.padEnd(20)}${pad(loadKb.home.toFixed(1), 11)}${pad((loadKb.home / cubeKb).toFixed(2), 7)}`,
+    `  ${'hello cube'.padEnd(18)}${pad(cubeKb.toFixed(1), 11)}${pad(cubeFirst.toFixed(0), 13)}` +
+      `${pad(cubeFrame.toFixed(2), 10)}${pad('1', 6)}${pad(cubeFrameLecture.toFixed(2), 11)}${pad('1', 6)}`,
   )
   for (const id of SCENE_IDS) {
-    const ff = median(first[id])
+    const kb = median(first[id].map((f) => f.kb))
+    const ms = median(first[id].map((f) => f.ms))
     console.log(
-      `  ${('#/' + id).padEnd(20)}${pad(loadKb[id].toFixed(1), 11)}${pad((loadKb[id] / cubeKb).toFixed(2), 7)}` +
-        `${pad(ff.toFixed(0), 13)}${pad((ff / cubeFirst).toFixed(2), 7)}` +
-        `${pad(cost[id].total.toFixed(2), 10)}${pad((cost[id].total / cost.cube.total).toFixed(2), 7)}` +
-        `${pad(cost[id].js.toFixed(2), 12)}`,
+      `  ${('#/' + id).padEnd(18)}${pad(kb.toFixed(1), 11)}${pad(ms.toFixed(0), 13)}` +
+        `${pad(cost[id].total.toFixed(2), 10)}${pad(String(cost[id].views), 6)}` +
+        `${pad(lecture[id].total.toFixed(2), 11)}${pad(String(lecture[id].views), 6)}`,
     )
   }
-  console.log('  goals: load ≤ 1.3×, first frame ≤ 1.5×, frame cost ≤ 2× the hello cube')
+
+  console.log('\nGoals (ratio to the hello cube, measured in this run)')
+  console.log(`  ${'scene'.padEnd(18)}${'measure'.padEnd(26)}${pad('goal', 8)}${pad('ratio', 8)}  result`)
+  let failures = 0
+  const row = (id: string, measure: string, goal: number, ratio: number, valid = true): void => {
+    const pass = valid && ratio <= goal
+    if (!pass) failures++
+    const result = valid ? (pass ? 'pass' : 'FAIL') : 'FAIL (no view drawn)'
+    console.log(
+      `  ${('#/' + id).padEnd(18)}${measure.padEnd(26)}${pad(`≤ ${goal}×`, 8)}${pad(ratio.toFixed(2), 8)}  ${result}`,
+    )
+  }
+  for (const id of SCENE_IDS) {
+    row(id, 'load (JS before 1st frame)', GOALS.load, median(first[id].map((f) => f.kb)) / cubeKb)
+    row(id, 'first frame', GOALS.firstFrame, median(first[id].map((f) => f.ms)) / cubeFirst)
+    row(id, 'frame, 1280×720', GOALS.frame, cost[id].total / cubeFrame, cost[id].views > 0)
+    row(
+      id,
+      'frame, lecture 1920×1080',
+      GOALS.frame,
+      lecture[id].total / cubeFrameLecture,
+      lecture[id].views > 0,
+    )
+  }
+  console.log(`  ${failures === 0 ? 'every goal met' : `${failures} goals not met`}`)
 } finally {
   stopServers()
 }

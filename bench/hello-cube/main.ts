@@ -40,6 +40,7 @@ Object.assign(window, {
   animationLab: {
     renderNow,
     framesRendered: () => frames,
+    viewsDrawn: () => 1,
     firstFrameAt: () => firstFrameAt,
     gl: () => renderer.getContext(),
   },

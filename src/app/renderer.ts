@@ -44,6 +44,8 @@ export class SharedRenderer {
   private lost = false
   /** Frames drawn so far (tests wait on it). */
   framesRendered = 0
+  /** How many views the last frame drew (a view off-screen or of no size is skipped): the bench checks it. */
+  viewsDrawn = 0
   /** performance.now() of the first frame drawn (the benchmark's "first frame"). */
   firstFrameAt = 0
 
@@ -146,6 +148,7 @@ export class SharedRenderer {
     renderer.setClearColor(0x000000, 0)
     renderer.clear()
     renderer.setScissorTest(true)
+    let drawnViews = 0
     for (const view of this.views) {
       const rect = view.element.getBoundingClientRect()
       if (rect.width <= 0 || rect.height <= 0) continue
@@ -169,7 +172,9 @@ export class SharedRenderer {
       }
       view.beforeRender?.(rect.width, rect.height)
       renderer.render(view.scene, camera)
+      drawnViews++
     }
+    this.viewsDrawn = drawnViews
     this.framesRendered++
     if (this.firstFrameAt === 0 && this.views.size > 0) this.firstFrameAt = performance.now()
   }

@@ -37,6 +37,8 @@ export interface TestHook {
   inspect(): unknown
   memory(): { geometries: number; textures: number; programs: number }
   framesRendered(): number
+  /** Views drawn by the last frame. */
+  viewsDrawn(): number
   loseContext(): boolean
   restoreContext(): boolean
   renderNow(): void
@@ -759,6 +761,7 @@ export class Shell {
         }
       },
       framesRendered: () => this.renderer?.framesRendered ?? 0,
+      viewsDrawn: () => this.renderer?.viewsDrawn ?? 0,
       loseContext: () => {
         if (!this.loseContextExtension) return false
         this.loseContextExtension.loseContext()
