@@ -15,6 +15,7 @@ import { shellStrings, type ShellKey } from './strings'
 import { el, button } from '../ui/controls'
 import { createUrlWriter } from './url-writer'
 import { createSceneFrame, type SceneFrame } from '../ui/scene-frame'
+import { icon } from '../ui/icons'
 import type { ExercisePanel, ExerciseSelection } from './exercise-panel'
 import { MAX_SEED, type ExerciseDefinition } from './exercise'
 
@@ -285,13 +286,13 @@ export class Shell {
       })
       tools.push(select)
     }
-    tools.push(
-      button('⛶', () => this.toggleFullscreen(), {
-        class: 'tool-fullscreen',
-        'aria-label': this.t('fullscreenLabel'),
-        title: this.t('fullscreenLabel'),
-      }),
-    )
+    const fullscreenButton = button('', () => this.toggleFullscreen(), {
+      class: 'tool-fullscreen',
+      'aria-label': this.t('fullscreenLabel'),
+      title: this.t('fullscreenLabel'),
+    })
+    fullscreenButton.append(icon('fullscreen'))
+    tools.push(fullscreenButton)
     const panelButton = button(this.t('panelButton'), () => this.togglePanel(), {
       class: 'tool-panel',
       'aria-controls': `${mounted.entry.id}-panel`,

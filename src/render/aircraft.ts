@@ -10,14 +10,21 @@
  */
 import {
   BoxGeometry,
+  type BufferGeometry,
+  Color,
   ConeGeometry,
   CylinderGeometry,
+  Euler,
+  Float32BufferAttribute,
   Group,
+  Matrix4,
   Mesh,
   MeshStandardMaterial,
+  Quaternion,
   SphereGeometry,
   Vector3,
 } from 'three'
+import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js'
 import { disposeObject } from './dispose'
 
 export const AIRCRAFT_COLORS = {
@@ -44,64 +51,84 @@ export interface Aircraft {
   dispose(): void
 }
 
-/** Builds one aircraft about 2.7 units long. Each call has its own geometries and materials. */
+/**
+ * Builds one aircraft about 2.7 units long: one mesh, one material, one draw call. Its parts are merged
+ * into a single geometry whose vertex colours carry the paint (ten separate meshes cost ten draw calls,
+ * and a scene shows up to four aircraft). Each call has its own geometry and material.
+ */
 export function createAircraft(options: { bodyColor?: number; opacity?: number } = {}): Aircraft {
   const transparent = (options.opacity ?? 1) < 1
-  const material = (color: number): MeshStandardMaterial =>
-    new MeshStandardMaterial({
-      color,
-      roughness: 0.55,
-      metalness: 0.1,
-      transparent,
-      opacity: options.opacity ?? 1,
-      depthWrite: !transparent,
-    })
-  const body = material(options.bodyColor ?? AIRCRAFT_COLORS.body)
-  const group = new Group()
-  group.name = 'aircraft'
+  const bodyColor = options.bodyColor ?? AIRCRAFT_COLORS.body
+  const parts: BufferGeometry[] = []
+  const _color = new Color()
+  /** A part: its geometry moved into place in the body frame and painted one colour. */
+  const part = (
+    geometry: BufferGeometry,
+    color: number,
+    place: {
+      position?: [number, number, number]
+      rotation?: [number, number, number]
+      scale?: [number, number, number]
+    },
+  ): void => {
+    const matrix = new Matrix4().compose(
+      new Vector3(...(place.position ?? [0, 0, 0])),
+      new Quaternion().setFromEuler(new Euler(...(place.rotation ?? [0, 0, 0]))),
+      new Vector3(...(place.scale ?? [1, 1, 1])),
+    )
+    geometry.applyMatrix4(matrix)
+    _color.setHex(color)
+    const count = geometry.getAttribute('position').count
+    const colors = new Float32Array(count * 3)
+    for (let i = 0; i < count; i++) _color.toArray(colors, 3 * i)
+    geometry.setAttribute('color', new Float32BufferAttribute(colors, 3))
+    parts.push(geometry)
+  }
 
   // Fuselage along x: CylinderGeometry is built along y, so turn it onto x.
-  const fuselage = new Mesh(new CylinderGeometry(0.16, 0.11, 2.1, 20), body)
-  fuselage.rotation.z = -Math.PI / 2
-  fuselage.position.x = 0.05
-  group.add(fuselage)
-
-  const nose = new Mesh(new ConeGeometry(0.16, 0.3, 20), material(AIRCRAFT_COLORS.nose))
-  nose.rotation.z = -Math.PI / 2
-  nose.position.x = 1.25
-  group.add(nose)
-
-  const cockpit = new Mesh(
-    new SphereGeometry(0.13, 16, 10, 0, Math.PI * 2, 0, Math.PI / 2),
-    material(AIRCRAFT_COLORS.cockpit),
-  )
-  cockpit.scale.set(2.0, 1, 0.9)
-  cockpit.position.set(0.62, 0, 0.1)
-  group.add(cockpit)
-
+  part(new CylinderGeometry(0.16, 0.11, 2.1, 20), bodyColor, {
+    position: [0.05, 0, 0],
+    rotation: [0, 0, -Math.PI / 2],
+  })
+  part(new ConeGeometry(0.16, 0.3, 20), AIRCRAFT_COLORS.nose, {
+    position: [1.25, 0, 0],
+    rotation: [0, 0, -Math.PI / 2],
+  })
+  part(new SphereGeometry(0.13, 16, 10, 0, Math.PI * 2, 0, Math.PI / 2), AIRCRAFT_COLORS.cockpit, {
+    position: [0.62, 0, 0.1],
+    scale: [2.0, 1, 0.9],
+  })
   // Wings along y; the right wing (−y) gets a stripe.
-  const wing = new Mesh(new BoxGeometry(0.5, 2.4, 0.05), body)
-  wing.position.set(-0.05, 0, 0)
-  group.add(wing)
-  const stripe = new Mesh(new BoxGeometry(0.2, 0.9, 0.055), material(AIRCRAFT_COLORS.rightStripe))
-  stripe.position.set(-0.05, -0.7, 0.002)
-  group.add(stripe)
-  const lightGeometry = new SphereGeometry(0.07, 12, 8)
-  const leftLight = new Mesh(lightGeometry, material(AIRCRAFT_COLORS.leftLight))
-  leftLight.position.copy(AIRCRAFT_POINTS.leftWingTip)
-  const rightLight = new Mesh(lightGeometry.clone(), material(AIRCRAFT_COLORS.rightLight))
-  rightLight.position.copy(AIRCRAFT_POINTS.rightWingTip)
-  group.add(leftLight, rightLight)
-
+  part(new BoxGeometry(0.5, 2.4, 0.05), bodyColor, { position: [-0.05, 0, 0] })
+  part(new BoxGeometry(0.2, 0.9, 0.055), AIRCRAFT_COLORS.rightStripe, { position: [-0.05, -0.7, 0.002] })
+  part(new SphereGeometry(0.07, 12, 8), AIRCRAFT_COLORS.leftLight, {
+    position: AIRCRAFT_POINTS.leftWingTip.toArray(),
+  })
+  part(new SphereGeometry(0.07, 12, 8), AIRCRAFT_COLORS.rightLight, {
+    position: AIRCRAFT_POINTS.rightWingTip.toArray(),
+  })
   // Tail: horizontal stabiliser and the fin (up, +z).
-  const tailMaterial = material(AIRCRAFT_COLORS.tail)
-  const stabiliser = new Mesh(new BoxGeometry(0.3, 0.9, 0.04), tailMaterial)
-  stabiliser.position.set(-0.9, 0, 0.02)
-  group.add(stabiliser)
-  const fin = new Mesh(new BoxGeometry(0.36, 0.04, 0.5), tailMaterial)
-  fin.position.set(-0.92, 0, 0.32)
-  fin.rotation.y = -0.35
-  group.add(fin)
+  part(new BoxGeometry(0.3, 0.9, 0.04), AIRCRAFT_COLORS.tail, { position: [-0.9, 0, 0.02] })
+  part(new BoxGeometry(0.36, 0.04, 0.5), AIRCRAFT_COLORS.tail, {
+    position: [-0.92, 0, 0.32],
+    rotation: [0, -0.35, 0],
+  })
+
+  const geometry = mergeGeometries(parts)
+  for (const piece of parts) piece.dispose()
+  const material = new MeshStandardMaterial({
+    vertexColors: true,
+    roughness: 0.55,
+    metalness: 0.1,
+    transparent,
+    opacity: options.opacity ?? 1,
+    depthWrite: !transparent,
+  })
+  const group = new Group()
+  group.name = 'aircraft'
+  const mesh = new Mesh(geometry, material)
+  mesh.name = 'aircraft-body'
+  group.add(mesh)
 
   return {
     object: group,
