@@ -1,6 +1,8 @@
 /// <reference types="vitest/config" />
 import { defineConfig, type Plugin } from 'vite'
 import { viteSingleFile } from 'vite-plugin-singlefile'
+import { readFile, writeFile } from 'node:fs/promises'
+import { join } from 'node:path'
 
 /**
  * KaTeX's CSS lists every font in woff2, woff and ttf. Every browser we target reads woff2,
@@ -14,6 +16,84 @@ function keepOnlyWoff2(): Plugin {
     transform(code, id) {
       if (!id.includes('katex') || !id.endsWith('.css')) return null
       return code.replace(/,\s*url\([^)]*\.(woff|ttf)\)\s*format\(["'](woff|truetype)["']\)/g, '')
+    },
+  }
+}
+
+/**
+ * The single file carries KaTeX's fonts inside it, and they were 40% of its weight. The formulas the
+ * app writes use four of KaTeX's twenty fonts, and a few hundred characters of those:
+ * - Main (upright text, digits, operators), Math (italic letters), Size1–4 (large delimiters: kept whole,
+ *   their pieces are chosen at run time), Main-Bold (\mathbf) and AMS (blackboard letters, ℍ);
+ * - the others (Caligraphic, Fraktur, SansSerif, Script, Typewriter, the italic and bold-italic Main and
+ *   Math) are never asked for: the app writes no \mathcal, \mathfrak, \mathsf, \mathscr, \texttt,
+ *   \textit or \boldsymbol (tests/app/formula-fonts.test.ts checks the source for them).
+ * So the kept fonts are cut to the characters below (subset-font, HarfBuzz's hb-subset), the others
+ * dropped; a glyph outside the set would fall back to the page's font, never to a missing box.
+ */
+export const KATEX_KEPT_CHARACTERS = [
+  // Printable ASCII: letters, digits, punctuation, brackets.
+  ...Array.from({ length: 95 }, (_, i) => String.fromCharCode(32 + i)),
+  // Greek, and the variants KaTeX maps \vartheta, \varphi, \epsilon to.
+  ...Array.from({ length: 0x3c9 - 0x391 + 1 }, (_, i) => String.fromCharCode(0x391 + i)),
+  'ϑϕϵϱϖ',
+  // Operators, relations and symbols of the lecture's formulas.
+  '−±∓×÷·∘∙√∞∂∇∑∏∫≈≠≡≤≥≪≫∈∉⊂⊆∪∩∧∨¬→←↔⇒⇐⇔↦…⋯⋮⋱′″‴‖∥⟨⟩⌊⌋⌈⌉°ℍℝℕℤℚℂ∅∀∃',
+  // Accents and the combining marks KaTeX uses for \hat, \bar, \vec, \dot.
+  'ˆˇ˘˙˚˜¯\u0300\u0301\u0302\u0303\u0304\u0306\u0307\u0308\u030a\u030c\u20d7',
+].join('')
+
+/** Fonts that hold letters only: KaTeX takes nothing else from them. */
+const LETTERS = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz'
+const KATEX_CHARACTERS_OF: Record<string, string> = {
+  // \mathbf{i}, \mathbf{v}: bold letters and digits.
+  'KaTeX_Main-Bold': `${LETTERS}0123456789()[],.+−=`,
+  // Italic letters of formulas: Latin and Greek.
+  'KaTeX_Math-Italic': `${LETTERS}${Array.from({ length: 0x3c9 - 0x391 + 1 }, (_, i) => String.fromCharCode(0x391 + i)).join('')}ϑϕϵϱϖ`,
+  // Blackboard capitals (\mathbb{H}) and the AMS relations the lecture might use.
+  'KaTeX_AMS-Regular': `${LETTERS.slice(0, 26)}≤≥≦≧∁∴∵`,
+}
+
+const KATEX_DROPPED_FONTS =
+  /KaTeX_(Caligraphic|Fraktur|SansSerif|Script|Typewriter)|KaTeX_Main-(Italic|BoldItalic)|KaTeX_Math-BoldItalic/
+
+function subsetKatexFonts(): Plugin {
+  let outDir = 'dist-single'
+  return {
+    name: 'animation-lab:katex-font-subset',
+    apply: 'build',
+    enforce: 'post',
+    configResolved(config) {
+      outDir = config.build.outDir
+    },
+    async closeBundle() {
+      const { default: subsetFont } = await import('subset-font')
+      const file = join(outDir, 'index.html')
+      let html = await readFile(file, 'utf8')
+      const faces = [...html.matchAll(/@font-face\{[^}]*\}/g)].map((match) => match[0])
+      for (const face of faces) {
+        const family = /font-family:\s*(KaTeX_\w+)/.exec(face)?.[1]
+        if (!family) continue
+        const style = /font-style:\s*(\w+)/.exec(face)?.[1] ?? 'normal'
+        const weight = /font-weight:\s*(\d+)/.exec(face)?.[1] ?? '400'
+        const name = `${family}-${weight === '700' ? (style === 'italic' ? 'BoldItalic' : 'Bold') : style === 'italic' ? 'Italic' : 'Regular'}`
+        if (KATEX_DROPPED_FONTS.test(name) || (family === 'KaTeX_Math' && weight === '700')) {
+          html = html.replace(face, '')
+          continue
+        }
+        if (family.startsWith('KaTeX_Size')) continue
+        const data = /base64,([A-Za-z0-9+/=]+)/.exec(face)?.[1]
+        if (!data) continue
+        const subset = await subsetFont(
+          Buffer.from(data, 'base64'),
+          KATEX_CHARACTERS_OF[name] ?? KATEX_KEPT_CHARACTERS,
+          {
+            targetFormat: 'woff2',
+          },
+        )
+        html = html.replace(face, face.replace(data, subset.toString('base64')))
+      }
+      await writeFile(file, html)
     },
   }
 }
@@ -48,7 +128,9 @@ export default defineConfig(({ mode }) => {
           chunkSizeWarningLimit: 4000,
         }
       : { outDir: 'dist', chunkSizeWarningLimit: 800 },
-    plugins: single ? [keepOnlyWoff2(), viteSingleFile({ removeViteModuleLoader: true })] : [],
+    plugins: single
+      ? [keepOnlyWoff2(), viteSingleFile({ removeViteModuleLoader: true }), subsetKatexFonts()]
+      : [],
     server: { host: '127.0.0.1' },
     preview: {
       host: '127.0.0.1',

@@ -1,0 +1,8 @@
+/** subset-font (build time only, vite.config.ts): HarfBuzz's hb-subset through its wasm build. */
+declare module 'subset-font' {
+  export default function subsetFont(
+    font: Buffer,
+    text: string,
+    options?: { targetFormat?: 'sfnt' | 'woff' | 'woff2' | 'truetype' },
+  ): Promise<Buffer>
+}

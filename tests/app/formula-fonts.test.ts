@@ -1,0 +1,27 @@
+/**
+ * The single file keeps only KaTeX's Main, Math, Size1–4, Main-Bold and AMS fonts, cut to a set of
+ * characters (vite.config.ts, subsetKatexFonts). That holds only while the app's TeX asks for nothing
+ * else: this reads every source file for the commands that would need a dropped font.
+ */
+import { readFileSync, readdirSync, statSync } from 'node:fs'
+import { join } from 'node:path'
+import { describe, expect, it } from 'vitest'
+import { KATEX_KEPT_CHARACTERS } from '../../vite.config'
+
+function sources(dir: string): string[] {
+  return readdirSync(dir).flatMap((name) => {
+    const path = join(dir, name)
+    return statSync(path).isDirectory() ? sources(path) : /\.ts$/.test(name) ? [path] : []
+  })
+}
+
+describe('the formulas need only the fonts the single file keeps', () => {
+  const files = sources('src').map((path) => ({ path, text: readFileSync(path, 'utf8') }))
+  it('no TeX command asks for a dropped font (calligraphic, fraktur, sans-serif, script, typewriter, italic text, bold italic)', () => {
+    const dropped = /\\\\(mathcal|mathfrak|mathsf|mathscr|mathtt|texttt|textit|textsf|boldsymbol|bm|emph)\b/
+    for (const { path, text } of files) expect(text, path).not.toMatch(dropped)
+  })
+  it('keeps the characters the lecture writes in formulas', () => {
+    for (const ch of '0123456789+−=()[]{}|·×′″⟨⟩‖αβγθφλω') expect(KATEX_KEPT_CHARACTERS).toContain(ch)
+  })
+})
