@@ -13,7 +13,18 @@ const port = 4400 + Math.floor(Math.random() * 400)
 mkdirSync(out, { recursive: true })
 const server = spawn(
   'npx',
-  ['vite', 'preview', '--outDir', dist, '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock'],
+  [
+    'vite',
+    'preview',
+    '--outDir',
+    dist,
+    '--host',
+    '127.0.0.1',
+    '--port',
+    String(port),
+    '--strictPort',
+    '--bypass-lock',
+  ],
   { detached: true, stdio: 'ignore' },
 )
 try {
