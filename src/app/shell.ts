@@ -16,6 +16,7 @@ import { el, button } from '../ui/controls'
 import { createUrlWriter } from './url-writer'
 import { createSceneFrame, type SceneFrame } from '../ui/scene-frame'
 import { icon } from '../ui/icons'
+import { afterFirstFrame } from '../ui/after-first-frame'
 import type { ExercisePanel, ExerciseSelection } from './exercise-panel'
 import { MAX_SEED, type ExerciseDefinition } from './exercise'
 
@@ -354,6 +355,9 @@ export class Shell {
     let definitions: readonly ExerciseDefinition[]
     let createExercisePanel: typeof import('./exercise-panel').createExercisePanel
     try {
+      // After the scene's first frame: the exercises are read after the view is seen.
+      await afterFirstFrame()
+      if (this.mounted !== mounted) return
       const [module, panelModule] = await Promise.all([load(), import('./exercise-panel')])
       definitions = module.exercises
       createExercisePanel = panelModule.createExercisePanel

@@ -2,14 +2,17 @@
  * Typeset formulas with KaTeX. KaTeX (and its CSS and fonts, bundled by vite) is loaded only
  * by the scenes that call this, on first use.
  */
+import { afterFirstFrame } from './after-first-frame'
+
 type Katex = typeof import('katex').default
 
 let katexPromise: Promise<Katex> | null = null
 
 function loadKatex(): Promise<Katex> {
-  katexPromise ??= Promise.all([import('katex'), import('katex/dist/katex.min.css')]).then(
-    ([module]) => module.default,
-  )
+  // After the first frame: the view first, the typeset formulas a moment later (the TeX shows meanwhile).
+  katexPromise ??= afterFirstFrame()
+    .then(() => Promise.all([import('katex'), import('katex/dist/katex.min.css')]))
+    .then(([module]) => module.default)
   return katexPromise
 }
 
