@@ -159,9 +159,15 @@ export class SharedRenderer {
         rect.left > this.canvas.clientWidth
       )
         continue
-      const bottom = viewportHeight - rect.bottom
-      renderer.setViewport(rect.left, bottom, rect.width, rect.height)
-      renderer.setScissor(rect.left, bottom, rect.width, rect.height)
+      // Whole pixels that cover the element: a fractional rectangle would be rounded inwards and leave
+      // a one-pixel line of the page (the view's border) showing between views.
+      const left = Math.floor(rect.left)
+      const top = Math.floor(rect.top)
+      const width = Math.ceil(rect.right) - left
+      const height = Math.ceil(rect.bottom) - top
+      const bottom = viewportHeight - top - height
+      renderer.setViewport(left, bottom, width, height)
+      renderer.setScissor(left, bottom, width, height)
       const camera = view.camera
       if (camera instanceof PerspectiveCamera) {
         const aspect = rect.width / rect.height

@@ -302,11 +302,25 @@ export class Shell {
     })
     tools.push(panelButton)
     if (this.embed) {
-      const link = el('a', {
-        className: 'tool-open-app',
-        text: this.t('openInApp'),
-        attrs: { href: this.appAddress(), target: '_blank', rel: 'noopener' },
-      })
+      // A long and a short label: CSS shows the short one where the frame is narrow.
+      const link = el(
+        'a',
+        {
+          className: 'tool-open-app',
+          attrs: {
+            href: this.appAddress(),
+            target: '_blank',
+            rel: 'noopener',
+            'aria-label': this.t('openInApp'),
+            title: this.t('openInApp'),
+          },
+        },
+        [
+          el('span', { className: 'label-long', text: this.t('openInApp') }),
+          el('span', { className: 'label-short', text: this.t('openInAppShort') }),
+          ' ↗',
+        ],
+      )
       // The state changes after the link is made: it points at the current state when it is used.
       const refresh = (): void => link.setAttribute('href', this.appAddress())
       link.addEventListener('pointerdown', refresh)
@@ -481,11 +495,15 @@ export class Shell {
 
   private renderChrome(): void {
     document.documentElement.lang = this.lang
-    const languageButton = button(this.t('switchLanguage'), () => this.switchLanguage(), {
+    const languageButton = button('', () => this.switchLanguage(), {
       'aria-label': this.t('switchLanguageLabel'),
       class: 'language-switch',
       lang: this.lang === 'pl' ? 'en' : 'pl',
     })
+    languageButton.append(
+      el('span', { className: 'label-long', text: this.t('switchLanguage') }),
+      el('span', { className: 'label-short', text: this.t('switchLanguageShort') }),
+    )
     const lectureButton = button(this.t('lectureMode'), () => this.toggleLectureMode(), {
       'aria-label': this.t('lectureModeLabel'),
       'aria-pressed': String(document.documentElement.classList.contains('lecture')),

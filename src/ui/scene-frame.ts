@@ -77,19 +77,27 @@ export function createViewCell(options: ViewOptions): ViewCell {
  * largest square, min(cell width, cell height). On a tie the squarer cell wins.
  */
 export function fitGrid(count: number, width: number, height: number): { columns: number; rows: number } {
-  let best = { columns: 1, rows: Math.max(1, count), score: -1, squareness: 0 }
+  let best = { columns: 1, rows: Math.max(1, count), score: -1, empty: Infinity, squareness: 0 }
   for (let columns = 1; columns <= Math.max(1, count); columns++) {
     const rows = Math.ceil(count / columns)
     const cellWidth = width / columns
     const cellHeight = height / rows
     const score = Math.min(cellWidth, cellHeight)
+    const empty = columns * rows - count
     const squareness = score / Math.max(cellWidth, cellHeight)
-    if (score > best.score + 0.5 || (Math.abs(score - best.score) <= 0.5 && squareness > best.squareness)) {
-      best = { columns, rows, score, squareness }
-    }
+    // Within TIE of the best square, a grid with fewer empty cells wins (2 × 2 over 3 + 1 for four
+    // views: the empty cells are wasted room), then the squarer cell.
+    const tie = Math.abs(score - best.score) <= GRID_TIE * Math.max(score, best.score)
+    const better =
+      (!tie && score > best.score) ||
+      (tie && (empty < best.empty || (empty === best.empty && squareness > best.squareness)))
+    if (better) best = { columns, rows, score, empty, squareness }
   }
   return { columns: best.columns, rows: best.rows }
 }
+
+/** Squares within 3% of each other count as equal: nobody sees 3%, everybody sees an empty cell. */
+const GRID_TIE = 0.03
 
 export interface FrameLabels {
   tabs: Record<FrameTab, string>

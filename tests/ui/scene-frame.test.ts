@@ -9,6 +9,9 @@ describe('fitGrid: the grid that gives each view the largest square', () => {
   })
   it('puts four views 2 × 2 in a square-ish box, and in one row in a very wide one', () => {
     expect(fitGrid(4, 700, 650)).toEqual({ columns: 2, rows: 2 })
+    // 3 + 1 gives the same square here (min(233, 325) vs min(350, 325)), but wastes two cells.
+    expect(fitGrid(4, 700, 650)).not.toEqual({ columns: 3, rows: 2 })
+    expect(fitGrid(4, 980, 660)).toEqual({ columns: 2, rows: 2 })
     expect(fitGrid(4, 1800, 300)).toEqual({ columns: 4, rows: 1 })
   })
   it('never gives a cell a smaller square than any other grid would (exhaustive over sizes)', () => {
@@ -20,7 +23,7 @@ describe('fitGrid: the grid that gives each view the largest square', () => {
           const chosen = Math.min(width / columns, height / rows)
           for (let c = 1; c <= count; c++) {
             const other = Math.min(width / c, height / Math.ceil(count / c))
-            expect(chosen).toBeGreaterThanOrEqual(other - 0.5) // the tie margin fitGrid allows
+            expect(chosen).toBeGreaterThanOrEqual(other * 0.97 - 1e-9) // the 3% tie margin fitGrid allows
           }
         }
       }
