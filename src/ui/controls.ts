@@ -251,14 +251,22 @@ export function checkbox(
   return { element: el('label', { className: 'checkbox' }, [input, ` ${label}`]), input }
 }
 
-/** A labelled read-only value, updated with set(). */
-export function readout(label: string, className = ''): { element: HTMLElement; set(text: string): void } {
+/**
+ * A labelled read-only value, updated with set(). The large variant (`{ large: true }`) puts the label over a big
+ * value, for the one or two numbers a scene is about (readable from the back of a lecture hall).
+ */
+export function readout(
+  label: string,
+  className = '',
+  options: { large?: boolean } = {},
+): { element: HTMLElement; value: HTMLOutputElement; set(text: string): void } {
   const value = el('output', { className: 'readout-value' })
-  const element = el('div', { className: `readout ${className}`.trim() }, [
+  const classes = ['readout', options.large ? 'readout-large' : '', className].filter(Boolean).join(' ')
+  const element = el('div', { className: classes }, [
     el('span', { className: 'readout-label', text: label }),
     value,
   ])
-  return { element, set: (text) => (value.textContent = text) }
+  return { element, value, set: (text) => (value.textContent = text) }
 }
 
 /** Formats a vector like (0.500, −0.250, 1.000) in the UI language. */

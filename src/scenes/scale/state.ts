@@ -15,6 +15,11 @@ export interface State {
   drift: boolean
 }
 
+/** The limits of the distance field, the slider and the URL (one table, so all agree). */
+export const LIMITS = {
+  distance: { min: MIN_DISTANCE, max: MAX_DISTANCE },
+} as const
+
 export function defaults(): State {
   return { distance: 1e6, localOrigin: false, drift: true }
 }
@@ -23,7 +28,7 @@ export function decode(params: URLSearchParams): Decoded<State> {
   const d = defaults()
   const read = new ParamReader(params)
   return read.result<State>({
-    distance: read.number('d', d.distance, { min: MIN_DISTANCE, max: MAX_DISTANCE }),
+    distance: read.number('d', d.distance, LIMITS.distance),
     localOrigin: read.boolean('local', d.localOrigin),
     drift: read.boolean('drift', d.drift),
   })

@@ -68,3 +68,5 @@ export const strings = defineStrings({
     keyDistance: 'D times/divided by 10',
   },
 })
+
+export type ScaleKey = keyof typeof strings.pl
