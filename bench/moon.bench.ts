@@ -13,7 +13,7 @@ import {
   rounding,
   transformPointsInto,
   type PrecisionKind,
-} from '../src/scenes/moon/simulation'
+} from '../src/scenes/moon/model'
 import { compare, type Candidate } from './harness'
 
 const STEP = 0.37

@@ -14,7 +14,7 @@ import {
   orthonormalizeInPlace,
   type MoonMesh,
   type SimulationSettings,
-} from '../../src/scenes/moon/simulation'
+} from '../../src/scenes/moon/model'
 
 const DEG = Math.PI / 180
 const settings = (overrides: Partial<SimulationSettings> = {}): SimulationSettings => ({

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest'
 import { pseudocode } from '../../src/scenes/moon/pseudocode'
-import { METHODS } from '../../src/scenes/moon/simulation'
+import { METHODS } from '../../src/scenes/moon/model'
 import { decode, defaults, encode, preset, PRESET_IDS, sameSimulation } from '../../src/scenes/moon/state'
 
 describe('the moon URL state', () => {

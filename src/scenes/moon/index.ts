@@ -20,7 +20,7 @@ import {
   type AdvanceJob,
   type Measurement,
   type MethodId,
-} from './simulation'
+} from './model'
 import {
   decode,
   defaults,

@@ -4,8 +4,8 @@
  */
 import { formatNumber, type Lang } from '../../app/i18n'
 import { loadUPlot } from '../../ui/plot'
-import type { ErrorHistory, MethodId, SeriesId } from './simulation'
-import { SERIES } from './simulation'
+import type { ErrorHistory, MethodId, SeriesId } from './model'
+import { SERIES } from './model'
 
 type UPlotInstance = InstanceType<Awaited<ReturnType<typeof loadUPlot>>>
 

@@ -2,7 +2,7 @@
  * The slides' pseudocode of each method (DIGEST §1), with which lines run between one recorded frame and the next
  * (the scene highlights them in turn when it steps). Pure: strings and line numbers only.
  */
-import type { MethodId } from './simulation'
+import type { MethodId } from './settings'
 
 export interface Pseudocode {
   lines: string[]

@@ -8,7 +8,7 @@
 import { ParamReader, formatParamNumber } from '../../app/params'
 import type { Decoded } from '../../app/scene'
 import { precision as precisionCore } from '../../math'
-import type { PrecisionKind, RepairBy, SimulationSettings } from './simulation'
+import type { PrecisionKind, RepairBy, SimulationSettings } from './settings'
 
 export interface MoonState {
   precision: PrecisionKind

@@ -16,7 +16,7 @@ import {
 } from 'three'
 import type { SharedRenderer } from '../../app/renderer'
 import { createStage, type Stage } from '../../render/stage'
-import type { MoonMesh } from './simulation'
+import type { MoonMesh } from './model'
 
 export const EARTH_RADIUS = 0.3
 /** Beyond this distance from the origin (in r) a point is off the picture; the moon is hidden and the overlay says why. */
