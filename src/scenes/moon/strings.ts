@@ -161,3 +161,5 @@ export const strings = defineStrings({
     keyBack: 'one frame back (recomputes from the start)',
   },
 })
+
+export type MoonKey = keyof typeof strings.pl

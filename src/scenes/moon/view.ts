@@ -16,7 +16,7 @@ import {
 } from 'three'
 import type { SharedRenderer } from '../../app/renderer'
 import { createStage, type Stage } from '../../render/stage'
-import type { MoonMesh } from './model'
+import { METHODS, type MethodId, type MoonMesh, type MoonSimulation } from './model'
 
 export const EARTH_RADIUS = 0.3
 /** Beyond this distance from the origin (in r) a point is off the picture; the moon is hidden and the overlay says why. */
@@ -39,8 +39,14 @@ export function createMoonView(
   mesh: MoonMesh,
   color: string,
 ): MoonView {
-  // From 50° above the orbit plane, 3 r away: the orbit (radius r plus the moon) fills a 4:3 view with a margin.
-  const stage = createStage(renderer, element, { cameraPosition: [0, 2.3, 1.93], target: [0, 0, 0], fov: 42 })
+  // From 50° above the orbit plane, at the distance where the whole orbit (radius r plus the moon) fits the view
+  // for any aspect ratio, from frame 0: tall phone cells and wide lecture cells alike.
+  const stage = createStage(renderer, element, {
+    cameraPosition: [0, 2.3, 1.93],
+    target: [0, 0, 0],
+    fov: 42,
+    fitRadius: mesh.orbitRadius + mesh.moonRadius,
+  })
   const { scene } = stage
 
   const earth = new Mesh(
@@ -128,6 +134,70 @@ export function createMoonView(
     },
     dispose() {
       stage.dispose()
+    },
+  }
+}
+
+export interface MoonViews {
+  readonly views: Readonly<Record<MethodId, MoonView>>
+  /**
+   * Shows the simulation's four methods at its frame (θ = the frame's exact angle); returns, per method, whether
+   * its moon could be drawn (false: a point is not finite or off the picture).
+   */
+  show(sim: MoonSimulation, theta: number, magnify: number): Record<MethodId, boolean>
+  dispose(): void
+}
+
+/** The four methods' views, with linked cameras: turning one view turns them all. */
+export function createMoonViews(
+  renderer: SharedRenderer,
+  elements: Readonly<Record<MethodId, HTMLElement>>,
+  mesh: MoonMesh,
+  colors: Readonly<Record<MethodId, string>>,
+): MoonViews {
+  const views = {} as Record<MethodId, MoonView>
+  for (const method of METHODS)
+    views[method] = createMoonView(renderer, elements[method], mesh, colors[method])
+  let syncing = false
+  const unlink: (() => void)[] = []
+  for (const method of METHODS) {
+    const source = views[method].stage
+    const onChange = (): void => {
+      if (syncing) return
+      syncing = true
+      for (const other of METHODS) {
+        const stage = views[other].stage
+        if (stage === source) continue
+        stage.camera.position.copy(source.camera.position)
+        stage.camera.quaternion.copy(source.camera.quaternion)
+        stage.controls?.target.copy(source.controls!.target)
+        stage.controls?.update()
+      }
+      syncing = false
+    }
+    source.controls?.addEventListener('change', onChange)
+    unlink.push(() => source.controls?.removeEventListener('change', onChange))
+  }
+  return {
+    views,
+    show(sim, theta, magnify) {
+      const n = sim.initial.length
+      const points: Record<MethodId, ArrayLike<number>> = {
+        a: sim.pointsA,
+        b: sim.pointsB(new Float64Array(n)),
+        c: sim.pointsC(new Float64Array(n)),
+        d: sim.pointsD(new Float32Array(n)),
+      }
+      const drawn = {} as Record<MethodId, boolean>
+      for (const method of METHODS) {
+        const initial = method === 'd' ? sim.initialFloat32 : sim.initial
+        drawn[method] = views[method].show(points[method], initial, theta, magnify)
+      }
+      return drawn
+    },
+    dispose() {
+      for (const off of unlink) off()
+      for (const method of METHODS) views[method].dispose()
     },
   }
 }

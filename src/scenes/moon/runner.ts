@@ -1,0 +1,178 @@
+/**
+ * The moon scene's time: play, step, reset, jump and seek. Long advances run in slices inside animation frames
+ * (never more than SLICE_MS at a time), show their progress and can be cancelled. No three.js, no DOM building:
+ * the scene is told what to show through the host.
+ */
+import type { AdvanceJob, MoonSimulation } from './model'
+
+/**
+ * Work per animation frame (60 fps frames are 16.7 ms): while playing, the views must still be drawn; during a
+ * jump only the progress bar changes, so the slice can take most of the frame and the page still answers.
+ */
+const SLICE_MS = 8
+const JUMP_SLICE_MS = 14
+/** Point-steps between two looks at the clock. */
+const SLICE_UNITS = 20_000
+
+export type JobKind = 'play' | 'jump' | 'seek' | 'step'
+
+export interface RunnerHost {
+  /** The simulation now (a setting change makes a new one). */
+  simulation(): MoonSimulation
+  /** Frames a displayed frame while playing. */
+  speed(): number
+  /** The last frame a job may reach. */
+  readonly maxFrame: number
+  /** The simulation's frame changed: show it and report it. */
+  show(): void
+  /** A job started, moved on or ended (null: no job). */
+  progress(job: AdvanceJob | null, kind: JobKind | null): void
+  playing(playing: boolean): void
+  /** A jump or seek was cancelled: the state is as it was. */
+  cancelled(): void
+  /** One frame was stepped forward (the pseudocode walks its lines). */
+  stepped(): void
+}
+
+export interface MoonRunner {
+  readonly playing: boolean
+  readonly busy: { kind: JobKind | null; progress: number; target: number } | null
+  togglePlay(): void
+  step(direction: 1 | -1): void
+  /** Back to frame 0 and paused. */
+  reset(): void
+  jump(frames: number): void
+  /** Runs to `target` (from a URL or a preset), with progress. */
+  seek(target: number): void
+  /** Cancels the running job; false if there was none. */
+  cancel(): boolean
+  /**
+   * Drops any job (before a new simulation replaces the old one); then plays or pauses as `play` says, or as it
+   * was playing when `play` is not given.
+   */
+  restart(play?: boolean): void
+  dispose(): void
+}
+
+export function createMoonRunner(host: RunnerHost): MoonRunner {
+  let job: AdvanceJob | null = null
+  let jobKind: JobKind | null = null
+  let playing = false
+  let stopLoop: (() => void) | null = null
+  let disposed = false
+
+  const setPlaying = (value: boolean): void => {
+    playing = value
+    host.playing(playing)
+  }
+
+  const tick = (): void => {
+    if (disposed) return
+    if (!job && playing) startJob(host.simulation().frame + host.speed(), 'play')
+    if (job) {
+      const deadline =
+        performance.now() + (jobKind === 'jump' || jobKind === 'seek' ? JUMP_SLICE_MS : SLICE_MS)
+      while (!job.run(SLICE_UNITS) && performance.now() < deadline);
+      if (job.done) {
+        job = null
+        jobKind = null
+        host.progress(null, null)
+        host.show()
+      } else host.progress(job, jobKind)
+    }
+    if (!job && !playing) stopAnimation()
+  }
+  // Our own frame loop, not renderer.animate: a long jump changes only the progress bar, so the 3D views are
+  // redrawn only when the display changes (host.show asks for it), not after every slice.
+  const ensureLoop = (): void => {
+    if (stopLoop) return
+    let request = 0
+    const frame = (): void => {
+      request = requestAnimationFrame(frame)
+      tick()
+    }
+    request = requestAnimationFrame(frame)
+    stopLoop = () => cancelAnimationFrame(request)
+  }
+  const stopAnimation = (): void => {
+    stopLoop?.()
+    stopLoop = null
+  }
+
+  const startJob = (target: number, kind: JobKind): void => {
+    job = host.simulation().advance(Math.min(target, host.maxFrame))
+    jobKind = kind
+    host.progress(job, jobKind)
+    ensureLoop()
+  }
+
+  const drop = (): void => {
+    job = null
+    jobKind = null
+    host.progress(null, null)
+  }
+
+  return {
+    get playing() {
+      return playing
+    },
+    get busy() {
+      return job ? { kind: jobKind, progress: job.progress, target: job.target } : null
+    },
+    togglePlay() {
+      if (job && jobKind !== 'play') return // a jump is running; Cancel stops it
+      setPlaying(!playing)
+      if (playing) ensureLoop()
+      else host.show()
+    },
+    step(direction) {
+      if (job && jobKind !== 'play') return
+      setPlaying(false)
+      job = null
+      jobKind = null
+      const sim = host.simulation()
+      if (direction === 1) {
+        sim.advanceNow(sim.frame + 1)
+        host.show()
+        host.stepped()
+      } else if (sim.frame > 0) {
+        // Incremental methods cannot run backwards: recompute from frame 0.
+        const target = sim.frame - 1
+        sim.reset()
+        startJob(target, 'seek')
+      }
+    },
+    reset() {
+      drop()
+      setPlaying(false)
+      host.simulation().reset()
+      host.show()
+    },
+    jump(frames) {
+      if (job && jobKind !== 'play') return
+      startJob(host.simulation().frame + frames, 'jump')
+    },
+    seek(target) {
+      startJob(target, 'seek')
+    },
+    cancel() {
+      if (!job) return false
+      const wasJump = jobKind === 'jump' || jobKind === 'seek'
+      drop()
+      setPlaying(false)
+      if (wasJump) host.cancelled()
+      host.show()
+      return true
+    },
+    restart(play = playing) {
+      drop()
+      if (play !== playing) setPlaying(play)
+      if (play) ensureLoop()
+    },
+    dispose() {
+      disposed = true
+      job = null
+      stopAnimation()
+    },
+  }
+}
