@@ -22,6 +22,7 @@ import {
   LIMITS,
   preset,
   PRESET_IDS,
+  PRESETS,
   sameSimulation,
   simulationSettings,
   type MoonState,
@@ -159,7 +160,7 @@ const definition: SceneDefinition<MoonState> = {
     if (initial.frame > 0) runner.seek(initial.frame)
 
     return {
-      presets: [t('presetSlide'), t('presetFloat32'), t('presetCollapse'), t('presetRepair')],
+      presets: PRESETS.map((p) => t(p.label)),
       applyPreset,
       togglePlay: () => runner.togglePlay(),
       step: (direction) => runner.step(direction),

@@ -174,7 +174,7 @@ export function createMoonPanel(
     value: 8,
     lang,
     ...LIMITS.bits,
-    slider: { step: 1, min: 4, max: 30 },
+    slider: LIMITS.bitsSlider,
     // Moving the bits slider means "emulate k bits".
     onChange: (bits) => actions.change({ bits, precision: 'bits' }),
     className: 'moon-bits',
@@ -186,7 +186,7 @@ export function createMoonPanel(
     ...LIMITS.step,
     digits: 3,
     unit: '°',
-    slider: { step: 0.5, min: 0.5, max: 30 },
+    slider: LIMITS.stepSlider,
     onChange: (step) => actions.change({ step }),
     className: 'moon-step',
   })

@@ -40,6 +40,11 @@ export const LIMITS = {
   /** 10⁹ frames is where a long jump stops being a lecture demonstration. */
   frame: { min: 0, max: 1e9, integer: true },
   jump: { min: 1, max: 1e8, integer: true },
+  /** The URL's bound; the picture offers MAGNIFICATIONS only. */
+  magnify: { min: 1, max: 100_000, integer: true },
+  /** The sliders beside the bits and step fields cover the useful part of the fields' range. */
+  bitsSlider: { step: 1, min: 4, max: 30 },
+  stepSlider: { step: 0.5, min: 0.5, max: 30 },
 } as const
 
 export function defaults(): MoonState {
@@ -49,7 +54,7 @@ export function defaults(): MoonState {
 export function decode(params: URLSearchParams): Decoded<MoonState> {
   const read = new ParamReader(params)
   const d = defaults()
-  const magnify = read.number('magnify', d.magnify, { min: 1, max: 100_000, integer: true })
+  const magnify = read.number('magnify', d.magnify, LIMITS.magnify)
   const state: MoonState = {
     precision: read.choice('precision', PRECISIONS, d.precision),
     bits: read.number('bits', d.bits, LIMITS.bits),
@@ -101,23 +106,33 @@ export function sameSimulation(a: MoonState, b: MoonState): boolean {
 }
 
 export type PresetId = 'slide' | 'float32' | 'collapse' | 'repair'
-export const PRESET_IDS: readonly PresetId[] = ['slide', 'float32', 'collapse', 'repair']
+export type PresetLabel = 'presetSlide' | 'presetFloat32' | 'presetCollapse' | 'presetRepair'
 
-/** The presets: the state to set, and whether to start playing (never with reduced motion). */
+/**
+ * The presets, as data: what they change from the defaults, their label (a key of strings.ts), and whether they
+ * start playing (never with reduced motion).
+ */
+export const PRESETS: readonly {
+  id: PresetId
+  label: PresetLabel
+  state: Partial<MoonState>
+  play: boolean
+}[] = [
+  { id: 'slide', label: 'presetSlide', state: {}, play: true },
+  // 10 000 orbits = 720 000 frames at 5°; the drift is ~1e-4 r, so it is drawn 1000 times larger (labelled).
+  {
+    id: 'float32',
+    label: 'presetFloat32',
+    state: { precision: 'float32', frame: 720_000, magnify: 1000, speed: 100 },
+    play: false,
+  },
+  { id: 'collapse', label: 'presetCollapse', state: { precision: 'bits', bits: 8 }, play: true },
+  { id: 'repair', label: 'presetRepair', state: { precision: 'bits', bits: 8, repair: 10 }, play: true },
+]
+export const PRESET_IDS: readonly PresetId[] = PRESETS.map((p) => p.id)
+
+/** A preset's whole state (the defaults with its changes), and whether it plays. */
 export function preset(id: PresetId): { state: MoonState; play: boolean } {
-  const base = defaults()
-  switch (id) {
-    case 'slide':
-      return { state: base, play: true }
-    case 'float32':
-      // 10 000 orbits = 720 000 frames at 5°; the drift is ~1e-4 r, so it is drawn 1000 times larger (labelled).
-      return {
-        state: { ...base, precision: 'float32', frame: 720_000, magnify: 1000, speed: 100 },
-        play: false,
-      }
-    case 'collapse':
-      return { state: { ...base, precision: 'bits', bits: 8 }, play: true }
-    case 'repair':
-      return { state: { ...base, precision: 'bits', bits: 8, repair: 10 }, play: true }
-  }
+  const entry = PRESETS.find((p) => p.id === id)!
+  return { state: { ...defaults(), ...entry.state }, play: entry.play }
 }
