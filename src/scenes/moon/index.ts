@@ -163,6 +163,9 @@ const definition: SceneDefinition<MoonState> = {
       presets: PRESETS.map((p) => t(p.label)),
       applyPreset,
       togglePlay: () => runner.togglePlay(),
+      get playing() {
+        return runner.playing
+      },
       step: (direction) => runner.step(direction),
       shortcuts: [
         { key: 'r', label: t('keyReset') },

@@ -90,6 +90,9 @@ const definition: SceneDefinition<State> = {
       presets: PRESETS.map((p) => t(p.label)),
       applyPreset: (index) => void store.set(PRESETS[index].state),
       togglePlay,
+      get playing() {
+        return store.value.drift
+      },
       step: (direction) =>
         setDistance(10 ** (Math.round(sliderFromDistance(store.value.distance)) + direction)),
       shortcuts: [
