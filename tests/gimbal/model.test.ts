@@ -4,16 +4,12 @@ import { describe, expect, it } from 'vitest'
 import { angles, quat } from '../../src/math'
 import {
   LOCK_WARNING_DEGREES,
-  PRESETS,
   anglesFromQuat,
   arcballPoint,
   canonicalQuat,
-  decodeState,
-  defaults,
   demoAngles,
   derive,
   displayNumber,
-  encodeState,
   formulaFactors,
   formulaTex,
   largestAngleChange,
@@ -23,6 +19,7 @@ import {
   wrapDegrees,
   rotationBetween,
 } from '../../src/scenes/gimbal/model'
+import { PRESETS, decodeState, defaults, encodeState } from '../../src/scenes/gimbal/state'
 import {
   ALL_ORDERS,
   DEG,

@@ -1,29 +1,16 @@
 /**
- * The pure logic of #/gimbal (no three.js, no DOM): the state and its URL codec, the presets, the numbers the
- * scene shows (matrix, quaternion, closeness to gimbal lock), the formula for an order and kind, the lock
+ * The pure logic of #/gimbal (no three.js, no DOM; the state, its codec and presets are in ./state.ts): the numbers
+ * the scene shows (matrix, quaternion, closeness to gimbal lock), the formula for an order and kind, the lock
  * demonstration's timeline, and the arcball (trackball) used to drag the aircraft.
  *
  * Angles are in degrees here (the UI edge) and converted to radians for the math core.
  * Lecture, "Reprezentacja z ustalonymi osiami": R = Rz(γ)·Ry(β)·Rx(α) for fixed x-y-z; "blokada przegubu".
  */
-import { ParamReader, formatParamNumbers } from '../../app/params'
-import type { Decoded } from '../../app/scene'
 import { formatNumber, type Lang } from '../../app/i18n'
-import { angles, mat3, quat, type AngleKind, type Mat3, type Order, type Quat } from '../../math'
+import { DEG, angles, mat3, quat, type AngleKind, type Mat3, type Order, type Quat } from '../../math'
+import type { GimbalState } from './state'
 
-export interface GimbalState {
-  /** The angles (a, b, c) about the order's axes, as written, in degrees. */
-  angles: [number, number, number]
-  order: Order
-  kind: AngleKind
-}
-
-export const ORDERS: readonly Order[] = angles.ORDERS
-export const KINDS: readonly AngleKind[] = ['fixed', 'euler']
-
-/** Typed and URL angles: any name of an orientation within two turns; the sliders cover one turn. */
-export const ANGLE_LIMIT_DEGREES = 360
-export const SLIDER_LIMIT_DEGREES = 180
+export type { GimbalState } from './state'
 
 /**
  * The lock warning shows when the middle angle is within this many degrees of a lock value. At 5° the outer and
@@ -35,50 +22,6 @@ export const LOCK_WARNING_DEGREES = 5
 export const LOCK_GLOW_DEGREES = 20
 /** A change of an angle by more than this within one drag move is a jump to another name (reported to the user). */
 export const ANGLE_JUMP_DEGREES = 25
-
-export const DEG = Math.PI / 180
-
-export function defaults(): GimbalState {
-  return { angles: [10, 45, 90], order: 'xyz', kind: 'fixed' }
-}
-
-export function decodeState(params: URLSearchParams): Decoded<GimbalState> {
-  const read = new ParamReader(params)
-  const fallback = defaults()
-  const values = read.numbers('angles', fallback.angles, {
-    min: -ANGLE_LIMIT_DEGREES,
-    max: ANGLE_LIMIT_DEGREES,
-  })
-  return read.result({
-    angles: [values[0], values[1], values[2]],
-    order: read.choice('order', ORDERS, fallback.order),
-    kind: read.choice('kind', KINDS, fallback.kind),
-  })
-}
-
-/** Always writes all three parameters: a copied link names its convention explicitly. */
-export function encodeState(state: GimbalState): URLSearchParams {
-  const params = new URLSearchParams()
-  params.set('angles', formatParamNumbers(state.angles))
-  params.set('order', state.order)
-  params.set('kind', state.kind)
-  return params
-}
-
-export interface Preset {
-  /** The strings key of the preset's label. */
-  readonly label: 'presetInitial' | 'presetSlide' | 'presetLock' | 'presetInterpStart' | 'presetInterpEnd'
-  readonly state: GimbalState
-}
-
-/** The slides' examples, all in the slides' convention: fixed angles x-y-z. */
-export const PRESETS: readonly Preset[] = [
-  { label: 'presetInitial', state: { angles: [0, 0, 0], order: 'xyz', kind: 'fixed' } },
-  { label: 'presetSlide', state: { angles: [10, 45, 90], order: 'xyz', kind: 'fixed' } },
-  { label: 'presetLock', state: { angles: [30, 90, 60], order: 'xyz', kind: 'fixed' } },
-  { label: 'presetInterpStart', state: { angles: [0, 90, 0], order: 'xyz', kind: 'fixed' } },
-  { label: 'presetInterpEnd', state: { angles: [90, 45, 90], order: 'xyz', kind: 'fixed' } },
-]
 
 export function toRadians(anglesDegrees: readonly number[]): [number, number, number] {
   return [anglesDegrees[0] * DEG, anglesDegrees[1] * DEG, anglesDegrees[2] * DEG]

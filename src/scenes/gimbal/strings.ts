@@ -48,7 +48,7 @@ export const strings = defineStrings({
     namesText:
       'Te same trzy liczby opisują orientację tylko razem z kolejnością osi i rodzajem kątów. Jedna orientacja ma wiele nazw: np. w kolejnościach Taita–Bryana (α, β, γ) i (α + 180°, 180° − β, γ + 180°), a w blokadzie nieskończenie wiele. Przy β = 90° mamy Rz(γ)·Ry(90°)·Rx(α) = Rz(γ − α)·Ry(90°), więc (0, 90, 0) i (90, 90, 90) to ta sama orientacja.',
     dragHint:
-      'Przeciągnij samolot (myszą lub palcem), aby go obrócić; kąty obliczamy z kwaternionu (angles.fromQuat).',
+      'Przeciągnij samolot (myszą lub palcem), aby go obrócić; kąty obliczamy z kwaternionu (angles.fromQuat). Na ekranie dotykowym samolot chwyta się za kadłub; jeden palec na pierścieniu lub tle obraca kamerę, dwa palce przybliżają.',
     jumpNote:
       'Kąty skoczyły: blisko blokady przegubu mała zmiana orientacji zmienia kąty zewnętrzne o dziesiątki stopni, a w samej blokadzie tylko ich suma lub różnica jest określona. Samolot obrócił się płynnie; zmieniła się tylko nazwa jego orientacji.',
     interpNote:
@@ -107,7 +107,7 @@ export const strings = defineStrings({
     namesText:
       'Three numbers name an orientation only together with the order of the axes and the kind of angles. One orientation has many names: e.g. in the Tait–Bryan orders (α, β, γ) and (α + 180°, 180° − β, γ + 180°), and at the lock infinitely many. At β = 90°, Rz(γ)·Ry(90°)·Rx(α) = Rz(γ − α)·Ry(90°), so (0, 90, 0) and (90, 90, 90) are the same orientation.',
     dragHint:
-      'Drag the aircraft (mouse or finger) to turn it; the angles are computed from its quaternion (angles.fromQuat).',
+      'Drag the aircraft (mouse or finger) to turn it; the angles are computed from its quaternion (angles.fromQuat). On a touch screen, take the aircraft by its body; one finger on a ring or the background turns the camera, two fingers zoom.',
     jumpNote:
       'The angles jumped: near gimbal lock a small change of orientation changes the outer angles by tens of degrees, and at the lock only their sum or difference is determined. The aircraft turned smoothly; only the name of its orientation changed.',
     interpNote:

@@ -1,0 +1,120 @@
+/**
+ * #/gimbal's 3D view: the aircraft in the physical gimbal (src/render/gimbal-rings.ts), its local axes and the
+ * faded global axes, and what a press on the view grabs (the aircraft, or nothing: the camera orbits).
+ */
+import { Quaternion, Raycaster, Sphere, Vector2, Vector3, type Object3D } from 'three'
+import type { SharedRenderer } from '../../app/renderer'
+import { createAircraft } from '../../render/aircraft'
+import { fromThreeQuaternion } from '../../render/convert'
+import { createGimbalRings } from '../../render/gimbal-rings'
+import { createAxes, createStage, type Stage } from '../../render/stage'
+import type { Quat } from '../../math'
+import type { Derived } from './model'
+import type { GimbalState } from './state'
+
+/** A mouse press inside this sphere about the centre turns the aircraft; outside it turns the camera. */
+const GRAB_RADIUS = 1.5
+/**
+ * A finger turns the aircraft only from its handle: the aircraft's own body, or this small sphere about its centre
+ * (a fingertip is wide), when no ring lies in front of it. Anywhere else, a ring's body included, one finger orbits
+ * the camera and two pinch to zoom.
+ */
+const HANDLE_RADIUS = 0.45
+/** The sphere the camera frames for any aspect ratio: the rings, the stand and the global axes with their labels. */
+const FIT_RADIUS = 3.1
+
+export interface GimbalView {
+  readonly stage: Stage
+  update(state: GimbalState, derived: Derived): void
+  /** Whether a press at these client coordinates grabs the aircraft (touch: only its handle). */
+  grabs(clientX: number, clientY: number, touch: boolean): boolean
+  /** The aircraft's world orientation as the scene graph has it. */
+  aircraftQuaternion(): Quat
+  readonly rings: ReturnType<typeof createGimbalRings>
+  dispose(): void
+}
+
+export function createGimbalView(
+  renderer: SharedRenderer,
+  element: HTMLElement,
+  initial: GimbalState,
+): GimbalView {
+  const stage = createStage(renderer, element, {
+    up: [0, 0, 1],
+    cameraPosition: [6.4, 4.6, 3.6],
+    fov: 42,
+    fitRadius: FIT_RADIUS,
+  })
+  const rings = createGimbalRings(initial.order, initial.kind)
+  stage.scene.add(rings.object)
+  const aircraft = createAircraft()
+  rings.mount.add(aircraft.object)
+  rings.mount.add(createAxes(1.75, ['x′', 'y′', 'z′']))
+  const globalAxes = createAxes(3.1)
+  globalAxes.traverse((node) => {
+    const material = (node as { material?: { transparent: boolean; opacity: number } }).material
+    if (material) {
+      material.transparent = true
+      material.opacity = 0.45
+    }
+  })
+  stage.scene.add(globalAxes)
+
+  let shownNesting = `${initial.order}:${initial.kind}`
+  const raycaster = new Raycaster()
+  const pointer = new Vector2()
+  const grabSphere = new Sphere(new Vector3(), GRAB_RADIUS)
+  const handleSphere = new Sphere(new Vector3(), HANDLE_RADIUS)
+  const hit = new Vector3()
+
+  /** The ring bodies (tori and their pins; not the hidden lock halos or the thin axis lines). */
+  const ringBodies = (): Object3D[] => {
+    const bodies: Object3D[] = []
+    rings.object.traverse((node) => {
+      if (node.name.startsWith('ring-')) bodies.push(node)
+    })
+    return bodies
+  }
+  const nearest = (objects: Object3D[]): number => {
+    const hits = raycaster
+      .intersectObjects(objects, true)
+      .filter((h) => h.object.visible && h.object.name !== 'lock-halo')
+    return hits.length ? hits[0].distance : Infinity
+  }
+
+  return {
+    stage,
+    rings,
+    update(state, derived) {
+      const nestingKey = `${state.order}:${state.kind}`
+      if (nestingKey !== shownNesting) {
+        rings.setNesting(state.order, state.kind)
+        shownNesting = nestingKey
+      }
+      rings.setAngles(derived.radians)
+      rings.setLockHighlight(derived.lock.glow)
+      stage.requestRender()
+    },
+    grabs(clientX, clientY, touch) {
+      const rect = element.getBoundingClientRect()
+      pointer.set(((clientX - rect.left) / rect.width) * 2 - 1, -((clientY - rect.top) / rect.height) * 2 + 1)
+      raycaster.setFromCamera(pointer, stage.camera)
+      if (!touch) return raycaster.ray.intersectSphere(grabSphere, hit) !== null
+      const handle = Math.min(
+        nearest([aircraft.object]),
+        raycaster.ray.intersectSphere(handleSphere, hit) ? hit.distanceTo(raycaster.ray.origin) : Infinity,
+      )
+      return handle < Infinity && handle <= nearest(ringBodies())
+    },
+    aircraftQuaternion() {
+      const world = new Quaternion()
+      aircraft.object.getWorldQuaternion(world)
+      return fromThreeQuaternion(world)
+    },
+    dispose() {
+      stage.dispose()
+      rings.dispose()
+      aircraft.dispose()
+    },
+  }
+}
