@@ -12,6 +12,7 @@ interface GimbalSnapshot {
   rings: string[]
   demo: string | null
   jumped: boolean
+  probe: { ring: [number, number]; camera: [number, number, number] }
 }
 
 const DEG = Math.PI / 180
@@ -199,5 +200,28 @@ test.describe('on a touch screen', () => {
     expect(
       sameOrientation(snapshot.quaternion, [expected.w, expected.x, expected.y, expected.z]),
     ).toBeLessThan(0.999)
+  })
+
+  test('a finger on a ring orbits the camera; it does not turn an angle (the aircraft is the handle)', async ({
+    page,
+  }) => {
+    await openScene(page, 'gimbal?angles=10,45,90&order=xyz&kind=fixed')
+    const before = await inspect<GimbalSnapshot>(page)
+    // A point on a ring's body over the aircraft's grab sphere (a mouse there turns the aircraft), off the aircraft.
+    const [x, y] = before.probe.ring
+    expect(x).toBeGreaterThan(0)
+    const cdp = await page.context().newCDPSession(page)
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y }] })
+    for (let i = 1; i <= 5; i++) {
+      await cdp.send('Input.dispatchTouchEvent', {
+        type: 'touchMove',
+        touchPoints: [{ x: x - 12 * i, y: y + 4 * i }],
+      })
+    }
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] })
+    const after = await inspect<GimbalSnapshot>(page)
+    expect(after.angles).toEqual([10, 45, 90])
+    const moved = Math.hypot(...after.probe.camera.map((c, i) => c - before.probe.camera[i]))
+    expect(moved).toBeGreaterThan(0.1)
   })
 })

@@ -207,6 +207,7 @@ const definition: SceneDefinition<GimbalState> = {
           demo: demo ? demo.phase : null,
           jumped,
           formula: panel.formula,
+          probe: view.probe(),
         }
       },
       dispose() {

@@ -2,7 +2,16 @@
  * #/gimbal's 3D view: the aircraft in the physical gimbal (src/render/gimbal-rings.ts), its local axes and the
  * faded global axes, and what a press on the view grabs (the aircraft, or nothing: the camera orbits).
  */
-import { Quaternion, Raycaster, Sphere, Vector2, Vector3, type Object3D } from 'three'
+import {
+  Quaternion,
+  Raycaster,
+  Sphere,
+  Vector2,
+  Vector3,
+  type Mesh,
+  type Object3D,
+  type TorusGeometry,
+} from 'three'
 import type { SharedRenderer } from '../../app/renderer'
 import { createAircraft } from '../../render/aircraft'
 import { fromThreeQuaternion } from '../../render/convert'
@@ -30,6 +39,11 @@ export interface GimbalView {
   grabs(clientX: number, clientY: number, touch: boolean): boolean
   /** The aircraft's world orientation as the scene graph has it. */
   aircraftQuaternion(): Quat
+  /**
+   * For tests: client coordinates of a ring's body over the aircraft's grab sphere but off the aircraft, and the
+   * camera's position.
+   */
+  probe(): { ring: [number, number]; camera: [number, number, number] }
   readonly rings: ReturnType<typeof createGimbalRings>
   dispose(): void
 }
@@ -110,6 +124,30 @@ export function createGimbalView(
       const world = new Quaternion()
       aircraft.object.getWorldQuaternion(world)
       return fromThreeQuaternion(world)
+    },
+    probe() {
+      // A point on a ring's body that lies over the aircraft's grab sphere (a mouse there turns the aircraft) but
+      // not over the aircraft or its handle: where a finger must orbit.
+      const rect = element.getBoundingClientRect()
+      let ring: [number, number] = [0, 0]
+      search: for (const body of ringBodies()) {
+        const radius = (body as Mesh<TorusGeometry>).geometry.parameters.radius
+        for (let i = 0; i < 64; i++) {
+          const angle = (i / 64) * 2 * Math.PI
+          const point = body.localToWorld(new Vector3(radius * Math.cos(angle), radius * Math.sin(angle), 0))
+          point.project(stage.camera)
+          const x = rect.left + ((point.x + 1) / 2) * rect.width
+          const y = rect.top + ((1 - point.y) / 2) * rect.height
+          if (!this.grabs(x, y, false)) continue
+          if (nearest([aircraft.object]) < Infinity || raycaster.ray.intersectSphere(handleSphere, hit))
+            continue
+          if (nearest(ringBodies()) === Infinity) continue
+          ring = [x, y]
+          break search
+        }
+      }
+      const { x, y, z } = stage.camera.position
+      return { ring, camera: [x, y, z] }
     },
     dispose() {
       stage.dispose()
