@@ -69,7 +69,19 @@ export function createGimbalPanel(
   band.append(angleRow, lockBanner, demoCaption)
 
   // ----- the toolbar: the lock demonstration -----
-  const demoButton = button(t('demo'), handlers.toggleDemo, { class: 'gimbal-demo', 'aria-pressed': 'false' })
+  // A glyph and a label: embedded, where the toolbar is narrow, only the glyph shows (the label stays its name).
+  const demoGlyph = el('span', {
+    className: 'gimbal-demo-glyph',
+    text: '▶',
+    attrs: { 'aria-hidden': 'true' },
+  })
+  const demoLabel = el('span', { className: 'gimbal-demo-label', text: t('demo') })
+  const demoButton = button('', handlers.toggleDemo, {
+    class: 'gimbal-demo',
+    'aria-pressed': 'false',
+    title: t('demo'),
+  })
+  demoButton.append(demoGlyph, demoLabel)
   frame.toolbar.append(demoButton)
 
   // ----- controls -----
@@ -188,7 +200,9 @@ export function createGimbalPanel(
     },
     showSelection,
     showDemo(running, caption) {
-      demoButton.textContent = running ? t('demoStop') : t('demo')
+      demoGlyph.textContent = running ? '‖' : '▶'
+      demoLabel.textContent = running ? t('demoStop') : t('demo')
+      demoButton.title = demoLabel.textContent
       demoButton.setAttribute('aria-pressed', String(running))
       demoCaption.hidden = caption === null
       if (caption !== null) demoCaption.textContent = caption

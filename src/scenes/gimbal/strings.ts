@@ -35,8 +35,8 @@ export const strings = defineStrings({
     lockWarning:
       'Blokada przegubu! Pierścień zewnętrzny i środkowy są prawie w jednej płaszczyźnie: oś wewnętrzna pokrywa się z zewnętrzną i kąty {first} oraz {third} obracają samolot wokół tej samej osi. Utracono jeden stopień swobody.',
     lockExact: 'Dokładnie w blokadzie: liczy się tylko {combination}.',
-    demo: 'Pokaż blokadę (animacja)',
-    demoStop: 'Zatrzymaj animację',
+    demo: 'Pokaż blokadę',
+    demoStop: 'Zatrzymaj pokaz',
     demoToLock: 'Kąt środkowy idzie do blokady…',
     demoFirst: 'Zmieniamy tylko {first}: samolot obraca się wokół osi zaznaczonej na pomarańczowo…',
     demoThird: 'Teraz tylko {third}: samolot obraca się wokół tej samej osi!',
@@ -94,8 +94,8 @@ export const strings = defineStrings({
     lockWarning:
       'Gimbal lock! The outer and middle rings are almost in one plane: the inner axis lines up with the outer one, and the angles {first} and {third} turn the aircraft about the same axis. One degree of freedom is lost.',
     lockExact: 'Exactly at the lock: only {combination} matters.',
-    demo: 'Show the lock (animation)',
-    demoStop: 'Stop the animation',
+    demo: 'Show the lock',
+    demoStop: 'Stop the show',
     demoToLock: 'The middle angle goes to the lock…',
     demoFirst: 'Changing only {first}: the aircraft turns about the axis marked in amber…',
     demoThird: 'Now only {third}: the aircraft turns about the same axis!',
