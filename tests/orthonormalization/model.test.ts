@@ -1,10 +1,9 @@
 import { describe, expect, it } from 'vitest'
 import fc from 'fast-check'
 import { Matrix3, Matrix4, Quaternion, Vector3 } from 'three'
-import { mat3, orthonormalize } from '../../src/math'
+import { DEG, mat3, orthonormalize } from '../../src/math'
 import {
   COMPARED,
-  DEG,
   frobeniusDistance,
   moonExact,
   moonMatrix,

@@ -9,16 +9,15 @@
  * The repair itself is the math core's `orthonormalize()`; the step-by-step walk below exists so a student can see
  * each line of the recipe act, and the tests check that its last step equals `orthonormalize()`.
  */
-import { angles, mat3, orthonormalize, precision, quat, vec3 } from '../../math'
+import { DEG, angles, mat3, orthonormalize, precision, quat, vec3 } from '../../math'
 import type { Mat3 } from '../../math'
+import type { State } from './state'
 
 export type By = 'rows' | 'columns'
 export type Method = 'lecture' | 'slide-literal' | 'gram-schmidt'
 export type ScaleMode = 'unit' | 'first' | 'mean'
 /** R·S: the non-uniform scale S is applied first, then the rotation R. S·R: the rotation first. */
 export type Composition = 'RS' | 'SR'
-
-export const DEG = Math.PI / 180
 
 /** The moon's step on the slides: 5° per frame about y (lecture, "Akumulacja błędów zaokrągleń"). */
 export const MOON_STEP_DEGREES = 5
@@ -246,3 +245,73 @@ export const COMPARED: readonly { by: By; method: Method }[] = [
   { by: 'rows', method: 'gram-schmidt' },
   { by: 'columns', method: 'gram-schmidt' },
 ]
+
+/** A typed A counts as a rotation (and so as the "true R" for the angle column) within this orthonormality error. */
+export const ROTATION_TOLERANCE = 1e-6
+
+/** The last moon matrix, so that changing the noise or the method does not rerun up to 100 000 frames. */
+let moonCache: { frames: number; bits: number; matrix: Mat3 } | null = null
+function cachedMoonMatrix(frames: number, bits: number): Mat3 {
+  if (!moonCache || moonCache.frames !== frames || moonCache.bits !== bits) {
+    moonCache = { frames, bits, matrix: moonMatrix(frames, bits) }
+  }
+  return moonCache.matrix
+}
+
+/** Everything the scene shows, computed from its state. */
+export interface Derived {
+  /** The source matrix A (before noise) and the rotation it should be, if known. */
+  a: Mat3
+  truth: Mat3 | null
+  /** M = A + ε·E. */
+  m: Mat3
+  steps: Mat3[] | null
+  shown: Mat3
+  /** The length the chosen repair gives its vectors. */
+  length: number
+  rows: Repair | null
+  columns: Repair | null
+  all: (Repair | null)[]
+}
+
+export function derive(state: State): Derived {
+  let a: Mat3
+  let truth: Mat3 | null
+  if (state.source === 'moon') {
+    a = cachedMoonMatrix(state.frames, state.bits)
+    truth = moonExact(state.frames)
+  } else if (state.source === 'scaled') {
+    a = scaledRotation(state.anglesDeg, state.scale, state.composition)
+    truth = rotationFromDegrees(state.anglesDeg)
+  } else {
+    a = [...state.matrix]
+    truth = mat3.orthonormalityError(a) < ROTATION_TOLERANCE && mat3.determinant(a) > 0 ? a : null
+  }
+  const m = perturb(a, state.noise, state.seed)
+  const tryOr = <T>(f: () => T): T | null => {
+    try {
+      return f()
+    } catch {
+      return null // a zero or degenerate row/column: shown as a message, never thrown
+    }
+  }
+  const steps = tryOr(() => recipeSteps(m, { by: state.by, method: state.method, scale: state.lengthMode }))
+  const lengths = vectorLengths(m, state.by)
+  const length =
+    state.lengthMode === 'unit'
+      ? 1
+      : state.lengthMode === 'first'
+        ? lengths[0]
+        : (lengths[0] + lengths[1] + lengths[2]) / 3
+  return {
+    a,
+    truth,
+    m,
+    steps,
+    shown: steps ? steps[state.step] : m,
+    length,
+    rows: tryOr(() => repair(m, 'rows', state.method, state.lengthMode, truth)),
+    columns: tryOr(() => repair(m, 'columns', state.method, state.lengthMode, truth)),
+    all: COMPARED.map(({ by, method }) => tryOr(() => repair(m, by, method, state.lengthMode, truth))),
+  }
+}

@@ -41,12 +41,26 @@ export const METHODS: readonly Method[] = ['lecture', 'slide-literal', 'gram-sch
 export const LENGTH_MODES: readonly ScaleMode[] = ['unit', 'first', 'mean']
 export const COMPOSITIONS: readonly Composition[] = ['RS', 'SR']
 
-/** Limits of the fields (and of the URL): beyond them nothing new is learnt, and N frames stay well under 100 ms. */
-export const MAX_FRAMES = 100_000
-export const MAX_NOISE = 0.5
-export const MAX_ENTRY = 1000
-export const MAX_SCALE = 100
-export const MAX_SEED = 2 ** 31 - 1
+/**
+ * The one table of limits, for the fields and the URL alike: beyond them nothing new is learnt, and N frames stay
+ * well under 100 ms.
+ */
+export const LIMITS = {
+  entry: { min: -1000, max: 1000 },
+  frames: { min: 0, max: 100_000 },
+  bits: { min: precision.MIN_BITS, max: precision.MAX_BITS },
+  angle: { min: -360, max: 360 },
+  scale: { min: 1e-3, max: 100 },
+  noise: { min: 0, max: 0.5 },
+  seed: { min: 0, max: 2 ** 31 - 1 },
+  /** Steps of the recipe: 0 (M itself) … 3 (repaired). */
+  step: { min: 0, max: 3 },
+} as const
+export const MAX_FRAMES = LIMITS.frames.max
+export const MAX_NOISE = LIMITS.noise.max
+export const MAX_ENTRY = LIMITS.entry.max
+export const MAX_SCALE = LIMITS.scale.max
+export const MAX_SEED = LIMITS.seed.max
 
 /** The slides' aircraft pose (10°, 45°, 90°) as the default rotation: generic entries, no zeros. */
 export const DEFAULT_ANGLES_DEG = [10, 45, 90]
@@ -85,19 +99,19 @@ export function decode(params: URLSearchParams): Decoded<State> {
   const read = new ParamReader(params)
   return read.result<State>({
     source: read.choice('source', SOURCES, d.source),
-    matrix: read.numbers('m', d.matrix, { min: -MAX_ENTRY, max: MAX_ENTRY }),
-    frames: read.number('frames', d.frames, { min: 0, max: MAX_FRAMES, integer: true }),
-    bits: read.number('bits', d.bits, { min: precision.MIN_BITS, max: precision.MAX_BITS, integer: true }),
-    anglesDeg: read.numbers('angles', d.anglesDeg, { min: -360, max: 360 }),
-    scale: read.numbers('scale', d.scale, { min: 1e-3, max: MAX_SCALE }),
+    matrix: read.numbers('m', d.matrix, LIMITS.entry),
+    frames: read.number('frames', d.frames, { ...LIMITS.frames, integer: true }),
+    bits: read.number('bits', d.bits, { ...LIMITS.bits, integer: true }),
+    anglesDeg: read.numbers('angles', d.anglesDeg, LIMITS.angle),
+    scale: read.numbers('scale', d.scale, LIMITS.scale),
     composition: read.choice('order', COMPOSITIONS, d.composition),
-    noise: read.number('noise', d.noise, { min: 0, max: MAX_NOISE }),
+    noise: read.number('noise', d.noise, LIMITS.noise),
     // 'seed' itself belongs to the shell (src/app/route.ts SHELL_PARAMS, the exercises' seed).
-    seed: read.number('noiseseed', d.seed, { min: 0, max: MAX_SEED, integer: true }),
+    seed: read.number('noiseseed', d.seed, { ...LIMITS.seed, integer: true }),
     by: read.choice('by', BYS, d.by),
     method: read.choice('method', METHODS, d.method),
     lengthMode: read.choice('length', LENGTH_MODES, d.lengthMode),
-    step: read.number('step', d.step, { min: 0, max: 3, integer: true }),
+    step: read.number('step', d.step, { ...LIMITS.step, integer: true }),
     showRows: read.boolean('rows', d.showRows),
     showColumns: read.boolean('columns', d.showColumns),
     showInput: read.boolean('input', d.showInput),

@@ -24,7 +24,10 @@ import {
   type Sprite,
 } from 'three'
 import { disposeObject } from '../../render/dispose'
-import { AXIS_COLORS, createAxes, createLabel, type Stage } from '../../render/stage'
+import type { SharedRenderer } from '../../app/renderer'
+import { AXIS_COLORS, createAxes, createLabel, createStage, type Stage } from '../../render/stage'
+import type { Derived } from './model'
+import type { State } from './state'
 
 export const ROW_COLORS = [0x7b2fa8, 0xc2187a, 0x8a5a00] as const
 const ROW_CSS = ['#6a1f96', '#a3135f', '#744b00'] as const
@@ -231,6 +234,46 @@ export function createMatrixView(stage: Stage, rowNames: string[], columnNames: 
     },
     dispose() {
       disposeObject(root)
+    },
+  }
+}
+
+/**
+ * The cube of any rotation lies in the sphere of radius √3 about the origin, and the axes reach 1.6: the camera frames
+ * this sphere (about a target a little above the origin) for any aspect ratio.
+ */
+const FIT_RADIUS = 1.75
+
+export interface OrthoView {
+  /** Draws the matrix of the current step, and M as the grey frame. */
+  update(state: State, derived: Derived): void
+  dispose(): void
+}
+
+export function createOrthoView(
+  renderer: SharedRenderer,
+  element: HTMLElement,
+  rowNames: string[],
+  columnNames: string[],
+): OrthoView {
+  const stage = createStage(renderer, element, {
+    cameraPosition: [2.5, 2.2, 3.25],
+    target: [0, 0.3, 0],
+    fitRadius: FIT_RADIUS,
+  })
+  const matrixView = createMatrixView(stage, rowNames, columnNames)
+  return {
+    update(state, derived) {
+      matrixView.update(derived.shown, derived.m, {
+        rows: state.showRows,
+        columns: state.showColumns,
+        input: state.showInput,
+      })
+      stage.requestRender()
+    },
+    dispose() {
+      matrixView.dispose()
+      stage.dispose()
     },
   }
 }

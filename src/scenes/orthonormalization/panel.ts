@@ -1,0 +1,277 @@
+/**
+ * #/orthonormalization's controls: 1. the matrix (typed A, the moon's R, or a rotation with a non-uniform scale),
+ * 2. the perturbation, 3. the repair (rows or columns, method, length) and what the view draws; and the step
+ * buttons in the toolbar.
+ */
+import type { Lang, Translate } from '../../app/i18n'
+import type { SceneFrame } from '../../ui/scene-frame'
+import { button, checkbox, el, numberField, parseNumberField, selectField } from '../../ui/controls'
+import { formatNumber } from '../../ui/format'
+import type { Mat3 } from '../../math'
+import { LIMITS, type State } from './state'
+import type { strings } from './strings'
+
+type T = Translate<keyof (typeof strings)['en']>
+
+export interface OrthoControls {
+  /** Sets every control from the state (after a preset). */
+  sync(state: State): void
+  /** What follows the state on every change: the grid's cells, the groups of the chosen source, the step. */
+  update(state: State, a: Mat3, canRepair: boolean): void
+}
+
+export function createOrthoControls(
+  frame: SceneFrame,
+  t: T,
+  lang: Lang,
+  initial: State,
+  handlers: {
+    set(patch: Partial<State>): void
+    /** A cell of the grid was typed: the new A (the source becomes 'grid'). */
+    setCell(index: number, value: number): void
+    /** Switching to the grid starts it from the matrix shown. */
+    setSource(source: State['source']): void
+    setStep(step: number): void
+    newSeed(): void
+    state(): State
+  },
+): OrthoControls {
+  const { set } = handlers
+  /** A cell's text: five decimals without trailing zeros ("0", "0,5", "−0,98481"), noise (8.7·10⁻¹⁷) as 0. */
+  const cellText = (value: number): string =>
+    formatNumber(Math.abs(value) < 0.5e-5 ? 0 : value, lang, 5)
+      .replace(/([.,]\d*?)0+$/, '$1')
+      .replace(/[.,]$/, '')
+
+  // ----- 1. the matrix -----
+  const sourceSelect = selectField({
+    label: t('source'),
+    value: initial.source,
+    options: [
+      { value: 'grid', label: t('sourceGrid') },
+      { value: 'moon', label: t('sourceMoon') },
+      { value: 'scaled', label: t('sourceScaled') },
+    ],
+    onChange: handlers.setSource,
+  })
+  const gridError = el('span', { className: 'field-error', attrs: { role: 'alert', 'aria-live': 'polite' } })
+  const gridInputs = Array.from({ length: 9 }, (_, i) => {
+    const input = el('input', {
+      className: 'ortho-cell',
+      attrs: {
+        type: 'text',
+        inputmode: 'decimal',
+        autocomplete: 'off',
+        spellcheck: 'false',
+        'aria-label': t('cell', { row: Math.floor(i / 3) + 1, column: (i % 3) + 1 }),
+      },
+    })
+    const commitCell = (): void => {
+      const result = parseNumberField(input.value, LIMITS.entry, lang)
+      if (!result.ok) {
+        gridError.textContent = result.message
+        input.setAttribute('aria-invalid', 'true')
+        return
+      }
+      gridError.textContent = ''
+      input.removeAttribute('aria-invalid')
+      handlers.setCell(i, result.value)
+    }
+    input.addEventListener('change', commitCell)
+    input.addEventListener('keydown', (event) => {
+      if (event.key === 'Enter') commitCell()
+    })
+    return input
+  })
+  const grid = el(
+    'div',
+    { className: 'ortho-grid', attrs: { role: 'group', 'aria-label': t('gridLabel') } },
+    gridInputs,
+  )
+  const framesField = numberField({
+    label: t('frames'),
+    value: initial.frames,
+    lang,
+    ...LIMITS.frames,
+    integer: true,
+    onChange: (frames) => set({ source: 'moon', frames }),
+  })
+  const bitsField = numberField({
+    label: t('bits'),
+    value: initial.bits,
+    lang,
+    ...LIMITS.bits,
+    integer: true,
+    slider: { step: 1 },
+    onChange: (bits) => set({ source: 'moon', bits }),
+  })
+  const moonGroup = el('div', { className: 'ortho-moon' }, [
+    framesField.element,
+    bitsField.element,
+    el('div', { className: 'ortho-hint', text: `${t('bitsHint')}. ${t('moonHint')}` }),
+  ])
+  const angleFields = (['alpha', 'beta', 'gamma'] as const).map((key, i) =>
+    numberField({
+      label: t(key),
+      value: initial.anglesDeg[i],
+      lang,
+      ...LIMITS.angle,
+      unit: '°',
+      onChange: (value) => {
+        const anglesDeg = [...handlers.state().anglesDeg]
+        anglesDeg[i] = value
+        set({ anglesDeg })
+      },
+    }),
+  )
+  const scaleFields = ['sx', 'sy', 'sz'].map((label, i) =>
+    numberField({
+      label,
+      value: initial.scale[i],
+      lang,
+      ...LIMITS.scale,
+      onChange: (value) => {
+        const scale = [...handlers.state().scale]
+        scale[i] = value
+        set({ scale })
+      },
+    }),
+  )
+  const compositionSelect = selectField({
+    label: t('composition'),
+    value: initial.composition,
+    options: [
+      { value: 'RS', label: t('compositionRS') },
+      { value: 'SR', label: t('compositionSR') },
+    ],
+    onChange: (composition) => set({ composition }),
+  })
+  const scaledGroup = el('div', { className: 'ortho-scaled' }, [
+    el('div', { className: 'ortho-subheading', text: t('angles') }),
+    ...angleFields.map((f) => f.element),
+    el('div', { className: 'ortho-subheading', text: t('scaleFactors') }),
+    ...scaleFields.map((f) => f.element),
+    compositionSelect.element,
+  ])
+
+  // ----- 2. perturb -----
+  const noiseField = numberField({
+    label: t('noise'),
+    value: initial.noise,
+    lang,
+    ...LIMITS.noise,
+    digits: 4,
+    slider: { step: 0.005 },
+    onChange: (noise) => set({ noise }),
+  })
+  const seedField = numberField({
+    label: t('seed'),
+    value: initial.seed,
+    lang,
+    ...LIMITS.seed,
+    integer: true,
+    onChange: (seed) => set({ seed }),
+  })
+  const seedRow = el('div', { className: 'row' }, [seedField.element, button(t('newSeed'), handlers.newSeed)])
+
+  // ----- 3. repair -----
+  const bySelect = selectField({
+    label: t('by'),
+    value: initial.by,
+    options: [
+      { value: 'rows', label: t('byRows') },
+      { value: 'columns', label: t('byColumns') },
+    ],
+    onChange: (by) => set({ by }),
+  })
+  const methodSelect = selectField({
+    label: t('method'),
+    value: initial.method,
+    options: [
+      { value: 'lecture', label: t('methodLecture') },
+      { value: 'slide-literal', label: t('methodSlide') },
+      { value: 'gram-schmidt', label: t('methodGramSchmidt') },
+    ],
+    onChange: (method) => set({ method }),
+  })
+  const lengthSelect = selectField({
+    label: t('scale'),
+    value: initial.lengthMode,
+    options: [
+      { value: 'unit', label: t('scaleUnit') },
+      { value: 'first', label: t('scaleFirst') },
+      { value: 'mean', label: t('scaleMean') },
+    ],
+    onChange: (lengthMode) => set({ lengthMode }),
+  })
+  const rowsBox = checkbox(t('showRows'), initial.showRows, (showRows) => set({ showRows }))
+  const columnsBox = checkbox(t('showColumns'), initial.showColumns, (showColumns) => set({ showColumns }))
+  const inputBox = checkbox(t('showInput'), initial.showInput, (showInput) => set({ showInput }))
+  const repairError = el('p', { className: 'field-error', attrs: { role: 'alert' } })
+
+  // ----- the toolbar: the recipe one step at a time -----
+  const stepLabel = el('span', { className: 'mono ortho-step-label', attrs: { 'aria-live': 'polite' } })
+  frame.toolbar.append(
+    el('div', { className: 'row ortho-steps' }, [
+      button(t('stepReset'), () => handlers.setStep(0), { class: 'step-reset' }),
+      button(t('stepBack'), () => handlers.setStep(handlers.state().step - 1), { class: 'step-back' }),
+      button(t('stepForward'), () => handlers.setStep(handlers.state().step + 1), { class: 'step-forward' }),
+      button(t('stepAll'), () => handlers.setStep(LIMITS.step.max), { class: 'step-all' }),
+      stepLabel,
+    ]),
+  )
+
+  const heading = (text: string): HTMLElement => el('h2', { text })
+  frame.controls.append(
+    el('div', { className: 'ortho-panel' }, [
+      heading(t('matrixHeading')),
+      sourceSelect.element,
+      el('div', { className: 'ortho-subheading', text: t('gridLabel') }),
+      grid,
+      gridError,
+      el('div', { className: 'ortho-hint ortho-grid-hint', text: t('gridHint') }),
+      moonGroup,
+      scaledGroup,
+      heading(t('perturbHeading')),
+      el('div', { className: 'ortho-formula-line', text: t('perturbFormula') }),
+      noiseField.element,
+      seedRow,
+      heading(t('repairHeading')),
+      bySelect.element,
+      methodSelect.element,
+      lengthSelect.element,
+      repairError,
+      el('div', { className: 'row' }, [columnsBox.element, rowsBox.element, inputBox.element]),
+    ]),
+  )
+
+  return {
+    sync(state) {
+      sourceSelect.set(state.source)
+      framesField.set(state.frames)
+      bitsField.set(state.bits)
+      angleFields.forEach((f, i) => f.set(state.anglesDeg[i]))
+      scaleFields.forEach((f, i) => f.set(state.scale[i]))
+      compositionSelect.set(state.composition)
+      noiseField.set(state.noise)
+      seedField.set(state.seed)
+      bySelect.set(state.by)
+      methodSelect.set(state.method)
+      lengthSelect.set(state.lengthMode)
+      rowsBox.input.checked = state.showRows
+      columnsBox.input.checked = state.showColumns
+      inputBox.input.checked = state.showInput
+    },
+    update(state, a, canRepair) {
+      gridInputs.forEach((input, i) => {
+        // A cell with rejected text keeps it (and its message) until it is corrected.
+        if (input.getAttribute('aria-invalid') !== 'true') input.value = cellText(a[i])
+      })
+      sourceSelect.set(state.source)
+      moonGroup.hidden = state.source !== 'moon'
+      scaledGroup.hidden = state.source !== 'scaled'
+      stepLabel.textContent = t('stepOf', { step: state.step })
+      repairError.textContent = canRepair ? '' : t('cannotRepair')
+    },
+  }
+}

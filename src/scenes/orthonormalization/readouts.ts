@@ -1,0 +1,201 @@
+/**
+ * What #/orthonormalization shows in words and numbers: the caption and the mirror warning in the band under the
+ * view; ‖MᵀM − I‖ before and after, and det, as big readouts; and in the notes the recipe (pseudocode with the
+ * current step), the erratum and the shear notes, and the tables that compare rows with columns and all repairs.
+ */
+import type { Lang, Translate } from '../../app/i18n'
+import type { SceneFrame } from '../../ui/scene-frame'
+import { el } from '../../ui/controls'
+import { formatNumber } from '../../ui/format'
+import { DEG, mat3 } from '../../math'
+import { COMPARED, frobeniusDistance, orthonormalityErrorScaled, type Derived, type Repair } from './model'
+import type { State } from './state'
+import type { strings } from './strings'
+
+type T = Translate<keyof (typeof strings)['en']>
+
+export interface OrthoReadouts {
+  update(state: State, derived: Derived): void
+  readonly mirror: boolean
+  readonly texts: { before: string | null; after: string | null; det: string | null }
+}
+
+export function createOrthoReadouts(frame: SceneFrame, band: HTMLElement, t: T, lang: Lang): OrthoReadouts {
+  const num = (value: number, digits = 4): string => formatNumber(value, lang, digits)
+  /** Matrix entries in fixed notation: 8.7·10⁻¹⁷ (cos 90° in float64) reads as 0.0000, and columns stay aligned. */
+  const entry = (value: number, digits = 4): string =>
+    formatNumber(Math.abs(value) < 0.5 * 10 ** -digits ? 0 : value, lang, digits)
+  const degrees = (angle: number): string => (Number.isNaN(angle) ? '—' : `${num(angle / DEG, 4)}°`)
+  const detText = (det: number): string => num(det, 6)
+  const rowSymbol = t('rowSymbol')
+  const columnSymbol = t('columnSymbol')
+
+  // ----- the band under the view -----
+  const caption = el('div', { className: 'ortho-caption' })
+  const mirrorBanner = el('div', { className: 'ortho-mirror', text: t('mirror'), attrs: { role: 'status' } })
+  band.append(caption, mirrorBanner)
+
+  // ----- big numbers beside the picture -----
+  const big = (label: string): { element: HTMLElement; label: HTMLElement; value: HTMLElement } => {
+    const labelElement = el('div', { className: 'ortho-big-label', text: label })
+    const value = el('output', { className: 'mono ortho-big-value' })
+    return { element: el('div', {}, [labelElement, value]), label: labelElement, value }
+  }
+  const bigBefore = big(t('bigBefore'))
+  const bigAfter = big(t('bigAfter', { step: 3 }))
+  const bigDet = big(t('bigDet'))
+  frame.readouts.append(
+    el('div', { className: 'ortho-big', attrs: { 'aria-live': 'polite' } }, [
+      bigBefore.element,
+      bigAfter.element,
+      bigDet.element,
+    ]),
+  )
+
+  // ----- the recipe and its notes -----
+  const pseudocode = el('pre', { className: 'pseudocode', attrs: { 'aria-label': t('repairHeading') } })
+  const note = (text: string, className: string): HTMLElement =>
+    el('p', { className: `note ${className}` }, [el('strong', { text: t('noteTitle') }), text])
+  const erratumNote = note(t('noteErratum'), 'ortho-erratum')
+  const shearNote = note(t('noteShear'), 'ortho-shear')
+
+  // ----- rows vs columns, side by side; all repairs -----
+  const matrixCell = (): { element: HTMLElement; cells: HTMLElement[] } => {
+    const cells = Array.from({ length: 9 }, () => el('span'))
+    return { element: el('div', { className: 'matrix' }, cells), cells }
+  }
+  const sideBySide = [matrixCell(), matrixCell(), matrixCell()]
+  const numberCells = (): HTMLElement[] => [0, 1, 2].map(() => el('td', { className: 'mono' }))
+  const errorCells = numberCells()
+  const detCells = numberCells()
+  const angleCells = numberCells()
+  const differenceCell = el('td', { className: 'mono ortho-difference', attrs: { colspan: '3' } })
+  const th = (text: string): HTMLElement => el('th', { text, attrs: { scope: 'col' } })
+  const rowHeader = (text: string): HTMLElement =>
+    el('th', { className: 'ortho-row-header', text, attrs: { scope: 'row' } })
+  const compareTable = el('table', { className: 'data ortho-compare' }, [
+    el('thead', {}, [el('tr', {}, [el('td'), th(t('colInput')), th(t('colRows')), th(t('colColumns'))])]),
+    el('tbody', {}, [
+      el('tr', {}, [el('td'), ...sideBySide.map((s) => el('td', {}, [s.element]))]),
+      el('tr', {}, [rowHeader(t('rowError')), ...errorCells]),
+      el('tr', {}, [rowHeader(t('rowDet')), ...detCells]),
+      el('tr', {}, [rowHeader(t('rowAngle')), ...angleCells]),
+      el('tr', {}, [rowHeader(t('rowsMinusColumns')), differenceCell]),
+    ]),
+  ])
+  const allLabels = [t('lectureRows'), t('lectureColumns'), t('gsRows'), t('gsColumns')]
+  const allCells = COMPARED.map(() => numberCells())
+  const allTable = el('table', { className: 'data ortho-all' }, [
+    el('thead', {}, [
+      el('tr', {}, [th(t('colMethod')), th(t('rowError')), th(t('rowDet')), th(t('rowAngle'))]),
+    ]),
+    el(
+      'tbody',
+      {},
+      allCells.map((cells, i) => el('tr', {}, [rowHeader(allLabels[i]), ...cells])),
+    ),
+  ])
+  const truthLine = el('p', { className: 'ortho-truth' })
+  frame.notes.append(
+    el('section', { className: 'ortho-recipe' }, [el('h2', { text: t('repairHeading') }), pseudocode]),
+    erratumNote,
+    shearNote,
+    el('div', { className: 'ortho-results' }, [
+      el('h2', { text: t('tableHeading') }),
+      compareTable,
+      el('h2', { text: t('allHeading') }),
+      allTable,
+      truthLine,
+    ]),
+  )
+
+  const showMatrix = (target: { cells: HTMLElement[] }, m: ArrayLike<number> | null): void => {
+    target.cells.forEach((cell, i) => (cell.textContent = m ? entry(m[i]) : '—'))
+  }
+  const updatePseudocode = (state: State): void => {
+    const v = state.by === 'rows' ? rowSymbol : columnSymbol
+    const lengthLine =
+      state.lengthMode === 'unit'
+        ? t('pseudoLength1')
+        : state.lengthMode === 'first'
+          ? t('pseudoLengthFirst', { v })
+          : t('pseudoLengthMean', { v })
+    const lines =
+      state.method === 'gram-schmidt'
+        ? [lengthLine, t('pseudoStep1', { v }), t('pseudoGs2', { v }), t('pseudoGs3', { v })]
+        : [
+            lengthLine,
+            t('pseudoStep1', { v }),
+            t('pseudoLecture2', { v }),
+            state.method === 'lecture' ? t('pseudoLecture3', { v }) : t('pseudoSlide3', { v }),
+          ]
+    pseudocode.replaceChildren(
+      ...lines.map((text, i) =>
+        el('span', {
+          className: i === state.step && i > 0 ? 'line current' : 'line',
+          text,
+          attrs: i === state.step && i > 0 ? { 'aria-current': 'step' } : {},
+        }),
+      ),
+    )
+  }
+
+  return {
+    get mirror() {
+      return !mirrorBanner.hidden
+    },
+    get texts() {
+      return {
+        before: bigBefore.value.textContent,
+        after: bigAfter.value.textContent,
+        det: bigDet.value.textContent,
+      }
+    },
+    update(state, d) {
+      shearNote.hidden = state.source !== 'scaled'
+      const detShown = mat3.determinant(d.shown)
+      mirrorBanner.hidden = !(detShown < 0)
+      caption.textContent = t('caption', { step: state.step })
+      bigBefore.value.textContent = num(mat3.orthonormalityError(d.m), 3)
+      bigAfter.label.textContent = t('bigAfter', { step: state.step })
+      bigAfter.value.textContent = num(orthonormalityErrorScaled(d.shown, d.length), 3)
+      bigDet.value.textContent = detText(detShown)
+      bigDet.value.classList.toggle('negative', detShown < 0)
+      showMatrix(sideBySide[0], d.m)
+      showMatrix(sideBySide[1], d.rows?.matrix ?? null)
+      showMatrix(sideBySide[2], d.columns?.matrix ?? null)
+      const inputRow = {
+        orthonormalityError: mat3.orthonormalityError(d.m),
+        determinant: mat3.determinant(d.m),
+      }
+      const cellsFor: (Pick<Repair, 'orthonormalityError' | 'determinant'> | null)[] = [
+        inputRow,
+        d.rows,
+        d.columns,
+      ]
+      cellsFor.forEach((r, i) => {
+        errorCells[i].textContent = r ? num(r.orthonormalityError, 3) : '—'
+        detCells[i].textContent = r ? detText(r.determinant) : '—'
+      })
+      angleCells[0].textContent = '—'
+      angleCells[1].textContent = degrees(d.rows?.angleToTrue ?? NaN)
+      angleCells[2].textContent = degrees(d.columns?.angleToTrue ?? NaN)
+      differenceCell.textContent =
+        d.rows && d.columns ? num(frobeniusDistance(d.rows.matrix, d.columns.matrix), 3) : '—'
+      d.all.forEach((r, i) => {
+        allCells[i][0].textContent = r ? num(r.orthonormalityError, 3) : '—'
+        allCells[i][1].textContent = r ? detText(r.determinant) : '—'
+        allCells[i][2].textContent = degrees(r?.angleToTrue ?? NaN)
+      })
+      truthLine.textContent =
+        state.source === 'moon'
+          ? t('truthMoon')
+          : state.source === 'scaled'
+            ? t('truthScaled')
+            : d.truth
+              ? t('truthGrid')
+              : t('truthNone')
+      updatePseudocode(state)
+    },
+  }
+}
