@@ -210,13 +210,23 @@ export function createOrthoControls(
   const repairError = el('p', { className: 'field-error', attrs: { role: 'alert' } })
 
   // ----- the toolbar: the recipe one step at a time -----
+  // Each button: its label, and a glyph that stands in for it where the toolbar is one short line (lecture, embed,
+  // phone: orthonormalization.css); the label stays the button's name.
+  const stepButton = (glyph: string, label: string, className: string, onClick: () => void): HTMLElement => {
+    const b = button('', onClick, { class: `ortho-step ${className}`, title: label })
+    b.append(
+      el('span', { className: 'ortho-step-glyph', text: glyph, attrs: { 'aria-hidden': 'true' } }),
+      el('span', { className: 'ortho-step-text', text: label }),
+    )
+    return b
+  }
   const stepLabel = el('span', { className: 'mono ortho-step-label', attrs: { 'aria-live': 'polite' } })
   frame.toolbar.append(
     el('div', { className: 'row ortho-steps' }, [
-      button(t('stepReset'), () => handlers.setStep(0), { class: 'step-reset' }),
-      button(t('stepBack'), () => handlers.setStep(handlers.state().step - 1), { class: 'step-back' }),
-      button(t('stepForward'), () => handlers.setStep(handlers.state().step + 1), { class: 'step-forward' }),
-      button(t('stepAll'), () => handlers.setStep(LIMITS.step.max), { class: 'step-all' }),
+      stepButton('|◀', t('stepReset'), 'step-reset', () => handlers.setStep(0)),
+      stepButton('◀', t('stepBack'), 'step-back', () => handlers.setStep(handlers.state().step - 1)),
+      stepButton('▶', t('stepForward'), 'step-forward', () => handlers.setStep(handlers.state().step + 1)),
+      stepButton('▶|', t('stepAll'), 'step-all', () => handlers.setStep(LIMITS.step.max)),
       stepLabel,
     ]),
   )
