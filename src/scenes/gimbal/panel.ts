@@ -8,7 +8,7 @@ import type { Lang, Translate } from '../../app/i18n'
 import type { GimbalNesting } from '../../render/gimbal-rings'
 import type { SceneFrame } from '../../ui/scene-frame'
 import { button, el, numberField, readout, selectField, type FieldHandle } from '../../ui/controls'
-import { formatNumber } from '../../ui/format'
+import { formatNumber, formatTuple, tupleSeparator } from '../../ui/format'
 import { renderFormula } from '../../ui/formula'
 import { angles as anglesCore, type AngleKind, type Order } from '../../math'
 import { displayNumber, formulaTex, lockCompensation, otherName, type Derived } from './model'
@@ -186,8 +186,6 @@ export function createGimbalPanel(
 
   let shownFormula = ''
   const degrees = (value: number, digits = 1): string => formatNumber(value, lang, digits)
-  const tuple = (values: readonly number[]): string =>
-    `(${values.map((v) => degrees(v, 1)).join(lang === 'pl' ? '; ' : ', ')})`
   const showSelection = (selected: number): void =>
     angleFields.forEach((field, n) => field.element.classList.toggle('selected', n === selected))
 
@@ -225,7 +223,7 @@ export function createGimbalPanel(
 
       derived.matrix.forEach((value, i) => (matrixCells[i].textContent = displayNumber(value, lang, 3)))
       quaternionReadout.set(
-        `[${derived.quaternion.map((v) => displayNumber(v, lang, 4)).join(lang === 'pl' ? '; ' : ', ')}]`,
+        `[${derived.quaternion.map((v) => displayNumber(v, lang, 4)).join(tupleSeparator(lang))}]`,
       )
       const tex = formulaTex(state, lang)
       if (tex !== shownFormula) {
@@ -269,7 +267,9 @@ export function createGimbalPanel(
         state.kind === 'fixed' &&
         (sameAngles(state.angles, PRESETS[3].state.angles) ||
           sameAngles(state.angles, PRESETS[4].state.angles))
-      otherNameReadout.textContent = t('otherName', { name: tuple(otherName(state.angles, state.order)) })
+      otherNameReadout.textContent = t('otherName', {
+        name: formatTuple(otherName(state.angles, state.order), lang, { digits: 1 }),
+      })
       interpNote.hidden = !interpolationPose
       jumpNote.hidden = !extras.jumped
       showSelection(extras.selectedAngle)
