@@ -10,7 +10,7 @@ import type { SceneDefinition } from '../../app/scene'
 import { translator } from '../../app/i18n'
 import { createSceneState } from '../../ui/scene-state'
 import { ANGLE_JUMP_DEGREES, demoAngles, derive, largestAngleChange, type DemoPhase } from './model'
-import { ANGLE_LIMIT_DEGREES, PRESETS, decodeState, defaults, encodeState, type GimbalState } from './state'
+import { LIMITS, PRESETS, decodeState, defaults, encodeState, type GimbalState } from './state'
 import { createGimbalPanel, SYMBOLS } from './panel'
 import { createGimbalView } from './view'
 import { attachAircraftDrag } from './drag'
@@ -92,10 +92,7 @@ const definition: SceneDefinition<GimbalState> = {
     const nudge = (amount: number): void => {
       stopDemo()
       const value = store.value.angles[selectedAngle] + amount
-      const limited = Math.min(
-        ANGLE_LIMIT_DEGREES,
-        Math.max(-ANGLE_LIMIT_DEGREES, Math.round(value * 1e9) / 1e9),
-      )
+      const limited = Math.min(LIMITS.angle.max, Math.max(LIMITS.angle.min, Math.round(value * 1e9) / 1e9))
       change({ angles: withAngle(selectedAngle, limited) })
     }
 

@@ -12,7 +12,7 @@ import { formatNumber, formatTuple, tupleSeparator } from '../../ui/format'
 import { renderFormula } from '../../ui/formula'
 import { angles as anglesCore, type AngleKind, type Order } from '../../math'
 import { displayNumber, formulaTex, lockCompensation, otherName, type Derived } from './model'
-import { ANGLE_LIMIT_DEGREES, KINDS, ORDERS, PRESETS, SLIDER_LIMIT_DEGREES, type GimbalState } from './state'
+import { KINDS, LIMITS, ORDERS, PRESETS, type GimbalState } from './state'
 import type { strings } from './strings'
 
 export const SYMBOLS = ['α', 'β', 'γ'] as const
@@ -107,11 +107,10 @@ export function createGimbalPanel(
       label: t('angle', { symbol: SYMBOLS[n], axis: initial.order[n] }),
       value: initial.angles[n],
       lang,
-      min: -ANGLE_LIMIT_DEGREES,
-      max: ANGLE_LIMIT_DEGREES,
+      ...LIMITS.angle,
       digits: 2,
       unit: '°',
-      slider: { step: 0.5, min: -SLIDER_LIMIT_DEGREES, max: SLIDER_LIMIT_DEGREES },
+      slider: { step: 0.5, ...LIMITS.slider },
       className: 'gimbal-angle',
       onChange: (value) => handlers.setAngle(n, value),
     }),

@@ -15,9 +15,11 @@ export interface GimbalState {
 export const ORDERS: readonly Order[] = angles.ORDERS
 export const KINDS: readonly AngleKind[] = ['fixed', 'euler']
 
-/** Typed and URL angles: any name of an orientation within two turns; the sliders cover one turn. */
-export const ANGLE_LIMIT_DEGREES = 360
-export const SLIDER_LIMIT_DEGREES = 180
+/** The one table of limits. Typed and URL angles: any name of an orientation within two turns; sliders: one turn. */
+export const LIMITS = {
+  angle: { min: -360, max: 360 },
+  slider: { min: -180, max: 180 },
+} as const
 
 export function defaults(): GimbalState {
   return { angles: [10, 45, 90], order: 'xyz', kind: 'fixed' }
@@ -26,10 +28,7 @@ export function defaults(): GimbalState {
 export function decodeState(params: URLSearchParams): Decoded<GimbalState> {
   const read = new ParamReader(params)
   const fallback = defaults()
-  const values = read.numbers('angles', fallback.angles, {
-    min: -ANGLE_LIMIT_DEGREES,
-    max: ANGLE_LIMIT_DEGREES,
-  })
+  const values = read.numbers('angles', fallback.angles, LIMITS.angle)
   return read.result({
     angles: [values[0], values[1], values[2]],
     order: read.choice('order', ORDERS, fallback.order),

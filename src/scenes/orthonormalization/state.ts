@@ -56,11 +56,6 @@ export const LIMITS = {
   /** Steps of the recipe: 0 (M itself) … 3 (repaired). */
   step: { min: 0, max: 3 },
 } as const
-export const MAX_FRAMES = LIMITS.frames.max
-export const MAX_NOISE = LIMITS.noise.max
-export const MAX_ENTRY = LIMITS.entry.max
-export const MAX_SCALE = LIMITS.scale.max
-export const MAX_SEED = LIMITS.seed.max
 
 /** The slides' aircraft pose (10°, 45°, 90°) as the default rotation: generic entries, no zeros. */
 export const DEFAULT_ANGLES_DEG = [10, 45, 90]
