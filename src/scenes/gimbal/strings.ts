@@ -35,8 +35,8 @@ export const strings = defineStrings({
     lockWarning:
       'Blokada przegubu! Pierścień zewnętrzny i środkowy są prawie w jednej płaszczyźnie: oś wewnętrzna pokrywa się z zewnętrzną i kąty {first} oraz {third} obracają samolot wokół tej samej osi. Utracono jeden stopień swobody.',
     lockExact: 'Dokładnie w blokadzie: liczy się tylko {combination}.',
-    demo: 'Pokaż blokadę (animacja)',
-    demoStop: 'Zatrzymaj animację',
+    demo: 'Pokaż blokadę',
+    demoStop: 'Zatrzymaj pokaz',
     demoToLock: 'Kąt środkowy idzie do blokady…',
     demoFirst: 'Zmieniamy tylko {first}: samolot obraca się wokół osi zaznaczonej na pomarańczowo…',
     demoThird: 'Teraz tylko {third}: samolot obraca się wokół tej samej osi!',
@@ -47,7 +47,8 @@ export const strings = defineStrings({
     otherName: 'To samo położenie kątowe ma też inną nazwę: {name}.',
     namesText:
       'Te same trzy liczby opisują położenie kątowe tylko razem z kolejnością osi i rodzajem kątów. Jedno położenie kątowe ma wiele nazw: np. w kolejnościach Taita–Bryana (α; β; γ) i (α + 180°; 180° − β; γ + 180°), a w blokadzie nieskończenie wiele. Przy β = 90° mamy Rz(γ)·Ry(90°)·Rx(α) = Rz(γ − α)·Ry(90°), więc (0; 90; 0) i (90; 90; 90) to to samo położenie kątowe.',
-    dragHint: 'Przeciągnij samolot (myszą lub palcem), aby go obrócić; kąty obliczamy z kwaternionu.',
+    dragHint:
+      'Przeciągnij samolot (myszą lub palcem), aby go obrócić; kąty obliczamy z kwaternionu. Na ekranie dotykowym samolot chwyta się za kadłub; jeden palec na pierścieniu lub tle obraca kamerę, dwa palce przybliżają.',
     jumpNote:
       'Kąty skoczyły: blisko blokady przegubu mała zmiana położenia kątowego zmienia kąty zewnętrzne o dziesiątki stopni, a w samej blokadzie tylko ich suma lub różnica jest określona. Samolot obrócił się płynnie; zmieniła się tylko nazwa jego orientacji.',
     interpNote:
@@ -93,8 +94,8 @@ export const strings = defineStrings({
     lockWarning:
       'Gimbal lock! The outer and middle rings are almost in one plane: the inner axis lines up with the outer one, and the angles {first} and {third} turn the aircraft about the same axis. One degree of freedom is lost.',
     lockExact: 'Exactly at the lock: only {combination} matters.',
-    demo: 'Show the lock (animation)',
-    demoStop: 'Stop the animation',
+    demo: 'Show the lock',
+    demoStop: 'Stop the show',
     demoToLock: 'The middle angle goes to the lock…',
     demoFirst: 'Changing only {first}: the aircraft turns about the axis marked in amber…',
     demoThird: 'Now only {third}: the aircraft turns about the same axis!',
@@ -105,7 +106,8 @@ export const strings = defineStrings({
     otherName: 'The same orientation also has another name: {name}.',
     namesText:
       'Three numbers name an orientation only together with the order of the axes and the kind of angles. One orientation has many names: e.g. in the Tait–Bryan orders (α, β, γ) and (α + 180°, 180° − β, γ + 180°), and at the lock infinitely many. At β = 90°, Rz(γ)·Ry(90°)·Rx(α) = Rz(γ − α)·Ry(90°), so (0, 90, 0) and (90, 90, 90) are the same orientation.',
-    dragHint: 'Drag the aircraft (mouse or finger) to turn it; the angles are computed from its quaternion.',
+    dragHint:
+      'Drag the aircraft (mouse or finger) to turn it; the angles are computed from its quaternion. On a touch screen, take the aircraft by its body; one finger on a ring or the background turns the camera, two fingers zoom.',
     jumpNote:
       'The angles jumped: near gimbal lock a small change of orientation changes the outer angles by tens of degrees, and at the lock only their sum or difference is determined. The aircraft turned smoothly; only the name of its orientation changed.',
     interpNote:
