@@ -2,10 +2,7 @@ import fc from 'fast-check'
 import { Quaternion, Vector3 } from 'three'
 import { describe, expect, it } from 'vitest'
 import {
-  decodeState,
-  defaults,
   derivationTex,
-  encodeState,
   primedAxisNames,
   reversedOrder,
   rotationName,
@@ -13,6 +10,7 @@ import {
   stepAxes,
   stepFraction,
 } from '../../src/scenes/euler/model'
+import { decodeState, defaults, encodeState } from '../../src/scenes/euler/state'
 import {
   ALL_ORDERS,
   DEG,

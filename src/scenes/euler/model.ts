@@ -1,6 +1,6 @@
 /**
- * The pure logic of #/euler (no three.js, no DOM): the state and its URL codec, the two sides' orientations at any
- * point of the step-by-step animation, and the lecture's derivation for any order.
+ * The pure logic of #/euler (no three.js, no DOM): the two sides' orientations at any point of the step-by-step
+ * animation, and the lecture's derivation for any order. The state and its URL codec are in ./state.ts.
  *
  * Lecture, "Kąty Eulera": rotations about the LOCAL axes, which turn with the object. For order x-y-z and angles
  * (α, β, γ): first Rx(α); then R′y(β) about the once-turned y axis, R′y(β) = Rx(α)Ry(β)Rx(−α), so
@@ -10,52 +10,8 @@
  *
  * The animation's progress p runs from 0 to 3: step n (1, 2, 3) turns during p ∈ [n − 1, n].
  */
-import { ParamReader, formatParamNumbers } from '../../app/params'
-import type { Decoded } from '../../app/scene'
-import { angles, type Order, type Quat } from '../../math'
-
-export interface EulerState {
-  /** The angles (α, β, γ) about the order's axes, as written, in degrees. */
-  angles: [number, number, number]
-  order: Order
-  /** How many of the three rotations are applied (0…3). */
-  step: number
-}
-
-export const ORDERS: readonly Order[] = angles.ORDERS
-export const ANGLE_LIMIT_DEGREES = 360
-export const SLIDER_LIMIT_DEGREES = 180
-export const STEP_COUNT = 3
-/** One step's animation: long enough to follow the turning axes from the back of a hall. */
-export const STEP_SECONDS = 1.6
-
-const DEG = Math.PI / 180
-
-export function defaults(): EulerState {
-  return { angles: [10, 45, 90], order: 'xyz', step: 3 }
-}
-
-export function decodeState(params: URLSearchParams): Decoded<EulerState> {
-  const read = new ParamReader(params)
-  const fallback = defaults()
-  const values = read.numbers('angles', fallback.angles, {
-    min: -ANGLE_LIMIT_DEGREES,
-    max: ANGLE_LIMIT_DEGREES,
-  })
-  return read.result({
-    angles: [values[0], values[1], values[2]],
-    order: read.choice('order', ORDERS, fallback.order),
-    step: read.number('step', fallback.step, { min: 0, max: STEP_COUNT, integer: true }),
-  })
-}
-
-export function encodeState(state: EulerState): URLSearchParams {
-  const params = new URLSearchParams()
-  params.set('angles', formatParamNumbers(state.angles))
-  params.set('order', state.order)
-  params.set('step', String(state.step))
-  return params
-}
+import { DEG, angles, type Order, type Quat } from '../../math'
+import { STEP_COUNT } from './state'
 
 /** The order read backwards: the fixed-angle order that equals the Euler order (x-y-z → z-y-x). */
 export function reversedOrder(order: Order): Order {
