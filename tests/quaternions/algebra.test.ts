@@ -14,7 +14,7 @@ import {
   rotationReadout,
   unitProduct,
   type UnitName,
-} from '../../src/scenes/quaternions/algebra'
+} from '../../src/scenes/quaternions/model'
 
 const DEG = Math.PI / 180
 const close = (actual: ArrayLike<number>, expected: ArrayLike<number>, tol = 1e-12): void => {

@@ -2,7 +2,7 @@ import fc from 'fast-check'
 import katex from 'katex'
 import { describe, expect, it } from 'vitest'
 import { quat } from '../../src/math'
-import { productSteps } from '../../src/scenes/quaternions/algebra'
+import { productSteps } from '../../src/scenes/quaternions/model'
 import {
   displayHamilton,
   displayNumber,

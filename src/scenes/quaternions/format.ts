@@ -4,7 +4,7 @@
  * scientific notation when very large or very small; a true minus sign and, in Polish, a decimal comma.
  */
 import { formatNumber, type Lang } from '../../app/i18n'
-import type { ProductSteps } from './algebra'
+import type { ProductSteps } from './model'
 
 /** Beyond this an integer is shown in scientific notation, like any other large number. */
 const EXACT_INTEGER_LIMIT = 1e9

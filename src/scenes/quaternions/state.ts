@@ -26,10 +26,25 @@ export interface State {
   showComposition: boolean
 }
 
-/** The point stays inside the view (the unit sphere is drawn; two units is the edge of the picture). */
-export const POINT_LIMIT = 2
-export const ANGLE_LIMIT_DEGREES = 360
-export const LAMBDA_LIMIT = 1000
+/** The one table of limits: what the fields, the URL and the animation accept. */
+export const LIMITS = {
+  /** A quaternion's or an axis's component (the parser's bound). */
+  component: MAX_COMPONENT,
+  /** The point stays inside the view (the unit sphere is drawn; two units is the edge of the picture). */
+  point: 2,
+  /** θ and θ₂, in degrees, either way. */
+  angleDegrees: 360,
+  /** |λ| for λ·qa. */
+  lambda: 1000,
+  /** ← / → turn θ by this much. */
+  stepDegrees: 5,
+  /** Play turns θ by this much a second: a full turn in 8 s, slow enough to follow on a projector. */
+  playDegreesPerSecond: 45,
+} as const
+
+export const POINT_LIMIT = LIMITS.point
+export const ANGLE_LIMIT_DEGREES = LIMITS.angleDegrees
+export const LAMBDA_LIMIT = LIMITS.lambda
 
 const SQRT1_3 = 1 / Math.sqrt(3)
 
@@ -53,10 +68,44 @@ export function defaults(): State {
 const isZero = (v: readonly number[]): boolean => v.every((c) => c === 0)
 const hasTiny = (v: readonly number[]): boolean => v.some((c) => c !== 0 && Math.abs(c) < MIN_COMPONENT)
 
-function normalized(v: readonly number[]): number[] {
+export function normalized(v: readonly number[]): number[] {
   const n = Math.hypot(...v)
   return v.map((c) => c / n)
 }
+
+/** The presets (keys 1–7), as data: a label key of strings.ts and the part of the state it sets. */
+export const PRESETS: readonly { label: string; patch: Partial<State> }[] = [
+  { label: 'presetSlide', patch: { part: 'algebra', qa: [2, -2, 3, -4], qb: [1, -2, 5, -6] } },
+  { label: 'presetUnits', patch: { part: 'algebra', qa: [0, 1, 0, 0], qb: [0, 0, 1, 0] } },
+  {
+    label: 'presetCyclic',
+    patch: { part: 'rotation', axis: normalized([1, 1, 1]), thetaDegrees: 120, point: [1, 0, 0] },
+  },
+  {
+    label: 'presetQuarter',
+    patch: { part: 'rotation', axis: [0, 0, 1], thetaDegrees: 90, point: [1, 0, 0.5] },
+  },
+  {
+    label: 'presetHalf',
+    patch: { part: 'rotation', axis: [1, 0, 0], thetaDegrees: 180, point: [0.5, 1, 0] },
+  },
+  {
+    label: 'presetCompose',
+    patch: {
+      part: 'rotation',
+      axis: [1, 0, 0],
+      thetaDegrees: 90,
+      axis2: [0, 1, 0],
+      theta2Degrees: 90,
+      point: [0, 0.6, 0.8],
+      showComposition: true,
+    },
+  },
+  {
+    label: 'presetFullTurn',
+    patch: { part: 'rotation', axis: [0, 0, 1], thetaDegrees: 360, point: [1, 0, 0] },
+  },
+]
 
 export function decode(params: URLSearchParams): { state: State; invalid: string[] } {
   const read = new ParamReader(params)

@@ -6,6 +6,8 @@ export const strings = defineStrings({
     parts: 'Część',
     partAlgebra: 'Algebra kwaternionów',
     partRotation: 'Obrót q p q⁻¹',
+    tabAlgebra: 'Algebra',
+    tabRotation: 'Obrót',
     calculator: 'Kalkulator kwaternionów',
     inputHelp:
       'Wpisz np. 2 − 2i + 3j − 4k, [2, −2, 3, −4] albo [2, −2i + 3j − 4k]. Przecinek dziesiętny: 2,5 − i albo ze średnikami [2,5; −2; 3; −4].',
@@ -123,6 +125,8 @@ export const strings = defineStrings({
     parts: 'Part',
     partAlgebra: 'Quaternion algebra',
     partRotation: 'Rotation q p q⁻¹',
+    tabAlgebra: 'Algebra',
+    tabRotation: 'Rotation',
     calculator: 'Quaternion calculator',
     inputHelp:
       'Type e.g. 2 − 2i + 3j − 4k, [2, −2, 3, −4] or [2, −2i + 3j − 4k]. Decimals with a dot: 2.5 − i.',

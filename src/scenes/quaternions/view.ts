@@ -32,7 +32,7 @@ import type { SharedRenderer } from '../../app/renderer'
 import { toThreeVector } from '../../render/convert'
 import { createAxes, createStage } from '../../render/stage'
 import type { DisposeBag } from '../../render/dispose'
-import { rotationCircleInto } from './algebra'
+import { rotationCircleInto } from './model'
 
 export const COLORS = {
   axis: 0x7b2cbf,
@@ -226,7 +226,13 @@ export function createRotationView(
   bag: DisposeBag,
   onAxisDrag: (axis: number[]) => void,
 ): RotationView {
-  const stage = createStage(renderer, element, { up: [0, 0, 1], cameraPosition: [3.3, 2.3, 1.9], fov: 40 })
+  // fitRadius: the unit sphere, the axes (1.45) and their labels, for any aspect ratio.
+  const stage = createStage(renderer, element, {
+    up: [0, 0, 1],
+    cameraPosition: [3.3, 2.3, 1.9],
+    fov: 40,
+    fitRadius: 1.6,
+  })
   bag.add(() => stage.dispose())
   const { scene, camera } = stage
   scene.add(createAxes(1.45))

@@ -142,9 +142,6 @@ export function operations(a: ArrayLike<number>, b: ArrayLike<number>, lambda: n
   }
 }
 
-/** Degrees at the UI edge, radians inside. */
-export const DEGREES = Math.PI / 180
-
 /** Everything the rotation part shows for q = [cos θ/2, sin θ/2 · v̂] and p = [0, p] (lecture). */
 export interface RotationReadout {
   axis: Vec3
