@@ -231,7 +231,7 @@ export function createRotationView(
     up: [0, 0, 1],
     cameraPosition: [3.3, 2.3, 1.9],
     fov: 40,
-    fitRadius: 1.6,
+    fitRadius: 1.8,
   })
   bag.add(() => stage.dispose())
   const { scene, camera } = stage
