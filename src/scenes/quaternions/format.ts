@@ -4,6 +4,7 @@
  * scientific notation when very large or very small; a true minus sign and, in Polish, a decimal comma.
  */
 import { formatNumber, type Lang } from '../../app/i18n'
+import { formatValue } from '../../ui/format'
 import type { ProductSteps } from './model'
 
 /** Beyond this an integer is shown in scientific notation, like any other large number. */
@@ -15,11 +16,8 @@ export function displayNumber(value: number, lang: Lang): string {
   const magnitude = Math.abs(value)
   if (Number.isInteger(value) && magnitude < EXACT_INTEGER_LIMIT)
     return String(value === 0 ? 0 : value).replace('-', '\u2212')
-  if (magnitude >= 1e7 || magnitude < 10 ** -DECIMALS) return formatNumber(value, lang, DECIMALS)
-  let text = value.toFixed(DECIMALS).replace(/\.?0+$/, '')
-  if (Number(text) === 0) text = '0'
-  text = text.replace('-', '\u2212')
-  return lang === 'pl' ? text.replace('.', ',') : text
+  // The shared formatter: up to 4 decimals without trailing zeros, scientific when very large or very small.
+  return formatValue(value, lang, { digits: DECIMALS, style: 'trim' })
 }
 
 const separator = (lang: Lang): string => (lang === 'pl' ? '; ' : ', ')
