@@ -23,8 +23,8 @@ import { primedAxisNames, sideQuaternions, stepAxes } from './model'
 const AXIS_INDEX: Record<string, number> = { x: 0, y: 1, z: 2 }
 const UNIT = [new Vector3(1, 0, 0), new Vector3(0, 1, 0), new Vector3(0, 0, 1)] as const
 const Y_UP = new Vector3(0, 1, 0)
-/** The sphere every view frames, for any aspect ratio: the aircraft, its guide ring and most of the global axes. */
-const FIT_RADIUS = 2.5
+/** The sphere every view frames, for any aspect ratio: the global axes (2.5) with their labels. */
+const FIT_RADIUS = 2.85
 
 interface SideView {
   readonly stage: Stage
