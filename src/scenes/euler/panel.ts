@@ -217,10 +217,12 @@ export function createNotes(t: EulerTranslate) {
   let shownOrder = ''
   const build = (order: Order): void => {
     const tex = derivationTex(order)
+    const localHead = t('derivationLocal', { order: dash(order) })
+    const globalHead = t('derivationGlobal', { order: dash(reversedOrder(order)) })
     const head = el('tr', {}, [
       el('th', { text: t('stepColumn') }),
-      el('th', { text: t('derivationLocal', { order: dash(order) }) }),
-      el('th', { text: t('derivationGlobal', { order: dash(reversedOrder(order)) }) }),
+      el('th', { text: localHead }),
+      el('th', { text: globalHead }),
     ])
     rows = [0, 1, 2].map((n) => {
       // The formulas go in spans: the table's wrapper scrolls (and takes the keyboard) when it is too wide.
@@ -229,9 +231,10 @@ export function createNotes(t: EulerTranslate) {
       void renderFormula(localFormula, tex.local[n]).catch(() => {})
       void renderFormula(globalFormula, tex.global[n]).catch(() => {})
       return el('tr', {}, [
-        el('th', { text: String(n + 1) }),
-        el('td', { className: 'euler-formula' }, [localFormula]),
-        el('td', { className: 'euler-formula' }, [globalFormula]),
+        el('th', { text: String(n + 1), attrs: { 'data-label': t('stepColumn') } }),
+        // data-label: the column's name, shown above each formula where the table stacks (the lecture's panel).
+        el('td', { className: 'euler-formula', attrs: { 'data-label': localHead } }, [localFormula]),
+        el('td', { className: 'euler-formula', attrs: { 'data-label': globalHead } }, [globalFormula]),
       ])
     })
     table.replaceChildren(el('thead', {}, [head]), el('tbody', {}, rows))
