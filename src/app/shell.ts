@@ -471,8 +471,10 @@ export class Shell {
   private writeUrl(): void {
     const mounted = this.mounted
     if (!mounted) return
+    // The address changed behind the shell's back (a link, a typed address, Back) and its hashchange
+    // has not been handled yet: that address wins, and a report of the old state must not overwrite it.
+    if (this.shownAddress && location.href !== this.shownAddress) return
     const route = parseRoute(location.hash, location.search)
-    // The person has navigated elsewhere meanwhile: that address wins.
     if (route.path !== mounted.entry.id) return
     let sceneParams: URLSearchParams
     try {
