@@ -3,20 +3,16 @@
  */
 import { describe, expect, it } from 'vitest'
 import { Euler, Quaternion, Vector3 } from 'three'
+import { DEG } from '../../src/math'
 import {
-  DEG,
   Interpolation,
-  PRESETS,
   SAMPLE_SEGMENTS,
-  decode,
-  defaults,
-  encode,
   maxTrailSeparation,
   nearGimbalLock,
   randomPair,
-  shownMethods,
   summarizeSpeed,
 } from '../../src/scenes/interpolation/model'
+import { PRESETS, decode, defaults, encode, shownMethods } from '../../src/scenes/interpolation/state'
 
 const NOSE = [1, 0, 0]
 const WING = [0, -1, 0]

@@ -1,4 +1,4 @@
-import { defineStrings } from '../../app/i18n'
+import { defineStrings, type Translate as TranslateOf } from '../../app/i18n'
 
 export const strings = defineStrings({
   pl: {
@@ -162,3 +162,6 @@ export const strings = defineStrings({
     keyHome: 'Home / End: t = 0 / t = 1',
   },
 })
+
+/** The scene's translator. */
+export type Translate = TranslateOf<keyof typeof strings.en>

@@ -1,0 +1,254 @@
+/**
+ * The interpolation scene's DOM: the time bar in the toolbar (play, t), the readout table, the
+ * controls (keyframes, what to show, time), and the notes (the slide's erratum, the shorter arc, the plots).
+ */
+import type { Lang } from '../../app/i18n'
+import { button, checkbox, el, numberField, selectField } from '../../ui/controls'
+import { formatQuaternion, formatTuple, formatValue } from '../../ui/format'
+import { createKeyframeRows, type Keyframe } from '../../ui/keyframes'
+import type { SceneFrame } from '../../ui/scene-frame'
+import { DEG } from '../../math'
+import { nearGimbalLock, type Interpolation, type MethodSample } from './model'
+import { LIMITS, ORDER_CHOICES, shownMethods, type InterpolationState, type Method } from './state'
+import type { Translate } from './strings'
+import { METHOD_COLORS, degrees, type DragTarget } from './view'
+
+export interface InterpolationPanel {
+  readonly playButton: HTMLButtonElement
+  /** Shows the state in the controls (after a preset, a key, a drag). */
+  sync(state: InterpolationState): void
+  /** t, and the readout table at t. */
+  updateTime(state: InterpolationState, samples: Map<Method, MethodSample>): void
+  /** The keyframes' separation, gimbal-lock notes and the shorter-arc derivation. */
+  updateKeyframes(state: InterpolationState, model: Interpolation): void
+}
+
+export interface PanelActions {
+  set(patch: Partial<InterpolationState>): void
+  togglePlay(): void
+  /** The t slider moved: stop playing, then set t. */
+  scrub(t: number): void
+  setDragTarget(target: DragTarget): void
+}
+
+const orderName = (order: string): string => order.split('').join('-')
+
+export function createInterpolationPanel(
+  frame: SceneFrame,
+  initial: InterpolationState,
+  t: Translate,
+  lang: Lang,
+  actions: PanelActions,
+  plots: HTMLElement,
+): InterpolationPanel {
+  const quaternion = (q: ArrayLike<number>): string => formatQuaternion(q, lang, { digits: 3 })
+
+  // ----- toolbar: play and t -----
+  const playButton = button(t('play'), () => actions.togglePlay(), {
+    'aria-pressed': 'false',
+    class: 'play-button',
+  })
+  const tSlider = el('input', {
+    className: 't-slider',
+    attrs: { type: 'range', min: '0', max: '1', step: String(LIMITS.tSlider), 'aria-label': t('t') },
+  })
+  tSlider.addEventListener('input', () => actions.scrub(Number(tSlider.value)))
+  const tValue = el('output', { className: 't-value', attrs: { 'aria-live': 'off' } })
+  frame.toolbar.append(
+    el('div', { className: 'time-bar' }, [
+      playButton,
+      el('span', { className: 't-label', text: 't =' }),
+      tValue,
+      tSlider,
+    ]),
+  )
+
+  // ----- readouts: the table at t -----
+  const readoutTitle = el('h2', { className: 'readouts-title' })
+  const readoutBody = el('tbody')
+  const anglesHeader = el('th', { className: 'col-angles' })
+  const readoutTable = el('table', { className: 'data readout-table' }, [
+    el('thead', {}, [
+      el('tr', {}, [
+        el('th', { text: t('colMethod') }),
+        anglesHeader,
+        el('th', { text: t('colFromStart') }),
+        el('th', { text: t('colToEnd') }),
+        el('th', { text: t('colQuat') }),
+      ]),
+    ]),
+    readoutBody,
+  ])
+  frame.readouts.append(readoutTitle, el('div', { className: 'table-scroll' }, [readoutTable]))
+
+  // ----- controls -----
+  const keyframes = createKeyframeRows({
+    lang,
+    names: { from: t('start'), to: t('end') },
+    from: initial.fromDegrees,
+    to: initial.toDegrees,
+    limitDegrees: LIMITS.angleDegrees,
+    onChange: (which: Keyframe, degrees) =>
+      actions.set(which === 'from' ? { fromDegrees: degrees } : { toDegrees: degrees }),
+    order: {
+      label: t('order'),
+      value: initial.order,
+      choices: ORDER_CHOICES,
+      onChange: (order) => actions.set({ order }),
+    },
+  })
+  const axisToggle = checkbox(t('showAxisAngle'), initial.showAxisAngle, (on) =>
+    actions.set({ showAxisAngle: on }),
+  )
+  const nlerpToggle = checkbox(t('showNlerp'), initial.showNlerp, (on) => actions.set({ showNlerp: on }))
+  const shortestToggle = checkbox(t('shortest'), initial.shortest, (on) => actions.set({ shortest: on }))
+  const trailsToggle = checkbox(t('trails'), initial.trails, (on) => actions.set({ trails: on }))
+  const layoutSelect = selectField<InterpolationState['layout']>({
+    label: t('layout'),
+    value: initial.layout,
+    options: [
+      { value: 'side', label: t('layoutSide') },
+      { value: 'overlay', label: t('layoutOverlay') },
+    ],
+    onChange: (layout) => actions.set({ layout }),
+  })
+  const dragSelect = selectField<DragTarget>({
+    label: t('dragTurns'),
+    value: 'camera',
+    options: [
+      { value: 'camera', label: t('dragCamera') },
+      { value: 'from', label: t('dragStart') },
+      { value: 'to', label: t('dragEnd') },
+    ],
+    onChange: actions.setDragTarget,
+  })
+  const speedField = numberField({
+    label: t('speed'),
+    value: initial.speed,
+    lang,
+    min: LIMITS.speed.min,
+    max: LIMITS.speed.max,
+    digits: 1,
+    unit: t('speedUnit'),
+    onChange: (speed) => actions.set({ speed }),
+  })
+  const loopToggle = checkbox(t('loop'), initial.loop, (on) => actions.set({ loop: on }))
+  const lockNote = el('p', { className: 'note lock-note', attrs: { hidden: '' } })
+  const separationLine = el('p', { className: 'separation' })
+  frame.controls.append(
+    el('h2', { text: t('keyframes') }),
+    ...keyframes.elements,
+    separationLine,
+    lockNote,
+    el('h2', { text: t('show') }),
+    axisToggle.element,
+    nlerpToggle.element,
+    shortestToggle.element,
+    trailsToggle.element,
+    layoutSelect.element,
+    dragSelect.element,
+    el('p', { className: 'drag-hint', text: t('dragHint') }),
+    el('h2', { text: t('time') }),
+    speedField.element,
+    loopToggle.element,
+  )
+
+  // ----- notes: the slide's erratum, why, the shorter arc, the plots -----
+  const arcBox = el('div', { className: 'arc-box mono' })
+  frame.notes.append(
+    el('p', { className: 'note slide-note' }, [el('strong', { text: t('noteTitle') }), t('noteSlide')]),
+    el('p', { className: 'note why-note' }, [el('strong', { text: t('noteTitle') }), t('noteWhy')]),
+    el('p', { className: 'slerp-note', text: t('slerpArcNote') }),
+    el('section', { className: 'arc-section' }, [
+      el('h2', { text: t('arcTitle') }),
+      el('p', { text: t('arcExplain') }),
+      arcBox,
+    ]),
+    plots,
+  )
+
+  const methodRow = new Map<Method, HTMLTableRowElement>()
+  const updateTime = (state: InterpolationState, samples: Map<Method, MethodSample>): void => {
+    tSlider.value = String(state.t)
+    tValue.textContent = formatValue(state.t, lang, { digits: 3 })
+    readoutTitle.textContent = t('readoutsTitle', {
+      t: formatValue(state.t, lang, { digits: 3, style: 'trim' }),
+    })
+    const methods = shownMethods(state)
+    if (methodRow.size !== methods.length || methods.some((m) => !methodRow.has(m))) {
+      methodRow.clear()
+      readoutBody.replaceChildren(
+        ...methods.map((m) => {
+          const row = el('tr', { attrs: { 'data-method': m } }, [
+            el('td', {}, [el('span', { className: 'swatch' }), t(`method.${m}`)]),
+            el('td', { className: 'angles big' }),
+            el('td', { className: 'from-start big', attrs: { 'data-label': t('colFromStart') } }),
+            el('td', { className: 'to-end big', attrs: { 'data-label': t('colToEnd') } }),
+            el('td', { className: 'quaternion' }),
+          ])
+          row.style.setProperty('--method-color', METHOD_COLORS[m].css)
+          methodRow.set(m, row)
+          return row
+        }),
+      )
+    }
+    for (const m of methods) {
+      const sample = samples.get(m)!
+      const cells = methodRow.get(m)!.children
+      cells[1].textContent = formatTuple(sample.anglesDegrees, lang, { digits: 2, style: 'trim' })
+      cells[2].textContent = degrees(sample.fromStartDegrees, lang)
+      cells[3].textContent = degrees(sample.toEndDegrees, lang)
+      cells[4].textContent = quaternion(sample.quaternion)
+    }
+  }
+
+  const updateKeyframes = (state: InterpolationState, model: Interpolation): void => {
+    separationLine.textContent = `${t('separation')}: ${degrees(model.separation / DEG, lang)}`
+    const lockText = [
+      nearGimbalLock(state.fromDegrees, state.order) ? t('lockedStart') : '',
+      nearGimbalLock(state.toDegrees, state.order) ? t('lockedEnd') : '',
+    ]
+      .filter(Boolean)
+      .join(' ')
+    lockNote.hidden = lockText === ''
+    lockNote.replaceChildren(el('strong', { text: t('noteTitle') }), lockText)
+    const negated = model.qTo.map((v) => -v)
+    const separation = model.separation / DEG
+    const travelWithout = model.dot < 0 ? 360 - separation : separation
+    const number = (value: number): string => formatValue(value, lang, { digits: 2, style: 'trim' })
+    arcBox.replaceChildren(
+      el('div', { text: `q₁ = ${quaternion(model.qFrom)}` }),
+      el('div', { text: `q₂ = ${quaternion(model.qTo)}` }),
+      el('div', { text: `−q₂ = ${quaternion(negated)}` }),
+      el('div', {
+        className: 'arc-dot',
+        text: `${t('arcDot')} = ${formatValue(model.dot, lang, { digits: 4 })}`,
+      }),
+      el('div', {
+        className: 'arc-flip',
+        text:
+          `${model.flipped ? t('arcFlip') : t('arcNoFlip')} · ${t('arcTravel')}: ${number(model.slerpTravel / DEG)}°` +
+          (model.dot < 0
+            ? ` (${state.shortest ? number(travelWithout) : number(separation)}° ${state.shortest ? t('arcNoFlip') : t('arcFlip')})`
+            : ''),
+      }),
+    )
+  }
+
+  return {
+    playButton,
+    sync(state) {
+      keyframes.set(state.fromDegrees, state.toDegrees, state.order)
+      axisToggle.input.checked = state.showAxisAngle
+      nlerpToggle.input.checked = state.showNlerp
+      shortestToggle.input.checked = state.shortest
+      trailsToggle.input.checked = state.trails
+      layoutSelect.set(state.layout)
+      speedField.set(state.speed)
+      loopToggle.input.checked = state.loop
+      anglesHeader.textContent = t('colAngles', { order: orderName(state.order) })
+    },
+    updateTime,
+    updateKeyframes,
+  }
+}
