@@ -3,18 +3,9 @@
  */
 import { describe, expect, it } from 'vitest'
 import { Euler, Quaternion, Vector3 } from 'three'
-import {
-  DEG,
-  EulerTurn,
-  PRESETS,
-  compose,
-  compositionAt,
-  decode,
-  defaults,
-  encode,
-  parseAxis,
-  sphericalZUp,
-} from '../../src/scenes/axis-angle/model'
+import { DEG } from '../../src/math'
+import { EulerTurn, compose, compositionAt, parseAxis, sphericalZUp } from '../../src/scenes/axis-angle/model'
+import { PRESETS, decode, defaults, encode } from '../../src/scenes/axis-angle/state'
 
 /** three.js: fixed x-y-z angles (α, β, γ) are R = Rz(γ)Ry(β)Rx(α), three.js's intrinsic order 'ZYX'. */
 function threeFixedXyz(abcDegrees: readonly number[]): Quaternion {

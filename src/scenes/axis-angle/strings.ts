@@ -1,4 +1,4 @@
-import { defineStrings } from '../../app/i18n'
+import { defineStrings, type Translate as TranslateOf } from '../../app/i18n'
 
 export const strings = defineStrings({
   pl: {
@@ -9,6 +9,9 @@ export const strings = defineStrings({
     viewLectureLabel:
       'Widok 3D: interpolacja osi i kąta z wykładu obok slerp. Przeciągnij, aby obrócić kamerę.',
     viewCompose: 'Złożenie dwóch obrotów',
+    viewTurnShort: 'Obrót A → B',
+    viewLectureShort: 'Wykład a slerp',
+    viewComposeShort: 'Złożenie',
     viewComposeLabel:
       'Widok 3D: dwa obroty po kolei i jeden równoważny obrót. Przeciągnij, aby obrócić kamerę.',
     orientations: 'Dwa położenia kątowe (kąty ustalone, w stopniach)',
@@ -77,6 +80,9 @@ export const strings = defineStrings({
     viewLectureLabel:
       "3D view: the lecture's axis–angle interpolation beside slerp. Drag to turn the camera.",
     viewCompose: 'Composing two rotations',
+    viewTurnShort: 'Turn A → B',
+    viewLectureShort: 'Lecture vs slerp',
+    viewComposeShort: 'Composition',
     viewComposeLabel:
       '3D view: two rotations in a row and the one equivalent rotation. Drag to turn the camera.',
     orientations: 'Two orientations (fixed angles, in degrees)',
@@ -140,3 +146,6 @@ export const strings = defineStrings({
       'z is up: latitude is measured from the xy-plane, longitude from the x axis towards the y axis.',
   },
 })
+
+/** The scene's translator. */
+export type Translate = TranslateOf<keyof typeof strings.en>

@@ -1,0 +1,287 @@
+/**
+ * The axis–angle scene's DOM: the time bar in the toolbar (play, k), the readouts (the numbers at k
+ * first, then the single turn and the lecture's interpolation), the controls (the two orientations,
+ * the two rotations to compose) and the notes (the slide's erratum, the frame, composition).
+ */
+import type { Lang } from '../../app/i18n'
+import { button, checkbox, el, numberField, readout, textField, type FieldHandle } from '../../ui/controls'
+import { formatDegrees, formatQuaternion, formatTuple, formatValue } from '../../ui/format'
+import { createKeyframeRows } from '../../ui/keyframes'
+import type { SceneFrame } from '../../ui/scene-frame'
+import { DEG, quat, type Quat } from '../../math'
+import { parseAxis, type AxisAnglePair, type Composition, type EulerTurn } from './model'
+import { LIMITS, ORDER_CHOICES, type AxisAngleState } from './state'
+import type { Translate } from './strings'
+import { COLORS, type BandText } from './view'
+
+/** What the panel shows at k. */
+export interface AtK {
+  k: number
+  lecture: AxisAnglePair & { quaternion: Quat }
+  slerp: Quat
+  deviation: number
+}
+
+export interface AxisAnglePanel {
+  readonly playButton: HTMLButtonElement
+  sync(state: AxisAngleState): void
+  setKeyframes(turn: EulerTurn, maxDeviation: number): void
+  setComposition(composition: Composition): void
+  /** The readouts at k, and the text for the three bands. */
+  update(turn: EulerTurn, composition: Composition, at: AtK): [BandText, BandText, BandText]
+}
+
+export interface PanelActions {
+  set(patch: Partial<AxisAngleState>): void
+  togglePlay(): void
+  scrub(k: number): void
+}
+
+export function createAxisAnglePanel(
+  frame: SceneFrame,
+  initial: AxisAngleState,
+  t: Translate,
+  lang: Lang,
+  actions: PanelActions,
+): AxisAnglePanel {
+  const degrees = (radians: number): string =>
+    formatDegrees(radians / DEG, lang, { digits: 2, style: 'trim', scale: 360 })
+  const tuple = (values: ArrayLike<number>, digits = 3): string =>
+    formatTuple(values, lang, { digits, style: 'trim' })
+  const pair = (p: AxisAnglePair): string => `${tuple(p.axis)}, ${degrees(p.angle)}`
+
+  // ----- toolbar: play and k -----
+  const playButton = button(t('play'), () => actions.togglePlay(), {
+    'aria-pressed': 'false',
+    class: 'play-button',
+  })
+  const kSlider = el('input', {
+    className: 'k-slider',
+    attrs: { type: 'range', min: '0', max: '1', step: String(LIMITS.kSlider), 'aria-label': t('k') },
+  })
+  kSlider.addEventListener('input', () => actions.scrub(Number(kSlider.value)))
+  const kValue = el('output', { className: 'k-value' })
+  frame.toolbar.append(
+    el('div', { className: 'time-bar' }, [
+      playButton,
+      el('span', { className: 'k-label', text: 'k =' }),
+      kValue,
+      kSlider,
+    ]),
+  )
+
+  // ----- readouts -----
+  const turnAxis = readout(t('axis'), 'big-readout turn-axis')
+  const turnLongitude = readout(t('longitude'), 'big-readout turn-longitude')
+  const turnLatitude = readout(t('latitude'), 'big-readout turn-latitude')
+  const turnAngle = readout(t('angle'), 'big-readout turn-angle')
+  const turnedBy = readout('kθ', 'big-readout turn-turned')
+  const turnCheck = el('p', { className: 'turn-check' })
+  const turnSummary = el('p', { className: 'turn-summary' })
+  const pairA = readout(t('pairA'), 'lecture-pair-a')
+  const pairB = readout(t('pairB'), 'lecture-pair-b')
+  const crossB = readout(t('crossB'), 'lecture-b')
+  const phi = readout(t('phi'), 'lecture-phi')
+  const axisK = readout(t('axisK'), 'big-readout lecture-axis-k')
+  const thetaK = readout(t('thetaK'), 'big-readout lecture-theta-k')
+  const versus = readout(t('lectureVsSlerp'), 'big-readout lecture-vs-slerp')
+  const maxDev = readout(t('maxDeviation'), 'lecture-max-deviation')
+  const lectureNote = el('p', { className: 'note lecture-special', attrs: { hidden: '' } })
+  const methodTable = el('table', { className: 'data method-table' })
+  const productReadout = readout(t('product'), 'composition-product')
+  const equivalentReadout = readout(t('equivalent'), 'big-readout composition-equivalent')
+  const otherOrderReadout = readout(t('otherOrder'), 'composition-other')
+  const naiveReadout = readout(t('naive'), 'composition-naive')
+  frame.readouts.append(
+    el('section', { className: 'aa-section turn-readouts' }, [
+      el('h2', { text: t('turnTitle') }),
+      turnAngle.element,
+      turnedBy.element,
+      turnAxis.element,
+      turnLongitude.element,
+      turnLatitude.element,
+      turnSummary,
+      turnCheck,
+    ]),
+    el('section', { className: 'aa-section lecture-readouts' }, [
+      el('h2', { text: t('lectureTitle') }),
+      thetaK.element,
+      axisK.element,
+      versus.element,
+      maxDev.element,
+      pairA.element,
+      pairB.element,
+      crossB.element,
+      phi.element,
+      lectureNote,
+      methodTable,
+    ]),
+    el('section', { className: 'aa-section compose-readouts' }, [
+      el('h2', { text: t('composeTitle') }),
+      equivalentReadout.element,
+      productReadout.element,
+      otherOrderReadout.element,
+      naiveReadout.element,
+    ]),
+  )
+
+  // ----- controls -----
+  const keyframes = createKeyframeRows({
+    lang,
+    names: { from: t('start'), to: t('end') },
+    from: initial.fromDegrees,
+    to: initial.toDegrees,
+    limitDegrees: LIMITS.angleDegrees,
+    onChange: (which, degreesValue) =>
+      actions.set(which === 'from' ? { fromDegrees: degreesValue } : { toDegrees: degreesValue }),
+    order: {
+      label: t('order'),
+      value: initial.order,
+      choices: ORDER_CHOICES,
+      onChange: (order) => actions.set({ order }),
+    },
+  })
+  const loopToggle = checkbox(t('loop'), initial.loop, (on) => actions.set({ loop: on }))
+  const axisFields: FieldHandle<number[]>[] = []
+  const angleFields: FieldHandle<number>[] = []
+  const rotationFields = (which: 1 | 2): HTMLElement => {
+    const axisField = textField<number[]>({
+      label: t('axisField'),
+      value: which === 1 ? initial.firstAxis : initial.secondAxis,
+      parse: (text) => {
+        const result = parseAxis(text)
+        return result.ok
+          ? result
+          : { ok: false, message: result.reason === 'zero' ? t('zeroAxis') : t('badAxis') }
+      },
+      format: (v) => tuple(v, 4).slice(1, -1),
+      onChange: (value) => actions.set(which === 1 ? { firstAxis: value } : { secondAxis: value }),
+      className: `axis-field axis-field-${which}`,
+    })
+    const angleField = numberField({
+      label: t('angleField'),
+      value: which === 1 ? initial.firstAngleDegrees : initial.secondAngleDegrees,
+      lang,
+      min: -LIMITS.angleDegrees,
+      max: LIMITS.angleDegrees,
+      digits: 3,
+      onChange: (value) =>
+        actions.set(which === 1 ? { firstAngleDegrees: value } : { secondAngleDegrees: value }),
+      className: `angle-field-${which}`,
+    })
+    axisFields.push(axisField)
+    angleFields.push(angleField)
+    return el('div', { className: 'composition-rotation' }, [
+      el('h3', { text: which === 1 ? t('firstRotation') : t('secondRotation') }),
+      axisField.element,
+      angleField.element,
+    ])
+  }
+  frame.controls.append(
+    el('h2', { text: t('orientations') }),
+    ...keyframes.elements,
+    loopToggle.element,
+    el('h2', { text: t('composeTitle') }),
+    rotationFields(1),
+    rotationFields(2),
+  )
+
+  // ----- notes -----
+  frame.notes.append(
+    el('p', { className: 'note euler-note' }, [el('strong', { text: t('noteTitle') }), t('noteEuler')]),
+    el('p', { className: 'frame-note', text: t('frameNote') }),
+    el('p', { className: 'compose-note', text: t('composeExplain') }),
+  )
+
+  return {
+    playButton,
+    sync(state) {
+      keyframes.set(state.fromDegrees, state.toDegrees, state.order)
+      axisFields[0].set(state.firstAxis)
+      axisFields[1].set(state.secondAxis)
+      angleFields[0].set(state.firstAngleDegrees)
+      angleFields[1].set(state.secondAngleDegrees)
+      loopToggle.input.checked = state.loop
+    },
+    setKeyframes(turn, maxDeviation) {
+      const { longitude, latitude } = turn.spherical
+      turnAxis.set(tuple(turn.turn.axis))
+      turnLongitude.set(degrees(longitude))
+      turnLatitude.set(degrees(latitude))
+      turnAngle.set(degrees(turn.turn.angle))
+      turnSummary.textContent = t('threeNumbers', {
+        lon: degrees(longitude),
+        lat: degrees(latitude),
+        angle: degrees(turn.turn.angle),
+      })
+      const error = quat.angleBetween(turn.turnedAt(1), turn.qTo)
+      turnCheck.textContent = t('check', { error: formatValue(error / DEG, lang, { digits: 3 }) })
+      pairA.set(pair(turn.first))
+      pairB.set(pair(turn.second))
+      crossB.set(tuple(turn.lectureB))
+      phi.set(degrees(turn.lecturePhi))
+      maxDev.set(degrees(maxDeviation))
+      const special =
+        Math.hypot(...turn.lectureB) < 1e-12
+          ? turn.lecturePhi > Math.PI / 2
+            ? t('oppositeAxes')
+            : t('parallelAxes')
+          : ''
+      lectureNote.hidden = special === ''
+      lectureNote.replaceChildren(el('strong', { text: t('noteTitle') }), special)
+    },
+    setComposition(composition) {
+      const turnText = (p: AxisAnglePair): string => `${degrees(p.angle)} · ${tuple(p.axis)}`
+      productReadout.set(formatQuaternion(composition.product, lang, { digits: 3 }))
+      equivalentReadout.set(turnText(composition.equivalent))
+      otherOrderReadout.set(turnText(composition.otherOrder))
+      naiveReadout.set(
+        `${turnText(composition.naive)} — ${t('naiveError', {
+          error: formatValue(composition.naiveErrorRadians / DEG, lang, { digits: 2, style: 'trim' }),
+        })}`,
+      )
+    },
+    update(turn, composition, at) {
+      kSlider.value = String(at.k)
+      kValue.textContent = formatValue(at.k, lang, { digits: 3 })
+      const turned = degrees(at.k * turn.turn.angle)
+      turnedBy.set(turned)
+      axisK.set(tuple(at.lecture.axis))
+      thetaK.set(degrees(at.lecture.angle))
+      versus.set(degrees(at.deviation))
+      const rows: [string, string, Quat][] = [
+        [t('lectureMethod'), COLORS.lectureCss, at.lecture.quaternion],
+        [t('slerpMethod'), COLORS.slerpCss, at.slerp],
+      ]
+      methodTable.replaceChildren(
+        el('tr', {}, [
+          el('th', { text: t('colMethod') }),
+          el('th', { text: t('fromStart') }),
+          el('th', { text: t('toEnd') }),
+        ]),
+        ...rows.map(([name, css, q]) => {
+          const row = el('tr', {}, [
+            el('td', { text: name }),
+            el('td', { text: degrees(quat.angleBetween(turn.qFrom, q)) }),
+            el('td', { text: degrees(quat.angleBetween(q, turn.qTo)) }),
+          ])
+          row.style.color = css
+          return row
+        }),
+      )
+      return [
+        {
+          main: `θ = ${degrees(turn.turn.angle)} · kθ = ${turned}`,
+          more: [
+            `${t('longitude')} ${degrees(turn.spherical.longitude)} · ${t('latitude')} ${degrees(turn.spherical.latitude)}`,
+          ],
+        },
+        {
+          main: `θₖ = ${degrees(at.lecture.angle)}`,
+          more: [`Aₖ = ${tuple(at.lecture.axis, 2)}`, `${t('lectureVsSlerp')}: ${degrees(at.deviation)}`],
+        },
+        { main: `q₂·q₁: ${degrees(composition.equivalent.angle)}`, more: [] },
+      ]
+    },
+  }
+}

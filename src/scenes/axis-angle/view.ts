@@ -1,0 +1,295 @@
+/**
+ * The axis–angle scene's three views on the shared renderer, cameras in step:
+ * 1. the single axis and angle from A to B, and the aircraft turning about it (ghosts at A and B);
+ * 2. the lecture's interpolation of axis–angle pairs (A₁, A₂, B = A₁ × A₂, Aₖ) beside slerp;
+ * 3. two rotations in a row and their single equivalent.
+ * The caption band under each view names it and gives its numbers at k (never over the aircraft).
+ */
+import {
+  ConeGeometry,
+  CylinderGeometry,
+  Group,
+  LineBasicMaterial,
+  LineSegments,
+  Mesh,
+  MeshStandardMaterial,
+  Quaternion,
+  SphereGeometry,
+  Vector3,
+  WireframeGeometry,
+} from 'three'
+import { Line2 } from 'three/addons/lines/Line2.js'
+import { LineGeometry } from 'three/addons/lines/LineGeometry.js'
+import { LineMaterial } from 'three/addons/lines/LineMaterial.js'
+import type { SharedRenderer } from '../../app/renderer'
+import { createAxes, createLabel, createStage, type Stage } from '../../render/stage'
+import { AIRCRAFT_POINTS, createAircraft, type Aircraft } from '../../render/aircraft'
+import { toThreeQuaternion, toThreeVector } from '../../render/convert'
+import { el } from '../../ui/controls'
+import type { SceneFrame } from '../../ui/scene-frame'
+import type { Quat } from '../../math'
+import { SAMPLE_SEGMENTS, type Composition, type EulerTurn } from './model'
+import type { Translate } from './strings'
+
+export const COLORS = {
+  axis: 0x7b2cbf,
+  axisCss: '#7b2cbf',
+  lecture: 0x7b2cbf,
+  lectureCss: '#7b2cbf',
+  lectureBody: 0xdcc8f0,
+  slerp: 0x1f5fbf,
+  slerpCss: '#1f5fbf',
+  slerpBody: 0xc4d6f2,
+  cross: 0xc2410c,
+  stepwise: 0xc2410c,
+  stepwiseBody: 0xf7d2b8,
+  ghost: 0x9aa3b2,
+  a1: 0x58606b,
+  a2: 0x1b1f24,
+} as const
+const TRAIL_RADIUS = 1.7
+/** The camera frames the axes (2.3), the arrows and their labels (to about 2.4) in any aspect ratio. */
+const FIT_RADIUS = 2.7
+const NOSE_BODY = [AIRCRAFT_POINTS.noseTip.x, AIRCRAFT_POINTS.noseTip.y, AIRCRAFT_POINTS.noseTip.z]
+const CAMERA_POSITION: [number, number, number] = [5.6, 5.2, 3.4]
+
+/** A thick arrow along +y of its group (turned onto a direction with `pointArrow`), with a label at the tip. */
+function createArrow(
+  color: number,
+  length: number,
+  label: string,
+  labelColor: string,
+  through = false,
+): Group {
+  const group = new Group()
+  const material = new MeshStandardMaterial({ color, roughness: 0.5 })
+  const shaftLength = through ? 2 * length : length
+  const shaft = new Mesh(new CylinderGeometry(0.03, 0.03, shaftLength, 12), material)
+  shaft.position.y = through ? 0 : length / 2
+  const head = new Mesh(new ConeGeometry(0.09, 0.26, 16), material.clone())
+  head.position.y = length + 0.13
+  const text = createLabel(label, labelColor, 0.32)
+  text.position.y = length + 0.36
+  group.add(shaft, head, text)
+  return group
+}
+const Y_AXIS = new Vector3(0, 1, 0)
+const scratchVector = new Vector3()
+function pointArrow(arrow: Group, direction: ArrayLike<number>): void {
+  scratchVector.set(direction[0], direction[1], direction[2])
+  const length = scratchVector.length()
+  arrow.visible = length > 1e-12
+  if (arrow.visible) arrow.quaternion.setFromUnitVectors(Y_AXIS, scratchVector.multiplyScalar(1 / length))
+}
+
+interface TrailPair {
+  full: Line2
+  done: Line2
+}
+
+/** The text of a view's band: a short line always shown, and more lines where there is room. */
+export interface BandText {
+  main: string
+  more: string[]
+}
+
+export interface AxisAngleViews {
+  /** New orientations A and B: the ghosts, the fixed arrows and the trails. */
+  setKeyframes(turn: EulerTurn): void
+  /** New rotations to compose: their arrows. */
+  setComposition(firstAxis: readonly number[], secondAxis: readonly number[], composition: Composition): void
+  /** The moving parts at k. */
+  update(poses: {
+    k: number
+    turning: Quat
+    lecture: { axis: ArrayLike<number>; quaternion: Quat }
+    slerp: Quat
+    stepwise: Quat
+    single: Quat
+  }): void
+  /** The bands' text: the turn, the lecture's interpolation, the composition. */
+  setBands(turn: BandText, lecture: BandText, compose: BandText): void
+  /** Where the turn view's axis arrow points (for tests). */
+  axisArrowDirection(): number[]
+  readonly count: number
+  dispose(): void
+}
+
+export function createAxisAngleViews(options: {
+  renderer: SharedRenderer
+  frame: SceneFrame
+  t: Translate
+}): AxisAngleViews {
+  const { renderer, frame, t } = options
+  const stages: Stage[] = []
+  const materials: LineMaterial[] = []
+  const bands: { main: HTMLElement; more: HTMLElement }[] = []
+
+  const makeStage = (caption: string, short: string, label: string, className: string): Stage => {
+    const { view, band } = frame.addView({ label, className: `aa-view ${className}` })
+    band.classList.add(`${className}-band`)
+    const main = el('span', { className: 'number-line band-main' })
+    const more = el('span', { className: 'band-more' })
+    band.append(
+      el('span', { className: 'view-caption' }, [
+        el('span', { className: 'caption-long', text: caption }),
+        el('span', { className: 'caption-short', text: short }),
+      ]),
+      main,
+      more,
+    )
+    bands.push({ main, more })
+    const stage = createStage(renderer, view, {
+      up: [0, 0, 1],
+      cameraPosition: CAMERA_POSITION,
+      fov: 40,
+      fitRadius: FIT_RADIUS,
+    })
+    stage.scene.add(createAxes(2.3))
+    stage.scene.add(
+      new LineSegments(
+        new WireframeGeometry(new SphereGeometry(TRAIL_RADIUS, 24, 12)),
+        new LineBasicMaterial({ color: 0x8a94a6, transparent: true, opacity: 0.14, depthWrite: false }),
+      ),
+    )
+    const fit = stage.view.beforeRender
+    stage.view.beforeRender = (width, height) => {
+      fit?.(width, height)
+      for (const material of materials) material.resolution.set(width, height)
+    }
+    stages.push(stage)
+    return stage
+  }
+  const addAircraft = (stage: Stage, aircraftOptions: { bodyColor?: number; opacity?: number }): Aircraft => {
+    const aircraft = createAircraft(aircraftOptions)
+    stage.scene.add(aircraft.object)
+    return aircraft
+  }
+  const makeTrail = (stage: Stage, color: number, width: number): TrailPair => {
+    const full = new Line2(
+      new LineGeometry(),
+      new LineMaterial({ color, linewidth: 2, transparent: true, opacity: 0.45 }),
+    )
+    const done = new Line2(new LineGeometry(), new LineMaterial({ color, linewidth: width }))
+    materials.push(full.material, done.material)
+    stage.scene.add(full, done)
+    return { full, done }
+  }
+  const setTrail = (trail: TrailPair, points: Float64Array): void => {
+    const scaled = new Float32Array(points.length)
+    for (let i = 0; i < points.length; i++) scaled[i] = points[i] * TRAIL_RADIUS
+    for (const line of [trail.full, trail.done]) {
+      line.geometry.dispose()
+      line.geometry = new LineGeometry()
+      line.geometry.setPositions(scaled)
+    }
+  }
+
+  const turnStage = makeStage(t('viewTurn'), t('viewTurnShort'), t('viewTurnLabel'), 'aa-view-turn')
+  const ghostA = addAircraft(turnStage, { bodyColor: COLORS.ghost, opacity: 0.22 })
+  const ghostB = addAircraft(turnStage, { bodyColor: 0x5b6b82, opacity: 0.22 })
+  const turning = addAircraft(turnStage, {})
+  const turnAxisArrow = createArrow(COLORS.axis, 2.0, t('axisShort'), COLORS.axisCss, true)
+  turnStage.scene.add(turnAxisArrow)
+  const turnTrail = makeTrail(turnStage, COLORS.axis, 6)
+
+  const lectureStage = makeStage(
+    t('viewLecture'),
+    t('viewLectureShort'),
+    t('viewLectureLabel'),
+    'aa-view-lecture',
+  )
+  const lectureCraft = addAircraft(lectureStage, { bodyColor: COLORS.lectureBody, opacity: 0.65 })
+  const slerpCraft = addAircraft(lectureStage, { bodyColor: COLORS.slerpBody, opacity: 0.65 })
+  const arrowA1 = createArrow(COLORS.a1, 1.75, 'A₁', '#333')
+  const arrowA2 = createArrow(COLORS.a2, 1.75, 'A₂', '#000')
+  const arrowAk = createArrow(COLORS.lecture, 2.0, 'Aₖ', COLORS.lectureCss)
+  const arrowB = createArrow(COLORS.cross, 1.4, 'B', '#a8360b')
+  lectureStage.scene.add(arrowA1, arrowA2, arrowAk, arrowB)
+  const lectureTrail = makeTrail(lectureStage, COLORS.lecture, 6)
+  const slerpTrail = makeTrail(lectureStage, COLORS.slerp, 6)
+
+  const composeStage = makeStage(
+    t('viewCompose'),
+    t('viewComposeShort'),
+    t('viewComposeLabel'),
+    'aa-view-compose',
+  )
+  const stepwiseCraft = addAircraft(composeStage, { bodyColor: COLORS.stepwiseBody })
+  const singleCraft = addAircraft(composeStage, { bodyColor: COLORS.slerpBody, opacity: 0.45 })
+  const arrowFirst = createArrow(COLORS.a1, 1.75, '1', '#333')
+  const arrowSecond = createArrow(COLORS.a2, 1.75, '2', '#000')
+  const arrowEquivalent = createArrow(COLORS.axis, 2.0, '=', COLORS.axisCss, true)
+  composeStage.scene.add(arrowFirst, arrowSecond, arrowEquivalent)
+
+  // Keep the cameras of the three views in step, so the poses compare at a glance.
+  let syncing = false
+  for (const source of stages) {
+    source.controls?.addEventListener('change', () => {
+      if (syncing) return
+      syncing = true
+      for (const other of stages) {
+        if (other === source || !other.controls || !source.controls) continue
+        other.camera.position.copy(source.camera.position)
+        other.controls.target.copy(source.controls.target)
+        other.controls.update()
+      }
+      syncing = false
+    })
+  }
+
+  const threeQuat = new Quaternion()
+  const orient = (aircraft: Aircraft, q: Quat): void => {
+    aircraft.object.quaternion.copy(toThreeQuaternion(q, threeQuat))
+  }
+
+  return {
+    setKeyframes(turn) {
+      orient(ghostA, turn.qFrom)
+      orient(ghostB, turn.qTo)
+      pointArrow(turnAxisArrow, turn.turn.axis)
+      pointArrow(arrowA1, turn.first.axis)
+      pointArrow(arrowA2, turn.second.axis)
+      pointArrow(arrowB, turn.lectureB)
+      const trails = turn.trails(NOSE_BODY)
+      setTrail(turnTrail, trails.turn)
+      setTrail(lectureTrail, trails.lecture)
+      setTrail(slerpTrail, trails.slerp)
+    },
+    setComposition(firstAxis, secondAxis, composition) {
+      pointArrow(arrowFirst, firstAxis)
+      pointArrow(arrowSecond, secondAxis)
+      pointArrow(arrowEquivalent, composition.equivalent.axis)
+    },
+    update(poses) {
+      const done = Math.round(poses.k * SAMPLE_SEGMENTS)
+      for (const trail of [turnTrail, lectureTrail, slerpTrail]) {
+        trail.done.geometry.instanceCount = done
+        trail.done.visible = done > 0
+      }
+      orient(turning, poses.turning)
+      orient(lectureCraft, poses.lecture.quaternion)
+      orient(slerpCraft, poses.slerp)
+      pointArrow(arrowAk, poses.lecture.axis)
+      orient(stepwiseCraft, poses.stepwise)
+      orient(singleCraft, poses.single)
+      renderer.requestRender()
+    },
+    setBands(...texts) {
+      texts.forEach((text, i) => {
+        bands[i].main.textContent = text.main
+        bands[i].more.replaceChildren(
+          ...text.more.map((line) => el('span', { className: 'number-line', text: line })),
+        )
+      })
+    },
+    axisArrowDirection: () => toThreeVector([0, 1, 0]).applyQuaternion(turnAxisArrow.quaternion).toArray(),
+    get count() {
+      return stages.length
+    },
+    dispose() {
+      for (const stage of stages) stage.dispose()
+      stages.length = 0
+    },
+  }
+}
