@@ -79,7 +79,7 @@ export function createInterpolationPanel(
     ]),
     readoutBody,
   ])
-  frame.readouts.append(readoutTitle, el('div', { className: 'table-scroll' }, [readoutTable]))
+  frame.readouts.append(readoutTitle, readoutTable)
 
   // ----- controls -----
   const keyframes = createKeyframeRows({
@@ -168,6 +168,7 @@ export function createInterpolationPanel(
   )
 
   const methodRow = new Map<Method, HTMLTableRowElement>()
+  let anglesLabel = t('colAngles', { order: orderName(initial.order) })
   const updateTime = (state: InterpolationState, samples: Map<Method, MethodSample>): void => {
     tSlider.value = String(state.t)
     tValue.textContent = formatValue(state.t, lang, { digits: 3 })
@@ -181,10 +182,10 @@ export function createInterpolationPanel(
         ...methods.map((m) => {
           const row = el('tr', { attrs: { 'data-method': m } }, [
             el('td', {}, [el('span', { className: 'swatch' }), t(`method.${m}`)]),
-            el('td', { className: 'angles big' }),
+            el('td', { className: 'angles big', attrs: { 'data-label': anglesLabel } }),
             el('td', { className: 'from-start big', attrs: { 'data-label': t('colFromStart') } }),
             el('td', { className: 'to-end big', attrs: { 'data-label': t('colToEnd') } }),
-            el('td', { className: 'quaternion' }),
+            el('td', { className: 'quaternion', attrs: { 'data-label': t('colQuat') } }),
           ])
           row.style.setProperty('--method-color', METHOD_COLORS[m].css)
           methodRow.set(m, row)
@@ -246,7 +247,10 @@ export function createInterpolationPanel(
       layoutSelect.set(state.layout)
       speedField.set(state.speed)
       loopToggle.input.checked = state.loop
-      anglesHeader.textContent = t('colAngles', { order: orderName(state.order) })
+      anglesLabel = t('colAngles', { order: orderName(state.order) })
+      anglesHeader.textContent = anglesLabel
+      for (const row of methodRow.values())
+        row.querySelector<HTMLElement>('.angles')!.dataset.label = anglesLabel
     },
     updateTime,
     updateKeyframes,
