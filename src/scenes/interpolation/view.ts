@@ -44,7 +44,7 @@ export const METHOD_COLORS: Record<Method, { line: number; css: string; body: nu
 /** The trails lie on a sphere a little larger than the aircraft (nose tip at 1.35), so they stay visible. */
 const TRAIL_RADIUS = 1.85
 /** The camera frames the trail sphere and the axes (2.3 long, labels beyond) in any aspect ratio. */
-const FIT_RADIUS = 2.5
+const FIT_RADIUS = 2.7
 export const NOSE_BODY = [AIRCRAFT_POINTS.noseTip.x, AIRCRAFT_POINTS.noseTip.y, AIRCRAFT_POINTS.noseTip.z]
 export const WING_BODY = [
   AIRCRAFT_POINTS.rightWingTip.x,
@@ -278,6 +278,7 @@ export function createInterpolationViews(options: {
         single ? [t(`method.${group[0]}`)] : [group.map((m) => t(`short.${m}`)).join(' · ')],
       )
       if (single) caption.style.setProperty('--method-color', METHOD_COLORS[group[0]].css)
+      band.classList.add(single ? 'band-single' : 'band-overlay')
       const numbers = el('span', { className: 'view-numbers' })
       band.append(caption, numbers)
       const stage = createStage(renderer, view, {
@@ -359,6 +360,7 @@ export function createInterpolationViews(options: {
         record.numbers.replaceChildren(
           ...record.methods.map((m) => {
             const line = el('span', { className: 'method-line' }, [
+              el('span', { className: 'method-short', text: `${t(`short.${m}`)}: ` }),
               el('span', { className: 'method-angles' }),
               el('span', { className: 'method-distances' }),
             ])
@@ -370,9 +372,8 @@ export function createInterpolationViews(options: {
       record.methods.forEach((m, i) => {
         const sample = samples.get(m)
         if (!sample) return
-        const [anglesPart, distancesPart] = record.numbers.children[i].children
-        const prefix = record.methods.length > 1 ? `${t(`short.${m}`)}: ` : ''
-        anglesPart.textContent = `${prefix}${formatTuple(sample.anglesDegrees, lang, { digits: 2, style: 'trim' })}`
+        const [, anglesPart, distancesPart] = record.numbers.children[i].children
+        anglesPart.textContent = formatTuple(sample.anglesDegrees, lang, { digits: 2, style: 'trim' })
         distancesPart.textContent = `${t('fromStart')} ${degrees(sample.fromStartDegrees, lang)} · ${t('toEnd')} ${degrees(sample.toEndDegrees, lang)}`
       })
     }
