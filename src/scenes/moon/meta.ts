@@ -10,8 +10,8 @@ export const meta: SceneMeta = {
     en: 'Accumulation of rounding errors',
   },
   summary: {
-    pl: 'Księżyc krąży wokół Ziemi: trzy sposoby liczenia obrotu i narastający błąd.',
-    en: 'The moon orbits the earth: three ways to compute the rotation, and the error that builds up.',
+    pl: 'Księżyc krąży wokół Ziemi: trzy sposoby liczenia obrotu z wykładu, czwarty z gl-matrix we float32, i narastający błąd.',
+    en: 'The moon orbits the earth: the lecture’s three ways to compute the rotation, a fourth with gl-matrix in float32, and the error that builds up.',
   },
   thumbnail,
 }
