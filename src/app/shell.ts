@@ -17,6 +17,7 @@ import { createUrlWriter } from './url-writer'
 import { createSceneFrame, type SceneFrame } from '../ui/scene-frame'
 import type { ExercisePanel, ExerciseSelection } from './exercise-panel'
 import { MAX_SEED, type ExerciseDefinition } from './exercise'
+import type { Tour } from '../tour/tour'
 
 /** Each scene's exercises, loaded with the scene (src/scenes/<id>/exercises.ts). */
 const exerciseModules = import.meta.glob<{ exercises: readonly ExerciseDefinition[] }>(
@@ -66,6 +67,8 @@ export class Shell {
   private readonly overlay: HTMLElement
   private helpDialog: HTMLElement | null = null
   private exercisePanel: ExercisePanel | null = null
+  /** The lecture's guided path (src/tour), loaded with the first #/tour route. */
+  private tour: Tour | null = null
   private loseContextExtension: WEBGL_lose_context | null = null
   /** The one writer of the address: scenes report every change, the URL follows at most every 150 ms. */
   private readonly urlWriter = createUrlWriter(() => this.writeUrl())
@@ -128,8 +131,21 @@ export class Shell {
   }
 
   private async showRoute(): Promise<void> {
-    const route = parseRoute(location.hash, location.search)
+    let route = parseRoute(location.hash, location.search)
     const ticket = ++this.navigation
+    // Tour hook 1/3 (src/tour/tour.ts): #/tour/N becomes step N's scene route; the presenter view is the tour's page.
+    if (route.path.split('/')[0] === 'tour' || this.tour) {
+      this.tour ??= (await import('../tour/tour')).createTour()
+      if (ticket !== this.navigation) return
+      const next = this.tour.route(route, this.lang)
+      if (!next) {
+        this.unmount()
+        this.clearNotices()
+        this.tour.renderPage(this.main, this.lang)
+        return
+      }
+      route = next
+    }
     this.applyShellParams(route)
     this.unmount()
     this.clearNotices()
@@ -201,6 +217,7 @@ export class Shell {
     ])
     this.main.replaceChildren(page)
     this.chrome.querySelector('.chrome-scene-title')?.replaceChildren(title)
+    this.tour?.decorate(page, this.lang) // Tour hook 2/3: the step's band above the frame
     document.body.dataset.scene = entry.id
     const mounted: Mounted = { entry, definition, state, instance: null, root, frame }
     this.mounted = mounted
@@ -673,6 +690,20 @@ export class Shell {
       case '?':
         this.toggleHelp()
         break
+      case ']':
+      case '[': {
+        // Tour hook 3/3: the next / previous scene in the lecture's order (not inside the tour: its path is no scene).
+        const path = parseRoute(location.hash).path
+        const index = path === '' ? -1 : SCENES.findIndex((scene) => scene.id === path)
+        const target = SCENES[index + (event.key === ']' ? 1 : -1)]
+        if ((index < 0 && path !== '') || !target) return
+        const { shellParams } = parseRoute(location.hash, location.search)
+        shellParams.delete('exercise')
+        shellParams.delete('seed')
+        this.urlWriter.flush()
+        location.hash = formatRoute(target.id, new URLSearchParams(), shellParams)
+        break
+      }
       default:
         if (/^[1-9]$/.test(event.key) && instance?.applyPreset && instance.presets) {
           const index = Number(event.key) - 1

@@ -1,0 +1,162 @@
+/**
+ * The presenter's side of the tour: `#/tour/N?presenter=1`, usually in a second window (key `s` or the
+ * band's button). It shows the step's speaker notes, the next step's title, a small live preview of the
+ * current step (the step's scene in an iframe with embed=1), the clock and the time elapsed.
+ *
+ * The windows keep in step over one BroadcastChannel, both ways: a window that moves on its own (a key,
+ * a button, the overview) tells the others, and a window that is told moves without telling again, so
+ * two windows never echo each other. With one window nothing is sent to anybody and nothing changes.
+ */
+import type { Lang } from '../app/i18n'
+import { translator } from '../app/i18n'
+import { button, el } from '../ui/controls'
+import { STEPS, type TourStep } from './steps'
+import { strings } from './strings'
+
+const CHANNEL_NAME = 'animation-lab:tour'
+
+export interface StepChannel {
+  /** Tells the other windows that this one moved to step n (1-based). */
+  announce(n: number): void
+  close(): void
+}
+
+/** One channel per window; `onStep` is called when another window moved. Without BroadcastChannel, a no-op. */
+export function createStepChannel(onStep: (n: number) => void): StepChannel {
+  if (typeof BroadcastChannel === 'undefined') return { announce() {}, close() {} }
+  const channel = new BroadcastChannel(CHANNEL_NAME)
+  channel.onmessage = (event: MessageEvent<unknown>) => {
+    const data = event.data as { type?: unknown; n?: unknown } | null
+    if (data?.type === 'step' && typeof data.n === 'number' && Number.isInteger(data.n)) onStep(data.n)
+  }
+  return {
+    announce: (n) => channel.postMessage({ type: 'step', n }),
+    close: () => channel.close(),
+  }
+}
+
+/** The scene's own address for a step, embedded (for the preview). */
+export function previewAddress(step: TourStep, lang: Lang): string {
+  const params = new URLSearchParams(step.params)
+  params.set('embed', '1')
+  params.set('lang', lang)
+  return `${location.pathname}${location.search}#/${step.scene}?${params.toString().replace(/%2C/gi, ',')}`
+}
+
+export interface PresenterActions {
+  go(n: number): void
+}
+
+export interface PresenterView {
+  readonly element: HTMLElement
+  /** Shows step n (1-based) in place: the preview navigates inside its frame instead of reloading. */
+  show(n: number, lang: Lang): void
+  dispose(): void
+}
+
+function two(value: number): string {
+  return String(value).padStart(2, '0')
+}
+
+export function createPresenterView(actions: PresenterActions): PresenterView {
+  let lang: Lang = 'en'
+  let current = 1
+  const startedAt = { time: Date.now() }
+  const counter = el('span', { className: 'tour-presenter-counter' })
+  const clock = el('span', { className: 'tour-clock', attrs: { 'aria-live': 'off' } })
+  const elapsed = el('span', { className: 'tour-elapsed' })
+  const clockLabel = el('span', { className: 'tour-clock-label' })
+  const elapsedLabel = el('span', { className: 'tour-clock-label' })
+  const previousButton = button('‹', () => actions.go(current - 1), { class: 'tour-previous' })
+  const nextButton = button('›', () => actions.go(current + 1), { class: 'tour-next' })
+  const resetButton = button('', () => {
+    startedAt.time = Date.now()
+    tick()
+  })
+  const title = el('h2', { className: 'tour-presenter-title' })
+  const sentences = el('p', { className: 'tour-presenter-sentences' })
+  const erratum = el('p', { className: 'tour-erratum' })
+  const notesHeading = el('h3', {})
+  const notes = el('p', { className: 'tour-presenter-notes-text' })
+  const nextHeading = el('h3', {})
+  const nextTitle = el('p', { className: 'tour-presenter-next' })
+  const frame = el('iframe', { className: 'tour-preview', attrs: { tabindex: '-1' } })
+  const element = el('div', { className: 'tour-presenter' }, [
+    el('div', { className: 'tour-presenter-bar' }, [
+      previousButton,
+      counter,
+      nextButton,
+      el('span', { className: 'tour-presenter-time' }, [
+        clockLabel,
+        clock,
+        elapsedLabel,
+        elapsed,
+        resetButton,
+      ]),
+    ]),
+    el('section', { className: 'tour-presenter-main' }, [title, sentences, erratum, notesHeading, notes]),
+    el('aside', { className: 'tour-presenter-side' }, [frame, nextHeading, nextTitle]),
+  ])
+
+  function tick(): void {
+    const now = new Date()
+    clock.textContent = `${two(now.getHours())}:${two(now.getMinutes())}:${two(now.getSeconds())}`
+    const seconds = Math.max(0, Math.floor((Date.now() - startedAt.time) / 1000))
+    elapsed.textContent = `${Math.floor(seconds / 60)}:${two(seconds % 60)}`
+  }
+  tick()
+  const timer = setInterval(tick, 1000)
+
+  return {
+    element,
+    show(n, nextLang) {
+      lang = nextLang
+      current = n
+      const t = translator(strings, lang)
+      const step = STEPS[n - 1]
+      const following = STEPS[n] as TourStep | undefined
+      counter.textContent = `${n} / ${STEPS.length}`
+      counter.setAttribute('aria-label', t('counter', { n, total: STEPS.length }))
+      previousButton.setAttribute('aria-label', t('previous'))
+      previousButton.disabled = n <= 1
+      nextButton.setAttribute('aria-label', t('next'))
+      nextButton.disabled = n >= STEPS.length
+      clockLabel.textContent = t('clock')
+      elapsedLabel.textContent = t('elapsed')
+      resetButton.textContent = t('resetTimer')
+      title.textContent = step.title[lang]
+      sentences.textContent = step.text[lang].join(' ')
+      erratum.hidden = !step.erratum
+      if (step.erratum) erratum.replaceChildren(...erratumParts(step, lang))
+      notesHeading.textContent = t('notes')
+      notes.textContent = step.notes[lang]
+      nextHeading.textContent = t('nextStep')
+      nextTitle.textContent = following ? `${n + 1}. ${following.title[lang]}` : t('lastStep')
+      frame.setAttribute('title', t('preview'))
+      const address = previewAddress(step, lang)
+      // A new hash in the same document: the preview's shell changes scene without reloading the page.
+      if (frame.getAttribute('src') !== address) frame.setAttribute('src', address)
+    },
+    dispose() {
+      clearInterval(timer)
+      element.remove()
+    },
+  }
+}
+
+/** "Slide: … · Correct: …" for an erratum step, in the band and in the presenter view. */
+export function erratumParts(step: TourStep, lang: Lang): HTMLElement[] {
+  if (!step.erratum) return []
+  const t = translator(strings, lang)
+  return [
+    el('span', { className: 'tour-erratum-label', text: `${t('erratumLabel')}:` }),
+    el('span', { className: 'tour-erratum-slide' }, [
+      el('span', { text: `${t('erratumSlide')}: ` }),
+      el('s', { text: step.erratum.slide[lang] }),
+    ]),
+    el('span', { className: 'tour-erratum-correct' }, [
+      el('span', { text: `${t('erratumCorrect')}: ` }),
+      el('strong', { text: step.erratum.correct[lang] }),
+    ]),
+  ]
+}

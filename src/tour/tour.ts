@@ -1,0 +1,372 @@
+/**
+ * The lecture as one guided path (issue 12): `#/tour/N` shows step N (src/tour/steps.ts) in the lecture
+ * presentation, with a band above the scene (never over a view) holding a thin progress bar, the counter
+ * "N / total", the step's title and sentences, and, for an erratum, the slide's value beside the correct one.
+ *
+ * Keys (a presenter's remote sends PageDown / PageUp, some `b` or `.`):
+ * PageDown or n: next · PageUp or p: previous · Home / End: first / last · g: the overview, grouped by the
+ * lecture's sections (Esc closes it) · b or .: blank the screen, any key brings it back · s: the presenter
+ * view in a second window (src/tour/presenter.ts). → and ← keep the scene's own meaning.
+ *
+ * The hash follows the step, so a reload or a shared link returns to it.
+ *
+ * How it plugs into the shell (src/app/shell.ts, three small hooks):
+ * - `route(route, lang)` for every route once the tour is loaded: a tour route becomes the step's scene
+ *   route (the scene's own parameters), null for the presenter page (then `renderPage(main, lang)`);
+ *   any other route is returned unchanged and the tour tidies itself away;
+ * - `decorate(page, lang)` after a scene is mounted: the band goes into the scene page, above the frame.
+ * A step of the same scene as the one shown is mounted afresh from the step's parameters, as any
+ * navigation does (the shell disposes the old instance); the band's text fades in unless the person
+ * prefers reduced motion.
+ */
+import { translator, type Lang, type Translate } from '../app/i18n'
+import { formatRoute, parseRoute, type Route } from '../app/route'
+import { button, el } from '../ui/controls'
+import {
+  createPresenterView,
+  createStepChannel,
+  erratumParts,
+  type PresenterView,
+  type StepChannel,
+} from './presenter'
+import { SECTIONS, SECTION_ORDER, STEPS } from './steps'
+import { strings, type TourKey } from './strings'
+import './tour.css'
+
+export interface Tour {
+  /** The scene route of a tour route; null for the tour's own page (the presenter view); other routes as they are. */
+  route(route: Route, lang: Lang): Route | null
+  /** Renders the tour's own page (the presenter view) into the shell's main element. */
+  renderPage(main: HTMLElement, lang: Lang): void
+  /** Adds the tour's band to a mounted scene page (a no-op outside the tour). */
+  decorate(page: HTMLElement, lang: Lang): void
+}
+
+/** `tour` → 1, `tour/7` → 7, anything else under tour/ → NaN; not a tour path → null. */
+export function tourStepNumber(path: string): number | null {
+  if (path === 'tour') return 1
+  if (!path.startsWith('tour/')) return null
+  const text = path.slice('tour/'.length)
+  return /^\d{1,4}$/.test(text) ? Number(text) : Number.NaN
+}
+
+export function clampStep(n: number): number {
+  if (!Number.isFinite(n)) return 1
+  return Math.min(STEPS.length, Math.max(1, Math.round(n)))
+}
+
+const PRESENTER_WINDOW = 'animation-lab-presenter'
+
+export function createTour(): Tour {
+  const root = document.documentElement
+  /** The step shown, 1-based; null outside the tour. */
+  let current: number | null = null
+  let presenter = false
+  let lang: Lang = 'en'
+  let addedLecture = false
+  let channel: StepChannel | null = null
+  let overview: HTMLElement | null = null
+  let blank: HTMLElement | null = null
+  let presenterView: PresenterView | null = null
+  let returnFocus: HTMLElement | null = null
+
+  const t: Translate<TourKey> = (key, vars) => translator(strings, lang)(key, vars)
+
+  /** The address of step n in this window (the presenter window keeps presenter=1). */
+  function hashFor(n: number): string {
+    const shellParams = parseRoute(location.hash, location.search).shellParams
+    shellParams.delete('exercise')
+    shellParams.delete('seed')
+    const own = new URLSearchParams()
+    if (presenter) own.set('presenter', '1')
+    return formatRoute(`tour/${n}`, own, shellParams)
+  }
+
+  /** Moves this window to step n; `tell` the other windows when the move is this window's own. */
+  function go(n: number, tell = true): void {
+    if (current === null) return
+    const target = clampStep(n)
+    closeOverview()
+    if (tell) channel?.announce(target)
+    if (target === current) return
+    location.hash = hashFor(target)
+  }
+
+  function enter(n: number, route: Route): void {
+    const first = current === null
+    current = n
+    presenter = route.sceneParams.get('presenter') === '1'
+    root.classList.add('tour')
+    root.classList.toggle('tour-presenter-page', presenter)
+    if (!presenter) {
+      presenterView?.dispose()
+      presenterView = null
+    }
+    if (!presenter && !root.classList.contains('lecture')) {
+      root.classList.add('lecture')
+      addedLecture = true
+    }
+    if (first) {
+      channel = createStepChannel((other) => go(other, false))
+      window.addEventListener('keydown', onKey, { capture: true })
+    }
+  }
+
+  function leave(): void {
+    if (current === null) return
+    current = null
+    closeOverview()
+    unblank()
+    presenterView?.dispose()
+    presenterView = null
+    channel?.close()
+    channel = null
+    window.removeEventListener('keydown', onKey, { capture: true })
+    root.classList.remove('tour', 'tour-presenter-page')
+    if (addedLecture) root.classList.remove('lecture')
+    addedLecture = false
+  }
+
+  // ----- the band over the scene -----
+
+  function band(n: number): HTMLElement {
+    const step = STEPS[n - 1]
+    const bar = el('div', { className: 'tour-progress-bar' })
+    bar.style.width = `${(100 * n) / STEPS.length}%`
+    const progress = el(
+      'div',
+      {
+        className: 'tour-progress',
+        attrs: {
+          role: 'progressbar',
+          'aria-valuemin': '1',
+          'aria-valuemax': String(STEPS.length),
+          'aria-valuenow': String(n),
+          'aria-label': t('counter', { n, total: STEPS.length }),
+        },
+      },
+      [bar],
+    )
+    const text = el('div', { className: 'tour-text' }, [
+      el('h2', { className: 'tour-title', text: step.title[lang] }),
+      el('p', { className: 'tour-sentences', text: step.text[lang].join(' ') }),
+    ])
+    if (step.erratum) text.append(el('p', { className: 'tour-erratum' }, erratumParts(step, lang)))
+    const previous = button('‹', () => go((current ?? 1) - 1), {
+      class: 'tour-previous',
+      'aria-label': t('previous'),
+      title: t('previous'),
+    })
+    previous.disabled = n <= 1
+    const next = button('›', () => go((current ?? 1) + 1), {
+      class: 'tour-next',
+      'aria-label': t('next'),
+      title: t('next'),
+    })
+    next.disabled = n >= STEPS.length
+    const nav = el('div', { className: 'tour-nav' }, [
+      previous,
+      el('span', {
+        className: 'tour-counter',
+        text: `${n} / ${STEPS.length}`,
+        attrs: { 'aria-label': t('counter', { n, total: STEPS.length }) },
+      }),
+      next,
+      button('☰', () => openOverview(), {
+        class: 'tour-overview-button',
+        'aria-label': t('overview'),
+        title: t('overview'),
+      }),
+      button('⧉', () => openPresenter(), {
+        class: 'tour-presenter-button',
+        'aria-label': t('presenter'),
+        title: t('presenter'),
+      }),
+    ])
+    return el(
+      'div',
+      { className: 'tour-band', attrs: { role: 'region', 'aria-label': t('tour'), 'data-step': String(n) } },
+      [progress, el('div', { className: 'tour-band-body' }, [text, nav])],
+    )
+  }
+
+  // ----- the overview (g) -----
+
+  function openOverview(): void {
+    if (current === null || overview) return
+    returnFocus = document.activeElement as HTMLElement | null
+    const groups = SECTION_ORDER.map((section) => {
+      const items = STEPS.flatMap((step, index) =>
+        step.section === section
+          ? [
+              el('li', {}, [
+                button(`${index + 1}. ${step.title[lang]}`, () => go(index + 1), {
+                  class: 'tour-overview-step',
+                  'data-step': String(index + 1),
+                  ...(index + 1 === current ? { 'aria-current': 'step' } : {}),
+                }),
+              ]),
+            ]
+          : [],
+      )
+      return el('section', { className: 'tour-overview-section' }, [
+        el('h3', { text: SECTIONS[section].title[lang] }),
+        el('ol', {}, items),
+      ])
+    })
+    const closeButton = button(t('close'), () => closeOverview(), { class: 'tour-overview-close' })
+    overview = el(
+      'div',
+      {
+        className: 'tour-overview',
+        attrs: { role: 'dialog', 'aria-modal': 'true', 'aria-labelledby': 'tour-overview-title' },
+      },
+      [
+        el('div', { className: 'tour-overview-head' }, [
+          el('h2', { text: t('overviewTitle'), attrs: { id: 'tour-overview-title' } }),
+          closeButton,
+        ]),
+        el('div', { className: 'tour-overview-groups' }, groups),
+        el('p', { className: 'tour-overview-keys', text: t('overviewKeys') }),
+      ],
+    )
+    document.body.append(overview)
+    const here = overview.querySelector<HTMLElement>('[aria-current="step"]') ?? closeButton
+    here.focus()
+  }
+
+  function closeOverview(): void {
+    if (!overview) return
+    overview.remove()
+    overview = null
+    if (returnFocus?.isConnected) returnFocus.focus()
+    returnFocus = null
+  }
+
+  // ----- the blank screen (b) -----
+
+  function blankScreen(): void {
+    if (blank) return
+    blank = el('div', { className: 'tour-blank', attrs: { role: 'status' } }, [
+      el('span', { className: 'tour-blank-label', text: t('blanked') }),
+    ])
+    blank.addEventListener('click', unblank)
+    document.body.append(blank)
+  }
+
+  function unblank(): void {
+    blank?.remove()
+    blank = null
+  }
+
+  // ----- the presenter window (s) -----
+
+  function openPresenter(): void {
+    if (current === null || presenter) return
+    const own = new URLSearchParams({ presenter: '1' })
+    const shellParams = parseRoute(location.hash, location.search).shellParams
+    shellParams.set('lang', lang)
+    const address = `${location.pathname}${location.search}${formatRoute(`tour/${current}`, own, shellParams)}`
+    window.open(address, PRESENTER_WINDOW, 'popup,width=1100,height=720')
+  }
+
+  // ----- keys -----
+
+  function onKey(event: KeyboardEvent): void {
+    if (current === null || event.ctrlKey || event.metaKey || event.altKey) return
+    const consume = (): void => {
+      event.preventDefault()
+      event.stopPropagation()
+    }
+    if (blank) {
+      unblank()
+      consume()
+      return
+    }
+    if (overview) {
+      if (event.key === 'Escape' || event.key === 'g') {
+        closeOverview()
+        consume()
+      }
+      return
+    }
+    const target = event.target as HTMLElement | null
+    if (target?.closest?.('input, textarea, select, [contenteditable="true"]')) return
+    switch (event.key) {
+      case 'PageDown':
+      case 'n':
+        go(current + 1)
+        break
+      case 'PageUp':
+      case 'p':
+        go(current - 1)
+        break
+      case 'Home':
+        go(1)
+        break
+      case 'End':
+        go(STEPS.length)
+        break
+      case 'g':
+        openOverview()
+        break
+      case 'b':
+      case '.':
+        blankScreen()
+        break
+      case 's':
+        if (presenter) return
+        openPresenter()
+        break
+      default:
+        return
+    }
+    consume()
+  }
+
+  return {
+    route(route, nextLang) {
+      lang = nextLang
+      const asked = tourStepNumber(route.path)
+      if (asked === null) {
+        leave()
+        return route
+      }
+      const n = clampStep(asked)
+      enter(n, route)
+      // A step out of range shows the nearest one, and the address says which.
+      if (n !== asked) history.replaceState(history.state, '', hashFor(n))
+      if (presenter) return null
+      return {
+        path: STEPS[n - 1].scene,
+        sceneParams: new URLSearchParams(STEPS[n - 1].params),
+        shellParams: route.shellParams,
+        tooLong: false,
+      }
+    },
+
+    renderPage(main, nextLang) {
+      lang = nextLang
+      if (current === null) return
+      if (!presenterView?.element.isConnected) {
+        presenterView?.dispose()
+        presenterView = createPresenterView({ go: (n) => go(n) })
+        main.replaceChildren(presenterView.element)
+      }
+      presenterView.show(current, lang)
+      document.title = `${t('presenterTitle')} · ${current} / ${STEPS.length}`
+      document.querySelector('.chrome-scene-title')?.replaceChildren(t('presenterTitle'))
+      document.body.dataset.scene = 'tour-presenter'
+      document.body.dataset.ready = 'true'
+    },
+
+    decorate(page, nextLang) {
+      lang = nextLang
+      if (current === null || presenter) return
+      closeOverview()
+      const step = STEPS[current - 1]
+      page.insertBefore(band(current), page.querySelector('.scene-root'))
+      document.title = `${current} / ${STEPS.length} · ${step.title[lang]}`
+    },
+  }
+}
