@@ -177,7 +177,7 @@ export function createTour(): Tour {
         'aria-label': t('overview'),
         title: t('overview'),
       }),
-      button('⧉', () => openPresenter(), {
+      button(t('presenterButton'), () => openPresenter(), {
         class: 'tour-presenter-button',
         'aria-label': t('presenter'),
         title: t('presenter'),
