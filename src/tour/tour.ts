@@ -318,6 +318,14 @@ export function createTour(): Tour {
         if (presenter) return
         openPresenter()
         break
+      case 'l': {
+        // The presenter page is the tour's own: it changes language through its address.
+        if (!presenter) return
+        const route = parseRoute(location.hash, location.search)
+        route.shellParams.set('lang', lang === 'pl' ? 'en' : 'pl')
+        location.hash = formatRoute(`tour/${current}`, route.sceneParams, route.shellParams)
+        break
+      }
       default:
         return
     }

@@ -31,7 +31,7 @@ test('every step loads with a drawn view and no console error, stepping with Pag
     // The frame's views (a scene's figures; the quaternion algebra is one), else its first visible 3D view.
     const views = page.locator('.frame-views:visible, .view:visible').first()
     const selector = (await views.count()) > 0 ? '.frame-views:visible, .view:visible' : '.scene-root'
-    expect(await pixelSpread(page, selector), `step ${n} draws`).toBeGreaterThan(5)
+    expect(await pixelSpread(page, selector, { center: true }), `step ${n} draws`).toBeGreaterThan(5)
     // The band is above the views, never over one.
     const band = await page.locator('.tour-band').boundingBox()
     const view = await page.locator(selector).first().boundingBox()
