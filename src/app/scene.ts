@@ -51,6 +51,12 @@ export interface SceneInstance {
   togglePlay?(): void
   /** ← / →. */
   step?(direction: 1 | -1): void
+  /**
+   * Optional: takes a new state in place (the tour's next step of the same scene, src/tour), turning
+   * smoothly where that reads naturally, or jumping when `animate` is false (prefers-reduced-motion).
+   * Without it the shell disposes the scene and mounts it afresh from the new state.
+   */
+  setState?(state: unknown, options: { animate: boolean }): void
   /** Extra lines for the help overlay (e.g. "r: reset"). */
   readonly shortcuts?: readonly { key: string; label: string }[]
   /** Extra keys the scene handles; return true if handled. Called only when focus is not in a field. */

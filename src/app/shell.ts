@@ -145,6 +145,7 @@ export class Shell {
         return
       }
       route = next
+      if (this.applyInPlace(route)) return
     }
     this.applyShellParams(route)
     this.unmount()
@@ -184,6 +185,24 @@ export class Shell {
       this.notify(this.t('invalidParams', { names: [...route.sceneParams.keys()].join(', ').slice(0, 80) }))
     }
     this.mount(entry, definition, state, route)
+  }
+
+  /** Tour hook: a step of the scene already shown goes to its setState (if it has one) instead of a new mount. */
+  private applyInPlace(route: Route): boolean {
+    const mounted = this.mounted
+    const lang = route.shellParams.get('lang')
+    if (
+      !mounted?.instance?.setState ||
+      mounted.entry.id !== route.path ||
+      (isLang(lang) && lang !== this.lang)
+    )
+      return false
+    const decoded = mounted.definition.decode(route.sceneParams)
+    mounted.state = decoded.state
+    mounted.instance.setState(decoded.state, { animate: !this.reducedMotion })
+    const page = mounted.root.closest<HTMLElement>('.scene-page')
+    if (page) this.tour?.decorate(page, this.lang)
+    return true
   }
 
   /** A link may change the language or embed mode without reloading the page. */

@@ -373,6 +373,7 @@ export function createTour(): Tour {
       if (current === null || presenter) return
       closeOverview()
       const step = STEPS[current - 1]
+      page.querySelector('.tour-band')?.remove()
       page.insertBefore(band(current), page.querySelector('.scene-root'))
       document.title = `${current} / ${STEPS.length} · ${step.title[lang]}`
     },

@@ -71,6 +71,37 @@ test('PageDown five times from step 1 lands on step 6, hash and counter agreeing
   await atStep(page, 6)
 })
 
+const firstGimbal = STEPS.findIndex((step) => step.scene === 'gimbal') + 1
+
+test('a step of the same scene is taken in place: the angles turn, or jump with reduced motion', async ({
+  page,
+}) => {
+  for (const reducedMotion of ['no-preference', 'reduce'] as const) {
+    await page.emulateMedia({ reducedMotion })
+    await page.goto(`./#/tour/${firstGimbal}?lang=en`)
+    await page.reload()
+    await atStep(page, firstGimbal)
+    // A mark on the view: a fresh mount would drop it.
+    await page.evaluate(() => (document.querySelector<HTMLElement>('.view')!.dataset.mark = 'kept'))
+    await page.keyboard.press('PageDown')
+    await page.waitForFunction(
+      (n) => document.querySelector<HTMLElement>('.tour-band')?.dataset.step === String(n),
+      firstGimbal + 1,
+    )
+    const target = new URLSearchParams(STEPS[firstGimbal].params).get('angles')!.split(',').map(Number)
+    const at = (): Promise<number[]> =>
+      page.evaluate(() => (window.animationLab?.inspect() as { angles: number[] }).angles)
+    if (reducedMotion === 'reduce') expect(await at()).toEqual(target)
+    else {
+      expect(await at(), 'still turning').not.toEqual(target)
+      await expect.poll(at, { timeout: 5000 }).toEqual(target)
+    }
+    expect(await page.evaluate(() => document.querySelector<HTMLElement>('.view')?.dataset.mark)).toBe('kept')
+    await expect(page.locator('.tour-band')).toHaveCount(1)
+    await expect(page.locator('.tour-counter')).toHaveText(`${firstGimbal + 1} / ${TOTAL}`)
+  }
+})
+
 test('the overview lists the steps by section, jumps, and closes with Esc; b blanks the screen', async ({
   page,
 }) => {
