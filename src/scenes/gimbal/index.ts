@@ -50,6 +50,9 @@ const GRAB_RADIUS = 1.5
 /** The arcball's radius as a share of the view's shorter side. */
 const ARCBALL_SHARE = 0.42
 
+/** How long the tour's turn from one step's angles to the next takes. */
+const TURN_SECONDS = 0.7
+
 const definition: SceneDefinition<GimbalState> = {
   id: 'gimbal',
   defaults,
@@ -485,9 +488,33 @@ const definition: SceneDefinition<GimbalState> = {
     render()
     context.stateChanged(state)
 
+    // The tour's next step of this scene (src/tour): the angles turn to their new values, or jump.
+    let stopTurn: (() => void) | null = null
+    bag.add(() => stopTurn?.())
+    const turnTo = (next: GimbalState, animate: boolean): void => {
+      stopDemo()
+      stopTurn?.()
+      stopTurn = null
+      if (!animate || next.order !== state.order || next.kind !== state.kind) return setState(next)
+      const from = [...state.angles]
+      let elapsed = 0
+      stopTurn = context.renderer.animate((delta) => {
+        elapsed += delta
+        const f = Math.min(1, elapsed / TURN_SECONDS)
+        const ease = f * f * (3 - 2 * f)
+        const angles = from.map((a, i) => a + (next.angles[i] - a) * ease) as [number, number, number]
+        setState(f < 1 ? { ...next, angles } : next)
+        if (f >= 1) {
+          stopTurn?.()
+          stopTurn = null
+        }
+      })
+    }
+
     return {
       presets: PRESETS.map((preset) => t(preset.label)),
       applyPreset,
+      setState: (next: GimbalState, options: { animate: boolean }) => turnTo(next, options.animate),
       togglePlay: () => toggleDemo(),
       step: (direction) => nudge(direction),
       shortcuts: [
