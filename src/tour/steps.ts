@@ -313,11 +313,9 @@ export const STEPS: readonly TourStep[] = [
     text: {
       pl: [
         'Slajd: „iloczyn wektorowy pierwszego i trzeciego wiersza”. Wiersz1 × wiersz3 = −wiersz2, więc det = −1: to odbicie, nie obrót.',
-        'Poprawnie: wiersz3 × wiersz1.',
       ],
       en: [
         'The slide: “the cross product of the first and third row”. Row1 × row3 = −row2, so det = −1: a reflection, not a rotation.',
-        'Correct: row3 × row1.',
       ],
     },
     notes: {
