@@ -19,6 +19,7 @@ import { icon } from '../ui/icons'
 import { afterFirstFrame } from '../ui/after-first-frame'
 import type { ExercisePanel, ExerciseSelection } from './exercise-panel'
 import { MAX_SEED, type ExerciseDefinition } from './exercise'
+import type { Tour } from '../tour/tour'
 
 /** Each scene's exercises, loaded with the scene (src/scenes/<id>/exercises.ts). */
 const exerciseModules = import.meta.glob<{ exercises: readonly ExerciseDefinition[] }>(
@@ -70,6 +71,8 @@ export class Shell {
   private readonly overlay: HTMLElement
   private helpDialog: HTMLElement | null = null
   private exercisePanel: ExercisePanel | null = null
+  /** The lecture's guided path (src/tour), loaded with the first #/tour route. */
+  private tour: Tour | null = null
   private loseContextExtension: WEBGL_lose_context | null = null
   /** The address the page shows (after the shell's own replaceState writes too). */
   private shownAddress = ''
@@ -147,8 +150,22 @@ export class Shell {
   private async showRoute(): Promise<void> {
     this.shownAddress = location.href
     this.suspended = null
-    const route = parseRoute(location.hash, location.search)
+    let route = parseRoute(location.hash, location.search)
     const ticket = ++this.navigation
+    // Tour hook 1/3 (src/tour/tour.ts): #/tour/N becomes step N's scene route; the presenter view is the tour's page.
+    if (route.path.split('/')[0] === 'tour' || this.tour) {
+      this.tour ??= (await import('../tour/tour')).createTour()
+      if (ticket !== this.navigation) return
+      const next = this.tour.route(route, this.lang)
+      if (!next) {
+        this.unmount()
+        this.clearNotices()
+        this.tour.renderPage(this.main, this.lang)
+        return
+      }
+      route = next
+      if (this.applyInPlace(route)) return
+    }
     this.applyShellParams(route)
     this.unmount()
     this.clearNotices()
@@ -191,6 +208,24 @@ export class Shell {
     this.mount(entry, definition, state, route)
   }
 
+  /** Tour hook: a step of the scene already shown goes to its setState (if it has one) instead of a new mount. */
+  private applyInPlace(route: Route): boolean {
+    const mounted = this.mounted
+    const lang = route.shellParams.get('lang')
+    if (
+      !mounted?.instance?.setState ||
+      mounted.entry.id !== route.path ||
+      (isLang(lang) && lang !== this.lang)
+    )
+      return false
+    const decoded = mounted.definition.decode(route.sceneParams)
+    mounted.state = decoded.state
+    mounted.instance.setState(decoded.state, { animate: !this.reducedMotion })
+    const page = mounted.root.closest<HTMLElement>('.scene-page')
+    if (page) this.tour?.decorate(page, this.lang)
+    return true
+  }
+
   /** A link may change the language or embed mode without reloading the page. */
   private applyShellParams(route: Route): void {
     this.embed = route.shellParams.get('embed') === '1'
@@ -222,6 +257,7 @@ export class Shell {
     ])
     this.main.replaceChildren(page)
     this.chrome.querySelector('.chrome-scene-title')?.replaceChildren(title)
+    this.tour?.decorate(page, this.lang) // Tour hook 2/3: the step's band above the frame
     document.body.dataset.scene = entry.id
     const mounted: Mounted = { entry, definition, state, instance: null, root, frame }
     this.mounted = mounted
@@ -759,6 +795,20 @@ export class Shell {
       case '?':
         this.toggleHelp()
         break
+      case ']':
+      case '[': {
+        // Tour hook 3/3: the next / previous scene in the lecture's order (not inside the tour: its path is no scene).
+        const path = parseRoute(location.hash).path
+        const index = path === '' ? -1 : SCENES.findIndex((scene) => scene.id === path)
+        const target = SCENES[index + (event.key === ']' ? 1 : -1)]
+        if ((index < 0 && path !== '') || !target) return
+        const { shellParams } = parseRoute(location.hash, location.search)
+        shellParams.delete('exercise')
+        shellParams.delete('seed')
+        this.urlWriter.flush()
+        location.hash = formatRoute(target.id, new URLSearchParams(), shellParams)
+        break
+      }
       default:
         if (/^[1-9]$/.test(event.key) && instance?.applyPreset && instance.presets) {
           const index = Number(event.key) - 1

@@ -17,6 +17,9 @@ import { attachAircraftDrag } from './drag'
 import { strings } from './strings'
 import './gimbal.css'
 
+/** How long the tour's turn from one step's angles to the next takes. */
+const TURN_SECONDS = 0.7
+
 const definition: SceneDefinition<GimbalState> = {
   id: 'gimbal',
   defaults,
@@ -153,9 +156,33 @@ const definition: SceneDefinition<GimbalState> = {
 
     store.refresh()
 
+    // The tour's next step of this scene (src/tour): the angles turn to their new values, or jump.
+    let stopTurn: (() => void) | null = null
+    const turnTo = (next: GimbalState, animate: boolean): void => {
+      stopDemo()
+      stopTurn?.()
+      stopTurn = null
+      const current = store.value
+      if (!animate || next.order !== current.order || next.kind !== current.kind) return change(next)
+      const from = [...current.angles]
+      let elapsed = 0
+      stopTurn = context.renderer.animate((delta) => {
+        elapsed += delta
+        const f = Math.min(1, elapsed / TURN_SECONDS)
+        const ease = f * f * (3 - 2 * f)
+        const angles = from.map((a, i) => a + (next.angles[i] - a) * ease) as [number, number, number]
+        change(f < 1 ? { ...next, angles } : next)
+        if (f >= 1) {
+          stopTurn?.()
+          stopTurn = null
+        }
+      })
+    }
+
     return {
       presets: PRESETS.map((preset) => t(preset.label)),
       applyPreset,
+      setState: (next: GimbalState, options: { animate: boolean }) => turnTo(next, options.animate),
       togglePlay: () => toggleDemo(),
       step: (direction) => nudge(direction),
       shortcuts: [
@@ -209,6 +236,7 @@ const definition: SceneDefinition<GimbalState> = {
       },
       dispose() {
         stopDemo()
+        stopTurn?.()
         drag.dispose()
         view.dispose()
       },
