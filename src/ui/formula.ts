@@ -26,6 +26,9 @@ export async function renderFormula(element: HTMLElement, tex: string, displayMo
   const katex = await loadKatex()
   try {
     katex.render(tex, element, { displayMode, throwOnError: true, output: 'htmlAndMathml' })
+    // A formula wider than its box scrolls sideways: then the keyboard must reach it too (Tab, arrows).
+    if (element.scrollWidth > element.clientWidth + 1) element.tabIndex = 0
+    else element.removeAttribute('tabindex')
   } catch {
     element.textContent = tex
   }
