@@ -8,6 +8,7 @@ import { parseNumber, translator, type Lang } from './i18n'
 import { shellStrings } from './strings'
 import { button, el, uniqueId } from '../ui/controls'
 import { renderFormula } from '../ui/formula'
+import { emitExerciseCheck, emptyWork, exerciseStore } from './exercise-storage'
 
 const PROGRESS_KEY = 'animation-lab:exercises'
 
@@ -140,10 +141,22 @@ export function createExercisePanel(options: ExercisePanelOptions): ExercisePane
       )
     }
     const feedback = el('p', { className: 'exercise-feedback', attrs: { role: 'status' } })
-    const check = (): void => {
+    // The work on this variant (answers, hints, checks) is kept: localStorage, or the LMS (exercise-storage.ts).
+    const store = exerciseStore()
+    const workKey = key(n, selection.seed)
+    const work = store.load(workKey) ?? emptyWork()
+    for (const [id, { input }] of inputs) {
+      input.value = work.answers[id] ?? ''
+      input.addEventListener('input', () => {
+        work.answers[id] = input.value.slice(0, 40)
+        store.save(workKey, work)
+      })
+    }
+    /** Checks the answers; with `restored`, shows a check made before the reload instead. */
+    const check = (restored?: Record<string, boolean>): void => {
       const values: Record<string, number> = {}
       for (const [id, { input }] of inputs) values[id] = parseNumber(input.value)
-      lastCheck = checkAnswers(exercise, values)
+      lastCheck = restored ?? checkAnswers(exercise, values)
       let all = true
       for (const [id, { input, status }] of inputs) {
         const right = lastCheck[id] === true
@@ -159,6 +172,21 @@ export function createExercisePanel(options: ExercisePanelOptions): ExercisePane
         markSolved(key(n, selection.seed))
         renderList()
       }
+      if (restored) return
+      const score = inputs.size === 0 ? 0 : Object.values(lastCheck).filter(Boolean).length / inputs.size
+      work.attempts += 1
+      work.fields = { ...lastCheck }
+      work.best = Math.max(work.best, score)
+      work.correct ||= all
+      store.save(workKey, work)
+      emitExerciseCheck({
+        scene: options.sceneId,
+        exercise: n,
+        seed: selection.seed,
+        correct: all,
+        attempts: work.attempts,
+        score,
+      })
     }
     form.addEventListener('submit', (event) => {
       event.preventDefault()
@@ -172,13 +200,20 @@ export function createExercisePanel(options: ExercisePanelOptions): ExercisePane
 
     const hints = el('ol', { className: 'exercise-hints' })
     let shown = 0
-    const hintButton = button(t('exerciseHint'), () => {
+    const showHint = (): void => {
       if (shown < exercise.hints.length) hints.append(el('li', { text: exercise.hints[shown++] }))
       if (shown >= exercise.hints.length) {
         hintButton.disabled = true
         hintButton.title = t('exerciseNoMoreHints')
       }
+    }
+    const hintButton = button(t('exerciseHint'), () => {
+      showHint()
+      work.hints = shown
+      store.save(workKey, work)
     })
+    while (shown < Math.min(work.hints, exercise.hints.length)) showHint()
+    if (work.fields) check(work.fields)
     const solution = el('details', { className: 'exercise-solution' }, [
       el('summary', { text: t('exerciseSolution') }),
       el(

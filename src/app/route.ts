@@ -5,7 +5,7 @@
  */
 
 /** Parameters that belong to the shell, not to any scene. */
-export const SHELL_PARAMS = ['lang', 'embed', 'lecture', 'exercise', 'seed'] as const
+export const SHELL_PARAMS = ['lang', 'embed', 'lecture', 'exercise', 'seed', 'origin', 'assignment'] as const
 
 export interface Route {
   /** '' for the home page. */

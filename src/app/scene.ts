@@ -49,6 +49,13 @@ export interface SceneInstance {
   applyPreset?(index: number): void
   /** Space, and the toolbar's play button if the scene has none of its own. */
   togglePlay?(): void
+  /**
+   * Whether the scene is playing, for the host API's `play` and `pause` (src/app/host-api.ts). A scene
+   * without it is asked through `inspect().playing`, when that is a boolean.
+   */
+  readonly playing?: boolean
+  /** Starts or stops playing; where absent the host API uses `playing` and togglePlay(). */
+  setPlaying?(on: boolean): void
   /** ← / →. */
   step?(direction: 1 | -1): void
   /** Extra lines for the help overlay (e.g. "r: reset"). */

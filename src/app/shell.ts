@@ -17,6 +17,8 @@ import { createUrlWriter } from './url-writer'
 import { createSceneFrame, type SceneFrame } from '../ui/scene-frame'
 import type { ExercisePanel, ExerciseSelection } from './exercise-panel'
 import { MAX_SEED, type ExerciseDefinition } from './exercise'
+import { createHostBridge, parseOrigin, type HostBridge, type ShellPort } from './host-api'
+import { onExerciseCheck } from './exercise-storage'
 
 /** Each scene's exercises, loaded with the scene (src/scenes/<id>/exercises.ts). */
 const exerciseModules = import.meta.glob<{ exercises: readonly ExerciseDefinition[] }>(
@@ -69,6 +71,8 @@ export class Shell {
   private loseContextExtension: WEBGL_lose_context | null = null
   /** The one writer of the address: scenes report every change, the URL follows at most every 150 ms. */
   private readonly urlWriter = createUrlWriter(() => this.writeUrl())
+  /** The host API (src/app/host-api.ts, docs/embedding.md): the course page around an iframe. */
+  private host: HostBridge | null = null
 
   /** Undefined until the first scene needs it; null where there is no WebGL2. */
   private renderer: SharedRenderer | null | undefined = undefined
@@ -101,7 +105,12 @@ export class Shell {
     window.addEventListener('pagehide', () => this.urlWriter.flush())
     this.installTestHook()
     this.renderChrome()
-    void this.showRoute()
+    const origin = parseOrigin(route.shellParams.get('origin'))
+    this.host = createHostBridge({ port: this.hostPort(), origin })
+    onExerciseCheck((report) => this.host?.exercise(report))
+    void this.showRoute().then(() => {
+      if (origin.invalid) this.notify(this.t('invalidParams', { names: 'origin' }))
+    })
   }
 
   // ----- routes and the scene lifecycle -----
@@ -238,6 +247,9 @@ export class Shell {
     this.urlWriter.cancel()
     if (route) this.writeUrl()
     void this.mountExercises(mounted)
+    // The host hears `ready` once the first frame is on screen (two frames later).
+    if (route && mounted.instance)
+      requestAnimationFrame(() => requestAnimationFrame(() => this.mounted === mounted && this.host?.ready()))
   }
 
   /** The shell's part of the toolbar: presets, fullscreen, the side panel, and (embedded) the link out. */
@@ -350,6 +362,11 @@ export class Shell {
         Number.isInteger(exercise) && exercise >= 1 && exercise <= definitions.length ? exercise : null,
       seed: Number.isInteger(seed) && seed >= 1 && seed <= MAX_SEED ? seed : 1,
     }
+    const badParams = [
+      route.shellParams.has('exercise') && selection.exercise === null ? 'exercise' : '',
+      route.shellParams.has('seed') && selection.seed !== seed ? 'seed' : '',
+    ].filter(Boolean)
+    if (badParams.length > 0) this.notify(this.t('invalidParams', { names: badParams.join(', ') }))
     // Embedded, the exercise is there only when the address asks for one.
     if (this.embed && selection.exercise === null) return
     const panel = createExercisePanel({
@@ -378,6 +395,9 @@ export class Shell {
     if (selection.exercise !== null) {
       mounted.frame.showTab('exercise')
       if (this.embed) this.togglePanel(true)
+      // The address asked for this exercise: bring it into view, ready to type into.
+      panel.element.scrollIntoView({ block: 'start' })
+      panel.element.querySelector<HTMLInputElement>('.exercise-answers input')?.focus({ preventScroll: true })
     }
   }
 
@@ -424,6 +444,57 @@ export class Shell {
     }
     const hash = formatRoute(mounted.entry.id, sceneParams, route.shellParams)
     if (hash !== location.hash) history.replaceState(history.state, '', hash)
+    this.host?.stateChanged()
+  }
+
+  /** The host API's hooks into the shell (src/app/host-api.ts). */
+  private hostPort(): ShellPort {
+    const decode = (state: Record<string, string>) => {
+      const mounted = this.mounted
+      if (!mounted) return null
+      try {
+        return mounted.definition.decode(new URLSearchParams(state))
+      } catch {
+        return { state: null, invalid: Object.keys(state) }
+      }
+    }
+    return {
+      current: () => {
+        const mounted = this.mounted
+        if (!mounted?.instance) return null
+        try {
+          return {
+            scene: mounted.entry.id,
+            state: Object.fromEntries(mounted.definition.encode(mounted.state)),
+          }
+        } catch {
+          return null
+        }
+      },
+      check: (state) => decode(state)?.invalid ?? [],
+      apply: (state) => {
+        const decoded = decode(state)
+        if (!this.mounted || !decoded || decoded.invalid.length > 0) return
+        this.mounted.state = decoded.state
+        this.remount()
+        this.urlWriter.schedule()
+      },
+      setPlaying: (on) => {
+        const instance = this.mounted?.instance
+        if (!instance) return
+        if (instance.setPlaying) return instance.setPlaying(on)
+        const shown = instance.inspect() as { playing?: unknown } | null
+        const playing = instance.playing ?? shown?.playing
+        if (typeof playing === 'boolean' && playing !== on) instance.togglePlay?.()
+      },
+      preset: (index) => {
+        const instance = this.mounted?.instance
+        if (instance?.applyPreset && index < (instance.presets?.length ?? 0)) instance.applyPreset(index)
+      },
+      lang: (lang) => {
+        if (lang !== this.lang) this.switchLanguage()
+      },
+    }
   }
 
   // ----- the page -----

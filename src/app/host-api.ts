@@ -1,0 +1,329 @@
+/**
+ * The host API: a course page that embeds a scene in an iframe talks to it over postMessage
+ * (docs/embedding.md).
+ *
+ * App → host, to `window.parent`: `{ source: 'animation-lab', version: 1, type, … }` with type
+ * `ready` (scene, state), `state` (state), `resize` (height), `exercise` (scene, exercise, seed,
+ * correct, attempts, score) and `error` (request, invalid).
+ *
+ * Host → app: `{ target: 'animation-lab', version: 1, type, … }` with type `set` (state), `play`,
+ * `pause`, `preset` (index) and `lang` (lang).
+ *
+ * What comes in is untrusted. Only messages whose source is `window.parent` are read; with
+ * `origin=…` in the address only that origin's, and the app posts only to it. Each message is
+ * checked against its schema without walking it (no recursion, bounded sizes), and a malformed,
+ * unknown or excess one is dropped without a word: no console output, no state change.
+ */
+import type { Lang } from './i18n'
+import { SHELL_PARAMS } from './route'
+
+export const HOST_API_VERSION = 1
+
+/** A scene's URL parameters, as plain strings. */
+export type StateParams = Record<string, string>
+
+export type HostMessage =
+  | { type: 'set'; state: StateParams }
+  | { type: 'play' }
+  | { type: 'pause' }
+  | { type: 'preset'; index: number }
+  | { type: 'lang'; lang: Lang }
+
+/** Bounds on what a message may hold; no real state comes near them. */
+export const LIMITS = {
+  /** Parameters in one `set`. */
+  params: 64,
+  /** Characters in one parameter value (the whole address is capped at 4000). */
+  valueLength: 1000,
+  /** Presets a scene could have. */
+  presetIndex: 99,
+  /** Messages read in one second; the rest of a flood is dropped. */
+  perSecond: 200,
+} as const
+
+/** A parameter name as the scenes spell them; `__proto__`, `constructor[x]` and HTML are not. */
+const PARAM_NAME = /^[A-Za-z][A-Za-z0-9_-]{0,31}$/
+
+const FIELDS: Record<HostMessage['type'], readonly string[]> = {
+  set: ['state'],
+  play: [],
+  pause: [],
+  preset: ['index'],
+  lang: ['lang'],
+}
+
+/** A plain object (from JSON or structured clone), not an array, a Date, a DOM node or a class instance. */
+function isPlainObject(value: unknown): value is Record<string, unknown> {
+  if (typeof value !== 'object' || value === null || Array.isArray(value)) return false
+  const proto: unknown = Object.getPrototypeOf(value)
+  return proto === Object.prototype || proto === null
+}
+
+function hasOwn(object: object, key: string): boolean {
+  return Object.prototype.hasOwnProperty.call(object, key)
+}
+
+/**
+ * The outcome of reading a message: a valid one; a `set` whose state has names or values that
+ * cannot be parameters (answered with an `error`); or nothing (ignored).
+ */
+export type Parsed = { ok: true; message: HostMessage } | { ok: false; invalid: string[] } | null
+
+/** Checks one incoming message against its schema. Never throws, never recurses. */
+export function parseHostMessage(data: unknown): Parsed {
+  if (!isPlainObject(data)) return null
+  const keys = Object.keys(data)
+  if (keys.length > 8) return null
+  if (data.target !== 'animation-lab' || data.version !== HOST_API_VERSION) return null
+  const type = data.type
+  if (typeof type !== 'string' || !hasOwn(FIELDS, type)) return null
+  const allowed = FIELDS[type as HostMessage['type']]
+  for (const key of keys) {
+    if (key !== 'target' && key !== 'version' && key !== 'type' && !allowed.includes(key)) return null
+  }
+  switch (type) {
+    case 'play':
+    case 'pause':
+      return { ok: true, message: { type } }
+    case 'preset': {
+      const index = data.index
+      if (typeof index !== 'number' || !Number.isInteger(index) || index < 0 || index > LIMITS.presetIndex)
+        return null
+      return { ok: true, message: { type, index } }
+    }
+    case 'lang':
+      return data.lang === 'pl' || data.lang === 'en'
+        ? { ok: true, message: { type, lang: data.lang } }
+        : null
+    case 'set':
+      return parseState(data.state)
+  }
+  return null
+}
+
+function parseState(value: unknown): Parsed {
+  if (!isPlainObject(value)) return null
+  const names = Object.keys(value)
+  if (names.length > LIMITS.params) return null
+  // A null-prototype object: no name, `__proto__` included, can reach Object.prototype.
+  const state: StateParams = Object.create(null) as StateParams
+  const invalid: string[] = []
+  for (const name of names) {
+    const raw = value[name]
+    const text = typeof raw === 'number' && Number.isFinite(raw) ? String(raw) : raw
+    const shellName = (SHELL_PARAMS as readonly string[]).includes(name)
+    if (!PARAM_NAME.test(name) || shellName || typeof text !== 'string' || text.length > LIMITS.valueLength) {
+      invalid.push(name)
+      continue
+    }
+    state[name] = text
+  }
+  if (invalid.length > 0) return { ok: false, invalid: invalid.map(shortName) }
+  return { ok: true, message: { type: 'set', state } }
+}
+
+/** A name as it is echoed back: short, and only characters that cannot be markup. */
+function shortName(name: string): string {
+  return name.slice(0, 40).replace(/[^A-Za-z0-9_\-[\]. ]/g, '?')
+}
+
+/**
+ * The `origin=` parameter: an http(s) origin exactly as `URL.origin` spells it; anything else
+ * is invalid (and then the app neither posts nor listens).
+ */
+export function parseOrigin(value: string | null): { origin: string | null; invalid: boolean } {
+  if (value === null) return { origin: null, invalid: false }
+  try {
+    const url = new URL(value)
+    const ok =
+      (url.protocol === 'https:' || url.protocol === 'http:') && url.origin === value.replace(/\/$/, '')
+    return ok ? { origin: url.origin, invalid: false } : { origin: null, invalid: true }
+  } catch {
+    return { origin: null, invalid: true }
+  }
+}
+
+/** What the bridge needs from the shell: each is a small method there. */
+export interface ShellPort {
+  /** The mounted scene's id and its state as URL parameters (the definition's encode); null on the home page. */
+  current(): { scene: string; state: StateParams } | null
+  /** Decodes these parameters (a full set) for the mounted scene: the names it finds invalid. */
+  check(state: StateParams): string[]
+  /** Mounts the mounted scene again from these parameters (already checked). */
+  apply(state: StateParams): void
+  setPlaying(on: boolean): void
+  preset(index: number): void
+  lang(lang: Lang): void
+}
+
+export interface ExerciseReport {
+  scene: string
+  exercise: number
+  seed: number
+  correct: boolean
+  attempts: number
+  /** 0–1: the share of the fields answered right in this check. */
+  score: number
+}
+
+export interface HostBridge {
+  /** The scene has mounted and drawn (once per route). */
+  ready(): void
+  /** The state may have changed (called with the URL writes, so just as throttled). */
+  stateChanged(): void
+  exercise(report: ExerciseReport): void
+  dispose(): void
+}
+
+export interface BridgeOptions {
+  port: ShellPort
+  /** `origin=` from the address, as parsed by parseOrigin. */
+  origin: { origin: string | null; invalid: boolean }
+  /** The window this app runs in (tests pass a stand-in). */
+  self?: Window
+  now?: () => number
+}
+
+/** Starts listening to the parent and returns the shell's side of the bridge; inert when not framed. */
+export function createHostBridge(options: BridgeOptions): HostBridge {
+  const win = options.self ?? window
+  const now = options.now ?? (() => performance.now())
+  const parent = win.parent
+  const framed = parent !== win && !options.origin.invalid
+  const targetOrigin = options.origin.origin ?? '*'
+  let readySent = false
+  let lastState = ''
+  let lastHeight = -1
+  let windowStart = -Infinity
+  let windowCount = 0
+  /** `set`s checked but not yet applied: they are applied together on the next task. */
+  let pending: StateParams | null = null
+
+  const post = (type: string, fields: Record<string, unknown>): void => {
+    if (!framed) return
+    try {
+      parent.postMessage(
+        { source: 'animation-lab', version: HOST_API_VERSION, type, ...fields },
+        targetOrigin,
+      )
+    } catch {
+      // A parent that went away, or an origin that no longer matches: nothing to tell.
+    }
+  }
+
+  const postState = (force: boolean): void => {
+    const current = options.port.current()
+    if (!current) return
+    const text = JSON.stringify(current.state)
+    if (!force && text === lastState) return
+    lastState = text
+    post(
+      force ? 'ready' : 'state',
+      force ? { scene: current.scene, state: { ...current.state } } : { state: { ...current.state } },
+    )
+  }
+
+  const applyPending = (): void => {
+    const state = pending
+    pending = null
+    if (state) options.port.apply(state)
+  }
+
+  const handle = (message: HostMessage): void => {
+    switch (message.type) {
+      case 'set': {
+        const current = options.port.current()
+        if (!current) return
+        const merged: StateParams = Object.assign(
+          Object.create(null) as StateParams,
+          current.state,
+          pending,
+          message.state,
+        )
+        const invalid = options.port.check(merged)
+        if (invalid.length > 0) {
+          post('error', { request: 'set', invalid: invalid.slice(0, 10).map(shortName) })
+          return
+        }
+        if (pending === null) setTimeout(applyPending, 0)
+        pending = merged
+        return
+      }
+      case 'play':
+      case 'pause':
+        options.port.setPlaying(message.type === 'play')
+        return
+      case 'preset':
+        options.port.preset(message.index)
+        return
+      case 'lang':
+        options.port.lang(message.lang)
+        return
+    }
+  }
+
+  const onMessage = (event: MessageEvent): void => {
+    if (!framed || event.source !== parent) return
+    if (options.origin.origin !== null && event.origin !== options.origin.origin) return
+    const time = now()
+    if (time - windowStart >= 1000) {
+      windowStart = time
+      windowCount = 0
+    }
+    if (++windowCount > LIMITS.perSecond) return
+    let parsed: Parsed
+    try {
+      parsed = parseHostMessage(event.data)
+    } catch {
+      return // a getter on a hostile object cannot cross postMessage, but be sure
+    }
+    if (parsed === null) return
+    if (!parsed.ok) {
+      post('error', { request: 'set', invalid: parsed.invalid.slice(0, 10) })
+      return
+    }
+    try {
+      handle(parsed.message)
+    } catch (error) {
+      console.warn('host message failed', error)
+    }
+  }
+
+  let observer: ResizeObserver | null = null
+  const measure = (): void => {
+    // The body's own height, not the document's scrollHeight, which never drops below the frame's height.
+    const body = win.document.body
+    const style = win.getComputedStyle(body)
+    const height = Math.ceil(
+      body.getBoundingClientRect().height + parseFloat(style.marginTop) + parseFloat(style.marginBottom),
+    )
+    if (height === lastHeight) return
+    lastHeight = height
+    post('resize', { height })
+  }
+  if (framed) {
+    win.addEventListener('message', onMessage)
+    if (typeof ResizeObserver !== 'undefined') {
+      observer = new ResizeObserver(measure)
+      observer.observe(win.document.body)
+    }
+  }
+
+  return {
+    ready() {
+      readySent = true
+      postState(true)
+      measure()
+    },
+    stateChanged() {
+      if (readySent) postState(false)
+    },
+    exercise(report) {
+      post('exercise', { ...report })
+    },
+    dispose() {
+      win.removeEventListener('message', onMessage)
+      observer?.disconnect()
+    },
+  }
+}

@@ -1,0 +1,200 @@
+/**
+ * The host API (docs/embedding.md) seen from a course page: a host page on another origin
+ * (http://127.0.0.1:9, served by page.route) embeds the app in an iframe and talks to it.
+ */
+import type { Frame, Page } from '@playwright/test'
+import { test, expect } from './fixtures'
+import { startStaticServer, type StaticServer } from './static-server'
+
+/** The course page: embeds the address after its `#` and records every message from the frame. */
+const HOST_PAGE = `<!doctype html><title>host</title>
+<iframe id="lab" width="640" height="400"></iframe>
+<script>
+  window.received = []
+  const lab = document.getElementById('lab')
+  lab.src = decodeURIComponent(location.hash.slice(1))
+  window.addEventListener('message', (e) => {
+    if (e.source === lab.contentWindow && e.data && e.data.source === 'animation-lab') window.received.push(e.data)
+  })
+  window.send = (m, origin) => lab.contentWindow.postMessage(m, origin || '*')
+</script>`
+
+let host: StaticServer
+test.beforeAll(async () => {
+  host = await startStaticServer(null, { '/host.html': HOST_PAGE })
+})
+test.afterAll(async () => host.close())
+
+interface Received {
+  source: string
+  version: number
+  type: string
+  [field: string]: unknown
+}
+
+/** Opens the host page embedding `route` (on the app's own origin, so cross-origin to the host). */
+async function openHost(page: Page, baseURL: string, route: string): Promise<Frame> {
+  const src = new URL(`./#/${route}`, baseURL).href
+  await page.goto(`${host.origin}/host.html#${encodeURIComponent(src)}`)
+  await waitFor(page, (m) => m.type === 'ready')
+  const frame = page.frames().find((f) => f !== page.mainFrame())
+  if (!frame) throw new Error('no frame')
+  return frame
+}
+
+async function received(page: Page): Promise<Received[]> {
+  return page.evaluate(() => (window as unknown as { received: Received[] }).received)
+}
+
+async function waitFor(page: Page, match: (m: Received) => boolean): Promise<Received> {
+  let found: Received | undefined
+  await expect
+    .poll(async () => {
+      found = (await received(page)).find(match)
+      return Boolean(found)
+    })
+    .toBe(true)
+  return found!
+}
+
+async function send(page: Page, message: unknown, origin?: string): Promise<void> {
+  await page.evaluate(
+    ([m, o]) => (window as unknown as { send: (m: unknown, o?: string) => void }).send(m, o),
+    [message, origin] as const,
+  )
+}
+
+async function inspectFrame(frame: Frame): Promise<Record<string, unknown>> {
+  return (await frame.evaluate(() => window.animationLab?.inspect())) as Record<string, unknown>
+}
+
+const stateOf = async (frame: Frame) =>
+  (await inspectFrame(frame)).state as { t: number; fromDegrees: number[] }
+
+test('on load the host hears resize and ready with the scene and its state', async ({ page, baseURL }) => {
+  await openHost(page, baseURL!, 'interpolation?t=0.25&embed=1&lang=en')
+  const messages = await received(page)
+  const ready = messages.find((m) => m.type === 'ready')!
+  expect(ready).toMatchObject({ source: 'animation-lab', version: 1, scene: 'interpolation' })
+  expect((ready.state as Record<string, string>).t).toBe('0.25')
+  const resize = messages.find((m) => m.type === 'resize')!
+  expect(resize.height).toBeGreaterThan(100)
+  expect(messages.filter((m) => m.type === 'ready')).toHaveLength(1)
+})
+
+test('set, play, pause, preset and lang drive the scene; state follows', async ({ page, baseURL }) => {
+  const frame = await openHost(page, baseURL!, 'interpolation?t=0.25&embed=1&lang=en')
+  await send(page, { target: 'animation-lab', version: 1, type: 'set', state: { t: '0.75' } })
+  await expect.poll(async () => (await stateOf(frame)).t).toBe(0.75)
+  const state = await waitFor(
+    page,
+    (m) => m.type === 'state' && (m.state as Record<string, string>).t === '0.75',
+  )
+  expect(state.state).not.toHaveProperty('lang') // only the scene's parameters
+  await expect.poll(() => frame.evaluate(() => location.hash)).toMatch(/t=0\.75/)
+
+  await send(page, { target: 'animation-lab', version: 1, type: 'play' })
+  await expect.poll(async () => (await inspectFrame(frame)).playing).toBe(true)
+  await send(page, { target: 'animation-lab', version: 1, type: 'play' }) // already playing: stays so
+  await page.waitForTimeout(100)
+  expect((await inspectFrame(frame)).playing).toBe(true)
+  await send(page, { target: 'animation-lab', version: 1, type: 'pause' })
+  await expect.poll(async () => (await inspectFrame(frame)).playing).toBe(false)
+
+  const before = JSON.stringify(await stateOf(frame))
+  await send(page, { target: 'animation-lab', version: 1, type: 'preset', index: 1 })
+  await expect.poll(async () => JSON.stringify(await stateOf(frame))).not.toBe(before)
+
+  await send(page, { target: 'animation-lab', version: 1, type: 'lang', lang: 'pl' })
+  await expect.poll(() => frame.evaluate(() => document.documentElement.lang)).toBe('pl')
+})
+
+test('a set with one invalid parameter changes nothing and is answered with an error', async ({
+  page,
+  baseURL,
+}) => {
+  const frame = await openHost(page, baseURL!, 'interpolation?t=0.25&embed=1&lang=en')
+  const before = await stateOf(frame)
+  await send(page, { target: 'animation-lab', version: 1, type: 'set', state: { t: '7', from: '10,20,30' } })
+  const error = await waitFor(page, (m) => m.type === 'error')
+  expect(error).toMatchObject({ request: 'set', invalid: ['t'] })
+  expect(await stateOf(frame)).toEqual(before)
+  // An own `__proto__` key (as JSON.parse makes it) beside a valid parameter: nothing changes.
+  await page.evaluate(() =>
+    (window as unknown as { send: (m: unknown) => void }).send(
+      JSON.parse(
+        '{"target":"animation-lab","version":1,"type":"set","state":{"__proto__":{"t":"0.9"},"t":"0.5"}}',
+      ),
+    ),
+  )
+  await expect.poll(async () => (await received(page)).filter((m) => m.type === 'error').length).toBe(2)
+  expect(await stateOf(frame)).toEqual(before)
+})
+
+test('a flood of hostile messages changes nothing and logs nothing', async ({ page, baseURL }) => {
+  const frame = await openHost(page, baseURL!, 'interpolation?t=0.25&embed=1&lang=en')
+  const before = await stateOf(frame)
+  const count = await page.evaluate(() => {
+    const lab = (document.getElementById('lab') as HTMLIFrameElement).contentWindow!
+    let deep: Record<string, unknown> = {}
+    for (let i = 0; i < 1000; i++) deep = { a: deep }
+    const huge = 'x'.repeat(1_000_000)
+    const hostile: unknown[] = [
+      null,
+      'play',
+      42,
+      [1, 2, 3],
+      { target: 'animation-lab', version: 1, type: 'set', state: deep },
+      { target: 'animation-lab', version: 1, type: 'set', state: { t: huge } },
+      { target: 'animation-lab', version: 1, type: huge },
+      { target: 'animation-lab', version: 1, type: '<img src=x onerror=alert(1)>' },
+      { target: 'animation-lab', version: 1, type: 'set', state: JSON.parse('{"__proto__":{"t":"0.9"}}') },
+      { target: 'animation-lab', version: 1, type: 'preset', index: 1e9 },
+      { target: 'animation-lab', version: 1, type: 'lang', lang: { toString: 'en' } },
+      { target: 'animation-lab', version: 99, type: 'play' },
+      { target: 'animation-lab', type: 'set', state: { t: '0.9' } },
+    ]
+    for (let i = 0; i < 10_000; i++) lab.postMessage(hostile[i % hostile.length], '*')
+    return 10_000
+  })
+  expect(count).toBe(10_000)
+  await page.waitForTimeout(1500)
+  expect(await stateOf(frame)).toEqual(before)
+  expect(await frame.evaluate(() => document.querySelectorAll('img[src="x"]').length)).toBe(0)
+  expect(await frame.evaluate(() => ({}) as Record<string, unknown>).then((o) => o.t)).toBeUndefined()
+  // Still listening after the flood.
+  await page.waitForTimeout(1000)
+  await send(page, { target: 'animation-lab', version: 1, type: 'set', state: { t: '0.5' } })
+  await expect.poll(async () => (await stateOf(frame)).t).toBe(0.5)
+})
+
+test('with origin=… naming the host, the host hears the app and is heard', async ({ page, baseURL }) => {
+  const frame = await openHost(
+    page,
+    baseURL!,
+    `interpolation?t=0.25&embed=1&lang=en&origin=${encodeURIComponent(host.origin)}`,
+  )
+  await send(page, { target: 'animation-lab', version: 1, type: 'set', state: { t: '0.5' } })
+  await expect.poll(async () => (await stateOf(frame)).t).toBe(0.5)
+  await waitFor(page, (m) => m.type === 'state')
+})
+
+test('an origin other than the parent’s hears nothing, and the app does not post to it', async ({
+  page,
+  baseURL,
+}) => {
+  const frame = await openHost(page, baseURL!, 'interpolation?t=0.25&embed=1&lang=en')
+  // Point the frame at the same scene with a foreign origin: nothing reaches this host.
+  await page.evaluate(() => ((window as unknown as { received: unknown[] }).received = []))
+  await frame.evaluate(() => {
+    location.hash = '#/interpolation?t=0.25&embed=1&lang=en'
+    location.search = '?origin=https%3A%2F%2Fmoodle.example.edu'
+  })
+  await frame.waitForFunction(() => document.body.dataset.ready === 'true')
+  await page.waitForTimeout(500)
+  const frameNow = page.frames().find((f) => f !== page.mainFrame())!
+  await send(page, { target: 'animation-lab', version: 1, type: 'set', state: { t: '0.5' } })
+  await page.waitForTimeout(500)
+  expect((await stateOf(frameNow)).t).toBe(0.25)
+  expect(await received(page)).toEqual([])
+})
