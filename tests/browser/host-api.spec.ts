@@ -198,3 +198,27 @@ test('an origin other than the parent’s hears nothing, and the app does not po
   expect((await stateOf(frameNow)).t).toBe(0.25)
   expect(await received(page)).toEqual([])
 })
+
+test('each exercise check is reported to the host', async ({ page, baseURL }) => {
+  const frame = await openHost(page, baseURL!, 'axis-angle?exercise=1&seed=3&embed=1&lang=en')
+  const shown = (await frame.evaluate(() => window.animationLab?.exercise())) as {
+    expected: Record<string, number>
+  }
+  const right = Object.values(shown.expected).map(String)
+  const fields = frame.locator('.exercise-answers input')
+  for (let i = 0; i < right.length; i++) await fields.nth(i).fill('999')
+  await fields.last().press('Enter') // submits the form (the embedded drawer is small)
+  const wrong = await waitFor(page, (m) => m.type === 'exercise')
+  expect(wrong).toMatchObject({
+    scene: 'axis-angle',
+    exercise: 1,
+    seed: 3,
+    correct: false,
+    attempts: 1,
+    score: 0,
+  })
+  for (const [i, value] of right.entries()) await fields.nth(i).fill(value)
+  await fields.last().press('Enter')
+  const correct = await waitFor(page, (m) => m.type === 'exercise' && m.correct === true)
+  expect(correct).toMatchObject({ exercise: 1, seed: 3, attempts: 2, score: 1 })
+})
