@@ -19,6 +19,7 @@ import type { ExercisePanel, ExerciseSelection } from './exercise-panel'
 import { MAX_SEED, type ExerciseDefinition } from './exercise'
 import { createHostBridge, parseOrigin, type HostBridge, type ShellPort } from './host-api'
 import { onExerciseCheck } from './exercise-storage'
+import { shareStrings } from './share-strings'
 
 /** Each scene's exercises, loaded with the scene (src/scenes/<id>/exercises.ts). */
 const exerciseModules = import.meta.glob<{ exercises: readonly ExerciseDefinition[] }>(
@@ -278,6 +279,14 @@ export class Shell {
       })
       tools.push(select)
     }
+    const share = translator(shareStrings, this.lang)
+    tools.push(
+      button(share('shareButton'), () => this.toggleShare(), {
+        class: 'tool-share',
+        'aria-label': share('shareLabel'),
+        title: share('shareLabel'),
+      }),
+    )
     tools.push(
       button('⛶', () => this.toggleFullscreen(), {
         class: 'tool-fullscreen',
@@ -306,6 +315,21 @@ export class Shell {
       tools.push(link)
     }
     mounted.frame.shellTools.replaceChildren(...tools)
+  }
+
+  /** The share dialog (src/app/share-dialog.ts), loaded on first use. */
+  private toggleShare(): void {
+    const mounted = this.mounted
+    if (!mounted) return
+    import('./share-dialog')
+      .then(({ toggleShareDialog }) =>
+        toggleShareDialog({
+          lang: this.lang,
+          title: mounted.entry.meta.title[this.lang],
+          address: () => new URL(this.appAddress(), location.href).href,
+        }),
+      )
+      .catch((error: unknown) => console.warn('share dialog failed to load', error))
   }
 
   /** The full app at this scene's current state: the same address without embed=1. */
@@ -672,6 +696,7 @@ export class Shell {
       ['f', t('keyFullscreen')],
       ['c', t('keyPanel')],
       ['l', t('keyLanguage')],
+      ['s', translator(shareStrings, this.lang)('shareLabel')],
       ['?', t('keyHelp')],
       ['Esc', t('keyEscape')],
     ]
@@ -740,6 +765,9 @@ export class Shell {
         break
       case 'l':
         this.switchLanguage()
+        break
+      case 's':
+        this.toggleShare()
         break
       case '?':
         this.toggleHelp()
