@@ -54,3 +54,27 @@ test('an exercise number that does not exist gives the invalid-parameter notice'
   await expect(page.locator('.notice')).toContainText('exercise, seed')
   await expect(page.locator('.exercise-body')).toBeEmpty()
 })
+
+test('an assignment in the address walks through its exercises with a score', async ({ page }) => {
+  await page.goto('./#/?assignment=axis-angle:1,interpolation:2&lang=en')
+  await page.waitForFunction(
+    () => document.body.dataset.scene === 'axis-angle' && document.body.dataset.ready === 'true',
+  )
+  const bar = page.getByRole('navigation', { name: 'Assignment' })
+  await expect(bar.locator('li')).toHaveCount(2)
+  await expect(bar.locator('[aria-current="step"]')).toContainText('exercise 1')
+  await expect(bar).toContainText('Score: 0%')
+  expect(page.url()).toMatch(/exercise=1&seed=\d+&assignment=axis-angle(:|%3A)1,interpolation(:|%3A)2/)
+  const shown = (await page.evaluate(() => window.animationLab?.exercise())) as {
+    expected: Record<string, number>
+  }
+  const fields = page.locator('.exercise-answers input')
+  for (const [i, value] of Object.values(shown.expected).entries()) await fields.nth(i).fill(String(value))
+  await fields.last().press('Enter')
+  await expect(bar).toContainText('Score: 50%')
+  await bar.getByRole('button', { name: /Next exercise/ }).click()
+  await page.waitForFunction(
+    () => document.body.dataset.scene === 'interpolation' && document.body.dataset.ready === 'true',
+  )
+  await expect(bar.locator('[aria-current="step"]')).toContainText('exercise 2')
+})
