@@ -2,6 +2,7 @@
  * The host API (docs/embedding.md) seen from a course page: a host page on another origin
  * (http://127.0.0.1:9, served by page.route) embeds the app in an iframe and talks to it.
  */
+import { readFile } from 'node:fs/promises'
 import type { Frame, Page } from '@playwright/test'
 import { test, expect } from './fixtures'
 import { startStaticServer, type StaticServer } from './static-server'
@@ -221,4 +222,34 @@ test('each exercise check is reported to the host', async ({ page, baseURL }) =>
   await fields.last().press('Enter')
   const correct = await waitFor(page, (m) => m.type === 'exercise' && m.correct === true)
   expect(correct).toMatchObject({ exercise: 1, seed: 3, attempts: 2, score: 1 })
+})
+
+test('the auto-height snippet of docs/embedding.md settles on the content height', async ({
+  page,
+  baseURL,
+}) => {
+  const doc = await readFile('docs/embedding.md', 'utf8')
+  const snippet = /## Auto-height[\s\S]*?```html\n([\s\S]*?)```/.exec(doc)?.[1]
+  expect(snippet).toBeTruthy()
+  const src = new URL('./#/gimbal?lang=en', baseURL).href
+  const page2 = snippet!.replace(/src="[^"]*"/, `src="${src}"`)
+  const server = await startStaticServer(null, { '/auto.html': `<!doctype html><title>auto</title>${page2}` })
+  try {
+    await page.goto(`${server.origin}/auto.html`)
+    const height = () => page.locator('#lab').evaluate((frame: HTMLIFrameElement) => frame.clientHeight)
+    await expect.poll(height).not.toBe(600)
+    // It follows the content as notes and plots load, then stays: no growth loop.
+    const samples: number[] = []
+    for (let i = 0; i < 16; i++) {
+      samples.push(await height())
+      await page.waitForTimeout(500)
+    }
+    const first = samples.at(-1)!
+    expect(samples.slice(-6).every((h) => h === first)).toBe(true)
+    expect(first).toBeLessThan(5000)
+    const content = await page.frames()[1].evaluate(() => document.body.getBoundingClientRect().height)
+    expect(Math.abs(first - content)).toBeLessThanOrEqual(2)
+  } finally {
+    await server.close()
+  }
 })
