@@ -40,6 +40,7 @@ const LMS_PAGE = `<!doctype html><title>LMS</title>
     localStorage.setItem(key, JSON.stringify(record))
     window.commits.push(record)
   })
+  api.on('LMSFinish', () => localStorage.setItem('finished:' + student, String(Date.now())))
   const broken = params.get('api')
   const fail = broken === 'throw' ? () => { throw new Error('LMS down') } : () => 'false'
   window.API = broken
@@ -136,8 +137,11 @@ test('wrong answers score 0, right ones 100 and passed; a reload restores the pr
   expect(Object.keys(JSON.parse(last.suspend))).toHaveLength(ITEMS.length)
   expect(last.suspend.length).toBeLessThanOrEqual(4096)
 
+  expect(await page.evaluate(() => localStorage.getItem('finished:alice'))).toBeNull()
   // Back the next day: the LMS hands suspend_data back, and the work is there.
   const again = await launch(page, 'student=alice')
+  // Leaving the page finished the session (LMSFinish on pagehide).
+  expect(await page.evaluate(() => localStorage.getItem('finished:alice'))).not.toBeNull()
   await expect(again.locator('.assignment-items a')).toHaveCount(ITEMS.length)
   for (let i = 0; i < ITEMS.length; i++)
     await expect(again.locator('.assignment-items a').nth(i)).toContainText('✓')
