@@ -91,12 +91,15 @@ async function currentSeed(frame: Frame): Promise<number> {
 }
 
 async function openItem(frame: Frame, index: number): Promise<void> {
+  // The link may lead to the scene already shown: clear the ready mark, so the wait sees the new mount.
+  await frame.evaluate(() => delete document.body.dataset.ready)
   await frame.locator('.assignment-items a').nth(index).click()
   await frame.waitForFunction(
     (scene) =>
       document.body.dataset.scene === scene &&
       document.body.dataset.ready === 'true' &&
-      document.querySelector('.exercise-answers input'),
+      document.querySelector('.exercise-answers input') &&
+      window.animationLab?.exercise(),
     ITEMS[index].scene,
   )
 }
