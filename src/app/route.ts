@@ -5,7 +5,7 @@
  */
 
 /** Parameters that belong to the shell, not to any scene. */
-export const SHELL_PARAMS = ['lang', 'embed', 'lecture', 'exercise', 'seed'] as const
+export const SHELL_PARAMS = ['lang', 'embed', 'lecture', 'exercise', 'seed', 'origin', 'assignment'] as const
 
 export interface Route {
   /** '' for the home page. */
@@ -37,6 +37,10 @@ export const SHELL_PARAM_RULES: Record<(typeof SHELL_PARAMS)[number], (value: st
   lecture: (value) => value === '0' || value === '1',
   exercise: positiveInteger(MAX_EXERCISE),
   seed: positiveInteger(MAX_SEED_VALUE),
+  // Checked where they are used, with their own notices: src/app/host-api.ts parseOrigin and
+  // src/scorm/assignment.ts. Here only a length no real value reaches.
+  origin: (value) => value.length <= 300,
+  assignment: (value) => value.length <= 1000,
 }
 
 /** Longer than any real state; a longer hash is hostile or broken, and is ignored. */

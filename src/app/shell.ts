@@ -20,6 +20,9 @@ import { afterFirstFrame } from '../ui/after-first-frame'
 import type { ExercisePanel, ExerciseSelection } from './exercise-panel'
 import { MAX_SEED, type ExerciseDefinition } from './exercise'
 import type { Tour } from '../tour/tour'
+import { createHostBridge, parseOrigin, type HostBridge, type ShellPort } from './host-api'
+import { onExerciseCheck } from './exercise-storage'
+import { shareStrings } from './share-strings'
 
 /** Each scene's exercises, loaded with the scene (src/scenes/<id>/exercises.ts). */
 const exerciseModules = import.meta.glob<{ exercises: readonly ExerciseDefinition[] }>(
@@ -78,6 +81,8 @@ export class Shell {
   private shownAddress = ''
   /** The one writer of the address: scenes report every change, the URL follows at most every 150 ms. */
   private readonly urlWriter = createUrlWriter(() => this.writeUrl())
+  /** The host API (src/app/host-api.ts, docs/embedding.md): the course page around an iframe. */
+  private host: HostBridge | null = null
 
   /** Undefined until the first scene needs it; null where there is no WebGL2. */
   private renderer: SharedRenderer | null | undefined = undefined
@@ -116,7 +121,12 @@ export class Shell {
     window.addEventListener('pagehide', () => this.urlWriter.flush())
     this.installTestHook()
     this.renderChrome()
-    void this.showRoute()
+    const origin = parseOrigin(route.shellParams.get('origin'))
+    this.host = createHostBridge({ port: this.hostPort(), origin })
+    onExerciseCheck((report) => this.host?.exercise(report))
+    void this.showRoute().then(() => {
+      if (origin.invalid) this.notify(this.t('invalidParams', { names: 'origin' }))
+    })
   }
 
   // ----- routes and the scene lifecycle -----
@@ -295,6 +305,9 @@ export class Shell {
     this.urlWriter.cancel()
     if (route) this.writeUrl()
     void this.mountExercises(mounted)
+    // The host hears `ready` once the first frame is on screen (two frames later).
+    if (route && mounted.instance)
+      requestAnimationFrame(() => requestAnimationFrame(() => this.mounted === mounted && this.host?.ready()))
   }
 
   /** The shell's part of the toolbar: presets, fullscreen, the side panel, and (embedded) the link out. */
@@ -323,6 +336,14 @@ export class Shell {
       })
       tools.push(select)
     }
+    const share = translator(shareStrings, this.lang)
+    tools.push(
+      button(share('shareButton'), () => this.toggleShare(), {
+        class: 'tool-share',
+        'aria-label': share('shareLabel'),
+        title: share('shareLabel'),
+      }),
+    )
     const fullscreenButton = button('', () => this.toggleFullscreen(), {
       class: 'tool-fullscreen',
       'aria-label': this.t('fullscreenLabel'),
@@ -365,6 +386,21 @@ export class Shell {
       tools.push(link)
     }
     mounted.frame.shellTools.replaceChildren(...tools)
+  }
+
+  /** The share dialog (src/app/share-dialog.ts), loaded on first use. */
+  private toggleShare(): void {
+    const mounted = this.mounted
+    if (!mounted) return
+    import('./share-dialog')
+      .then(({ toggleShareDialog }) =>
+        toggleShareDialog({
+          lang: this.lang,
+          title: mounted.entry.meta.title[this.lang],
+          address: () => new URL(this.appAddress(), location.href).href,
+        }),
+      )
+      .catch((error: unknown) => console.warn('share dialog failed to load', error))
   }
 
   /** The full app at this scene's current state: the same address without embed=1. */
@@ -424,6 +460,11 @@ export class Shell {
         Number.isInteger(exercise) && exercise >= 1 && exercise <= definitions.length ? exercise : null,
       seed: Number.isInteger(seed) && seed >= 1 && seed <= MAX_SEED ? seed : 1,
     }
+    const badParams = [
+      route.shellParams.has('exercise') && selection.exercise === null ? 'exercise' : '',
+      route.shellParams.has('seed') && selection.seed !== seed ? 'seed' : '',
+    ].filter(Boolean)
+    if (badParams.length > 0) this.notify(this.t('invalidParams', { names: badParams.join(', ') }))
     // Embedded, the exercise is there only when the address asks for one.
     if (this.embed && selection.exercise === null) return
     const panel = createExercisePanel({
@@ -448,6 +489,9 @@ export class Shell {
     if (selection.exercise !== null) {
       mounted.frame.showTab('exercise')
       if (this.embed) this.togglePanel(true)
+      // The address asked for this exercise: bring it into view, ready to type into.
+      panel.element.scrollIntoView({ block: 'start' })
+      panel.element.querySelector<HTMLInputElement>('.exercise-answers input')?.focus({ preventScroll: true })
     }
   }
 
@@ -521,12 +565,63 @@ export class Shell {
     }
     const hash = formatRoute(mounted.entry.id, sceneParams, route.shellParams)
     if (hash !== location.hash) this.replaceAddress(hash)
+    this.host?.stateChanged()
   }
 
   /** The shell's one way to rewrite the address in place (no new history entry). */
   private replaceAddress(url: string): void {
     history.replaceState(history.state, '', url)
     this.shownAddress = location.href
+  }
+
+  /** The host API's hooks into the shell (src/app/host-api.ts). */
+  private hostPort(): ShellPort {
+    const decode = (state: Record<string, string>) => {
+      const mounted = this.mounted
+      if (!mounted) return null
+      try {
+        return mounted.definition.decode(new URLSearchParams(state))
+      } catch {
+        return { state: null, invalid: Object.keys(state) }
+      }
+    }
+    return {
+      current: () => {
+        const mounted = this.mounted
+        if (!mounted?.instance) return null
+        try {
+          return {
+            scene: mounted.entry.id,
+            state: Object.fromEntries(mounted.definition.encode(mounted.state)),
+          }
+        } catch {
+          return null
+        }
+      },
+      check: (state) => decode(state)?.invalid ?? [],
+      apply: (state) => {
+        const decoded = decode(state)
+        if (!this.mounted || !decoded || decoded.invalid.length > 0) return
+        this.mounted.state = decoded.state
+        this.remount()
+        this.urlWriter.schedule()
+      },
+      setPlaying: (on) => {
+        const instance = this.mounted?.instance
+        if (!instance) return
+        if (instance.setPlaying) return instance.setPlaying(on)
+        const shown = instance.inspect() as { playing?: unknown } | null
+        const playing = instance.playing ?? shown?.playing
+        if (typeof playing === 'boolean' && playing !== on) instance.togglePlay?.()
+      },
+      preset: (index) => {
+        const instance = this.mounted?.instance
+        if (instance?.applyPreset && index < (instance.presets?.length ?? 0)) instance.applyPreset(index)
+      },
+      lang: (lang) => {
+        if (lang !== this.lang) this.switchLanguage()
+      },
+    }
   }
 
   // ----- the page -----
@@ -709,6 +804,7 @@ export class Shell {
       ['f', t('keyFullscreen'), true],
       ['c', t('keyPanel'), Boolean(this.mounted)],
       ['l', t('keyLanguage'), true],
+      ['s', translator(shareStrings, this.lang)('shareLabel'), Boolean(this.mounted)],
       ['?', t('keyHelp'), true],
       ['Esc', t('keyEscape'), true],
     ]
@@ -791,6 +887,9 @@ export class Shell {
         break
       case 'l':
         this.switchLanguage()
+        break
+      case 's':
+        this.toggleShare()
         break
       case '?':
         this.toggleHelp()
