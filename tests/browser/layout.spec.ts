@@ -126,6 +126,15 @@ function expectInside(m: Measure, label: string): void {
 const share = (m: Measure): number =>
   m.views.reduce((sum, v) => sum + v.width * v.height, 0) / (m.innerWidth * m.innerHeight)
 
+/** One line per measurement in the test output, for the record (grep "layout:"). */
+function report(label: string, m: Measure): void {
+  const band = Math.max(0, ...m.bands.map((b) => (b.view > 0 ? b.band / b.view : 0)))
+  console.log(
+    `layout: ${label}: scroll ${m.scrollHeight}/${m.innerHeight} px, views ${(share(m) * 100).toFixed(1)}% of the viewport, ` +
+      `${m.views.length} views, tallest band ${(band * 100).toFixed(1)}% of its view`,
+  )
+}
+
 for (const id of SCENE_IDS) {
   test.describe(`#/${id} layout`, () => {
     for (const [width, height] of LECTURE_SIZES) {
@@ -135,6 +144,7 @@ for (const id of SCENE_IDS) {
           await openScene(page, `${routeOf(id)}${routeOf(id).includes('?') ? '&' : '?'}lecture=1`, { lang })
           const m = await measure(page)
           const label = `${id} lecture ${width}×${height} ${lang}`
+          report(label, m)
           expect(m.scrollHeight, `${label}: page scrolls`).toBeLessThanOrEqual(m.innerHeight + 1)
           expectInside(m, label)
           expect(share(m), `${label}: views' share of the viewport`).toBeGreaterThanOrEqual(0.5)
@@ -164,6 +174,7 @@ for (const id of SCENE_IDS) {
           await openScene(page, routeOf(id), { lang, embed: true })
           const m = await measure(page)
           const label = `${id} embed ${width}×${height} ${lang}`
+          report(label, m)
           expect(m.scrollHeight, `${label}: the frame scrolls`).toBeLessThanOrEqual(m.innerHeight + 1)
           expectInside(m, label)
           expect(m.covered, `${label}: something over a view`).toEqual([])
@@ -188,6 +199,7 @@ for (const id of SCENE_IDS) {
         await openScene(page, routeOf(id), { lang })
         const m = await measure(page)
         const label = `${id} phone ${lang}`
+        report(label, m)
         const header = await page.locator('.chrome').boundingBox()
         expect(header!.height, `${label}: header`).toBeLessThanOrEqual(64)
         expectInside(m, label)
