@@ -137,3 +137,53 @@ test('embedded at 360×300 both views draw; after a lost context the state survi
   expect(first.textures).toBeLessThanOrEqual(1)
   expect(second).toEqual(first)
 })
+
+test('issue 14: keys 1–3 load the presets, listed in the help; the exercise marks each field on its own', async ({
+  page,
+}) => {
+  await openScene(page, 'euler?angles=0,0,0&step=0', { lang: 'pl' })
+  await page.locator('.view').first().click()
+  await page.keyboard.press('1')
+  await expect.poll(async () => (await inspect<EulerSnapshot>(page)).angles).toEqual([10, 45, 90])
+  expect((await inspect<EulerSnapshot>(page)).step).toBe(3)
+  await page.keyboard.press('2')
+  await expect.poll(async () => (await inspect<EulerSnapshot>(page)).angles).toEqual([30, 90, 60])
+  await expect(page.locator('.euler-lock-note')).toBeVisible()
+  await page.keyboard.press('3')
+  await expect.poll(async () => (await inspect<EulerSnapshot>(page)).order).toBe('zyx')
+  expect((await inspect<EulerSnapshot>(page)).angles).toEqual([90, 45, 10])
+  await expect(page.locator('.preset-select option')).toHaveCount(4)
+  await page.keyboard.press('?')
+  await expect(page.getByRole('dialog')).toContainText('1–9')
+  await expect(page.getByRole('dialog')).toContainText('(10; 45; 90)')
+  await page.keyboard.press('Escape')
+
+  // Exercise 1, seed 1: Euler x-y-z; the answer is the angles reversed.
+  await openScene(page, 'euler?exercise=1&seed=1', { lang: 'pl' })
+  const panel = page.locator('.exercises')
+  const prompt = (await panel.locator('.exercise-prompt').textContent()) ?? ''
+  const abc = /\(([^)]*)\)°/.exec(prompt)![1].split('; ').map((v) => Number(v.replace('−', '-')))
+  const fields = panel.locator('.exercise-answers input')
+  const status = panel.locator('.answer-status')
+  // Unreversed: the middle angle is right, the outer ones are not.
+  await fields.nth(0).fill(String(abc[0]).replace('-', '−'))
+  await fields.nth(1).fill(String(abc[1]).replace('-', '−'))
+  await fields.nth(2).fill(String(abc[2]).replace('-', '−'))
+  await panel.getByRole('button', { name: 'Sprawdź' }).click()
+  if (abc[0] !== abc[2]) {
+    await expect(status.nth(0)).toHaveText(/✗/)
+    await expect(status.nth(2)).toHaveText(/✗/)
+  }
+  await expect(status.nth(1)).toHaveText(/✓/)
+  // An empty field next to wrong angles: nothing is marked right.
+  await fields.nth(0).fill('')
+  await fields.nth(1).fill(String(abc[1] + 20))
+  await panel.getByRole('button', { name: 'Sprawdź' }).click()
+  for (let i = 0; i < 3; i++) await expect(status.nth(i)).not.toHaveText(/✓/)
+  // The reversed angles: all right.
+  await fields.nth(0).fill(String(abc[2]))
+  await fields.nth(1).fill(String(abc[1]))
+  await fields.nth(2).fill(String(abc[0]))
+  await panel.getByRole('button', { name: 'Sprawdź' }).click()
+  await expect(panel.locator('.exercise-feedback')).toHaveText('Dobrze!')
+})

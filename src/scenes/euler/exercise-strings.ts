@@ -12,7 +12,7 @@ export const eulerExerciseStrings = defineStrings({
     reverseStep2:
       'Ten sam iloczyn czytany od prawej to obroty wokół osi globalnych: najpierw {a3} o {v3}°, potem {a2} o {v2}°, na końcu {a1} o {v1}°.',
     reverseStep3: 'Ustalone {reversed}: ({answer})°.',
-    noseTitle: 'Nos po trzech obrotach lokalnych',
+    noseTitle: 'Dziób po trzech obrotach lokalnych',
     nosePrompt:
       'Samolot (dziób wzdłuż x) obrócono kątami Eulera x-y-z (α; β; γ) = ({abc})°: najpierw wokół x, potem wokół nowej osi y′, potem wokół z″. Podaj kierunek dzioba z dokładnością 0,01.',
     noseHint1: 'Kąty Eulera x-y-z dają R = Rx(α)·Ry(β)·Rz(γ).',

@@ -9,6 +9,40 @@ import { eulerExerciseStrings } from './exercise-strings'
 const dashed = (order: string): string => order.split('').join('-')
 const reversedOrder = (order: Order): Order => order.split('').reverse().join('') as Order
 
+/** a ≡ b modulo 360°, within `tolerance` degrees. */
+function sameAngle(a: number, b: number, tolerance: number): boolean {
+  const d = ((((a - b) % 360) + 540) % 360) - 180
+  return Math.abs(d) <= tolerance
+}
+
+/** Half a degree: what a person rounding to whole degrees is sure to hit. */
+const ANGLE_TOLERANCE = 0.5
+
+/**
+ * Marks each field of a Tait–Bryan answer (u, v, w) on its own. Away from gimbal lock (|v| < 90°) one orientation
+ * has exactly two names modulo 360°: (u, v, w) and (u + 180, 180 − v, w + 180). The answer is held against the
+ * name it is closest to (the fields given), and a field is right when it matches that name: a right middle angle
+ * next to swapped outer angles is right, an empty field is wrong and says nothing about the others, and the
+ * whole answer is right exactly when all three fields match one name, that is, when it names the orientation.
+ */
+export function checkFixedAngles<K extends string>(
+  expected: readonly number[],
+  keys: readonly K[],
+  values: Record<string, number>,
+): Record<K, boolean> {
+  const names = [
+    [expected[0], expected[1], expected[2]],
+    [expected[0] + 180, 180 - expected[1], expected[2] + 180],
+  ]
+  const given = keys.map((key) => values[key])
+  const matches = names.map((name) =>
+    given.map((value, i) => Number.isFinite(value) && sameAngle(value, name[i], ANGLE_TOLERANCE)),
+  )
+  const count = (marks: boolean[]): number => marks.filter(Boolean).length
+  const best = count(matches[1]) > count(matches[0]) ? matches[1] : matches[0]
+  return Object.fromEntries(keys.map((key, i) => [key, best[i]])) as Record<K, boolean>
+}
+
 const reverse: ExerciseDefinition = {
   create(seed, lang) {
     const t = translator(eulerExerciseStrings, lang)
@@ -30,25 +64,8 @@ const reverse: ExerciseDefinition = {
         expected: answer[i],
         tolerance: 0.5,
       })),
-      // Any angles naming the same orientation count, not just the reversed list.
-      check(values) {
-        const given = keys.map((k) => values[k])
-        if (!given.every(Number.isFinite))
-          return Object.fromEntries(keys.map((k) => [k, Number.isFinite(values[k])]))
-        const target = angles.toQuat(
-          abc.map((v) => v * DEG),
-          order,
-          'euler',
-        )
-        const candidate = angles.toQuat(
-          given.map((v) => v * DEG),
-          reversed,
-          'fixed',
-        )
-        const dot = Math.abs(target.reduce((sum, c, i) => sum + c * candidate[i], 0))
-        const right = dot > Math.cos(0.25 * DEG) // within half a degree of rotation
-        return { first: right, second: right, third: right }
-      },
+      // Any angles naming the same orientation count, not just the reversed list; each field is judged on its own.
+      check: (values) => checkFixedAngles(answer, keys, values),
       hints: [t('reverseHint1'), t('reverseHint2')],
       solution: [
         t('reverseStep1', {

@@ -12,7 +12,7 @@ import { angles as anglesCore, DEG } from '../../math'
 import { createSceneState } from '../../ui/scene-state'
 import { reversedOrder, sideQuaternions } from './model'
 import { createCaptions, createControls, createNotes, createReadouts, createStepButtons } from './panel'
-import { STEP_COUNT, STEP_SECONDS, decodeState, defaults, encodeState, type EulerState } from './state'
+import { PRESETS, STEP_COUNT, STEP_SECONDS, decodeState, defaults, encodeState, type EulerState } from './state'
 import { strings } from './strings'
 import { createEulerViews } from './view'
 import './euler.css'
@@ -139,6 +139,15 @@ const definition: SceneDefinition<EulerState> = {
     store.refresh()
 
     return {
+      presets: PRESETS.map((preset) => t(preset.label)),
+      applyPreset(index) {
+        const preset = PRESETS[index]
+        if (!preset) return
+        stopAnimation()
+        progress = preset.state.step
+        store.set({ angles: [...preset.state.angles], order: preset.state.order, step: preset.state.step })
+        render()
+      },
       togglePlay,
       step,
       shortcuts: [{ key: 'r', label: t('keyReset') }],

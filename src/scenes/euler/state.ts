@@ -39,6 +39,19 @@ export function defaults(): EulerState {
   return { angles: [10, 45, 90], order: 'xyz', step: 3 }
 }
 
+/**
+ * The presets (the toolbar's menu and keys 1–9), as data: a label key of strings.ts and the whole state.
+ * - the slide's aircraft at (10, 45, 90), Euler x-y-z;
+ * - gimbal lock: Euler x-y-z with β = 90°, where Rx(α)·Ry(90°)·Rz(γ) = Rx(α + γ)·Ry(90°), so only α + γ counts;
+ * - the order matters: the slide's three turns (10° about x, 45° about y, 90° about z) taken in the order z-y-x
+ *   end in another orientation than preset 1.
+ */
+export const PRESETS: readonly { label: 'presetSlide' | 'presetLock' | 'presetOrder'; state: EulerState }[] = [
+  { label: 'presetSlide', state: { angles: [10, 45, 90], order: 'xyz', step: 3 } },
+  { label: 'presetLock', state: { angles: [30, 90, 60], order: 'xyz', step: 3 } },
+  { label: 'presetOrder', state: { angles: [90, 45, 10], order: 'zyx', step: 3 } },
+]
+
 export function decodeState(params: URLSearchParams): Decoded<EulerState> {
   const read = new ParamReader(params)
   const fallback = defaults()

@@ -42,6 +42,10 @@ export const strings = defineStrings({
     localAxesNote:
       'Osie lokalne z primami (x′, y′, z′ …) obracają się z samolotem; osie globalne są bladsze.',
     keyReset: 'od początku',
+    presetSlide: 'Samolot ze slajdu: kąty Eulera x-y-z (10; 45; 90)',
+    presetLock: 'Blokada przegubu: x-y-z (30; 90; 60), przy β = 90° liczy się tylko α + γ',
+    presetOrder:
+      'Kolejność ma znaczenie: te same obroty (10° wokół x, 45° wokół y, 90° wokół z) w kolejności z-y-x',
   },
   en: {
     localView: "Euler angles: rotations about the aircraft's local axes",
@@ -83,5 +87,8 @@ export const strings = defineStrings({
       'Gimbal lock: the middle angle is {distance}° from the lock. Euler angles have it just as fixed angles do.',
     localAxesNote: 'The primed local axes (x′, y′, z′ …) turn with the aircraft; the global axes are paler.',
     keyReset: 'from the start',
+    presetSlide: 'The slide’s aircraft: Euler x-y-z (10, 45, 90)',
+    presetLock: 'Gimbal lock: x-y-z (30, 90, 60); at β = 90° only α + γ counts',
+    presetOrder: 'The order matters: the same turns (10° about x, 45° about y, 90° about z) in the order z-y-x',
   },
 })
