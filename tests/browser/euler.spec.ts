@@ -162,7 +162,10 @@ test('issue 14: keys 1–3 load the presets, listed in the help; the exercise ma
   await openScene(page, 'euler?exercise=1&seed=1', { lang: 'pl' })
   const panel = page.locator('.exercises')
   const prompt = (await panel.locator('.exercise-prompt').textContent()) ?? ''
-  const abc = /\(([^)]*)\)°/.exec(prompt)![1].split('; ').map((v) => Number(v.replace('−', '-')))
+  const abc = /\(([^)]*)\)°/
+    .exec(prompt)![1]
+    .split('; ')
+    .map((v) => Number(v.replace('−', '-')))
   const fields = panel.locator('.exercise-answers input')
   const status = panel.locator('.answer-status')
   // Unreversed: the middle angle is right, the outer ones are not.

@@ -378,3 +378,48 @@ test.describe('on a touch screen', () => {
     expect(after.dragging).toBe(false)
   })
 })
+
+test('issue 14, in Polish: the definition, the properties checked with both sides, the 4×4 form of q p q⁻¹', async ({
+  page,
+}) => {
+  await openScene(page, 'quaternions', { lang: 'pl' })
+  await expect(page.locator('.quat-definition')).toContainText('q = s + ia + jb + kc')
+  await expect(page.locator('.quat-definition')).toContainText('ℍ')
+  await expect(page.locator('.quat-definition-formula .katex')).toBeVisible()
+  const row = (id: string) => page.locator(`[data-property="${id}"]`)
+  await expect(row('conjugateA').locator('.quat-property-sides')).toHaveText(
+    '[33; 0; 0; 0] = [33; 0; 0; 0] = 33',
+  )
+  await expect(row('conjugateProduct').locator('.quat-property-sides')).toHaveText(
+    '[−41; 4; −9; 20] = [−41; 4; −9; 20]',
+  )
+  await expect(row('normProduct').locator('.quat-property-sides')).toHaveText('2178 = 33 · 66 = 2178')
+  for (const id of ['conjugateA', 'conjugateB', 'conjugateProduct', 'normProduct', 'inverseProduct'])
+    await expect(row(id).locator('.quat-property-check')).toHaveText('✓ zachodzi')
+  await expect(page.locator('[data-property] th .katex')).toHaveCount(5)
+  // The product's TeX ends in [−41; −4i + 9j − 20k] (KaTeX's MathML annotation keeps the TeX).
+  await expect(page.locator('.quat-steps annotation').first()).toContainText('[-41;\\ -4i + 9j - 20k]')
+  // A new qa: the checks follow it.
+  await page.locator('[data-field="qa"] input').fill('[1; 1; 1; 1]')
+  await page.locator('[data-field="qa"] input').press('Enter')
+  await expect(row('conjugateA').locator('.quat-property-sides')).toHaveText(
+    '[4; 0; 0; 0] = [4; 0; 0; 0] = 4',
+  )
+  await expect(row('normProduct').locator('.quat-property-sides')).toHaveText('264 = 4 · 66 = 264')
+
+  // The rotation part's matrix, symbolically and as the slide's 4×4 form with today's numbers.
+  await expect(page.locator('.quat-matrix-symbolic .katex')).toBeVisible()
+  await expect(page.locator('.quat-sandwich-matrix annotation')).toContainText('1 - 2(y^2 + z^2)')
+  await expect(page.locator('.quat-sandwich-matrix annotation')).toContainText(
+    '[0{,}5;\\ 0{,}5i + 0{,}5j + 0{,}5k]',
+  )
+  // 180° about x: cos 90° = 6·10⁻¹⁷ shows as 0.
+  await openScene(page, 'quaternions?part=rotation&axis=1,0,0&thetaDeg=180&p=0.5,1,0', { lang: 'pl' })
+  await expect(page.locator('.quat-sandwich-matrix annotation')).toContainText('[0;\\ i]')
+  await expect(page.locator('.quat-sandwich-matrix annotation')).not.toContainText('10^{')
+  await page.locator('.quat-rotation-matrix-note').scrollIntoViewIfNeeded()
+  await page.screenshot({ path: 'screenshots/i14-quaternions-rotation-notes-pl.png', fullPage: true })
+  await openScene(page, 'quaternions', { lang: 'pl' })
+  await page.locator('.quat-properties').scrollIntoViewIfNeeded()
+  await page.screenshot({ path: 'screenshots/i14-quaternions-notes-pl.png', fullPage: true })
+})

@@ -23,7 +23,8 @@ const three = (angles: readonly number[], order: string): Quaternion =>
       order.toUpperCase() as 'XYZ',
     ),
   )
-const angleBetween = (a: Quaternion, b: Quaternion): number => (2 * Math.acos(Math.min(1, Math.abs(a.dot(b))))) / DEG
+const angleBetween = (a: Quaternion, b: Quaternion): number =>
+  (2 * Math.acos(Math.min(1, Math.abs(a.dot(b))))) / DEG
 
 describe('#/euler presets', () => {
   it('preset 1 is the slide’s aircraft: Euler x-y-z (10, 45, 90)', () => {
@@ -43,7 +44,11 @@ describe('#/euler presets', () => {
   it('preset 3 takes preset 1’s three turns in another order, and ends elsewhere', () => {
     const a = PRESETS[0].state
     const b = PRESETS[2].state
-    const turns = (s: typeof a): string[] => s.order.split('').map((axis, i) => `${axis}${s.angles[i]}`).sort()
+    const turns = (s: typeof a): string[] =>
+      s.order
+        .split('')
+        .map((axis, i) => `${axis}${s.angles[i]}`)
+        .sort()
     expect(turns(b)).toEqual(turns(a))
     expect(b.order).not.toBe(a.order)
     expect(angleBetween(three(a.angles, a.order), three(b.angles, b.order))).toBeGreaterThan(10)
@@ -72,9 +77,9 @@ describe('#/euler exercise 1: each mark belongs to its field', () => {
     expect(check(expected)).toEqual({ first: true, second: true, third: true })
     const other = [u + 180, 180 - v, w - 180]
     // Independently: three.js says both name one orientation (fixed z-y-x = three.js's intrinsic 'XYZ' read back).
-    expect(angleBetween(three([...expected].reverse(), 'xyz'), three([...other].reverse(), 'xyz'))).toBeLessThan(
-      1e-6,
-    )
+    expect(
+      angleBetween(three([...expected].reverse(), 'xyz'), three([...other].reverse(), 'xyz')),
+    ).toBeLessThan(1e-6)
     expect(check(other)).toEqual({ first: true, second: true, third: true })
     expect(check([u + 360, v - 360, w])).toEqual({ first: true, second: true, third: true })
   })
@@ -99,7 +104,9 @@ describe('#/euler exercise 1: each mark belongs to its field', () => {
         b: true,
         c: true,
       })
-      expect(checkFixedAngles(right, ['a', 'b', 'c'], { a: right[0], b: right[1] + 10, c: right[2] })).toEqual({
+      expect(
+        checkFixedAngles(right, ['a', 'b', 'c'], { a: right[0], b: right[1] + 10, c: right[2] }),
+      ).toEqual({
         a: true,
         b: false,
         c: true,

@@ -12,7 +12,15 @@ import { angles as anglesCore, DEG } from '../../math'
 import { createSceneState } from '../../ui/scene-state'
 import { reversedOrder, sideQuaternions } from './model'
 import { createCaptions, createControls, createNotes, createReadouts, createStepButtons } from './panel'
-import { PRESETS, STEP_COUNT, STEP_SECONDS, decodeState, defaults, encodeState, type EulerState } from './state'
+import {
+  PRESETS,
+  STEP_COUNT,
+  STEP_SECONDS,
+  decodeState,
+  defaults,
+  encodeState,
+  type EulerState,
+} from './state'
 import { strings } from './strings'
 import { createEulerViews } from './view'
 import './euler.css'

@@ -46,11 +46,12 @@ export function defaults(): EulerState {
  * - the order matters: the slide's three turns (10° about x, 45° about y, 90° about z) taken in the order z-y-x
  *   end in another orientation than preset 1.
  */
-export const PRESETS: readonly { label: 'presetSlide' | 'presetLock' | 'presetOrder'; state: EulerState }[] = [
-  { label: 'presetSlide', state: { angles: [10, 45, 90], order: 'xyz', step: 3 } },
-  { label: 'presetLock', state: { angles: [30, 90, 60], order: 'xyz', step: 3 } },
-  { label: 'presetOrder', state: { angles: [90, 45, 10], order: 'zyx', step: 3 } },
-]
+export const PRESETS: readonly { label: 'presetSlide' | 'presetLock' | 'presetOrder'; state: EulerState }[] =
+  [
+    { label: 'presetSlide', state: { angles: [10, 45, 90], order: 'xyz', step: 3 } },
+    { label: 'presetLock', state: { angles: [30, 90, 60], order: 'xyz', step: 3 } },
+    { label: 'presetOrder', state: { angles: [90, 45, 10], order: 'zyx', step: 3 } },
+  ]
 
 export function decodeState(params: URLSearchParams): Decoded<EulerState> {
   const read = new ParamReader(params)

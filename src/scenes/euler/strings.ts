@@ -89,6 +89,7 @@ export const strings = defineStrings({
     keyReset: 'from the start',
     presetSlide: 'The slide’s aircraft: Euler x-y-z (10, 45, 90)',
     presetLock: 'Gimbal lock: x-y-z (30, 90, 60); at β = 90° only α + γ counts',
-    presetOrder: 'The order matters: the same turns (10° about x, 45° about y, 90° about z) in the order z-y-x',
+    presetOrder:
+      'The order matters: the same turns (10° about x, 45° about y, 90° about z) in the order z-y-x',
   },
 })

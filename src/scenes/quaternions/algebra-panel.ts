@@ -6,11 +6,22 @@
 import { quat } from '../../math'
 import { button, el, textField, type FieldHandle, type ParseResult } from '../../ui/controls'
 import { renderFormula } from '../../ui/formula'
-import { displayHamilton, displayNumber, displayQuaternion, productMatrixTex, productTex } from './format'
+import {
+  definitionTex,
+  displayHamilton,
+  displayNumber,
+  displayQuaternion,
+  productMatrixTex,
+  productTex,
+} from './format'
 import { errorMessage, fieldNumber, rich, showInField, type Lab } from './fields'
 import {
+  denoiseAll,
+  displaySteps,
   formatUnitProduct,
   operations,
+  propertyChecks,
+  type PropertyCheck,
   productSteps,
   unitProduct,
   UNIT_NAMES,
@@ -275,13 +286,63 @@ export function createAlgebraPanel(lab: Lab): AlgebraPanel {
       ]),
     ],
   )
+  // ----- the notes: the definition, and the properties checked on the current qa and qb -----
+  const definitionFormula = el('div', { className: 'quat-definition-formula' })
+  const definition = el('section', { className: 'quat-definition' }, [
+    el('h3', { text: t('definitionTitle') }),
+    el('p', { text: t('definitionText') }),
+    definitionFormula,
+  ])
+  const PROPERTY_TEX: Record<PropertyCheck['id'], string> = {
+    conjugateA: 'q_a q_a^* = q_a^* q_a = |q_a|^2',
+    conjugateB: 'q_b q_b^* = q_b^* q_b = |q_b|^2',
+    conjugateProduct: '(q_a q_b)^* = q_b^* q_a^*',
+    normProduct: '|q_a q_b|^2 = |q_a|^2 |q_b|^2',
+    inverseProduct: '(q_a q_b)^{-1} = q_b^{-1} q_a^{-1}',
+  }
+  const propertyCells = new Map<PropertyCheck['id'], { sides: HTMLElement; check: HTMLElement }>()
+  const propertyRows = (Object.keys(PROPERTY_TEX) as PropertyCheck['id'][]).map((id) => {
+    const formulaCell = el('th', { attrs: { scope: 'row' } })
+    void renderFormula(formulaCell, PROPERTY_TEX[id]).catch(() => {})
+    const sides = el('td', { className: 'mono quat-property-sides' })
+    const check = el('td', { className: 'quat-property-check' })
+    propertyCells.set(id, { sides, check })
+    return el('tr', { attrs: { 'data-property': id } }, [formulaCell, sides, check])
+  })
+  const properties = el('section', { className: 'quat-properties' }, [
+    el('h3', {}, rich(t('propertiesTitle'))),
+    el(
+      'div',
+      {
+        className: 'quat-scroll',
+        attrs: { tabindex: '0', role: 'group', 'aria-label': t('propertiesTitle').replace(/_/g, '') },
+      },
+      [
+        el('table', { className: 'data quat-property-table' }, [
+          el('thead', {}, [
+            el('tr', {}, [
+              el('th', { text: t('propertyColumn') }),
+              el('th', { text: t('sidesColumn') }),
+              el('th', { text: t('checkColumn') }),
+            ]),
+          ]),
+          el('tbody', {}, propertyRows),
+        ]),
+      ],
+    ),
+  ])
+  let lastDefinition = ''
   const notes = [
+    definition,
+    properties,
     el('p', { className: 'note' }, [el('strong', { text: t('noteLabel') }), t('unitNote')]),
     el('details', { className: 'quat-history' }, [
       el('summary', { text: t('history') }),
       el('p', { text: t('historyText') }),
     ]),
   ]
+
+  const cellText = (id: PropertyCheck['id']): string => propertyCells.get(id)?.sides.textContent ?? ''
 
   // ----- state → screen -----
   let snapshot: Record<string, unknown> = {}
@@ -313,8 +374,11 @@ export function createAlgebraPanel(lab: Lab): AlgebraPanel {
     },
     update(state) {
       const shown = state.part === 'algebra'
-      const ab = productSteps(state.qa, state.qb)
-      const ba = productSteps(state.qb, state.qa)
+      // What the screen shows: the sums cleaned of rounding noise against |qa||qb| (the exact steps stay in inspect()).
+      const exactAB = productSteps(state.qa, state.qb)
+      const exactBA = productSteps(state.qb, state.qa)
+      const ab = displaySteps(exactAB)
+      const ba = displaySteps(exactBA)
       for (const [block, steps, names, second] of [
         [productAB, ab, ['a', 'b'], state.qb],
         [productBA, ba, ['b', 'a'], state.qa],
@@ -331,15 +395,37 @@ export function createAlgebraPanel(lab: Lab): AlgebraPanel {
         )
       }
       const ops = operations(state.qa, state.qb, state.lambda)
-      commutator.replaceChildren(...rich(t('notCommutative', { difference: q(ops.commutator) })))
+      const operandScale = ops.normA * ops.normB
+      commutator.replaceChildren(
+        ...rich(t('notCommutative', { difference: q(denoiseAll(ops.commutator, operandScale)) })),
+      )
+      const definitionText = definitionTex(state.qa, lang)
+      if (definitionText !== lastDefinition) {
+        lastDefinition = definitionText
+        renderFormula(definitionFormula, definitionText, true).catch(() => {
+          definitionFormula.textContent = definitionText
+        })
+      }
+      const checks = propertyChecks(state.qa, state.qb)
+      const side = (v: number[] | number): string => (typeof v === 'number' ? displayNumber(v, lang) : q(v))
+      for (const check of checks) {
+        const cells = propertyCells.get(check.id)!
+        const texts = check.sides.map(side)
+        if (check.id === 'normProduct')
+          texts[1] = `${displayNumber(ops.normSquaredA, lang)} · ${displayNumber(ops.normSquaredB, lang)} = ${texts[1]}`
+        cells.sides.textContent = texts.join(' = ')
+        cells.check.textContent = check.holds ? t('propertyHolds') : t('propertyFails')
+        cells.check.className = `quat-property-check ${check.holds ? 'right' : 'wrong'}`
+      }
       const maybe = (m: { ok: true; value: number[] } | { ok: false }): string =>
         m.ok ? q(m.value) : t('noInverse')
       const normText = (n2: number, n: number): string =>
         Number.isInteger(n2) && n2 < 1e9 && !Number.isInteger(n)
           ? `√${n2} = ${displayNumber(n, lang)}`
           : displayNumber(n, lang)
-      opValue('sum').textContent = q(ops.sum)
-      opValue('difference').textContent = q(ops.difference)
+      const sumScale = Math.max(ops.normA, ops.normB)
+      opValue('sum').textContent = q(denoiseAll(ops.sum, sumScale))
+      opValue('difference').textContent = q(denoiseAll(ops.difference, sumScale))
       opValue('scaled').textContent = q(ops.scaled)
       opValue('conjugateA').textContent = q(ops.conjugateA)
       opValue('conjugateB').textContent = q(ops.conjugateB)
@@ -361,11 +447,12 @@ export function createAlgebraPanel(lab: Lab): AlgebraPanel {
       snapshot = {
         qa: [...state.qa],
         qb: [...state.qb],
-        products: { ab: ab.product, ba: ba.product },
+        products: { ab: exactAB.product, ba: exactBA.product },
+        properties: checks.map((c) => ({ id: c.id, holds: c.holds, sides: cellText(c.id) })),
         productsText: { ab: productAB.result.textContent, ba: productBA.result.textContent },
         steps: {
-          ab: { scalar: ab.scalar, dot: ab.dot, cross: ab.cross, vector: ab.vector },
-          ba: { scalar: ba.scalar, dot: ba.dot, cross: ba.cross, vector: ba.vector },
+          ab: { scalar: exactAB.scalar, dot: exactAB.dot, cross: exactAB.cross, vector: exactAB.vector },
+          ba: { scalar: exactBA.scalar, dot: exactBA.dot, cross: exactBA.cross, vector: exactBA.vector },
         },
         operations: ops,
       }

@@ -4,7 +4,7 @@
  * scientific notation when very large or very small; a true minus sign and, in Polish, a decimal comma.
  */
 import { formatNumber, type Lang } from '../../app/i18n'
-import { formatValue } from '../../ui/format'
+import { denoise, formatValue } from '../../ui/format'
 import type { ProductSteps } from './model'
 
 /** Beyond this an integer is shown in scientific notation, like any other large number. */
@@ -51,6 +51,79 @@ export function displayHamilton(q: ArrayLike<number>, lang: Lang): string {
 }
 
 // ----- TeX (KaTeX) -----
+
+/** Between the parts of [s, v] with numbers: a semicolon in Polish (the decimal comma), a comma in English. */
+export function texSeparator(lang: Lang): string {
+  return lang === 'pl' ? ';' : ','
+}
+
+/** A quaternion with numbers in the slide's [s, v] form: "[-41;\ -4i + 9j - 20k]" in Polish. */
+export function texQuaternion(q: ArrayLike<number>, lang: Lang): string {
+  return `[${texNumber(q[0], lang)}${texSeparator(lang)}\\ ${texVectorPart([q[1], q[2], q[3]], lang)}]`
+}
+
+/**
+ * The slide's definition (Hamilton): q = s + ia + jb + kc with s, a, b, c ∈ ℝ and i² = j² = k² = ijk = −1; the set
+ * ℍ; the equivalent notation q = [s, v], s ∈ ℝ, v ∈ ℝ³, and q = [s, xi + yj + zk]. Then qa in both notations.
+ */
+export function definitionTex(qa: ArrayLike<number>, lang: Lang): string {
+  const sum = texHamilton(qa, lang)
+  return [
+    '\\begin{aligned}',
+    '&q = s + ia + jb + kc,\\quad s, a, b, c \\in \\mathbb{R},\\quad i^2 = j^2 = k^2 = ijk = -1,\\quad q \\in \\mathbb{H}\\\\',
+    '&q = [s, \\mathbf{v}],\\quad s \\in \\mathbb{R},\\ \\mathbf{v} \\in \\mathbb{R}^3;\\qquad q = [s, xi + yj + zk],\\quad s, x, y, z \\in \\mathbb{R}\\\\[4pt]',
+    `&q_a = ${sum} = ${texQuaternion(qa, lang)}`,
+    '\\end{aligned}',
+  ].join('\n')
+}
+
+/** s + xi + yj + zk in TeX: "2 - 2i + 3j - 4k" (zero terms left out). */
+export function texHamilton(q: ArrayLike<number>, lang: Lang): string {
+  const vector = texVectorPart([q[1], q[2], q[3]], lang)
+  const scalar = texNumber(q[0], lang)
+  if (scalar === '0') return vector
+  if (vector === '0') return scalar
+  return vector.startsWith('-') ? `${scalar} - ${vector.slice(1)}` : `${scalar} + ${vector}`
+}
+
+/** The lecture's rotation matrix of a unit q = [s, x, y, z], symbolically (the slide's 3×3 form). */
+export const ROTATION_MATRIX_TEX =
+  'R = \\begin{bmatrix} 1 - 2(y^2 + z^2) & 2(xy - sz) & 2(xz + sy) \\\\ 2(xy + sz) & 1 - 2(x^2 + z^2) & 2(yz - sx) \\\\ 2(xz - sy) & 2(yz + sx) & 1 - 2(x^2 + y^2) \\end{bmatrix}'
+
+/**
+ * The slide's 4×4 form of q p q⁻¹ (|q| = 1, p = [0, x_p i + y_p j + z_p k]), symbolically, and the same with the
+ * current numbers: the 4×4 matrix [1, 0; 0, R] times [0; p] gives [0; R p].
+ */
+export function sandwichMatrixTex(
+  q: ArrayLike<number>,
+  matrix: ArrayLike<number>,
+  point: ArrayLike<number>,
+  rotated: ArrayLike<number>,
+  lang: Lang,
+): string {
+  // q and R are of unit size, R p of the size of p: what is below 10⁻¹² of that is rounding noise, shown as 0.
+  const size = Math.hypot(point[0], point[1], point[2])
+  const n = (v: number, scale = 1): string => texNumber(denoise(v, scale), lang)
+  const unitQ = Array.from(q, (v) => denoise(v, 1))
+  const symbolic = [
+    '1 & 0 & 0 & 0',
+    '0 & 1 - 2(y^2 + z^2) & 2(xy - sz) & 2(xz + sy)',
+    '0 & 2(xy + sz) & 1 - 2(x^2 + z^2) & 2(yz - sx)',
+    '0 & 2(xz - sy) & 2(yz + sx) & 1 - 2(x^2 + y^2)',
+  ].join('\\\\ ')
+  const numeric = [
+    '1 & 0 & 0 & 0',
+    ...[0, 1, 2].map((r) => `0 & ${[0, 1, 2].map((c) => n(matrix[3 * r + c])).join(' & ')}`),
+  ].join('\\\\ ')
+  const column = (values: string[]): string => `\\begin{bmatrix}${values.join('\\\\ ')}\\end{bmatrix}`
+  return [
+    '\\begin{aligned}',
+    `&q = [s, xi + yj + zk] = ${texQuaternion(unitQ, lang)},\\quad p = [0, x_p i + y_p j + z_p k] = ${texQuaternion([0, point[0], point[1], point[2]], lang)}\\\\[4pt]`,
+    `&qpq^{-1} = \\begin{bmatrix}${symbolic}\\end{bmatrix}${column(['0', 'x_p', 'y_p', 'z_p'])}\\\\[4pt]`,
+    `&\\phantom{qpq^{-1}} = \\begin{bmatrix}${numeric}\\end{bmatrix}${column(['0', ...Array.from(point, (v) => n(v))])} = ${column(['0', ...Array.from(rotated, (v) => n(v, size))])}`,
+    '\\end{aligned}',
+  ].join('\n')
+}
 
 /** A number in TeX: "-2", "0{,}5" in Polish, "1.2\cdot 10^{-5}". */
 export function texNumber(value: number, lang: Lang): string {
@@ -119,7 +192,7 @@ export function productTex(steps: ProductSteps, names: FactorNames, lang: Lang):
     `&= ${f(sa)}(${texVectorPart(steps.b.slice(1), lang)}) + ${f(sb)}(${texVectorPart(steps.a.slice(1), lang)}) + ${group(steps.cross)}\\\\`,
     `&= ${group(steps.saB)} + ${group(steps.sbA)} + ${group(steps.cross)}\\\\`,
     `&= ${texVectorPart(steps.vector, lang)}\\\\[4pt]`,
-    `q_${p} q_${q} &= [${n(steps.scalar)},\\ ${texVectorPart(steps.vector, lang)}]`,
+    `q_${p} q_${q} &= [${n(steps.scalar)}${texSeparator(lang)}\\ ${texVectorPart(steps.vector, lang)}]`,
     '\\end{aligned}',
   ].join('\n')
 }

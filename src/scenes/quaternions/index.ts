@@ -89,7 +89,10 @@ const definition: SceneDefinition<State> = {
     const rotation = createRotationPanel(lab, rotationCell.band)
     frame.readouts.append(rotation.readouts)
     frame.controls.append(algebra.controls, rotation.controls)
-    frame.notes.append(...algebra.notes)
+    // The notes: the definition and the properties (algebra), the rotation matrix and q p q⁻¹ in 4×4 form, history.
+    const [definitionNote, propertiesNote, ...otherNotes] = algebra.notes
+    frame.notes.append(definitionNote, propertiesNote, rotation.notes, ...otherNotes)
+    bag.add(() => rotation.dispose())
 
     const view = createRotationView(
       context.renderer,

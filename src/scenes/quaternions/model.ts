@@ -289,3 +289,80 @@ export const DISPLAY_ZERO = 1e-12
 export function snap(values: ArrayLike<number>): number[] {
   return Array.from(values, (v) => (Math.abs(v) < DISPLAY_ZERO ? 0 : v))
 }
+
+/** Each value, or 0 where it is floating-point noise against `scale` (the size of the operands). */
+export function denoiseAll(values: ArrayLike<number>, scale: number): number[] {
+  return Array.from(values, (v) => (Number.isFinite(v) && Math.abs(v) < 1e-12 * scale ? 0 : v))
+}
+
+/**
+ * The product's steps as the screen shows them: the sums (a·b, a × b, the scalar and vector parts) carry
+ * rounding noise of the size of |a||b|·10⁻¹⁶, e.g. a × b = (−2,8·10⁻¹⁷, …) for parallel vector parts; it is 0.
+ */
+export function displaySteps(steps: ProductSteps): ProductSteps {
+  const scale = quat.norm(steps.a) * quat.norm(steps.b)
+  const clean = (v: ArrayLike<number>): number[] => denoiseAll(v, scale)
+  return {
+    ...steps,
+    dot: clean([steps.dot])[0],
+    scalar: clean([steps.scalar])[0],
+    cross: clean(steps.cross),
+    vector: clean(steps.vector),
+    product: clean(steps.product),
+  }
+}
+
+/** One of the slide's properties, checked on the current qa and qb: its sides, computed separately. */
+export interface PropertyCheck {
+  id: 'conjugateA' | 'conjugateB' | 'conjugateProduct' | 'normProduct' | 'inverseProduct'
+  /** The sides in the formula's order, each a quaternion or a number. */
+  sides: (Quat | number)[]
+  /** Every side equals the first (to 10⁻⁹ of the operands' size: float64 rounding, nothing more). */
+  holds: boolean
+}
+
+/**
+ * The lecture's properties (Kwaterniony: sprzężenie, norma, odwrotność), each side computed its own way:
+ * qq* = q*q = |q|² (for qa and qb; |q|² as the real quaternion [|q|², 0]), (qa qb)* = qb* qa*,
+ * |qa qb|² = |qa|²|qb|², (qa qb)⁻¹ = qb⁻¹ qa⁻¹. Every value is cleaned of rounding noise against its operands.
+ */
+export function propertyChecks(a: ArrayLike<number>, b: ArrayLike<number>): PropertyCheck[] {
+  const n2 = (q: ArrayLike<number>): number => q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]
+  const agree = (sides: (Quat | number)[], scale: number): boolean => {
+    const first = typeof sides[0] === 'number' ? [sides[0], 0, 0, 0] : sides[0]
+    return sides.every((side) => {
+      const q = typeof side === 'number' ? [side, 0, 0, 0] : side
+      return q.every((v, i) => Math.abs(v - first[i]) <= 1e-9 * scale)
+    })
+  }
+  const conjugate = (q: ArrayLike<number>, id: 'conjugateA' | 'conjugateB'): PropertyCheck => {
+    const scale = n2(q)
+    const sides = [
+      denoiseAll(quat.multiply(q, quat.conjugate(q)), scale),
+      denoiseAll(quat.multiply(quat.conjugate(q), q), scale),
+      quat.norm(q) ** 2,
+    ]
+    return { id, sides, holds: agree(sides, scale) }
+  }
+  const ab = quat.multiply(a, b)
+  const scale = Math.sqrt(n2(a) * n2(b))
+  const conjugateProduct = [
+    denoiseAll(quat.conjugate(ab), scale),
+    denoiseAll(quat.multiply(quat.conjugate(b), quat.conjugate(a)), scale),
+  ]
+  const normProduct = [n2(ab), n2(a) * n2(b)]
+  const checks: PropertyCheck[] = [
+    conjugate(a, 'conjugateA'),
+    conjugate(b, 'conjugateB'),
+    { id: 'conjugateProduct', sides: conjugateProduct, holds: agree(conjugateProduct, scale) },
+    { id: 'normProduct', sides: normProduct, holds: agree(normProduct, scale * scale) },
+  ]
+  // Both operands are non-zero (the fields refuse the zero quaternion), so both inverses exist.
+  const inverseScale = 1 / scale
+  const inverseProduct = [
+    denoiseAll(quat.inverse(ab), inverseScale),
+    denoiseAll(quat.multiply(quat.inverse(b), quat.inverse(a)), inverseScale),
+  ]
+  checks.push({ id: 'inverseProduct', sides: inverseProduct, holds: agree(inverseProduct, inverseScale) })
+  return checks
+}

@@ -5,7 +5,14 @@
  */
 import { DEG, quat } from '../../math'
 import { button, checkbox, el, textField, type FieldHandle, type ParseResult } from '../../ui/controls'
-import { displayNumber, displayQuaternion, displayVector } from './format'
+import {
+  displayNumber,
+  displayQuaternion,
+  displayVector,
+  ROTATION_MATRIX_TEX,
+  sandwichMatrixTex,
+} from './format'
+import { renderFormula } from '../../ui/formula'
 import { errorMessage, fieldNumber, rich, showInField, type Key, type Lab } from './fields'
 import {
   compositionReadout,
@@ -25,6 +32,10 @@ export interface RotationPanel {
   readonly readouts: HTMLElement
   /** The controls and the composition (for frame.controls). */
   readonly controls: HTMLElement
+  /** The note with the slide's rotation matrix and the 4×4 form of q p q⁻¹ with the current numbers (frame.notes). */
+  readonly notes: HTMLElement
+  /** Stops a pending typeset. */
+  dispose(): void
   /** Shows the state's vectors and angles in the fields and sliders (those not being typed in). */
   sync(state: State): void
   /** Recomputes the readouts; returns the numbers the 3D view and inspect() need. */
@@ -264,9 +275,50 @@ export function createRotationPanel(lab: Lab, band: HTMLElement): RotationPanel 
     ],
   )
 
+  // ----- the note: R symbolically, then q p q⁻¹ as the slide's 4×4 form and with today's numbers -----
+  const symbolicMatrix = el('div', { className: 'quat-matrix-symbolic' })
+  void renderFormula(symbolicMatrix, ROTATION_MATRIX_TEX, true).catch(() => {})
+  const sandwichFormula = el('div', { className: 'quat-sandwich-matrix' })
+  const notes = el('section', { className: 'quat-rotation-matrix-note' }, [
+    el('h3', { text: t('rotationMatrixTitle') }),
+    symbolicMatrix,
+    el('p', { text: t('rotationMatrixText') }),
+    el(
+      'div',
+      {
+        className: 'quat-scroll',
+        attrs: { tabindex: '0', role: 'group', 'aria-label': t('rotationMatrixTitle') },
+      },
+      [sandwichFormula],
+    ),
+  ])
+  // θ plays at 45°/s: the typeset numbers follow at most every 150 ms (KaTeX is not needed at 60 frames a second).
+  let shownTex = ''
+  let wantedTex = ''
+  let timer: ReturnType<typeof setTimeout> | null = null
+  const typeset = (): void => {
+    timer = null
+    if (wantedTex === shownTex) return
+    shownTex = wantedTex
+    const tex = wantedTex
+    renderFormula(sandwichFormula, tex, true).catch(() => {
+      sandwichFormula.textContent = tex
+    })
+  }
+  const showSandwich = (tex: string): void => {
+    wantedTex = tex
+    if (shownTex === '') typeset()
+    else timer ??= setTimeout(typeset, 150)
+  }
+
   return {
     readouts,
     controls,
+    notes,
+    dispose() {
+      if (timer !== null) clearTimeout(timer)
+      timer = null
+    },
     sync(state) {
       for (const name of ['axis', 'point', 'axis2'] as const)
         fields[name].forEach((field, i) => showInField(field, state[name][i]))
@@ -284,6 +336,7 @@ export function createRotationPanel(lab: Lab, band: HTMLElement): RotationPanel 
       rInverse.value.textContent = q([0, ...snap(r.rotatedInverse)])
       matrixGrid.replaceChildren(...snap(r.matrix).map((v) => el('span', { text: displayNumber(v, lang) })))
       rMatrixPoint.value.textContent = vector(r.matrixTimesPoint)
+      showSandwich(sandwichMatrixTex(r.q, r.matrix, state.point, r.rotated, lang))
       rNegative.value.textContent = q(snap(r.negativeQ))
       rNegativeRotated.value.textContent = q([0, ...snap(r.rotatedByNegative)])
       const q2 = quat.fromAxisAngle(state.axis2, state.theta2Degrees * DEG)

@@ -118,6 +118,18 @@ export const strings = defineStrings({
     shortcutAlgebra: 'algebra kwaternionów',
     shortcutRotation: 'obrót q p q⁻¹',
     shortcutAngle: '← → kąt θ o 5°',
+    definitionTitle: 'Definicja',
+    definitionText:
+      'Hamilton zdefiniował kwaternion jako liczbę q = s + ia + jb + kc. Zbiór kwaternionów oznaczamy przez ℍ. Równoważnie q = [s, v]: liczba s i wektor v, zapisany też jako xi + yj + zk.',
+    propertiesTitle: 'Własności sprzężenia, normy i odwrotności, sprawdzone na bieżących q_a i q_b',
+    propertyColumn: 'Własność',
+    sidesColumn: 'Obie strony',
+    checkColumn: 'Sprawdzenie',
+    propertyHolds: '✓ zachodzi',
+    propertyFails: '✗ nie zachodzi',
+    rotationMatrixTitle: 'Macierz obrotu i q p q⁻¹ w postaci macierzowej',
+    rotationMatrixText:
+      'Dla |q| = 1 macierz R ze slajdu reprezentuje obrót, a q p q⁻¹ to macierz 4×4 razy p = [0, p]. Niżej ze wzorem bieżące liczby z części „Obrót”:',
     play: '▶ Obracaj',
     pause: '‖ Pauza',
   },
@@ -236,6 +248,19 @@ export const strings = defineStrings({
     shortcutAlgebra: 'quaternion algebra',
     shortcutRotation: 'rotation q p q⁻¹',
     shortcutAngle: '← → the angle θ by 5°',
+    definitionTitle: 'Definition',
+    definitionText:
+      'Hamilton defined a quaternion as a number q = s + ia + jb + kc. The set of quaternions is ℍ. Equivalently q = [s, v]: a number s and a vector v, also written xi + yj + zk.',
+    propertiesTitle:
+      'Properties of the conjugate, the norm and the inverse, checked on the current q_a and q_b',
+    propertyColumn: 'Property',
+    sidesColumn: 'Both sides',
+    checkColumn: 'Check',
+    propertyHolds: '✓ holds',
+    propertyFails: '✗ does not hold',
+    rotationMatrixTitle: 'The rotation matrix and q p q⁻¹ in matrix form',
+    rotationMatrixText:
+      'For |q| = 1 the slide’s matrix R is the rotation, and q p q⁻¹ is a 4×4 matrix times p = [0, p]. Below the formula, the current numbers from the “Rotation” part:',
     play: '▶ Turn',
     pause: '‖ Pause',
   },
