@@ -155,9 +155,11 @@ async function fuzzField(page: Page, field: string, strings: string[]): Promise<
         if (!error.textContent) failures.push(`${field} ${label}: no message`)
         if (/NaN|undefined|Infinity/.test(document.body.textContent ?? ''))
           failures.push(`${field} ${label}: NaN on screen`)
-        // (KaTeX draws its own <svg> brackets; anything else would have come from the typed text.)
+        // (KaTeX draws its own <svg> brackets, the toolbar its .icon; anything else would have come from the typed text.)
         const injected = [
-          ...document.querySelectorAll('.quat-lab img, .quat-lab script, .quat-lab svg, .quat-lab b'),
+          ...document.querySelectorAll(
+            '.quat-lab img, .quat-lab script, .quat-lab svg:not(.icon), .quat-lab b',
+          ),
         ]
         if (injected.some((node) => !node.closest('.katex')))
           failures.push(`${field} ${label}: HTML injected`)

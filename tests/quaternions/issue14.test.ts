@@ -121,3 +121,11 @@ describe('floating-point noise shows as 0', () => {
     expect(tex).not.toContain('10^{')
   })
 })
+
+describe('the rotation exercise’s worked solution', () => {
+  it('shows no rounding noise (seed 2: 180° about x, cos 90° is 0)', async () => {
+    const { exercises } = await import('../../src/scenes/quaternions/exercises')
+    for (let seed = 1; seed <= 60; seed++)
+      for (const line of exercises[2].create(seed, 'pl').solution) expect(line).not.toMatch(/10⁻1\d/)
+  })
+})

@@ -4,6 +4,7 @@ import { pick, randomInt, seededRandom, type ExerciseDefinition } from '../../ap
 import { formatQuat, formatVec } from '../../app/exercise-format'
 import { translator } from '../../app/i18n'
 import { quaternionExerciseStrings } from './exercise-strings'
+import { denoiseAll } from './model'
 
 /** Small non-zero integers keep the arithmetic doable by hand. */
 function smallQuat(random: () => number): number[] {
@@ -107,10 +108,11 @@ const rotation: ExerciseDefinition = {
         tolerance: 0.01,
       })),
       hints: [t('rotateHint1'), t('rotateHint2')],
+      // cos 90° = 6,1·10⁻¹⁷ and its kin are rounding noise against |q| = 1 and |p|: shown as 0.
       solution: [
-        t('rotateStep1', { q: formatQuat(q, lang, 4) }),
-        t('rotateStep2', { qp: formatQuat(qp, lang, 4) }),
-        t('rotateStep3', { result: formatQuat(full, lang, 4) }),
+        t('rotateStep1', { q: formatQuat(denoiseAll(q, 1), lang, 4) }),
+        t('rotateStep2', { qp: formatQuat(denoiseAll(qp, vec3.length(p)), lang, 4) }),
+        t('rotateStep3', { result: formatQuat(denoiseAll(full, vec3.length(p)), lang, 4) }),
       ],
     }
   },
