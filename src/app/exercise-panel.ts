@@ -161,7 +161,16 @@ export function createExercisePanel(options: ExercisePanelOptions): ExercisePane
       for (const [id, { input, status }] of inputs) {
         const right = lastCheck[id] === true
         all &&= right
-        status.textContent = right ? `✓ ${t('exerciseFieldRight')}` : `✗ ${t('exerciseFieldWrong')}`
+        // Something typed that is not a number ("abc") is said to be so, not marked wrong as if it were an answer.
+        const text = input.value.trim()
+        const notANumber = !right && text !== '' && Number.isNaN(parseNumber(text))
+        status.textContent = right
+          ? `✓ ${t('exerciseFieldRight')}`
+          : notANumber
+            ? `✗ ${t('exerciseNotANumber')}`
+            : text === ''
+              ? `✗ ${t('exerciseEmpty')}`
+              : `✗ ${t('exerciseFieldWrong')}`
         status.className = `answer-status ${right ? 'right' : 'wrong'}`
         if (right) input.removeAttribute('aria-invalid')
         else input.setAttribute('aria-invalid', 'true')

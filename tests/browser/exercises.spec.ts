@@ -14,6 +14,9 @@ test('an exercise opens from the URL, checks answers, and remembers progress (en
   await panel.getByRole('button', { name: 'Check' }).click()
   await expect(panel.locator('.exercise-feedback')).toHaveText(/Not yet/)
   await expect(fields.nth(2)).toHaveAttribute('aria-invalid', 'true')
+  // The letter is said to be no number, not marked as a wrong answer (issue 14 §7).
+  await expect(panel.locator('.answer-status').nth(2)).toHaveText(/not a number/)
+  await expect(panel.locator('.answer-status').nth(0)).toHaveText(/right/)
   // The lecture's qb·qa = [−41, −8, 17, −12].
   for (const [i, value] of ['-41', '-8', '17', '-12'].entries()) await fields.nth(i).fill(value)
   await panel.getByRole('button', { name: 'Check' }).click()
