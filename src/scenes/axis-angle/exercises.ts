@@ -40,6 +40,9 @@ const AXES = [
   [1, 0, 1],
 ]
 
+/** The lecture's interpolated axis, as the slide writes it. */
+export const LECTURE_AXIS_TEX = 'A_k = R_B(k\\varphi)\\,A_1, \\qquad B = A_1 \\times A_2'
+
 const interpolation: ExerciseDefinition = {
   create(seed, lang) {
     const t = translator(axisAngleExerciseStrings, lang)
@@ -59,6 +62,8 @@ const interpolation: ExerciseDefinition = {
       prompt: [
         t('interpPrompt', { a1: formatVec(a1, lang), a2: formatVec(a2, lang), t1, t2, k: short(k, lang) }),
       ],
+      // The lecture's axis formula, typeset (R_B with its subscript), for hint 2 to refer to.
+      tex: LECTURE_AXIS_TEX,
       answers: [
         { id: 'phi', label: t('phi'), unit: '°', expected: phi, tolerance: 0.5 },
         { id: 'thetaK', label: t('thetaK'), unit: '°', expected: result.angle / DEG, tolerance: 0.5 },

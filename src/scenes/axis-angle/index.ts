@@ -1,8 +1,8 @@
 /**
  * #/axis-angle: Kąt i oś obrotu (lecture; Euler's rotation theorem, 1776). Three views on the shared renderer:
- * 1. the single axis and angle between two orientations A and B, and the aircraft turning about it;
+ * 1. the single axis and angle between two orientations, the start and the end, and the aircraft turning about it;
  * 2. the lecture's interpolation of axis–angle pairs (B = A₁ × A₂, φ, Aₖ, θₖ) beside slerp on the same pair;
- * 3. two rotations in a row and their single equivalent via quaternions (q₂·q₁).
+ * 3. two rotations in a row and their single equivalent via quaternions (q₂q₁).
  *
  * Wiring only: the numbers come from model.ts (pure, unit-tested), the state from state.ts, the views from
  * view.ts, the DOM from panel.ts.

@@ -25,16 +25,45 @@ export interface AxisAnglePair {
   angle: number
 }
 
-/** Euler's theorem between A and B: the one rotation R with R·A = B, i.e. q = q_B·q_A⁻¹. */
+/**
+ * The rotation angle below which an orientation is the initial pose (θ = 0) for the lecture's interpolation: every
+ * axis describes it, so the axis taken is the other orientation's (A₁ := A₂ when θ₁ = 0, A₂ := A₁ when θ₂ = 0).
+ * Then B = A₁ × A₂ = 0 and the axis stays put (lecture: "when A₁ ∥ A₂ the axis stays put"), which is also exactly
+ * slerp from the initial pose: a turn about A₂ by kθ₂. 1e-9 rad covers the rounding of (360, 0, 0) and the like.
+ */
+export const IDENTITY_ANGLE = 1e-9
+
+/**
+ * The lecture's pairs (A₁, θ₁), (A₂, θ₂) of two orientations, with the axis of an identity (θ = 0) taken from the
+ * other one; `borrowed` says which axis was taken over ('first': A₁ := A₂, 'second': A₂ := A₁).
+ */
+export function lecturePairs(
+  qStart: Quat,
+  qEnd: Quat,
+): { first: AxisAnglePair; second: AxisAnglePair; borrowed: 'first' | 'second' | null } {
+  const first = axisAngle.fromQuat(qStart)
+  const second = axisAngle.fromQuat(qEnd)
+  const firstIdentity = first.angle <= IDENTITY_ANGLE
+  const secondIdentity = second.angle <= IDENTITY_ANGLE
+  if (firstIdentity && !secondIdentity)
+    return { first: { ...first, axis: [...second.axis] }, second, borrowed: 'first' }
+  if (secondIdentity && !firstIdentity)
+    return { first, second: { ...second, axis: [...first.axis] }, borrowed: 'second' }
+  return { first, second, borrowed: null }
+}
+
+/** Euler's theorem between the start and the end: the one rotation R that takes the start to the end, q = q_end·q_start⁻¹. */
 export class EulerTurn {
   readonly qFrom: Quat
   readonly qTo: Quat
-  /** The rotation from A to B (axis unit, angle in [0, π]). */
+  /** The rotation from the start to the end (axis unit, angle in [0, π]). */
   readonly turn: AxisAnglePair
   readonly spherical: { longitude: number; latitude: number }
   /** The lecture's interpolation works on the orientations themselves, each as one rotation from the initial pose. */
   readonly first: AxisAnglePair
   readonly second: AxisAnglePair
+  /** Which pair took over the other's axis because its own angle is 0 (see {@link lecturePairs}), or null. */
+  readonly borrowedAxis: 'first' | 'second' | null
   /** B = A₁ × A₂ and φ = ∠(A₁, A₂) (the slide's arccos, computed as atan2 for accuracy). */
   readonly lectureB: Vec3
   readonly lecturePhi: number
@@ -56,13 +85,15 @@ export class EulerTurn {
     )
     this.turn = axisAngle.fromQuat(quat.multiply(this.qTo, quat.inverse(this.qFrom)))
     this.spherical = sphericalZUp(this.turn.axis)
-    this.first = axisAngle.fromQuat(this.qFrom)
-    this.second = axisAngle.fromQuat(this.qTo)
+    const pairs = lecturePairs(this.qFrom, this.qTo)
+    this.first = pairs.first
+    this.second = pairs.second
+    this.borrowedAxis = pairs.borrowed
     this.lectureB = vec3.cross(this.first.axis, this.second.axis)
     this.lecturePhi = Math.atan2(vec3.length(this.lectureB), vec3.dot(this.first.axis, this.second.axis))
   }
 
-  /** The orientation after turning A by k·θ about the axis: R_axis(kθ)·A. At k = 1 it is B. */
+  /** The orientation after turning the start by k·θ about the axis: R_axis(kθ)·start. At k = 1 it is the end. */
   turnedAt(k: number): Quat {
     return quat.compose(this.qFrom, quat.fromAxisAngle(this.turn.axis, k * this.turn.angle))
   }
@@ -112,14 +143,14 @@ export class EulerTurn {
   }
 }
 
-/** Two rotations in a row (first q₁, then q₂) and their single equivalent, q₂·q₁ (lecture, "Kwaterniony"). */
+/** Two rotations in a row (first q₁, then q₂) and their single equivalent, q₂q₁ (lecture, "Kwaterniony"). */
 export interface Composition {
   q1: Quat
   q2: Quat
-  /** q₂·q₁: q₁ first. */
+  /** q₂q₁: q₁ first. */
   product: Quat
   equivalent: AxisAnglePair
-  /** q₁·q₂ (the other order), a different rotation in general: the product does not commute. */
+  /** q₁q₂ (the other order), a different rotation in general: the product does not commute. */
   otherOrder: AxisAnglePair
   /** The tempting shortcut of adding the rotation vectors θ₁A₁ + θ₂A₂, and how far it lands from the truth. */
   naive: AxisAnglePair

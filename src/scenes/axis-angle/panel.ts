@@ -6,6 +6,7 @@
 import type { Lang } from '../../app/i18n'
 import { button, checkbox, el, numberField, readout, textField, type FieldHandle } from '../../ui/controls'
 import { formatDegrees, formatQuaternion, formatTuple, formatValue } from '../../ui/format'
+import { renderFormula } from '../../ui/formula'
 import { createKeyframeRows } from '../../ui/keyframes'
 import type { SceneFrame } from '../../ui/scene-frame'
 import { DEG, quat, type Quat } from '../../math'
@@ -80,10 +81,20 @@ export function createAxisAnglePanel(
   const turnSummary = el('p', { className: 'turn-summary' })
   const pairA = readout(t('pairA'), 'lecture-pair-a')
   const pairB = readout(t('pairB'), 'lecture-pair-b')
-  const crossB = readout(t('crossB'), 'lecture-b')
-  const phi = readout(t('phi'), 'lecture-phi')
-  const axisK = readout(t('axisK'), 'big-readout lecture-axis-k')
-  const thetaK = readout(t('thetaK'), 'big-readout lecture-theta-k')
+  const crossB = readout(t('texCrossB'), 'lecture-b')
+  const phi = readout(t('texPhi'), 'lecture-phi')
+  const axisK = readout(t('texAxisK'), 'big-readout lecture-axis-k')
+  const thetaK = readout(t('texThetaK'), 'big-readout lecture-theta-k')
+  // The lecture's formulas as the slides typeset them: R_B with a subscript, the denominator in brackets.
+  for (const [handle, key] of [
+    [crossB, 'texCrossB'],
+    [phi, 'texPhi'],
+    [axisK, 'texAxisK'],
+    [thetaK, 'texThetaK'],
+  ] as const) {
+    const label = handle.element.querySelector<HTMLElement>('.readout-label')!
+    void renderFormula(label, t(key)).catch(() => undefined)
+  }
   const versus = readout(t('lectureVsSlerp'), 'big-readout lecture-vs-slerp')
   const maxDev = readout(t('maxDeviation'), 'lecture-max-deviation')
   const lectureNote = el('p', { className: 'note lecture-special', attrs: { hidden: '' } })
@@ -222,11 +233,15 @@ export function createAxisAnglePanel(
       phi.set(degrees(turn.lecturePhi))
       maxDev.set(degrees(maxDeviation))
       const special =
-        Math.hypot(...turn.lectureB) < 1e-12
-          ? turn.lecturePhi > Math.PI / 2
-            ? t('oppositeAxes')
-            : t('parallelAxes')
-          : ''
+        turn.borrowedAxis === 'first'
+          ? t('identityStart')
+          : turn.borrowedAxis === 'second'
+            ? t('identityEnd')
+            : Math.hypot(...turn.lectureB) < 1e-12
+              ? turn.lecturePhi > Math.PI / 2
+                ? t('oppositeAxes')
+                : t('parallelAxes')
+              : ''
       lectureNote.hidden = special === ''
       lectureNote.replaceChildren(el('strong', { text: t('noteTitle') }), special)
     },
@@ -280,7 +295,7 @@ export function createAxisAnglePanel(
           main: `θₖ = ${degrees(at.lecture.angle)}`,
           more: [`Aₖ = ${tuple(at.lecture.axis, 2)}`, `${t('lectureVsSlerp')}: ${degrees(at.deviation)}`],
         },
-        { main: `q₂·q₁: ${degrees(composition.equivalent.angle)}`, more: [] },
+        { main: `q₂q₁: ${degrees(composition.equivalent.angle)}`, more: [] },
       ]
     },
   }

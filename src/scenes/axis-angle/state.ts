@@ -25,9 +25,9 @@ export const K_STEP = LIMITS.kStep
 export const ORDER_CHOICES: readonly Order[] = angles.ORDERS
 
 export interface AxisAngleState {
-  /** Orientation A as fixed angles (degrees) about the axes of `order`. */
+  /** The start orientation as fixed angles (degrees) about the axes of `order`. */
   fromDegrees: number[]
-  /** Orientation B, likewise. */
+  /** The end orientation, likewise. */
   toDegrees: number[]
   order: Order
   /** How far along: the single turn by k·θ, the interpolations at k, the composition at k. */

@@ -1,6 +1,6 @@
 /**
  * The axis–angle scene's three views on the shared renderer, cameras in step:
- * 1. the single axis and angle from A to B, and the aircraft turning about it (ghosts at A and B);
+ * 1. the single axis and angle from the start to the end, and the aircraft turning about it (ghosts at both);
  * 2. the lecture's interpolation of axis–angle pairs (A₁, A₂, B = A₁ × A₂, Aₖ) beside slerp;
  * 3. two rotations in a row and their single equivalent.
  * The caption band under each view names it and gives its numbers at k (never over the aircraft).
@@ -94,7 +94,7 @@ export interface BandText {
 }
 
 export interface AxisAngleViews {
-  /** New orientations A and B: the ghosts, the fixed arrows and the trails. */
+  /** New start and end orientations: the ghosts, the fixed arrows and the trails. */
   setKeyframes(turn: EulerTurn): void
   /** New rotations to compose: their arrows. */
   setComposition(firstAxis: readonly number[], secondAxis: readonly number[], composition: Composition): void
@@ -186,8 +186,8 @@ export function createAxisAngleViews(options: {
   }
 
   const turnStage = makeStage(t('viewTurn'), t('viewTurnShort'), t('viewTurnLabel'), 'aa-view-turn')
-  const ghostA = addAircraft(turnStage, { bodyColor: COLORS.ghost, opacity: 0.22 })
-  const ghostB = addAircraft(turnStage, { bodyColor: 0x5b6b82, opacity: 0.22 })
+  const ghostStart = addAircraft(turnStage, { bodyColor: COLORS.ghost, opacity: 0.22 })
+  const ghostEnd = addAircraft(turnStage, { bodyColor: 0x5b6b82, opacity: 0.22 })
   const turning = addAircraft(turnStage, {})
   const turnAxisArrow = createArrow(COLORS.axis, 2.0, t('axisShort'), COLORS.axisCss, true)
   turnStage.scene.add(turnAxisArrow)
@@ -245,8 +245,8 @@ export function createAxisAngleViews(options: {
 
   return {
     setKeyframes(turn) {
-      orient(ghostA, turn.qFrom)
-      orient(ghostB, turn.qTo)
+      orient(ghostStart, turn.qFrom)
+      orient(ghostEnd, turn.qTo)
       pointArrow(turnAxisArrow, turn.turn.axis)
       pointArrow(arrowA1, turn.first.axis)
       pointArrow(arrowA2, turn.second.axis)

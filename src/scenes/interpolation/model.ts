@@ -12,7 +12,8 @@
  * Angles are in degrees in the state (the UI edge) and radians everywhere else; the names say which.
  */
 import { DEG, angles, axisAngle, quat, type Order, type Quat, type Vec3 } from '../../math'
-import type { Method } from './state'
+import type { Lang } from '../../app/i18n'
+import { SLIDE_FROM, SLIDE_TO, type Method } from './state'
 
 /** Trails and plots sample t at this many segments: smooth on a projector, and cheap to recompute on every edit. */
 export const SAMPLE_SEGMENTS = 120
@@ -93,7 +94,7 @@ export class Interpolation {
   readonly toRadians: Vec3
   readonly qFrom: Quat
   readonly qTo: Quat
-  /** q₁·q₂: negative means q₂ and −q₂ lie on opposite sides, and the shorter arc needs the flip. */
+  /** ⟨q₁, q₂⟩, the 4D dot product (cos Ω): negative means q₂ and −q₂ lie on opposite sides, and the shorter arc needs the flip. */
   readonly dot: number
   /** The axis–angle pairs of the two orientations (each as one rotation from the initial pose). */
   readonly axisAngleFrom: { axis: Vec3; angle: number }
@@ -125,7 +126,7 @@ export class Interpolation {
     return quat.angleBetween(this.qFrom, this.qTo)
   }
 
-  /** The rotation angle slerp travels, in radians: the separation, or 2π minus it without the sign flip when q₁·q₂ < 0. */
+  /** The rotation angle slerp travels, in radians: the separation, or 2π minus it without the sign flip when ⟨q₁, q₂⟩ < 0. */
   get slerpTravel(): number {
     const angle = this.separation
     return !this.shortest && this.dot < 0 ? 2 * Math.PI - angle : angle
@@ -233,6 +234,41 @@ export class Interpolation {
       trail: { nose, wing, noseLengthDegrees: arcLength(nose), wingLengthDegrees: arcLength(wing) },
     }
   }
+
+  /** Ω of slerp's formula, in radians: the 4D angle between q₁ and the q₂ slerp uses (−q₂ if flipped), half of slerpTravel. */
+  get omega(): number {
+    const cosOmega = this.flipped ? -this.dot : this.dot
+    return Math.acos(Math.max(-1, Math.min(1, cosOmega)))
+  }
+}
+
+/**
+ * The slide's example at t = ½ (lecture, "Reprezentacja z ustalonymi osiami"; DIGEST §4): how far the naive
+ * angle midpoint (45, 67.5, 45) lies from the start, from the end and from the true midpoint (slerp's), in degrees.
+ */
+export function slideMidpoint(): {
+  fromStartDegrees: number
+  toEndDegrees: number
+  offTrueMidpointDegrees: number
+} {
+  const slide = new Interpolation(SLIDE_FROM, SLIDE_TO, 'xyz', true)
+  const naive = slide.sample('lerp', 0.5)
+  const slerp = slide.sample('slerp', 0.5)
+  return {
+    fromStartDegrees: naive.fromStartDegrees,
+    toEndDegrees: naive.toEndDegrees,
+    offTrueMidpointDegrees: quat.angleBetween(naive.quaternion, slerp.quaternion) / DEG,
+  }
+}
+
+/**
+ * The plural form of a count as the number field shows it (an integer, or one decimal): Intl.PluralRules, so Polish
+ * has "1 przejście", "2 przejścia", "5 przejść", "22 przejścia" and "2,5 przejścia".
+ */
+export function countForm<T>(count: number, lang: Lang, forms: (rule: Intl.LDMLPluralRule) => T): T {
+  const digits = Number.isInteger(count) ? 0 : 1
+  const rules = new Intl.PluralRules(lang, { minimumFractionDigits: digits, maximumFractionDigits: digits })
+  return forms(rules.select(count))
 }
 
 export function summarizeSpeed(speed: ArrayLike<number>): SpeedSummary {

@@ -5,12 +5,13 @@
 import type { Lang } from '../../app/i18n'
 import { button, checkbox, el, numberField, selectField } from '../../ui/controls'
 import { formatQuaternion, formatTuple, formatValue } from '../../ui/format'
+import { renderFormula } from '../../ui/formula'
 import { createKeyframeRows, type Keyframe } from '../../ui/keyframes'
 import type { SceneFrame } from '../../ui/scene-frame'
 import { DEG } from '../../math'
-import { nearGimbalLock, type Interpolation, type MethodSample } from './model'
+import { countForm, nearGimbalLock, slideMidpoint, type Interpolation, type MethodSample } from './model'
 import { LIMITS, ORDER_CHOICES, shownMethods, type InterpolationState, type Method } from './state'
-import type { Translate } from './strings'
+import { FLIP_TEX, OMEGA_TEX, SLERP_TEX, type Translate } from './strings'
 import { METHOD_COLORS, degrees, type DragTarget } from './view'
 
 export interface InterpolationPanel {
@@ -42,6 +43,11 @@ export function createInterpolationPanel(
   plots: HTMLElement,
 ): InterpolationPanel {
   const quaternion = (q: ArrayLike<number>): string => formatQuaternion(q, lang, { digits: 3 })
+  /** "2,5 przejścia / 10 s", "5 przejść / 10 s": the unit agrees with the number in the field. */
+  const speedUnit = (speed: number): string =>
+    t('speedUnit', {
+      form: countForm(speed, lang, (rule) => t(`pass.${rule === 'zero' || rule === 'two' ? 'other' : rule}`)),
+    })
 
   // ----- toolbar: play and t -----
   const playButton = button(t('play'), () => actions.togglePlay(), {
@@ -129,9 +135,10 @@ export function createInterpolationPanel(
     min: LIMITS.speed.min,
     max: LIMITS.speed.max,
     digits: 1,
-    unit: t('speedUnit'),
+    unit: speedUnit(initial.speed),
     onChange: (speed) => actions.set({ speed }),
   })
+  const speedUnitElement = speedField.element.querySelector<HTMLElement>('.unit')!
   const loopToggle = checkbox(t('loop'), initial.loop, (on) => actions.set({ loop: on }))
   const lockNote = el('p', { className: 'note lock-note', attrs: { hidden: '' } })
   const separationLine = el('p', { className: 'separation' })
@@ -153,11 +160,38 @@ export function createInterpolationPanel(
     loopToggle.element,
   )
 
-  // ----- notes: the slide's erratum, why, the shorter arc, the plots -----
+  // ----- notes: the slide's erratum, why, slerp's formula, the shorter arc, the plots -----
   const arcBox = el('div', { className: 'arc-box mono' })
+  const facts = slideMidpoint()
+  const slerpFormula = el('div', { className: 'slerp-formula' })
+  const omegaFormula = el('div', { className: 'slerp-omega-formula' })
+  const flipFormula = el('div', { className: 'slerp-flip-formula' })
+  for (const [element, tex] of [
+    [slerpFormula, SLERP_TEX],
+    [omegaFormula, OMEGA_TEX],
+    [flipFormula, FLIP_TEX],
+  ] as const)
+    void renderFormula(element, tex, true).catch(() => undefined)
   frame.notes.append(
-    el('p', { className: 'note slide-note' }, [el('strong', { text: t('noteTitle') }), t('noteSlide')]),
+    el('p', { className: 'note slide-note' }, [
+      el('strong', { text: t('noteTitle') }),
+      t('noteSlide', {
+        fromStart: formatValue(facts.fromStartDegrees, lang, { digits: 2, style: 'trim' }),
+        toEnd: formatValue(facts.toEndDegrees, lang, { digits: 2, style: 'trim' }),
+        off: formatValue(facts.offTrueMidpointDegrees, lang, { digits: 1 }),
+      }),
+    ]),
     el('p', { className: 'note why-note' }, [el('strong', { text: t('noteTitle') }), t('noteWhy')]),
+    el('p', { className: 'note jump-note' }, [el('strong', { text: t('noteTitle') }), t('noteJump')]),
+    el('section', { className: 'slerp-section' }, [
+      el('h2', { text: t('slerpTitle') }),
+      el('p', { text: t('slerpIntro') }),
+      slerpFormula,
+      omegaFormula,
+      el('p', { text: t('slerpOmega') }),
+      el('p', { text: t('slerpFlip') }),
+      flipFormula,
+    ]),
     el('p', { className: 'slerp-note', text: t('slerpArcNote') }),
     el('section', { className: 'arc-section' }, [
       el('h2', { text: t('arcTitle') }),
@@ -225,6 +259,7 @@ export function createInterpolationPanel(
         className: 'arc-dot',
         text: `${t('arcDot')} = ${formatValue(model.dot, lang, { digits: 4 })}`,
       }),
+      el('div', { className: 'arc-omega', text: `${t('arcOmega')} = ${number(model.omega / DEG)}°` }),
       el('div', {
         className: 'arc-flip',
         text:
@@ -246,6 +281,7 @@ export function createInterpolationPanel(
       trailsToggle.input.checked = state.trails
       layoutSelect.set(state.layout)
       speedField.set(state.speed)
+      speedUnitElement.textContent = speedUnit(state.speed)
       loopToggle.input.checked = state.loop
       anglesLabel = t('colAngles', { order: orderName(state.order) })
       anglesHeader.textContent = anglesLabel

@@ -1,5 +1,11 @@
 import { defineStrings, type Translate as TranslateOf } from '../../app/i18n'
 
+/** Slerp (Shoemake 1985) as the lecture would write it; ⟨·, ·⟩ is the 4D dot product. */
+export const SLERP_TEX =
+  '\\operatorname{slerp}(q_1, q_2; t) = \\frac{\\sin((1 - t)\\,\\Omega)}{\\sin \\Omega}\\, q_1 + \\frac{\\sin(t\\,\\Omega)}{\\sin \\Omega}\\, q_2'
+export const OMEGA_TEX = '\\cos \\Omega = \\langle q_1, q_2 \\rangle'
+export const FLIP_TEX = '\\langle q_1, q_2 \\rangle < 0 \\;\\Rightarrow\\; q_2 \\to -q_2'
+
 export const strings = defineStrings({
   pl: {
     'method.lerp': 'Interpolacja kątów (ustalone osie)',
@@ -21,12 +27,16 @@ export const strings = defineStrings({
     play: 'Odtwarzaj',
     pause: 'Pauza',
     speed: 'Szybkość',
-    speedUnit: 'przejść / 10 s',
+    speedUnit: '{form} / 10 s',
+    'pass.one': 'przejście',
+    'pass.few': 'przejścia',
+    'pass.many': 'przejść',
+    'pass.other': 'przejścia',
     loop: 'W pętli',
     show: 'Pokaż',
     showAxisAngle: 'kąt i oś obrotu (wykład)',
     showNlerp: 'nlerp',
-    shortest: 'krótszy łuk (q₂ → −q₂ gdy q₁·q₂ < 0)',
+    shortest: 'krótszy łuk (q₂ → −q₂ gdy ⟨q₁, q₂⟩ < 0)',
     layout: 'Układ',
     layoutSide: 'obok siebie',
     layoutOverlay: 'nałożone',
@@ -56,8 +66,9 @@ export const strings = defineStrings({
     plotLoading: 'Wczytywanie wykresu…',
     arcTitle: 'Krótszy łuk: q i −q',
     arcExplain:
-      'q i −q to to samo położenie kątowe. Slerp idzie po krótszym łuku, jeśli q₁·q₂ ≥ 0; w przeciwnym razie bierze −q₂.',
-    arcDot: 'q₁·q₂',
+      'q i −q to to samo położenie kątowe. Slerp idzie po krótszym łuku, jeśli ⟨q₁, q₂⟩ ≥ 0; w przeciwnym razie bierze −q₂.',
+    arcDot: '⟨q₁, q₂⟩',
+    arcOmega: 'Ω',
     arcFlip: 'slerp używa −q₂',
     arcNoFlip: 'bez zamiany znaku',
     arcTravel: 'obrót po drodze slerp',
@@ -67,9 +78,18 @@ export const strings = defineStrings({
     travel: 'Obrót przebyty przez metodę',
     noteTitle: 'Uwaga:',
     noteSlide:
-      'slajd podaje, że należałoby się spodziewać (90; 22,5; 90). To położenie leży 67,5° od początku, a nie 22,5°. Prawdziwy środek (obrót o 22,5° wokół osi x; to daje slerp) to (90; 67,5; 90); po prawdziwej drodze kąty wynoszą (90; 90 − 45t; 90). Naiwny środek (45; 67,5; 45) leży 22,5° od początku, ale 32,96° od końca.',
+      'slajd podaje, że należałoby się spodziewać (90; 22,5; 90). To położenie leży 67,5° od początku, a nie 22,5°. Prawdziwy środek (obrót o 22,5° wokół osi x; to daje slerp) to (90; 67,5; 90); po prawdziwej drodze kąty wynoszą (90; 90 − 45t; 90). Naiwny środek (45; 67,5; 45) leży {fromStart}° od początku, ale {toEnd}° od końca i {off}° od prawdziwego środka.',
     noteWhy:
       'Dlaczego: początek (0; 90; 0) sam jest w blokadzie przegubu. Przy β = 90° Rz(γ)·Ry(90°)·Rx(α) = Rz(γ − α)·Ry(90°), więc (0; 90; 0) i (90; 90; 90) to to samo położenie. Interpolacja kątów zależy od nazwy, a nie od położenia: spróbuj przykładu 2.',
+    noteJump:
+      'Odczyt kątów slerp skacze z (0; 90; 0) przy t = 0 do (90; 90 − 45t; 90) tuż potem, choć samolot obraca się płynnie. Początek jest w blokadzie przegubu, a tam jedno położenie kątowe ma wiele nazw: wszystkie (α; 90; α) to to samo położenie. Przy t = 0 odczyt wybiera nazwę z α = 0; tuż po starcie nazwa jest już jednoznaczna i dla t → 0 dąży do (90; 90; 90), czyli do tego samego położenia.',
+    slerpTitle: 'Slerp: sferyczna interpolacja liniowa',
+    slerpIntro:
+      'Slerp (sferyczna interpolacja liniowa, ang. spherical linear interpolation; Shoemake 1985) prowadzi kwaternion jednostkowy po łuku wielkiego koła od q₁ do q₂ ze stałą prędkością:',
+    slerpOmega:
+      'Ω to kąt między q₁ i q₂ w czterech wymiarach, połowa kąta obrotu między położeniami (⟨q₁, q₂⟩ to iloczyn skalarny w 4D).',
+    slerpFlip:
+      'q i −q to to samo położenie kątowe, więc dla krótszego łuku, gdy ⟨q₁, q₂⟩ < 0, slerp bierze −q₂ zamiast q₂:',
     lockedStart: 'Początek jest w blokadzie przegubu: jego kąty nie są jednoznaczne.',
     lockedEnd: 'Koniec jest w blokadzie przegubu: jego kąty nie są jednoznaczne.',
     slerpArcNote:
@@ -101,12 +121,16 @@ export const strings = defineStrings({
     play: 'Play',
     pause: 'Pause',
     speed: 'Speed',
-    speedUnit: 'passes / 10 s',
+    speedUnit: '{form} / 10 s',
+    'pass.one': 'pass',
+    'pass.few': 'passes',
+    'pass.many': 'passes',
+    'pass.other': 'passes',
     loop: 'Loop',
     show: 'Show',
     showAxisAngle: 'axis and angle (lecture)',
     showNlerp: 'nlerp',
-    shortest: 'shorter arc (q₂ → −q₂ when q₁·q₂ < 0)',
+    shortest: 'shorter arc (q₂ → −q₂ when ⟨q₁, q₂⟩ < 0)',
     layout: 'Layout',
     layoutSide: 'side by side',
     layoutOverlay: 'overlaid',
@@ -136,8 +160,9 @@ export const strings = defineStrings({
     plotLoading: 'Loading the plot…',
     arcTitle: 'The shorter arc: q and −q',
     arcExplain:
-      'q and −q are the same orientation. Slerp takes the shorter arc if q₁·q₂ ≥ 0; otherwise it uses −q₂.',
-    arcDot: 'q₁·q₂',
+      'q and −q are the same orientation. Slerp takes the shorter arc if ⟨q₁, q₂⟩ ≥ 0; otherwise it uses −q₂.',
+    arcDot: '⟨q₁, q₂⟩',
+    arcOmega: 'Ω',
     arcFlip: 'slerp uses −q₂',
     arcNoFlip: 'no sign flip',
     arcTravel: 'rotation along slerp’s path',
@@ -147,9 +172,18 @@ export const strings = defineStrings({
     travel: 'Rotation travelled by the method',
     noteTitle: 'Note:',
     noteSlide:
-      'the slide says one would expect (90, 22.5, 90). That orientation is 67.5° from the start, not 22.5°. The true midpoint (22.5° about x from the start; what slerp gives) is (90, 67.5, 90); along the true path the angles are (90, 90 − 45t, 90). The naive midpoint (45, 67.5, 45) is 22.5° from the start but 32.96° from the end.',
+      'the slide says one would expect (90, 22.5, 90). That orientation is 67.5° from the start, not 22.5°. The true midpoint (22.5° about x from the start; what slerp gives) is (90, 67.5, 90); along the true path the angles are (90, 90 − 45t, 90). The naive midpoint (45, 67.5, 45) is {fromStart}° from the start but {toEnd}° from the end, and {off}° off the true midpoint.',
     noteWhy:
       'Why: the start (0, 90, 0) is itself in gimbal lock. At β = 90°, Rz(γ)·Ry(90°)·Rx(α) = Rz(γ − α)·Ry(90°), so (0, 90, 0) and (90, 90, 90) name the same orientation. Interpolating angles depends on the name, not the orientation: try preset 2.',
+    noteJump:
+      'The slerp readout’s angles jump from (0, 90, 0) at t = 0 to (90, 90 − 45t, 90) just after, though the aircraft turns smoothly. The start is in gimbal lock, where one orientation has many names: every (α, 90, α) is the same orientation. At t = 0 the readout picks the name with α = 0; just after the start the name is unique again and tends to (90, 90, 90) as t → 0, the same orientation.',
+    slerpTitle: 'Slerp: spherical linear interpolation',
+    slerpIntro:
+      'Slerp (spherical linear interpolation; Shoemake 1985) moves the unit quaternion along a great arc from q₁ to q₂ at a constant speed:',
+    slerpOmega:
+      'Ω is the angle between q₁ and q₂ in four dimensions, half the rotation angle between the orientations (⟨q₁, q₂⟩ is the 4D dot product).',
+    slerpFlip:
+      'q and −q are the same orientation, so for the shorter arc, when ⟨q₁, q₂⟩ < 0, slerp uses −q₂ instead of q₂:',
     lockedStart: 'The start is in gimbal lock: its angles are not unique.',
     lockedEnd: 'The end is in gimbal lock: its angles are not unique.',
     slerpArcNote:
