@@ -17,7 +17,7 @@ const ANGLE_NAMES = ['α', 'β', 'γ'] as const
 
 export interface KeyframeRowsOptions {
   lang: Lang
-  /** The rows' names: "Start" / "End", or "A" / "B". */
+  /** The rows' names: "Start" / "End" ("Początek" / "Koniec"). */
   names: Record<Keyframe, string>
   from: readonly number[]
   to: readonly number[]

@@ -156,3 +156,40 @@ test('URL state round-trips; Polish; lost context; memory freed on leaving; embe
   await openScene(page, SLIDE, { embed: true })
   expect(await centerSpread(page, '.view >> nth=0')).toBeGreaterThan(5)
 })
+
+test('issue 14, in Polish: start and end, q₂q₁, KaTeX for R_B and arccos, A₁ := A₂ at the identity', async ({
+  page,
+}) => {
+  await openScene(page, SLIDE, { lang: 'pl' })
+  await expect(page.locator('.keyframe-from .keyframe-name')).toHaveText('Początek')
+  await expect(page.locator('.keyframe-to .keyframe-name')).toHaveText('Koniec')
+  await expect(page.locator('.lecture-pair-a .readout-label')).toHaveText('(A₁, θ₁) początku')
+  await expect(page.locator('.method-table th').nth(1)).toHaveText('od początku')
+  // B is only the lecture's B = A₁ × A₂: no orientation is called A or B anywhere on the page.
+  const text = await page.locator('body').innerText()
+  expect(text).not.toMatch(/\b[AB] → [AB]\b|położeni[ae] [AB]\b|od A\b|do B\b/)
+  // The product is juxtaposition.
+  await expect(page.locator('.composition-product .readout-label')).toHaveText('q₂q₁')
+  await expect(page.locator('.compose-note')).toContainText('daje q₂q₁')
+  expect(text).not.toContain('q₂·q₁')
+  // R_B with a subscript and the arccos with the denominator in brackets, typeset by KaTeX.
+  const axisK = page.locator('.lecture-axis-k .readout-label')
+  await expect(axisK.locator('.katex')).toBeVisible()
+  await expect(axisK.locator('math msub').filter({ hasText: /^RB$/ })).toHaveCount(1)
+  await expect(page.locator('.lecture-phi .readout-label annotation')).toContainText(
+    '\\,/\\, (\\lVert A_1 \\rVert\\, \\lVert A_2 \\rVert)',
+  )
+  expect(await page.locator('.readouts').innerText()).not.toContain('R_B')
+
+  // Preset 2 starts at the identity (θ₁ = 0): A₁ := A₂, said on screen, and the lecture's method is slerp.
+  await page.locator('.view').first().click()
+  await page.keyboard.press('2')
+  const snap = await inspect<Snapshot>(page)
+  expect(snap.state.fromDegrees).toEqual([0, 0, 0])
+  expect(snap.lecture.theta1Degrees).toBe(0)
+  snap.lecture.a1.forEach((v, i) => expect(v).toBeCloseTo(snap.lecture.a2[i], 12))
+  expect(snap.lecture.maxDeviationFromSlerpDegrees).toBeLessThan(1e-6)
+  await expect(page.locator('.lecture-special')).toBeVisible()
+  await expect(page.locator('.lecture-special')).toContainText('przyjmujemy A₁ := A₂')
+  await expect(page.locator('.lecture-max-deviation .readout-value')).toHaveText('0°')
+})

@@ -222,3 +222,44 @@ test('dragging in a view turns the chosen keyframe, about the screen axes', asyn
   await expect.poll(() => page.evaluate(() => location.hash)).not.toContain('to=90,45,90')
   await expect(page.locator('input[data-angle="to-0"]')).toHaveValue(String(snap.state.toDegrees[0]))
 })
+
+test('issue 14, in Polish: slerp’s formula, the readout jump, 17,1° off the true midpoint, ⟨q₁, q₂⟩, plurals', async ({
+  page,
+}) => {
+  await openScene(page, SLIDE, { lang: 'pl' })
+  // The naive midpoint's distance from the true midpoint (DIGEST §4: 17.1°).
+  await expect(page.locator('.slide-note')).toContainText(
+    'leży 22,5° od początku, ale 32,96° od końca i 17,1° od prawdziwego środka',
+  )
+  // Slerp's formula, typeset, with its name spelled out once.
+  const section = page.locator('.slerp-section')
+  await expect(section.locator('h2')).toHaveText('Slerp: sferyczna interpolacja liniowa')
+  await expect(section.locator('.katex')).toHaveCount(3)
+  await expect(section.locator('.slerp-formula annotation')).toContainText('\\frac{\\sin((1 - t)\\,\\Omega)}')
+  await expect(section.locator('.slerp-omega-formula annotation')).toContainText('\\langle q_1, q_2 \\rangle')
+  await expect(section.locator('.slerp-flip-formula annotation')).toContainText('q_2 \\to -q_2')
+  // The 4D dot product is ⟨q₁, q₂⟩: cos 22,5° = 0,9239, Ω = 22,5°.
+  await expect(page.locator('.arc-dot')).toHaveText('⟨q₁, q₂⟩ = 0,9239')
+  await expect(page.locator('.arc-omega')).toHaveText('Ω = 22,5°')
+  await expect(page.getByText('q₁·q₂')).toHaveCount(0)
+  // The readout jump the note explains: (0; 90; 0) at t = 0, (90; 90 − 45t; 90) just after.
+  await expect(page.locator('.jump-note')).toContainText('(90; 90 − 45t; 90)')
+  await page.locator('.view').first().click()
+  await page.keyboard.press('Home')
+  await expect(page.locator('tr[data-method="slerp"] .angles')).toHaveText('(0; 90; 0)')
+  await page.keyboard.press('ArrowRight') // t = 0,05: 90 − 45·0,05 = 87,75
+  await expect(page.locator('tr[data-method="slerp"] .angles')).toHaveText('(90; 87,75; 90)')
+  // Polish plurals of the speed unit: 2,5 przejścia, 5 przejść, 2 przejścia, 1 przejście.
+  const speed = page.locator('.number-field').filter({ hasText: 'Szybkość' })
+  await expect(speed.locator('.unit')).toHaveText('przejścia / 10 s')
+  for (const [value, form] of [
+    ['5', 'przejść'],
+    ['2', 'przejścia'],
+    ['1', 'przejście'],
+    ['12', 'przejść'],
+  ]) {
+    await speed.locator('input').fill(value)
+    await speed.locator('input').press('Enter')
+    await expect(speed.locator('.unit')).toHaveText(`${form} / 10 s`)
+  }
+})
