@@ -18,7 +18,8 @@ const allTexts = (): string[] =>
 
 describe('start and end, not A and B', () => {
   it('no string names an orientation A or B; B is only the lecture’s B = A₁ × A₂', () => {
-    const english = /\b(orientations?|from|to|at) [AB](?![₁₂ₖ\w])|\b[AB] (to|→|and) [AB](?![₁₂ₖ\w])|·A(?![₁₂ₖ\w])/
+    const english =
+      /\b(orientations?|from|to|at) [AB](?![₁₂ₖ\w])|\b[AB] (to|→|and) [AB](?![₁₂ₖ\w])|·A(?![₁₂ₖ\w])/
     for (const text of allTexts()) expect(text).not.toMatch(english)
     for (const text of [...Object.values(strings.pl), ...Object.values(axisAngleExerciseStrings.pl)]) {
       // Polish has no article "A": "A" or "B" standing alone (not A₁, A₂, Aₖ, A_k, not inside a word or TeX command).
