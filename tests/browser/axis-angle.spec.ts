@@ -192,4 +192,8 @@ test('issue 14, in Polish: start and end, q₂q₁, KaTeX for R_B and arccos, A�
   await expect(page.locator('.lecture-special')).toBeVisible()
   await expect(page.locator('.lecture-special')).toContainText('przyjmujemy A₁ := A₂')
   await expect(page.locator('.lecture-max-deviation .readout-value')).toHaveText('0°')
+  // Rounding noise in the end check (about 10⁻¹⁵°) reads as 0.
+  await expect(page.locator('.turn-check')).toHaveText(
+    'sprawdzenie: obrót o θ przeprowadza początek w koniec, błąd 0,000°',
+  )
 })

@@ -226,7 +226,8 @@ export function createAxisAnglePanel(
         angle: degrees(turn.turn.angle),
       })
       const error = quat.angleBetween(turn.turnedAt(1), turn.qTo)
-      turnCheck.textContent = t('check', { error: formatValue(error / DEG, lang, { digits: 3 }) })
+      // An error of 10⁻¹⁵° is rounding noise against a turn of up to 360°: shown as 0.
+      turnCheck.textContent = t('check', { error: formatValue(error / DEG, lang, { digits: 3, scale: 360 }) })
       pairA.set(pair(turn.first))
       pairB.set(pair(turn.second))
       crossB.set(tuple(turn.lectureB))

@@ -77,14 +77,17 @@ export function createInterpolationPlots(options: {
       const width = Math.max(200, container.clientWidth - 8)
       const maxY = Math.max(1, ...ys.map((y) => Math.max(...y)))
       const font = '14px system-ui, sans-serif'
+      // Tick labels in the UI's notation: "0,2" in Polish.
+      const ticks = (_u: unknown, splits: number[]): string[] =>
+        splits.map((v) => formatValue(v, lang, { digits: 2, style: 'trim' }))
       return new UPlot(
         {
           width,
           height: PLOT_HEIGHT,
           scales: { x: { time: false, range: [0, 1] }, y: { range: [0, maxY * 1.1] } },
           axes: [
-            { label: 't', font, labelFont: font },
-            { label: yLabel, font, labelFont: font, size: 56 },
+            { label: 't', font, labelFont: font, values: ticks },
+            { label: yLabel, font, labelFont: font, size: 56, values: ticks },
           ],
           legend: { show: true, live: false },
           cursor: { drag: { x: false, y: false } },

@@ -87,7 +87,7 @@ export const strings = defineStrings({
     slerpIntro:
       'Slerp (sferyczna interpolacja liniowa, ang. spherical linear interpolation; Shoemake 1985) prowadzi kwaternion jednostkowy po łuku wielkiego koła od q₁ do q₂ ze stałą prędkością:',
     slerpOmega:
-      'Ω to kąt między q₁ i q₂ w czterech wymiarach, połowa kąta obrotu między położeniami (⟨q₁, q₂⟩ to iloczyn skalarny w 4D).',
+      'Ω to kąt między q₁ i q₂ w czterech wymiarach, połowa kąta obrotu między położeniami; ⟨q₁, q₂⟩ to iloczyn skalarny w 4D.',
     slerpFlip:
       'q i −q to to samo położenie kątowe, więc dla krótszego łuku, gdy ⟨q₁, q₂⟩ < 0, slerp bierze −q₂ zamiast q₂:',
     lockedStart: 'Początek jest w blokadzie przegubu: jego kąty nie są jednoznaczne.',
@@ -181,7 +181,7 @@ export const strings = defineStrings({
     slerpIntro:
       'Slerp (spherical linear interpolation; Shoemake 1985) moves the unit quaternion along a great arc from q₁ to q₂ at a constant speed:',
     slerpOmega:
-      'Ω is the angle between q₁ and q₂ in four dimensions, half the rotation angle between the orientations (⟨q₁, q₂⟩ is the 4D dot product).',
+      'Ω is the angle between q₁ and q₂ in four dimensions, half the rotation angle between the orientations; ⟨q₁, q₂⟩ is the 4D dot product.',
     slerpFlip:
       'q and −q are the same orientation, so for the shorter arc, when ⟨q₁, q₂⟩ < 0, slerp uses −q₂ instead of q₂:',
     lockedStart: 'The start is in gimbal lock: its angles are not unique.',
