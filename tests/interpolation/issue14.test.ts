@@ -87,7 +87,8 @@ describe('slerp’s formula', () => {
   it('“slerp” is spelled out once: sferyczna interpolacja liniowa / spherical linear interpolation', () => {
     const count = (lang: 'pl' | 'en', phrase: string): number =>
       Object.values(strings[lang]).filter((text) => text.toLowerCase().includes(phrase)).length
-    expect(count('pl', 'sferyczna interpolacja liniowa')).toBeGreaterThanOrEqual(1)
+    expect(count('pl', 'sferyczna interpolacja liniowa')).toBe(1)
+    expect(count('en', 'spherical linear interpolation')).toBe(1)
     expect(strings.pl.slerpTitle).toContain('sferyczna interpolacja liniowa')
     expect(strings.en.slerpTitle).toContain('spherical linear interpolation')
   })

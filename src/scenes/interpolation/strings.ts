@@ -85,7 +85,7 @@ export const strings = defineStrings({
       'Odczyt kątów slerp skacze z (0; 90; 0) przy t = 0 do (90; 90 − 45t; 90) tuż potem, choć samolot obraca się płynnie. Początek jest w blokadzie przegubu, a tam jedno położenie kątowe ma wiele nazw: wszystkie (α; 90; α) to to samo położenie. Przy t = 0 odczyt wybiera nazwę z α = 0; tuż po starcie nazwa jest już jednoznaczna i dla t → 0 dąży do (90; 90; 90), czyli do tego samego położenia.',
     slerpTitle: 'Slerp: sferyczna interpolacja liniowa',
     slerpIntro:
-      'Slerp (sferyczna interpolacja liniowa, ang. spherical linear interpolation; Shoemake 1985) prowadzi kwaternion jednostkowy po łuku wielkiego koła od q₁ do q₂ ze stałą prędkością:',
+      'Slerp (ang. spherical linear interpolation; Shoemake 1985) prowadzi kwaternion jednostkowy po łuku wielkiego koła od q₁ do q₂ ze stałą prędkością:',
     slerpOmega:
       'Ω to kąt między q₁ i q₂ w czterech wymiarach, połowa kąta obrotu między położeniami; ⟨q₁, q₂⟩ to iloczyn skalarny w 4D.',
     slerpFlip:
@@ -179,7 +179,7 @@ export const strings = defineStrings({
       'The slerp readout’s angles jump from (0, 90, 0) at t = 0 to (90, 90 − 45t, 90) just after, though the aircraft turns smoothly. The start is in gimbal lock, where one orientation has many names: every (α, 90, α) is the same orientation. At t = 0 the readout picks the name with α = 0; just after the start the name is unique again and tends to (90, 90, 90) as t → 0, the same orientation.',
     slerpTitle: 'Slerp: spherical linear interpolation',
     slerpIntro:
-      'Slerp (spherical linear interpolation; Shoemake 1985) moves the unit quaternion along a great arc from q₁ to q₂ at a constant speed:',
+      'Slerp (Shoemake 1985) moves the unit quaternion along a great arc from q₁ to q₂ at a constant speed:',
     slerpOmega:
       'Ω is the angle between q₁ and q₂ in four dimensions, half the rotation angle between the orientations; ⟨q₁, q₂⟩ is the 4D dot product.',
     slerpFlip:
