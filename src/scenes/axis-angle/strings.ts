@@ -9,7 +9,7 @@ export const strings = defineStrings({
     viewLectureLabel:
       'Widok 3D: interpolacja osi i kąta z wykładu obok slerp. Przeciągnij, aby obrócić kamerę.',
     viewCompose: 'Złożenie dwóch obrotów',
-    viewTurnShort: 'Obrót: początek → koniec',
+    viewTurnShort: 'Jeden obrót',
     viewLectureShort: 'Wykład a slerp',
     viewComposeShort: 'Złożenie',
     viewComposeLabel:
@@ -86,7 +86,7 @@ export const strings = defineStrings({
     viewLectureLabel:
       "3D view: the lecture's axis–angle interpolation beside slerp. Drag to turn the camera.",
     viewCompose: 'Composing two rotations',
-    viewTurnShort: 'Turn: start → end',
+    viewTurnShort: 'One turn',
     viewLectureShort: 'Lecture vs slerp',
     viewComposeShort: 'Composition',
     viewComposeLabel:
