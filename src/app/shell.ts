@@ -180,8 +180,9 @@ export class Shell {
     this.unmount()
     this.clearNotices()
     if (route.tooLong) this.notify(this.t('addressTooLong'))
-    if (route.invalidShell.length > 0)
-      this.notify(this.t('invalidParams', { names: route.invalidShell.join(', ') }))
+    // exercise and seed are reported with the exercises, which know how many there are.
+    const invalidShell = route.invalidShell.filter((name) => name !== 'exercise' && name !== 'seed')
+    if (invalidShell.length > 0) this.notify(this.t('invalidParams', { names: invalidShell.join(', ') }))
     if (route.path === '') {
       this.renderHome()
       return
@@ -304,7 +305,7 @@ export class Shell {
     // One write at mount: the address shows the state as decoded (defaults filled in, bad values gone).
     this.urlWriter.cancel()
     if (route) this.writeUrl()
-    void this.mountExercises(mounted)
+    void this.mountExercises(mounted, route?.invalidShell ?? [])
     // The host hears `ready` once the first frame is on screen (two frames later).
     if (route && mounted.instance)
       requestAnimationFrame(() => requestAnimationFrame(() => this.mounted === mounted && this.host?.ready()))
@@ -433,7 +434,8 @@ export class Shell {
     if (link) this.urlWriter.flush()
   }
 
-  private async mountExercises(mounted: Mounted): Promise<void> {
+  /** `invalidAtStart`: shell parameters the address had wrong when the scene was opened (exercise, seed). */
+  private async mountExercises(mounted: Mounted, invalidAtStart: readonly string[] = []): Promise<void> {
     this.exercisePanel = null
     const load = exerciseModules[`../scenes/${mounted.entry.id}/exercises.ts`]
     if (!load) return
@@ -461,8 +463,13 @@ export class Shell {
       seed: Number.isInteger(seed) && seed >= 1 && seed <= MAX_SEED ? seed : 1,
     }
     const badParams = [
-      route.shellParams.has('exercise') && selection.exercise === null ? 'exercise' : '',
-      route.shellParams.has('seed') && selection.seed !== seed ? 'seed' : '',
+      invalidAtStart.includes('exercise') ||
+      (route.shellParams.has('exercise') && selection.exercise === null)
+        ? 'exercise'
+        : '',
+      invalidAtStart.includes('seed') || (route.shellParams.has('seed') && selection.seed !== seed)
+        ? 'seed'
+        : '',
     ].filter(Boolean)
     if (badParams.length > 0) this.notify(this.t('invalidParams', { names: badParams.join(', ') }))
     // Embedded, the exercise is there only when the address asks for one.

@@ -3,6 +3,8 @@ import { test, expect, openScene } from './fixtures'
 
 /** The open exercise's expected answers, from the test hook, as strings for the fields. */
 async function expected(page: import('@playwright/test').Page): Promise<string[]> {
+  // The exercises load after the scene's first frame.
+  await page.waitForFunction(() => window.animationLab?.exercise() != null)
   const shown = (await page.evaluate(() => window.animationLab?.exercise())) as {
     expected: Record<string, number>
   }
@@ -65,6 +67,7 @@ test('an assignment in the address walks through its exercises with a score', as
   await expect(bar.locator('[aria-current="step"]')).toContainText('exercise 1')
   await expect(bar).toContainText('Score: 0%')
   expect(page.url()).toMatch(/exercise=1&seed=\d+&assignment=axis-angle(:|%3A)1,interpolation(:|%3A)2/)
+  await page.waitForFunction(() => window.animationLab?.exercise() != null)
   const shown = (await page.evaluate(() => window.animationLab?.exercise())) as {
     expected: Record<string, number>
   }

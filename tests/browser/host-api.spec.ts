@@ -202,6 +202,7 @@ test('an origin other than the parent’s hears nothing, and the app does not po
 
 test('each exercise check is reported to the host', async ({ page, baseURL }) => {
   const frame = await openHost(page, baseURL!, 'axis-angle?exercise=1&seed=3&embed=1&lang=en')
+  await frame.waitForFunction(() => window.animationLab?.exercise() != null)
   const shown = (await frame.evaluate(() => window.animationLab?.exercise())) as {
     expected: Record<string, number>
   }
