@@ -859,7 +859,7 @@ export const STEPS: readonly TourStep[] = [
     text: {
       pl: [
         '[sa, a][sb, b] = [sa·sb − a·b, sa·b + sb·a + a × b].',
-        'qa = [2, −2i + 3j − 4k], qb = [1, −2i + 5j − 6k]: qa·qb = [−41, −4i + 9j − 20k].',
+        'qa = [2; −2i + 3j − 4k], qb = [1; −2i + 5j − 6k]: qa·qb = [−41; −4i + 9j − 20k].',
       ],
       en: [
         '[sa, a][sb, b] = [sa·sb − a·b, sa·b + sb·a + a × b].',
@@ -878,8 +878,8 @@ export const STEPS: readonly TourStep[] = [
     title: { pl: 'Iloczyn qb·qa', en: 'The product qb·qa' },
     text: {
       pl: [
-        'Zamieniamy czynniki: qb·qa = [−41, −8i + 17j − 12k].',
-        'Mnożenie kwaternionów nie jest przemienne: różnica to [0, 2·a × b].',
+        'Zamieniamy czynniki: qb·qa = [−41; −8i + 17j − 12k].',
+        'Mnożenie kwaternionów nie jest przemienne: różnica to [0; 2·a × b].',
       ],
       en: [
         'Swap the factors: qb·qa = [−41, −8i + 17j − 12k].',
@@ -918,8 +918,8 @@ export const STEPS: readonly TourStep[] = [
     title: { pl: 'Uwaga: „kwaternion jednostkowy”', en: 'Note: “unit quaternion”' },
     text: {
       pl: [
-        'Slajd nazywa [0, v̂] z ‖v̂‖ = 1 kwaternionem jednostkowym.',
-        'Ogólniej jednostkowy jest każdy q o |q| = 1, np. [cos θ/2, sin θ/2·v̂]; [0, v̂] to jednostkowy czysty kwaternion.',
+        'Slajd nazywa [0; v̂] z ‖v̂‖ = 1 kwaternionem jednostkowym.',
+        'Ogólniej jednostkowy jest każdy q o |q| = 1, np. [cos θ/2, sin θ/2·v̂]; [0; v̂] to jednostkowy czysty kwaternion.',
       ],
       en: [
         'The slide calls [0, v̂] with ‖v̂‖ = 1 a unit quaternion.',
@@ -931,9 +931,9 @@ export const STEPS: readonly TourStep[] = [
       en: 'qa = [0, 0.6i + 0.8k] is unit and pure, qb = [0.6, 0.8i] is unit but not pure: both have norm 1.',
     },
     erratum: {
-      slide: { pl: '[0, v̂]: „kwaternion jednostkowy”', en: '[0, v̂]: “unit quaternion”' },
+      slide: { pl: '[0; v̂]: „kwaternion jednostkowy”', en: '[0, v̂]: “unit quaternion”' },
       correct: {
-        pl: 'jednostkowy: |q| = 1; [0, v̂] to jednostkowy czysty kwaternion',
+        pl: 'jednostkowy: |q| = 1; [0; v̂] to jednostkowy czysty kwaternion',
         en: 'unit: |q| = 1; [0, v̂] is a unit pure quaternion',
       },
     },
@@ -945,7 +945,7 @@ export const STEPS: readonly TourStep[] = [
     title: { pl: 'Obrót: q p q⁻¹', en: 'Rotation: q p q⁻¹' },
     text: {
       pl: [
-        'q = [cos θ/2, sin θ/2·v̂], p = [0, p]: q p q⁻¹ to czysty kwaternion z wektorem p obróconym o θ wokół v̂.',
+        'q = [cos θ/2, sin θ/2·v̂], p = [0; p]: q p q⁻¹ to czysty kwaternion z wektorem p obróconym o θ wokół v̂.',
         'Tu θ = 120° wokół (1; 1; 1)/√3: x przechodzi w y. q⁻¹ p q obraca o −θ.',
       ],
       en: [
