@@ -78,7 +78,7 @@ export function createMoonNotes(
     })
     codeBlocks[method] = code
     return el('details', { className: `moon-code moon-code-${method}`, attrs: { open: '' } }, [
-      el('summary', { className: 'moon-code-title', text: t('pseudocode', { method: `(${method})` }) }),
+      el('summary', { className: 'moon-code-title', text: t(`method${method.toUpperCase()}` as 'methodA') }),
       code,
     ])
   })

@@ -8,6 +8,7 @@ import { button, el, numberField, readout, selectField } from '../../ui/controls
 import { METHODS, type AdvanceJob, type Measurement, type MethodId, type MoonSimulation } from './model'
 import type { JobKind } from './runner'
 import { LIMITS, MAGNIFICATIONS, type MoonState } from './state'
+import { statusLines } from './status'
 import type { MoonKey } from './strings'
 
 export interface PanelActions {
@@ -85,10 +86,12 @@ export function createMoonPanel(
     bands[method].classList.add('moon-band', `moon-band-${method}`)
     bands[method].append(
       el('span', {
-        className: 'moon-title',
+        className: 'moon-title moon-title-short',
         text: embed ? `(${method})` : shortName(method),
         attrs: { title: methodName(method) },
       }),
+      // The slide's full title, on the page (lecture, embedded and on a phone the band is one line: the notes have it).
+      el('span', { className: 'moon-title moon-title-full', text: methodName(method) }),
       magnified,
       status,
       numbers,
@@ -233,26 +236,6 @@ export function createMoonPanel(
     ]),
   )
 
-  const statusLines = (sim: MoonSimulation, state: Readonly<MoonState>): string[] => {
-    const lines: string[] = []
-    const orbitsOf = (frames: number): string => num((frames * state.step) / 360, 1)
-    for (const method of ['a', 'b', 'd'] as const) {
-      const frameOf = sim.overflow[method]
-      if (frameOf !== null) lines.push(t('overflow', { method: `(${method})`, frame: num(frameOf, 0) }))
-    }
-    if (sim.periodicity.a !== null)
-      lines.push(t('periodicA', { frames: num(sim.periodicity.a, 0), orbits: orbitsOf(sim.periodicity.a) }))
-    for (const method of ['b', 'd'] as const) {
-      const period = sim.periodicity[method]
-      if (period !== null)
-        lines.push(
-          t('periodicMatrix', { method: `(${method})`, frames: num(period, 0), orbits: orbitsOf(period) }),
-        )
-    }
-    if (lines.length === 0 && sim.frame > 0) lines.push(t('notPeriodic'))
-    return lines
-  }
-
   return {
     sync(state) {
       precisionSelect.set(state.precision)
@@ -284,7 +267,13 @@ export function createMoonPanel(
         row[2].textContent = method === 'b' || method === 'd' ? num(m.orthonormality[method]) : '—'
         row[3].textContent = method === 'b' || method === 'd' ? num(m.determinant[method], 5) : '—'
       }
-      statusList.replaceChildren(...statusLines(sim, state).map((text) => el('div', { text })))
+      statusList.replaceChildren(
+        ...statusLines(
+          { frame: sim.frame, step: state.step, overflow: sim.overflow, periodicity: sim.periodicity },
+          lang,
+          t,
+        ).map((text) => el('div', { text })),
+      )
     },
     progress(job, kind) {
       if (job) cancelledText.textContent = ''

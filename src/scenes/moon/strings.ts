@@ -7,9 +7,9 @@ import { defineStrings } from '../../app/i18n'
 export const strings = defineStrings({
   pl: {
     views: 'Księżyc na orbicie, cztery metody',
-    methodA: '(a) obracanie przez zastosowanie macierzy przyrostowego obrotu',
-    methodB: '(b) przyrostowe uaktualnianie macierzy przekształcenia',
-    methodC: '(c) macierz utworzona osobno dla każdej klatki',
+    methodA: '(a) Obracanie przez zastosowanie macierzy przyrostowego obrotu',
+    methodB: '(b) Obracanie przez przyrostowe uaktualnianie macierzy przekształcenia',
+    methodC: '(c) Obracanie przy użyciu macierzy przekształcenia utworzonej osobno dla każdej klatki',
     methodD: '(d) = (b) w gl-matrix na Float32Array (jak w kodzie WebGL)',
     shortA: '(a) przyrostowy obrót punktów',
     shortB: '(b) przyrostowa macierz R',
@@ -60,9 +60,19 @@ export const strings = defineStrings({
       '|P| − r: odległość środka Księżyca od Ziemi minus r. Błąd kształtu: największa odległość punktu siatki od miejsca, w które stawia go dokładny obrót.',
     overflow: '{method}: przepełnienie od klatki {frame} (liczby przestały być skończone)',
     periodicA:
-      '(a): każdy punkt powtarza się okresowo; najdłuższy okres {frames} klatek ({orbits} okrążeń). Błąd przestał rosnąć.',
-    periodicMatrix: '{method}: R powtarza się co {frames} klatek ({orbits} okrążeń). Błąd przestał rosnąć.',
-    notPeriodic: 'Okresowości jeszcze nie widać.',
+      '(a): każdy punkt siatki powtarza się okresowo, najdłuższy okres to {frames} ({orbits}); błąd (a) przestał rosnąć.',
+    notPeriodicA:
+      '(a): do klatki {frame} nie wszystkie punkty siatki się powtórzyły; błąd kształtu (a) może dalej rosnąć.',
+    periodicMatrix: '{method}: R powtarza się co {frames} ({orbits}), więc błąd {method} przestał rosnąć.',
+    notPeriodicMatrix: '{method}: R nie powtórzyła się do klatki {frame}; błąd {method} może dalej rosnąć.',
+    frameOne: 'klatka',
+    frameFew: 'klatki',
+    frameMany: 'klatek',
+    frameOther: 'klatki',
+    orbitOne: 'okrążenie',
+    orbitFew: 'okrążenia',
+    orbitMany: 'okrążeń',
+    orbitOther: 'okrążenia',
     plotTitle: 'Błędy w funkcji numeru klatki (skala logarytmiczna)',
     plotFrame: 'klatka',
     plotShape: 'kształt {method}',
@@ -74,7 +84,7 @@ export const strings = defineStrings({
     noteC:
       'Uwaga: w (c) kąt to całkowita liczba kroków n, a y = n·krok. „y = y+5” ze slajdu, liczone w tej samej niskiej precyzji, też kumulowałoby błąd.',
     notePeriodic:
-      'Uwaga: przy 5° na klatkę zaokrąglana iteracja po 10–133 okrążeniach staje się dokładnie okresowa, więc błąd przestaje rosnąć. Spróbuj mniejszego kroku.',
+      'Uwaga: przy 5° na klatkę zaokrąglona macierz R metody (b) staje się dokładnie okresowa (powtarza się co 72 klatki), więc przestaje rosnąć błąd (b): |P| − r, błąd kształtu, ‖RᵀR − I‖ i det R. Nie dotyczy to wszystkiego: błąd kształtu (a) rośnie dalej (w float32 ok. 10⁻² r po 10 000 okrążeń), a (d), gl-matrix na Float32Array, dryfuje dalej (det R ≈ 1,03 po 10 000 okrążeń). Okresowość każdej metody, zmierzoną w symulacji, pokazuje panel pod tabelą błędów.',
     noteRepair:
       'Uwaga: ortonormalizacja jak na wykładzie, ale krok 3 to wiersz3 × wiersz1 (slajd: „pierwszego i trzeciego”, co daje −wiersz2 i det = −1).',
     keyReset: 'od nowa',
@@ -84,9 +94,9 @@ export const strings = defineStrings({
   },
   en: {
     views: 'The moon on its orbit, four methods',
-    methodA: '(a) rotate the points incrementally',
-    methodB: '(b) update the transformation matrix incrementally',
-    methodC: '(c) build the matrix afresh for each frame',
+    methodA: '(a) Rotating by applying an incremental rotation matrix',
+    methodB: '(b) Rotating by incrementally updating the transformation matrix',
+    methodC: '(c) Rotating with a transformation matrix built afresh for each frame',
     methodD: '(d) = (b) with gl-matrix on Float32Array (as WebGL code does)',
     shortA: '(a) incremental point rotation',
     shortB: '(b) incremental matrix R',
@@ -137,10 +147,19 @@ export const strings = defineStrings({
       '|P| − r: the moon centre’s distance from the earth minus r. Shape error: the largest distance of a mesh point from where the exact rotation puts it.',
     overflow: '{method}: overflow from frame {frame} on (the numbers are no longer finite)',
     periodicA:
-      '(a): every point repeats periodically; longest period {frames} frames ({orbits} orbits). The error has stopped growing.',
-    periodicMatrix:
-      '{method}: R repeats every {frames} frames ({orbits} orbits). The error has stopped growing.',
-    notPeriodic: 'No periodicity seen yet.',
+      '(a): every mesh point repeats periodically, the longest period is {frames} ({orbits}); (a)’s error has stopped growing.',
+    notPeriodicA:
+      '(a): by frame {frame} not every mesh point has repeated; (a)’s shape error can still grow.',
+    periodicMatrix: '{method}: R repeats every {frames} ({orbits}), so {method}’s error has stopped growing.',
+    notPeriodicMatrix: '{method}: R has not repeated by frame {frame}; {method}’s error can still grow.',
+    frameOne: 'frame',
+    frameFew: 'frames',
+    frameMany: 'frames',
+    frameOther: 'frames',
+    orbitOne: 'orbit',
+    orbitFew: 'orbits',
+    orbitMany: 'orbits',
+    orbitOther: 'orbits',
     plotTitle: 'Errors against the frame number (log scale)',
     plotFrame: 'frame',
     plotShape: 'shape {method}',
@@ -152,7 +171,7 @@ export const strings = defineStrings({
     noteC:
       'Note: in (c) the angle is an integer count of steps n, and y = n·step. The slide’s “y = y+5” computed at the same low precision would accumulate too.',
     notePeriodic:
-      'Note: at 5° per frame the rounded iteration becomes exactly periodic after 10–133 orbits, so the error stops growing. Try a smaller step.',
+      'Note: at 5° per frame the rounded matrix R of (b) becomes exactly periodic (it repeats every 72 frames), so (b)’s error stops growing: |P| − r, the shape error, ‖RᵀR − I‖ and det R. That does not hold for everything: the shape error of (a) keeps growing (in float32 about 10⁻² r after 10 000 orbits), and (d), gl-matrix on Float32Array, keeps drifting (det R ≈ 1.03 after 10 000 orbits). The periodicity of each method, as the simulation measured it, is shown under the table of errors.',
     noteRepair:
       'Note: orthonormalization as in the lecture, but step 3 is row3 × row1 (the slide says “first and third row”, which gives −row2 and det = −1).',
     keyReset: 'reset',
