@@ -225,3 +225,97 @@ test.describe('on a touch screen', () => {
     expect(moved).toBeGreaterThan(0.1)
   })
 })
+
+test('issue 14: the banner says "Odległość od blokady: 0,0°"', async ({ page }) => {
+  await openScene(page, 'gimbal?angles=30,90,60', { lang: 'pl' })
+  await expect(page.locator('.gimbal-lock-banner')).toHaveText('Odległość od blokady: 0,0°')
+})
+
+test('issue 14: a digit typed into a field is the field’s only; Enter gives the keys back, so "3" then picks preset 3', async ({
+  page,
+}) => {
+  await openScene(page, 'gimbal', { lang: 'pl' })
+  const field = page.locator('.gimbal-angle input[type=text]').first()
+  await field.click()
+  await field.fill('')
+  await page.keyboard.type('30')
+  expect((await inspect<GimbalSnapshot>(page)).angles).toEqual([10, 45, 90]) // no preset, no commit yet
+  await page.keyboard.press('Enter')
+  expect((await inspect<GimbalSnapshot>(page)).angles).toEqual([30, 45, 90])
+  await page.keyboard.press('3') // the lock preset (30; 90; 60), not "303" in the field
+  await expect(field).not.toHaveValue(/303/)
+  expect((await inspect<GimbalSnapshot>(page)).angles).toEqual([30, 90, 60])
+  await expect(field).toHaveValue('30')
+  // Typing again: the digits go to the field, and no preset fires.
+  await field.click()
+  await field.fill('')
+  await page.keyboard.type('25')
+  await expect(field).toHaveValue('25')
+  expect((await inspect<GimbalSnapshot>(page)).angles).toEqual([30, 90, 60])
+})
+
+test('issue 14: in an iframe, a press on the aircraft or a ring, then space or arrows, never scroll the host page', async ({
+  page,
+  baseURL,
+}) => {
+  await page.route('**/host-page.html', (route) =>
+    route.fulfill({
+      contentType: 'text/html',
+      body: `<!doctype html><meta charset="utf-8"><body><div style="height:300px">host</div><iframe id="lab" src="${baseURL}?lang=pl#/gimbal" width="800" height="500"></iframe><div style="height:3000px">more</div></body>`,
+    }),
+  )
+  await page.goto('host-page.html')
+  const lab = page.frameLocator('#lab')
+  await lab.locator('body[data-ready=true]').waitFor({ state: 'attached' })
+  const inner = page.frames().find((f) => f !== page.mainFrame())!
+  const iframeBox = (await page.locator('#lab').boundingBox())!
+  const viewBox = (await lab.locator('.view').first().boundingBox())!
+  const probe = (
+    await inner.evaluate(
+      () => (window.animationLab!.inspect() as { probe: { ring: [number, number] } }).probe,
+    )
+  ).ring
+  const places: [string, number, number][] = [
+    ['aircraft', viewBox.x + viewBox.width / 2, viewBox.y + viewBox.height / 2],
+    ['ring', iframeBox.x + probe[0], iframeBox.y + probe[1]],
+  ]
+  for (const [what, x, y] of places) {
+    for (const key of [' ', 'ArrowDown', 'ArrowRight', 'ArrowUp', 'ArrowLeft']) {
+      await page.evaluate(() => window.scrollTo(0, 0))
+      await page.mouse.click(x, y)
+      await page.keyboard.press(key)
+      await page.waitForTimeout(200)
+      expect(await page.evaluate(() => window.scrollY), `${what}, ${JSON.stringify(key)}`).toBe(0)
+      expect(await inner.evaluate(() => document.activeElement?.classList.contains('view'))).toBe(true)
+      if (key === ' ') await page.keyboard.press(' ') // the demonstration started; stop it
+    }
+  }
+})
+
+test('issue 14: the slide’s two aircraft, the initial pose and (10; 45; 90), side by side on request', async ({
+  page,
+}) => {
+  await openScene(page, 'gimbal', { lang: 'pl' })
+  const toggle = page.getByRole('button', { name: 'Pokaż dwa samoloty ze slajdu' })
+  await expect(page.locator('.gimbal-pair')).toBeHidden()
+  await toggle.click()
+  const views = page.locator('.gimbal-pair .gimbal-pair-view')
+  await expect(views).toHaveCount(2)
+  await expect(page.locator('.gimbal-pair')).toBeVisible()
+  await expect(page.locator('.gimbal-pair')).toContainText('Położenie początkowe (0; 0; 0)°')
+  await expect(page.locator('.gimbal-pair')).toContainText('Ustalone osie x-y-z: (10; 45; 90)°')
+  const [left, right] = [(await views.nth(0).boundingBox())!, (await views.nth(1).boundingBox())!]
+  expect(Math.abs(left.y - right.y)).toBeLessThan(2) // side by side
+  expect(right.x).toBeGreaterThan(left.x + left.width - 1)
+  await views.nth(1).scrollIntoViewIfNeeded()
+  await settle(page)
+  expect(await pixelSpread(page, '.gimbal-pair-view >> nth=0', { center: true })).toBeGreaterThan(5)
+  expect(await pixelSpread(page, '.gimbal-pair-view >> nth=1', { center: true })).toBeGreaterThan(5)
+  await page.locator('.gimbal-pair').screenshot({ path: 'screenshots/gimbal-slide-pair-pl.png' })
+  expect((await inspect<{ slidePair: boolean }>(page)).slidePair).toBe(true)
+  await page.getByRole('button', { name: 'Ukryj samoloty ze slajdu' }).click()
+  await expect(page.locator('.gimbal-pair')).toBeHidden()
+  await page.locator('.scene-title').click()
+  await page.keyboard.press('p')
+  await expect(page.locator('.gimbal-pair')).toBeVisible()
+})

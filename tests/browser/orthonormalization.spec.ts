@@ -122,3 +122,49 @@ test('embed mode at 360×300, Polish, cleanup on leave, and a lost WebGL context
   expect((await inspect<Snapshot>(page)).state.step).toBe(1)
   expect(await pixelSpread(page)).toBeGreaterThan(5)
 })
+
+test('space steps through the recipe 0 → 1 → 2 → 3 → 0, and the help lists it', async ({ page }) => {
+  await openScene(page, 'orthonormalization?step=1', { lang: 'pl' })
+  await page.locator('.view').focus()
+  const steps: number[] = []
+  for (let i = 0; i < 4; i++) {
+    await page.keyboard.press(' ')
+    steps.push((await inspect<Snapshot>(page)).state.step)
+  }
+  expect(steps).toEqual([2, 3, 0, 1])
+  await page.keyboard.press('?')
+  await expect(page.locator('.help-dialog')).toContainText('następny krok przepisu')
+})
+
+for (const [query, label] of [
+  ['m=0.1,0.7,0.3,0.3,2.1,0.9,0,0,1&noise=0', 'row 2 = 3 × row 1'],
+  ['m=5,5,5,5,5,5,5,5,5&noise=0&method=gram-schmidt', 'all fives, Gram–Schmidt'],
+] as const) {
+  test(`(nearly) parallel rows (${label}): "—" with the reason in every readout, no result`, async ({
+    page,
+  }) => {
+    // The fixture fails the test on any console error.
+    await openScene(page, `orthonormalization?${query}`, { lang: 'pl' })
+    const s = await inspect<Snapshot & { shown: unknown; rows: unknown; columns: unknown }>(page)
+    expect(s.shown).toBeNull()
+    expect(s.rows).toBeNull()
+    expect(s.columns).toBeNull()
+    const big = page.locator('.ortho-big output')
+    await expect(big.nth(1)).toHaveText('—') // after the step: no number from the input passed off as a result
+    await expect(big.nth(2)).toHaveText('—')
+    await expect(page.locator('.frame-readouts .ortho-no-repair')).toContainText(
+      'wiersze są (prawie) równoległe',
+    )
+    for (const cell of await page.locator('.ortho-all td').all()) {
+      await expect(cell).toHaveText('—')
+      await expect(cell).toHaveAttribute('title', /równoległe/)
+    }
+    for (const table of ['.ortho-compare', '.ortho-all']) {
+      const text = (await page.locator(table).innerText()).replace(/\s+/g, ' ')
+      expect(text).not.toMatch(/0[,.]577/) // never three rows of ±0.577 as if a result
+    }
+    await expect(page.locator('.ortho-table-reason')).toContainText('wiersze')
+    await expect(page.locator('.ortho-table-reason')).toContainText('kolumny')
+    await expect(page.locator('.ortho-mirror')).toBeHidden()
+  })
+}

@@ -235,3 +235,22 @@ describe('the lecture’s recipe and Gram–Schmidt in 3D (a property, over rand
     )
   })
 })
+
+describe('(nearly) parallel rows: no repair, in the recipe as in the math core (issue 14 §7)', () => {
+  // Row 2 = 3 × row 1 (and column 2 = 7 × column 1): the rounding noise of row1 × row2 is not a direction.
+  const parallel = [0.1, 0.7, 0.3, 0.3, 2.1, 0.9, 0, 0, 1]
+  const fives = [5, 5, 5, 5, 5, 5, 5, 5, 5]
+  for (const [name, m] of [
+    ['row 2 = 3·row 1', parallel],
+    ['all fives', fives],
+  ] as const) {
+    for (const method of ['lecture', 'gram-schmidt'] as const) {
+      it(`${name}, ${method}: recipeSteps throws a RangeError, like orthonormalize`, () => {
+        for (const by of ['rows', 'columns'] as const) {
+          expect(() => orthonormalize(m, { by, method })).toThrow(RangeError)
+          expect(() => recipeSteps(m, { by, method, scale: 'unit' })).toThrow(RangeError)
+        }
+      })
+    }
+  }
+})

@@ -48,7 +48,11 @@ export function attachAircraftDrag(options: DragOptions): { dispose(): void } {
   }
 
   const onPointerDown = (event: PointerEvent): void => {
-    if (!element.contains(event.target as Node) || event.button > 0 || drag) return
+    if (!element.contains(event.target as Node)) return
+    // A press on the aircraft or a ring gives the keys to the scene: the shortcuts (space, arrows) then reach it
+    // and are prevented, instead of scrolling the page (in an iframe: the host page) as keys of nobody.
+    if (document.activeElement !== element) element.focus({ preventScroll: true })
+    if (event.button > 0 || drag) return
     if (!view.grabs(event.clientX, event.clientY, event.pointerType === 'touch')) return // the camera takes it
     event.stopPropagation()
     event.preventDefault()

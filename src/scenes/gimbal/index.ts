@@ -14,7 +14,9 @@ import { LIMITS, PRESETS, decodeState, defaults, encodeState, type GimbalState }
 import { createGimbalPanel, SYMBOLS } from './panel'
 import { createGimbalView } from './view'
 import { attachAircraftDrag } from './drag'
+import { createSlidePair, SLIDE_POSE } from './slide-pair'
 import { strings } from './strings'
+import { formatTuple } from '../../ui/format'
 import './gimbal.css'
 
 const definition: SceneDefinition<GimbalState> = {
@@ -80,6 +82,18 @@ const definition: SceneDefinition<GimbalState> = {
       },
       initial,
     )
+
+    // The slide's two aircraft side by side, on request (in the notes: the main view's layout stays as it is).
+    const tuple = (values: readonly number[]): string =>
+      formatTuple(values, context.lang, { digits: 0, unit: '°' })
+    const pair = createSlidePair(context.renderer, {
+      show: t('pairShow'),
+      hide: t('pairHide'),
+      title: t('pairTitle', { pose: tuple(SLIDE_POSE) }),
+      initial: t('pairInitial', { pose: tuple([0, 0, 0]) }),
+      pose: t('pairPose', { pose: tuple(SLIDE_POSE) }),
+    })
+    frame.notes.prepend(pair.element)
 
     // ----- presets, keyboard, demo -----
     const applyPreset = (index: number): void => {
@@ -164,6 +178,7 @@ const definition: SceneDefinition<GimbalState> = {
         { key: '← →', label: t('keyNudge') },
         { key: 'g', label: t('keyDemo') },
         { key: 'r', label: t('keyReset') },
+        { key: 'p', label: t('keyPair') },
       ],
       onKey(event) {
         switch (event.key) {
@@ -181,6 +196,9 @@ const definition: SceneDefinition<GimbalState> = {
             return true
           case 'r':
             applyPreset(0)
+            return true
+          case 'p':
+            pair.toggle()
             return true
           default:
             return false
@@ -205,11 +223,13 @@ const definition: SceneDefinition<GimbalState> = {
           jumped,
           formula: panel.formula,
           probe: view.probe(),
+          slidePair: pair.shown,
         }
       },
       dispose() {
         stopDemo()
         drag.dispose()
+        pair.dispose()
         view.dispose()
       },
     }

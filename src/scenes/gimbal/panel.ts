@@ -115,7 +115,16 @@ export function createGimbalPanel(
       onChange: (value) => handlers.setAngle(n, value),
     }),
   )
-  angleFields.forEach((field, n) => field.element.addEventListener('focusin', () => handlers.select(n)))
+  angleFields.forEach((field, n) => {
+    field.element.addEventListener('focusin', () => handlers.select(n))
+    // Enter commits the angle and gives the keys back to the scene (as Esc does): a digit typed next picks a preset
+    // instead of being appended to the field ("30", Enter, "3" gave "303"). While the field has the focus, a digit
+    // is the field's only (the shell leaves typing alone).
+    field.input.addEventListener('keydown', (event) => {
+      if (event.key !== 'Enter' || field.input.getAttribute('aria-invalid') === 'true') return
+      frame.views.querySelector<HTMLElement>('.view')?.focus({ preventScroll: true })
+    })
+  })
   frame.controls.append(
     el('div', { className: 'gimbal-panel' }, [
       orderSelect.element,
@@ -246,7 +255,7 @@ export function createGimbalPanel(
         const combination = compensation === -1 ? `${first} + ${third}` : `${third} − ${first}`
         lockWarning.textContent =
           t('lockWarning', { first, third }) + (lock.locked ? ` ${t('lockExact', { combination })}` : '')
-        lockBanner.textContent = `${t('lockTitle')}: ${degrees(lock.distanceDegrees, 1)}°`
+        lockBanner.textContent = t('lockBanner', { distance: degrees(lock.distanceDegrees, 1) })
       }
 
       const nesting = extras.nesting

@@ -96,8 +96,18 @@ const definition: SceneDefinition<State> = {
       presets: PRESETS.map((p) => t(p.label)),
       applyPreset,
       step: (direction) => setStep(store.value.step + direction),
-      shortcuts: [{ key: 'n', label: t('keyNewSeed') }],
+      shortcuts: [
+        { key: t('keySpaceName'), label: t('keyNextStep') },
+        { key: 'n', label: t('keyNewSeed') },
+      ],
       onKey(event) {
+        if (event.key === ' ') {
+          // Space steps through the recipe, 0 → 1 → 2 → 3 → 0; on a button it presses the button.
+          if ((event.target as HTMLElement | null)?.closest?.('button, a, summary')) return false
+          const { min, max } = LIMITS.step
+          setStep(store.value.step >= max ? min : store.value.step + 1)
+          return true
+        }
         if (event.key !== 'n') return false
         newSeed()
         return true
@@ -110,7 +120,7 @@ const definition: SceneDefinition<State> = {
           orthonormalityError: mat3.orthonormalityError(derived.m),
           determinant: mat3.determinant(derived.m),
         },
-        shown: {
+        shown: derived.steps && {
           step: store.value.step,
           matrix: derived.shown,
           orthonormalityError: orthonormalityErrorScaled(derived.shown, derived.length),

@@ -10,6 +10,7 @@
  * each line of the recipe act, and the tests check that its last step equals `orthonormalize()`.
  */
 import { DEG, angles, mat3, orthonormalize, precision, quat, vec3 } from '../../math'
+import { PARALLEL_TOLERANCE } from '../../math/orthonormalize'
 import type { Mat3 } from '../../math'
 import type { State } from './state'
 
@@ -129,9 +130,11 @@ export function recipeSteps(m: ArrayLike<number>, options: RecipeOptions): Mat3[
       : options.scale === 'first'
         ? lengths[0]
         : (lengths[0] + lengths[1] + lengths[2]) / 3
-  const unit = (u: number[]): number[] => {
+  /** u / |u|, with the math core's relative parallel test: `reference` is |u| if the vectors were not parallel. */
+  const unit = (u: number[], reference = 0): number[] => {
     const n = vec3.length(u)
-    if (!(n > 0) || !Number.isFinite(n)) throw new RangeError('recipeSteps: a zero or degenerate vector')
+    if (!(n > PARALLEL_TOLERANCE * reference) || !(n > 0) || !Number.isFinite(n))
+      throw new RangeError('recipeSteps: a zero vector, or two (nearly) parallel ones')
     return vec3.scale(u, 1 / n)
   }
   const e: number[][] = v.map((u) => [...u])
@@ -148,16 +151,16 @@ export function recipeSteps(m: ArrayLike<number>, options: RecipeOptions): Mat3[
   done.add(0)
   steps.push(current())
   if (options.method === 'gram-schmidt') {
-    e[1] = unit(vec3.sub(v[1], vec3.scale(e[0], vec3.dot(v[1], e[0]))))
+    e[1] = unit(vec3.sub(v[1], vec3.scale(e[0], vec3.dot(v[1], e[0]))), lengths[1])
     done.add(1)
     steps.push(current())
     let w = vec3.sub(v[2], vec3.scale(e[0], vec3.dot(v[2], e[0])))
     w = vec3.sub(w, vec3.scale(e[1], vec3.dot(w, e[1])))
-    e[2] = unit(w)
+    e[2] = unit(w, lengths[2])
     done.add(2)
     steps.push(current())
   } else {
-    e[2] = unit(vec3.cross(e[0], v[1]))
+    e[2] = unit(vec3.cross(e[0], v[1]), lengths[1])
     done.add(2)
     steps.push(current())
     // The erratum: the slide's row1 × row3 is −row2; row3 × row1 is +row2.

@@ -44,13 +44,23 @@ export function createOrthoReadouts(frame: SceneFrame, band: HTMLElement, t: T, 
   const bigBefore = big(t('bigBefore'))
   const bigAfter = big(t('bigAfter', { step: 3 }))
   const bigDet = big(t('bigDet'))
+  /** Why a readout shows "—": the rows (columns) are zero or (nearly) parallel, and have no orthonormal repair. */
+  const bigReason = el('p', { className: 'ortho-no-repair', attrs: { role: 'status' } })
   frame.readouts.append(
     el('div', { className: 'ortho-big', attrs: { 'aria-live': 'polite' } }, [
       bigBefore.element,
       bigAfter.element,
       bigDet.element,
     ]),
+    bigReason,
   )
+  const reasonFor = (by: 'rows' | 'columns'): string => t(by === 'rows' ? 'noRepairRows' : 'noRepairColumns')
+  /** A cell's text, or "—" with the reason as its tooltip. */
+  const fill = (cell: HTMLElement, text: string | null, reason: string | null): void => {
+    cell.textContent = text ?? '—'
+    if (text === null && reason) cell.title = reason
+    else cell.removeAttribute('title')
+  }
 
   // ----- the recipe and its notes -----
   const pseudocode = el('pre', { className: 'pseudocode', attrs: { 'aria-label': t('repairHeading') } })
@@ -96,6 +106,7 @@ export function createOrthoReadouts(frame: SceneFrame, band: HTMLElement, t: T, 
     ),
   ])
   const truthLine = el('p', { className: 'ortho-truth' })
+  const tableReason = el('p', { className: 'ortho-no-repair ortho-table-reason' })
   frame.notes.append(
     el('section', { className: 'ortho-recipe' }, [el('h2', { text: t('repairHeading') }), pseudocode]),
     erratumNote,
@@ -105,6 +116,7 @@ export function createOrthoReadouts(frame: SceneFrame, band: HTMLElement, t: T, 
       compareTable,
       el('h2', { text: t('allHeading') }),
       allTable,
+      tableReason,
       truthLine,
     ]),
   )
@@ -153,14 +165,19 @@ export function createOrthoReadouts(frame: SceneFrame, band: HTMLElement, t: T, 
     },
     update(state, d) {
       shearNote.hidden = state.source !== 'scaled'
+      // No repair (zero or nearly parallel vectors): "—" and the reason, never the input's numbers as a result.
+      const failed = d.steps === null
+      const shownReason = failed ? reasonFor(state.by) : null
       const detShown = mat3.determinant(d.shown)
-      mirrorBanner.hidden = !(detShown < 0)
-      caption.textContent = t('caption', { step: state.step })
+      mirrorBanner.hidden = failed || !(detShown < 0)
+      caption.textContent = failed ? shownReason! : t('caption', { step: state.step })
       bigBefore.value.textContent = num(mat3.orthonormalityError(d.m), 3)
       bigAfter.label.textContent = t('bigAfter', { step: state.step })
-      bigAfter.value.textContent = num(orthonormalityErrorScaled(d.shown, d.length), 3)
-      bigDet.value.textContent = detText(detShown)
-      bigDet.value.classList.toggle('negative', detShown < 0)
+      fill(bigAfter.value, failed ? null : num(orthonormalityErrorScaled(d.shown, d.length), 3), shownReason)
+      fill(bigDet.value, failed ? null : detText(detShown), shownReason)
+      bigDet.value.classList.toggle('negative', !failed && detShown < 0)
+      bigReason.textContent = shownReason ?? ''
+      bigReason.hidden = !failed
       showMatrix(sideBySide[0], d.m)
       showMatrix(sideBySide[1], d.rows?.matrix ?? null)
       showMatrix(sideBySide[2], d.columns?.matrix ?? null)
@@ -173,20 +190,30 @@ export function createOrthoReadouts(frame: SceneFrame, band: HTMLElement, t: T, 
         d.rows,
         d.columns,
       ]
+      const reasons: (string | null)[] = [null, reasonFor('rows'), reasonFor('columns')]
       cellsFor.forEach((r, i) => {
-        errorCells[i].textContent = r ? num(r.orthonormalityError, 3) : '—'
-        detCells[i].textContent = r ? detText(r.determinant) : '—'
+        fill(errorCells[i], r ? num(r.orthonormalityError, 3) : null, reasons[i])
+        fill(detCells[i], r ? detText(r.determinant) : null, reasons[i])
       })
       angleCells[0].textContent = '—'
-      angleCells[1].textContent = degrees(d.rows?.angleToTrue ?? NaN)
-      angleCells[2].textContent = degrees(d.columns?.angleToTrue ?? NaN)
-      differenceCell.textContent =
-        d.rows && d.columns ? num(frobeniusDistance(d.rows.matrix, d.columns.matrix), 3) : '—'
+      fill(angleCells[1], d.rows ? degrees(d.rows.angleToTrue) : null, reasons[1])
+      fill(angleCells[2], d.columns ? degrees(d.columns.angleToTrue) : null, reasons[2])
+      fill(
+        differenceCell,
+        d.rows && d.columns ? num(frobeniusDistance(d.rows.matrix, d.columns.matrix), 3) : null,
+        d.rows ? reasons[2] : reasons[1],
+      )
       d.all.forEach((r, i) => {
-        allCells[i][0].textContent = r ? num(r.orthonormalityError, 3) : '—'
-        allCells[i][1].textContent = r ? detText(r.determinant) : '—'
-        allCells[i][2].textContent = degrees(r?.angleToTrue ?? NaN)
+        const reason = reasonFor(COMPARED[i].by)
+        fill(allCells[i][0], r ? num(r.orthonormalityError, 3) : null, reason)
+        fill(allCells[i][1], r ? detText(r.determinant) : null, reason)
+        fill(allCells[i][2], r ? degrees(r.angleToTrue) : null, reason)
       })
+      const failedBy = [...new Set(COMPARED.filter((_, i) => d.all[i] === null).map((c) => c.by))]
+      if (!d.rows && !failedBy.includes('rows')) failedBy.push('rows')
+      if (!d.columns && !failedBy.includes('columns')) failedBy.push('columns')
+      tableReason.textContent = failedBy.map((by) => `— ${reasonFor(by)}`).join(' ')
+      tableReason.hidden = failedBy.length === 0
       truthLine.textContent =
         state.source === 'moon'
           ? t('truthMoon')

@@ -53,6 +53,12 @@ export const strings = defineStrings({
     bigBefore: '‖MᵀM − I‖ przed',
     bigAfter: 'po kroku {step}',
     bigDet: 'det',
+    noRepairRows:
+      'Brak wyniku: wiersze są (prawie) równoległe albo któryś jest zerowy, więc nie mają ortonormalnej naprawy.',
+    noRepairColumns:
+      'Brak wyniku: kolumny są (prawie) równoległe albo któraś jest zerowa, więc nie mają ortonormalnej naprawy.',
+    keySpaceName: 'spacja',
+    keyNextStep: 'następny krok przepisu (po kroku 3 od nowa)',
     tableHeading: 'Wiersze czy kolumny?',
     colInput: 'M (wejście)',
     colRows: 'na wierszach',
@@ -152,6 +158,12 @@ export const strings = defineStrings({
     bigBefore: '‖MᵀM − I‖ before',
     bigAfter: 'after step {step}',
     bigDet: 'det',
+    noRepairRows:
+      'No result: the rows are (nearly) parallel, or one is zero, so they have no orthonormal repair.',
+    noRepairColumns:
+      'No result: the columns are (nearly) parallel, or one is zero, so they have no orthonormal repair.',
+    keySpaceName: 'space',
+    keyNextStep: 'next step of the recipe (after step 3, from the start)',
     tableHeading: 'Rows or columns?',
     colInput: 'M (input)',
     colRows: 'on rows',

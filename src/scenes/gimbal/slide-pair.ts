@@ -1,0 +1,95 @@
+/**
+ * The slide's figure, on request: two aircraft side by side, the initial pose and the pose (10, 45, 90) in fixed
+ * x-y-z angles (lecture, "Reprezentacja z ustalonymi osiami"). Two small views in the notes, each with its own
+ * stage; built when shown and freed when hidden, so the scene's main view and layout stay as they are.
+ */
+import type { SharedRenderer } from '../../app/renderer'
+import { angles as anglesCore, toRadians } from '../../math'
+import { createAircraft } from '../../render/aircraft'
+import { toThreeQuaternion } from '../../render/convert'
+import { createAxes, createStage, type Stage } from '../../render/stage'
+import { button, el } from '../../ui/controls'
+import { createViewCell } from '../../ui/scene-frame'
+
+/** The slide's second pose, fixed x-y-z angles in degrees. */
+export const SLIDE_POSE: readonly [number, number, number] = [10, 45, 90]
+
+export interface SlidePairTexts {
+  show: string
+  hide: string
+  title: string
+  initial: string
+  pose: string
+}
+
+export interface SlidePair {
+  readonly element: HTMLElement
+  readonly shown: boolean
+  toggle(show?: boolean): void
+  dispose(): void
+}
+
+export function createSlidePair(renderer: SharedRenderer, texts: SlidePairTexts): SlidePair {
+  const cells = [texts.initial, texts.pose].map((label) => {
+    const cell = createViewCell({ label, className: 'gimbal-pair-view' })
+    cell.band.textContent = label
+    return cell
+  })
+  const figure = el(
+    'div',
+    { className: 'gimbal-pair', attrs: { hidden: '' } },
+    cells.map((c) => c.cell),
+  )
+  const toggleButton = button(texts.show, () => toggle(), {
+    class: 'gimbal-pair-toggle',
+    'aria-pressed': 'false',
+  })
+  const element = el('section', { className: 'gimbal-pair-section' }, [
+    el('h3', { text: texts.title }),
+    toggleButton,
+    figure,
+  ])
+  let stages: Stage[] = []
+
+  const build = (): void => {
+    stages = cells.map(({ view }, i) => {
+      const stage = createStage(renderer, view, {
+        up: [0, 0, 1],
+        cameraPosition: [5.2, 3.8, 2.6],
+        fov: 40,
+        fitRadius: 2,
+      })
+      const aircraft = createAircraft()
+      if (i === 1) {
+        const q = anglesCore.toQuat(SLIDE_POSE.map(toRadians), 'xyz', 'fixed')
+        toThreeQuaternion(q, aircraft.object.quaternion)
+        aircraft.object.add(createAxes(1.6, ['x′', 'y′', 'z′']))
+      }
+      stage.scene.add(aircraft.object, createAxes(1.9))
+      return stage
+    })
+    renderer.requestRender()
+  }
+  const free = (): void => {
+    for (const stage of stages) stage.dispose()
+    stages = []
+  }
+
+  function toggle(show = figure.hidden): void {
+    if (show === !figure.hidden) return
+    figure.hidden = !show
+    toggleButton.textContent = show ? texts.hide : texts.show
+    toggleButton.setAttribute('aria-pressed', String(show))
+    if (show) build()
+    else free()
+  }
+
+  return {
+    element,
+    get shown() {
+      return !figure.hidden
+    },
+    toggle,
+    dispose: free,
+  }
+}
