@@ -168,3 +168,24 @@ test('screenshots in both languages', async ({ page }) => {
     await page.screenshot({ path: `screenshots/moon-${lang}.png`, fullPage: true })
   }
 })
+
+test('issue 14: the slide’s full titles on screen; periodicity per method, measured, in Polish plurals', async ({
+  page,
+}) => {
+  // float64, 10 000 orbits: (b)'s R repeats every 72 frames, (a)'s points every 792, gl-matrix's (d) does not repeat.
+  await openScene(page, 'moon?precision=float64&frame=720000', { lang: 'pl' })
+  await expect(page.locator('.moon-band-a .moon-title-full')).toBeVisible()
+  await expect(page.locator('.moon-band-a .moon-title-full')).toHaveText(
+    '(a) Obracanie przez zastosowanie macierzy przyrostowego obrotu',
+  )
+  await expect(page.locator('.moon-band-c .moon-title-full')).toHaveText(
+    '(c) Obracanie przy użyciu macierzy przekształcenia utworzonej osobno dla każdej klatki',
+  )
+  const status = page.locator('.moon-status')
+  await expect(status).toContainText('792 klatki (11,0 okrążenia)', { timeout: 40_000 })
+  await expect(status).toContainText('(b): R powtarza się co 72 klatki (1,0 okrążenia)')
+  await expect(status).toContainText('(d): R nie powtórzyła się')
+  await expect(status).not.toContainText('klatek (')
+  await page.locator('.moon-card').first().scrollIntoViewIfNeeded()
+  await page.screenshot({ path: 'screenshots/moon-titles-periodicity-pl.png', fullPage: true })
+})

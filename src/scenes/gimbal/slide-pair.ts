@@ -57,7 +57,7 @@ export function createSlidePair(renderer: SharedRenderer, texts: SlidePairTexts)
         up: [0, 0, 1],
         cameraPosition: [5.2, 3.8, 2.6],
         fov: 40,
-        fitRadius: 2,
+        fitRadius: 2.5,
       })
       const aircraft = createAircraft()
       if (i === 1) {
