@@ -268,6 +268,7 @@ export class Shell {
     ])
     this.main.replaceChildren(page)
     this.chrome.querySelector('.chrome-scene-title')?.replaceChildren(title)
+    this.markCurrentNav()
     this.tour?.decorate(page, this.lang) // Tour hook 2/3: the step's band above the frame
     document.body.dataset.scene = entry.id
     const mounted: Mounted = { entry, definition, state, instance: null, root, frame }
@@ -338,13 +339,14 @@ export class Shell {
       tools.push(select)
     }
     const share = translator(shareStrings, this.lang)
-    tools.push(
-      button(share('shareButton'), () => this.toggleShare(), {
-        class: 'tool-share',
-        'aria-label': share('shareLabel'),
-        title: share('shareLabel'),
-      }),
-    )
+    // An icon, and a label that lecture and embed leave out (the toolbar must stay one row there).
+    const shareButton = button('', () => this.toggleShare(), {
+      class: 'tool-share',
+      'aria-label': share('shareLabel'),
+      title: share('shareLabel'),
+    })
+    shareButton.append(icon('share'), el('span', { className: 'tool-label', text: share('shareButton') }))
+    tools.push(shareButton)
     const fullscreenButton = button('', () => this.toggleFullscreen(), {
       class: 'tool-fullscreen',
       'aria-label': this.t('fullscreenLabel'),

@@ -7,6 +7,9 @@ const SVG = 'http://www.w3.org/2000/svg'
 const PATHS = {
   /** Four corners: fullscreen. */
   fullscreen: 'M3 8V3h5M16 3h5v5M21 16v5h-5M8 21H3v-5',
+  /** Three joined dots: share. */
+  share:
+    'M18 5.5a2.5 2.5 0 1 1-.01 0M6 12a2.5 2.5 0 1 1-.01 0M18 18.5a2.5 2.5 0 1 1-.01 0M8.3 10.8l7.4-4.1M8.3 13.2l7.4 4.1',
 } as const
 
 export function icon(name: keyof typeof PATHS): SVGSVGElement {
