@@ -191,7 +191,11 @@ test('an origin other than the parent’s hears nothing, and the app does not po
     location.hash = '#/interpolation?t=0.25&embed=1&lang=en'
     location.search = '?origin=https%3A%2F%2Fmoodle.example.edu'
   })
-  await frame.waitForFunction(() => document.body.dataset.ready === 'true')
+  // The frame loads anew with the origin: wait for the new document, not the old one's ready mark.
+  await frame.waitForURL(/origin=/)
+  await frame.waitForFunction(
+    () => location.search.includes('origin=') && document.body.dataset.ready === 'true',
+  )
   await page.waitForTimeout(500)
   const frameNow = page.frames().find((f) => f !== page.mainFrame())!
   await send(page, { target: 'animation-lab', version: 1, type: 'set', state: { t: '0.5' } })
