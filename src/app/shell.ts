@@ -45,6 +45,8 @@ export interface TestHook {
   framesRendered(): number
   /** Views drawn by the last frame. */
   viewsDrawn(): number
+  /** Each view's camera position, in the order the views were added. */
+  cameras(): number[][]
   loseContext(): boolean
   restoreContext(): boolean
   renderNow(): void
@@ -945,6 +947,10 @@ export class Shell {
       },
       framesRendered: () => this.renderer?.framesRendered ?? 0,
       viewsDrawn: () => this.renderer?.viewsDrawn ?? 0,
+      cameras: () =>
+        (this.renderer?.saveCameras() ?? []).map((saved) => [
+          ...((saved as { position?: number[] })?.position ?? []),
+        ]),
       loseContext: () => {
         if (!this.loseContextExtension) return false
         this.loseContextExtension.loseContext()

@@ -67,3 +67,38 @@ test('the help opens at its top, focused on itself, and lists no key twice', asy
     await page.keyboard.press('Escape')
   }
 })
+
+test('the language switch (l) keeps the animation playing and the camera where it was', async ({ page }) => {
+  for (const id of ['moon', 'interpolation']) {
+    await openScene(page, id)
+    const view = page.locator('.frame-views .view').first()
+    const box = (await view.boundingBox())!
+    // Orbit the camera by dragging across the view, then play.
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2)
+    await page.mouse.down()
+    await page.mouse.move(box.x + box.width / 2 + 80, box.y + box.height / 2 + 30, { steps: 5 })
+    await page.mouse.up()
+    const before = await page.evaluate(() => window.animationLab!.cameras())
+    await view.focus()
+    await page.keyboard.press(' ')
+    await expect
+      .poll(() => page.evaluate(() => (window.animationLab!.inspect() as { playing: boolean }).playing))
+      .toBe(true)
+    await page.keyboard.press('l')
+    await page.waitForFunction(
+      () => document.documentElement.lang === 'pl' && document.body.dataset.ready === 'true',
+    )
+    expect(
+      await page.evaluate(() => (window.animationLab!.inspect() as { playing: boolean }).playing),
+      id,
+    ).toBe(true)
+    const after = await page.evaluate(() => window.animationLab!.cameras())
+    expect(after.length, id).toBe(before.length)
+    after.forEach((position, i) =>
+      position.forEach((value, j) =>
+        expect(Math.abs(value - before[i][j]), `${id} camera ${i}`).toBeLessThan(1e-6),
+      ),
+    )
+    await page.keyboard.press(' ') // stop before the next scene
+  }
+})

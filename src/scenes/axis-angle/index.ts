@@ -132,6 +132,9 @@ const definition: SceneDefinition<AxisAngleState> = {
       presets: PRESETS.map((p) => t(`preset.${p.id}`)),
       applyPreset,
       togglePlay: () => player.toggle(),
+      get playing() {
+        return player.playing
+      },
       step(direction) {
         player.setPlaying(false)
         const k = store.value.k

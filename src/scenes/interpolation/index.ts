@@ -201,6 +201,9 @@ const definition: SceneDefinition<InterpolationState> = {
       presets: PRESETS.map((p) => t(`preset.${p.id}`)),
       applyPreset,
       togglePlay: () => player.toggle(),
+      get playing() {
+        return player.playing
+      },
       step(direction) {
         const next = Math.min(
           1,
