@@ -29,8 +29,10 @@ test('invalid shell parameters give a notice and are not written back into the a
   await page.waitForFunction(
     () => document.body.dataset.scene === 'gimbal' && document.body.dataset.ready === 'true',
   )
-  await expect(page.locator('.notice')).toContainText(/lang/)
-  await expect(page.locator('.notice')).toContainText(/embed/)
+  // lang and embed in the shell's notice, seed in the exercises' one.
+  await expect(page.locator('.notices')).toContainText(/lang/)
+  await expect(page.locator('.notices')).toContainText(/embed/)
+  await expect(page.locator('.notices')).toContainText(/seed/)
   await expect.poll(() => new URL(page.url()).hash).not.toMatch(/lang=|embed=|seed=/)
 })
 
