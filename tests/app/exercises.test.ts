@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest'
 import { Euler, Quaternion } from 'three'
 import { checkAnswers, seededRandom, type ExerciseDefinition } from '../../src/app/exercise'
 import { LANGS } from '../../src/app/i18n'
+import { SCENE_ORDER } from '../../src/app/scene-order'
 
 /** A number as the exercises write it (the true minus sign) read back. */
 const fromScreen = (text: string): number => Number(text.replace('−', '-'))
@@ -19,16 +20,7 @@ const DEG = Math.PI / 180
 
 describe('every exercise of every scene', () => {
   it('exists for each scene, 2–4 per scene', () => {
-    for (const id of [
-      'moon',
-      'orthonormalization',
-      'scale',
-      'gimbal',
-      'euler',
-      'axis-angle',
-      'quaternions',
-      'interpolation',
-    ]) {
+    for (const id of SCENE_ORDER) {
       expect(byScene[id]?.length ?? 0, id).toBeGreaterThanOrEqual(2)
       expect(byScene[id].length, id).toBeLessThanOrEqual(4)
     }
