@@ -1,5 +1,12 @@
 import tseslint from 'typescript-eslint'
 
+/** The DOM globals that pure modules (the math core, a scene's model and state) must not touch. */
+const DOM_GLOBALS = ['window', 'document', 'navigator', 'HTMLElement', 'requestAnimationFrame']
+const noDom = (who) => [
+  'error',
+  ...DOM_GLOBALS.map((name) => ({ name, message: `${who} must not touch the DOM.` })),
+]
+
 export default tseslint.config(
   {
     ignores: [
@@ -58,14 +65,7 @@ export default tseslint.config(
           ],
         },
       ],
-      'no-restricted-globals': [
-        'error',
-        { name: 'window', message: "A scene's model.ts and state.ts must not touch the DOM." },
-        { name: 'document', message: "A scene's model.ts and state.ts must not touch the DOM." },
-        { name: 'navigator', message: "A scene's model.ts and state.ts must not touch the DOM." },
-        { name: 'HTMLElement', message: "A scene's model.ts and state.ts must not touch the DOM." },
-        { name: 'requestAnimationFrame', message: "A scene's model.ts and state.ts must not touch the DOM." },
-      ],
+      'no-restricted-globals': noDom("A scene's model.ts and state.ts"),
     },
   },
   {
@@ -86,14 +86,7 @@ export default tseslint.config(
           ],
         },
       ],
-      'no-restricted-globals': [
-        'error',
-        { name: 'window', message: 'src/math must not touch the DOM.' },
-        { name: 'document', message: 'src/math must not touch the DOM.' },
-        { name: 'navigator', message: 'src/math must not touch the DOM.' },
-        { name: 'HTMLElement', message: 'src/math must not touch the DOM.' },
-        { name: 'requestAnimationFrame', message: 'src/math must not touch the DOM.' },
-      ],
+      'no-restricted-globals': noDom('src/math'),
     },
   },
 )

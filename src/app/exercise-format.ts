@@ -1,13 +1,12 @@
 /** Formatting shared by the exercises: quaternions and vectors as the lecture writes them. */
-import { formatNumber, type Lang } from './i18n'
-import { tupleSeparator } from '../ui/format'
+import type { Lang } from './i18n'
+import { formatValue, tupleSeparator } from '../ui/format'
 
 export { DEG } from '../math/units'
 
 /** A number with up to `digits` decimals and no trailing zeros (−41, 0.25, 0.333). */
 export function short(value: number, lang: Lang, digits = 3): string {
-  const text = formatNumber(value, lang, digits)
-  return text.includes('·10') ? text : text.replace(/([.,]\d*?)0+$/, '$1').replace(/[.,]$/, '')
+  return formatValue(value, lang, { digits, style: 'trim' })
 }
 
 /** [s, x, y, z] as the lecture writes it: [2, −2i + 3j − 4k]. */
