@@ -4,6 +4,7 @@
  * `loop()` is on and stops otherwise. The button shows Play or Pause, with aria-pressed.
  */
 import type { SharedRenderer } from '../app/renderer'
+import { button, el } from './controls'
 
 /** One frame's step: the next value, and whether playing ends there (at 1, without looping). */
 export function advance(value: number, step: number, loop: boolean): { value: number; ended: boolean } {
@@ -68,4 +69,53 @@ export function createParameterPlayer(options: ParameterPlayerOptions): Paramete
       stop = null
     },
   }
+}
+
+export interface TimeBarOptions {
+  /** The parameter's name ("t", "k"): the label "t =" and the classes t-slider, t-value, t-label. */
+  name: string
+  /** The slider's step. */
+  step: number
+  /** The slider's accessible name. */
+  sliderLabel: string
+  playLabel: string
+  onPlay(): void
+  onScrub(value: number): void
+}
+
+export interface TimeBar {
+  readonly element: HTMLElement
+  readonly playButton: HTMLButtonElement
+  readonly slider: HTMLInputElement
+  readonly value: HTMLOutputElement
+}
+
+/**
+ * The toolbar's play button and the slider of a parameter in [0, 1], with its value, as #/interpolation (t)
+ * and #/axis-angle (k) show them. The value is not a live region: while playing it changes every frame.
+ */
+export function createTimeBar(options: TimeBarOptions): TimeBar {
+  const playButton = button(options.playLabel, () => options.onPlay(), {
+    'aria-pressed': 'false',
+    class: 'play-button',
+  })
+  const slider = el('input', {
+    className: `${options.name}-slider`,
+    attrs: {
+      type: 'range',
+      min: '0',
+      max: '1',
+      step: String(options.step),
+      'aria-label': options.sliderLabel,
+    },
+  })
+  slider.addEventListener('input', () => options.onScrub(Number(slider.value)))
+  const value = el('output', { className: `${options.name}-value`, attrs: { 'aria-live': 'off' } })
+  const element = el('div', { className: 'time-bar' }, [
+    playButton,
+    el('span', { className: `${options.name}-label`, text: `${options.name} =` }),
+    value,
+    slider,
+  ])
+  return { element, playButton, slider, value }
 }

@@ -4,10 +4,11 @@
  * the two rotations to compose) and the notes (the slide's erratum, the frame, composition).
  */
 import type { Lang } from '../../app/i18n'
-import { button, checkbox, el, numberField, readout, textField, type FieldHandle } from '../../ui/controls'
+import { checkbox, el, numberField, readout, textField, type FieldHandle } from '../../ui/controls'
 import { formatDegrees, formatQuaternion, formatTuple, formatValue } from '../../ui/format'
 import { renderFormula } from '../../ui/formula'
 import { createKeyframeRows } from '../../ui/keyframes'
+import { createTimeBar } from '../../ui/player'
 import type { SceneFrame } from '../../ui/scene-frame'
 import { DEG, quat, type Quat } from '../../math'
 import { parseAxis, type AxisAnglePair, type Composition, type EulerTurn } from './model'
@@ -52,24 +53,16 @@ export function createAxisAnglePanel(
   const pair = (p: AxisAnglePair): string => `${tuple(p.axis)}, ${degrees(p.angle)}`
 
   // ----- toolbar: play and k -----
-  const playButton = button(t('play'), () => actions.togglePlay(), {
-    'aria-pressed': 'false',
-    class: 'play-button',
+  const timeBar = createTimeBar({
+    name: 'k',
+    step: LIMITS.kSlider,
+    sliderLabel: t('k'),
+    playLabel: t('play'),
+    onPlay: () => actions.togglePlay(),
+    onScrub: (value) => actions.scrub(value),
   })
-  const kSlider = el('input', {
-    className: 'k-slider',
-    attrs: { type: 'range', min: '0', max: '1', step: String(LIMITS.kSlider), 'aria-label': t('k') },
-  })
-  kSlider.addEventListener('input', () => actions.scrub(Number(kSlider.value)))
-  const kValue = el('output', { className: 'k-value' })
-  frame.toolbar.append(
-    el('div', { className: 'time-bar' }, [
-      playButton,
-      el('span', { className: 'k-label', text: 'k =' }),
-      kValue,
-      kSlider,
-    ]),
-  )
+  const { playButton, slider: kSlider, value: kValue } = timeBar
+  frame.toolbar.append(timeBar.element)
 
   // ----- readouts -----
   const turnAxis = readout(t('axis'), 'big-readout turn-axis')

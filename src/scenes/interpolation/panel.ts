@@ -3,10 +3,11 @@
  * controls (keyframes, what to show, time), and the notes (the slide's erratum, the shorter arc, the plots).
  */
 import type { Lang } from '../../app/i18n'
-import { button, checkbox, el, numberField, selectField } from '../../ui/controls'
+import { checkbox, el, numberField, selectField } from '../../ui/controls'
 import { formatQuaternion, formatTuple, formatValue } from '../../ui/format'
 import { renderFormula } from '../../ui/formula'
 import { createKeyframeRows, type Keyframe } from '../../ui/keyframes'
+import { createTimeBar } from '../../ui/player'
 import type { SceneFrame } from '../../ui/scene-frame'
 import { DEG } from '../../math'
 import { countForm, nearGimbalLock, slideMidpoint, type Interpolation, type MethodSample } from './model'
@@ -50,24 +51,16 @@ export function createInterpolationPanel(
     })
 
   // ----- toolbar: play and t -----
-  const playButton = button(t('play'), () => actions.togglePlay(), {
-    'aria-pressed': 'false',
-    class: 'play-button',
+  const timeBar = createTimeBar({
+    name: 't',
+    step: LIMITS.tSlider,
+    sliderLabel: t('t'),
+    playLabel: t('play'),
+    onPlay: () => actions.togglePlay(),
+    onScrub: (value) => actions.scrub(value),
   })
-  const tSlider = el('input', {
-    className: 't-slider',
-    attrs: { type: 'range', min: '0', max: '1', step: String(LIMITS.tSlider), 'aria-label': t('t') },
-  })
-  tSlider.addEventListener('input', () => actions.scrub(Number(tSlider.value)))
-  const tValue = el('output', { className: 't-value', attrs: { 'aria-live': 'off' } })
-  frame.toolbar.append(
-    el('div', { className: 'time-bar' }, [
-      playButton,
-      el('span', { className: 't-label', text: 't =' }),
-      tValue,
-      tSlider,
-    ]),
-  )
+  const { playButton, slider: tSlider, value: tValue } = timeBar
+  frame.toolbar.append(timeBar.element)
 
   // ----- readouts: the table at t -----
   const readoutTitle = el('h2', { className: 'readouts-title' })
