@@ -3,7 +3,6 @@
  * matrices, so that 10 000 orbits or 10⁷ frames at low precision are quick.
  */
 import { mat3 as glMat3, vec3 as glVec3 } from 'gl-matrix'
-import { precision } from '../../math'
 import { frameAngle, rotationYRounded } from './angles'
 import {
   SERIES,
@@ -31,7 +30,7 @@ import {
 import { errorsAgainstExact } from './measurement'
 import { CENTRE } from './mesh'
 import { orthonormalityError, orthonormalizeInPlace } from './repair'
-import { transformPointsInto } from './rounding'
+import { multiplyRoundedInto, transformPointsInto } from './rounding'
 import type { MoonSimulation } from './simulation'
 
 /** Beyond this a point's cycle is not stored (3 doubles a frame); the point is then simply iterated. */
@@ -395,7 +394,7 @@ export class AdvanceJob {
     while (work < budget && this.matrixFrame < this.target) {
       // End of frame n: R = R·Rdy (b at the working precision, d with gl-matrix), then the repair if it is due.
       // Once a matrix has overflowed it stays NaN: no need to keep multiplying it.
-      if (this.overflowB === null) precision.multiplyMat3Into(this.nextB, this.nextB, sim.stepMatrix, r.round)
+      if (this.overflowB === null) multiplyRoundedInto(this.nextB, this.nextB, sim.stepMatrix, r)
       if (this.overflowD === null) glMat3.multiply(this.nextD, this.nextD, sim.stepMatrixD)
       this.matrixFrame++
       const f = this.matrixFrame
@@ -438,14 +437,14 @@ export class AdvanceJob {
     const orbit = sim.mesh.orbitRadius
     const out = sim.scratchPoints
     // (b)
-    transformPointsInto(out, this.nextB, sim.initial, r)
+    transformPointsInto(out, this.nextB, sim.initial, r, sim.initialChecked)
     errorsAgainstExact(out, sim.initial, theta, orbit, e)
     values[row + S_SHAPE_B] = e[1]
     values[row + S_RADIUS_B] = Math.abs(e[0])
     values[row + S_ORTHO_B] = orthonormalityError(this.nextB)
     // (c)
     rotationYRounded(this.scratch, theta, r)
-    transformPointsInto(out, this.scratch, sim.initial, r)
+    transformPointsInto(out, this.scratch, sim.initial, r, sim.initialChecked)
     errorsAgainstExact(out, sim.initial, theta, orbit, e)
     values[row + S_SHAPE_C] = e[1]
     values[row + S_RADIUS_C] = Math.abs(e[0])

@@ -3,11 +3,21 @@
  * (precision.roundToBits), after every multiplication and addition, as a machine without fused multiply-add would.
  */
 import { precision } from '../../math'
-import { transformBits, transformFloat32, transformFloat64 } from './kernels'
+import {
+  multiplyBits,
+  multiplyFloat32,
+  multiplyFloat64,
+  pointsInFastRange,
+  transformBits,
+  transformFloat32,
+  transformFloat64,
+} from './kernels'
 import type { PrecisionKind } from './settings'
 
 /** How a loop rounds: 0 not at all (float64), 1 Math.fround (float32), 2 k bits by Veltkamp splitting. */
 export type RoundingMode = 0 | 1 | 2
+
+export { pointsInFastRange }
 
 export interface Rounding {
   readonly mode: RoundingMode
@@ -33,18 +43,37 @@ export function rounding(kind: PrecisionKind, bits: number): Rounding {
  * out[i] = M·P[i] for every point (row-major M), rounding after every multiplication and addition:
  * ((m0·x + m1·y) + m2·z), each step rounded, as precision.applyMat3Into (the tests check it bit for bit).
  * Allocation-free; out may be points. The point loop is the kernel of (a) applied once to every point.
+ * `pointsChecked`: pointsInFastRange(points) is known to hold (points that never change, checked once), which
+ * spares the k-bit loop its test a point.
  */
 export function transformPointsInto(
   out: Float64Array,
   m: ArrayLike<number>,
   points: Float64Array,
   r: Rounding,
+  pointsChecked = false,
 ): Float64Array {
   const matrix = _matrix
   for (let i = 0; i < 9; i++) matrix[i] = m[i]
   if (r.mode === 0) transformFloat64(out, matrix, points)
   else if (r.mode === 1) transformFloat32(out, matrix, points)
-  else transformBits(out, matrix, points, r.splitter, r.round)
+  else transformBits(out, matrix, points, r.splitter, r.round, pointsChecked)
+  return out
+}
+
+/**
+ * out = a·b (row-major 3×3) rounded as precision.multiplyMat3Into(out, a, b, r.round), bit for bit, through the
+ * kernel of r's precision (no call per rounding). Allocation-free; out may be a or b.
+ */
+export function multiplyRoundedInto(
+  out: Float64Array,
+  a: Float64Array,
+  b: Float64Array,
+  r: Rounding,
+): Float64Array {
+  if (r.mode === 0) multiplyFloat64(out, a, b)
+  else if (r.mode === 1) multiplyFloat32(out, a, b)
+  else multiplyBits(out, a, b, r.splitter, r.round)
   return out
 }
 

@@ -27,7 +27,7 @@ import { ErrorHistory, SERIES } from './history'
 import { errorsAgainstExact, type Measurement } from './measurement'
 import { createMoonMesh, type MoonMesh } from './mesh'
 import { determinant, orthonormalityError } from './repair'
-import { rounding, transformPointsInto, type Rounding } from './rounding'
+import { pointsInFastRange, rounding, transformPointsInto, type Rounding } from './rounding'
 import { MATRIX_METHODS, type MatrixMethodId, type MethodId, type SimulationSettings } from './settings'
 
 /**
@@ -58,6 +58,8 @@ export class MoonSimulation {
   /** The initial points at the working precision (the reference for (a)-(c)) and in float32 (for (d)). */
   readonly initial: Float64Array
   readonly initialFloat32: Float32Array
+  /** The initial points are in the k-bit loops' fast range (checked once: (b) and (c) transform them every frame). */
+  readonly initialChecked: boolean
   /** |P₀| of every point, for (a)'s re-projection. */
   readonly initialLength: Float64Array
   /** (a)'s points now. */
@@ -87,6 +89,7 @@ export class MoonSimulation {
     const n = mesh.points.length
     this.initial = new Float64Array(n)
     for (let i = 0; i < n; i++) this.initial[i] = this.rounding.round(mesh.points[i])
+    this.initialChecked = pointsInFastRange(this.initial)
     this.initialFloat32 = Float32Array.from(mesh.points)
     this.initialLength = new Float64Array(mesh.pointCount)
     for (let p = 0; p < mesh.pointCount; p++) {
@@ -143,13 +146,13 @@ export class MoonSimulation {
 
   /** (b)'s points at the current frame: P′ = R·P at the working precision. */
   pointsB(out = this.scratchPoints): Float64Array {
-    return transformPointsInto(out, this.matrixB, this.initial, this.rounding)
+    return transformPointsInto(out, this.matrixB, this.initial, this.rounding, this.initialChecked)
   }
 
   /** (c)'s points at the current frame: R = Ry(n·step), rounded, P′ = R·P. */
   pointsC(out = this.scratchPoints): Float64Array {
     rotationYRounded(this.scratchMatrix, frameAngle(this.frame, this.settings.stepDegrees), this.rounding)
-    return transformPointsInto(out, this.scratchMatrix, this.initial, this.rounding)
+    return transformPointsInto(out, this.scratchMatrix, this.initial, this.rounding, this.initialChecked)
   }
 
   /** (d)'s points at the current frame, with gl-matrix: vec3.transformMat3 over Float32Array storage. */
