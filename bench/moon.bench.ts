@@ -3,12 +3,18 @@
  * loop written with gl-matrix and with a hand-inlined Float64Array loop (the practical limit, the baseline).
  * One iteration = one frame of all 2523 points. The step is 0.37° so that (a)'s rounded orbits do not turn
  * periodic during the run (at 5° they do, and then (a) skips ahead along its cycle: not a fair speed).
+ *
+ * Reading the ratios: a candidate whose factory runs once (the baseline, (c), (d)) lets V8 compile its closure with
+ * the arrays as constants (function-context specialisation); (a) and (b), built for three precisions, share one
+ * closure and do not get that. (c) runs the same kernel as (b) and shows the difference (≈1.7× against ≈1.1×).
  */
 import { glMatrix, mat3 as glMat3, vec3 as glVec3 } from 'gl-matrix'
-import { mat3, precision } from '../src/math'
+import { mat3 } from '../src/math'
 import {
   createMoonMesh,
   MoonSimulation,
+  multiplyRoundedInto,
+  pointsInFastRange,
   rotationYRounded,
   rounding,
   transformPointsInto,
@@ -71,10 +77,11 @@ function methodA(kind: PrecisionKind, bits = 8): Candidate {
   }
 }
 
-/** (b) as the slide runs it: P′ = R·P for every point, then R = R·Rdy, every frame. */
+/** (b) as the slide runs it, with the scene's kernels: P′ = R·P for every point, then R = R·Rdy, every frame. */
 function methodB(kind: PrecisionKind, bits = 8): Candidate {
   const r = rounding(kind, bits)
   const initial = Float64Array.from(mesh.points, r.round)
+  const checked = pointsInFastRange(initial) // once, as MoonSimulation does
   const out = new Float64Array(initial.length)
   const R = Float64Array.from(mat3.identity())
   const step = rotationYRounded(new Float64Array(9), (STEP * Math.PI) / 180, r)
@@ -82,8 +89,8 @@ function methodB(kind: PrecisionKind, bits = 8): Candidate {
     name: `scene (b) ${kind === 'bits' ? `${bits} bits` : kind}`,
     run(frames) {
       for (let f = 0; f < frames; f++) {
-        transformPointsInto(out, R, initial, r)
-        precision.multiplyMat3Into(R, R, step, r.round)
+        transformPointsInto(out, R, initial, r, checked)
+        multiplyRoundedInto(R, R, step, r)
       }
       return out[0]
     },
@@ -125,7 +132,7 @@ function methodD(): Candidate {
   }
 }
 
-compare(
+const results = compare(
   `moon: one frame of ${n} points (ratio to the hand-inlined float64 loop)`,
   [
     baseline(),
@@ -141,3 +148,21 @@ compare(
   ],
   { unit: 'step·point', workPerIteration: n },
 )
+
+// The goals (issue 15): (b) in float64 ≥ 0.9× the hand-inlined loop; the emulated precisions within 2× of the same
+// method in float64 (ratio ≥ 0.5), from the same run.
+const rate = (name: string): number => results.find((r) => r.name === name)?.opsPerSecond ?? NaN
+const goals: [string, number, number][] = [
+  ['(b) float64 / hand-inlined', rate('scene (b) float64') / rate(results[0].name), 0.9],
+]
+for (const method of ['a', 'b']) {
+  for (const kind of ['float32', '8 bits']) {
+    const name = `(${method}) ${kind} / (${method}) float64`
+    goals.push([name, rate(`scene (${method}) ${kind}`) / rate(`scene (${method}) float64`), 0.5])
+  }
+}
+console.log('\n  goal                            ratio   goal   ')
+for (const [name, ratio, goal] of goals) {
+  const verdict = ratio >= goal ? 'pass' : 'FAIL'
+  console.log(`  ${name.padEnd(30)}  ${ratio.toFixed(2)}×  ≥ ${goal}×  ${verdict}`)
+}
