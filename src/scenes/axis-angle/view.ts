@@ -18,13 +18,12 @@ import {
   Vector3,
   WireframeGeometry,
 } from 'three'
-import { Line2 } from 'three/addons/lines/Line2.js'
-import { LineGeometry } from 'three/addons/lines/LineGeometry.js'
 import { LineMaterial } from 'three/addons/lines/LineMaterial.js'
 import type { SharedRenderer } from '../../app/renderer'
 import { createAxes, createLabel, createStage, type Stage } from '../../render/stage'
 import { AIRCRAFT_POINTS, createAircraft, type Aircraft } from '../../render/aircraft'
 import { toThreeQuaternion, toThreeVector } from '../../render/convert'
+import { WideLine, WideLineGeometry } from '../../render/wide-line'
 import { el } from '../../ui/controls'
 import type { SceneFrame } from '../../ui/scene-frame'
 import type { Quat } from '../../math'
@@ -83,8 +82,8 @@ function pointArrow(arrow: Group, direction: ArrayLike<number>): void {
 }
 
 interface TrailPair {
-  full: Line2
-  done: Line2
+  full: WideLine
+  done: WideLine
 }
 
 /** The text of a view's band: a short line always shown, and more lines where there is room. */
@@ -166,11 +165,11 @@ export function createAxisAngleViews(options: {
     return aircraft
   }
   const makeTrail = (stage: Stage, color: number, width: number): TrailPair => {
-    const full = new Line2(
-      new LineGeometry(),
+    const full = new WideLine(
+      new WideLineGeometry(),
       new LineMaterial({ color, linewidth: 2, transparent: true, opacity: 0.45 }),
     )
-    const done = new Line2(new LineGeometry(), new LineMaterial({ color, linewidth: width }))
+    const done = new WideLine(new WideLineGeometry(), new LineMaterial({ color, linewidth: width }))
     materials.push(full.material, done.material)
     stage.scene.add(full, done)
     return { full, done }
@@ -178,11 +177,7 @@ export function createAxisAngleViews(options: {
   const setTrail = (trail: TrailPair, points: Float64Array): void => {
     const scaled = new Float32Array(points.length)
     for (let i = 0; i < points.length; i++) scaled[i] = points[i] * TRAIL_RADIUS
-    for (const line of [trail.full, trail.done]) {
-      line.geometry.dispose()
-      line.geometry = new LineGeometry()
-      line.geometry.setPositions(scaled)
-    }
+    for (const line of [trail.full, trail.done]) line.geometry.setPositions(scaled)
   }
 
   const turnStage = makeStage(t('viewTurn'), t('viewTurnShort'), t('viewTurnLabel'), 'aa-view-turn')
@@ -264,7 +259,7 @@ export function createAxisAngleViews(options: {
     update(poses) {
       const done = Math.round(poses.k * SAMPLE_SEGMENTS)
       for (const trail of [turnTrail, lectureTrail, slerpTrail]) {
-        trail.done.geometry.instanceCount = done
+        trail.done.geometry.segmentsDrawn = done
         trail.done.visible = done > 0
       }
       orient(turning, poses.turning)

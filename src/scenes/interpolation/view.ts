@@ -16,8 +16,6 @@ import {
   Vector3,
   WireframeGeometry,
 } from 'three'
-import { Line2 } from 'three/addons/lines/Line2.js'
-import { LineGeometry } from 'three/addons/lines/LineGeometry.js'
 import { LineMaterial } from 'three/addons/lines/LineMaterial.js'
 import type { SharedRenderer } from '../../app/renderer'
 import type { Lang } from '../../app/i18n'
@@ -25,6 +23,7 @@ import { createStage, createAxes, type Stage } from '../../render/stage'
 import { DisposeBag, disposeObject } from '../../render/dispose'
 import { createAircraft, AIRCRAFT_POINTS, type Aircraft } from '../../render/aircraft'
 import { toThreeQuaternion } from '../../render/convert'
+import { WideLine, WideLineGeometry } from '../../render/wide-line'
 import { el } from '../../ui/controls'
 import type { SceneFrame } from '../../ui/scene-frame'
 import { formatDegrees, formatTuple } from '../../ui/format'
@@ -58,8 +57,8 @@ const DRAG_RADIANS_PER_PIXEL = 0.005
 export type DragTarget = 'camera' | 'from' | 'to'
 
 interface TrailObjects {
-  full: Line2
-  done: Line2
+  full: WideLine
+  done: WideLine
   marker: Mesh
 }
 
@@ -71,7 +70,7 @@ interface ViewRecord {
   trails: Map<Method, { nose: TrailObjects; wing: TrailObjects }>
   materials: LineMaterial[]
   /** slerp's trails, drawn thin in views that do not show slerp. */
-  references: Line2[]
+  references: WideLine[]
   numbers: HTMLElement
 }
 
@@ -127,19 +126,19 @@ export function createInterpolationViews(options: {
     })
     const doneMaterial = new LineMaterial({ color, linewidth: width })
     materials.push(fullMaterial, doneMaterial)
-    const fullGeometry = new LineGeometry()
+    const fullGeometry = new WideLineGeometry()
     fullGeometry.setPositions(points)
-    const doneGeometry = new LineGeometry()
+    const doneGeometry = new WideLineGeometry()
     doneGeometry.setPositions(points)
     const marker = new Mesh(new SphereGeometry(width * 0.018, 16, 10), new MeshBasicMaterial({ color }))
     return {
-      full: new Line2(fullGeometry, fullMaterial),
-      done: new Line2(doneGeometry, doneMaterial),
+      full: new WideLine(fullGeometry, fullMaterial),
+      done: new WideLine(doneGeometry, doneMaterial),
       marker,
     }
   }
 
-  const makeReferenceLine = (positions: Float64Array, materials: LineMaterial[]): Line2 => {
+  const makeReferenceLine = (positions: Float64Array, materials: LineMaterial[]): WideLine => {
     const points = new Float32Array(positions.length)
     for (let i = 0; i < positions.length; i++) points[i] = positions[i] * TRAIL_RADIUS
     const material = new LineMaterial({
@@ -152,11 +151,9 @@ export function createInterpolationViews(options: {
       opacity: 0.8,
     })
     materials.push(material)
-    const geometry = new LineGeometry()
-    geometry.setPositions(points)
-    const line = new Line2(geometry, material)
-    line.computeLineDistances()
-    return line
+    const geometry = new WideLineGeometry()
+    geometry.setPositions(points).computeLineDistances()
+    return new WideLine(geometry, material)
   }
 
   /**
@@ -346,7 +343,7 @@ export function createInterpolationViews(options: {
           objects.full.visible = state.trails
           objects.done.visible = state.trails && done > 0
           objects.marker.visible = state.trails
-          ;(objects.done.geometry as LineGeometry).instanceCount = done
+          objects.done.geometry.segmentsDrawn = done
           scratchVector
             .set(body[0], body[1], body[2])
             .normalize()
