@@ -11,6 +11,10 @@
  *   where it can (space), at 1280×720 and in lecture mode at 1920×1080. A frame that drew no view is
  *   reported as such: it cannot be compared.
  *
+ * The table also gives the draw calls, triangles and line segments of a 1280×720 frame and the number of shader
+ * programs: software GL's cost grows with pixels × MSAA samples, vertices and draw calls (an instanced draw
+ * counts as one call here but costs SwiftShader a draw per instance: see src/render/wide-line.ts).
+ *
  * At the end one table gives, per scene and measure, the goal, the ratio and pass or fail.
  */
 import { spawn, execFileSync, type ChildProcess } from 'node:child_process'
@@ -121,6 +125,11 @@ async function firstFrame(page: Page, url: string, dir: string): Promise<{ ms: n
 interface Cost {
   total: number
   views: number
+  /** Draw calls, triangles and line segments of the last frame, and the renderer's shader programs. */
+  calls: number
+  triangles: number
+  lines: number
+  programs: number
 }
 
 async function frameCost(page: Page, url: string, play: boolean): Promise<Cost> {
@@ -142,7 +151,16 @@ async function frameCost(page: Page, url: string, play: boolean): Promise<Cost> 
       hook.renderNow()
       gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel)
     }
-    return { total: (performance.now() - start) / frames, views: hook.viewsDrawn() }
+    // The hello cube has no such counts: one draw call, 12 triangles, one program.
+    const drawn = hook.drawn?.() ?? { calls: 1, triangles: 12, lines: 0 }
+    return {
+      total: (performance.now() - start) / frames,
+      views: hook.viewsDrawn(),
+      calls: drawn.calls,
+      triangles: drawn.triangles,
+      lines: drawn.lines,
+      programs: hook.memory?.().programs ?? 1,
+    }
   }, FRAMES)
 }
 
@@ -185,11 +203,12 @@ try {
   console.log('\nLoad, first frame and frame cost against a hello-cube three.js page (same vite, same run)')
   console.log(
     `  ${'page'.padEnd(18)}${pad('JS gzip kB', 11)}${pad('1st frame ms', 13)}${pad('frame ms', 10)}${pad('views', 6)}` +
-      `${pad('lecture ms', 11)}${pad('views', 6)}`,
+      `${pad('lecture ms', 11)}${pad('views', 6)}${pad('calls', 7)}${pad('triangles', 10)}${pad('lines', 7)}${pad('progs', 6)}`,
   )
   console.log(
     `  ${'hello cube'.padEnd(18)}${pad(cubeKb.toFixed(1), 11)}${pad(cubeFirst.toFixed(0), 13)}` +
-      `${pad(cubeFrame.toFixed(2), 10)}${pad('1', 6)}${pad(cubeFrameLecture.toFixed(2), 11)}${pad('1', 6)}`,
+      `${pad(cubeFrame.toFixed(2), 10)}${pad('1', 6)}${pad(cubeFrameLecture.toFixed(2), 11)}${pad('1', 6)}` +
+      `${pad('1', 7)}${pad('12', 10)}${pad('0', 7)}${pad('1', 6)}`,
   )
   for (const id of SCENE_IDS) {
     const kb = median(first[id].map((f) => f.kb))
@@ -197,7 +216,9 @@ try {
     console.log(
       `  ${('#/' + id).padEnd(18)}${pad(kb.toFixed(1), 11)}${pad(ms.toFixed(0), 13)}` +
         `${pad(cost[id].total.toFixed(2), 10)}${pad(String(cost[id].views), 6)}` +
-        `${pad(lecture[id].total.toFixed(2), 11)}${pad(String(lecture[id].views), 6)}`,
+        `${pad(lecture[id].total.toFixed(2), 11)}${pad(String(lecture[id].views), 6)}` +
+        `${pad(String(cost[id].calls), 7)}${pad(String(cost[id].triangles), 10)}` +
+        `${pad(String(cost[id].lines), 7)}${pad(String(cost[id].programs), 6)}`,
     )
   }
 

@@ -48,6 +48,8 @@ export class SharedRenderer {
   viewsDrawn = 0
   /** performance.now() of the first frame drawn (the benchmark's "first frame"). */
   firstFrameAt = 0
+  /** What the last frame drew, summed over its views (the bench prints it). */
+  readonly lastFrame = { calls: 0, triangles: 0, lines: 0, points: 0 }
 
   /** Returns null where the browser cannot give a WebGL2 context. */
   static create(): SharedRenderer | null {
@@ -71,6 +73,8 @@ export class SharedRenderer {
     this.three = new WebGLRenderer({ canvas: this.canvas, context, antialias: true, alpha: true })
     this.three.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO))
     this.three.setScissorTest(true)
+    // One frame draws several views: its counts are summed over them (renderNow resets them).
+    this.three.info.autoReset = false
     this.canvasObserver = new ResizeObserver(() => this.resizeCanvas())
     this.canvasObserver.observe(this.canvas)
     this.viewObserver = new ResizeObserver(() => this.requestRender())
@@ -144,6 +148,7 @@ export class SharedRenderer {
     if (this.lost) return
     const renderer = this.three
     const viewportHeight = this.canvas.clientHeight
+    renderer.info.reset()
     renderer.setScissorTest(false)
     renderer.setClearColor(0x000000, 0)
     renderer.clear()
@@ -181,6 +186,8 @@ export class SharedRenderer {
       drawnViews++
     }
     this.viewsDrawn = drawnViews
+    const { calls, triangles, lines, points } = renderer.info.render
+    Object.assign(this.lastFrame, { calls, triangles, lines, points })
     this.framesRendered++
     if (this.firstFrameAt === 0 && this.views.size > 0) this.firstFrameAt = performance.now()
   }

@@ -45,6 +45,8 @@ export interface TestHook {
   framesRendered(): number
   /** Views drawn by the last frame. */
   viewsDrawn(): number
+  /** Draw calls and primitives of the last frame, summed over its views. */
+  drawn(): { calls: number; triangles: number; lines: number; points: number }
   /** Each view's camera position, in the order the views were added. */
   cameras(): number[][]
   loseContext(): boolean
@@ -947,6 +949,7 @@ export class Shell {
       },
       framesRendered: () => this.renderer?.framesRendered ?? 0,
       viewsDrawn: () => this.renderer?.viewsDrawn ?? 0,
+      drawn: () => ({ ...(this.renderer?.lastFrame ?? { calls: 0, triangles: 0, lines: 0, points: 0 }) }),
       cameras: () =>
         (this.renderer?.saveCameras() ?? []).map((saved) => [
           ...((saved as { position?: number[] })?.position ?? []),
