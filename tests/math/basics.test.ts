@@ -14,9 +14,32 @@ import {
   transposed,
   unitQuatArb,
   vec3Arb,
+  U,
 } from './helpers'
 
 const mat3Arb = fc.array(real(-3, 3), { minLength: 9, maxLength: 9 })
+
+/**
+ * Compound properties: MARGIN × the maximum measured by `nice -n 10 npx tsx scripts/measure-bounds/math.ts <name>` over
+ * N = 10⁷ random and adversarial inputs (180° turns, tiny angles, axis-aligned and extreme components, nearly
+ * parallel axes), in u.
+ */
+const MARGIN = 2
+const MEASURED = {
+  rotationAxisOrthonormal: 22, // orthonormalize 'rotationAxis orthonormalityError'
+  axisNorm: 4, // axisAngle-props 'axis norm-1'
+  axisAngleQuat: 8.4, // axisAngle-props 'toQuat∘fromQuat angle'
+  axisAngleMat: 12, // axisAngle-props 'toMat3∘fromMat3'
+  interpolatePlane: 3, // interpolate '|axis·B|'
+  interpolateTurn: 8, // interpolate 'turned kφ (atan2)'
+  interpolateAngle: 2, // interpolate 'angle'
+  latitude: 2, // spherical 'latitude'
+  longitude: 4, // spherical 'longitude'
+  orthonormal: 7.9, // orthonormalize 'orthonormalityError'
+  det: 6, // orthonormalize 'det-1' and 'slide-literal det+1'
+  idempotent: 4, // orthonormalize 'idempotent'
+}
+const measured = (k: keyof typeof MEASURED) => MARGIN * MEASURED[k] * U
 
 describe('vec3', () => {
   it('add, sub, scale, dot, cross, length, distance, normalize', () => {
@@ -50,10 +73,12 @@ describe('mat3', () => {
   it('multiply, transpose, apply agree with the plain definitions; the Into variants alias safely', () => {
     fc.assert(
       fc.property(mat3Arb, mat3Arb, vec3Arb, (a, b, v) => {
-        expectClose(mat3.multiply(a, b), mul(a, b), 1e-14)
+        // the same sums of the same products, left to right (mul starts from 0, which adds nothing but the sign of a
+        // zero): equal, ±0 aside
+        expectClose(mat3.multiply(a, b), mul(a, b), 0)
         expect(mat3.transpose(a)).toEqual(transposed(a))
-        expectClose(mat3.apply(a, v), mulVec(a, v), 1e-13)
-        expect(Math.abs(mat3.determinant(a) - det(a))).toBeLessThan(1e-12)
+        expectClose(mat3.apply(a, v), mulVec(a, v), 0)
+        expect(Math.abs(mat3.determinant(a) - det(a))).toBe(0)
         const ab = mat3.multiply(a, b)
         const a1 = [...a]
         expect(mat3.multiplyInto(a1, a1, b)).toEqual(ab)
@@ -77,8 +102,9 @@ describe('mat3', () => {
     expect(mat3.orthonormalityError([1, 0, 0, 0, 1, 0, 0, 0, -1])).toBe(0) // a reflection is orthonormal too
     fc.assert(
       fc.property(axisArb, angleArb, (axis, theta) => {
-        // 9 entries of a few ulps each, in a Frobenius norm
-        expect(mat3.orthonormalityError(mat3.rotationAxis(axis, theta))).toBeLessThan(4e-15)
+        expect(mat3.orthonormalityError(mat3.rotationAxis(axis, theta))).toBeLessThanOrEqual(
+          measured('rotationAxisOrthonormal'),
+        )
       }),
       RUNS,
     )
@@ -98,10 +124,12 @@ describe('axis–angle', () => {
       fc.property(unitQuatArb, (q) => {
         const a = axisAngle.fromQuat(q)
         expect(a.angle >= 0 && a.angle <= Math.PI).toBe(true)
-        expect(Math.abs(Math.hypot(...a.axis) - 1)).toBeLessThan(7e-16)
-        expect(quat.angleBetween(axisAngle.toQuat(a.axis, a.angle), q)).toBeLessThan(2e-15)
+        expect(Math.abs(Math.hypot(...a.axis) - 1)).toBeLessThanOrEqual(measured('axisNorm'))
+        expect(quat.angleBetween(axisAngle.toQuat(a.axis, a.angle), q)).toBeLessThanOrEqual(
+          measured('axisAngleQuat'),
+        )
         const m = axisAngle.fromMat3(quat.toMat3(q))
-        expectClose(axisAngle.toMat3(m.axis, m.angle), quat.toMat3(q), 2e-15)
+        expectClose(axisAngle.toMat3(m.axis, m.angle), quat.toMat3(q), measured('axisAngleMat'))
       }),
       RUNS,
     )
@@ -109,26 +137,32 @@ describe('axis–angle', () => {
   it('interpolate: the axis turns in the plane of A1 and A2 at constant speed, the angle blends linearly', () => {
     fc.assert(
       fc.property(axisArb, axisArb, real(0, 1), (a1, a2, k) => {
-        const phi = Math.acos(Math.max(-1, Math.min(1, vec3.dot(a1, a2))))
+        // φ and the angle turned as atan2(|u × v|, u·v), accurate to a few u (acos loses digits near 0 and π)
+        const angleOf = (u: ArrayLike<number>, v: ArrayLike<number>) =>
+          Math.atan2(vec3.length(vec3.cross(u, v)), vec3.dot(u, v))
+        const phi = angleOf(a1, a2)
         fc.pre(phi > 1e-3 && phi < Math.PI - 1e-3)
         const r = axisAngle.interpolate(a1, 0.2, a2, 1.4, k)
         const B = vec3.cross(a1, a2)
-        expect(Math.abs(vec3.dot(r.axis, B))).toBeLessThan(1e-15) // stays ⊥ B
-        expect(Math.abs(Math.acos(Math.min(1, vec3.dot(r.axis, a1))) - k * phi)).toBeLessThan(1e-7)
-        expect(r.angle).toBeCloseTo(0.2 + 1.2 * k, 14)
+        expect(Math.abs(vec3.dot(r.axis, B))).toBeLessThanOrEqual(measured('interpolatePlane')) // stays ⊥ B
+        expect(Math.abs(angleOf(r.axis, a1) - k * phi)).toBeLessThanOrEqual(measured('interpolateTurn'))
+        expect(Math.abs(r.angle - (0.2 + 1.2 * k))).toBeLessThanOrEqual(measured('interpolateAngle'))
       }),
       RUNS,
     )
   })
   it('interpolate with opposite axes: B is the documented perpendicular, the axis sweeps half a circle', () => {
+    // B = [0, 0, 1] × [1, 0, 0] = [0, 1, 0] exactly, φ = fl(π); the axis is [sin kφ, 0, cos kφ] rounded, and
+    // |cos(fl(π)/2)| = |sin(fl(π))| = |fl(π) − π| ≤ 2u (half an ulp of π) to first order
     const r = axisAngle.interpolate([0, 0, 1], 1, [0, 0, -1], 1, 0.5)
-    expect(Math.abs(r.axis[2])).toBeLessThan(1e-15) // halfway: perpendicular to both
-    expectClose(axisAngle.interpolate([0, 0, 1], 1, [0, 0, -1], 1, 1).axis, [0, 0, -1], 1e-15)
+    expect(Math.abs(r.axis[2])).toBeLessThanOrEqual(2 * U) // halfway: perpendicular to both
+    expectClose(axisAngle.interpolate([0, 0, 1], 1, [0, 0, -1], 1, 1).axis, [0, 0, -1], 2 * U)
   })
   it('spherical: latitude above the xz-plane (y up), longitude right-handed about +y from +x', () => {
     expect(axisAngle.toSpherical([1, 0, 0])).toEqual({ longitude: 0, latitude: 0 })
-    expect(axisAngle.toSpherical([0, 0, -1]).longitude).toBeCloseTo(Math.PI / 2, 15)
-    expect(axisAngle.toSpherical([0, 0, 1]).longitude).toBeCloseTo(-Math.PI / 2, 15)
+    // atan2(±1, 0) is ±π/2 correctly rounded (fdlibm returns its constant)
+    expect(axisAngle.toSpherical([0, 0, -1]).longitude).toBe(Math.PI / 2)
+    expect(axisAngle.toSpherical([0, 0, 1]).longitude).toBe(-Math.PI / 2)
     expect(axisAngle.toSpherical([-1, 0, 0]).longitude).toBe(Math.PI) // (−π, π]
     expect(axisAngle.toSpherical([0, 2, 0])).toEqual({ longitude: 0, latitude: Math.PI / 2 }) // pole: longitude 0
     expect(axisAngle.toSpherical([0, -1, 0]).latitude).toBe(-Math.PI / 2)
@@ -136,10 +170,11 @@ describe('axis–angle', () => {
     fc.assert(
       fc.property(real(-Math.PI, Math.PI), real(-1.5, 1.5), (lon, lat) => {
         const axis = axisAngle.fromSpherical(lon, lat)
-        expectClose(axis, mulVec(mat3.rotationY(lon), axisAngle.fromSpherical(0, lat)), 1e-15)
+        // fromSpherical(0, φ) = [cos φ, sin φ, −0]: Ry's products with 0 and 1 are exact, so this is equal
+        expectClose(axis, mulVec(mat3.rotationY(lon), axisAngle.fromSpherical(0, lat)), 0)
         const back = axisAngle.toSpherical(axis)
-        expect(Math.abs(back.latitude - lat)).toBeLessThan(1e-15)
-        if (lon > -Math.PI) expect(Math.abs(back.longitude - lon)).toBeLessThan(2e-15)
+        expect(Math.abs(back.latitude - lat)).toBeLessThanOrEqual(measured('latitude'))
+        if (lon > -Math.PI) expect(Math.abs(back.longitude - lon)).toBeLessThanOrEqual(measured('longitude'))
       }),
       RUNS,
     )
@@ -156,11 +191,13 @@ describe('orthonormalize (properties)', () => {
         for (const by of ['rows', 'columns'] as const) {
           for (const method of ['lecture', 'gram-schmidt'] as const) {
             const r = orthonormalize(m, { by, method })
-            expect(mat3.orthonormalityError(r)).toBeLessThan(4e-15)
-            expect(Math.abs(det(r) - 1)).toBeLessThan(2e-15)
-            expectClose(r, m, 1e-2)
+            expect(mat3.orthonormalityError(r)).toBeLessThanOrEqual(measured('orthonormal'))
+            expect(Math.abs(det(r) - 1)).toBeLessThanOrEqual(measured('det'))
+            expectClose(r, m, 1e-2) // not rounding: the noise is ≤ 1e-3 per entry, 3e-3 in the Frobenius norm
           }
-          expect(Math.abs(det(orthonormalize(m, { by, method: 'slide-literal' })) + 1)).toBeLessThan(2e-15)
+          expect(Math.abs(det(orthonormalize(m, { by, method: 'slide-literal' })) + 1)).toBeLessThanOrEqual(
+            measured('det'),
+          )
         }
       }),
       { numRuns: 1000 },
@@ -170,7 +207,7 @@ describe('orthonormalize (properties)', () => {
     fc.assert(
       fc.property(noisyRotation, (m) => {
         const r = orthonormalize(m)
-        expectClose(orthonormalize(r), r, 1e-15)
+        expectClose(orthonormalize(r), r, measured('idempotent'))
       }),
       { numRuns: 1000 },
     )

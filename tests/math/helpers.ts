@@ -49,6 +49,48 @@ export function fromMat3Bound(e: number): number {
 }
 
 /**
+ * toMat3EntryBound for a formula that never divides by |q|² (three's makeRotationFromQuaternion, gl-matrix's
+ * mat3.fromQuat: 2x·x etc. as if |q| = 1): the scale error of fx = 2x against (2/|q|²)x is then |1 − 1/N|, at most
+ * |n − 1| + γ₅ (n the computed |q|²), whatever n is; the rest as in toMat3EntryBound (gl-matrix's (1 − yy) − zz
+ * rounds twice at sizes ≤ 1 where toMat3 rounds yy + zz (≤ 2) and 1 − (yy + zz): 2ρ + 4u, below 2ρ + 5u).
+ */
+export function toMat3NoDivideBound(q: ArrayLike<number>): number {
+  const n = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]
+  return 2 * (Math.abs(n - 1) + gamma(5)) + 5 * U
+}
+
+/**
+ * max over entries of (|A||B|)ᵢⱼ = Σₖ|aᵢₖ||bₖⱼ| for row-major 3×3 A and B (or B a 3-vector, as a column): a 3-term dot
+ * product computed in any order is within γ₃ of this of the exact entry (Higham (3.5)).
+ */
+export function absProductMax(a: ArrayLike<number>, b: ArrayLike<number>): number {
+  const cols = b.length / 3
+  let m = 0
+  for (let i = 0; i < 3; i++)
+    for (let j = 0; j < cols; j++) {
+      let s = 0
+      for (let k = 0; k < 3; k++) s += Math.abs(a[3 * i + k]) * Math.abs(b[cols * k + j])
+      m = Math.max(m, s)
+    }
+  return m
+}
+
+/**
+ * The permanent of |M| (the 6 triple products of the determinant, all taken positive). Any evaluation of det M as
+ * sums of signed triple products, in which each product passes through at most k roundings (its 2 multiplications and
+ * the additions on its way to the result), is within γₖ·per(|M|) of the exact determinant: the cofactor form
+ * a(ei − fh) − … (src/math/mat3.ts, helpers det, gl-matrix) has k = 5, three's a·e·i − a·f·h − … has k = 7.
+ */
+export function permanentAbs(m: ArrayLike<number>): number {
+  const a = Array.from(m, Math.abs)
+  return (
+    a[0] * (a[4] * a[8] + a[5] * a[7]) +
+    a[1] * (a[3] * a[8] + a[5] * a[6]) +
+    a[2] * (a[3] * a[7] + a[4] * a[6])
+  )
+}
+
+/**
  * quat.normalize(q) (rescale, Math.hypot, divide), and unitQuatArb (x/Math.hypot(q)): V8's hypot is within 1 ulp
  * (≤ 2u relative), the division adds u, so each component is within 3u relative of q/|q| (rescaling by a power of 2
  * is exact): 2-norm distance ≤ 3u.

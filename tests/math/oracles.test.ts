@@ -5,9 +5,13 @@ import { angles, axisAngle, mat3, quat, type Order } from '../../src/math'
 import {
   NORMALIZE_ERR,
   U,
+  absProductMax,
   angleArb,
   gamma,
   axisArb,
+  permanentAbs,
+  toMat3EntryBound,
+  toMat3NoDivideBound,
   expectAnglesClose,
   expectClose,
   expectSameRotation,
@@ -34,22 +38,50 @@ import {
 } from './oracles'
 
 const RUNS = { numRuns: 1500 }
+
+/**
+ * Where two libraries' sqrt/acos/atan2 chains meet, no derivation is practical: the bound is MARGIN × the maximum
+ * measured by `nice -n 10 npx tsx scripts/measure-bounds/math.ts <name>` over N = 10⁷ random and adversarial inputs
+ * (180° turns, tiny angles, nearly equal and nearly opposite pairs, axis-aligned, equal-magnitude, 2⁻⁶⁰…2⁶⁰ and
+ * subnormal components, gimbal lock), in u and after dividing by the scale written beside each (the conditioning
+ * of the oracle's formula, so the bound stays tight where it is well-conditioned).
+ */
+const MARGIN = 2
+const MEASURED = {
+  rotate: 13, // oracle-rotate: |three or gl − ours| / (u·|p|)
+  fromMat3: 6, // oracle-fromMat3: ±|three or gl − ours| / u
+  slerp: 40, // oracle-slerp: ±|three or gl − ours| · sin θ / u (θ = acos|a·b|)
+  angleThree: 9, // oracle-angle: |angleTo − ours| · sin(θ/2) / u (three: 2·acos|a·b|)
+  angleGl: 17, // oracle-angle: |getAngle − ours| · sin θ / u (gl: acos(2(a·b)² − 1))
+  rotationAxisThree: 12, // oracle-rotationAxis / u
+  rotationAxisGl: 14, // oracle-rotationAxis / u
+  eulerMat: 2, // oracle-euler three-mat / u
+  eulerQuat: 2, // oracle-euler three-quat (±) / u
+  eulerGl: 5, // oracle-euler gl-quat (±) / u (its degrees → radians adds a rounding of each angle)
+  eulerFrom: 5.4, // oracle-euler-from: |three − ours| · sin(distance to the lock) / u
+}
+const measured = (k: keyof typeof MEASURED) => MARGIN * MEASURED[k] * U
 const mat3Arb = fc.array(real(-3, 3), { minLength: 9, maxLength: 9 })
 const tArb = real(0, 1)
 
 describe('the conversions themselves', () => {
   it('three and gl-matrix read [x, y, z, w] and column-major as we assume', () => {
     // 90° about z in both: w = cos 45°, z = sin 45°; the matrix takes x to y
+    // sin and cos (V8: fdlibm, < 1 ulp = u at 0.707) of fl(π/2)/2, which is within u/2 of π/4 (derivative ≤ 0.71),
+    // against SQRT1_2 (within u/2 of √½): u + 0.36u + 0.5u < 2u
     const tq = new THREE.Quaternion().setFromAxisAngle(new THREE.Vector3(0, 0, 1), Math.PI / 2)
-    expectClose(fromThreeQuat(tq), [Math.SQRT1_2, 0, 0, Math.SQRT1_2], 2.3e-16)
+    expectClose(fromThreeQuat(tq), [Math.SQRT1_2, 0, 0, Math.SQRT1_2], 2 * U)
     const gq = gl.quat.setAxisAngle(gl.quat.create(), [0, 0, 1], Math.PI / 2)
-    expectClose(fromGlQuat(gq), [Math.SQRT1_2, 0, 0, Math.SQRT1_2], 2.3e-16)
+    expectClose(fromGlQuat(gq), [Math.SQRT1_2, 0, 0, Math.SQRT1_2], 2 * U)
+    // cos(fl(π/2)) = 6.1e-17 is |fl(π/2) − π/2| ≤ u; sin(fl(π/2)) rounds to 1
     expectClose(
       fromThreeMatrix4(new THREE.Matrix4().makeRotationZ(Math.PI / 2)),
       [0, -1, 0, 1, 0, 0, 0, 0, 1],
-      1e-16,
+      U,
     )
-    expectClose(fromGlMat3(gl.mat3.fromQuat(gl.mat3.create(), gq)), [0, -1, 0, 1, 0, 0, 0, 0, 1], 1e-15)
+    // gq's w and z are within δ = 2u of √½ (above): 2z² and 2wz are off by ≤ 2√2·δ, plus one rounding of a value ≤ 1
+    // (1 − 2z² is exact by Sterbenz): 4√2u + u < 7u
+    expectClose(fromGlMat3(gl.mat3.fromQuat(gl.mat3.create(), gq)), [0, -1, 0, 1, 0, 0, 0, 0, 1], 7 * U)
     expect(Array.isArray(gl.quat.create())).toBe(true) // float64, not Float32Array
   })
 })
@@ -76,8 +108,10 @@ describe('quaternions against three.js and gl-matrix', () => {
       fc.property(unitQuatArb, vec3Arb, (q, p) => {
         const ours = quat.rotate(q, p)
         const t = new THREE.Vector3(p[0], p[1], p[2]).applyQuaternion(toThreeQuat(q))
-        expectClose([t.x, t.y, t.z], ours, 1e-13)
-        expectClose(gl.vec3.transformQuat(gl.vec3.create(), p, toGlQuat(q)) as number[], ours, 1e-13)
+        // measured, relative to |p|; a subnormal p adds ≤ ½·2⁻¹⁰⁷⁴ for each of the ≤ 64 roundings on both sides
+        const tol = measured('rotate') * Math.hypot(...p) + 32 * Number.MIN_VALUE
+        expectClose([t.x, t.y, t.z], ours, tol)
+        expectClose(gl.vec3.transformQuat(gl.vec3.create(), p, toGlQuat(q)) as number[], ours, tol)
       }),
       RUNS,
     )
@@ -86,13 +120,14 @@ describe('quaternions against three.js and gl-matrix', () => {
     fc.assert(
       fc.property(unitQuatArb, (q) => {
         const ours = quat.toMat3(q)
-        // two float64 computations of entries up to 1 in size: they agree to a few ulps (2.2e-16 each)
+        // each within its derived bound of the exact matrix of q/|q|; three and gl-matrix never divide by |q|²
+        const tol = toMat3EntryBound(q) + toMat3NoDivideBound(q)
         expectClose(
           fromThreeMatrix4(new THREE.Matrix4().makeRotationFromQuaternion(toThreeQuat(q))),
           ours,
-          2e-15,
+          tol,
         )
-        expectClose(fromGlMat3(gl.mat3.fromQuat(gl.mat3.create(), toGlQuat(q))), ours, 2e-15)
+        expectClose(fromGlMat3(gl.mat3.fromQuat(gl.mat3.create(), toGlQuat(q))), ours, tol)
       }),
       RUNS,
     )
@@ -105,9 +140,13 @@ describe('quaternions against three.js and gl-matrix', () => {
         expectSameRotation(
           fromThreeQuat(new THREE.Quaternion().setFromRotationMatrix(toThreeMatrix4(M))),
           ours,
-          2e-15,
+          measured('fromMat3'),
         )
-        expectSameRotation(fromGlQuat(gl.quat.fromMat3(gl.quat.create(), glMat3(M))), ours, 2e-15)
+        expectSameRotation(
+          fromGlQuat(gl.quat.fromMat3(gl.quat.create(), glMat3(M))),
+          ours,
+          measured('fromMat3'),
+        )
       }),
       RUNS,
     )
@@ -117,8 +156,16 @@ describe('quaternions against three.js and gl-matrix', () => {
       fc.property(axisArb, angleArb, (axis, theta) => {
         const ours = quat.fromAxisAngle(axis, theta)
         const t = new THREE.Quaternion().setFromAxisAngle(new THREE.Vector3(axis[0], axis[1], axis[2]), theta)
-        expectClose(fromThreeQuat(t), ours, 7e-16)
-        expectClose(fromGlQuat(gl.quat.setAxisAngle(gl.quat.create(), axis, theta)), ours, 7e-16)
+        // All three take cos and sin of the same θ/2 (exact), so s is bit-equal. The vector parts are sin(θ/2)·a
+        // (theirs, a as given) and sin(θ/2)·â (ours renormalizes): a is within 3u (NORMALIZE_ERR, axisArb) of a
+        // unit vector, so |a| = 1 ± 3u and â = unitVector(a) is within 3u + 3u of a, relatively; each side's product
+        // adds u: 8u·|sin(θ/2)·aᵢ| ≤ 8u.
+        expectClose(fromThreeQuat(t), ours, 2 * NORMALIZE_ERR + 2 * U)
+        expectClose(
+          fromGlQuat(gl.quat.setAxisAngle(gl.quat.create(), axis, theta)),
+          ours,
+          2 * NORMALIZE_ERR + 2 * U,
+        )
       }),
       RUNS,
     )
@@ -127,14 +174,22 @@ describe('quaternions against three.js and gl-matrix', () => {
     fc.assert(
       fc.property(quatArb, (q) => {
         expectClose(fromGlQuat(gl.quat.conjugate(gl.quat.create(), toGlQuat(q))), quat.conjugate(q), 0)
+        // q*/|q|²: |q|² (4 squares summed) is within γ₄ relative on both sides; ours divides (u), gl-matrix takes
+        // 1/|q|² and multiplies (2u): (γ₅ + γ₆)|qᵢ|/|q|² ≤ γ₁₁/|q|
         expectClose(
           fromGlQuat(gl.quat.invert(gl.quat.create(), toGlQuat(q))),
           quat.inverse(q),
-          4e-16 / quat.norm(q),
-        ) // |q⁻¹| = 1/|q|
-        expect(Math.abs(gl.quat.length(toGlQuat(q)) - quat.norm(q))).toBeLessThan(1e-14)
-        expectClose(fromGlQuat(gl.quat.normalize(gl.quat.create(), toGlQuat(q))), quat.normalize(q), 7e-16)
-        expectClose(fromThreeQuat(toThreeQuat(q).normalize()), quat.normalize(q), 7e-16)
+          gamma(11) / quat.norm(q),
+        )
+        // gl-matrix: √(Σ squares), γ₄/2 + u ≤ 3u relative; ours: Math.hypot, within 1 ulp (2u)
+        expect(Math.abs(gl.quat.length(toGlQuat(q)) - quat.norm(q))).toBeLessThanOrEqual(5 * U * quat.norm(q))
+        // gl-matrix and three: x·(1/√(Σ squares)), 3u + u + u = 5u relative; ours: NORMALIZE_ERR (3u)
+        expectClose(
+          fromGlQuat(gl.quat.normalize(gl.quat.create(), toGlQuat(q))),
+          quat.normalize(q),
+          NORMALIZE_ERR + 5 * U,
+        )
+        expectClose(fromThreeQuat(toThreeQuat(q).normalize()), quat.normalize(q), NORMALIZE_ERR + 5 * U)
         expectClose(fromThreeQuat(toThreeQuat(q).conjugate()), quat.conjugate(q), 0)
       }),
       RUNS,
@@ -143,14 +198,22 @@ describe('quaternions against three.js and gl-matrix', () => {
   it('slerp (away from nearly equal inputs, where three switches to nlerp and gl-matrix to lerp)', () => {
     fc.assert(
       fc.property(unitQuatArb, unitQuatArb, tArb, (a, b, t) => {
-        fc.pre(Math.abs(quat.dot(a, b)) < 0.999)
+        const d = quat.dot(a, b)
+        // |a·b| within rounding of 0 (a 180° turn between them): each library may or may not flip b, both right
+        fc.pre(Math.abs(d) < 0.999 && Math.abs(d) > 16 * U)
         const ours = quat.slerp(a, b, t)
-        expectClose(
+        // measured; their acos/atan2 and division by sin θ make it grow as 1/sin θ
+        const tol = measured('slerp') / Math.sqrt(1 - d * d)
+        expectSameRotation(
           fromThreeQuat(new THREE.Quaternion().slerpQuaternions(toThreeQuat(a), toThreeQuat(b), t)),
           ours,
-          1e-13,
+          tol,
         )
-        expectClose(fromGlQuat(gl.quat.slerp(gl.quat.create(), toGlQuat(a), toGlQuat(b), t)), ours, 1e-13)
+        expectSameRotation(
+          fromGlQuat(gl.quat.slerp(gl.quat.create(), toGlQuat(a), toGlQuat(b), t)),
+          ours,
+          tol,
+        )
       }),
       RUNS,
     )
@@ -160,8 +223,13 @@ describe('quaternions against three.js and gl-matrix', () => {
       fc.property(unitQuatArb, unitQuatArb, (a, b) => {
         const ours = quat.angleBetween(a, b)
         fc.pre(ours > 1e-3 && ours < Math.PI - 1e-3)
-        expect(Math.abs(toThreeQuat(a).angleTo(toThreeQuat(b)) - ours)).toBeLessThan(1e-12)
-        expect(Math.abs(gl.quat.getAngle(toGlQuat(a), toGlQuat(b)) - ours)).toBeLessThan(1e-12)
+        // measured: the acos of a·b (error ~u) amplifies it by 2/sin(θ/2) (three) and by 1/sin θ (gl-matrix)
+        expect(Math.abs(toThreeQuat(a).angleTo(toThreeQuat(b)) - ours)).toBeLessThanOrEqual(
+          measured('angleThree') / Math.sin(ours / 2),
+        )
+        expect(Math.abs(gl.quat.getAngle(toGlQuat(a), toGlQuat(b)) - ours)).toBeLessThanOrEqual(
+          measured('angleGl') / Math.sin(ours),
+        )
       }),
       RUNS,
     )
@@ -198,22 +266,34 @@ describe('matrices against three.js and gl-matrix', () => {
     fc.assert(
       fc.property(mat3Arb, mat3Arb, vec3Arb, (a, b, v) => {
         const ab = mat3.multiply(a, b)
+        // each entry a 3-term dot product on both sides, in any order: each within γ₃(|A||B|)ᵢⱼ of the exact one,
+        // plus ½·2⁻¹⁰⁷⁴ for each of the 3 products per side that may underflow (Higham (2.8); additions are exact there)
+        const tolAB = 2 * gamma(3) * absProductMax(a, b) + 3 * Number.MIN_VALUE
         expectClose(
           fromThreeMatrix3(new THREE.Matrix3().multiplyMatrices(toThreeMatrix3(a), toThreeMatrix3(b))),
           ab,
-          1e-13,
+          tolAB,
         )
-        expectClose(fromGlMat3(gl.mat3.multiply(gl.mat3.create(), glMat3(a), glMat3(b))), ab, 1e-13)
+        expectClose(fromGlMat3(gl.mat3.multiply(gl.mat3.create(), glMat3(a), glMat3(b))), ab, tolAB)
         expectClose(fromThreeMatrix3(toThreeMatrix3(a).transpose()), mat3.transpose(a), 0)
         expectClose(fromGlMat3(gl.mat3.transpose(gl.mat3.create(), glMat3(a))), mat3.transpose(a), 0)
-        expect(Math.abs(toThreeMatrix3(a).determinant() - mat3.determinant(a))).toBeLessThan(1e-12)
-        expect(Math.abs(gl.mat3.determinant(glMat3(a)) - mat3.determinant(a))).toBeLessThan(1e-12)
+        // ours and gl-matrix: cofactor form, γ₅·per(|A|); three: 6 triple products summed, γ₇·per(|A|). Underflow:
+        // each of the ≤ 12 multiplications per side adds ≤ ½·2⁻¹⁰⁷⁴, carried by later factors ≤ 3: 2·12·3/2 = 36
+        const per = permanentAbs(a)
+        const tiny = 36 * Number.MIN_VALUE
+        expect(Math.abs(toThreeMatrix3(a).determinant() - mat3.determinant(a))).toBeLessThanOrEqual(
+          (gamma(7) + gamma(5)) * per + tiny,
+        )
+        expect(Math.abs(gl.mat3.determinant(glMat3(a)) - mat3.determinant(a))).toBeLessThanOrEqual(
+          2 * gamma(5) * per + tiny,
+        )
         const t = new THREE.Vector3(v[0], v[1], v[2]).applyMatrix3(toThreeMatrix3(a))
-        expectClose([t.x, t.y, t.z], mat3.apply(a, v), 1e-13)
+        const tolAv = 2 * gamma(3) * absProductMax(a, v) + 3 * Number.MIN_VALUE // as for the product
+        expectClose([t.x, t.y, t.z], mat3.apply(a, v), tolAv)
         expectClose(
           gl.vec3.transformMat3(gl.vec3.create(), v, glMat3(a)) as number[],
           mat3.apply(a, v),
-          1e-13,
+          tolAv,
         )
       }),
       RUNS,
@@ -226,12 +306,12 @@ describe('matrices against three.js and gl-matrix', () => {
         expectClose(fromThreeMatrix4(new THREE.Matrix4().makeRotationY(theta)), mat3.rotationY(theta), 0)
         expectClose(fromThreeMatrix4(new THREE.Matrix4().makeRotationZ(theta)), mat3.rotationZ(theta), 0)
         const t = new THREE.Matrix4().makeRotationAxis(new THREE.Vector3(axis[0], axis[1], axis[2]), theta)
-        expectClose(fromThreeMatrix4(t), mat3.rotationAxis(axis, theta), 2e-15)
+        expectClose(fromThreeMatrix4(t), mat3.rotationAxis(axis, theta), measured('rotationAxisThree'))
         const g = gl.mat4.fromRotation(gl.mat4.create(), theta, axis)
         expectClose(
           [g[0], g[4], g[8], g[1], g[5], g[9], g[2], g[6], g[10]],
           mat3.rotationAxis(axis, theta),
-          2e-15,
+          measured('rotationAxisGl'),
         )
       }),
       RUNS,
@@ -249,22 +329,23 @@ describe('Euler angles against three.js (its 6 intrinsic orders) and gl-matrix q
         expectClose(
           fromThreeMatrix4(new THREE.Matrix4().makeRotationFromEuler(toThreeEuler(abc, order))),
           ours,
-          1e-15,
+          measured('eulerMat'),
         )
         const q = angles.toQuat(abc, order, 'euler')
         expectSameRotation(
           fromThreeQuat(new THREE.Quaternion().setFromEuler(toThreeEuler(abc, order))),
           q,
-          1e-15,
+          measured('eulerQuat'),
         )
+        // the same product of the same elementary rotations, computed the same way: equal to the bit
         const reversed = [...order].reverse().join('') as Order
         const fixed = angles.toMat3([abc[2], abc[1], abc[0]], reversed, 'fixed')
-        expectClose(fixed, ours, 1e-15)
+        expect(fixed).toEqual(ours)
         // gl-matrix: degrees, intrinsic order, angles by axis
         const byAxis: Record<string, number> = {}
         for (let n = 0; n < 3; n++) byAxis[order[n]] = (abc[n] * 180) / Math.PI
         const g = gl.quat.fromEuler(gl.quat.create(), byAxis.x, byAxis.y, byAxis.z, order as never)
-        expectSameRotation(fromGlQuat(g), q, 1e-15)
+        expectSameRotation(fromGlQuat(g), q, measured('eulerGl'))
       }),
       RUNS,
     )
@@ -279,8 +360,10 @@ describe('Euler angles against three.js (its 6 intrinsic orders) and gl-matrix q
           toThreeMatrix4(M),
           order.toUpperCase() as THREE.EulerOrder,
         )
-        // asin in three: b loses ~√ε near the lock; 1e-2 away it has ~1e-13. (three may say −π where we say π.)
-        expectAnglesClose(fromThreeEuler(e, order), ours, 1e-12)
+        // three's b = asin(m) and a, c = atan2 of entries scaled by cos b: all grow as 1/sin(distance to the lock),
+        // measured. (three may say −π where we say π.)
+        const { distance } = angles.gimbalLock(abc, order, 'euler')
+        expectAnglesClose(fromThreeEuler(e, order), ours, measured('eulerFrom') / Math.sin(distance))
       }),
       RUNS,
     )

@@ -21,16 +21,52 @@ import {
   fromMat3Bound,
   gamma,
   toMat3EntryBound,
+  U,
 } from './helpers'
 
 const I3 = [1, 0, 0, 0, 1, 0, 0, 0, 1]
+
+/**
+ * Compound properties (a round trip through two or three functions, residuals of acos/atan2 chains): MARGIN × the
+ * maximum measured by `nice -n 10 npx tsx scripts/measure-bounds/math.ts <name>` over N = 10⁷ random and adversarial
+ * inputs (180° turns, tiny angles, nearly equal and nearly opposite pairs, axis-aligned, equal-magnitude, 2⁻⁶⁰…2⁶⁰ and
+ * subnormal components), in u, after dividing by the scale written beside each.
+ */
+const MARGIN = 2
+const MEASURED = {
+  rotateNorm: 9.2, // rotate-props 'norm': |‖qp‖ − ‖p‖| / (u·|p|)
+  rotateDot: 13, // rotate-props 'dot': |qp·qr − p·r| / (u·|p||r|)
+  rotateScale: 12, // rotate-props 'scale': |rotate(kq, p) − rotate(q, p)| / (u·|p|), k in [0.01, 100]
+  rotateCompose: 12, // rotate-props 'compose' / (u·|p|)
+  rotateUndo: 13, // rotate-inverse 'undo' / (u·|p|)
+  rotateMinusTheta: 13, // rotate-inverse 'minus theta' / (u·|p|)
+  toMat3Orthonormal: 16, // toMat3-props 'MtM-I' / u
+  toMat3Det: 14, // toMat3-props 'det-1' / u
+  toMat3Apply: 8.3, // toMat3-props 'Mp' / (u·|p|)
+  axisAngleNorm: 4, // fromAxisAngle-props 'norm-1' / u
+  axisFixed: 3, // fromAxisAngle-props 'axis fixed' / u
+  rodrigues: 12, // fromAxisAngle-props 'toMat3 vs R_B' / u
+  slerpNorm: 5, // slerp-props 'norm-1' / u
+  slerpEnd: 5, // slerp-props 't=1 vs ±b' / u
+  slerpSpeed: 12, // slerp-props 'speed q1q2', 'speed a q1' / u
+  slerpPower: 6, // slerp-props 'a(a⁻¹b)^t' / u
+  slerpShortMid: 8, // slerp-props 'short mid' / u
+  slerpLongMid: 16, // slerp-props 'long mid' / u
+  slerpLongEnd: 13, // slerp-props 'long t=1 vs b' / u
+}
+const measured = (k: keyof typeof MEASURED) => MARGIN * MEASURED[k] * U
+/** ½·2⁻¹⁰⁷⁴ per multiplication that may underflow (Higham (2.8)), for the subnormal components the arbitraries make. */
+const TINY = 32 * Number.MIN_VALUE
 
 describe('quaternion algebra (properties)', () => {
   it('|ab| = |a||b|', () => {
     fc.assert(
       fc.property(quatArb, quatArb, (a, b) => {
         const lhs = quat.norm(quat.multiply(a, b))
-        expect(Math.abs(lhs - quat.norm(a) * quat.norm(b))).toBeLessThanOrEqual(1e-14 * lhs)
+        // ab is within γ₄|a||b| per component (4 products summed, Cauchy–Schwarz), 2γ₄|a||b| in 2-norm; norm (hypot,
+        // ≤ 2u) adds 2u. The right side: 2u + 2u + u. In all (2γ₄ + 7u)|a||b|, γ₇ covering the second-order terms.
+        const nab = quat.norm(a) * quat.norm(b)
+        expect(Math.abs(lhs - nab)).toBeLessThanOrEqual((2 * gamma(4) + gamma(7)) * nab + TINY)
       }),
       RUNS,
     )
@@ -38,8 +74,8 @@ describe('quaternion algebra (properties)', () => {
   it('(ab)* = b* a*', () => {
     fc.assert(
       fc.property(quatArb, quatArb, (a, b) => {
-        // the same sums of products in another order: a few ulps of |a||b|
-        const tol = 4 * Number.EPSILON * quat.norm(a) * quat.norm(b)
+        // the same sums of 4 products, in another order: each side within γ₄|a||b| of the exact value
+        const tol = 2 * gamma(4) * quat.norm(a) * quat.norm(b) + TINY
         expectClose(
           quat.conjugate(quat.multiply(a, b)),
           quat.multiply(quat.conjugate(b), quat.conjugate(a)),
@@ -52,8 +88,10 @@ describe('quaternion algebra (properties)', () => {
   it('q q⁻¹ = q⁻¹ q = 1', () => {
     fc.assert(
       fc.property(quatArb, (q) => {
-        expectClose(quat.multiply(q, quat.inverse(q)), [1, 0, 0, 0], 1e-15)
-        expectClose(quat.multiply(quat.inverse(q), q), [1, 0, 0, 0], 1e-15)
+        // q⁻¹ = (q*/N)(1 + θ₅) componentwise (N: γ₄, the division: u), so q·q⁻¹ = 1 + q·E with |q·E| ≤ |q||E| ≤ γ₅;
+        // the product adds γ₄|q||q⁻¹| per component: γ₉
+        expectClose(quat.multiply(q, quat.inverse(q)), [1, 0, 0, 0], gamma(9) + TINY)
+        expectClose(quat.multiply(quat.inverse(q), q), [1, 0, 0, 0], gamma(9) + TINY)
       }),
       RUNS,
     )
@@ -79,11 +117,13 @@ describe('quaternion algebra (properties)', () => {
     fc.assert(
       fc.property(quatArb, (q) => {
         const n = quat.normalize(q)
-        expect(Math.abs(norm(n) - 1)).toBeLessThan(7e-16)
+        // n is within NORMALIZE_ERR (3u relative per component) of q/|q|; norm (hypot) adds 2u
+        expect(Math.abs(norm(n) - 1)).toBeLessThanOrEqual(NORMALIZE_ERR + 2 * U)
+        // nᵢ·|q| = (qᵢ/|q|)(1 + 3u)·|q|(1 + 2u)(1 + u): 6u relative
         expectClose(
           n.map((x) => x * quat.norm(q)),
           q,
-          1e-14,
+          6 * U * Math.max(...q.map(Math.abs)),
         )
       }),
       RUNS,
@@ -102,11 +142,15 @@ describe('rotation (properties)', () => {
         (q, p, r, k) => {
           const qp = quat.rotate(q, p),
             qr = quat.rotate(q, r)
-          expect(Math.abs(norm(qp) - norm(p))).toBeLessThan(8 * Number.EPSILON * Math.max(1, norm(p)))
+          const np = norm(p)
+          expect(Math.abs(norm(qp) - np)).toBeLessThanOrEqual(measured('rotateNorm') * np + TINY)
           const dot = (u: number[], v: number[]) => u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
-          expect(Math.abs(dot(qp, qr) - dot(p, r))).toBeLessThan(1e-12)
-          expectClose(quat.rotate(quat.negate(q), p), qp, 1e-14)
-          expectClose(quat.rotate(quat.scale(q, k), p), qp, 1e-13)
+          expect(Math.abs(dot(qp, qr) - dot(p, r))).toBeLessThanOrEqual(
+            measured('rotateDot') * np * norm(r) + TINY,
+          )
+          // −q negates s and v, so every product in rotate keeps its value and sign: equal to the bit
+          expect(quat.rotate(quat.negate(q), p)).toEqual(qp)
+          expectClose(quat.rotate(quat.scale(q, k), p), qp, measured('rotateScale') * np + TINY)
         },
       ),
       RUNS,
@@ -115,7 +159,11 @@ describe('rotation (properties)', () => {
   it('rotations compose: rotate(q2·q1, p) = rotate(q2, rotate(q1, p))', () => {
     fc.assert(
       fc.property(unitQuatArb, unitQuatArb, vec3Arb, (q1, q2, p) => {
-        expectClose(quat.rotate(quat.compose(q1, q2), p), quat.rotate(q2, quat.rotate(q1, p)), 1e-13)
+        expectClose(
+          quat.rotate(quat.compose(q1, q2), p),
+          quat.rotate(q2, quat.rotate(q1, p)),
+          measured('rotateCompose') * norm(p) + TINY,
+        )
       }),
       RUNS,
     )
@@ -124,8 +172,12 @@ describe('rotation (properties)', () => {
     fc.assert(
       fc.property(axisArb, angleArb, vec3Arb, (axis, theta, p) => {
         const q = quat.fromAxisAngle(axis, theta)
-        expectClose(quat.rotateInverse(q, quat.rotate(q, p)), p, 1e-13)
-        expectClose(quat.rotateInverse(q, p), quat.rotate(quat.fromAxisAngle(axis, -theta), p), 1e-13)
+        expectClose(quat.rotateInverse(q, quat.rotate(q, p)), p, measured('rotateUndo') * norm(p) + TINY)
+        expectClose(
+          quat.rotateInverse(q, p),
+          quat.rotate(quat.fromAxisAngle(axis, -theta), p),
+          measured('rotateMinusTheta') * norm(p) + TINY,
+        )
       }),
       RUNS,
     )
@@ -134,9 +186,9 @@ describe('rotation (properties)', () => {
     fc.assert(
       fc.property(quatArb, vec3Arb, (q, p) => {
         const M = quat.toMat3(q)
-        expectClose(mul(transposed(M), M), I3, 2e-15) // entries near ±1 carry ~1 ulp (2.2e-16) each
-        expect(Math.abs(det(M) - 1)).toBeLessThan(2e-15)
-        expectClose(mulVec(M, p), quat.rotate(q, p), 1e-13)
+        expectClose(mul(transposed(M), M), I3, measured('toMat3Orthonormal'))
+        expect(Math.abs(det(M) - 1)).toBeLessThanOrEqual(measured('toMat3Det'))
+        expectClose(mulVec(M, p), quat.rotate(q, p), measured('toMat3Apply') * norm(p) + TINY)
       }),
       RUNS,
     )
@@ -148,9 +200,9 @@ describe('rotation (properties)', () => {
           axis.map((x) => k * x),
           theta,
         )
-        expect(Math.abs(norm(q) - 1)).toBeLessThan(7e-16)
-        expectClose(quat.rotate(q, axis), axis, 1e-15)
-        expectClose(quat.toMat3(q), mat3.rotationAxis(axis, theta), 2e-15)
+        expect(Math.abs(norm(q) - 1)).toBeLessThanOrEqual(measured('axisAngleNorm'))
+        expectClose(quat.rotate(q, axis), axis, measured('axisFixed'))
+        expectClose(quat.toMat3(q), mat3.rotationAxis(axis, theta), measured('rodrigues'))
       }),
       RUNS,
     )
@@ -161,7 +213,8 @@ describe('rotation (properties)', () => {
         const M = quat.toMat3(q)
         const back = quat.fromMat3(M)
         expect(back[0]).toBeGreaterThanOrEqual(0)
-        expect(Math.abs(norm(back) - 1)).toBeLessThan(7e-16)
+        // fromMat3 ends with x·(1/√(Σ squares)): γ₄/2 + 3u ≤ 5u relative per component; norm (hypot) adds 2u
+        expect(Math.abs(norm(back) - 1)).toBeLessThanOrEqual(7 * U)
         // M is within e = toMat3EntryBound(q) of the exact matrix; fromMat3 turns that into ≤ fromMat3Bound(e) in
         // the quaternion, and normalize(q) is ≤ NORMALIZE_ERR from q/|q|.
         const dq = fromMat3Bound(toMat3EntryBound(q))
@@ -182,14 +235,19 @@ describe('slerp (properties)', () => {
       fc.property(unitQuatArb, unitQuatArb, tArb, tArb, (a, b, t1, t2) => {
         const q1 = quat.slerp(a, b, t1),
           q2 = quat.slerp(a, b, t2)
-        expect(Math.abs(norm(q1) - 1)).toBeLessThan(1e-15)
-        expectClose(quat.slerp(a, b, 0), a, 7e-16) // a itself, up to its own normalization
-        expectSameRotation(quat.slerp(a, b, 1), b, 1e-15)
+        expect(Math.abs(norm(q1) - 1)).toBeLessThanOrEqual(measured('slerpNorm'))
+        // a itself, up to its own normalization: at t = 0 the result is a·k or (unit to rounding, not nearly equal
+        // to b) a exactly; k = fl(1/fl(√|a|²)) is within |‖a‖² − 1|/2 + 2u of 1, and the product adds u
+        const n2 = a[0] * a[0] + a[1] * a[1] + a[2] * a[2] + a[3] * a[3]
+        expectClose(quat.slerp(a, b, 0), a, Math.abs(n2 - 1) / 2 + 3 * U)
+        expectSameRotation(quat.slerp(a, b, 1), b, measured('slerpEnd'))
         const total = quat.angleBetween(a, b) // in [0, π]: the shorter arc
         expect(total).toBeLessThanOrEqual(Math.PI)
         // constant angular speed along the shorter arc: the angle covered is proportional to Δt
-        expect(Math.abs(quat.angleBetween(q1, q2) - Math.abs(t2 - t1) * total)).toBeLessThan(2e-14)
-        expect(Math.abs(quat.angleBetween(a, q1) - t1 * total)).toBeLessThan(2e-14)
+        expect(Math.abs(quat.angleBetween(q1, q2) - Math.abs(t2 - t1) * total)).toBeLessThanOrEqual(
+          measured('slerpSpeed'),
+        )
+        expect(Math.abs(quat.angleBetween(a, q1) - t1 * total)).toBeLessThanOrEqual(measured('slerpSpeed'))
       }),
       RUNS,
     )
@@ -205,7 +263,7 @@ describe('slerp (properties)', () => {
           v === 0
             ? [1, 0, 0, 0]
             : [Math.cos(t * half), ...rel.slice(1).map((x) => (x / v) * Math.sin(t * half))]
-        expectSameRotation(quat.slerp(a, b, t), quat.multiply(a, power), 2e-15)
+        expectSameRotation(quat.slerp(a, b, t), quat.multiply(a, power), measured('slerpPower'))
       }),
       RUNS,
     )
@@ -217,13 +275,19 @@ describe('slerp (properties)', () => {
         const shortMid = quat.slerp(a, b, 0.5)
         const longMid = quat.slerp(a, b, 0.5, { shortest: false })
         const total = quat.angleBetween(a, b)
-        expect(Math.abs(quat.angleBetween(a, shortMid) - total / 2)).toBeLessThan(1e-13)
+        expect(Math.abs(quat.angleBetween(a, shortMid) - total / 2)).toBeLessThanOrEqual(
+          measured('slerpShortMid'),
+        )
         // the long way covers 2π − total of rotation, so its midpoint is (2π − total)/2 from a (≥ π/2)
         expect(
           Math.abs(quat.angleBetween(a, longMid) - Math.min(Math.PI - total / 2, total / 2 + Math.PI)),
-        ).toBeLessThan(1e-13)
+        ).toBeLessThanOrEqual(measured('slerpLongMid'))
         // (within SLERP_PARALLEL_EPSILON of −a the documented great circle is used, off b by up to that much)
-        expectClose(quat.slerp(a, b, 1, { shortest: false }), b, 1e-15 + quat.SLERP_PARALLEL_EPSILON)
+        expectClose(
+          quat.slerp(a, b, 1, { shortest: false }),
+          b,
+          measured('slerpLongEnd') + quat.SLERP_PARALLEL_EPSILON,
+        )
       }),
       RUNS,
     )
@@ -260,8 +324,10 @@ describe('out-parameter variants: equal to the value functions, and safe when ou
         const n = [...a]
         const nInto = quat.normalizeInto([0, 0, 0, 0], a)
         expect(quat.normalizeInto(n, n)).toEqual(nInto)
-        expectClose(nInto, quat.normalize(a), 7e-16)
-        expectClose(quat.fromAxisAngleInto([0, 0, 0, 0], axis, theta), quat.fromAxisAngle(axis, theta), 7e-16)
+        // normalizeInto: x/√(Σ squares), γ₄/2 + 2u ≤ 4u relative; normalize: NORMALIZE_ERR (3u)
+        expectClose(nInto, quat.normalize(a), NORMALIZE_ERR + 4 * U)
+        // cos(θ/2) is the same; sin(θ/2)/√(Σ squares)·x (5u relative) against sin(θ/2)·unitVector(x) (3u + u)
+        expectClose(quat.fromAxisAngleInto([0, 0, 0, 0], axis, theta), quat.fromAxisAngle(axis, theta), 9 * U)
       }),
       { numRuns: 500 },
     )
