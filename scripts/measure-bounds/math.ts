@@ -567,10 +567,13 @@ for (const name of names) {
     process.exit(2)
   }
   const m: Max = {}
-  for (let i = 0; i < N; i++) meas.sample(m)
+  for (let i = 0; i < N; i++) {
+    current = []
+    meas.sample(m)
+  }
   console.log(`${name} (${meas.what}), N = ${N}:`)
   for (const [k, v] of Object.entries(m))
     console.log(
-      `  ${k}: ${v.toPrecision(4)} u${args.includes('--worst') ? `   at ${JSON.stringify(worst[k])}` : ''}`,
+      `  ${k}: ${v.toPrecision(4)} u${args.includes('--worst') && worst[k].length ? `   at ${JSON.stringify(worst[k])}` : ''}`,
     )
 }

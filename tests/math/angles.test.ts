@@ -2,7 +2,18 @@
 import fc from 'fast-check'
 import { describe, expect, it } from 'vitest'
 import { angles, quat, type AngleKind, type Order } from '../../src/math'
-import { DEG, R, expectAnglesClose, expectClose, expectSameRotation, mul, real } from './helpers'
+import {
+  DEG,
+  R,
+  U,
+  degErr,
+  expectAnglesClose,
+  expectClose,
+  expectSameRotation,
+  measured,
+  mul,
+  real,
+} from './helpers'
 
 const KINDS: AngleKind[] = ['fixed', 'euler']
 const outer = real(-Math.PI, Math.PI)
@@ -32,8 +43,9 @@ for (const order of angles.ORDERS) {
         fc.assert(
           fc.property(abcArb, (abc) => {
             const M = angles.toMat3(abc, order, kind)
-            expectClose(M, reference(abc, order, kind), 1e-15)
-            expectClose(quat.toMat3(angles.toQuat(abc, order, kind)), M, 2e-15) // two computations, a few ulps each
+            // the same three factors multiplied in the same order as the definition: equal to the bit
+            expectClose(M, reference(abc, order, kind), 0)
+            expectClose(quat.toMat3(angles.toQuat(abc, order, kind)), M, measured('viaQuat'))
           }),
           { numRuns: 300 },
         )
@@ -45,11 +57,12 @@ for (const order of angles.ORDERS) {
             fc.pre(distance > 1e-3)
             const fromM = angles.fromMat3(angles.toMat3(abc, order, kind), order, kind)
             // a and c are ill-conditioned by 1/sin(distance) near the lock; b is not. (−π comes back as π.)
-            const tol = 2e-15 / Math.sin(distance)
+            const tol = measured('anglesFromMat3') / Math.sin(distance)
             expectAnglesClose(fromM, abc, tol)
             const q = angles.toQuat(abc, order, kind)
-            expectAnglesClose(angles.fromQuat(q, order, kind), abc, tol)
-            expectAnglesClose(angles.fromQuat(quat.negate(q), order, kind), abc, tol)
+            const tolQ = measured('anglesFromQuat') / Math.sin(distance)
+            expectAnglesClose(angles.fromQuat(q, order, kind), abc, tolQ)
+            expectAnglesClose(angles.fromQuat(quat.negate(q), order, kind), abc, tolQ)
           }),
           { numRuns: 300 },
         )
@@ -63,7 +76,7 @@ for (const order of angles.ORDERS) {
             // within GIMBAL_LOCK_EPSILON of the lock, choosing c = 0 costs up to 2·sin(distance) (documented)
             const { distance } = angles.gimbalLock([a, b, c], order, kind)
             const lockCost = distance < angles.GIMBAL_LOCK_EPSILON ? 2 * distance : 0
-            expectClose(angles.toMat3(back, order, kind), M, 2e-15 + lockCost)
+            expectClose(angles.toMat3(back, order, kind), M, measured('anyBranch') + lockCost)
             if (angles.isProper(order)) expect(back[1] >= 0 && back[1] <= Math.PI).toBe(true)
             else expect(back[1] >= -Math.PI / 2 && back[1] <= Math.PI / 2).toBe(true)
             for (const x of [back[0], back[2]]) expect(x > -Math.PI && x <= Math.PI).toBe(true)
@@ -89,21 +102,22 @@ for (const order of angles.ORDERS) {
               const abc = [a, b, c]
               const M = angles.toMat3(abc, order, kind)
               const back = angles.fromMat3(M, order, kind)
-              expectClose(angles.toMat3(back, order, kind), M, 1e-15)
-              expect(Math.abs(back[1] - b)).toBeLessThan(1e-15) // b keeps full precision (atan2, not asin)
+              expectClose(angles.toMat3(back, order, kind), M, measured('lockMatrix'))
+              // b keeps full precision (atan2, not asin)
+              expect(Math.abs(back[1] - b)).toBeLessThanOrEqual(measured('lockB') * Math.abs(b))
               if (off === 0) {
                 expect(angles.gimbalLock(abc, order, kind).locked).toBe(true)
                 expect(back[2]).toBe(0)
               } else {
                 expect(angles.gimbalLock(abc, order, kind).locked).toBe(false)
                 // 1e-9 from the lock the angles themselves come back (from the matrix built by toMat3)
-                expectAnglesClose(back, abc, 1e-14)
+                expectAnglesClose(back, abc, measured('lockAngles'))
               }
-              // and through the quaternion: the orientation round-trips to ≤ 1e-12
+              // and through the quaternion: the orientation round-trips
               const q = angles.toQuat(abc, order, kind)
               const qBack = angles.toQuat(angles.fromQuat(q, order, kind), order, kind)
-              expectSameRotation(qBack, q, 1e-12)
-              expect(quat.angleBetween(qBack, q)).toBeLessThan(1e-12)
+              expectSameRotation(qBack, q, measured('lockQuat'))
+              expect(quat.angleBetween(qBack, q)).toBeLessThanOrEqual(measured('lockQuatAngle'))
             },
           ),
           { numRuns: 200 },
@@ -115,15 +129,25 @@ for (const order of angles.ORDERS) {
 
 describe('gimbalLock', () => {
   it('distance to the nearest lock value: ±90° (Tait–Bryan), 0° and 180° (proper)', () => {
-    expect(angles.gimbalLock([0, 80 * DEG, 0], 'xyz', 'fixed').distance).toBeCloseTo(10 * DEG, 15)
-    expect(angles.gimbalLock([0, -85 * DEG, 0], 'zyx', 'euler').nearest).toBeCloseTo(-90 * DEG, 15)
-    expect(angles.gimbalLock([0, 170 * DEG, 0], 'zxz', 'euler').distance).toBeCloseTo(10 * DEG, 14)
-    expect(angles.gimbalLock([0, 170 * DEG, 0], 'zxz', 'euler').nearest).toBeCloseTo(Math.PI, 15)
-    expect(angles.gimbalLock([0, 3 * DEG, 0], 'yxy', 'fixed').distance).toBeCloseTo(3 * DEG, 15)
+    // The lock values are fl(π/2) (within u of π/2), −fl(π/2) = fl(π/2) − fl(π) and fl(π) (within 2u of π); the
+    // distances are differences within a factor 2 (exact, Sterbenz); the angles in degrees carry degErr.
+    const d80 = angles.gimbalLock([0, 80 * DEG, 0], 'xyz', 'fixed').distance
+    expect(Math.abs(d80 - 10 * DEG)).toBeLessThanOrEqual(U + degErr(80 * DEG) + degErr(10 * DEG))
+    const n85 = angles.gimbalLock([0, -85 * DEG, 0], 'zyx', 'euler').nearest
+    expect(n85).toBe(-Math.PI / 2)
+    expect(Math.abs(n85 - -90 * DEG)).toBeLessThanOrEqual(U + degErr(90 * DEG))
+    const d170 = angles.gimbalLock([0, 170 * DEG, 0], 'zxz', 'euler').distance
+    expect(Math.abs(d170 - 10 * DEG)).toBeLessThanOrEqual(2 * U + degErr(170 * DEG) + degErr(10 * DEG))
+    expect(angles.gimbalLock([0, 170 * DEG, 0], 'zxz', 'euler').nearest).toBe(Math.PI) // π·1 + 0
+    expect(angles.gimbalLock([0, 3 * DEG, 0], 'yxy', 'fixed').distance).toBe(3 * DEG) // nearest is 0
     expect(angles.gimbalLock([0, 0, 0], 'xyz', 'fixed')).toMatchObject({ locked: false })
     expect(angles.gimbalLock([0, 0, 0], 'xyx', 'fixed')).toMatchObject({ distance: 0, locked: true })
     // middle angles outside the branch: 270° is a lock of x-y-z too
-    expect(angles.gimbalLock([0, 270 * DEG, 0], 'xyz', 'fixed').distance).toBeLessThan(1e-14)
+    // fl(270·DEG) is within degErr (14u) of 3π/2, the lock fl(fl(π/2) + fl(π)) within u + 2u + 4u (half an ulp of
+    // 4.7); their difference is exact
+    expect(angles.gimbalLock([0, 270 * DEG, 0], 'xyz', 'fixed').distance).toBeLessThanOrEqual(
+      degErr(270 * DEG) + 7 * U,
+    )
   })
   it('locked is distance < GIMBAL_LOCK_EPSILON', () => {
     const e = angles.GIMBAL_LOCK_EPSILON
@@ -134,7 +158,7 @@ describe('gimbalLock', () => {
 
 describe('angles.lerp', () => {
   it('interpolates each angle linearly, without wrapping', () => {
-    expectClose(angles.lerp([0, 0, 3], [1, -2, -3], 0.25), [0.25, -0.5, 1.5], 1e-16)
+    expectClose(angles.lerp([0, 0, 3], [1, -2, -3], 0.25), [0.25, -0.5, 1.5], 0) // dyadic: every step is exact
     expectClose(angles.lerp([0.1, 0.2, 0.3], [0.4, 0.5, 0.6], 0), [0.1, 0.2, 0.3], 0)
     expectClose(angles.lerp([0.1, 0.2, 0.3], [0.4, 0.5, 0.6], 1), [0.4, 0.5, 0.6], 0)
   })

@@ -15,31 +15,10 @@ import {
   unitQuatArb,
   vec3Arb,
   U,
+  measured,
 } from './helpers'
 
 const mat3Arb = fc.array(real(-3, 3), { minLength: 9, maxLength: 9 })
-
-/**
- * Compound properties: MARGIN × the maximum measured by `nice -n 10 npx tsx scripts/measure-bounds/math.ts <name>` over
- * N = 10⁷ random and adversarial inputs (180° turns, tiny angles, axis-aligned and extreme components, nearly
- * parallel axes), in u.
- */
-const MARGIN = 2
-const MEASURED = {
-  rotationAxisOrthonormal: 22, // orthonormalize 'rotationAxis orthonormalityError'
-  axisNorm: 4, // axisAngle-props 'axis norm-1'
-  axisAngleQuat: 8.4, // axisAngle-props 'toQuat∘fromQuat angle'
-  axisAngleMat: 12, // axisAngle-props 'toMat3∘fromMat3'
-  interpolatePlane: 3, // interpolate '|axis·B|'
-  interpolateTurn: 8, // interpolate 'turned kφ (atan2)'
-  interpolateAngle: 2, // interpolate 'angle'
-  latitude: 2, // spherical 'latitude'
-  longitude: 4, // spherical 'longitude'
-  orthonormal: 7.9, // orthonormalize 'orthonormalityError'
-  det: 6, // orthonormalize 'det-1' and 'slide-literal det+1'
-  idempotent: 4, // orthonormalize 'idempotent'
-}
-const measured = (k: keyof typeof MEASURED) => MARGIN * MEASURED[k] * U
 
 describe('vec3', () => {
   it('add, sub, scale, dot, cross, length, distance, normalize', () => {

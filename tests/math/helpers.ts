@@ -97,11 +97,94 @@ export function permanentAbs(m: ArrayLike<number>): number {
  */
 export const NORMALIZE_ERR = 3 * U
 
+/** fl(x·DEG) for an exact number of degrees x, DEG = fl(fl(π)/180): three roundings, within 3u relative of x·π/180. */
+export function degErr(radians: number): number {
+  return 3 * U * Math.abs(radians)
+}
+
+/**
+ * quat.rotate(q, p) is within 28.4u·|p| of the exact rotation of p by q/|q| (per component; derived in
+ * accuracy.test.ts, "quat.rotate is within 31u·|p|", which adds its reference's 1.4u).
+ */
+export const ROTATE_ERR = 28.4 * U
+
 /**
  * Entries of a rotation matrix of a unit quaternion move by at most 4|Δq| when q moves by Δq along the sphere: the
  * gradient of 1 − 2(y² + z²) is (0, 0, −4y, −4z), of 2(xy − sz) is (−2z, 2y, 2x, −2s); norms ≤ 4 and 2.
  */
 export const MAT3_LIPSCHITZ = 4
+
+/**
+ * Where no derivation is practical (acos/atan2 chains, round trips through two or three functions, two libraries'
+ * formulas side by side), a test's bound is MARGIN × the maximum measured by
+ * `nice -n 10 npx tsx scripts/measure-bounds/math.ts [name]` over N = 10⁷ random and adversarial inputs per name
+ * (180° turns, tiny angles, nearly equal and nearly opposite pairs, axis-aligned, equal-magnitude, 2⁻⁶⁰…2⁶⁰ and
+ * subnormal components, middle angles at and 1e-9…1e-2 from gimbal lock), in u, after dividing by the scale named
+ * beside each (|p|, or the conditioning 1/sin θ of an oracle's formula, so that the bound stays tight where the
+ * problem is well-conditioned). Each entry names its measurement and line; re-measure after changing src/math.
+ */
+export const MARGIN = 2
+export const MEASURED = {
+  // oracles.test.ts
+  oracleRotate: 13, // oracle-rotate: |three or gl − ours| / (u·|p|)
+  oracleFromMat3: 6, // oracle-fromMat3: ±|three or gl − ours| / u
+  oracleSlerp: 40, // oracle-slerp: ±|three or gl − ours| · sin θ / u (θ = acos|a·b|)
+  oracleAngleThree: 9, // oracle-angle: |angleTo − ours| · sin(θ/2) / u (three: 2·acos|a·b|)
+  oracleAngleGl: 17, // oracle-angle: |getAngle − ours| · sin θ / u (gl: acos(2(a·b)² − 1))
+  oracleRotationAxisThree: 12, // oracle-rotationAxis / u
+  oracleRotationAxisGl: 14, // oracle-rotationAxis / u
+  oracleEulerMat: 2, // oracle-euler three-mat / u
+  oracleEulerQuat: 2, // oracle-euler three-quat (±) / u
+  oracleEulerGl: 5, // oracle-euler gl-quat (±) / u (its degrees → radians adds a rounding of each angle)
+  oracleEulerFrom: 5.4, // oracle-euler-from: |three − ours| · sin(distance to the lock) / u
+  // quat.test.ts
+  rotateNorm: 9.2, // rotate-props 'norm': |‖qp‖ − ‖p‖| / (u·|p|)
+  rotateDot: 13, // rotate-props 'dot': |qp·qr − p·r| / (u·|p||r|)
+  rotateScale: 12, // rotate-props 'scale': |rotate(kq, p) − rotate(q, p)| / (u·|p|), k in [0.01, 100]
+  rotateCompose: 12, // rotate-props 'compose' / (u·|p|)
+  rotateUndo: 13, // rotate-inverse 'undo' / (u·|p|)
+  rotateMinusTheta: 13, // rotate-inverse 'minus theta' / (u·|p|)
+  toMat3Orthonormal: 16, // toMat3-props 'MtM-I' / u
+  toMat3Det: 14, // toMat3-props 'det-1' / u
+  toMat3Apply: 8.3, // toMat3-props 'Mp' / (u·|p|)
+  axisAngleNorm: 4, // fromAxisAngle-props 'norm-1' / u
+  axisFixed: 3, // fromAxisAngle-props 'axis fixed' / u
+  rodrigues: 12, // fromAxisAngle-props 'toMat3 vs R_B' / u
+  slerpNorm: 5, // slerp-props 'norm-1' / u
+  slerpEnd: 5, // slerp-props 't=1 vs ±b' / u
+  slerpSpeed: 12, // slerp-props 'speed q1q2', 'speed a q1' / u
+  slerpPower: 6, // slerp-props 'a(a⁻¹b)^t' / u
+  slerpShortMid: 8, // slerp-props 'short mid' / u
+  slerpLongMid: 16, // slerp-props 'long mid' / u
+  slerpLongEnd: 13, // slerp-props 'long t=1 vs b' / u
+  // basics.test.ts
+  rotationAxisOrthonormal: 22, // orthonormalize 'rotationAxis orthonormalityError'
+  axisNorm: 4, // axisAngle-props 'axis norm-1'
+  axisAngleQuat: 8.4, // axisAngle-props 'toQuat∘fromQuat angle'
+  axisAngleMat: 12, // axisAngle-props 'toMat3∘fromMat3'
+  interpolatePlane: 3, // interpolate '|axis·B|'
+  interpolateTurn: 8, // interpolate 'turned kφ (atan2)'
+  interpolateAngle: 2, // interpolate 'angle'
+  latitude: 2, // spherical 'latitude'
+  longitude: 4, // spherical 'longitude'
+  orthonormal: 7.9, // orthonormalize 'orthonormalityError'
+  det: 6, // orthonormalize 'det-1' and 'slide-literal det+1'
+  idempotent: 4, // orthonormalize 'idempotent'
+  // angles.test.ts
+  viaQuat: 12, // angles-props 'toMat3 vs quat': |quat.toMat3(toQuat(abc)) − toMat3(abc)| / u
+  anglesFromMat3: 4.6, // angles-props 'fromMat3 · sin(dist)': angle error · sin(distance to the lock) / u
+  anglesFromQuat: 8, // angles-props 'fromQuat · sin(dist)', q and −q
+  anyBranch: 5.5, // angles-props 'any: toMat3(fromMat3)' / u, angles in [−10, 10], outside GIMBAL_LOCK_EPSILON
+  lockMatrix: 6, // angles-lock 'matrix': |toMat3(fromMat3(M)) − M| / u at the lock and 1e-9 away
+  lockB: 2, // angles-lock 'b / |b|': |b back − b| / (u·|b|)
+  lockAngles: 6, // angles-lock 'angles 1e-9 away' / u
+  lockQuat: 4, // angles-lock 'quat ±': |toQuat(fromQuat(q)) − ±q| / u
+  lockQuatAngle: 10, // angles-lock 'quat angleBetween' / u
+}
+/** MARGIN × MEASURED[k] × u. */
+export function measured(k: keyof typeof MEASURED): number {
+  return MARGIN * MEASURED[k] * U
+}
 
 /** Largest absolute difference between two equally long arrays. */
 export function maxAbsDiff(a: ArrayLike<number>, b: ArrayLike<number>): number {

@@ -19,6 +19,7 @@ import {
   real,
   unitQuatArb,
   vec3Arb,
+  measured,
 } from './helpers'
 import {
   THREE,
@@ -39,28 +40,6 @@ import {
 
 const RUNS = { numRuns: 1500 }
 
-/**
- * Where two libraries' sqrt/acos/atan2 chains meet, no derivation is practical: the bound is MARGIN × the maximum
- * measured by `nice -n 10 npx tsx scripts/measure-bounds/math.ts <name>` over N = 10⁷ random and adversarial inputs
- * (180° turns, tiny angles, nearly equal and nearly opposite pairs, axis-aligned, equal-magnitude, 2⁻⁶⁰…2⁶⁰ and
- * subnormal components, gimbal lock), in u and after dividing by the scale written beside each (the conditioning
- * of the oracle's formula, so the bound stays tight where it is well-conditioned).
- */
-const MARGIN = 2
-const MEASURED = {
-  rotate: 13, // oracle-rotate: |three or gl − ours| / (u·|p|)
-  fromMat3: 6, // oracle-fromMat3: ±|three or gl − ours| / u
-  slerp: 40, // oracle-slerp: ±|three or gl − ours| · sin θ / u (θ = acos|a·b|)
-  angleThree: 9, // oracle-angle: |angleTo − ours| · sin(θ/2) / u (three: 2·acos|a·b|)
-  angleGl: 17, // oracle-angle: |getAngle − ours| · sin θ / u (gl: acos(2(a·b)² − 1))
-  rotationAxisThree: 12, // oracle-rotationAxis / u
-  rotationAxisGl: 14, // oracle-rotationAxis / u
-  eulerMat: 2, // oracle-euler three-mat / u
-  eulerQuat: 2, // oracle-euler three-quat (±) / u
-  eulerGl: 5, // oracle-euler gl-quat (±) / u (its degrees → radians adds a rounding of each angle)
-  eulerFrom: 5.4, // oracle-euler-from: |three − ours| · sin(distance to the lock) / u
-}
-const measured = (k: keyof typeof MEASURED) => MARGIN * MEASURED[k] * U
 const mat3Arb = fc.array(real(-3, 3), { minLength: 9, maxLength: 9 })
 const tArb = real(0, 1)
 
@@ -109,7 +88,7 @@ describe('quaternions against three.js and gl-matrix', () => {
         const ours = quat.rotate(q, p)
         const t = new THREE.Vector3(p[0], p[1], p[2]).applyQuaternion(toThreeQuat(q))
         // measured, relative to |p|; a subnormal p adds ≤ ½·2⁻¹⁰⁷⁴ for each of the ≤ 64 roundings on both sides
-        const tol = measured('rotate') * Math.hypot(...p) + 32 * Number.MIN_VALUE
+        const tol = measured('oracleRotate') * Math.hypot(...p) + 32 * Number.MIN_VALUE
         expectClose([t.x, t.y, t.z], ours, tol)
         expectClose(gl.vec3.transformQuat(gl.vec3.create(), p, toGlQuat(q)) as number[], ours, tol)
       }),
@@ -140,12 +119,12 @@ describe('quaternions against three.js and gl-matrix', () => {
         expectSameRotation(
           fromThreeQuat(new THREE.Quaternion().setFromRotationMatrix(toThreeMatrix4(M))),
           ours,
-          measured('fromMat3'),
+          measured('oracleFromMat3'),
         )
         expectSameRotation(
           fromGlQuat(gl.quat.fromMat3(gl.quat.create(), glMat3(M))),
           ours,
-          measured('fromMat3'),
+          measured('oracleFromMat3'),
         )
       }),
       RUNS,
@@ -203,7 +182,7 @@ describe('quaternions against three.js and gl-matrix', () => {
         fc.pre(Math.abs(d) < 0.999 && Math.abs(d) > 16 * U)
         const ours = quat.slerp(a, b, t)
         // measured; their acos/atan2 and division by sin θ make it grow as 1/sin θ
-        const tol = measured('slerp') / Math.sqrt(1 - d * d)
+        const tol = measured('oracleSlerp') / Math.sqrt(1 - d * d)
         expectSameRotation(
           fromThreeQuat(new THREE.Quaternion().slerpQuaternions(toThreeQuat(a), toThreeQuat(b), t)),
           ours,
@@ -225,10 +204,10 @@ describe('quaternions against three.js and gl-matrix', () => {
         fc.pre(ours > 1e-3 && ours < Math.PI - 1e-3)
         // measured: the acos of a·b (error ~u) amplifies it by 2/sin(θ/2) (three) and by 1/sin θ (gl-matrix)
         expect(Math.abs(toThreeQuat(a).angleTo(toThreeQuat(b)) - ours)).toBeLessThanOrEqual(
-          measured('angleThree') / Math.sin(ours / 2),
+          measured('oracleAngleThree') / Math.sin(ours / 2),
         )
         expect(Math.abs(gl.quat.getAngle(toGlQuat(a), toGlQuat(b)) - ours)).toBeLessThanOrEqual(
-          measured('angleGl') / Math.sin(ours),
+          measured('oracleAngleGl') / Math.sin(ours),
         )
       }),
       RUNS,
@@ -306,12 +285,12 @@ describe('matrices against three.js and gl-matrix', () => {
         expectClose(fromThreeMatrix4(new THREE.Matrix4().makeRotationY(theta)), mat3.rotationY(theta), 0)
         expectClose(fromThreeMatrix4(new THREE.Matrix4().makeRotationZ(theta)), mat3.rotationZ(theta), 0)
         const t = new THREE.Matrix4().makeRotationAxis(new THREE.Vector3(axis[0], axis[1], axis[2]), theta)
-        expectClose(fromThreeMatrix4(t), mat3.rotationAxis(axis, theta), measured('rotationAxisThree'))
+        expectClose(fromThreeMatrix4(t), mat3.rotationAxis(axis, theta), measured('oracleRotationAxisThree'))
         const g = gl.mat4.fromRotation(gl.mat4.create(), theta, axis)
         expectClose(
           [g[0], g[4], g[8], g[1], g[5], g[9], g[2], g[6], g[10]],
           mat3.rotationAxis(axis, theta),
-          measured('rotationAxisGl'),
+          measured('oracleRotationAxisGl'),
         )
       }),
       RUNS,
@@ -329,13 +308,13 @@ describe('Euler angles against three.js (its 6 intrinsic orders) and gl-matrix q
         expectClose(
           fromThreeMatrix4(new THREE.Matrix4().makeRotationFromEuler(toThreeEuler(abc, order))),
           ours,
-          measured('eulerMat'),
+          measured('oracleEulerMat'),
         )
         const q = angles.toQuat(abc, order, 'euler')
         expectSameRotation(
           fromThreeQuat(new THREE.Quaternion().setFromEuler(toThreeEuler(abc, order))),
           q,
-          measured('eulerQuat'),
+          measured('oracleEulerQuat'),
         )
         // the same product of the same elementary rotations, computed the same way: equal to the bit
         const reversed = [...order].reverse().join('') as Order
@@ -345,7 +324,7 @@ describe('Euler angles against three.js (its 6 intrinsic orders) and gl-matrix q
         const byAxis: Record<string, number> = {}
         for (let n = 0; n < 3; n++) byAxis[order[n]] = (abc[n] * 180) / Math.PI
         const g = gl.quat.fromEuler(gl.quat.create(), byAxis.x, byAxis.y, byAxis.z, order as never)
-        expectSameRotation(fromGlQuat(g), q, measured('eulerGl'))
+        expectSameRotation(fromGlQuat(g), q, measured('oracleEulerGl'))
       }),
       RUNS,
     )
@@ -363,7 +342,7 @@ describe('Euler angles against three.js (its 6 intrinsic orders) and gl-matrix q
         // three's b = asin(m) and a, c = atan2 of entries scaled by cos b: all grow as 1/sin(distance to the lock),
         // measured. (three may say −π where we say π.)
         const { distance } = angles.gimbalLock(abc, order, 'euler')
-        expectAnglesClose(fromThreeEuler(e, order), ours, measured('eulerFrom') / Math.sin(distance))
+        expectAnglesClose(fromThreeEuler(e, order), ours, measured('oracleEulerFrom') / Math.sin(distance))
       }),
       RUNS,
     )

@@ -22,39 +22,11 @@ import {
   gamma,
   toMat3EntryBound,
   U,
+  measured,
 } from './helpers'
 
 const I3 = [1, 0, 0, 0, 1, 0, 0, 0, 1]
 
-/**
- * Compound properties (a round trip through two or three functions, residuals of acos/atan2 chains): MARGIN × the
- * maximum measured by `nice -n 10 npx tsx scripts/measure-bounds/math.ts <name>` over N = 10⁷ random and adversarial
- * inputs (180° turns, tiny angles, nearly equal and nearly opposite pairs, axis-aligned, equal-magnitude, 2⁻⁶⁰…2⁶⁰ and
- * subnormal components), in u, after dividing by the scale written beside each.
- */
-const MARGIN = 2
-const MEASURED = {
-  rotateNorm: 9.2, // rotate-props 'norm': |‖qp‖ − ‖p‖| / (u·|p|)
-  rotateDot: 13, // rotate-props 'dot': |qp·qr − p·r| / (u·|p||r|)
-  rotateScale: 12, // rotate-props 'scale': |rotate(kq, p) − rotate(q, p)| / (u·|p|), k in [0.01, 100]
-  rotateCompose: 12, // rotate-props 'compose' / (u·|p|)
-  rotateUndo: 13, // rotate-inverse 'undo' / (u·|p|)
-  rotateMinusTheta: 13, // rotate-inverse 'minus theta' / (u·|p|)
-  toMat3Orthonormal: 16, // toMat3-props 'MtM-I' / u
-  toMat3Det: 14, // toMat3-props 'det-1' / u
-  toMat3Apply: 8.3, // toMat3-props 'Mp' / (u·|p|)
-  axisAngleNorm: 4, // fromAxisAngle-props 'norm-1' / u
-  axisFixed: 3, // fromAxisAngle-props 'axis fixed' / u
-  rodrigues: 12, // fromAxisAngle-props 'toMat3 vs R_B' / u
-  slerpNorm: 5, // slerp-props 'norm-1' / u
-  slerpEnd: 5, // slerp-props 't=1 vs ±b' / u
-  slerpSpeed: 12, // slerp-props 'speed q1q2', 'speed a q1' / u
-  slerpPower: 6, // slerp-props 'a(a⁻¹b)^t' / u
-  slerpShortMid: 8, // slerp-props 'short mid' / u
-  slerpLongMid: 16, // slerp-props 'long mid' / u
-  slerpLongEnd: 13, // slerp-props 'long t=1 vs b' / u
-}
-const measured = (k: keyof typeof MEASURED) => MARGIN * MEASURED[k] * U
 /** ½·2⁻¹⁰⁷⁴ per multiplication that may underflow (Higham (2.8)), for the subnormal components the arbitraries make. */
 const TINY = 32 * Number.MIN_VALUE
 
