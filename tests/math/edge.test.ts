@@ -1,7 +1,22 @@
 /** Edge cases by name, and bad input: each gets a documented result or a RangeError, never silent garbage. */
 import { describe, expect, it } from 'vitest'
 import { angles, axisAngle, mat3, orthonormalize, precision, quat, vec3 } from '../../src/math'
-import { DEG, Rx, Ry, Rz, expectClose, expectSameRotation, maxAbsDiff } from './helpers'
+import {
+  DEG,
+  MAT3_LIPSCHITZ,
+  NORMALIZE_ERR,
+  Rx,
+  Ry,
+  Rz,
+  U,
+  expectClose,
+  expectSameRotation,
+  fromMat3Bound,
+  gamma,
+  maxAbsDiff,
+  measured,
+  toMat3EntryBound,
+} from './helpers'
 
 const I3 = [1, 0, 0, 0, 1, 0, 0, 0, 1]
 
@@ -39,18 +54,36 @@ describe('180° turns', () => {
     it(name, () => {
       const n = Math.hypot(...axis)
       const unit = axis.map((x) => x / n)
-      expectClose(mat3.rotationAxis(axis, Math.PI), M, 1e-15)
-      expectClose(quat.toMat3(quat.fromAxisAngle(axis, Math.PI)), M, 1e-15)
+      // The expected entries ij/7 − δᵢⱼ round twice (≤ 2u). R_B at fl(π): cos = −1 and sin(fl(π)/2) = 1 round
+      // exactly, t = 2, sin(fl(π)) = π − fl(π) ≤ 2u; the unit axis (3u relative) enters 2x² and 2xy: 12u, plus the
+      // products' and the sum's 2u
+      expectClose(mat3.rotationAxis(axis, Math.PI), M, 16 * U)
+      // fromAxisAngle at π: [cos(fl(π)/2) ≤ u, â] with â within NORMALIZE_ERR; entries move by ≤ 4|Δq|₂
+      const q1 = quat.fromAxisAngle(axis, Math.PI)
+      expectClose(quat.toMat3(q1), M, toMat3EntryBound(q1) + MAT3_LIPSCHITZ * (U + 2 * NORMALIZE_ERR) + 2 * U)
       const q = quat.fromMat3(M)
       expect(q[0]).toBeGreaterThanOrEqual(0)
-      expectSameRotation(q, [0, ...unit], 1e-15)
+      // M within 2u of the exact matrix; unit within NORMALIZE_ERR of the exact axis
+      const dq = fromMat3Bound(2 * U)
+      expectSameRotation(q, [0, ...unit], dq + NORMALIZE_ERR)
       const aa = axisAngle.fromMat3(M)
-      expect(aa.angle).toBeCloseTo(Math.PI, 15)
-      expectSameRotation(aa.axis, unit, 1e-15)
-      // slightly less than 180°: still accurate (s tiny, from the largest-diagonal branch)
+      // 2·atan2(|v|, s) with q within dq: 2dq, atan2's ulp (2u·π/2) doubled, and fl(π) is 2u from π
+      expect(Math.abs(aa.angle - Math.PI)).toBeLessThanOrEqual(2 * dq + (2 * Math.PI + 2) * U)
+      // v/|v| with |v| ≈ 1: the direction moves by ≤ 2dq; its normalization and unit's 3u each
+      expectSameRotation(aa.axis, unit, 2 * dq + 2 * NORMALIZE_ERR)
+      // slightly less than 180°: still accurate (s tiny, from the largest-diagonal branch). As in quat.test.ts, with
+      // q2's distance from q2/|q2| (its norm, within 2u) in place of normalize's
       const q2 = quat.fromAxisAngle(axis, Math.PI - 1e-9)
-      expectSameRotation(quat.fromMat3(quat.toMat3(q2)), q2, 1e-15)
-      expect(Math.abs(axisAngle.fromQuat(q2).angle - (Math.PI - 1e-9))).toBeLessThan(1e-15)
+      expectSameRotation(
+        quat.fromMat3(quat.toMat3(q2)),
+        q2,
+        fromMat3Bound(toMat3EntryBound(q2)) + Math.abs(quat.norm(q2) - 1) + 2 * U,
+      )
+      // s = cos((fl(π) − 1e-9)/2): the argument is within (2u + 2u)/2 of π/2 − 5e-10, so s is within 2u + its ulp;
+      // 2·atan2(|v|, s) moves by 2·Δs (|v| ≈ 1), atan2's ulp (2u·π/2) doubled, π − 1e-9 rounds (2u)
+      expect(Math.abs(axisAngle.fromQuat(q2).angle - (Math.PI - 1e-9))).toBeLessThanOrEqual(
+        2 * (2 * U + 1e-25) + 2 * Math.PI * U + 2 * U,
+      )
     })
   }
   it('elementary rotations by 180° match Rx, Ry, Rz of the lecture', () => {
@@ -67,14 +100,20 @@ describe('an angle of 1e-8', () => {
     expect(M[0]).toBe(1) // cos θ = 1 − 5e-17 rounds to 1
     // The (1 − cos θ) b bᵀ term survives where it is not added to 1: about (1, 1, 0)/√2 the entry [0][1] is
     // (1 − cos θ)/2 = θ²/4 = 2.5e-17 (relative error O(θ²)); 1 − Math.cos(θ) would give 0.
+    // relative: h = sin(θ/2) (< 1 ulp, 2u), t = 2h² (2 roundings), x = y = 1/√2 (unitVector, 3u each), x·y and t·xy
+    // (u each): 14u; sin²(θ/2) is θ²/4 to θ²/12 = 1e-17 relative
     const oblique = mat3.rotationAxis([1, 1, 0], 1e-8)
-    expect(Math.abs(oblique[1] - 2.5e-17) / 2.5e-17).toBeLessThan(1e-15)
+    expect(Math.abs(oblique[1] - 2.5e-17) / 2.5e-17).toBeLessThanOrEqual(14 * U)
+    // relative: sin θ (2u), the normalization's two roundings (scale-free in the ratio: 2u), atan2 (2u), and s = 4
+    // instead of 2(1 + cos θ) (θ²/4 relative): 7u
     const aa = axisAngle.fromMat3(M)
-    expect(Math.abs(aa.angle - 1e-8) / 1e-8).toBeLessThan(1e-15)
+    expect(Math.abs(aa.angle - 1e-8) / 1e-8).toBeLessThanOrEqual(7 * U)
     expectClose(aa.axis, [0, 0, 1], 0)
+    // relative: sin (2u), â (3u), the product (u), hypot of v (2u), atan2 (2u): 10u; cos(5e-9) rounds to 1
     const q = quat.fromAxisAngle([1, 1, 0], 1e-8)
-    expect(Math.abs(axisAngle.fromQuat(q).angle - 1e-8) / 1e-8).toBeLessThan(1e-15)
-    expect(Math.abs(quat.angleBetween(quat.identity(), q) - 1e-8)).toBeLessThan(1e-22)
+    expect(Math.abs(axisAngle.fromQuat(q).angle - 1e-8) / 1e-8).toBeLessThanOrEqual(10 * U)
+    // 4·atan2(|v|, 2): v as above (6u) and normalized (3u), |v| (3u), atan2 (2u): 14u relative
+    expect(Math.abs(quat.angleBetween(quat.identity(), q) - 1e-8)).toBeLessThanOrEqual(14 * U * 1e-8)
   })
 })
 
@@ -82,29 +121,48 @@ describe('antipodal slerp', () => {
   const a = quat.fromAxisAngle([1, 2, 3], 0.8)
   const b = quat.negate(a) // the same orientation
   it('with the sign flip (default): b = −a is a, so every t gives a', () => {
-    for (const t of [0, 0.3, 0.5, 1]) expectClose(quat.slerp(a, b, t), a, 7e-16)
+    // the nlerp branch: (1 − t)a + ta (2u) normalized (γ₄/2 + 2u ≤ 4u) and the product (u), plus a's own distance
+    // from unit
+    const tol = 7 * U + Math.abs(quat.norm(a) - 1)
+    for (const t of [0, 0.3, 0.5, 1]) expectClose(quat.slerp(a, b, t), a, tol)
   })
   it('without it: the documented great circle a·(cos πt + i sin πt), a full turn about the local x axis', () => {
+    // a is unit to rounding (not renormalized), so slerp computes cos(t·fl(π))·a + sin(t·fl(π))·(a·i) with the very
+    // roundings of the product a·[cos, sin, 0, 0] (the zero terms add nothing): equal
+    expect(Math.abs(a[0] ** 2 + a[1] ** 2 + a[2] ** 2 + a[3] ** 2 - 1)).toBeLessThanOrEqual(
+      quat.UNIT_TOLERANCE,
+    )
     for (const t of [0, 0.25, 0.5, 0.75, 1]) {
       const q = quat.slerp(a, b, t, { shortest: false })
-      expectClose(q, quat.multiply(a, [Math.cos(Math.PI * t), Math.sin(Math.PI * t), 0, 0]), 1e-15)
-      expect(Math.abs(Math.hypot(...q) - 1)).toBeLessThan(7e-16)
+      expectClose(q, quat.multiply(a, [Math.cos(Math.PI * t), Math.sin(Math.PI * t), 0, 0]), 0)
+      // |q|² = |a|²(c² + s²) to c's and s's ulps (u each), two products and a sum per entry (3u), hypot (2u)
+      expect(Math.abs(Math.hypot(...q) - 1)).toBeLessThanOrEqual(Math.abs(quat.norm(a) - 1) + 7 * U)
     }
   })
   it('nearly opposite (1e-9 apart): the flip makes them nearly equal, and the result is accurate', () => {
     const c = quat.negate(quat.multiply(a, [Math.cos(5e-10), 0, Math.sin(5e-10), 0]))
     const mid = quat.slerp(a, c, 0.5)
-    expectClose(mid, quat.multiply(a, [Math.cos(2.5e-10), 0, Math.sin(2.5e-10), 0]), 7e-16)
+    // c is a·r within γ₄ (the product), the reference a·r^½ within γ₄ + u; slerp's own error as measured for
+    // a (a⁻¹b)^t (quat.test.ts)
+    expectClose(
+      mid,
+      quat.multiply(a, [Math.cos(2.5e-10), 0, Math.sin(2.5e-10), 0]),
+      measured('slerpPower') + 2 * gamma(4) + U,
+    )
   })
   it('nearly opposite without the flip: the long way stays unit and orthogonal, even for |a|² = 1 + ulps', () => {
     // |a|² = 1 + 3.2e-16 (within UNIT_TOLERANCE, so not renormalized); b is 1e-13 from −a
     const a2 = [0.6, 0.8000000000000002, 0, 0]
     const b2 = [-0.6, -0.8000000000000002, 1e-13, 0]
     const mid = quat.slerp(a2, b2, 0.5, { shortest: false })
-    expect(Math.abs(Math.hypot(...mid) - 1)).toBeLessThan(1e-15)
-    // halfway along a great circle of length π − 1e-13: 90° − 5e-14 from a in 4-D, so a·mid = sin(5e-14)
-    expect(Math.abs(quat.dot(a2, mid) - 5e-14)).toBeLessThan(1e-15)
-    expectClose(quat.slerp(a2, b2, 1, { shortest: false }), b2, 1e-15)
+    expect(Math.abs(Math.hypot(...mid) - 1)).toBeLessThanOrEqual(measured('slerpNorm'))
+    // halfway along a great circle of length π − 1e-13: 90° − 5e-14 from a in 4-D, so a·mid = sin(5e-14). θ = fl(π) −
+    // asin|c| is within 2u + 2u of the exact angle, so cos(θ/2)·|a|² moves by ≤ 2u; ĉ ⊥ â to u after the second
+    // Gram–Schmidt; the dot product adds γ₄
+    expect(Math.abs(quat.dot(a2, mid) - 5e-14)).toBeLessThanOrEqual(3 * U + gamma(4))
+    // at t = 1: cos θ ≈ −1 and sin θ = |c| within 4u absolute (θ's error), times ĉ; |b2| is within u of 1 and not
+    // renormalized; two products and a sum per entry: 4u + 4u + u + 2u
+    expectClose(quat.slerp(a2, b2, 1, { shortest: false }), b2, 11 * U)
   })
   it('nlerp of opposite quaternions without the flip is zero at t = ½: RangeError', () => {
     expect(() => quat.nlerp(a, b, 0.5, { shortest: false })).toThrow(RangeError)
@@ -121,12 +179,15 @@ describe('middle angle of exactly ±90° and 1e-9 away', () => {
             const abc = [0.4, middle, -2.1]
             const M = angles.toMat3(abc, order, kind)
             const back = angles.fromMat3(M, order, kind)
-            expect(maxAbsDiff(angles.toMat3(back, order, kind), M)).toBeLessThan(1e-15)
-            expect(Math.abs(back[1] - middle)).toBeLessThan(1e-15)
+            // instances of the lock property in angles.test.ts (measured there)
+            expect(maxAbsDiff(angles.toMat3(back, order, kind), M)).toBeLessThanOrEqual(
+              measured('lockMatrix'),
+            )
+            expect(Math.abs(back[1] - middle)).toBeLessThanOrEqual(measured('lockB') * Math.abs(middle))
             expect(angles.gimbalLock(abc, order, kind).locked).toBe(off === 0)
             if (off === 0)
               expect(back[2]).toBe(0) // the documented choice: c = 0
-            else expectClose(back, abc, 1e-14)
+            else expectClose(back, abc, measured('lockAngles'))
           }
         }
       })
@@ -309,8 +370,9 @@ describe('NaN and Infinity inputs', () => {
     // sin of the angle between rows 1 and 2 is 10⁻⁶, 10⁸ times above the tolerance.
     const m = [1, 0, 0, 1, 1e-6, 0, 0, 0, 1]
     const r = orthonormalize(m)
-    expect(r[4]).toBeCloseTo(1, 12)
-    expect(mat3.determinant(r)).toBeCloseTo(1, 12)
+    // row 1 = e_x exactly, so row 2 − (row 2·row 1)·row 1 = [0, 1e-6, 0] exactly, and it normalizes to e_y
+    expect(r[4]).toBe(1)
+    expect(mat3.determinant(r)).toBe(1)
   })
 })
 
@@ -319,18 +381,24 @@ describe('subnormal components (found by fast-check)', () => {
   const q = [-1, 0, 5e-324, 5e-324]
   it('axisAngle.fromQuat still gives a unit axis, along −(0, 1, 1)/√2 once s ≥ 0', () => {
     const { axis, angle } = axisAngle.fromQuat(q)
-    expect(Math.hypot(axis[0], axis[1], axis[2])).toBeCloseTo(1, 15)
-    expect(axis[1]).toBeCloseTo(-Math.SQRT1_2, 15)
-    expect(axis[2]).toBeCloseTo(-Math.SQRT1_2, 15)
+    // rescaled by a power of 2 (exact), then normalized (NORMALIZE_ERR relative per entry); hypot adds 2u
+    expect(Math.abs(Math.hypot(axis[0], axis[1], axis[2]) - 1)).toBeLessThanOrEqual(NORMALIZE_ERR + 2 * U)
+    expect(Math.abs(axis[1] - -Math.SQRT1_2)).toBeLessThanOrEqual(NORMALIZE_ERR * Math.SQRT1_2 + U / 2)
+    expect(Math.abs(axis[2] - -Math.SQRT1_2)).toBeLessThanOrEqual(NORMALIZE_ERR * Math.SQRT1_2 + U / 2)
     expect(angle).toBeLessThan(1e-300)
   })
   it('vec3.normalize, quat.normalize, quat.fromAxisAngle and mat3.rotationAxis give unit results', () => {
+    // rescaled by a power of 2 (exact), normalized (NORMALIZE_ERR), measured by hypot (2u)
     const v = vec3.normalize([0, 5e-324, 5e-324])
-    expect(Math.hypot(v[0], v[1], v[2])).toBeCloseTo(1, 15)
+    expect(Math.abs(Math.hypot(v[0], v[1], v[2]) - 1)).toBeLessThanOrEqual(NORMALIZE_ERR + 2 * U)
     const n = quat.normalize([0, 0, 5e-324, 5e-324])
-    expect(Math.hypot(n[0], n[1], n[2], n[3])).toBeCloseTo(1, 15)
+    expect(Math.abs(Math.hypot(n[0], n[1], n[2], n[3]) - 1)).toBeLessThanOrEqual(NORMALIZE_ERR + 2 * U)
+    // and sin, cos (< 1 ulp, ≤ u each) and the products (u)
     const r = quat.fromAxisAngle([0, 5e-324, 5e-324], 1)
-    expect(quat.norm(r)).toBeCloseTo(1, 15)
-    expect(mat3.orthonormalityError(mat3.rotationAxis([5e-324, 0, 5e-324], 1))).toBeLessThan(1e-15)
+    expect(Math.abs(quat.norm(r) - 1)).toBeLessThanOrEqual(NORMALIZE_ERR + 5 * U)
+    // as for any axis (basics.test.ts)
+    expect(mat3.orthonormalityError(mat3.rotationAxis([5e-324, 0, 5e-324], 1))).toBeLessThanOrEqual(
+      measured('rotationAxisOrthonormal'),
+    )
   })
 })
