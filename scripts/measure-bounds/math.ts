@@ -533,7 +533,7 @@ def(
       kind = pick(KINDS)
     const proper = angles.isProper(order)
     const lock = proper ? pick([0, Math.PI]) : pick([Math.PI / 2, -Math.PI / 2])
-    const off = pick([0, 1e-9, -1e-9])
+    const off = pick([0, 1e-9, -1e-9, 1e-13])
     const b =
       proper && lock === 0
         ? Math.abs(off)
@@ -552,9 +552,30 @@ def(
     put(m, 'b / |b|', Math.abs(back[1] - b) / (U * Math.abs(b)))
     if (off !== 0) put(m, 'angles 1e-9 away', Math.max(...[0, 1, 2].map((i) => wrap(back[i] - abc[i]))) / U)
     const q = angles.toQuat(abc, order, kind)
+    put(m, 'b via quat / |b|', Math.abs(angles.fromQuat(q, order, kind)[1] - b) / (U * Math.abs(b)))
     const qBack = angles.toQuat(angles.fromQuat(q, order, kind), order, kind)
     put(m, 'quat ±', pm(qBack, q) / U)
     put(m, 'quat angleBetween', quat.angleBetween(qBack, q) / U)
+  },
+)
+
+def(
+  'angleBetween-known',
+  'unit a, b = a·[cos ε/2, sin ε/2·ê] (the product rounded, so b carries u-sized absolute errors): |angleBetween(a, b) − ε| / u',
+  (m) => {
+    const a = unitQuat()
+    const e = axis()
+    const eps = pick([
+      uni(0, Math.PI),
+      uni(0, 1e-3),
+      Math.PI - uni(0, 1e-6),
+      10 ** uni(-12, 0),
+      10 ** uni(-300, -12),
+    ])
+    if (!(eps > 0)) return
+    inputs(a, e, eps)
+    const b = quat.multiply(a, [Math.cos(eps / 2), ...e.map((x) => x * Math.sin(eps / 2))])
+    put(m, 'absolute', Math.abs(quat.angleBetween(a, b) - eps) / U)
   },
 )
 

@@ -6,7 +6,20 @@ import fc from 'fast-check'
 import { describe, expect, it } from 'vitest'
 import { angles, axisAngle, quat } from '../../src/math'
 import { Q, dotQ } from './exact'
-import { U, expectClose, maxAbsDiff, quatArb, real, toMat3EntryBound, unitQuatArb, vec3Arb } from './helpers'
+import {
+  NORMALIZE_ERR,
+  U,
+  expectClose,
+  fromMat3Bound,
+  gamma,
+  maxAbsDiff,
+  measured,
+  quatArb,
+  real,
+  toMat3EntryBound,
+  unitQuatArb,
+  vec3Arb,
+} from './helpers'
 import { THREE, fromThreeMatrix4, fromThreeQuat, gl, toGlQuat, toThreeMatrix4, toThreeQuat } from './oracles'
 
 /** The exact rotation matrix of q/|q| (the lecture's formula with 2/|q|²), rounded once. */
@@ -34,7 +47,7 @@ const EXACT_TIMEOUT_MS = 30_000
 
 describe('against exact rational arithmetic', () => {
   it(
-    'quat.multiply is within an ulp or two of the exact product',
+    'quat.multiply is within γ₄|a||b| of the exact product',
     () => {
       fc.assert(
         fc.property(quatArb, quatArb, (a, b) => {
@@ -46,7 +59,13 @@ describe('against exact rational arithmetic', () => {
             dotQ([as, -ax, ay, az], [by, bz, bs, bx]),
             dotQ([as, ax, -ay, az], [bz, by, bx, bs]),
           ].map((e) => e.toNumber())
-          expectClose(quat.multiply(a, b), exact, 4e-16 * Math.max(1, ...exact.map(Math.abs)))
+          // 4 products summed: γ₄·Σ|aᵢbⱼ| ≤ γ₄|a||b| (Cauchy–Schwarz); the reference rounds once (u/2 relative); a
+          // subnormal product may add ½·2⁻¹⁰⁷⁴ each
+          const tol =
+            gamma(4) * quat.norm(a) * quat.norm(b) +
+            (U / 2) * Math.max(...exact.map(Math.abs)) +
+            2 * Number.MIN_VALUE
+          expectClose(quat.multiply(a, b), exact, tol)
         }),
         EXACT,
       )
@@ -86,7 +105,7 @@ describe('against exact rational arithmetic', () => {
     EXACT_TIMEOUT_MS,
   )
   it(
-    'quat.fromMat3 of the exact matrix recovers q/|q| to 1e-15, for every trace (incl. 180° turns)',
+    'quat.fromMat3 of the exact matrix (rounded) recovers q/|q| to fromMat3Bound(u/2), for every trace (incl. 180° turns)',
     () => {
       const near180 = fc
         .tuple(real(-1e-8, 1e-8), real(-1, 1), real(-1, 1), real(-1, 1))
@@ -103,7 +122,8 @@ describe('against exact rational arithmetic', () => {
               unit.map((x) => -x),
             ),
           )
-          expect(d).toBeLessThan(1e-15)
+          // the matrix is exact rounded once (u/2 per entry); unit is q/hypot(q) (NORMALIZE_ERR)
+          expect(d).toBeLessThanOrEqual(fromMat3Bound(U / 2) + NORMALIZE_ERR)
         }),
         EXACT,
       )
@@ -117,42 +137,50 @@ describe('near 0 and near 180°: closed forms with O(ε³) error', () => {
     for (const eps of [1e-8, 1e-12, 1e-300]) {
       const q = [1, eps * 0.6, 0, eps * 0.8] // |q| = 1 + O(ε²): unit to rounding
       const r = axisAngle.fromQuat(q)
-      expect(Math.abs(r.angle - 2 * eps) / (2 * eps)).toBeLessThan(1e-15)
-      expectClose(r.axis, [0.6, 0, 0.8], 2e-16)
+      // relative: ε·0.6 and ε·0.8 (u), |v| = hypot (2u; hypot(0.6, 0.8) = 1 ± u), atan2 (2u), 2atan2(ε, 1) = 2ε(1 − ε²/3)
+      expect(Math.abs(r.angle - 2 * eps) / (2 * eps)).toBeLessThanOrEqual(7 * U)
+      // v/|v|: the products (u) and the normalization (NORMALIZE_ERR), relative to entries ≤ 0.8
+      expectClose(r.axis, [0.6, 0, 0.8], (NORMALIZE_ERR + U) * 0.8)
     }
     for (const delta of [1e-8, 1e-12, 0]) {
       const r = axisAngle.fromQuat([delta, 0.6, 0, 0.8])
-      expect(Math.abs(r.angle - (Math.PI - 2 * delta))).toBeLessThan(1e-15)
-      expectClose(r.axis, [0.6, 0, 0.8], 2e-16)
+      // 2·atan2(|v|, δ) = π − 2δ/|v| + O(δ³), |v| = 1 ± u: atan2's ulp (2u·π/2) doubled, fl(π) − 2δ (2u + 2u)
+      expect(Math.abs(r.angle - (Math.PI - 2 * delta))).toBeLessThanOrEqual((2 * Math.PI + 4) * U)
+      expectClose(r.axis, [0.6, 0, 0.8], NORMALIZE_ERR * 0.8)
     }
   })
-  it('an angle of 1e-8 survives quaternion → matrix → axis–angle to relative 1e-14', () => {
+  it('an angle of 1e-8 survives quaternion → matrix → axis–angle to relative 24u', () => {
     fc.assert(
       fc.property(unitQuatArb, (dir) => {
         const axis = dir.slice(1)
         fc.pre(Math.hypot(...axis) > 0.1)
         const q = quat.fromAxisAngle(axis, 1e-8)
         const r = axisAngle.fromMat3(quat.toMat3(q))
-        expect(Math.abs(r.angle - 1e-8) / 1e-8).toBeLessThan(1e-14)
+        // relative, first order: q's |v| = sin(5e-9)·|â| (2u + 3u + u); toMat3's off-diagonal entries xy ∓ sz are
+        // ~1e-8 and within their own ρ + 2u ≤ 11u relative (toMat3EntryBound's ρ, unit q); fromMat3's differences
+        // m₇ − m₅ etc. add u and its normalization cancels in atan2(|v|, s) (2u), |v| (2u), atan2 (2u): 24u
+        expect(Math.abs(r.angle - 1e-8) / 1e-8).toBeLessThanOrEqual(24 * U)
       }),
       { numRuns: 500 },
     )
   })
-  it('quat.angleBetween: 2·atan2 form, exact for q and q·[cos ε/2, sin ε/2·e] to 1e-15 absolute', () => {
+  it('quat.angleBetween: 2·atan2 form, exact for q and q·[cos ε/2, sin ε/2·e] to a few u absolute', () => {
     for (const eps of [1e-9, 1e-5, Math.PI - 1e-9]) {
       const a = [0.5, 0.5, 0.5, 0.5]
       const b = quat.multiply(a, [Math.cos(eps / 2), Math.sin(eps / 2), 0, 0])
-      expect(Math.abs(quat.angleBetween(a, b) - eps)).toBeLessThan(1e-15)
+      expect(Math.abs(quat.angleBetween(a, b) - eps)).toBeLessThanOrEqual(measured('angleBetweenKnown'))
     }
   })
-  it('slerp of nearly equal and nearly opposite inputs: within 1e-15 of a·[cos(tε/2), sin(tε/2)·e]', () => {
+  it('slerp of nearly equal and nearly opposite inputs: within a few u of a·[cos(tε/2), sin(tε/2)·e]', () => {
     for (const eps of [1e-3, 1e-7, 1e-12]) {
       const a = quat.normalize([0.3, -0.5, 0.7, 0.4])
       const rel = (t: number) => [Math.cos((t * eps) / 2), 0, Math.sin((t * eps) / 2), 0]
       const b = quat.multiply(a, rel(1))
+      // slerp as measured for a (a⁻¹b)^t (quat.test.ts); b = a·rel(1) and the reference a·rel(t) each round (γ₄ + u)
+      const tol = measured('slerpPower') + 2 * (gamma(4) + U)
       for (const t of [0.1, 0.5, 0.9]) {
-        expectClose(quat.slerp(a, b, t), quat.multiply(a, rel(t)), 1e-15)
-        expectClose(quat.slerp(a, quat.negate(b), t), quat.multiply(a, rel(t)), 1e-15) // the sign flip
+        expectClose(quat.slerp(a, b, t), quat.multiply(a, rel(t)), tol)
+        expectClose(quat.slerp(a, quat.negate(b), t), quat.multiply(a, rel(t)), tol) // the sign flip
       }
     }
   })
@@ -161,12 +189,15 @@ describe('near 0 and near 180°: closed forms with O(ε³) error', () => {
       for (const kind of ['fixed', 'euler'] as const) {
         for (const b of [Math.PI / 2 - 1e-9, -Math.PI / 2 + 1e-9, Math.PI / 2 - 1e-13]) {
           const abc = kind === 'euler' ? [0.3, b, -1.2] : [-1.2, b, 0.3]
+          // instances of the lock properties (angles.test.ts, measured)
           const back = angles.fromMat3(angles.toMat3(abc, order, kind), order, kind)
-          expect(Math.abs(back[1] - b)).toBeLessThan(1e-15)
+          expect(Math.abs(back[1] - b)).toBeLessThanOrEqual(measured('lockB') * Math.abs(b))
           const q = angles.toQuat(abc, order, kind)
           const backQ = angles.fromQuat(q, order, kind)
-          expect(Math.abs(backQ[1] - b)).toBeLessThan(1e-12)
-          expect(quat.angleBetween(angles.toQuat(backQ, order, kind), q)).toBeLessThan(1e-12)
+          expect(Math.abs(backQ[1] - b)).toBeLessThanOrEqual(measured('lockBQuat') * Math.abs(b))
+          expect(quat.angleBetween(angles.toQuat(backQ, order, kind), q)).toBeLessThanOrEqual(
+            measured('lockQuatAngle'),
+          )
         }
       }
     }
@@ -182,16 +213,18 @@ describe('oracle findings (docs/math.md)', () => {
     const M = angles.toMat3(xyzNearLock(1e-9), 'xyz', 'euler')
     const e = new THREE.Euler().setFromRotationMatrix(toThreeMatrix4(M), 'XYZ')
     expect(Math.abs(e.y - (Math.PI / 2 - 1e-9))).toBeGreaterThan(5e-10) // three: ~1e-9, all of it
-    expect(Math.abs(angles.fromMat3(M, 'xyz', 'euler')[1] - (Math.PI / 2 - 1e-9))).toBeLessThan(1e-15)
+    expect(Math.abs(angles.fromMat3(M, 'xyz', 'euler')[1] - (Math.PI / 2 - 1e-9))).toBeLessThanOrEqual(
+      measured('lockB') * (Math.PI / 2),
+    )
   })
   it('three Euler.setFromRotationMatrix: within ~4.5e-4 rad of the lock it sets z = 0 and the matrix no longer round-trips', () => {
     const M = angles.toMat3(xyzNearLock(1e-4), 'xyz', 'euler')
     const e = new THREE.Euler().setFromRotationMatrix(toThreeMatrix4(M), 'XYZ')
     const threeBack = fromThreeMatrix4(new THREE.Matrix4().makeRotationFromEuler(e))
     expect(maxAbsDiff(threeBack, M)).toBeGreaterThan(1e-5) // three: ~2e-4
-    expect(maxAbsDiff(angles.toMat3(angles.fromMat3(M, 'xyz', 'euler'), 'xyz', 'euler'), M)).toBeLessThan(
-      1e-15,
-    )
+    expect(
+      maxAbsDiff(angles.toMat3(angles.fromMat3(M, 'xyz', 'euler'), 'xyz', 'euler'), M),
+    ).toBeLessThanOrEqual(measured('anyBranch'))
   })
   it('three Euler.setFromQuaternion: at the lock itself b is off by ~3e-8 (asin of 1 − ulp)', () => {
     let worst = 0
@@ -201,7 +234,9 @@ describe('oracle findings (docs/math.md)', () => {
         worst,
         Math.abs(new THREE.Euler().setFromQuaternion(toThreeQuat(q), 'XYZ').y - Math.PI / 2),
       )
-      expect(Math.abs(angles.fromQuat(q, 'xyz', 'euler')[1] - Math.PI / 2)).toBeLessThan(1e-15)
+      expect(Math.abs(angles.fromQuat(q, 'xyz', 'euler')[1] - Math.PI / 2)).toBeLessThanOrEqual(
+        measured('lockBQuat') * (Math.PI / 2),
+      )
     }
     expect(worst).toBeGreaterThan(1e-8)
   })
@@ -216,8 +251,10 @@ describe('oracle findings (docs/math.md)', () => {
       const angle = gl.quat.getAxisAngle(out, toGlQuat(q))
       expect(Math.abs(angle - theta) / theta).toBeGreaterThan(lossAbove)
       const ours = axisAngle.fromQuat(q)
-      expect(Math.abs(ours.angle - theta) / theta).toBeLessThan(1e-15)
-      expectClose(ours.axis, axis, 2e-16)
+      // relative, as in edge.test.ts: sin (2u), â (3u), the product (u), |v| (2u), atan2 (2u)
+      expect(Math.abs(ours.angle - theta) / theta).toBeLessThanOrEqual(10 * U)
+      // â (NORMALIZE_ERR) scaled by sin and normalized again (NORMALIZE_ERR + u), entries ≤ 0.8
+      expectClose(ours.axis, axis, (2 * NORMALIZE_ERR + U) * 0.8)
       if (theta === 1e-6) expect(Array.from(out)).toEqual([1, 0, 0])
     }
   })
@@ -229,7 +266,7 @@ describe('oracle findings (docs/math.md)', () => {
       const b = quat.multiply(a, [Math.cos(5e-10), Math.sin(5e-10), 0, 0]) // 1e-9 rad apart
       if (Number.isNaN(gl.quat.getAngle(toGlQuat(a), toGlQuat(b)))) glNaN++
       if (toThreeQuat(a).angleTo(toThreeQuat(b)) === 0) threeZero++
-      expect(Math.abs(quat.angleBetween(a, b) - 1e-9)).toBeLessThan(1e-15)
+      expect(Math.abs(quat.angleBetween(a, b) - 1e-9)).toBeLessThanOrEqual(measured('angleBetweenKnown'))
     }
     expect(glNaN).toBeGreaterThan(0)
     expect(threeZero).toBeGreaterThan(0)
@@ -242,21 +279,28 @@ describe('oracle findings (docs/math.md)', () => {
     const t = 0.25
     const three = fromThreeQuat(new THREE.Quaternion().slerpQuaternions(toThreeQuat(a), toThreeQuat(b), t))
     expect(maxAbsDiff(three, quat.multiply(a, rel(t)))).toBeGreaterThan(1e-7)
-    expectClose(quat.slerp(a, b, t), quat.multiply(a, rel(t)), 1e-15)
+    expectClose(quat.slerp(a, b, t), quat.multiply(a, rel(t)), measured('slerpPower') + 2 * (gamma(4) + U))
   })
   it('gl-matrix slerp lerps without normalizing below 1 − cos = 1e-6 (about 0.16°): |q| off by ~1e-7', () => {
     const a = quat.normalize([0.3, -0.5, 0.7, 0.4])
     const b = quat.multiply(a, [Math.cos(1e-3), Math.sin(1e-3), 0, 0]) // 2e-3 rad apart
     const g = gl.quat.slerp(gl.quat.create(), toGlQuat(a), toGlQuat(b), 0.5)
     expect(Math.abs(Math.hypot(...Array.from(g)) - 1)).toBeGreaterThan(1e-8)
-    expect(Math.abs(Math.hypot(...quat.slerp(a, b, 0.5)) - 1)).toBeLessThan(7e-16)
+    expect(Math.abs(Math.hypot(...quat.slerp(a, b, 0.5)) - 1)).toBeLessThanOrEqual(measured('slerpNorm'))
   })
   it('quaternion from a matrix near 180°: three and gl-matrix keep full precision too (largest-diagonal branch)', () => {
     const q = quat.normalize([1e-9, 0.3, -0.4, 0.5])
     const M = exactMat3(q)
     const t = fromThreeQuat(new THREE.Quaternion().setFromRotationMatrix(toThreeMatrix4(M)))
     const g = gl.quat.fromMat3(gl.quat.create(), [M[0], M[3], M[6], M[1], M[4], M[7], M[2], M[5], M[8]])
-    for (const r of [t, [g[3], g[0], g[1], g[2]], quat.fromMat3(M)]) {
+    // ours: the exact matrix rounded (u/2 per entry), q normalized (NORMALIZE_ERR); three and gl-matrix: within
+    // their measured distance from ours (oracles.test.ts)
+    const oursTol = fromMat3Bound(U / 2) + NORMALIZE_ERR
+    for (const [r, tol] of [
+      [t, oursTol + measured('oracleFromMat3')],
+      [[g[3], g[0], g[1], g[2]], oursTol + measured('oracleFromMat3')],
+      [quat.fromMat3(M), oursTol],
+    ] as const) {
       expect(
         Math.min(
           maxAbsDiff(r, q),
@@ -265,7 +309,7 @@ describe('oracle findings (docs/math.md)', () => {
             q.map((x) => -x),
           ),
         ),
-      ).toBeLessThan(1e-15)
+      ).toBeLessThanOrEqual(tol)
     }
   })
 })

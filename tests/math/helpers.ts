@@ -180,6 +180,9 @@ export const MEASURED = {
   lockAngles: 6, // angles-lock 'angles 1e-9 away' / u
   lockQuat: 4, // angles-lock 'quat ±': |toQuat(fromQuat(q)) − ±q| / u
   lockQuatAngle: 10, // angles-lock 'quat angleBetween' / u
+  lockBQuat: 2, // angles-lock 'b via quat / |b|': |fromQuat(q)[1] − b| / (u·|b|), at the lock, 1e-9 and 1e-13 away
+  // accuracy.test.ts
+  angleBetweenKnown: 8, // angleBetween-known: |angleBetween(a, a·[cos ε/2, sin ε/2·ê]) − ε| / u
 }
 /** MARGIN × MEASURED[k] × u. */
 export function measured(k: keyof typeof MEASURED): number {
