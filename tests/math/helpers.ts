@@ -125,56 +125,56 @@ export const MAT3_LIPSCHITZ = 4
  */
 export const MARGIN = 2
 export const MEASURED = {
+  // N = 10⁷ each (the seeds of scripts/measure-bounds/math.ts as committed)
   // oracles.test.ts
-  oracleRotate: 13, // oracle-rotate: |three or gl − ours| / (u·|p|)
-  oracleFromMat3: 6, // oracle-fromMat3: ±|three or gl − ours| / u
-  oracleSlerp: 40, // oracle-slerp: ±|three or gl − ours| · sin θ / u (θ = acos|a·b|)
-  oracleAngleThree: 9, // oracle-angle: |angleTo − ours| · sin(θ/2) / u (three: 2·acos|a·b|)
-  oracleAngleGl: 17, // oracle-angle: |getAngle − ours| · sin θ / u (gl: acos(2(a·b)² − 1))
-  oracleRotationAxisThree: 12, // oracle-rotationAxis / u
-  oracleRotationAxisGl: 14, // oracle-rotationAxis / u
+  oracleRotate: 15.9, // oracle-rotate: |three or gl − ours| / (u·|p|)
+  oracleFromMat3: 8, // oracle-fromMat3: ±|three or gl − ours| / u
+  oracleSlerp: 4.91, // oracle-slerp: ±|three or gl − ours| · sin θ / u (θ = acos|a·b|)
+  oracleAngleThree: 11.7, // oracle-angle: |angleTo − ours| · sin(θ/2) / u (three: 2·acos|a·b|)
+  oracleAngleGl: 23.7, // oracle-angle: |getAngle − ours| · sin θ / u (gl: acos(2(a·b)² − 1))
+  oracleRotationAxisThree: 16, // oracle-rotationAxis / u
+  oracleRotationAxisGl: 20, // oracle-rotationAxis / u
   oracleEulerMat: 2, // oracle-euler three-mat / u
   oracleEulerQuat: 2, // oracle-euler three-quat (±) / u
-  oracleEulerGl: 5, // oracle-euler gl-quat (±) / u (its degrees → radians adds a rounding of each angle)
-  oracleEulerFrom: 5.4, // oracle-euler-from: |three − ours| · sin(distance to the lock) / u
+  oracleEulerGl: 6, // oracle-euler gl-quat (±) / u (its degrees → radians adds a rounding of each angle)
+  oracleEulerFrom: 7.16, // oracle-euler-from: |three − ours| · sin(distance to the lock) / u
   // quat.test.ts
-  rotateNorm: 9.2, // rotate-props 'norm': |‖qp‖ − ‖p‖| / (u·|p|)
-  rotateDot: 13, // rotate-props 'dot': |qp·qr − p·r| / (u·|p||r|)
-  rotateScale: 12, // rotate-props 'scale': |rotate(kq, p) − rotate(q, p)| / (u·|p|), k in [0.01, 100]
-  rotateCompose: 12, // rotate-props 'compose' / (u·|p|)
-  rotateUndo: 13, // rotate-inverse 'undo' / (u·|p|)
-  rotateMinusTheta: 13, // rotate-inverse 'minus theta' / (u·|p|)
-  toMat3Orthonormal: 16, // toMat3-props 'MtM-I' / u
-  toMat3Det: 14, // toMat3-props 'det-1' / u
-  toMat3Apply: 8.3, // toMat3-props 'Mp' / (u·|p|)
+  rotateNorm: 11.8, // rotate-props 'norm': |‖qp‖ − ‖p‖| / (u·|p|)
+  rotateDot: 14.9, // rotate-props 'dot': |qp·qr − p·r| / (u·|p||r|)
+  rotateScale: 15.8, // rotate-props 'scale': |rotate(kq, p) − rotate(q, p)| / (u·|p|), k in [0.01, 100]
+  rotateCompose: 14.3, // rotate-props 'compose' / (u·|p|)
+  rotateUndo: 16.6, // rotate-inverse 'undo' / (u·|p|)
+  toMat3Orthonormal: 18, // toMat3-props 'MtM-I' / u
+  toMat3Det: 16, // toMat3-props 'det-1' / u
+  toMat3Apply: 9.5, // toMat3-props 'Mp' / (u·|p|)
   axisAngleNorm: 4, // fromAxisAngle-props 'norm-1' / u
   axisFixed: 3, // fromAxisAngle-props 'axis fixed' / u
-  rodrigues: 12, // fromAxisAngle-props 'toMat3 vs R_B' / u
-  slerpNorm: 5, // slerp-props 'norm-1' / u
-  slerpEnd: 5, // slerp-props 't=1 vs ±b' / u
-  slerpSpeed: 12, // slerp-props 'speed q1q2', 'speed a q1' / u
-  slerpPower: 6, // slerp-props 'a(a⁻¹b)^t' / u
-  slerpShortMid: 8, // slerp-props 'short mid' / u
-  slerpLongMid: 16, // slerp-props 'long mid' / u
-  slerpLongEnd: 13, // slerp-props 'long t=1 vs b' / u
+  rodrigues: 15, // fromAxisAngle-props 'toMat3 vs R_B' / u
+  slerpNorm: 6, // slerp-props 'norm-1' / u
+  slerpEnd: 6, // slerp-props 't=1 vs ±b' / u
+  slerpSpeed: 16, // slerp-props 'speed q1q2', 'speed a q1' / u
+  slerpPower: 7, // slerp-props 'a(a⁻¹b)^t' / u
+  slerpShortMid: 10, // slerp-props 'short mid' / u
+  slerpLongMid: 32, // slerp-props 'long mid' / u
+  slerpLongEnd: 31.8, // slerp-props 'long t=1 vs b' / u
   // basics.test.ts
   rotationAxisOrthonormal: 22, // orthonormalize 'rotationAxis orthonormalityError'
   axisNorm: 4, // axisAngle-props 'axis norm-1'
-  axisAngleQuat: 8.4, // axisAngle-props 'toQuat∘fromQuat angle'
-  axisAngleMat: 12, // axisAngle-props 'toMat3∘fromMat3'
-  interpolatePlane: 3, // interpolate '|axis·B|'
-  interpolateTurn: 8, // interpolate 'turned kφ (atan2)'
+  axisAngleQuat: 9.2, // axisAngle-props 'toQuat∘fromQuat angle'
+  axisAngleMat: 15, // axisAngle-props 'toMat3∘fromMat3'
+  interpolatePlane: 3.5, // interpolate '|axis·B|'
+  interpolateTurn: 10, // interpolate 'turned kφ (atan2)'
   interpolateAngle: 2, // interpolate 'angle'
-  latitude: 2, // spherical 'latitude'
+  latitude: 3, // spherical 'latitude'
   longitude: 4, // spherical 'longitude'
   orthonormal: 7.9, // orthonormalize 'orthonormalityError'
   det: 6, // orthonormalize 'det-1' and 'slide-literal det+1'
   idempotent: 4, // orthonormalize 'idempotent'
   // angles.test.ts
-  viaQuat: 12, // angles-props 'toMat3 vs quat': |quat.toMat3(toQuat(abc)) − toMat3(abc)| / u
-  anglesFromMat3: 4.6, // angles-props 'fromMat3 · sin(dist)': angle error · sin(distance to the lock) / u
-  anglesFromQuat: 8, // angles-props 'fromQuat · sin(dist)', q and −q
-  anyBranch: 5.5, // angles-props 'any: toMat3(fromMat3)' / u, angles in [−10, 10], outside GIMBAL_LOCK_EPSILON
+  viaQuat: 13, // angles-props 'toMat3 vs quat': |quat.toMat3(toQuat(abc)) − toMat3(abc)| / u
+  anglesFromMat3: 7.8, // angles-props 'fromMat3 · sin(dist)': angle error · sin(distance to the lock) / u
+  anglesFromQuat: 12.8, // angles-props 'fromQuat · sin(dist)', q and −q
+  anyBranch: 6.5, // angles-props 'any: toMat3(fromMat3)' / u, angles in [−10, 10], outside GIMBAL_LOCK_EPSILON
   lockMatrix: 6, // angles-lock 'matrix': |toMat3(fromMat3(M)) − M| / u at the lock and 1e-9 away
   lockB: 2, // angles-lock 'b / |b|': |b back − b| / (u·|b|)
   lockAngles: 6, // angles-lock 'angles 1e-9 away' / u

@@ -316,10 +316,10 @@ describe('Euler angles against three.js (its 6 intrinsic orders) and gl-matrix q
           q,
           measured('oracleEulerQuat'),
         )
-        // the same product of the same elementary rotations, computed the same way: equal to the bit
+        // the same product of the same elementary rotations, computed the same way: equal (±0 aside)
         const reversed = [...order].reverse().join('') as Order
         const fixed = angles.toMat3([abc[2], abc[1], abc[0]], reversed, 'fixed')
-        expect(fixed).toEqual(ours)
+        expectClose(fixed, ours, 0)
         // gl-matrix: degrees, intrinsic order, angles by axis
         const byAxis: Record<string, number> = {}
         for (let n = 0; n < 3; n++) byAxis[order[n]] = (abc[n] * 180) / Math.PI

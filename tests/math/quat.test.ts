@@ -120,8 +120,8 @@ describe('rotation (properties)', () => {
           expect(Math.abs(dot(qp, qr) - dot(p, r))).toBeLessThanOrEqual(
             measured('rotateDot') * np * norm(r) + TINY,
           )
-          // −q negates s and v, so every product in rotate keeps its value and sign: equal to the bit
-          expect(quat.rotate(quat.negate(q), p)).toEqual(qp)
+          // −q negates s and v, so every product in rotate keeps its value and sign: equal (±0 aside)
+          expectClose(quat.rotate(quat.negate(q), p), qp, 0)
           expectClose(quat.rotate(quat.scale(q, k), p), qp, measured('rotateScale') * np + TINY)
         },
       ),
@@ -145,11 +145,9 @@ describe('rotation (properties)', () => {
       fc.property(axisArb, angleArb, vec3Arb, (axis, theta, p) => {
         const q = quat.fromAxisAngle(axis, theta)
         expectClose(quat.rotateInverse(q, quat.rotate(q, p)), p, measured('rotateUndo') * norm(p) + TINY)
-        expectClose(
-          quat.rotateInverse(q, p),
-          quat.rotate(quat.fromAxisAngle(axis, -theta), p),
-          measured('rotateMinusTheta') * norm(p) + TINY,
-        )
+        // fromAxisAngle(axis, −θ) is q* to the bit (cos is even, sin odd), and rotateInverse rotates by −q* = [−s, v],
+        // whose products in rotate all equal those of q* (see −q above): equal, ±0 aside (measured: 0 in 10⁷, rotate-inverse)
+        expectClose(quat.rotateInverse(q, p), quat.rotate(quat.fromAxisAngle(axis, -theta), p), 0)
       }),
       RUNS,
     )
@@ -271,7 +269,9 @@ describe('slerp (properties)', () => {
       const n = quat.nlerp(a, b, t),
         s = quat.slerp(a, b, t)
       expect(Math.abs(n[1]) + Math.abs(n[2])).toBe(0) // still about z
-      if (t === 0.5) expectSameRotation(n, s, 1e-15)
+      // at t = ½ both aim at the direction of a + b/|b|: nlerp's normalized b (3u), halving (exact), the sum (u) and
+      // the normalization (3u), over |a + b̂| = 2cos(0.625) ≥ 1.6: < 6u; slerp as measured for a (a⁻¹b)^t
+      if (t === 0.5) expectSameRotation(n, s, 6 * U + measured('slerpPower'))
       else expect(Math.abs(quat.angleBetween(a, n) - t * 2.5)).toBeGreaterThan(0.05)
     }
   })
