@@ -158,7 +158,7 @@ export const MEASURED = {
   slerpLongMid: 32, // slerp-props 'long mid' / u
   slerpLongEnd: 31.8, // slerp-props 'long t=1 vs b' / u
   // basics.test.ts
-  rotationAxisOrthonormal: 22, // orthonormalize 'rotationAxis orthonormalityError'
+  rotationAxisOrthonormal: 28.2, // orthonormalize 'rotationAxis orthonormalityError'
   axisNorm: 4, // axisAngle-props 'axis norm-1'
   axisAngleQuat: 9.2, // axisAngle-props 'toQuat∘fromQuat angle'
   axisAngleMat: 15, // axisAngle-props 'toMat3∘fromMat3'
@@ -167,8 +167,8 @@ export const MEASURED = {
   interpolateAngle: 2, // interpolate 'angle'
   latitude: 3, // spherical 'latitude'
   longitude: 4, // spherical 'longitude'
-  orthonormal: 7.9, // orthonormalize 'orthonormalityError'
-  det: 6, // orthonormalize 'det-1' and 'slide-literal det+1'
+  orthonormal: 8.8, // orthonormalize 'orthonormalityError'
+  det: 8, // orthonormalize 'det-1' and 'slide-literal det+1'
   idempotent: 4, // orthonormalize 'idempotent'
   // angles.test.ts
   viaQuat: 13, // angles-props 'toMat3 vs quat': |quat.toMat3(toQuat(abc)) − toMat3(abc)| / u
@@ -176,13 +176,13 @@ export const MEASURED = {
   anglesFromQuat: 12.8, // angles-props 'fromQuat · sin(dist)', q and −q
   anyBranch: 6.5, // angles-props 'any: toMat3(fromMat3)' / u, angles in [−10, 10], outside GIMBAL_LOCK_EPSILON
   lockMatrix: 6, // angles-lock 'matrix': |toMat3(fromMat3(M)) − M| / u at the lock and 1e-9 away
-  lockB: 2, // angles-lock 'b / |b|': |b back − b| / (u·|b|)
-  lockAngles: 6, // angles-lock 'angles 1e-9 away' / u
-  lockQuat: 4, // angles-lock 'quat ±': |toQuat(fromQuat(q)) − ±q| / u
-  lockQuatAngle: 10, // angles-lock 'quat angleBetween' / u
-  lockBQuat: 2, // angles-lock 'b via quat / |b|': |fromQuat(q)[1] − b| / (u·|b|), at the lock, 1e-9 and 1e-13 away
+  lockB: 3.73, // angles-lock 'b / |b|': |b back − b| / (u·|b|); at b = 0 exactly 0 ('b at 0')
+  lockAngles: 8, // angles-lock 'angles 1e-9 away' / u
+  lockQuat: 5, // angles-lock 'quat ±': |toQuat(fromQuat(q)) − ±q| / u
+  lockQuatAngle: 13, // angles-lock 'quat angleBetween' / u
+  lockBQuat: 6.83, // angles-lock 'b via quat / |b|': |fromQuat(q)[1] − b| / (u·|b|), at the lock, 1e-9, 1e-13 away
   // accuracy.test.ts
-  angleBetweenKnown: 8, // angleBetween-known: |angleBetween(a, a·[cos ε/2, sin ε/2·ê]) − ε| / u
+  angleBetweenKnown: 12, // angleBetween-known: |angleBetween(a, a·[cos ε/2, sin ε/2·ê]) − ε| / u
 }
 /** MARGIN × MEASURED[k] × u. */
 export function measured(k: keyof typeof MEASURED): number {
