@@ -49,17 +49,145 @@ export function fromMat3Bound(e: number): number {
 }
 
 /**
+ * toMat3EntryBound for a formula that never divides by |q|² (three's makeRotationFromQuaternion, gl-matrix's
+ * mat3.fromQuat: 2x·x etc. as if |q| = 1): the scale error of fx = 2x against (2/|q|²)x is then |1 − 1/N|, at most
+ * |n − 1| + γ₅ (n the computed |q|²), whatever n is; the rest as in toMat3EntryBound (gl-matrix's (1 − yy) − zz
+ * rounds twice at sizes ≤ 1 where toMat3 rounds yy + zz (≤ 2) and 1 − (yy + zz): 2ρ + 4u, below 2ρ + 5u).
+ */
+export function toMat3NoDivideBound(q: ArrayLike<number>): number {
+  const n = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]
+  return 2 * (Math.abs(n - 1) + gamma(5)) + 5 * U
+}
+
+/**
+ * max over entries of (|A||B|)ᵢⱼ = Σₖ|aᵢₖ||bₖⱼ| for row-major 3×3 A and B (or B a 3-vector, as a column): a 3-term dot
+ * product computed in any order is within γ₃ of this of the exact entry (Higham (3.5)).
+ */
+export function absProductMax(a: ArrayLike<number>, b: ArrayLike<number>): number {
+  const cols = b.length / 3
+  let m = 0
+  for (let i = 0; i < 3; i++)
+    for (let j = 0; j < cols; j++) {
+      let s = 0
+      for (let k = 0; k < 3; k++) s += Math.abs(a[3 * i + k]) * Math.abs(b[cols * k + j])
+      m = Math.max(m, s)
+    }
+  return m
+}
+
+/**
+ * The permanent of |M| (the 6 triple products of the determinant, all taken positive). Any evaluation of det M as
+ * sums of signed triple products, in which each product passes through at most k roundings (its 2 multiplications and
+ * the additions on its way to the result), is within γₖ·per(|M|) of the exact determinant: the cofactor form
+ * a(ei − fh) − … (src/math/mat3.ts, helpers det, gl-matrix) has k = 5, three's a·e·i − a·f·h − … has k = 7.
+ */
+export function permanentAbs(m: ArrayLike<number>): number {
+  const a = Array.from(m, Math.abs)
+  return (
+    a[0] * (a[4] * a[8] + a[5] * a[7]) +
+    a[1] * (a[3] * a[8] + a[5] * a[6]) +
+    a[2] * (a[3] * a[7] + a[4] * a[6])
+  )
+}
+
+/**
  * quat.normalize(q) (rescale, Math.hypot, divide), and unitQuatArb (x/Math.hypot(q)): V8's hypot is within 1 ulp
  * (≤ 2u relative), the division adds u, so each component is within 3u relative of q/|q| (rescaling by a power of 2
  * is exact): 2-norm distance ≤ 3u.
  */
 export const NORMALIZE_ERR = 3 * U
 
+/** fl(x·DEG) for an exact number of degrees x, DEG = fl(fl(π)/180): three roundings, within 3u relative of x·π/180. */
+export function degErr(radians: number): number {
+  return 3 * U * Math.abs(radians)
+}
+
+/**
+ * quat.rotate(q, p) is within 28.4u·|p| of the exact rotation of p by q/|q| (per component; derived in
+ * accuracy.test.ts, "quat.rotate is within 31u·|p|", which adds its reference's 1.4u).
+ */
+export const ROTATE_ERR = 28.4 * U
+
 /**
  * Entries of a rotation matrix of a unit quaternion move by at most 4|Δq| when q moves by Δq along the sphere: the
  * gradient of 1 − 2(y² + z²) is (0, 0, −4y, −4z), of 2(xy − sz) is (−2z, 2y, 2x, −2s); norms ≤ 4 and 2.
  */
 export const MAT3_LIPSCHITZ = 4
+
+/**
+ * Where no derivation is practical (acos/atan2 chains, round trips through two or three functions, two libraries'
+ * formulas side by side), a test's bound is MARGIN × the maximum measured by
+ * `nice -n 10 npx tsx scripts/measure-bounds/math.ts [name]` over N = 10⁷ random and adversarial inputs per name
+ * (180° turns, tiny angles, nearly equal and nearly opposite pairs, axis-aligned, equal-magnitude, 2⁻⁶⁰…2⁶⁰ and
+ * subnormal components, middle angles at and 1e-9…1e-2 from gimbal lock), in u, after dividing by the scale named
+ * beside each (|p|, or the conditioning 1/sin θ of an oracle's formula, so that the bound stays tight where the
+ * problem is well-conditioned). Each entry names its measurement and line; re-measure after changing src/math.
+ */
+export const MARGIN = 2
+export const MEASURED = {
+  // N = 10⁷ each (the seeds of scripts/measure-bounds/math.ts as committed)
+  // oracles.test.ts
+  oracleRotate: 15.9, // oracle-rotate: |three or gl − ours| / (u·|p|)
+  oracleFromMat3: 8, // oracle-fromMat3: ±|three or gl − ours| / u
+  oracleSlerp: 4.91, // oracle-slerp: ±|three or gl − ours| · sin θ / u (θ = acos|a·b|)
+  oracleAngleThree: 11.7, // oracle-angle: |angleTo − ours| · sin(θ/2) / u (three: 2·acos|a·b|)
+  oracleAngleGl: 23.7, // oracle-angle: |getAngle − ours| · sin θ / u (gl: acos(2(a·b)² − 1))
+  oracleRotationAxisThree: 16, // oracle-rotationAxis / u
+  oracleRotationAxisGl: 20, // oracle-rotationAxis / u
+  oracleEulerMat: 2, // oracle-euler three-mat / u
+  oracleEulerQuat: 2, // oracle-euler three-quat (±) / u
+  oracleEulerGl: 6, // oracle-euler gl-quat (±) / u (its degrees → radians adds a rounding of each angle)
+  oracleEulerFrom: 7.16, // oracle-euler-from: |three − ours| · sin(distance to the lock) / u
+  // quat.test.ts
+  rotateNorm: 11.8, // rotate-props 'norm': |‖qp‖ − ‖p‖| / (u·|p|)
+  rotateDot: 14.9, // rotate-props 'dot': |qp·qr − p·r| / (u·|p||r|)
+  rotateScale: 15.8, // rotate-props 'scale': |rotate(kq, p) − rotate(q, p)| / (u·|p|), k in [0.01, 100]
+  rotateCompose: 14.3, // rotate-props 'compose' / (u·|p|)
+  rotateUndo: 16.6, // rotate-inverse 'undo' / (u·|p|)
+  toMat3Orthonormal: 18, // toMat3-props 'MtM-I' / u
+  toMat3Det: 16, // toMat3-props 'det-1' / u
+  toMat3Apply: 9.5, // toMat3-props 'Mp' / (u·|p|)
+  axisAngleNorm: 4, // fromAxisAngle-props 'norm-1' / u
+  axisFixed: 3, // fromAxisAngle-props 'axis fixed' / u
+  rodrigues: 15, // fromAxisAngle-props 'toMat3 vs R_B' / u
+  slerpNorm: 6, // slerp-props 'norm-1' / u
+  slerpEnd: 6, // slerp-props 't=1 vs ±b' / u
+  slerpSpeed: 16, // slerp-props 'speed q1q2', 'speed a q1' / u
+  slerpPower: 7, // slerp-props 'a(a⁻¹b)^t' / u
+  slerpShortMid: 10, // slerp-props 'short mid' / u
+  slerpLongMid: 32, // slerp-props 'long mid' / u
+  slerpLongEnd: 31.8, // slerp-props 'long t=1 vs b' / u
+  // basics.test.ts
+  rotationAxisOrthonormal: 28.2, // orthonormalize 'rotationAxis orthonormalityError'
+  axisNorm: 4, // axisAngle-props 'axis norm-1'
+  axisAngleQuat: 9.2, // axisAngle-props 'toQuat∘fromQuat angle'
+  axisAngleMat: 15, // axisAngle-props 'toMat3∘fromMat3'
+  interpolatePlane: 3.5, // interpolate '|axis·B|'
+  interpolateTurn: 10, // interpolate 'turned kφ (atan2)'
+  interpolateAngle: 2, // interpolate 'angle'
+  latitude: 3, // spherical 'latitude'
+  longitude: 4, // spherical 'longitude'
+  orthonormal: 8.8, // orthonormalize 'orthonormalityError'
+  det: 8, // orthonormalize 'det-1' and 'slide-literal det+1'
+  idempotent: 4, // orthonormalize 'idempotent'
+  // angles.test.ts
+  viaQuat: 13, // angles-props 'toMat3 vs quat': |quat.toMat3(toQuat(abc)) − toMat3(abc)| / u
+  anglesFromMat3: 7.8, // angles-props 'fromMat3 · sin(dist)': angle error · sin(distance to the lock) / u
+  anglesFromQuat: 12.8, // angles-props 'fromQuat · sin(dist)', q and −q
+  anyBranch: 6.5, // angles-props 'any: toMat3(fromMat3)' / u, angles in [−10, 10], outside GIMBAL_LOCK_EPSILON
+  lockMatrix: 6, // angles-lock 'matrix': |toMat3(fromMat3(M)) − M| / u at the lock and 1e-9 away
+  lockB: 3.73, // angles-lock 'b / |b|': |b back − b| / (u·|b|); at b = 0 exactly 0 ('b at 0')
+  lockAngles: 8, // angles-lock 'angles 1e-9 away' / u
+  lockQuat: 5, // angles-lock 'quat ±': |toQuat(fromQuat(q)) − ±q| / u
+  lockQuatAngle: 13, // angles-lock 'quat angleBetween' / u
+  lockBQuat: 6.83, // angles-lock 'b via quat / |b|': |fromQuat(q)[1] − b| / (u·|b|), at the lock, 1e-9, 1e-13 away
+  // accuracy.test.ts
+  angleBetweenKnown: 12, // angleBetween-known: |angleBetween(a, a·[cos ε/2, sin ε/2·ê]) − ε| / u
+}
+/** MARGIN × MEASURED[k] × u. */
+export function measured(k: keyof typeof MEASURED): number {
+  return MARGIN * MEASURED[k] * U
+}
 
 /** Largest absolute difference between two equally long arrays. */
 export function maxAbsDiff(a: ArrayLike<number>, b: ArrayLike<number>): number {
