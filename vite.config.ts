@@ -30,6 +30,9 @@ function keepOnlyWoff2(): Plugin {
  *   \textit or \boldsymbol (tests/app/formula-fonts.test.ts checks the source for them).
  * So the kept fonts are cut to the characters below (subset-font, HarfBuzz's hb-subset), the others
  * dropped; a glyph outside the set would fall back to the page's font, never to a missing box.
+ * Every kept font also loses its TrueType hinting (the instructions that snap outlines to the pixel grid at
+ * small sizes: a quarter of each font's bytes). Chromium on macOS and Linux renders these fonts unhinted anyway,
+ * and at formula sizes on Windows the difference is a fraction of a pixel.
  */
 export const KATEX_KEPT_CHARACTERS = [
   // Printable ASCII: letters, digits, punctuation, brackets.
@@ -54,8 +57,50 @@ const KATEX_CHARACTERS_OF: Record<string, string> = {
   'KaTeX_AMS-Regular': `${LETTERS.slice(0, 26)}≤≥≦≧∁∴∵`,
 }
 
+/** The Size fonts keep every glyph they have (their pieces are chosen at run time): only their hinting goes. */
+const EVERY_BMP_CHARACTER = Array.from({ length: 0xffff }, (_, i) => String.fromCharCode(i + 1))
+  .filter((c) => !/[\ud800-\udfff]/.test(c))
+  .join('')
+
 const KATEX_DROPPED_FONTS =
   /KaTeX_(Caligraphic|Fraktur|SansSerif|Script|Typewriter)|KaTeX_Main-(Italic|BoldItalic)|KaTeX_Math-BoldItalic/
+
+/** The fonts dropped above, as KaTeX's metrics table names them. */
+const KATEX_DROPPED_METRICS = [
+  'Caligraphic-Regular',
+  'Fraktur-Regular',
+  'Main-BoldItalic',
+  'Main-Italic',
+  'Math-BoldItalic',
+  'SansSerif-Bold',
+  'SansSerif-Italic',
+  'SansSerif-Regular',
+  'Script-Regular',
+  'Typewriter-Regular',
+]
+
+/**
+ * KaTeX carries every font's character metrics (a fifth of its code). The single file has no glyphs of the
+ * dropped fonts, so their metrics go too: each table is left empty, and a character asked of one would get
+ * KaTeX's "no character metrics" warning and the page's font, as its glyph would without the font. Asking
+ * for a font KaTeX has no table for at all throws, so the names stay.
+ */
+function dropKatexMetrics(): Plugin {
+  return {
+    name: 'animation-lab:katex-dropped-metrics',
+    enforce: 'pre',
+    transform(code, id) {
+      if (!/katex[\\/]dist[\\/]katex\.mjs$/.test(id)) return null
+      let out = code
+      for (const name of KATEX_DROPPED_METRICS) {
+        const next = out.replace(new RegExp(`(\\n  "${name}": )\\{\\n[^]*?\\n  \\}`), '$1{}')
+        if (next === out) throw new Error(`KaTeX's metrics of ${name} were not found: check dropKatexMetrics`)
+        out = next
+      }
+      return { code: out, map: null }
+    },
+  }
+}
 
 function subsetKatexFonts(): Plugin {
   let outDir = 'dist-single'
@@ -81,15 +126,14 @@ function subsetKatexFonts(): Plugin {
           html = html.replace(face, '')
           continue
         }
-        if (family.startsWith('KaTeX_Size')) continue
         const data = /base64,([A-Za-z0-9+/=]+)/.exec(face)?.[1]
         if (!data) continue
         const subset = await subsetFont(
           Buffer.from(data, 'base64'),
-          KATEX_CHARACTERS_OF[name] ?? KATEX_KEPT_CHARACTERS,
-          {
-            targetFormat: 'woff2',
-          },
+          family.startsWith('KaTeX_Size')
+            ? EVERY_BMP_CHARACTER
+            : (KATEX_CHARACTERS_OF[name] ?? KATEX_KEPT_CHARACTERS),
+          { targetFormat: 'woff2', noHinting: true },
         )
         html = html.replace(face, face.replace(data, subset.toString('base64')))
       }
@@ -129,7 +173,12 @@ export default defineConfig(({ mode }) => {
         }
       : { outDir: 'dist', chunkSizeWarningLimit: 800 },
     plugins: single
-      ? [keepOnlyWoff2(), viteSingleFile({ removeViteModuleLoader: true }), subsetKatexFonts()]
+      ? [
+          keepOnlyWoff2(),
+          dropKatexMetrics(),
+          viteSingleFile({ removeViteModuleLoader: true }),
+          subsetKatexFonts(),
+        ]
       : [],
     server: { host: '127.0.0.1' },
     preview: {
