@@ -171,7 +171,21 @@ export default defineConfig(({ mode }) => {
           cssCodeSplit: false,
           chunkSizeWarningLimit: 4000,
         }
-      : { outDir: 'dist', chunkSizeWarningLimit: 800 },
+      : {
+          outDir: 'dist',
+          chunkSizeWarningLimit: 800,
+          // The home cards' pictures are files of their own: inlined they were 2 kB of every page's first script.
+          assetsInlineLimit: (file: string) => (file.endsWith('.svg') ? false : undefined),
+          // The browsers the app supports all preload modules themselves.
+          modulePreload: { polyfill: false },
+          // three.js as one chunk: split in two (its core and the WebGL renderer, which every scene loads
+          // together) it gzips 1.2 kB larger.
+          rolldownOptions: {
+            output: {
+              codeSplitting: { groups: [{ name: 'three', test: /node_modules[\\/]three[\\/]build[\\/]/ }] },
+            },
+          },
+        },
     plugins: single
       ? [
           keepOnlyWoff2(),

@@ -127,21 +127,8 @@ function shortName(name: string): string {
   return name.slice(0, 40).replace(/[^A-Za-z0-9_\-[\]. ]/g, '?')
 }
 
-/**
- * The `origin=` parameter: an http(s) origin exactly as `URL.origin` spells it; anything else
- * is invalid (and then the app neither posts nor listens).
- */
-export function parseOrigin(value: string | null): { origin: string | null; invalid: boolean } {
-  if (value === null) return { origin: null, invalid: false }
-  try {
-    const url = new URL(value)
-    const ok =
-      (url.protocol === 'https:' || url.protocol === 'http:') && url.origin === value.replace(/\/$/, '')
-    return ok ? { origin: url.origin, invalid: false } : { origin: null, invalid: true }
-  } catch {
-    return { origin: null, invalid: true }
-  }
-}
+// The `origin=` parameter is read by the shell before this module loads (only inside a frame).
+export { parseOrigin } from './route'
 
 /** What the bridge needs from the shell: each is a small method there. */
 export interface ShellPort {
@@ -179,6 +166,8 @@ export interface BridgeOptions {
   port: ShellPort
   /** `origin=` from the address, as parsed by parseOrigin. */
   origin: { origin: string | null; invalid: boolean }
+  /** Messages that came before this module loaded (the shell holds them meanwhile): read first, in order. */
+  early?: readonly MessageEvent[]
   /** The window this app runs in (tests pass a stand-in). */
   self?: Window
   now?: () => number
@@ -302,6 +291,7 @@ export function createHostBridge(options: BridgeOptions): HostBridge {
     post('resize', { height })
   }
   if (framed) {
+    for (const event of options.early ?? []) onMessage(event)
     win.addEventListener('message', onMessage)
     if (typeof ResizeObserver !== 'undefined') {
       observer = new ResizeObserver(measure)

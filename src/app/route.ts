@@ -37,7 +37,7 @@ export const SHELL_PARAM_RULES: Record<(typeof SHELL_PARAMS)[number], (value: st
   lecture: (value) => value === '0' || value === '1',
   exercise: positiveInteger(MAX_EXERCISE),
   seed: positiveInteger(MAX_SEED_VALUE),
-  // Checked where they are used, with their own notices: src/app/host-api.ts parseOrigin and
+  // Checked where they are used, with their own notices: parseOrigin below and
   // src/scorm/assignment.ts. Here only a length no real value reaches.
   origin: (value) => value.length <= 300,
   assignment: (value) => value.length <= 1000,
@@ -100,4 +100,20 @@ export function formatRoute(
   for (const [name, value] of shellParams) query.set(name, value)
   const text = query.toString().replace(/%2C/gi, ',')
   return `#/${path}${text ? `?${text}` : ''}`
+}
+
+/**
+ * The `origin=` parameter: an http(s) origin exactly as `URL.origin` spells it; anything else
+ * is invalid (and then the app neither posts nor listens).
+ */
+export function parseOrigin(value: string | null): { origin: string | null; invalid: boolean } {
+  if (value === null) return { origin: null, invalid: false }
+  try {
+    const url = new URL(value)
+    const ok =
+      (url.protocol === 'https:' || url.protocol === 'http:') && url.origin === value.replace(/\/$/, '')
+    return ok ? { origin: url.origin, invalid: false } : { origin: null, invalid: true }
+  } catch {
+    return { origin: null, invalid: true }
+  }
 }

@@ -9,7 +9,7 @@
 import { chooseLang, isLang, rememberLang, translator, type Lang, type Translate } from './i18n'
 import { findScene, SCENES, type SceneEntry } from './registry'
 import type { SharedRenderer } from './renderer'
-import { formatRoute, parseRoute, type Route } from './route'
+import { formatRoute, parseOrigin, parseRoute, type Route } from './route'
 import type { SceneDefinition, SceneInstance } from './scene'
 import { shellStrings, type ShellKey } from './strings'
 import { el, button } from '../ui/controls'
@@ -20,8 +20,7 @@ import { afterFirstFrame } from '../ui/after-first-frame'
 import type { ExercisePanel, ExerciseSelection } from './exercise-panel'
 import { MAX_SEED, type ExerciseDefinition } from './exercise'
 import type { Tour } from '../tour/tour'
-import { createHostBridge, parseOrigin, type HostBridge, type ShellPort } from './host-api'
-import { onExerciseCheck } from './exercise-storage'
+import type { HostBridge, ShellPort } from './host-api'
 import { shareStrings } from './share-strings'
 
 /** Each scene's exercises, loaded with the scene (src/scenes/<id>/exercises.ts). */
@@ -85,6 +84,8 @@ export class Shell {
   private readonly urlWriter = createUrlWriter(() => this.writeUrl())
   /** The host API (src/app/host-api.ts, docs/embedding.md): the course page around an iframe. */
   private host: HostBridge | null = null
+  /** The scene whose `ready` is due while the host API is still loading. */
+  private hostReadyDue: Mounted | null = null
 
   /** Undefined until the first scene needs it; null where there is no WebGL2. */
   private renderer: SharedRenderer | null | undefined = undefined
@@ -124,8 +125,8 @@ export class Shell {
     this.installTestHook()
     this.renderChrome()
     const origin = parseOrigin(route.shellParams.get('origin'))
-    this.host = createHostBridge({ port: this.hostPort(), origin })
-    onExerciseCheck((report) => this.host?.exercise(report))
+    // Outside a frame the bridge would be inert: the host API loads only inside one.
+    if (window.parent !== window && !origin.invalid) this.connectHost(origin)
     void this.showRoute().then(() => {
       if (origin.invalid) this.notify(this.t('invalidParams', { names: 'origin' }))
     })
@@ -311,7 +312,40 @@ export class Shell {
     void this.mountExercises(mounted, route?.invalidShell ?? [])
     // The host hears `ready` once the first frame is on screen (two frames later).
     if (route && mounted.instance)
-      requestAnimationFrame(() => requestAnimationFrame(() => this.mounted === mounted && this.host?.ready()))
+      requestAnimationFrame(() => requestAnimationFrame(() => this.hostReady(mounted)))
+  }
+
+  private hostReady(mounted: Mounted): void {
+    if (this.mounted !== mounted) return
+    if (this.host) this.host.ready()
+    else this.hostReadyDue = mounted
+  }
+
+  /**
+   * Loads the host API. What the host posts meanwhile is held and read first, in order (up to the
+   * bridge's own limit of a second's messages; a flood beyond it would be dropped there too), and a
+   * `ready` that fell due meanwhile is sent when the bridge is there.
+   */
+  private connectHost(origin: ReturnType<typeof parseOrigin>): void {
+    const early: MessageEvent[] = []
+    const hold = (event: MessageEvent): void => {
+      if (early.length < EARLY_HOST_MESSAGES) early.push(event)
+    }
+    window.addEventListener('message', hold)
+    Promise.all([import('./host-api'), import('./exercise-storage')])
+      .then(([{ createHostBridge }, { onExerciseCheck }]) => {
+        window.removeEventListener('message', hold)
+        const host = createHostBridge({ port: this.hostPort(), origin, early })
+        this.host = host
+        onExerciseCheck((report) => host.exercise(report))
+        const due = this.hostReadyDue
+        this.hostReadyDue = null
+        if (due) this.hostReady(due)
+      })
+      .catch((error: unknown) => {
+        window.removeEventListener('message', hold)
+        console.warn('host API failed to load', error)
+      })
   }
 
   /** The shell's part of the toolbar: presets, fullscreen, the side panel, and (embedded) the link out. */
@@ -968,6 +1002,9 @@ export class Shell {
     }
   }
 }
+
+/** Host messages held while the host API loads: as many as its bridge reads in a second (LIMITS.perSecond). */
+const EARLY_HOST_MESSAGES = 200
 
 /** A shortcut's label without its key repeated at the start ("o: side by side" under the key o). */
 export function withoutKey(label: string, key: string): string {

@@ -1,5 +1,11 @@
 import { describe, expect, it } from 'vitest'
-import { LIMITS, parseHostMessage, parseOrigin } from '../../src/app/host-api'
+import {
+  LIMITS,
+  createHostBridge,
+  parseHostMessage,
+  parseOrigin,
+  type ShellPort,
+} from '../../src/app/host-api'
 
 const msg = (fields: Record<string, unknown>): unknown => ({ target: 'animation-lab', version: 1, ...fields })
 
@@ -111,5 +117,55 @@ describe('origin parameter', () => {
   it('rejects paths, other schemes and junk', () => {
     for (const value of ['https://a.edu/course', 'javascript:alert(1)', 'file:///x', '*', '', 'moodle.edu'])
       expect(parseOrigin(value).invalid, value).toBe(true)
+  })
+})
+
+describe('messages that came before the host API loaded', () => {
+  /** A framed window: its parent is another object; listeners are recorded, not run. */
+  function framedWindow(): Window {
+    const parent = { postMessage: () => undefined }
+    return {
+      parent,
+      addEventListener: () => undefined,
+      removeEventListener: () => undefined,
+    } as unknown as Window
+  }
+  const port = (calls: string[]): ShellPort => ({
+    current: () => ({ scene: 'euler', state: {} }),
+    check: () => [],
+    apply: () => calls.push('apply'),
+    setPlaying: (on) => calls.push(on ? 'play' : 'pause'),
+    preset: (index) => calls.push(`preset ${index}`),
+    lang: (lang) => calls.push(`lang ${lang}`),
+  })
+  const event = (source: unknown, data: unknown): MessageEvent =>
+    ({ source, origin: 'https://moodle.example.edu', data }) as unknown as MessageEvent
+
+  it('are read in order, as they would have been when they came', () => {
+    const self = framedWindow()
+    const calls: string[] = []
+    createHostBridge({
+      port: port(calls),
+      origin: { origin: null, invalid: false },
+      self,
+      early: [
+        event(self.parent, msg({ type: 'play' })),
+        event(self.parent, msg({ type: 'preset', index: 1 })),
+        event(self.parent, msg({ type: 'pause' })),
+      ],
+    })
+    expect(calls).toEqual(['play', 'preset 1', 'pause'])
+  })
+
+  it('from another window than the parent, or another origin than origin=, are dropped', () => {
+    const self = framedWindow()
+    const calls: string[] = []
+    createHostBridge({
+      port: port(calls),
+      origin: { origin: 'https://other.example.edu', invalid: false },
+      self,
+      early: [event({}, msg({ type: 'play' })), event(self.parent, msg({ type: 'play' }))],
+    })
+    expect(calls).toEqual([])
   })
 })
