@@ -42,6 +42,8 @@ export const KATEX_KEPT_CHARACTERS = [
   'ϑϕϵϱϖ',
   // Operators, relations and symbols of the lecture's formulas.
   '−±∓×÷·∘∙√∞∂∇∑∏∫≈≠≡≤≥≪≫∈∉⊂⊆∪∩∧∨¬→←↔⇒⇐⇔↦…⋯⋮⋱′″‴‖∥⟨⟩⌊⌋⌈⌉°ℍℝℕℤℚℂ∅∀∃',
+  // What KaTeX writes for \cdot, \ast, \mid and ~ (not the look-alikes above).
+  '⋅∗∣\u00a0',
   // Accents and the combining marks KaTeX uses for \hat, \bar, \vec, \dot.
   'ˆˇ˘˙˚˜¯\u0300\u0301\u0302\u0303\u0304\u0306\u0307\u0308\u030a\u030c\u20d7',
 ].join('')
@@ -51,8 +53,8 @@ const LETTERS = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz'
 const KATEX_CHARACTERS_OF: Record<string, string> = {
   // \mathbf{i}, \mathbf{v}: bold letters and digits.
   'KaTeX_Main-Bold': `${LETTERS}0123456789()[],.+−=`,
-  // Italic letters of formulas: Latin and Greek.
-  'KaTeX_Math-Italic': `${LETTERS}${Array.from({ length: 0x3c9 - 0x391 + 1 }, (_, i) => String.fromCharCode(0x391 + i)).join('')}ϑϕϵϱϖ`,
+  // Italic letters of formulas: Latin and lowercase Greek (KaTeX sets capital Greek upright, in Main).
+  'KaTeX_Math-Italic': `${LETTERS}${Array.from({ length: 0x3c9 - 0x3b1 + 1 }, (_, i) => String.fromCharCode(0x3b1 + i)).join('')}ϑϕϵϱϖ`,
   // Blackboard capitals (\mathbb{H}) and the AMS relations the lecture might use.
   'KaTeX_AMS-Regular': `${LETTERS.slice(0, 26)}≤≥≦≧∁∴∵`,
 }
@@ -80,23 +82,62 @@ const KATEX_DROPPED_METRICS = [
 ]
 
 /**
- * KaTeX carries every font's character metrics (a fifth of its code). The single file has no glyphs of the
- * dropped fonts, so their metrics go too: each table is left empty, and a character asked of one would get
- * KaTeX's "no character metrics" warning and the page's font, as its glyph would without the font. Asking
- * for a font KaTeX has no table for at all throws, so the names stay.
+ * Stretchy SVG shapes KaTeX draws for commands the app never writes (tests/app/formula-fonts.test.ts checks
+ * the source): arrows over and under (\overrightarrow, \xrightarrow, …), \vec, \widehat, \widecheck,
+ * \widetilde, braces (\overbrace, \underbrace), groups, line segments and \oiint. \sqrt and tall
+ * delimiters draw theirs from other code, which stays.
  */
-function dropKatexMetrics(): Plugin {
+export const KATEX_UNUSED_STRETCHY =
+  /\\(vec|over[a-z]*arrow|under[a-z]*arrow|x[A-Za-z]*(arrow|harpoon[a-z]*|equal|mapsto|hook[a-z]*)|wide(hat|check|tilde)|utilde|overbrace|underbrace|overgroup|undergroup|overlinesegment|underlinesegment|oiint|oiiint)\b|\{CD\}/
+
+/**
+ * KaTeX carries every font's character metrics (a fifth of its code) and the SVG shapes of every stretchy
+ * symbol. The single file cuts them to what it has glyphs for and what the app draws:
+ * - the dropped fonts' metrics go: each table is left empty (asking for a font KaTeX has no table for at all
+ *   throws, so the names stay);
+ * - the kept fonts keep the metrics of the characters they are cut to (the Size fonts are kept whole);
+ * - the stretchy shapes above go, and so do commutative diagrams and the options' command-line help.
+ * A character outside them gets KaTeX's "no character metrics" warning and the page's font, as its glyph would
+ * without the font.
+ */
+function trimKatex(): Plugin {
+  const table = (name: string): RegExp => new RegExp(`(\\n  "${name}": \\{)(\\n[^]*?)(\\n  \\})`)
   return {
-    name: 'animation-lab:katex-dropped-metrics',
+    name: 'animation-lab:katex-trim',
     enforce: 'pre',
     transform(code, id) {
       if (!/katex[\\/]dist[\\/]katex\.mjs$/.test(id)) return null
-      let out = code
-      for (const name of KATEX_DROPPED_METRICS) {
-        const next = out.replace(new RegExp(`(\\n  "${name}": )\\{\\n[^]*?\\n  \\}`), '$1{}')
-        if (next === out) throw new Error(`KaTeX's metrics of ${name} were not found: check dropKatexMetrics`)
-        out = next
+      const replace = (out: string, pattern: RegExp, by: (...groups: string[]) => string): string => {
+        const next = out.replace(pattern, (...match: string[]) => by(...match))
+        if (next === out) throw new Error(`trimKatex: ${pattern.source} was not found in KaTeX`)
+        return next
       }
+      let out = code
+      for (const name of KATEX_DROPPED_METRICS)
+        out = replace(out, table(name), (_, head, _body, tail) => `${head}${tail}`)
+      const keptOf = { ...KATEX_CHARACTERS_OF, 'KaTeX_Main-Regular': KATEX_KEPT_CHARACTERS }
+      for (const [name, characters] of Object.entries(keptOf)) {
+        const kept = new Set([...characters, ' '].map((c) => String(c.codePointAt(0))))
+        out = replace(out, table(name.replace('KaTeX_', '')), (_, head, body, tail) => {
+          const lines = body.split('\n').filter((line) => kept.has(/"(\d+)"/.exec(line)?.[1] ?? ''))
+          return `${head}\n${lines.map((line) => line.replace(/,$/, '')).join(',\n')}${tail}`
+        })
+      }
+      out = replace(out, /\nvar path = \{\n[^]*?\n\};/, () => '\nvar path = {};')
+      out = replace(out, /\nvar katexImagesData = \{\n[^]*?\n\};/, () => '\nvar katexImagesData = {};')
+      // Accented Latin letters typed as such (á, ö, …), which KaTeX would split into a letter and an accent:
+      // the app's TeX has none (formula-fonts.test.ts).
+      out = replace(out, /\nvar unicodeSymbols = \{\n[^]*?\n\};/, () => '\nvar unicodeSymbols = {};')
+      // The options' help texts are for KaTeX's command line, never read in a browser.
+      out = replace(out, /\nvar SETTINGS_SCHEMA = \{\n[^]*?\n\};/, (schema) =>
+        schema.replace(/\n\s*(description|cli|cliDescription): [^\n]*(?=\n)/g, ''),
+      )
+      // Commutative diagrams ({CD}), which the app never writes either.
+      out = replace(
+        out,
+        /\nfunction parseCD\(parser\) \{\n[^]*?\n\}\n/,
+        () => '\nfunction parseCD() {\n  throw new ParseError("{CD} is left out of this build");\n}\n',
+      )
       return { code: out, map: null }
     },
   }
@@ -187,12 +228,7 @@ export default defineConfig(({ mode }) => {
           },
         },
     plugins: single
-      ? [
-          keepOnlyWoff2(),
-          dropKatexMetrics(),
-          viteSingleFile({ removeViteModuleLoader: true }),
-          subsetKatexFonts(),
-        ]
+      ? [keepOnlyWoff2(), trimKatex(), viteSingleFile({ removeViteModuleLoader: true }), subsetKatexFonts()]
       : [],
     server: { host: '127.0.0.1' },
     preview: {

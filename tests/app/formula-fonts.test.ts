@@ -6,7 +6,7 @@
 import { readFileSync, readdirSync, statSync } from 'node:fs'
 import { join } from 'node:path'
 import { describe, expect, it } from 'vitest'
-import { KATEX_KEPT_CHARACTERS } from '../../vite.config'
+import { KATEX_KEPT_CHARACTERS, KATEX_UNUSED_STRETCHY } from '../../vite.config'
 
 function sources(dir: string): string[] {
   return readdirSync(dir).flatMap((name) => {
@@ -20,6 +20,9 @@ describe('the formulas need only the fonts the single file keeps', () => {
   it('no TeX command asks for a dropped font (calligraphic, fraktur, sans-serif, script, typewriter, italic text, bold italic)', () => {
     const dropped = /\\\\(mathcal|mathfrak|mathsf|mathscr|mathtt|texttt|textit|textsf|boldsymbol|bm|emph)\b/
     for (const { path, text } of files) expect(text, path).not.toMatch(dropped)
+  })
+  it('no TeX command asks for a stretchy shape or a diagram the single file leaves out (\\vec, \\widehat, arrows over, braces, {CD})', () => {
+    for (const { path, text } of files) expect(text, path).not.toMatch(KATEX_UNUSED_STRETCHY)
   })
   it('keeps the characters the lecture writes in formulas', () => {
     for (const ch of '0123456789+−=()[]{}|·×′″⟨⟩‖αβγθφλω') expect(KATEX_KEPT_CHARACTERS).toContain(ch)

@@ -105,6 +105,13 @@ test('the single-file build renders from file:// with no network request', async
   page.on('request', (request) => {
     if (!request.url().startsWith('file:') && !request.url().startsWith('data:')) requests.push(request.url())
   })
+  // The single file's KaTeX has only the fonts, metrics and shapes the app's formulas need (vite.config.ts):
+  // a formula that wanted more would warn here.
+  const katexWarnings: string[] = []
+  page.on('console', (message) => {
+    if (message.type() === 'warning' && /metrics|LaTeX-incompatible|KaTeX/.test(message.text()))
+      katexWarnings.push(message.text())
+  })
   await page.goto(`${pathToFileURL(file).href}#/?lang=en`)
   await expect(page.locator('.scene-card')).toHaveCount(SCENE_IDS.length)
   for (const id of SCENE_IDS) {
@@ -116,8 +123,11 @@ test('the single-file build renders from file:// with no network request', async
     if ((await page.locator('.view').count()) > 0) {
       expect(await pixelSpread(page, '.view', { center: true })).toBeGreaterThan(NOT_BLANK)
     }
+    // Every formula shown is typeset (a TeX KaTeX could not set stays as text).
+    await expect(page.locator('.formula:not(:has(.katex))')).toHaveCount(0)
   }
   expect(requests).toEqual([])
+  expect(katexWarnings).toEqual([])
 })
 
 const axePages = ['', ...SCENE_IDS]
