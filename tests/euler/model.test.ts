@@ -22,6 +22,17 @@ import {
   threeEulerOrientation,
   threeOrientation,
 } from '../gimbal/oracle'
+import { sameOrientationTol } from '../bounds'
+
+/**
+ * Measured (scripts/measure-bounds/scenes.ts sides, 10⁷ triples, orders, steps 2 and 3 and fractions in [0, 1] with
+ * 0, 1 and tiny ones, against the exact product): src sideQuaternions part-way (SIDES_MEASURED) and this test's
+ * three.js construction (the turned local axis, or the global axis, turned by angle·f, times the orientation before:
+ * THREE_TURN_MEASURED). Margin 4.
+ */
+const SIDES_MEASURED = 3.469e-16
+const THREE_TURN_MEASURED = 3.939e-16
+const PART_WAY_TOL = sameOrientationTol(4 * SIDES_MEASURED, 4 * THREE_TURN_MEASURED)
 
 const angle = fc.double({ min: -180, max: 180, noNaN: true })
 const triple = fc.tuple(angle, angle, angle)
@@ -90,7 +101,7 @@ describe('the two sides', () => {
           expectSameOrientation(
             sideQuaternions(abc, o, step - 1 + fraction).local,
             sxyz(turn.multiply(beforeThree)),
-            1e-11,
+            PART_WAY_TOL,
           )
           // The global side turns about a global axis.
           const globalBefore = sideQuaternions(abc, o, step - 1).global
@@ -104,7 +115,7 @@ describe('the two sides', () => {
           expectSameOrientation(
             sideQuaternions(abc, o, step - 1 + fraction).global,
             sxyz(expectedGlobal),
-            1e-11,
+            PART_WAY_TOL,
           )
         }
       }),
@@ -114,7 +125,7 @@ describe('the two sides', () => {
 
   it('split the progress into three steps', () => {
     expect([0, 0.5, 1, 2.5, 3].map((p) => stepFraction(p, 2))).toEqual([0, 0, 0, 1, 1])
-    expect(stepFraction(1.25, 2)).toBeCloseTo(0.25, 15)
+    expect(stepFraction(1.25, 2)).toBe(0.25) // 1.25 − 1: exact (Sterbenz)
   })
 })
 

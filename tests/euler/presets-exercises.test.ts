@@ -9,6 +9,8 @@ import { exercises, checkFixedAngles } from '../../src/scenes/euler/exercises'
 import { eulerExerciseStrings } from '../../src/scenes/euler/exercise-strings'
 import { PRESETS, decodeState, encodeState } from '../../src/scenes/euler/state'
 import { strings } from '../../src/scenes/euler/strings'
+import { angleBetweenDegrees, sxyz } from '../gimbal/oracle'
+import { ORIENTATION_360_ERR, angleBetweenTolDegrees, lockMissDistance } from '../bounds'
 
 const DEG = Math.PI / 180
 const three = (angles: readonly number[], order: string): Quaternion =>
@@ -23,8 +25,8 @@ const three = (angles: readonly number[], order: string): Quaternion =>
       order.toUpperCase() as 'XYZ',
     ),
   )
-const angleBetween = (a: Quaternion, b: Quaternion): number =>
-  (2 * Math.acos(Math.min(1, Math.abs(a.dot(b))))) / DEG
+/** The angle between two orientations in degrees (the oracle's accurate atan2 form). */
+const angleBetween = (a: Quaternion, b: Quaternion): number => angleBetweenDegrees(sxyz(a), sxyz(b))
 
 describe('#/euler presets', () => {
   it('preset 1 is the slide’s aircraft: Euler x-y-z (10, 45, 90)', () => {
@@ -36,9 +38,12 @@ describe('#/euler presets', () => {
     expect(order).toBe('xyz')
     expect(Math.abs(angles[1])).toBe(90)
     const sum = angles[0] + angles[2]
-    // The same orientation with the whole of α + γ on α, or on γ.
-    expect(angleBetween(three(angles, order), three([sum, 90, 0], order))).toBeLessThan(1e-6)
-    expect(angleBetween(three(angles, order), three([0, 90, sum], order))).toBeLessThan(1e-6)
+    // The same orientation with the whole of α + γ on α, or on γ: three.js's Euler (within ORIENTATION_360_ERR,
+    // |sum| ≤ 360°), and fl(90°·DEG) misses the lock, which makes moving γ (or α) not exact (lockMissDistance).
+    const tol = (moved: number): number =>
+      angleBetweenTolDegrees(ORIENTATION_360_ERR + lockMissDistance(moved * DEG), ORIENTATION_360_ERR, 0)
+    expect(angleBetween(three(angles, order), three([sum, 90, 0], order))).toBeLessThanOrEqual(tol(angles[2]))
+    expect(angleBetween(three(angles, order), three([0, 90, sum], order))).toBeLessThanOrEqual(tol(angles[0]))
   })
 
   it('preset 3 takes preset 1’s three turns in another order, and ends elsewhere', () => {
@@ -79,7 +84,7 @@ describe('#/euler exercise 1: each mark belongs to its field', () => {
     // Independently: three.js says both name one orientation (fixed z-y-x = three.js's intrinsic 'XYZ' read back).
     expect(
       angleBetween(three([...expected].reverse(), 'xyz'), three([...other].reverse(), 'xyz')),
-    ).toBeLessThan(1e-6)
+    ).toBeLessThanOrEqual(angleBetweenTolDegrees(ORIENTATION_360_ERR, ORIENTATION_360_ERR, 0))
     expect(check(other)).toEqual({ first: true, second: true, third: true })
     expect(check([u + 360, v - 360, w])).toEqual({ first: true, second: true, third: true })
   })

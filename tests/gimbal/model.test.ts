@@ -31,11 +31,42 @@ import {
   threeEulerOrientation,
   threeOrientation,
 } from './oracle'
+import {
+  ORIENTATION_ERR,
+  ORIENTATION_360_ERR,
+  U,
+  anglePerturbationDistance,
+  angleBetweenTolDegrees,
+  expectAllWithin,
+  expectWithin,
+  lockDistanceTolDegrees,
+  lockMissDistance,
+  oneMoreTurnErr,
+  rotationProductEntryErr,
+  sameOrientationTol,
+  threeFromMat3TraceBound,
+} from '../bounds'
 
 const angle = fc.double({ min: -180, max: 180, noNaN: true })
 const triple = fc.tuple(angle, angle, angle)
 const order = fc.constantFrom(...ALL_ORDERS)
 const kind = fc.constantFrom(...KINDS)
+
+/**
+ * Measured (scripts/measure-bounds/scenes.ts arcball, 10⁷ pairs of view points in [−1.5, 1.5]², fc.double-like tiny
+ * and subnormal coordinates, equal, opposite and nearly opposite pairs, the outline z = 0): the largest |moved − to|
+ * (exact: ≤ ||from| − |to|| ≤ 4u) was ARCBALL_MEASURED. Margin 4.
+ */
+const ARCBALL_MEASURED = 9.256e-13
+const ARCBALL_ERR = 4 * ARCBALL_MEASURED
+/**
+ * anglesFromQuat rounds each angle to 1e-9° (the rounding itself computed with ≤ 1e-4 of that error): three angles
+ * each moved by ≤ 0.5e-9°, a distance ≤ anglePerturbationDistance(3·0.5e-9°); plus the float error of angles.fromQuat
+ * and re-forming the orientation, measured (scenes.ts orient, three(fromQuat(three(abc)))) at ANGLES_BACK_MEASURED over
+ * 10⁷ triples (half of them at or beside the lock, where the outer angles are ill-conditioned), margin 4.
+ */
+const ANGLES_BACK_MEASURED = 9.601e-15
+const ANGLES_BACK_ERR = anglePerturbationDistance(3 * (0.5e-9 + 1e-13) * DEG) + 4 * ANGLES_BACK_MEASURED
 
 describe('the URL codec', () => {
   it("reads the issue's example link", () => {
@@ -80,8 +111,16 @@ describe('the orientation readouts', () => {
       .multiply(new Matrix4().makeRotationX(10 * DEG))
     const e = expected.elements // column-major
     const rowMajor = [e[0], e[4], e[8], e[1], e[5], e[9], e[2], e[6], e[10]]
-    derived.matrix.forEach((value, i) => expect(value).toBeCloseTo(rowMajor[i], 14))
-    expectSameOrientation(derived.quaternion, sxyz(new Quaternion().setFromRotationMatrix(expected)))
+    // Both are products of three elementary rotations (src: R_z·R_y·R_x built in place; three.js: Matrix4 products).
+    const entryErr = rotationProductEntryErr(3)
+    expectAllWithin(derived.matrix, rowMajor, 2 * entryErr)
+    // three.js's setFromRotationMatrix takes its trace > 0 branch here.
+    expect(rowMajor[0] + rowMajor[4] + rowMajor[8]).toBeGreaterThan(0)
+    expectSameOrientation(
+      derived.quaternion,
+      sxyz(new Quaternion().setFromRotationMatrix(expected)),
+      sameOrientationTol(ORIENTATION_ERR, threeFromMat3TraceBound(entryErr)),
+    )
     // The nose (body x) points along the first column: (0, cos 45°, −sin 45°).
     expect(
       [derived.matrix[0], derived.matrix[3], derived.matrix[6]].map((v) => Math.round(v * 1e6) / 1e6),
@@ -157,7 +196,11 @@ describe('gimbal lock', () => {
       nearestDegrees: 90,
       locked: false,
     })
-    expect(lockInfo([10, 89.5, 90], 'xyz', 'fixed').distanceDegrees).toBeCloseTo(0.5, 12)
+    expectWithin(
+      lockInfo([10, 89.5, 90], 'xyz', 'fixed').distanceDegrees,
+      0.5,
+      lockDistanceTolDegrees(89.5, 90, 0.5),
+    )
     expect(lockInfo([10, -89.5, 90], 'zyx', 'euler')).toMatchObject({ warning: true, nearestDegrees: -90 })
     expect(lockInfo([10, 80, 90], 'xyz', 'fixed').warning).toBe(false)
     expect(lockInfo([10, 90 - LOCK_WARNING_DEGREES - 0.01, 90], 'xyz', 'fixed').warning).toBe(false)
@@ -168,7 +211,7 @@ describe('gimbal lock', () => {
     expect(lockInfo([10, 0.5, 20], 'zxz', 'euler').warning).toBe(true)
     expect(lockInfo([10, 179, 20], 'xyx', 'fixed')).toMatchObject({ warning: true, nearestDegrees: 180 })
     expect(lockInfo([10, 90, 20], 'zxz', 'euler').warning).toBe(false)
-    expect(lockInfo([10, 45, 20], 'zxz', 'euler').distanceDegrees).toBeCloseTo(45, 12)
+    expectWithin(lockInfo([10, 45, 20], 'zxz', 'euler').distanceDegrees, 45, lockDistanceTolDegrees(45, 0, 45))
   })
 
   it('names (0, 90, 0) and (90, 90, 90) the same orientation (the lecture: Rz(γ)Ry(90°)Rx(α) = Rz(γ − α)Ry(90°))', () => {
@@ -186,10 +229,12 @@ describe('gimbal lock', () => {
     const start = threeEulerOrientation(PRESETS[3].state.angles, 'xyz', 'fixed')
     const end = sxyz(threeEulerOrientation(PRESETS[4].state.angles, 'xyz', 'fixed'))
     const turned = new Quaternion().setFromAxisAngle(new Vector3(1, 0, 0), 45 * DEG).multiply(start)
-    expectSameOrientation(end, sxyz(turned))
-    expect(
+    expectSameOrientation(end, sxyz(turned), sameOrientationTol(ORIENTATION_ERR, oneMoreTurnErr(ORIENTATION_ERR, 45 * DEG)))
+    expectWithin(
       angleBetweenDegrees(derive(PRESETS[3].state).quaternion, derive(PRESETS[4].state).quaternion),
-    ).toBeCloseTo(45, 9)
+      45,
+      angleBetweenTolDegrees(ORIENTATION_ERR, ORIENTATION_ERR, 45),
+    )
   })
 
   it('at the lock, turning the first angle by t and the third by the compensation·t leaves the orientation; elsewhere it does not', () => {
@@ -206,12 +251,14 @@ describe('gimbal lock', () => {
           before,
         )
         // The opposite combination turns the aircraft by 80°, and away from the lock the compensation fails.
-        expect(
+        expectWithin(
           angleBetweenDegrees(
             sxyz(threeOrientation([base[0] + 40, lockValue, base[2] - c * 40], o, k)),
             before,
           ),
-        ).toBeCloseTo(80, 9)
+          80,
+          angleBetweenTolDegrees(ORIENTATION_ERR, ORIENTATION_ERR, 80),
+        )
         const free: [number, number, number] = [20, lockValue + 30, -35]
         const moved = sxyz(
           threeOrientation([free[0] + 40, free[1], free[2] + lockCompensation(free, o, k) * 40], o, k),
@@ -234,7 +281,15 @@ describe('gimbal lock', () => {
       if (frame.phase === 'third') swungThird = Math.max(swungThird, angleBetweenDegrees(q, restPose))
       if (frame.phase === 'both') {
         expect(frame.angles[1]).toBe(90)
-        expectSameOrientation(q, restPose, 1e-10)
+        // (10 + s, 90, 90 + s) is (10, 90, 90) exactly; the sums 10 + s, 90 + s (≤ 50°, 130°) are rounded once
+        // (u·|sum| each), and fl(90°·DEG) misses the lock (lockMissDistance of the swing, |s| ≤ 40°).
+        expectSameOrientation(
+          q,
+          restPose,
+          sameOrientationTol(ORIENTATION_ERR) +
+            anglePerturbationDistance((50 + 130) * U * DEG) +
+            lockMissDistance(40 * DEG),
+        )
       }
     }
     expect(phases).toEqual(['toLock', 'first', 'third', 'both', 'done'])
@@ -256,7 +311,9 @@ describe('the arcball', () => {
         fc.double({ min: -3, max: 3, noNaN: true }),
         (x, y) => {
           const p = arcballPoint(x, y)
-          expect(Math.hypot(...p)).toBeCloseTo(1, 12)
+          // |p|² − 1: x² + y² carries γ₂, 1 − r² and √ add 3u·(1 − r²) (or r = √(x² + y²) and x/r: 4u); hypot adds
+          // 1 ulp (2u): ||p| − 1| ≤ 6u.
+          expectWithin(Math.hypot(...p), 1, 6 * U)
           expect(p[2]).toBeGreaterThanOrEqual(0)
         },
       ),
@@ -274,8 +331,9 @@ describe('the arcball', () => {
         const to = arcballPoint(x1, y1)
         const q = rotationBetween(from, to)
         const moved = new Vector3(...from).applyQuaternion(new Quaternion(q[1], q[2], q[3], q[0]))
-        expect(moved.distanceTo(new Vector3(...to))).toBeLessThan(1e-9)
-        expect(quat.norm(q)).toBeCloseTo(1, 12)
+        expect(moved.distanceTo(new Vector3(...to))).toBeLessThanOrEqual(ARCBALL_ERR)
+        // fromAxisAngle: the axis normalized (3u), cos and sin 1 ulp (2u relative each), s·x (u), quat.norm (2u).
+        expectWithin(quat.norm(q), 1, 8 * U)
       }),
     )
     expect(rotationBetween([0, 0, 1], [0, 0, 1])).toEqual([1, 0, 0, 0])
@@ -287,7 +345,11 @@ describe('angles back from a dragged orientation', () => {
     fc.assert(
       fc.property(triple, order, kind, (abc, o, k) => {
         const q = sxyz(threeOrientation(abc, o, k))
-        expectSameOrientation(sxyz(threeOrientation(anglesFromQuat(q, o, k), o, k)), q, 1e-11)
+        expectSameOrientation(
+          sxyz(threeOrientation(anglesFromQuat(q, o, k), o, k)),
+          q,
+          sameOrientationTol(ORIENTATION_ERR, ANGLES_BACK_ERR),
+        )
       }),
       { numRuns: 300 },
     )
@@ -303,9 +365,10 @@ describe('angles back from a dragged orientation', () => {
   })
 
   it('measure angle changes without whole turns', () => {
-    expect(largestAngleChange([179, 0, 0], [-179, 0, 0])).toBeCloseTo(2, 12)
-    expect(largestAngleChange([0, 0, 0], [0, 90, 0])).toBeCloseTo(90, 12)
-    expect(largestAngleChange([10, 20, 30], [10, 20, 30 + 720])).toBeCloseTo(0, 12)
+    // Integers throughout (−358 % 360 + 540 = 182, …): exact.
+    expect(largestAngleChange([179, 0, 0], [-179, 0, 0])).toBe(2)
+    expect(largestAngleChange([0, 0, 0], [0, 90, 0])).toBe(90)
+    expect(largestAngleChange([10, 20, 30], [10, 20, 30 + 720])).toBe(0)
   })
 })
 
@@ -314,7 +377,11 @@ describe('one orientation, many names', () => {
     fc.assert(
       fc.property(triple, order, kind, (abc, o, k) => {
         const other = otherName(abc, o)
-        expectSameOrientation(sxyz(threeOrientation(other, o, k)), sxyz(threeOrientation(abc, o, k)), 1e-11)
+        expectSameOrientation(
+          sxyz(threeOrientation(other, o, k)),
+          sxyz(threeOrientation(abc, o, k)),
+          sameOrientationTol(ORIENTATION_ERR, ORIENTATION_360_ERR),
+        )
         for (const value of other) {
           expect(value).toBeGreaterThan(-180)
           expect(value).toBeLessThanOrEqual(180)

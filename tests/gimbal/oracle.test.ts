@@ -12,6 +12,7 @@ import {
   threeEulerOrientation,
   threeOrientation,
 } from './oracle'
+import { ORIENTATION_360_ERR, ORIENTATION_ERR, sameOrientationTol } from '../bounds'
 
 const angle = fc.double({ min: -180, max: 180, noNaN: true })
 const triple = fc.tuple(angle, angle, angle)
@@ -24,6 +25,7 @@ describe('oracle (three.js): threeOrientation', () => {
         expectSameOrientation(
           sxyz(threeOrientation([a, b, c], o, k)),
           sxyz(threeOrientation([a + 180, 180 - b, c + 180], o, k)),
+          sameOrientationTol(ORIENTATION_ERR, ORIENTATION_360_ERR),
         )
       }),
     )

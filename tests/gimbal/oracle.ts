@@ -3,7 +3,7 @@
  * or the scenes' code), and a comparison of quaternions up to sign (q and −q are the same orientation).
  */
 import { Euler, Quaternion, Vector3 } from 'three'
-import { expect } from 'vitest'
+import { SAME_ORIENTATION_TOL } from '../bounds'
 
 export const DEG = Math.PI / 180
 const UNIT: Record<string, Vector3> = {
@@ -52,29 +52,51 @@ export function sxyz(q: Quaternion): number[] {
   return [q.w, q.x, q.y, q.z]
 }
 
-/** |q1·q2| = 1 exactly when they are the same orientation (up to sign). */
+/**
+ * The distance between two orientations: min over the sign of |â − b̂|₂, the quaternions normalized. Unlike 1 − |â·b̂|
+ * (which is quadratic in the difference: 1e-12 there lets the orientations differ by 3e-6 rad), it is linear in the
+ * error, so a bound in ulps means what it says.
+ */
+export function orientationDistance(a: ArrayLike<number>, b: ArrayLike<number>): number {
+  const na = Math.hypot(a[0], a[1], a[2], a[3])
+  const nb = Math.hypot(b[0], b[1], b[2], b[3])
+  let minus = 0
+  let plus = 0
+  for (let i = 0; i < 4; i++) {
+    minus += (a[i] / na - b[i] / nb) ** 2
+    plus += (a[i] / na + b[i] / nb) ** 2
+  }
+  return Math.sqrt(Math.min(minus, plus))
+}
+
+/**
+ * Expects the same orientation (up to sign) within `tolerance` in orientationDistance; by default two orientations
+ * each built from three angles in degrees (tests/bounds.ts SAME_ORIENTATION_TOL, measured).
+ */
 export function expectSameOrientation(
   actual: ArrayLike<number>,
   expected: ArrayLike<number>,
-  tolerance = 1e-12,
+  tolerance = SAME_ORIENTATION_TOL,
 ): void {
-  const n1 = Math.hypot(actual[0], actual[1], actual[2], actual[3])
-  const n2 = Math.hypot(expected[0], expected[1], expected[2], expected[3])
-  const dot =
-    (actual[0] * expected[0] + actual[1] * expected[1] + actual[2] * expected[2] + actual[3] * expected[3]) /
-    (n1 * n2)
-  expect(
-    1 - Math.abs(dot),
-    `|q1·q2| = ${Math.abs(dot)} for ${Array.from(actual)} vs ${Array.from(expected)}`,
-  ).toBeLessThan(tolerance)
+  const d = orientationDistance(actual, expected)
+  if (!(d <= tolerance))
+    throw new Error(`orientations differ by ${d} > ${tolerance}: ${Array.from(actual)} vs ${Array.from(expected)}`)
 }
 
-/** The angle in degrees between two orientations. */
+/**
+ * The angle in degrees between two orientations, 4·atan2(|â − b̂|, |â + b̂|) (accurate at every angle, where
+ * 2·acos|â·b̂| loses half the digits near 0); its error: tests/bounds.ts angleBetweenTolDegrees.
+ */
 export function angleBetweenDegrees(a: ArrayLike<number>, b: ArrayLike<number>): number {
-  const n1 = Math.hypot(a[0], a[1], a[2], a[3])
-  const n2 = Math.hypot(b[0], b[1], b[2], b[3])
-  const dot = Math.min(1, Math.abs((a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]) / (n1 * n2)))
-  return (2 * Math.acos(dot)) / DEG
+  const na = Math.hypot(a[0], a[1], a[2], a[3])
+  const nb = Math.hypot(b[0], b[1], b[2], b[3])
+  let minus = 0
+  let plus = 0
+  for (let i = 0; i < 4; i++) {
+    minus += (a[i] / na - b[i] / nb) ** 2
+    plus += (a[i] / na + b[i] / nb) ** 2
+  }
+  return (4 * Math.atan2(Math.sqrt(Math.min(minus, plus)), Math.sqrt(Math.max(minus, plus)))) / DEG
 }
 
 export const ALL_ORDERS = [

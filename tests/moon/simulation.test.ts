@@ -17,6 +17,23 @@ import {
 } from '../../src/scenes/moon/model'
 
 const DEG = Math.PI / 180
+const U = 2 ** -53 // float64's unit roundoff (Higham's u; tests/math/helpers.ts)
+const U32 = 2 ** -24 // float32's
+/**
+ * Worst-case growth per frame of a rotated point (method (a), P′ = Rdy·P) and of the carried matrix (method (b),
+ * R′ = R·Rdy), both at the moon's 5°/frame, first order in the unit roundoff u of the storage:
+ * - Rdy's four non-trivial entries are within 1 ulp (< 2u·|entry|) of cos 5° and sin 5° (and the angle fl(5·DEG) within
+ *   2u·5° of 5°): ‖ΔRdy‖₂ ≤ ‖ΔRdy‖_F ≤ 2u·√(2c² + 2s²) + 2u·5·DEG ≤ 2√2u + 0.18u.
+ * - (a): each new coordinate is a 2-term sum c·x ± s·z (γ₂·(|c||x| + |s||z|) ≤ √2γ₂·|P|), so |ΔP| grows by
+ *   ≤ (√2γ₂ + 2√2u + 0.18u)·|P| ≤ 5.9u·|P| a frame (rotations keep the earlier error's length).
+ * - (b): ‖R·ΔRdy‖_F ≤ ‖ΔRdy‖_F, and the product's entries are 2-term sums (the zeros of Rdy add nothing) with
+ *   |R||Rdy| ≤ 1 entrywise: ‖rounding‖_F ≤ 3γ₂. So ‖ΔR‖_F grows by ≤ 3γ₂ + 3.1u ≤ 9.2u a frame; the points R·P add
+ *   γ₃·√3·|P| once.
+ */
+const A_PER_FRAME = 5.9
+const B_PER_FRAME = 9.2
+/** Mesh points are at most 1.2 from the origin (orbit radius 1, moon radius 0.2); errors are relative to r = 1. */
+const P_MAX = 1.2
 const settings = (overrides: Partial<SimulationSettings> = {}): SimulationSettings => ({
   precision: 'float64',
   bits: 8,
@@ -113,7 +130,9 @@ describe('the moon mesh', () => {
     expect(Array.from(moon.points.slice(0, 3))).toEqual([1, 0, 0])
     for (let i = 1; i < moon.pointCount; i++) {
       const d = Math.hypot(moon.points[3 * i] - 1, moon.points[3 * i + 1], moon.points[3 * i + 2])
-      expect(d).toBeCloseTo(0.2, 14)
+      // x = fl(1 + ρ cos φ) is within 1.2u, and x − 1 is exact (Sterbenz); y = 0.2 cos θ and ρ cos φ, ρ sin φ carry
+      // ≤ 3u and 6u relative (1-ulp cos/sin, the products), on values ≤ 0.2; hypot adds 1 ulp (2u) of 0.2.
+      expect(Math.abs(d - 0.2)).toBeLessThanOrEqual(1.2 * U + 6 * U * 0.2 + 2 * U * 0.2)
     }
   })
 
@@ -191,55 +210,70 @@ describe('closed forms', () => {
       const R = ry(((n * 5) % 360) * DEG)
       for (let i = 0; i < small.pointCount; i++) {
         const [x, y, z] = [small.points[3 * i], small.points[3 * i + 1], small.points[3 * i + 2]]
-        expect(Math.abs(c[3 * i] - (R[0] * x + R[2] * z))).toBeLessThan(1e-15)
+        // (c) builds the same Ry(((n·5) % 360)·DEG) with the same cos and sin and sums the same products (plus
+        // 0·y, which adds nothing): bit for bit the closed form.
+        expect(c[3 * i]).toBe(R[0] * x + R[2] * z)
         expect(c[3 * i + 1]).toBe(y)
-        expect(Math.abs(c[3 * i + 2] - (R[6] * x + R[8] * z))).toBeLessThan(1e-15)
+        expect(c[3 * i + 2]).toBe(R[6] * x + R[8] * z)
       }
     }
     // 90° (18 frames) takes the centre (r, 0, 0) to (0, 0, −r).
     sim.frame = 18
     const c = sim.pointsC()
-    expect(Math.abs(c[0])).toBeLessThan(1e-16)
-    expect(c[2]).toBeCloseTo(-1, 15)
+    // fl(90·DEG) is within 2u·(π/2) = πu of π/2, so cos of it is within πu of 0 and sin within 1 ulp (u below 1) of 1.
+    expect(Math.abs(c[0])).toBeLessThanOrEqual(Math.PI * U)
+    expect(Math.abs(c[2] + 1)).toBeLessThanOrEqual(U)
   })
 
   it('after one orbit (72 frames) every method is back at the start, up to its rounding', () => {
     const sim = new MoonSimulation(settings(), moon)
     sim.advanceNow(72)
     const m = sim.measure()
-    for (const method of ['a', 'b', 'c'] as const) expect(m.shape[method]).toBeLessThan(1e-13)
-    expect(m.shape.d).toBeLessThan(1e-5) // float32 storage
+    // Worst-case linear growth over 72 frames (A_PER_FRAME, B_PER_FRAME); (c) at 360° mod 360 = 0 is the identity.
+    expect(m.shape.a).toBeLessThanOrEqual(72 * A_PER_FRAME * U * P_MAX)
+    expect(m.shape.b).toBeLessThanOrEqual((72 * B_PER_FRAME + 3 * Math.sqrt(3)) * U * P_MAX)
+    expect(m.shape.c).toBe(0)
+    // (d): gl-matrix computes in float64 and stores float32: each frame rounds R's entries (‖·‖_F ≤ √3·u₃₂) on
+    // top of Rdy's float32 entries (≤ √3·u₃₂), and the points are stored once more (u₃₂).
+    expect(m.shape.d).toBeLessThanOrEqual((72 * 2 * Math.sqrt(3) + 2) * U32 * P_MAX)
   })
 })
 
 describe('the digest’s claims (DIGEST §1)', () => {
-  it('float64: (a) and (b) drift, but only at the level of ~1e-9 r or below', () => {
+  it('float64: (a) and (b) drift, with a radius error of the order of 1e-14 r (DIGEST §1)', () => {
     const sim = new MoonSimulation(settings(), moon)
-    sim.advanceNow(7200) // 100 orbits
+    sim.advanceNow(7200) // 100 orbits; the iteration becomes periodic after 11 orbits, so this is also 1000 orbits
     const m = sim.measure()
-    // Measured here: 1.3e-14 r (the iteration becomes periodic after 11 orbits, so it stops there).
+    // The digest gives an order of magnitude ("of order 1e-14 of r"): within half a decade of it.
     for (const method of ['a', 'b'] as const) {
-      expect(Math.abs(m.radius[method])).toBeLessThan(1e-9)
-      expect(m.shape[method]).toBeLessThan(1e-9)
+      expect(Math.abs(m.radius[method])).toBeGreaterThanOrEqual(10 ** -14.5)
+      expect(Math.abs(m.radius[method])).toBeLessThan(10 ** -13.5)
     }
-    expect(m.shape.a).toBeGreaterThan(1e-15)
-    expect(m.orthonormality.b).toBeGreaterThan(1e-16)
-    expect(m.orthonormality.b).toBeLessThan(1e-9)
+    // The shape and ‖RᵀR − I‖ within the worst-case linear growth over 7200 frames (A_PER_FRAME, B_PER_FRAME;
+    // ‖RᵀR − I‖_F ≤ 2‖ΔR‖_F + ‖ΔR‖²_F, plus its own 3-term sums, γ₃ each, 9 of them), yet above one frame's rounding:
+    // they drift.
+    expect(m.shape.a).toBeLessThanOrEqual(7200 * A_PER_FRAME * U * P_MAX)
+    expect(m.shape.b).toBeLessThanOrEqual((7200 * B_PER_FRAME + 3 * Math.sqrt(3)) * U * P_MAX)
+    expect(m.shape.a).toBeGreaterThan(A_PER_FRAME * U * P_MAX)
+    expect(m.orthonormality.b).toBeGreaterThan(B_PER_FRAME * U)
+    const e = 7200 * B_PER_FRAME * U
+    expect(m.orthonormality.b).toBeLessThanOrEqual(2 * e + e * e + 9 * 3 * U)
   })
 
   it(
-    'float32 after 1000 orbits: measurable drift, ‖RᵀR − I‖ ~ 6e-4 and |P| − r ~ 2e-4 r for (b); (c) at rounding',
+    'float32 after 1000 orbits: measurable drift, ‖RᵀR − I‖ ~ 6e-4 and |P| − r ~ 2e-4 r for (a) and (b); (c) at rounding',
     () => {
       const sim = new MoonSimulation(settings({ precision: 'float32' }), moon)
       sim.advanceNow(72_000)
       const m = sim.measure()
-      expect(m.orthonormality.b).toBeGreaterThan(2e-4)
-      expect(m.orthonormality.b).toBeLessThan(1.5e-3)
-      expect(Math.abs(m.radius.b)).toBeGreaterThan(5e-5)
-      expect(Math.abs(m.radius.b)).toBeLessThan(1e-3)
-      // (a): the digest says ~1e-5 r; measured here 2.0e-4 r for the centre. Measurable, below a pixel on screen.
-      expect(Math.abs(m.radius.a)).toBeGreaterThan(1e-6)
-      expect(Math.abs(m.radius.a)).toBeLessThan(1e-3)
+      // The digest gives one significant digit: ‖RᵀR − I‖ ~ 6e-4 for (b), the centre off by about 2e-4 r for (a) and
+      // for (b); so [5.5e-4, 6.5e-4) and [1.5e-4, 2.5e-4).
+      expect(m.orthonormality.b).toBeGreaterThanOrEqual(5.5e-4)
+      expect(m.orthonormality.b).toBeLessThan(6.5e-4)
+      for (const method of ['a', 'b'] as const) {
+        expect(Math.abs(m.radius[method])).toBeGreaterThanOrEqual(1.5e-4)
+        expect(Math.abs(m.radius[method])).toBeLessThan(2.5e-4)
+      }
       const u = 2 ** -24
       expect(m.shape.c).toBeLessThan(8 * u * 1.25)
     },

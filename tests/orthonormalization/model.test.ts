@@ -26,6 +26,34 @@ function threeRotation(axis: [number, number, number], angleDeg: number): number
 
 const noisy = perturb(threeRotation([1, 2, 3], 40), 0.1, 7)
 
+const U = 2 ** -53 // Higham's u (tests/math/helpers.ts)
+/**
+ * Measured (scripts/measure-bounds/scenes.ts, margin 4 unless said otherwise):
+ * - repairs: 10⁷ matrices s·R + noise (R three.js rotations about random axes, s ∈ {1, 2, [0.5, 3]}, noise ≤ 0.1 incl.
+ *   0 and tiny), one repair of each kind per matrix: the statistics the tests check, whose exact values are the closed
+ *   forms 0, 1, −1, L³, L;
+ * - ortho: 10⁷ matrices of entries k/1000 in [−2, 2] with |det| > 1e-3, half of them with a second row (or column)
+ *   nearly parallel to the first and a large third (the ill-conditioned end): the lecture's recipe and Gram–Schmidt
+ *   against the exact frame (double-double), and the tests' statistics;
+ * - moon-repair: the moon's float32 R (method (b)) at every frame 1…72 000 (1000 orbits; deterministic), repaired.
+ */
+const MEASURED = {
+  unitOrthonormality: 8.604e-16, // ‖RᵀR − I‖ after a unit repair (closed form 0)
+  unitDet: 6.661e-16, // |det − 1|
+  scaledOrthonormality: 2.054e-15, // 'first'/'mean': ‖(R/L)ᵀ(R/L) − I‖
+  scaledDet: 8.882e-16, // |det/L³ − 1|
+  scaledLength: 4.397e-16, // ||row| − L|/L
+  recipe: 2.176e-15, // recipeSteps' last step against orthonormalize (Frobenius; the same method, other roundings)
+  slideDet: 6.661e-16, // |det + 1| of the slide's literal recipe
+  gsRecovers: 8.068e-16, // Gram–Schmidt undoing R·S, S·R, R·H: Frobenius to R
+  gsAngle: 8.083e-16, // its angleToTrue
+  angleBetween: 1.332e-15, // rotationAngleBetween of three.js rotations against the exact angle
+  lectureVsExact: 9.593e-13, // ortho: the lecture's recipe against the exact frame (Frobenius)
+  gsVsExact: 6.848e-12, // ortho: Gram–Schmidt against the exact frame
+  detOfFrame: 6.661e-16, // ortho: |det(gs) + 1|, |det(lecture) − 1| for det M < 0
+  moonRepairAngle: 2.065e-6, // moon-repair: the largest angleToTrue over all 72 000 frames (margin 2)
+}
+
 describe('seeded noise', () => {
   it('is reproducible for a seed and differs between seeds', () => {
     expect(noiseMatrix(42)).toEqual(noiseMatrix(42))
@@ -46,7 +74,8 @@ describe('seeded noise', () => {
     expect(max).toBeLessThan(1)
     expect(min).toBeLessThan(0.01)
     expect(max).toBeGreaterThan(0.99)
-    expect(sum / 20000).toBeCloseTo(0.5, 1)
+    // The mean of n uniform draws has σ = 1/√(12n) (0.0020 for n = 20 000): within 5σ of 1/2.
+    expect(Math.abs(sum / 20000 - 0.5)).toBeLessThan(5 / Math.sqrt(12 * 20000))
   })
   it('moves every entry by at most the amplitude', () => {
     const base = mat3.identity()
@@ -59,16 +88,20 @@ describe('seeded noise', () => {
 describe('R from the moon (lecture method (b))', () => {
   it('in float64 stays a rotation and lands on Ry(N·5°)', () => {
     const r = moonMatrix(1000, 52)
-    expect(mat3.orthonormalityError(r)).toBeLessThan(1e-12)
-    expect(frobeniusDistance(r, moonExact(1000))).toBeLessThan(1e-12)
+    // Worst-case linear growth (tests/moon/simulation.test.ts B_PER_FRAME): ‖ΔR‖_F ≤ 9.2u a frame; moonExact is
+    // within 2 ulps (4u) per entry, ‖·‖_F ≤ 6u; ‖RᵀR − I‖_F ≤ 2‖ΔR‖_F + ‖ΔR‖²_F + 9γ₃.
+    const e = 1000 * 9.2 * U
+    expect(mat3.orthonormalityError(r)).toBeLessThanOrEqual(2 * e + e * e + 27 * U)
+    expect(frobeniusDistance(r, moonExact(1000))).toBeLessThanOrEqual(e + 6 * U)
   })
   it('after 72 frames (one orbit) float64 is back at the identity', () => {
-    expect(frobeniusDistance(moonMatrix(72, 52), mat3.identity())).toBeLessThan(1e-13)
+    expect(frobeniusDistance(moonMatrix(72, 52), mat3.identity())).toBeLessThanOrEqual(72 * 9.2 * U) // as above
   })
-  it('in float32 drifts to ‖RᵀR − I‖ of the order the digest reports (~6e-4) over long runs', () => {
+  it('in float32 drifts to the ‖RᵀR − I‖ the digest reports (~6e-4) over long runs', () => {
     const error = mat3.orthonormalityError(moonMatrix(20000, 23))
-    expect(error).toBeGreaterThan(1e-4)
-    expect(error).toBeLessThan(2e-3)
+    // The digest gives one significant digit (6e-4): [5.5e-4, 6.5e-4).
+    expect(error).toBeGreaterThanOrEqual(5.5e-4)
+    expect(error).toBeLessThan(6.5e-4)
   })
   it('with fewer mantissa bits drifts much further', () => {
     expect(mat3.orthonormalityError(moonMatrix(1000, 10))).toBeGreaterThan(
@@ -103,8 +136,8 @@ describe('the recipe, step by step', () => {
           const steps = recipeSteps(noisy, { by, method, scale })
           expect(steps).toHaveLength(4)
           expect(steps[0]).toEqual(noisy)
-          expect(frobeniusDistance(steps[3], orthonormalize(noisy, { by, method, scale }))).toBeLessThan(
-            1e-14,
+          expect(frobeniusDistance(steps[3], orthonormalize(noisy, { by, method, scale }))).toBeLessThanOrEqual(
+            4 * MEASURED.recipe,
           )
         })
 
@@ -126,8 +159,8 @@ describe('the recipe, step by step', () => {
   it('the erratum: the slide’s row1 × row3 gives det −1, row3 × row1 gives +1', () => {
     const slide = recipeSteps(noisy, { by: 'rows', method: 'slide-literal', scale: 'unit' })[3]
     const lecture = recipeSteps(noisy, { by: 'rows', method: 'lecture', scale: 'unit' })[3]
-    expect(mat3.determinant(slide)).toBeCloseTo(-1, 14)
-    expect(mat3.determinant(lecture)).toBeCloseTo(1, 14)
+    expect(Math.abs(mat3.determinant(slide) + 1)).toBeLessThanOrEqual(4 * MEASURED.slideDet)
+    expect(Math.abs(mat3.determinant(lecture) - 1)).toBeLessThanOrEqual(4 * MEASURED.unitDet)
     // The mirror differs only in the sign of the second row.
     expect(mat3.row(slide, 1).map((x) => -x)).toEqual(mat3.row(lecture, 1).map((x) => x + 0))
   })
@@ -138,8 +171,8 @@ describe('repairs', () => {
     expect(mat3.orthonormalityError(noisy)).toBeGreaterThan(0.05)
     for (const { by, method } of COMPARED) {
       const r = repair(noisy, by, method, 'unit', null)
-      expect(r.orthonormalityError).toBeLessThan(1e-14)
-      expect(r.determinant).toBeCloseTo(1, 14)
+      expect(r.orthonormalityError).toBeLessThanOrEqual(4 * MEASURED.unitOrthonormality)
+      expect(Math.abs(r.determinant - 1)).toBeLessThanOrEqual(4 * MEASURED.unitDet)
     }
   })
   it('rows and columns give different results on a noisy matrix (lecture)', () => {
@@ -153,22 +186,24 @@ describe('repairs', () => {
       0.01,
       5,
     )
+    const lengths = [0, 1, 2].map((k) => Math.hypot(...mat3.row(m, k)))
     for (const scale of ['first', 'mean'] as const) {
       const r = repair(m, 'rows', 'lecture', scale, null)
-      expect(mat3.determinant(r.matrix)).toBeCloseTo(8, 0)
-      expect(r.orthonormalityError).toBeLessThan(1e-14)
+      // Rows of length L (the first row's, or the mean): det = L³, close to 2³ (the noise is 0.01).
+      const L = scale === 'first' ? lengths[0] : (lengths[0] + lengths[1] + lengths[2]) / 3
+      expect(Math.abs(mat3.determinant(r.matrix) / L ** 3 - 1)).toBeLessThanOrEqual(4 * MEASURED.scaledDet)
+      expect(Math.abs(L - 2)).toBeLessThan(0.01 * Math.sqrt(3))
+      expect(r.orthonormalityError).toBeLessThanOrEqual(4 * MEASURED.scaledOrthonormality)
     }
     const mean = repair(m, 'rows', 'lecture', 'mean', null).matrix
-    expect(Math.hypot(...mat3.row(mean, 2))).toBeCloseTo(
-      (Math.hypot(...mat3.row(m, 0)) + Math.hypot(...mat3.row(m, 1)) + Math.hypot(...mat3.row(m, 2))) / 3,
-      14,
-    )
+    const L = (lengths[0] + lengths[1] + lengths[2]) / 3
+    expect(Math.abs(Math.hypot(...mat3.row(mean, 2)) - L) / L).toBeLessThanOrEqual(4 * MEASURED.scaledLength)
   })
   it('repairing the moon’s float32 R gives a rotation a few 1e-4 rad or less from the true Ry', () => {
     const truth = moonExact(20000)
     const r = repair(moonMatrix(20000, 23), 'rows', 'lecture', 'unit', truth)
-    expect(r.orthonormalityError).toBeLessThan(1e-14)
-    expect(r.angleToTrue).toBeLessThan(2e-3)
+    expect(r.orthonormalityError).toBeLessThanOrEqual(4 * MEASURED.unitOrthonormality)
+    expect(r.angleToTrue).toBeLessThanOrEqual(2 * MEASURED.moonRepairAngle)
   })
 })
 
@@ -179,36 +214,39 @@ describe('rotation with non-uniform scale', () => {
 
   it('scale first (R·S): Gram–Schmidt on the columns recovers R exactly; the row recipe does not', () => {
     const m = scaledRotation(anglesDeg, scale, 'RS')
-    expect(repair(m, 'columns', 'gram-schmidt', 'unit', truth).angleToTrue).toBeLessThan(1e-7)
-    expect(frobeniusDistance(repair(m, 'columns', 'gram-schmidt', 'unit', truth).matrix, truth)).toBeLessThan(
-      1e-14,
+    expect(repair(m, 'columns', 'gram-schmidt', 'unit', truth).angleToTrue).toBeLessThanOrEqual(4 * MEASURED.gsAngle)
+    expect(frobeniusDistance(repair(m, 'columns', 'gram-schmidt', 'unit', truth).matrix, truth)).toBeLessThanOrEqual(
+      4 * MEASURED.gsRecovers,
     )
     expect(repair(m, 'rows', 'lecture', 'unit', truth).angleToTrue).toBeGreaterThan(5 * DEG)
     expect(repair(m, 'rows', 'gram-schmidt', 'unit', truth).angleToTrue).toBeGreaterThan(5 * DEG)
   })
   it('rotation first (S·R): now the rows recover R and the columns do not — the matrix alone cannot say which', () => {
     const m = scaledRotation(anglesDeg, scale, 'SR')
-    expect(frobeniusDistance(repair(m, 'rows', 'gram-schmidt', 'unit', truth).matrix, truth)).toBeLessThan(
-      1e-14,
+    expect(frobeniusDistance(repair(m, 'rows', 'gram-schmidt', 'unit', truth).matrix, truth)).toBeLessThanOrEqual(
+      4 * MEASURED.gsRecovers,
     )
     expect(repair(m, 'columns', 'gram-schmidt', 'unit', truth).angleToTrue).toBeGreaterThan(5 * DEG)
   })
   it('a shear applied first (R·H, H upper triangular) is also undone by Gram–Schmidt on the columns (QR)', () => {
     const shear = [1, 0.6, 0, 0, 1, 0.3, 0, 0, 1]
     const m = mat3.multiply(truth, shear)
-    expect(frobeniusDistance(repair(m, 'columns', 'gram-schmidt', 'unit', truth).matrix, truth)).toBeLessThan(
-      1e-14,
+    expect(frobeniusDistance(repair(m, 'columns', 'gram-schmidt', 'unit', truth).matrix, truth)).toBeLessThanOrEqual(
+      4 * MEASURED.gsRecovers,
     )
   })
 })
 
 describe('rotationAngleBetween', () => {
   it('matches the angle of three.js rotations', () => {
-    expect(rotationAngleBetween(threeRotation([1, 1, 0], 30), mat3.identity())).toBeCloseTo(30 * DEG, 12)
-    expect(rotationAngleBetween(threeRotation([0, 1, 0], 10), threeRotation([0, 1, 0], 35))).toBeCloseTo(
-      25 * DEG,
-      12,
+    // The reference 25·DEG, 30·DEG is itself within 2u relative of the exact angle.
+    const tol = (radians: number): number => 4 * MEASURED.angleBetween + 2 * U * radians
+    expect(Math.abs(rotationAngleBetween(threeRotation([1, 1, 0], 30), mat3.identity()) - 30 * DEG)).toBeLessThanOrEqual(
+      tol(30 * DEG),
     )
+    expect(
+      Math.abs(rotationAngleBetween(threeRotation([0, 1, 0], 10), threeRotation([0, 1, 0], 35)) - 25 * DEG),
+    ).toBeLessThanOrEqual(tol(25 * DEG))
   })
   it('is NaN for a reflection', () => {
     expect(rotationAngleBetween([1, 0, 0, 0, -1, 0, 0, 0, 1], mat3.identity())).toBeNaN()
@@ -227,8 +265,12 @@ describe('the lecture’s recipe and Gram–Schmidt in 3D (a property, over rand
           fc.pre(Math.abs(det) > 1e-3)
           const lecture = orthonormalize(m, { by, method: 'lecture' })
           const gs = orthonormalize(m, { by, method: 'gram-schmidt' })
-          if (det > 0) return frobeniusDistance(lecture, gs) < 1e-9
-          return Math.abs(mat3.determinant(gs) + 1) < 1e-9 && Math.abs(mat3.determinant(lecture) - 1) < 1e-9
+          if (det > 0)
+            return frobeniusDistance(lecture, gs) <= 4 * (MEASURED.lectureVsExact + MEASURED.gsVsExact)
+          return (
+            Math.abs(mat3.determinant(gs) + 1) <= 4 * MEASURED.detOfFrame &&
+            Math.abs(mat3.determinant(lecture) - 1) <= 4 * MEASURED.detOfFrame
+          )
         },
       ),
       { numRuns: 2000 },

@@ -5,6 +5,7 @@
 import fc from 'fast-check'
 import { Matrix4, Quaternion, Vector3 } from 'three'
 import { describe, expect, it } from 'vitest'
+import { U, expectAllWithin, gamma, quatProductPairBound } from '../bounds'
 import {
   compositionReadout,
   formatUnitProduct,
@@ -17,14 +18,28 @@ import {
 } from '../../src/scenes/quaternions/model'
 
 const DEG = Math.PI / 180
-const close = (actual: ArrayLike<number>, expected: ArrayLike<number>, tol = 1e-12): void => {
-  expect(actual.length).toBe(expected.length)
-  for (let i = 0; i < actual.length; i++) {
-    if (!(Math.abs(actual[i] - expected[i]) <= tol)) {
-      throw new Error(`[${i}]: ${Array.from(actual)} vs ${Array.from(expected)}`)
-    }
-  }
+/** Every |actual[i] − expected[i]| ≤ tol (one number, or one per entry). */
+const close = expectAllWithin
+
+/**
+ * Measured (scripts/measure-bounds/scenes.ts rotation and composition: 10⁷ axes in [−10, 10]³ with fc.double-like
+ * tiny, subnormal and huge-ratio components, angles in [−2π, 2π] with 0, ±π, ±2π, points in [−2, 2]³), the largest
+ * entry error against the exact rotation of the exact (axis, θ), in double-double. Margin 4 on each; a comparison of
+ * two of them allows the sum.
+ */
+const MEASURED = {
+  rotated: 1.211e-15, // src q p q⁻¹ (rotated, rotatedByNegative; rotatedInverse 1.086e-15)
+  matrixTimesPoint: 2.275e-15, // src R p
+  threeRotate: 2.054e-15, // three.js Vector3.applyAxisAngle (θ and −θ)
+  matrix: 1.341e-15, // src quat.toMat3 (and three.js makeRotationFromQuaternion of src's q: 1.341e-15)
+  circle: 2.001e-15, // the circle's point at ±θ, drawn with this test's cos/sin (at 0: 4.441e-16 from p)
+  circleAtZero: 4.441e-16,
+  inTurn: 1.279e-15, // src composition in turn and in one go (in one go 1.279e-15, in turn 1.235e-15)
+  throughMatrices: 2.45e-15, // src R2·R1·p
+  otherOrder: 1.425e-15,
+  threeInTurn: 3.661e-15, // three.js applyAxisAngle twice
 }
+const ERR = Object.fromEntries(Object.entries(MEASURED).map(([k, v]) => [k, 4 * v])) as typeof MEASURED
 /** three.js stores (x, y, z, w); the lecture writes [s, x, y, z]. */
 const threeProduct = (a: number[], b: number[]): number[] => {
   const q = new Quaternion().multiplyQuaternions(
@@ -76,8 +91,9 @@ describe('the product, step by step (the slide’s example)', () => {
     fc.assert(
       fc.property(quaternion, quaternion, (a, b) => {
         const steps = productSteps(a, b)
-        close([steps.scalar, ...steps.vector], steps.product, 1e-12)
-        close(steps.product, threeProduct(a, b), 1e-12)
+        // Each is a sum of 4 products per component, in three orders (derived: quatProductPairBound).
+        close([steps.scalar, ...steps.vector], steps.product, quatProductPairBound(a, b))
+        close(steps.product, threeProduct(a, b), quatProductPairBound(a, b))
       }),
       { numRuns: 2000 },
     )
@@ -117,20 +133,26 @@ describe('the other operations', () => {
 
   it('|qa| = √33, |qb| = √66 and |qa qb| = |qa||qb|', () => {
     expect(ops.normSquaredA).toBe(33)
-    expect(ops.normA).toBeCloseTo(Math.sqrt(33), 14)
-    expect(ops.normB).toBeCloseTo(Math.sqrt(66), 14)
-    expect(ops.normOfProduct).toBeCloseTo(Math.sqrt(33 * 66), 12)
-    expect(ops.productOfNorms).toBeCloseTo(Math.sqrt(33 * 66), 12)
+    // quat.norm is Math.hypot (1 ulp: 2u relative), Math.sqrt is correctly rounded (u/2); qa qb = [−41, −4, 9, −20]
+    // is exact (integers), so |qa qb| is one hypot; |qa||qb| is two and a product (5u) against one sqrt.
+    close([ops.normA], [Math.sqrt(33)], 3 * U * Math.sqrt(33))
+    close([ops.normB], [Math.sqrt(66)], 3 * U * Math.sqrt(66))
+    close([ops.normOfProduct], [Math.sqrt(33 * 66)], 3 * U * Math.sqrt(33 * 66))
+    close([ops.productOfNorms], [Math.sqrt(33 * 66)], 6 * U * Math.sqrt(33 * 66))
   })
 
   it('qa⁻¹ = qa*/|qa|² = [2, 2, −3, 4]/33, and qa qa⁻¹ = 1', () => {
     expect(ops.inverseA.ok && ops.inverseA.value).toEqual([2 / 33, 2 / 33, -3 / 33, 4 / 33])
-    close(ops.checkInverseA.ok ? ops.checkInverseA.value : [], [1, 0, 0, 0], 1e-15)
+    // qa⁻¹'s components are rounded once (u relative); each component of qa·qa⁻¹ sums 4 products with
+    // Σ|aᵢ||a⁻¹ⱼ| ≤ |qa||qa⁻¹| = 1 (Cauchy–Schwarz), so it is within (u + γ₄)·1 of the exact [1, 0, 0, 0].
+    close(ops.checkInverseA.ok ? ops.checkInverseA.value : [], [1, 0, 0, 0], (U + gamma(4)) * (1 + U))
     const normalized = ops.normalizedA.ok ? ops.normalizedA.value : []
+    // normalize: 3u relative per component (NORMALIZE_ERR); the reference c/√33: u more.
+    const exactUnit = [2, -2, 3, -4].map((c) => c / Math.sqrt(33))
     close(
       normalized,
-      [2, -2, 3, -4].map((c) => c / Math.sqrt(33)),
-      1e-15,
+      exactUnit,
+      exactUnit.map((c) => 4 * U * Math.abs(c)),
     )
   })
 
@@ -149,29 +171,32 @@ describe('the other operations', () => {
 describe('rotation by q p q⁻¹', () => {
   it('120° about (1, 1, 1)/√3 takes x to y, and q⁻¹ p q takes x to z (a closed form)', () => {
     const r = rotationReadout([1, 1, 1], 120 * DEG, [1, 0, 0])
-    close(r.q, [0.5, 0.5, 0.5, 0.5], 1e-15)
-    close(r.rotated, [0, 1, 0], 1e-15)
-    close(r.rotatedInverse, [0, 0, 1], 1e-15)
-    close(r.matrix, [0, 0, 1, 1, 0, 0, 0, 1, 0], 1e-15)
+    // q: fl(120·DEG) is within 2u·θ, so θ/2 within u·θ; cos and sin 1 ulp (< 2u·|value|), the axis normalized 3u.
+    const theta = 120 * DEG
+    close(r.q, [0.5, 0.5, 0.5, 0.5], U * theta + 2 * U * 0.5 + 3 * U * 0.5)
+    close(r.rotated, [0, 1, 0], ERR.rotated)
+    close(r.rotatedInverse, [0, 0, 1], ERR.rotated)
+    close(r.matrix, [0, 0, 1, 1, 0, 0, 0, 1, 0], ERR.matrix)
   })
 
   it('θ = 360° gives q = [−1, 0, 0, 0], the same rotation as q = 1: p stays', () => {
     const r = rotationReadout([0, 0, 1], 360 * DEG, [1, 0, 0.5])
-    close(r.q, [-1, 0, 0, 0], 1e-15)
-    close(r.rotated, [1, 0, 0.5], 1e-15)
+    // θ/2 = fl(360·DEG)/2 is within 2πu of π: cos is −1 to within (2πu)²/2, sin within 2πu of 0.
+    close(r.q, [-1, 0, 0, 0], 2 * Math.PI * U * (1 + U))
+    close(r.rotated, [1, 0, 0.5], ERR.rotated)
   })
 
   it('agrees with three.js for random axes, angles and points; −q gives the same point; R p = q p q⁻¹', () => {
     fc.assert(
       fc.property(direction, angle, point, (axis, theta, p) => {
         const r = rotationReadout(axis, theta, p)
-        close(r.rotated, threeRotate(axis, theta, p), 1e-12)
-        close(r.rotatedInverse, threeRotate(axis, -theta, p), 1e-12)
-        close(r.rotatedByNegative, r.rotated, 1e-12)
-        close(r.matrixTimesPoint, r.rotated, 1e-12)
+        close(r.rotated, threeRotate(axis, theta, p), ERR.rotated + ERR.threeRotate)
+        close(r.rotatedInverse, threeRotate(axis, -theta, p), ERR.rotated + ERR.threeRotate)
+        close(r.rotatedByNegative, r.rotated, 2 * ERR.rotated)
+        close(r.matrixTimesPoint, r.rotated, ERR.matrixTimesPoint + ERR.rotated)
         const m = new Matrix4().makeRotationFromQuaternion(new Quaternion(r.q[1], r.q[2], r.q[3], r.q[0]))
         const e = m.elements // column-major
-        close(r.matrix, [e[0], e[4], e[8], e[1], e[5], e[9], e[2], e[6], e[10]], 1e-12)
+        close(r.matrix, [e[0], e[4], e[8], e[1], e[5], e[9], e[2], e[6], e[10]], 2 * ERR.matrix)
         expect(Math.abs(r.pure[0])).toBe(0)
       }),
       { numRuns: 2000 },
@@ -184,10 +209,10 @@ describe('composition: q1 first, then q2', () => {
     const q1 = [Math.SQRT1_2, Math.SQRT1_2, 0, 0]
     const q2 = [Math.SQRT1_2, 0, Math.SQRT1_2, 0]
     const c = compositionReadout(q1, q2, [0, 1, 0])
-    close(c.afterFirst, [0, 0, 1], 1e-15)
-    close(c.inTurn, [1, 0, 0], 1e-15)
-    close(c.inOneGo, [1, 0, 0], 1e-15)
-    close(c.otherOrder, [0, 0, 1], 1e-15)
+    close(c.afterFirst, [0, 0, 1], ERR.rotated)
+    close(c.inTurn, [1, 0, 0], ERR.inTurn)
+    close(c.inOneGo, [1, 0, 0], ERR.inTurn)
+    close(c.otherOrder, [0, 0, 1], ERR.otherOrder)
   })
 
   it('(q2 q1) p (q2 q1)⁻¹ = q2(q1 p q1⁻¹)q2⁻¹ = R2 R1 p = three.js applying both in turn', () => {
@@ -197,10 +222,10 @@ describe('composition: q1 first, then q2', () => {
         const q2 = rotationReadout(a2, t2, p).q
         const c = compositionReadout(q1, q2, p)
         const expected = threeRotate(a2, t2, threeRotate(a1, t1, p))
-        close(c.inTurn, expected, 1e-12)
-        close(c.inOneGo, expected, 1e-12)
-        close(c.throughMatrices, expected, 1e-12)
-        close(c.otherOrder, threeRotate(a1, t1, threeRotate(a2, t2, p)), 1e-12)
+        close(c.inTurn, expected, ERR.inTurn + ERR.threeInTurn)
+        close(c.inOneGo, expected, ERR.inTurn + ERR.threeInTurn)
+        close(c.throughMatrices, expected, ERR.throughMatrices + ERR.threeInTurn)
+        close(c.otherOrder, threeRotate(a1, t1, threeRotate(a2, t2, p)), ERR.otherOrder + ERR.threeInTurn)
       }),
       { numRuns: 1000 },
     )
@@ -219,9 +244,9 @@ describe('the circle p moves on', () => {
           [0, 1, 2].map(
             (i) => circle[i] + r * (Math.cos(alpha) * circle[3 + i] + Math.sin(alpha) * circle[6 + i]),
           )
-        close(at(0), p, 1e-12)
-        close(at(theta), threeRotate(axis, theta, p), 1e-12)
-        close(at(-theta), threeRotate(axis, -theta, p), 1e-12)
+        close(at(0), p, ERR.circleAtZero)
+        close(at(theta), threeRotate(axis, theta, p), ERR.circle + ERR.threeRotate)
+        close(at(-theta), threeRotate(axis, -theta, p), ERR.circle + ERR.threeRotate)
       }),
       { numRuns: 1000 },
     )

@@ -1,0 +1,151 @@
+/**
+ * Error bounds shared by the scene tests (issue 15), in the notation of tests/math/helpers.ts (Higham: u = 2⁻⁵³,
+ * γₙ = nu/(1 − nu)). Each constant is either derived (the derivation beside it) or measured: the maximum error over
+ * ≥ 10⁷ random and adversarial inputs against a double-double reference, printed by
+ * `nice -n 10 npx tsx scripts/measure-bounds/scenes.ts <name>`, times a stated margin. Bounds are 2-norm distances
+ * for quaternions and vectors unless they say otherwise.
+ */
+import { expect } from 'vitest'
+import { NORMALIZE_ERR, U, gamma } from './math/helpers'
+
+export { NORMALIZE_ERR, U, gamma }
+
+const DEG = Math.PI / 180
+
+/**
+ * Measured (`scenes.ts orient`, 10⁷ triples × all 12 orders × both kinds, half of them with the middle angle at or
+ * beside the lock, ±180°, tiny and subnormal angles): the largest distance from the direction of an orientation
+ * built from three angles in degrees to the exact one, over three.js's axis product (tests/gimbal/oracle.ts
+ * threeOrientation), three.js's Euler class, src's angles.toQuat (gimbal derive, Euler sideQuaternions at every
+ * progress) and the rings' mount: 3.94e-16 (see ORIENTATION_MEASURED). Margin 4.
+ */
+export const ORIENTATION_MEASURED = 3.94e-16
+export const ORIENTATION_ERR = 4 * ORIENTATION_MEASURED
+
+/**
+ * The computed distance between two orientations as tests/gimbal/oracle.ts expectSameOrientation computes it:
+ * min over the sign of |â − b̂|₂, each normalized in float64. If a and b are within errA and errB of one exact
+ * orientation, the exact distance of their directions is ≤ errA + errB; normalizing each adds NORMALIZE_ERR, and the
+ * differences, squares, sum and square root add at most γ₄ relative.
+ */
+export function sameOrientationTol(errA: number, errB: number = errA): number {
+  return (errA + errB + 2 * NORMALIZE_ERR) * (1 + gamma(4))
+}
+/** Two orientations, each built from three angles (ORIENTATION_ERR). */
+export const SAME_ORIENTATION_TOL = sameOrientationTol(ORIENTATION_ERR)
+
+/**
+ * Quaternion distance of a turn by φ from the identity: |q − 1| = 2 sin(φ/4) ≤ φ/2. Moving each of three angles by δᵢ
+ * turns the orientation by at most Σ|δᵢ| (the composition of the three small turns), so the distance is ≤ Σ|δᵢ|/2.
+ */
+export function anglePerturbationDistance(deltaRadians: number): number {
+  return deltaRadians / 2
+}
+
+/**
+ * The angle between two orientations, as 4·atan2(|â − b̂|, |â + b̂|) (tests/gimbal/oracle.ts angleBetweenDegrees):
+ * the point (|â − b̂|, |â + b̂|) lies on the circle of radius 2, where atan2 is 1/2-Lipschitz; each coordinate moves by
+ * at most errA + errB + 2·NORMALIZE_ERR, so the angle moves by ≤ 4·(1/2)·√2·that; atan2 adds ≤ 1 ulp (2u relative)
+ * of φ/4, the factor 4 and /DEG add 2u more: ≤ 4u·φ all told. In degrees.
+ */
+export function angleBetweenTolDegrees(errA: number, errB: number, degrees: number): number {
+  return (2 * Math.SQRT2 * (errA + errB + 2 * NORMALIZE_ERR)) / DEG + 4 * U * Math.abs(degrees)
+}
+
+/**
+ * One component of a quaternion product a·b is a sum of 4 products; computed in any order it is within
+ * γ₄·Σ|aᵢbⱼ| of the exact value (Higham (3.5)). Two such computations (src's and three.js's, or the slide's steps
+ * and the product) differ by at most twice that. Returns the bound for each component [s, x, y, z].
+ */
+export function quatProductPairBound(a: ArrayLike<number>, b: ArrayLike<number>): number[] {
+  const [as, ax, ay, az] = Array.from(a, Math.abs)
+  const [bs, bx, by, bz] = Array.from(b, Math.abs)
+  const sums = [
+    as * bs + ax * bx + ay * by + az * bz,
+    as * bx + ax * bs + ay * bz + az * by,
+    as * by + ax * bz + ay * bs + az * bx,
+    as * bz + ax * by + ay * bx + az * bs,
+  ]
+  return sums.map((s) => 2 * gamma(4) * s * (1 + gamma(4)))
+}
+
+/** Expects |actual − expected| ≤ bound, with both numbers in the message. */
+export function expectWithin(actual: number, expected: number, bound: number, label = ''): void {
+  const d = Math.abs(actual - expected)
+  if (!(d <= bound))
+    throw new Error(`${label ? label + ': ' : ''}|${actual} − ${expected}| = ${d} > ${bound}`)
+}
+
+/** Expects every |actual[i] − expected[i]| ≤ bound (a number, or one bound per entry). */
+export function expectAllWithin(
+  actual: ArrayLike<number>,
+  expected: ArrayLike<number>,
+  bound: number | ArrayLike<number>,
+  label = '',
+): void {
+  expect(actual.length).toBe(expected.length)
+  for (let i = 0; i < actual.length; i++) {
+    const b = typeof bound === 'number' ? bound : bound[i]
+    if (!(Math.abs(actual[i] - expected[i]) <= b))
+      throw new Error(
+        `${label ? label + ' ' : ''}[${i}]: |${actual[i]} − ${expected[i]}| > ${b}\n  actual   ${Array.from(actual)}\n  expected ${Array.from(expected)}`,
+      )
+  }
+}
+
+/**
+ * An elementary rotation matrix of an angle in degrees, θ = fl(d·DEG) with |θ| ≤ π: DEG is rounded (u) and so is
+ * the product (u), so θ is within 2u·|θ| ≤ 2πu of d° and each entry moves by at most that; V8's sin and cos are
+ * within 1 ulp (< 2u·|value| ≤ 2u). Entry error e₀ = (2π + 2)u.
+ */
+export const ELEMENTARY_ENTRY_ERR = (2 * Math.PI + 2) * U
+/**
+ * Entrywise error of a product of k such matrices (src angles.toMat3, three.js Matrix4 products): with |A|·|B| ≤ 1
+ * entrywise for rotations and Σₖ|Bₖⱼ| ≤ √3, |Δ(AB)| ≤ √3(e_A + e_B) + γ₃ (Higham (3.5) for the 3-term sums).
+ */
+export function rotationProductEntryErr(k: number): number {
+  let e = ELEMENTARY_ENTRY_ERR
+  for (let n = 1; n < k; n++) e = Math.sqrt(3) * (e + ELEMENTARY_ENTRY_ERR) + gamma(3)
+  return e
+}
+/**
+ * three.js Quaternion.setFromRotationMatrix on its trace > 0 branch, when each entry is within e of a rotation's:
+ * t = m₁₁ + m₂₂ + m₃₃ + 1 carries 3e + 10u (3 entries, 3 roundings of sums ≤ 4), and t = 4w² ≥ 1, so √t is within
+ * (3e + 10u)/2 + u relative; s = 0.5/√t and w = 0.25/s add 2u; x = (m₃₂ − m₂₃)·s, with s ≤ 1/2, is within
+ * e + u + |x|·(relative error of s). 2-norm: ≤ (3e + 10u)/2 + 3u + √3(e + u) ≤ 3.25e + 10u.
+ */
+export function threeFromMat3TraceBound(e: number): number {
+  return 3.25 * e + 10 * U
+}
+/**
+ * src angles.gimbalLock's distance, in degrees: β = fl(b·DEG) is within 2u·|b| (in degrees), the nearest lock
+ * offset + π·round(…) within 3u·|nearest| (fl(π), the product and the sum), |β − nearest| is then exact or one
+ * rounding, and /DEG adds 2u·d.
+ */
+export function lockDistanceTolDegrees(betaDegrees: number, nearestDegrees: number, distance: number): number {
+  return 2 * U * Math.abs(betaDegrees) + 3 * U * Math.abs(nearestDegrees) + 3 * U * Math.abs(distance)
+}
+/**
+ * One more axis turn by θ (three.js setFromAxisAngle, a unit coordinate axis) times an orientation within `base`:
+ * the turn's quaternion is within u·|θ| (the angle's rounding, halved) + 2u (sin, cos) of exact, the product adds
+ * ≤ γ₄ per component of unit size (2γ₄ in the 2-norm), and errors add (|ab − a′b′| ≤ |Δa| + |Δb| for unit a, b).
+ */
+export function oneMoreTurnErr(base: number, radians: number): number {
+  return base + U * Math.abs(radians) + 2 * U + 2 * gamma(4)
+}
+
+/**
+ * Measured (scenes.ts orient): as ORIENTATION_ERR, for angles up to 360° (the oracle's (α + 180°, 180° − β, γ + 180°),
+ * and gimbal otherName): ORIENTATION_360_MEASURED, margin 4.
+ */
+export const ORIENTATION_360_MEASURED = 6.144e-16
+export const ORIENTATION_360_ERR = 4 * ORIENTATION_360_MEASURED
+
+/**
+ * At a lock given in degrees (β = 90°, or 0°/180° for the proper orders) the computed β = fl(90·DEG) misses π/2 by
+ * ε ≤ πu, so moving an angle γ from the third slot to the first is not exact: Ry(ε)R(γ) against R(γ)Ry(ε) differ by
+ * a turn of ≤ 2|ε||γ|, a quaternion distance ≤ |ε||γ| ≤ πu|γ|.
+ */
+export function lockMissDistance(movedRadians: number): number {
+  return Math.PI * U * Math.abs(movedRadians)
+}
