@@ -4,9 +4,12 @@ import { advance, createParameterPlayer } from '../../src/ui/player'
 describe('advance', () => {
   it('moves on, wraps when looping, and ends at exactly 1 otherwise', () => {
     expect(advance(0.25, 0.5, false)).toEqual({ value: 0.75, ended: false })
-    expect(advance(0.75, 0.5, true).value).toBeCloseTo(0.25, 15)
+    expect(advance(0.75, 0.5, true).value).toBe(0.25) // 1.25 − 1: exact
     expect(advance(0.75, 0.5, false)).toEqual({ value: 1, ended: true })
-    expect(advance(0.9, 2.3, true).value).toBeCloseTo(0.2, 12)
+    // The literals 0.9, 2.3, 0.2 are each within u relative of their decimal value, and 0.9 + 2.3 is rounded once
+    // (u·3.2); 3.2… − 3 is exact (Sterbenz): within (0.9 + 2.3 + 0.2 + 3.2)u of 0.2.
+    const u = 2 ** -53
+    expect(Math.abs(advance(0.9, 2.3, true).value - 0.2)).toBeLessThanOrEqual((0.9 + 2.3 + 0.2 + 3.2) * u)
   })
 })
 
@@ -59,7 +62,7 @@ describe('createParameterPlayer', () => {
     expect(button.textContent).toBe('Pause')
     expect(button.attributes.get('aria-pressed')).toBe('true')
     renderer.frame(1) // 0.5 per second × 1 s
-    expect(value).toBeCloseTo(0.5, 15)
+    expect(value).toBe(0.5) // 0 + 0.5·1: exact
     expect(onStop).not.toHaveBeenCalled()
     renderer.frame(1.5)
     expect(value).toBe(1)
@@ -85,7 +88,7 @@ describe('createParameterPlayer', () => {
     })
     player.setPlaying(true)
     renderer.frame(1.25)
-    expect(value).toBeCloseTo(0.25, 15) // looped
+    expect(value).toBe(0.25) // looped: 1.25 − 1, exact
     player.dispose()
     expect(renderer.running).toBe(0)
     expect(onStop).not.toHaveBeenCalled()

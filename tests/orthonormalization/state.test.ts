@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest'
 import { mat3 } from '../../src/math'
+import { rotationProductEntryErr } from '../bounds'
 import { PRESETS, decode, defaults, encode, presetState } from '../../src/scenes/orthonormalization/state'
 
 describe('orthonormalization URL state', () => {
@@ -7,10 +8,16 @@ describe('orthonormalization URL state', () => {
     expect(encode(defaults()).toString()).toBe('')
     expect(decode(new URLSearchParams())).toEqual({ state: defaults(), invalid: [] })
   })
-  it('the default A is the slides’ rotation (10°, 45°, 90°): a rotation to ~1e-11, entry (1,1) exactly 0', () => {
+  it('the default A is the slides’ rotation (10°, 45°, 90°), rounded for the URL; entry (1,1) exactly 0', () => {
     const a = defaults().matrix
-    expect(mat3.orthonormalityError(a)).toBeLessThan(1e-9)
-    expect(mat3.determinant(a)).toBeCloseTo(1, 9)
+    // The URL keeps 10 significant digits (and 12 decimals): each entry within half a unit of its 10th digit
+    // (+ 0.5e-12), on top of toMat3's rounding (tests/bounds.ts rotationProductEntryErr(3)). For A = R + Δ with R a
+    // rotation, ‖AᵀA − I‖_F ≤ 2‖Δ‖_F + ‖Δ‖²_F and |det A − 1| ≤ √3‖Δ‖_F + 3‖Δ‖²_F + ‖Δ‖³_F.
+    const entry = (x: number): number =>
+      (x === 0 ? 0 : 0.5 * 10 ** (Math.floor(Math.log10(Math.abs(x))) - 9)) + 0.5e-12 + rotationProductEntryErr(3)
+    const d = Math.hypot(...a.map(entry))
+    expect(mat3.orthonormalityError(a)).toBeLessThanOrEqual(2 * d + d * d)
+    expect(Math.abs(mat3.determinant(a) - 1)).toBeLessThanOrEqual(Math.sqrt(3) * d + 3 * d * d + d ** 3)
     expect(a[0]).toBe(0)
   })
   it('round-trips every preset', () => {

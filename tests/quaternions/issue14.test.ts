@@ -76,8 +76,17 @@ describe('the properties, each checked on the inputs', () => {
 
   it('(qa qb)⁻¹ = qb⁻¹ qa⁻¹ = [−41, 4, −9, 20] / 2178', () => {
     const expected = [-41, 4, -9, 20].map((v) => v / 2178)
+    // qa⁻¹ and qb⁻¹ are rounded once per component (u relative); each component of their product sums 4 products
+    // with Σ|bᵢ||aⱼ| ≤ |qb⁻¹||qa⁻¹| = 1/√2178 (Cauchy–Schwarz): within (2u + γ₄)/√2178, and the reference v/2178 within
+    // u·|v|/2178. (qa qb)⁻¹ of the exact integer product is one rounding per component.
+    const u = 2 ** -53
+    const gamma4 = (4 * u) / (1 - 4 * u)
     for (const side of byId.inverseProduct.sides as number[][])
-      side.forEach((v, i) => expect(v).toBeCloseTo(expected[i], 14))
+      side.forEach((v, i) =>
+        expect(Math.abs(v - expected[i])).toBeLessThanOrEqual(
+          (2 * u + gamma4) / Math.sqrt(2178) + u * Math.abs(expected[i]),
+        ),
+      )
     expect(byId.inverseProduct.holds).toBe(true)
   })
 

@@ -10,7 +10,18 @@ describe('the URL codec', () => {
     expect(decode(new URLSearchParams())).toEqual({ state: defaults(), invalid: [] })
   })
 
-  it('round-trips every state (quaternions exactly, axes to 1e-9)', () => {
+  it('round-trips every state (quaternions exactly, axes to the URL’s 10 significant digits)', () => {
+    // The URL keeps 10 significant digits (formatParamNumber): half a unit of the 10th digit, and the decimal read
+    // back is rounded to the nearest double (u relative).
+    // The decoder then normalizes v + δ: component i moves by δᵢ − vᵢ(v·δ) + O(δ²), so by ≤ |δᵢ| + |vᵢ|·|δ|₂, plus
+    // the normalizations' own 3u relative (the arbitrary's and the decoder's: 6u·|vᵢ|).
+    const u = 2 ** -53
+    const tenDigits = (x: number): number =>
+      x === 0 ? 0 : 0.5 * 10 ** (Math.floor(Math.log10(Math.abs(x))) - 9) + u * Math.abs(x)
+    const axisBound = (v: number[], i: number): number => {
+      const delta = Math.hypot(...v.map(tenDigits))
+      return (tenDigits(v[i]) + Math.abs(v[i]) * delta + 6 * u * Math.abs(v[i])) * (1 + delta)
+    }
     const component = fc.oneof(
       fc.integer({ min: -100, max: 100 }),
       fc.double({ min: -1e6, max: 1e6, noNaN: true }),
@@ -50,8 +61,8 @@ describe('the URL codec', () => {
         expect(back.thetaDegrees).toBe(s.thetaDegrees)
         expect(back.showComposition).toBe(s.showComposition)
         for (let i = 0; i < 3; i++) {
-          expect(Math.abs(back.axis[i] - s.axis[i])).toBeLessThan(1e-9)
-          expect(Math.abs(back.axis2[i] - s.axis2[i])).toBeLessThan(1e-9)
+          expect(Math.abs(back.axis[i] - s.axis[i])).toBeLessThanOrEqual(axisBound(s.axis, i))
+          expect(Math.abs(back.axis2[i] - s.axis2[i])).toBeLessThanOrEqual(axisBound(s.axis2, i))
           expect(back.point[i]).toBe(s.point[i])
         }
       }),

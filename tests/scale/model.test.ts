@@ -30,8 +30,12 @@ describe('the log slider', () => {
   it('spans 1 m … 10 000 km and round-trips', () => {
     expect(distanceFromSlider(0)).toBe(1)
     expect(distanceFromSlider(7)).toBe(1e7)
-    expect(distanceFromSlider(6)).toBeCloseTo(1e6, 6)
-    expect(sliderFromDistance(distanceFromSlider(3.7))).toBeCloseTo(3.7, 12)
+    expect(distanceFromSlider(6)).toBe(1e6) // 10 ** 6: exact
+    // 10 ** 3.7 within 1 ulp (2u relative) moves log10 by ≤ 2u/ln 10; log10 adds 1 ulp of 3.7 (≤ 2u·3.7).
+    const u = 2 ** -53
+    expect(Math.abs(sliderFromDistance(distanceFromSlider(3.7)) - 3.7)).toBeLessThanOrEqual(
+      (2 * u) / Math.LN10 + 2 * u * 3.7,
+    )
     expect(sliderFromDistance(1e9)).toBe(7)
   })
 })
@@ -79,8 +83,11 @@ describe('vertex error on the GPU (float32 buffers and matrices)', () => {
     const remedy = writeVertexBuffer(new Float32Array(local.length), local, [1e7, 0, 0], true)
     expect(Array.from(remedy)).toEqual(Array.from(local))
   })
-  it('is float32 rounding level (< 1 µm) near the origin', () => {
-    expect(errorAt(1, false)).toBeLessThan(1e-6)
+  // At rounding level: within 4 float32 spacings (as below) of the largest coordinate in play near the origin, the
+  // view-space distance of the box from the camera (≤ 4 m).
+  const ROUNDING_LEVEL = 4 * float32Spacing(4)
+  it('is float32 rounding level (about 1 µm) near the origin', () => {
+    expect(errorAt(1, false)).toBeLessThanOrEqual(ROUNDING_LEVEL)
   })
   it('without the remedy grows with the float32 spacing at D: ~cm at 1 000 km, ~m at 10 000 km', () => {
     const at1000km = errorAt(1e6, false)
@@ -91,6 +98,6 @@ describe('vertex error on the GPU (float32 buffers and matrices)', () => {
     expect(at10000km).toBeLessThan(4 * float32Spacing(1e7))
   })
   it('with a local origin stays at rounding level at any D', () => {
-    for (const d of [1, 1e3, 1e6, 1e7]) expect(errorAt(d, true)).toBeLessThan(1e-5)
+    for (const d of [1, 1e3, 1e6, 1e7]) expect(errorAt(d, true)).toBeLessThanOrEqual(ROUNDING_LEVEL)
   })
 })

@@ -23,7 +23,9 @@ describe('fitGrid: the grid that gives each view the largest square', () => {
           const chosen = Math.min(width / columns, height / rows)
           for (let c = 1; c <= count; c++) {
             const other = Math.min(width / c, height / Math.ceil(count / c))
-            expect(chosen).toBeGreaterThanOrEqual(other * 0.97 - 1e-9) // the 3% tie margin fitGrid allows
+            // The 3% tie margin fitGrid allows; its test |a − b| ≤ 0.03·max(a, b) rounds twice (2u·other), and the
+            // literal 0.97 is within u of 1 − 0.03: 4u·other of slack.
+            expect(chosen).toBeGreaterThanOrEqual(other * 0.97 - 4 * U * other)
           }
         }
       }
@@ -31,18 +33,30 @@ describe('fitGrid: the grid that gives each view the largest square', () => {
   })
 })
 
+const U = 2 ** -53 // Higham's u (tests/math/helpers.ts)
+
 describe('fitDistance: a sphere fits a perspective view of any aspect', () => {
   it('is r / sin(fov/2) for a square view (closed form)', () => {
-    expect(fitDistance(2, 60, 1)).toBeCloseTo(2 / Math.sin(Math.PI / 6), 12)
+    // The half-angle: fitDistance's (60·π)/180/2 (2.5u relative, with fl(π)'s u/2) and, for aspect 1, tan and atan
+    // (4u more); the reference's π/6 (1.5u). sin moves by cot(π/6)·(π/6) = 0.907 times the relative angle error,
+    // plus 1 ulp (2u) each, and the divisions u each: ≤ 0.907·8u + 6u ≤ 14u relative.
+    const d = 2 / Math.sin(Math.PI / 6)
+    expect(Math.abs(fitDistance(2, 60, 1) - d)).toBeLessThanOrEqual(14 * U * d)
   })
   it('in a tall view the narrower horizontal field decides, so the sphere touches the sides', () => {
     const aspect = 390 / 500
     const d = fitDistance(1, 45, aspect)
     const horizontal = 2 * Math.atan(Math.tan((45 * Math.PI) / 360) * aspect)
     // The tangent from the camera to the sphere makes the half-angle asin(r/d): the horizontal half-field.
-    expect(Math.asin(1 / d)).toBeCloseTo(horizontal / 2, 12)
+    // horizontal is computed exactly as fitDistance computes it (45π/360 = 45π/180/2 bit for bit); d = 1/sin(h/2)
+    // and 1/d carry sin's ulp and two divisions (4u relative), which asin turns into tan(h/2)·4u, plus its own ulp.
+    const half = horizontal / 2
+    expect(Math.abs(Math.asin(1 / d) - half)).toBeLessThanOrEqual((4 * Math.tan(half) + 2 * half) * U)
   })
   it('in a wide view the vertical field decides and the distance does not grow with the width', () => {
-    expect(fitDistance(1, 45, 3)).toBeCloseTo(fitDistance(1, 45, 1), 12)
+    // For aspect 1 the horizontal field 2·atan(tan(v/2)) is v up to tan's and atan's ulps (4u relative), and either
+    // may be the smaller; x·cot x ≤ 1 keeps the distance within 4u relative.
+    const square = fitDistance(1, 45, 1)
+    expect(Math.abs(fitDistance(1, 45, 3) - square)).toBeLessThanOrEqual(4 * U * square)
   })
 })
