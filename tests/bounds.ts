@@ -149,3 +149,13 @@ export const ORIENTATION_360_ERR = 4 * ORIENTATION_360_MEASURED
 export function lockMissDistance(movedRadians: number): number {
   return Math.PI * U * Math.abs(movedRadians)
 }
+
+/**
+ * Half a unit of the 10th significant digit of x: how far formatParamNumber's toPrecision(10) (the URL's numbers) can
+ * move x. The exponent is read from toExponential(9) (the same 10 digits, after rounding), not from a log10 that could
+ * round across a power of ten.
+ */
+export function halfTenthDigit(x: number): number {
+  if (x === 0 || !Number.isFinite(x)) return 0
+  return 0.5 * 10 ** (Number(x.toExponential(9).split('e')[1]) - 9)
+}

@@ -78,6 +78,14 @@ export function toNumber(a: DD): number {
 export const PI: DD = [3.141592653589793, 1.2246467991473532e-16]
 const HALF_PI: DD = [1.5707963267948966, 6.123233995736766e-17]
 
+/** 1/((2n)(2n + 1)) and 1/((2n − 1)(2n)) in dd, the Taylor series' step factors. */
+const SIN_STEP: DD[] = []
+const COS_STEP: DD[] = []
+for (let n = 1; n <= 14; n++) {
+  SIN_STEP[n] = div(dd(1), dd(2 * n * (2 * n + 1)))
+  COS_STEP[n] = div(dd(1), dd((2 * n - 1) * 2 * n))
+}
+
 /** [sin x, cos x] in dd for |x| up to ~1e3 (reduction by k·π/2 with π/2 in dd: error ~|k|·1e-33). */
 export function sinCos(x: DD): [DD, DD] {
   const k = Math.round(toNumber(x) / HALF_PI[0])
@@ -89,9 +97,9 @@ export function sinCos(x: DD): [DD, DD] {
   let c: DD = dd(1)
   let cterm: DD = dd(1)
   for (let n = 1; n <= 14; n++) {
-    term = div(mul(term, r2), dd(-(2 * n) * (2 * n + 1)))
+    term = neg(mul(mul(term, r2), SIN_STEP[n]))
     s = add(s, term)
-    cterm = div(mul(cterm, r2), dd(-(2 * n - 1) * (2 * n)))
+    cterm = neg(mul(mul(cterm, r2), COS_STEP[n]))
     c = add(c, cterm)
   }
   switch (((k % 4) + 4) % 4) {

@@ -122,6 +122,11 @@ function print(name: string, count: number, report: Report): void {
 
 const KINDS: AngleKind[] = ['fixed', 'euler']
 
+/** Prints the maxima so far every 10⁶ inputs (a long run can be read before it ends). */
+function progress(name: string, i: number, report: Report): void {
+  if ((i + 1) % 1_000_000 === 0) print(`${name} (so far)`, i + 1, report)
+}
+
 /** Orientations from three angles in degrees: three.js and src, against the exact quaternion. */
 function orient(count: number): void {
   const report: Report = {}
@@ -262,6 +267,7 @@ function rotation(count: number): void {
       bump(report, 'circle at(θ)', maxErr(at(theta), exact))
       bump(report, 'circle at(−θ)', maxErr(at(-theta), rotate(qi, p)))
     }
+    progress('rotation', i, report)
   }
   print('rotation', count, report)
 }
@@ -283,6 +289,7 @@ function composition(count: number): void {
     bump(report, 'src otherOrder', maxErr(c.otherOrder, rotate(qmul(q1, q2), p)))
     bump(report, 'three in turn (R2 R1 p)', maxErr(threeRotate(a2, t2, threeRotate(a1, t1, p)), exact))
     bump(report, 'three in turn (R1 R2 p)', maxErr(threeRotate(a1, t1, threeRotate(a2, t2, p)), rotate(qmul(q1, q2), p)))
+    progress('composition', i, report)
   }
   print('composition', count, report)
 }
@@ -331,6 +338,7 @@ function ortho(count: number): void {
     }
     const det = mat3.determinant(m)
     if (!(Math.abs(det) > 1e-3)) continue
+    progress('ortho', done, report)
     done++
     for (const by of ['rows', 'columns'] as const) {
       const lecture = orthonormalize(m, { by, method: 'lecture' })
@@ -372,6 +380,7 @@ function arcball(count: number): void {
     const moved = new Vector3(...from).applyQuaternion(new Quaternion(q[1], q[2], q[3], q[0]))
     bump(report, '|moved − to| (exact: ≤ ||from| − |to||)', moved.distanceTo(new Vector3(...to)))
     bump(report, '||q| − 1|', Math.abs(quat.norm(q) - 1))
+    progress('arcball', i, report)
   }
   print('arcball', count, report)
 }
@@ -389,15 +398,20 @@ function rings(count: number): void {
     return out
   }
   const normal = (m: Mesh): Vector3 => new Vector3(0, 0, 1).applyQuaternion(m.getWorldQuaternion(new Quaternion()))
+  let order: Order = 'xyz'
+  let kind: AngleKind = 'fixed'
   for (let i = 0; i < count; i++) {
-    const order = pick(ALL_ORDERS) as Order
-    const kind = pick(KINDS)
-    g.setNesting(order, kind)
+    // a new nesting every 1000 inputs (setNesting rebuilds the rings)
+    if (i % 1000 === 0) {
+      order = pick(ALL_ORDERS) as Order
+      kind = pick(KINDS)
+      g.setNesting(order, kind)
+    }
     const abc = triple(order)
     g.setAngles(abc.map((a) => a * DEG))
     const exact = exactOrientation(abc, order, kind)
     bump(report, 'mount world quaternion', orientationError(sxyz(g.mount.getWorldQuaternion(new Quaternion())), exact))
-    if (i % 4 === 0) {
+    if (i % 16 === 0) {
       // at the lock exactly, the first and third angles random: |n0·n1| = 1 and |axis0·axis2| = 1
       const lock = anglesCore.isProper(order) ? pick([0, 180]) : pick([90, -90])
       g.setAngles([abc[0] * DEG, lock * DEG, abc[2] * DEG])
@@ -418,6 +432,7 @@ function rings(count: number): void {
       g.setAngles(moved)
       bump(report, 'own angle: |axis after − axis before|', g.axisWorld(ring).distanceTo(before))
     }
+    progress('rings', i, report)
   }
   g.dispose()
   print('rings', count, report)

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest'
 import fc from 'fast-check'
+import { halfTenthDigit } from '../bounds'
 import { formatRoute, parseRoute, MAX_HASH_LENGTH } from '../../src/app/route'
 import { ParamReader, formatParamNumber } from '../../src/app/params'
 
@@ -107,7 +108,10 @@ describe('ParamReader', () => {
     fc.assert(
       fc.property(fc.double({ min: -1e6, max: 1e6, noNaN: true }), (x) => {
         const back = new ParamReader(new URLSearchParams({ x: formatParamNumber(x) })).number('x', NaN)
-        expect(Math.abs(back - x)).toBeLessThanOrEqual(Math.abs(x) * 1e-9 + 1e-300)
+        // toPrecision(10) is within half a unit of the 10th significant digit, and the decimal read back is the
+        // nearest double: within u relative, or half the subnormal spacing (2⁻¹⁰⁷⁵) below 2⁻¹⁰²².
+        const halfDigit = halfTenthDigit(x)
+        expect(Math.abs(back - x)).toBeLessThanOrEqual(halfDigit + Math.max(2 ** -53 * Math.abs(x), 2 ** -1075))
       }),
     )
   })

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest'
 import { mat3 } from '../../src/math'
-import { rotationProductEntryErr } from '../bounds'
+import { halfTenthDigit, rotationProductEntryErr } from '../bounds'
 import { PRESETS, decode, defaults, encode, presetState } from '../../src/scenes/orthonormalization/state'
 
 describe('orthonormalization URL state', () => {
@@ -14,7 +14,7 @@ describe('orthonormalization URL state', () => {
     // (+ 0.5e-12), on top of toMat3's rounding (tests/bounds.ts rotationProductEntryErr(3)). For A = R + Δ with R a
     // rotation, ‖AᵀA − I‖_F ≤ 2‖Δ‖_F + ‖Δ‖²_F and |det A − 1| ≤ √3‖Δ‖_F + 3‖Δ‖²_F + ‖Δ‖³_F.
     const entry = (x: number): number =>
-      (x === 0 ? 0 : 0.5 * 10 ** (Math.floor(Math.log10(Math.abs(x))) - 9)) + 0.5e-12 + rotationProductEntryErr(3)
+      halfTenthDigit(x) + 0.5e-12 + rotationProductEntryErr(3)
     const d = Math.hypot(...a.map(entry))
     expect(mat3.orthonormalityError(a)).toBeLessThanOrEqual(2 * d + d * d)
     expect(Math.abs(mat3.determinant(a) - 1)).toBeLessThanOrEqual(Math.sqrt(3) * d + 3 * d * d + d ** 3)

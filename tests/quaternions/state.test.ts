@@ -1,4 +1,5 @@
 import fc from 'fast-check'
+import { halfTenthDigit } from '../bounds'
 import { describe, expect, it } from 'vitest'
 import { decode, defaults, encode, type State } from '../../src/scenes/quaternions/state'
 
@@ -17,7 +18,7 @@ describe('the URL codec', () => {
     // the normalizations' own 3u relative (the arbitrary's and the decoder's: 6u·|vᵢ|).
     const u = 2 ** -53
     const tenDigits = (x: number): number =>
-      x === 0 ? 0 : 0.5 * 10 ** (Math.floor(Math.log10(Math.abs(x))) - 9) + u * Math.abs(x)
+      halfTenthDigit(x) + u * Math.abs(x)
     const axisBound = (v: number[], i: number): number => {
       const delta = Math.hypot(...v.map(tenDigits))
       return (tenDigits(v[i]) + Math.abs(v[i]) * delta + 6 * u * Math.abs(v[i])) * (1 + delta)
