@@ -159,3 +159,44 @@ export function halfTenthDigit(x: number): number {
   if (x === 0 || !Number.isFinite(x)) return 0
   return 0.5 * 10 ** (Number(x.toExponential(9).split('e')[1]) - 9)
 }
+
+/**
+ * Readouts of a quaternion within e (2-norm) of an exact unit quaternion [cos θ/2, sin θ/2·â] (src axisAngle.fromQuat:
+ * θ = 2·atan2(|v|, s), â = v/|v|):
+ * - the point (s, |v|) moves by ≤ e (|v| by ≤ |Δv|), hypot adds 2u·|v|, and atan2 is 1/r-Lipschitz with r ≥ 1 − e,
+ *   plus 1 ulp (2u) of θ/2: |Δθ| ≤ 2(e + 2u)/(1 − e) + 2u·θ;
+ * - a vector moved by δ changes direction by ≤ 2δ/|v|, |v| ≥ sin(θ/2) − e, and unitVector adds 3u:
+ *   |Δâ| ≤ 2(e + 2u)/(sin(θ/2) − e) + 3u.
+ */
+export function angleFromQuatErr(e: number, theta: number): number {
+  return (2 * (e + 2 * U)) / (1 - e) + 2 * U * Math.abs(theta)
+}
+export function axisFromQuatErr(e: number, theta: number): number {
+  return (2 * (e + 2 * U)) / (Math.sin(Math.abs(theta) / 2) - e) + 3 * U
+}
+/** Radians to degrees: the error /DEG, plus 2u relative (DEG's rounding and the division). */
+export function degreesErr(radiansErr: number, degrees: number): number {
+  return radiansErr / DEG + 2 * U * Math.abs(degrees)
+}
+/**
+ * The turn from one orientation to another, q_to·q_from⁻¹, both within ORIENTATION_ERR: the inverse of a unit
+ * quaternion (conjugate / |q|²: γ₅ relative per component) and the product (≤ γ₄·1 per component, 2γ₄ in the 2-norm).
+ */
+export const RELATIVE_TURN_ERR = 2 * ORIENTATION_ERR + gamma(5) + 2 * gamma(4)
+/**
+ * A turn re-formed from its readouts (quat.fromAxisAngle or three.js setFromAxisAngle of â and θ read off a
+ * quaternion within e): [cos θ/2, sin θ/2·â] moves by ≤ |Δθ|/2 + sin(θ/2)·|Δâ| (the 1/sin of |Δâ| cancels), plus
+ * cos, sin (2u), the axis normalized again (3u) and the angle scaled by k (u·θ/2).
+ */
+export function reformedTurnErr(e: number, theta: number): number {
+  const t = Math.abs(theta)
+  return angleFromQuatErr(e, t) / 2 + Math.sin(t / 2) * axisFromQuatErr(e, t) + 5 * U + (U * t) / 2
+}
+/**
+ * The angle in degrees between two three.js quaternions x, y within ex, ey of exact unit quaternions θ apart, as
+ * 2·atan2(|d_v|, |d_w|) with d = x⁻¹y (three.js's invert is the conjugate): d is within ex + ey + 2γ₄ of the exact
+ * [cos θ/2, sin θ/2·n̂], so as in angleFromQuatErr.
+ */
+export function threeAngleTolDegrees(ex: number, ey: number, degrees: number): number {
+  return degreesErr(angleFromQuatErr(ex + ey + 2 * gamma(4), degrees * DEG), degrees)
+}
