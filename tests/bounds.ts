@@ -122,7 +122,11 @@ export function threeFromMat3TraceBound(e: number): number {
  * offset + π·round(…) within 3u·|nearest| (fl(π), the product and the sum), |β − nearest| is then exact or one
  * rounding, and /DEG adds 2u·d.
  */
-export function lockDistanceTolDegrees(betaDegrees: number, nearestDegrees: number, distance: number): number {
+export function lockDistanceTolDegrees(
+  betaDegrees: number,
+  nearestDegrees: number,
+  distance: number,
+): number {
   return 2 * U * Math.abs(betaDegrees) + 3 * U * Math.abs(nearestDegrees) + 3 * U * Math.abs(distance)
 }
 /**

@@ -77,8 +77,33 @@ function anyDouble(max: number): number {
 }
 /** Adversarial degree values: the locks (±90°, 0°, ±180°), just beside them, tiny and subnormal values. */
 const SPECIAL_DEGREES = [
-  0, -0, 90, -90, 180, -180, 45, -45, 135, 30, 60, 1, -1, 89.8, 5e-324, -5e-324, 1e-300, 1e-16, 1e-8,
-  90 - 2 ** -46, 90 + 2 ** -46, -90 + 2 ** -46, 180 - 2 ** -45, -180 + 2 ** -45, 2 ** -45, 90 - 1e-9, 179.999999,
+  0,
+  -0,
+  90,
+  -90,
+  180,
+  -180,
+  45,
+  -45,
+  135,
+  30,
+  60,
+  1,
+  -1,
+  89.8,
+  5e-324,
+  -5e-324,
+  1e-300,
+  1e-16,
+  1e-8,
+  90 - 2 ** -46,
+  90 + 2 ** -46,
+  -90 + 2 ** -46,
+  180 - 2 ** -45,
+  -180 + 2 ** -45,
+  2 ** -45,
+  90 - 1e-9,
+  179.999999,
 ]
 function degrees(): number {
   const r = random()
@@ -117,7 +142,8 @@ function bump(report: Report, key: string, value: number): void {
 }
 function print(name: string, count: number, report: Report): void {
   console.log(`${name}: ${count} inputs`)
-  for (const [key, value] of Object.entries(report)) console.log(`  ${key.padEnd(44)} max ${value.toPrecision(4)}`)
+  for (const [key, value] of Object.entries(report))
+    console.log(`  ${key.padEnd(44)} max ${value.toPrecision(4)}`)
 }
 
 const KINDS: AngleKind[] = ['fixed', 'euler']
@@ -135,10 +161,22 @@ function orient(count: number): void {
     const kind = pick(KINDS)
     const abc = triple(order)
     const exact = exactOrientation(abc, order, kind)
-    bump(report, 'three axis product (threeOrientation)', orientationError(sxyz(threeOrientation(abc, order, kind)), exact))
+    bump(
+      report,
+      'three axis product (threeOrientation)',
+      orientationError(sxyz(threeOrientation(abc, order, kind)), exact),
+    )
     if ((TAIT_BRYAN as readonly string[]).includes(order))
-      bump(report, 'three Euler (threeEulerOrientation)', orientationError(sxyz(threeEulerOrientation(abc, order, kind)), exact))
-    bump(report, 'src gimbal derive().quaternion', orientationError(derive({ angles: abc, order, kind }).quaternion, exact))
+      bump(
+        report,
+        'three Euler (threeEulerOrientation)',
+        orientationError(sxyz(threeEulerOrientation(abc, order, kind)), exact),
+      )
+    bump(
+      report,
+      'src gimbal derive().quaternion',
+      orientationError(derive({ angles: abc, order, kind }).quaternion, exact),
+    )
     if (kind === 'euler') {
       const sides = sideQuaternions(abc, order, 3)
       bump(report, 'src euler sideQuaternions(…, 3).local', orientationError(sides.local, exact))
@@ -147,11 +185,26 @@ function orient(count: number): void {
     // Angles back from the orientation (without the scene's 1e-9° rounding, derived separately), re-formed by three.
     const q = sxyz(threeOrientation(abc, order, kind))
     const back = Array.from(anglesCore.fromQuat(q, order, kind), (r) => r / DEG)
-    bump(report, 'three(fromQuat(three(abc))) [degrees unrounded]', orientationError(sxyz(threeOrientation(back, order, kind)), exact))
+    bump(
+      report,
+      'three(fromQuat(three(abc))) [degrees unrounded]',
+      orientationError(sxyz(threeOrientation(back, order, kind)), exact),
+    )
     // Another name: otherName, and the oracle's own Tait–Bryan identity (angles up to 360°).
-    bump(report, 'three(otherName(abc))', orientationError(sxyz(threeOrientation(otherName(abc, order), order, kind)), exact))
+    bump(
+      report,
+      'three(otherName(abc))',
+      orientationError(sxyz(threeOrientation(otherName(abc, order), order, kind)), exact),
+    )
     if ((TAIT_BRYAN as readonly string[]).includes(order))
-      bump(report, 'three(a + 180, 180 − b, c + 180)', orientationError(sxyz(threeOrientation([abc[0] + 180, 180 - abc[1], abc[2] + 180], order, kind)), exact))
+      bump(
+        report,
+        'three(a + 180, 180 − b, c + 180)',
+        orientationError(
+          sxyz(threeOrientation([abc[0] + 180, 180 - abc[1], abc[2] + 180], order, kind)),
+          exact,
+        ),
+      )
   }
   print('orient', count, report)
 }
@@ -159,7 +212,11 @@ function orient(count: number): void {
 /** The Euler scene's part-way sides, and the test's three.js construction of them, against the exact product. */
 function sides(count: number): void {
   const report: Report = {}
-  const UNIT: Record<string, Vector3> = { x: new Vector3(1, 0, 0), y: new Vector3(0, 1, 0), z: new Vector3(0, 0, 1) }
+  const UNIT: Record<string, Vector3> = {
+    x: new Vector3(1, 0, 0),
+    y: new Vector3(0, 1, 0),
+    z: new Vector3(0, 0, 1),
+  }
   for (let i = 0; i < count; i++) {
     const order = pick(ALL_ORDERS) as Order
     const abc = triple(order)
@@ -177,15 +234,23 @@ function sides(count: number): void {
     const beforeThree = new Quaternion(before[1], before[2], before[3], before[0])
     const axis = UNIT[order[step - 1]].clone().applyQuaternion(beforeThree)
     const turn = new Quaternion().setFromAxisAngle(axis, abc[step - 1] * fraction * DEG)
-    bump(report, 'three turned-axis construction (local)', orientationError(sxyz(turn.multiply(beforeThree)), local))
+    bump(
+      report,
+      'three turned-axis construction (local)',
+      orientationError(sxyz(turn.multiply(beforeThree)), local),
+    )
     const globalBefore = sideQuaternions(abc, order, step - 1).global
-    const globalTurn = new Quaternion().setFromAxisAngle(UNIT[order[3 - step]], abc[3 - step] * fraction * DEG)
-    const expectedGlobal = globalTurn.multiply(new Quaternion(globalBefore[1], globalBefore[2], globalBefore[3], globalBefore[0]))
+    const globalTurn = new Quaternion().setFromAxisAngle(
+      UNIT[order[3 - step]],
+      abc[3 - step] * fraction * DEG,
+    )
+    const expectedGlobal = globalTurn.multiply(
+      new Quaternion(globalBefore[1], globalBefore[2], globalBefore[3], globalBefore[0]),
+    )
     bump(report, 'three global-axis construction (global)', orientationError(sxyz(expectedGlobal), global))
   }
   print('sides', count, report)
 }
-
 
 /** Largest |a[i] − b[i]| against a dd reference. */
 function maxErr(a: ArrayLike<number>, b: readonly DD[]): number {
@@ -202,9 +267,15 @@ function matrixOf(q: QDD): DD[] {
   const two = (a: DD, b: DD): DD => mulN(mul(a, b), 2)
   const one = dd(1)
   return [
-    sub(one, add(two(y, y), two(z, z))), sub(two(x, y), two(s, z)), add(two(x, z), two(s, y)),
-    add(two(x, y), two(s, z)), sub(one, add(two(x, x), two(z, z))), sub(two(y, z), two(s, x)),
-    sub(two(x, z), two(s, y)), add(two(y, z), two(s, x)), sub(one, add(two(x, x), two(y, y))),
+    sub(one, add(two(y, y), two(z, z))),
+    sub(two(x, y), two(s, z)),
+    add(two(x, z), two(s, y)),
+    add(two(x, y), two(s, z)),
+    sub(one, add(two(x, x), two(z, z))),
+    sub(two(y, z), two(s, x)),
+    sub(two(x, z), two(s, y)),
+    add(two(y, z), two(s, x)),
+    sub(one, add(two(x, x), two(y, y))),
   ]
 }
 /** The test files' domains: components in [−10, 10] (fc.double: any exponent too), angles in [−2π, 2π], points /5. */
@@ -231,7 +302,10 @@ function point(): number[] {
   return [component() / 5, component() / 5, component() / 5]
 }
 function threeRotate(axis: number[], theta: number, p: number[]): number[] {
-  const v = new Vector3(p[0], p[1], p[2]).applyAxisAngle(new Vector3(axis[0], axis[1], axis[2]).normalize(), theta)
+  const v = new Vector3(p[0], p[1], p[2]).applyAxisAngle(
+    new Vector3(axis[0], axis[1], axis[2]).normalize(),
+    theta,
+  )
   return [v.x, v.y, v.z]
 }
 
@@ -254,15 +328,23 @@ function rotation(count: number): void {
     bump(report, 'three applyAxisAngle (−θ)', maxErr(threeRotate(axis, -theta, p), rotate(qi, p)))
     const m = matrixOf(q)
     bump(report, 'src matrix (toMat3)', maxErr(r.matrix, m))
-    const e = new Matrix4().makeRotationFromQuaternion(new Quaternion(r.q[1], r.q[2], r.q[3], r.q[0])).elements
-    bump(report, 'three makeRotationFromQuaternion(src q)', maxErr([e[0], e[4], e[8], e[1], e[5], e[9], e[2], e[6], e[10]], m))
+    const e = new Matrix4().makeRotationFromQuaternion(
+      new Quaternion(r.q[1], r.q[2], r.q[3], r.q[0]),
+    ).elements
+    bump(
+      report,
+      'three makeRotationFromQuaternion(src q)',
+      maxErr([e[0], e[4], e[8], e[1], e[5], e[9], e[2], e[6], e[10]], m),
+    )
     // The circle p moves on (its test draws it with the test's own cos/sin).
     const unit = axis.map((c) => c / Math.hypot(...axis))
     const circle = new Float64Array(9)
     const radius = rotationCircleInto(circle, unit, p)
     if (radius > 1e-6) {
       const at = (alpha: number): number[] =>
-        [0, 1, 2].map((k) => circle[k] + radius * (Math.cos(alpha) * circle[3 + k] + Math.sin(alpha) * circle[6 + k]))
+        [0, 1, 2].map(
+          (k) => circle[k] + radius * (Math.cos(alpha) * circle[3 + k] + Math.sin(alpha) * circle[6 + k]),
+        )
       bump(report, 'circle at(0) − p', maxErr(at(0), p.map(dd)))
       bump(report, 'circle at(θ)', maxErr(at(theta), exact))
       bump(report, 'circle at(−θ)', maxErr(at(-theta), rotate(qi, p)))
@@ -288,7 +370,11 @@ function composition(count: number): void {
     bump(report, 'src throughMatrices', maxErr(c.throughMatrices, exact))
     bump(report, 'src otherOrder', maxErr(c.otherOrder, rotate(qmul(q1, q2), p)))
     bump(report, 'three in turn (R2 R1 p)', maxErr(threeRotate(a2, t2, threeRotate(a1, t1, p)), exact))
-    bump(report, 'three in turn (R1 R2 p)', maxErr(threeRotate(a1, t1, threeRotate(a2, t2, p)), rotate(qmul(q1, q2), p)))
+    bump(
+      report,
+      'three in turn (R1 R2 p)',
+      maxErr(threeRotate(a1, t1, threeRotate(a2, t2, p)), rotate(qmul(q1, q2), p)),
+    )
     progress('composition', i, report)
   }
   print('composition', count, report)
@@ -296,7 +382,8 @@ function composition(count: number): void {
 
 /** The exact 3D orthonormalization of rows m1, m2 (det > 0): r1 = m1/|m1|, r3 = m1×m2/|m1×m2|, r2 = r3 × r1. */
 function exactFrame(m: number[], by: 'rows' | 'columns'): DD[] {
-  const v = (k: number): DD[] => (by === 'rows' ? [0, 1, 2].map((j) => dd(m[3 * k + j])) : [0, 1, 2].map((j) => dd(m[3 * j + k])))
+  const v = (k: number): DD[] =>
+    by === 'rows' ? [0, 1, 2].map((j) => dd(m[3 * k + j])) : [0, 1, 2].map((j) => dd(m[3 * j + k]))
   const cross = (a: DD[], b: DD[]): DD[] => [
     sub(mul(a[1], b[2]), mul(a[2], b[1])),
     sub(mul(a[2], b[0]), mul(a[0], b[2])),
@@ -332,7 +419,7 @@ function ortho(count: number): void {
       const tiny = () => Math.round((random() * 2 - 1) * 3) / 1000
       const byRows = random() < 0.5
       const rowsOf = [0, 1, 2].map((i) => [0, 1, 2].map((j) => (byRows ? m[3 * i + j] : m[3 * j + i])))
-      rowsOf[1] = rowsOf[0].map((x) => Math.max(-2, Math.min(2, Math.round((k * x) * 1000) / 1000 + tiny())))
+      rowsOf[1] = rowsOf[0].map((x) => Math.max(-2, Math.min(2, Math.round(k * x * 1000) / 1000 + tiny())))
       if (random() < 0.5) rowsOf[2] = rowsOf[2].map((x) => (x < 0 ? -2 : 2))
       m = byRows ? rowsOf.flat() : [0, 1, 2].flatMap((i) => rowsOf.map((row) => row[i]))
     }
@@ -397,7 +484,8 @@ function rings(count: number): void {
     })
     return out
   }
-  const normal = (m: Mesh): Vector3 => new Vector3(0, 0, 1).applyQuaternion(m.getWorldQuaternion(new Quaternion()))
+  const normal = (m: Mesh): Vector3 =>
+    new Vector3(0, 0, 1).applyQuaternion(m.getWorldQuaternion(new Quaternion()))
   let order: Order = 'xyz'
   let kind: AngleKind = 'fixed'
   for (let i = 0; i < count; i++) {
@@ -410,7 +498,11 @@ function rings(count: number): void {
     const abc = triple(order)
     g.setAngles(abc.map((a) => a * DEG))
     const exact = exactOrientation(abc, order, kind)
-    bump(report, 'mount world quaternion', orientationError(sxyz(g.mount.getWorldQuaternion(new Quaternion())), exact))
+    bump(
+      report,
+      'mount world quaternion',
+      orientationError(sxyz(g.mount.getWorldQuaternion(new Quaternion())), exact),
+    )
     if (i % 16 === 0) {
       // at the lock exactly, the first and third angles random: |n0·n1| = 1 and |axis0·axis2| = 1
       const lock = anglesCore.isProper(order) ? pick([0, 180]) : pick([90, -90])
@@ -421,7 +513,11 @@ function rings(count: number): void {
       if ((TAIT_BRYAN as readonly string[]).includes(order)) {
         g.setAngles([0, 0, 0])
         const n = meshes().map(normal)
-        bump(report, 'rest: |ni·nj|', Math.max(Math.abs(n[0].dot(n[1])), Math.abs(n[1].dot(n[2])), Math.abs(n[0].dot(n[2]))))
+        bump(
+          report,
+          'rest: |ni·nj|',
+          Math.max(Math.abs(n[0].dot(n[1])), Math.abs(n[1].dot(n[2])), Math.abs(n[0].dot(n[2]))),
+        )
       }
       // a ring's axis stays put when its own angle changes (xyz fixed in the test; any order here)
       g.setAngles(abc.map((a) => a * DEG))
@@ -439,7 +535,10 @@ function rings(count: number): void {
 }
 
 function threeRotation(axis: number[], angleDeg: number): number[] {
-  const q = new Quaternion().setFromAxisAngle(new Vector3(axis[0], axis[1], axis[2]).normalize(), angleDeg * DEG)
+  const q = new Quaternion().setFromAxisAngle(
+    new Vector3(axis[0], axis[1], axis[2]).normalize(),
+    angleDeg * DEG,
+  )
   const e = new Matrix3().setFromMatrix4(new Matrix4().makeRotationFromQuaternion(q)).elements
   return [e[0], e[3], e[6], e[1], e[4], e[7], e[2], e[5], e[8]]
 }
@@ -466,14 +565,22 @@ function repairs(count: number): void {
       const L = scale === 'first' ? lengths[0] : (lengths[0] + lengths[1] + lengths[2]) / 3
       bump(report, `${scale}: |det/L³ − 1|`, Math.abs(mat3.determinant(r.matrix) / L ** 3 - 1))
       bump(report, `${scale}: orthonormalityError (scaled)`, r.orthonormalityError)
-      bump(report, `${scale}: ||row 3| − L|/L`, Math.abs(Math.hypot(r.matrix[6], r.matrix[7], r.matrix[8]) - L) / L)
+      bump(
+        report,
+        `${scale}: ||row 3| − L|/L`,
+        Math.abs(Math.hypot(r.matrix[6], r.matrix[7], r.matrix[8]) - L) / L,
+      )
     }
     {
       const by = pick(['rows', 'columns'] as const)
       const method = pick(['lecture', 'slide-literal', 'gram-schmidt'] as const)
       const scale = pick(['unit', 'first', 'mean'] as const)
       const steps = recipeSteps(m, { by, method, scale })
-      bump(report, 'recipeSteps[3] vs orthonormalize (Frobenius)', frobeniusDistance(steps[3], orthonormalize(m, { by, method, scale })))
+      bump(
+        report,
+        'recipeSteps[3] vs orthonormalize (Frobenius)',
+        frobeniusDistance(steps[3], orthonormalize(m, { by, method, scale })),
+      )
       if (method === 'slide-literal' && scale === 'unit')
         bump(report, 'slide-literal: |det + 1|', Math.abs(mat3.determinant(steps[3]) + 1))
     }
@@ -486,17 +593,28 @@ function repairs(count: number): void {
     bump(report, 'R·S, GS columns: angleToTrue', rs.angleToTrue)
     const sr = repairMatrix(scaledRotation(abc, sc, 'SR'), 'rows', 'gram-schmidt', 'unit', truth)
     bump(report, 'S·R, GS rows: Frobenius to R', frobeniusDistance(sr.matrix, truth))
-    const shear = [1, (random() * 2 - 1), 0, 0, 1, (random() * 2 - 1), 0, 0, 1]
+    const shear = [1, random() * 2 - 1, 0, 0, 1, random() * 2 - 1, 0, 0, 1]
     if (random() < 0.3) [shear[1], shear[5]] = [0.6, 0.3]
     const rh = repairMatrix(mat3.multiply(truth, shear), 'columns', 'gram-schmidt', 'unit', truth)
     bump(report, 'R·H, GS columns: Frobenius to R', frobeniusDistance(rh.matrix, truth))
     // rotationAngleBetween of three.js rotations, against the exact angle
     const deg = random() < 0.1 ? pick([30, 25, 90, 180, 1e-6]) : random() * 180
     const axis = direction()
-    bump(report, 'rotationAngleBetween(three(axis, d), I) − d·DEG', Math.abs(rotationAngleBetween(threeRotation(axis, deg), mat3.identity()) - toNumber(div(mulN(PI_DD, deg), dd(180)))))
+    bump(
+      report,
+      'rotationAngleBetween(three(axis, d), I) − d·DEG',
+      Math.abs(
+        rotationAngleBetween(threeRotation(axis, deg), mat3.identity()) -
+          toNumber(div(mulN(PI_DD, deg), dd(180))),
+      ),
+    )
     const d2 = random() * 180
     const between = rotationAngleBetween(threeRotation(axis, deg), threeRotation(axis, d2))
-    bump(report, 'rotationAngleBetween(three(a, d1), three(a, d2)) − |Δd|·DEG', Math.abs(between - toNumber(div(mulN(PI_DD, Math.abs(deg - d2)), dd(180)))))
+    bump(
+      report,
+      'rotationAngleBetween(three(a, d1), three(a, d2)) − |Δd|·DEG',
+      Math.abs(between - toNumber(div(mulN(PI_DD, Math.abs(deg - d2)), dd(180)))),
+    )
   }
   print('repairs', count, report)
 }
@@ -513,7 +631,8 @@ function moonRepair(): void {
     bump(report, 'float32 R repaired: angleToTrue', rep.angleToTrue)
     bump(report, 'float32 R repaired: orthonormalityError', rep.orthonormalityError)
     bump(report, 'float32 R: orthonormalityError', mat3.orthonormalityError(r))
-    if (frame === 20_000) console.log('  frame 20000 equals moonMatrix:', frobeniusDistance(r, moonMatrix(20000, 23)) === 0)
+    if (frame === 20_000)
+      console.log('  frame 20000 equals moonMatrix:', frobeniusDistance(r, moonMatrix(20000, 23)) === 0)
   }
   print('moon-repair (every frame 1…72000)', 72000, report)
 }

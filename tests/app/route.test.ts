@@ -111,7 +111,9 @@ describe('ParamReader', () => {
         // toPrecision(10) is within half a unit of the 10th significant digit, and the decimal read back is the
         // nearest double: within u relative, or half the subnormal spacing (2⁻¹⁰⁷⁵) below 2⁻¹⁰²².
         const halfDigit = halfTenthDigit(x)
-        expect(Math.abs(back - x)).toBeLessThanOrEqual(halfDigit + Math.max(2 ** -53 * Math.abs(x), 2 ** -1075))
+        expect(Math.abs(back - x)).toBeLessThanOrEqual(
+          halfDigit + Math.max(2 ** -53 * Math.abs(x), 2 ** -1075),
+        )
       }),
     )
   })

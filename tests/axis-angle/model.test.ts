@@ -97,8 +97,16 @@ describe("Euler's theorem between two orientations", () => {
     const turn = new EulerTurn([90, 0, 0], [0, 90, 0], 'xyz')
     const mid = toThree(turn.turnedAt(0.5))
     const midErr = ORIENTATION_ERR + reformedTurnErr(RELATIVE_TURN_ERR, 120 * DEG) + 2 * gamma(4)
-    expectWithin(angleDegrees(mid, threeFixedXyz([90, 0, 0])), 60, threeAngleTolDegrees(midErr, ORIENTATION_ERR, 60))
-    expectWithin(angleDegrees(mid, threeFixedXyz([0, 90, 0])), 60, threeAngleTolDegrees(midErr, ORIENTATION_ERR, 60))
+    expectWithin(
+      angleDegrees(mid, threeFixedXyz([90, 0, 0])),
+      60,
+      threeAngleTolDegrees(midErr, ORIENTATION_ERR, 60),
+    )
+    expectWithin(
+      angleDegrees(mid, threeFixedXyz([0, 90, 0])),
+      60,
+      threeAngleTolDegrees(midErr, ORIENTATION_ERR, 60),
+    )
   })
 })
 
@@ -159,7 +167,12 @@ describe("the lecture's axis–angle interpolation", () => {
     // At k = 0 the lecture's pair is A₁, θ₁ (read off q_from, re-formed); at k = 1 A₂ up to the rotation's rounding
     // (as above, ≤ φErr + 2γ₂/sin φ + 7u) and θ₂. slerp returns q_from, q_to up to a normalization.
     const phi = turn.lecturePhi
-    const a2Err = axisFromQuatErr(ORIENTATION_ERR, 90 * DEG) + 2 * gamma(3) + 2 * U * phi + (2 * gamma(2)) / Math.sin(phi) + 7 * U
+    const a2Err =
+      axisFromQuatErr(ORIENTATION_ERR, 90 * DEG) +
+      2 * gamma(3) +
+      2 * U * phi +
+      (2 * gamma(2)) / Math.sin(phi) +
+      7 * U
     const at0 = reformedTurnErr(ORIENTATION_ERR, turn.first.angle)
     const at1 = reformedTurnErr(ORIENTATION_ERR, turn.second.angle) + Math.sin(turn.second.angle / 2) * a2Err
     const slerpErr = ORIENTATION_ERR + NORMALIZE_ERR
@@ -218,7 +231,9 @@ describe('composition via quaternions', () => {
     // The naive turn about ẑ by fl(30·DEG) + fl(50·DEG) (one more rounding: u·θ/2 on the quaternion) against the
     // product; quat.angleBetween is 4·atan2(|â − b̂|, |â + b̂|) ≈ 2·distance.
     const naiveErr = axisQuatErr(80 * DEG) + (U * 80 * DEG) / 2
-    expect(c.naiveErrorRadians).toBeLessThanOrEqual(2 * sameOrientationTol(productErr, naiveErr) * (1 + 4 * U))
+    expect(c.naiveErrorRadians).toBeLessThanOrEqual(
+      2 * sameOrientationTol(productErr, naiveErr) * (1 + 4 * U),
+    )
   })
 
   it('the step-by-step animation and the single rotation meet at k = 1 and start together', () => {

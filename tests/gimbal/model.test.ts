@@ -55,9 +55,10 @@ const kind = fc.constantFrom(...KINDS)
 /**
  * Measured (scripts/measure-bounds/scenes.ts arcball, 10⁷ pairs of view points in [−1.5, 1.5]², fc.double-like tiny
  * and subnormal coordinates, equal, opposite and nearly opposite pairs, the outline z = 0): the largest |moved − to|
- * (exact: ≤ ||from| − |to|| ≤ 4u) was ARCBALL_MEASURED. Margin 4.
+ * (exact: ≤ ||from| − |to|| ≤ 4u) was ARCBALL_MEASURED: it comes from rotationBetween's threshold, which returns the
+ * identity for |from × to| < 1e-12 (then |moved − to| = |from − to| ≈ |from × to|), not from rounding. Margin 4.
  */
-const ARCBALL_MEASURED = 9.256e-13
+const ARCBALL_MEASURED = 9.999e-13
 const ARCBALL_ERR = 4 * ARCBALL_MEASURED
 /**
  * anglesFromQuat rounds each angle to 1e-9° (the rounding itself computed with ≤ 1e-4 of that error): three angles
@@ -211,7 +212,11 @@ describe('gimbal lock', () => {
     expect(lockInfo([10, 0.5, 20], 'zxz', 'euler').warning).toBe(true)
     expect(lockInfo([10, 179, 20], 'xyx', 'fixed')).toMatchObject({ warning: true, nearestDegrees: 180 })
     expect(lockInfo([10, 90, 20], 'zxz', 'euler').warning).toBe(false)
-    expectWithin(lockInfo([10, 45, 20], 'zxz', 'euler').distanceDegrees, 45, lockDistanceTolDegrees(45, 0, 45))
+    expectWithin(
+      lockInfo([10, 45, 20], 'zxz', 'euler').distanceDegrees,
+      45,
+      lockDistanceTolDegrees(45, 0, 45),
+    )
   })
 
   it('names (0, 90, 0) and (90, 90, 90) the same orientation (the lecture: Rz(γ)Ry(90°)Rx(α) = Rz(γ − α)Ry(90°))', () => {
@@ -229,7 +234,11 @@ describe('gimbal lock', () => {
     const start = threeEulerOrientation(PRESETS[3].state.angles, 'xyz', 'fixed')
     const end = sxyz(threeEulerOrientation(PRESETS[4].state.angles, 'xyz', 'fixed'))
     const turned = new Quaternion().setFromAxisAngle(new Vector3(1, 0, 0), 45 * DEG).multiply(start)
-    expectSameOrientation(end, sxyz(turned), sameOrientationTol(ORIENTATION_ERR, oneMoreTurnErr(ORIENTATION_ERR, 45 * DEG)))
+    expectSameOrientation(
+      end,
+      sxyz(turned),
+      sameOrientationTol(ORIENTATION_ERR, oneMoreTurnErr(ORIENTATION_ERR, 45 * DEG)),
+    )
     expectWithin(
       angleBetweenDegrees(derive(PRESETS[3].state).quaternion, derive(PRESETS[4].state).quaternion),
       45,

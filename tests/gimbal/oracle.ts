@@ -80,7 +80,9 @@ export function expectSameOrientation(
 ): void {
   const d = orientationDistance(actual, expected)
   if (!(d <= tolerance))
-    throw new Error(`orientations differ by ${d} > ${tolerance}: ${Array.from(actual)} vs ${Array.from(expected)}`)
+    throw new Error(
+      `orientations differ by ${d} > ${tolerance}: ${Array.from(actual)} vs ${Array.from(expected)}`,
+    )
 }
 
 /**

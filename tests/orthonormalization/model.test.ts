@@ -136,9 +136,9 @@ describe('the recipe, step by step', () => {
           const steps = recipeSteps(noisy, { by, method, scale })
           expect(steps).toHaveLength(4)
           expect(steps[0]).toEqual(noisy)
-          expect(frobeniusDistance(steps[3], orthonormalize(noisy, { by, method, scale }))).toBeLessThanOrEqual(
-            4 * MEASURED.recipe,
-          )
+          expect(
+            frobeniusDistance(steps[3], orthonormalize(noisy, { by, method, scale })),
+          ).toBeLessThanOrEqual(4 * MEASURED.recipe)
         })
 
   it('step 1 changes only the first row; step 2 only the third; step 3 only the second (lecture, rows)', () => {
@@ -214,26 +214,28 @@ describe('rotation with non-uniform scale', () => {
 
   it('scale first (R·S): Gram–Schmidt on the columns recovers R exactly; the row recipe does not', () => {
     const m = scaledRotation(anglesDeg, scale, 'RS')
-    expect(repair(m, 'columns', 'gram-schmidt', 'unit', truth).angleToTrue).toBeLessThanOrEqual(4 * MEASURED.gsAngle)
-    expect(frobeniusDistance(repair(m, 'columns', 'gram-schmidt', 'unit', truth).matrix, truth)).toBeLessThanOrEqual(
-      4 * MEASURED.gsRecovers,
+    expect(repair(m, 'columns', 'gram-schmidt', 'unit', truth).angleToTrue).toBeLessThanOrEqual(
+      4 * MEASURED.gsAngle,
     )
+    expect(
+      frobeniusDistance(repair(m, 'columns', 'gram-schmidt', 'unit', truth).matrix, truth),
+    ).toBeLessThanOrEqual(4 * MEASURED.gsRecovers)
     expect(repair(m, 'rows', 'lecture', 'unit', truth).angleToTrue).toBeGreaterThan(5 * DEG)
     expect(repair(m, 'rows', 'gram-schmidt', 'unit', truth).angleToTrue).toBeGreaterThan(5 * DEG)
   })
   it('rotation first (S·R): now the rows recover R and the columns do not — the matrix alone cannot say which', () => {
     const m = scaledRotation(anglesDeg, scale, 'SR')
-    expect(frobeniusDistance(repair(m, 'rows', 'gram-schmidt', 'unit', truth).matrix, truth)).toBeLessThanOrEqual(
-      4 * MEASURED.gsRecovers,
-    )
+    expect(
+      frobeniusDistance(repair(m, 'rows', 'gram-schmidt', 'unit', truth).matrix, truth),
+    ).toBeLessThanOrEqual(4 * MEASURED.gsRecovers)
     expect(repair(m, 'columns', 'gram-schmidt', 'unit', truth).angleToTrue).toBeGreaterThan(5 * DEG)
   })
   it('a shear applied first (R·H, H upper triangular) is also undone by Gram–Schmidt on the columns (QR)', () => {
     const shear = [1, 0.6, 0, 0, 1, 0.3, 0, 0, 1]
     const m = mat3.multiply(truth, shear)
-    expect(frobeniusDistance(repair(m, 'columns', 'gram-schmidt', 'unit', truth).matrix, truth)).toBeLessThanOrEqual(
-      4 * MEASURED.gsRecovers,
-    )
+    expect(
+      frobeniusDistance(repair(m, 'columns', 'gram-schmidt', 'unit', truth).matrix, truth),
+    ).toBeLessThanOrEqual(4 * MEASURED.gsRecovers)
   })
 })
 
@@ -241,9 +243,9 @@ describe('rotationAngleBetween', () => {
   it('matches the angle of three.js rotations', () => {
     // The reference 25·DEG, 30·DEG is itself within 2u relative of the exact angle.
     const tol = (radians: number): number => 4 * MEASURED.angleBetween + 2 * U * radians
-    expect(Math.abs(rotationAngleBetween(threeRotation([1, 1, 0], 30), mat3.identity()) - 30 * DEG)).toBeLessThanOrEqual(
-      tol(30 * DEG),
-    )
+    expect(
+      Math.abs(rotationAngleBetween(threeRotation([1, 1, 0], 30), mat3.identity()) - 30 * DEG),
+    ).toBeLessThanOrEqual(tol(30 * DEG))
     expect(
       Math.abs(rotationAngleBetween(threeRotation([0, 1, 0], 10), threeRotation([0, 1, 0], 35)) - 25 * DEG),
     ).toBeLessThanOrEqual(tol(25 * DEG))

@@ -13,8 +13,7 @@ describe('orthonormalization URL state', () => {
     // The URL keeps 10 significant digits (and 12 decimals): each entry within half a unit of its 10th digit
     // (+ 0.5e-12), on top of toMat3's rounding (tests/bounds.ts rotationProductEntryErr(3)). For A = R + Δ with R a
     // rotation, ‖AᵀA − I‖_F ≤ 2‖Δ‖_F + ‖Δ‖²_F and |det A − 1| ≤ √3‖Δ‖_F + 3‖Δ‖²_F + ‖Δ‖³_F.
-    const entry = (x: number): number =>
-      halfTenthDigit(x) + 0.5e-12 + rotationProductEntryErr(3)
+    const entry = (x: number): number => halfTenthDigit(x) + 0.5e-12 + rotationProductEntryErr(3)
     const d = Math.hypot(...a.map(entry))
     expect(mat3.orthonormalityError(a)).toBeLessThanOrEqual(2 * d + d * d)
     expect(Math.abs(mat3.determinant(a) - 1)).toBeLessThanOrEqual(Math.sqrt(3) * d + 3 * d * d + d ** 3)

@@ -17,8 +17,7 @@ describe('the URL codec', () => {
     // The decoder then normalizes v + δ: component i moves by δᵢ − vᵢ(v·δ) + O(δ²), so by ≤ |δᵢ| + |vᵢ|·|δ|₂, plus
     // the normalizations' own 3u relative (the arbitrary's and the decoder's: 6u·|vᵢ|).
     const u = 2 ** -53
-    const tenDigits = (x: number): number =>
-      halfTenthDigit(x) + u * Math.abs(x)
+    const tenDigits = (x: number): number => halfTenthDigit(x) + u * Math.abs(x)
     const axisBound = (v: number[], i: number): number => {
       const delta = Math.hypot(...v.map(tenDigits))
       return (tenDigits(v[i]) + Math.abs(v[i]) * delta + 6 * u * Math.abs(v[i])) * (1 + delta)
