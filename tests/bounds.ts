@@ -204,3 +204,20 @@ export function reformedTurnErr(e: number, theta: number): number {
 export function threeAngleTolDegrees(ex: number, ey: number, degrees: number): number {
   return degreesErr(angleFromQuatErr(ex + ey + 2 * gamma(4), degrees * DEG), degrees)
 }
+
+/**
+ * src quat.slerp(a, b, t) = cos(tθ)â + sin(tθ)·c/|c|, c = b̂ − (â·b̂)â, |c| = sin θ (θ the 4D angle, half the rotation
+ * angle), with a, b within ea, eb of exact unit quaternions (left unnormalized within UNIT_TOLERANCE = 8u of |q|² = 1:
+ * 4u more each):
+ * - d = â·b̂ and c move by ≤ num = 2(ea + eb) + γ₄ + 2u; c/|c| turns by ≤ 2·num/sin θ, and is unit to 2u;
+ * - θ (asin or acos, each where its slope is ≤ √2) moves by ≤ √2·num, which moves the result along the arc by t·that;
+ * - cos(tθ), sin(tθ)/|c| (2u each) and the 2-term combinations (γ₂·√2 ≤ 3u).
+ */
+export function slerpErr(ea: number, eb: number, theta: number, t: number): number {
+  const a = ea + 4 * U
+  const b = eb + 4 * U
+  const num = 2 * (a + b) + gamma(4) + 2 * U
+  return (
+    a + Math.abs(Math.sin(t * theta)) * ((2 * num) / Math.sin(theta) + 2 * U) + t * Math.SQRT2 * num + 7 * U
+  )
+}

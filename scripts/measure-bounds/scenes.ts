@@ -615,6 +615,7 @@ function repairs(count: number): void {
       'rotationAngleBetween(three(a, d1), three(a, d2)) − |Δd|·DEG',
       Math.abs(between - toNumber(div(mulN(PI_DD, Math.abs(deg - d2)), dd(180)))),
     )
+    progress('repairs', i, report)
   }
   print('repairs', count, report)
 }

@@ -10,6 +10,21 @@ import { DEG } from '../../src/math'
 import { Interpolation, countForm, slideMidpoint } from '../../src/scenes/interpolation/model'
 import { FLIP_TEX, OMEGA_TEX, SLERP_TEX, strings } from '../../src/scenes/interpolation/strings'
 import { interpolationExerciseStrings } from '../../src/scenes/interpolation/exercise-strings'
+import {
+  ORIENTATION_ERR,
+  U,
+  angleBetweenTolDegrees,
+  anglePerturbationDistance,
+  gamma,
+  lockMissDistance,
+  slerpErr,
+  threeAngleTolDegrees,
+} from '../bounds'
+
+/** |actual − expected| ≤ bound. */
+function within(actual: number, expected: number, bound: number): void {
+  expect(Math.abs(actual - expected)).toBeLessThanOrEqual(bound)
+}
 
 /** three.js: fixed x-y-z angles (α, β, γ) are R = Rz(γ)Ry(β)Rx(α), three.js's intrinsic order 'ZYX'. */
 const fixedXyz = (abc: number[]): Quaternion =>
@@ -26,11 +41,29 @@ describe('the slide example’s naive midpoint', () => {
     const start = fixedXyz([0, 90, 0])
     const naive = fixedXyz([45, 67.5, 45])
     const trueMid = fixedXyz([90, 67.5, 90])
-    expect(facts.fromStartDegrees).toBeCloseTo(angleDegrees(start, naive), 9)
-    expect(facts.fromStartDegrees).toBeCloseTo(22.5, 9)
-    expect(facts.toEndDegrees).toBeCloseTo(angleDegrees(naive, fixedXyz([90, 45, 90])), 9)
+    // The scene's naive midpoint: lerp's angles (45°, 67.5°, 45°) in radians, each within 4u relative (two
+    // conversions, products and a sum), on top of toQuat (tests/interpolation/model.test.ts lerpErr); its true
+    // midpoint is slerp at ½ (θ = 22.5°). Each readout against three.js: both bounds.
+    const lerp = ORIENTATION_ERR + anglePerturbationDistance(4 * U * (45 + 67.5 + 45) * DEG)
+    const slerpMid = slerpErr(ORIENTATION_ERR, ORIENTATION_ERR, 22.5 * DEG, 0.5)
+    const three = (degrees: number): number => threeAngleTolDegrees(ORIENTATION_ERR, ORIENTATION_ERR, degrees)
+    within(
+      facts.fromStartDegrees,
+      angleDegrees(start, naive),
+      angleBetweenTolDegrees(ORIENTATION_ERR, lerp, 22.5) + three(22.5),
+    )
+    within(facts.fromStartDegrees, 22.5, angleBetweenTolDegrees(ORIENTATION_ERR, lerp, 22.5))
+    within(
+      facts.toEndDegrees,
+      angleDegrees(naive, fixedXyz([90, 45, 90])),
+      angleBetweenTolDegrees(lerp, ORIENTATION_ERR, 32.96) + three(32.96),
+    )
     expect(facts.toEndDegrees.toFixed(2)).toBe('32.96')
-    expect(facts.offTrueMidpointDegrees).toBeCloseTo(angleDegrees(naive, trueMid), 9)
+    within(
+      facts.offTrueMidpointDegrees,
+      angleDegrees(naive, trueMid),
+      angleBetweenTolDegrees(lerp, slerpMid, 17.1) + three(17.1),
+    )
     expect(facts.offTrueMidpointDegrees.toFixed(1)).toBe('17.1')
   })
 
@@ -71,15 +104,22 @@ describe('slerp’s formula', () => {
     ]) {
       const model = new Interpolation(from, to, 'xyz', true)
       const omega = model.omega
-      expect(2 * omega).toBeCloseTo(model.separation, 9)
+      // Ω = acos|q₁·q₂|: the dot of the two computed quaternions carries γ₄ (and their norms 2u), which acos
+      // divides by sin Ω, plus its ulp; the separation (4·atan2 form) is accurate to angleBetweenTolDegrees of the
+      // same two quaternions (errors 0 against themselves).
+      const dOmega = (gamma(4) + 2 * U) / Math.sin(omega) + 2 * U * omega
+      within(2 * omega, model.separation, 2 * dOmega + angleBetweenTolDegrees(0, 0, (2 * omega) / DEG) * DEG)
       const sign = model.dot < 0 ? -1 : 1
       for (const t of [0.1, 0.5, 0.8]) {
         const a = Math.sin((1 - t) * omega) / Math.sin(omega)
         const b = Math.sin(t * omega) / Math.sin(omega)
         const q = model.sample('slerp', t).quaternion
-        model.qFrom.forEach((_, i) =>
-          expect(q[i]).toBeCloseTo(a * model.qFrom[i] + b * sign * model.qTo[i], 9),
-        )
+        // The weights move by ≤ 2·dΩ/sin²Ω (|∂a/∂Ω|, |∂b/∂Ω| ≤ 2/sin²Ω·… for the unit-size weights) and carry 6u of
+        // their own (sin, sin, division); the 2-term combination 3u; src's slerp of the same two quaternions
+        // is within slerpErr(0, 0, Ω, t) of the exact one.
+        const weights = (2 * dOmega) / Math.sin(omega) ** 2 + 6 * U
+        const bound = 2 * weights + 3 * U + slerpErr(0, 0, omega, t)
+        model.qFrom.forEach((_, i) => within(q[i], a * model.qFrom[i] + b * sign * model.qTo[i], bound))
       }
     }
   })
@@ -103,7 +143,9 @@ describe('the readout jump at the locked start', () => {
       abc.forEach((v, i) => expect(v).toBeCloseTo([90, 90 - 45 * t, 90][i], 6))
     }
     // One orientation, two names: (0, 90, 0) and (90, 90, 90).
-    expect(angleDegrees(fixedXyz([0, 90, 0]), fixedXyz([90, 90, 90]))).toBeLessThan(1e-6)
+    expect(angleDegrees(fixedXyz([0, 90, 0]), fixedXyz([90, 90, 90]))).toBeLessThanOrEqual(
+      threeAngleTolDegrees(ORIENTATION_ERR + lockMissDistance(90 * DEG), ORIENTATION_ERR, 0),
+    )
   })
 
   it('the note explains it in both languages', () => {

@@ -13,6 +13,34 @@ import {
   summarizeSpeed,
 } from '../../src/scenes/interpolation/model'
 import { PRESETS, decode, defaults, encode, shownMethods } from '../../src/scenes/interpolation/state'
+import {
+  ORIENTATION_ERR,
+  U,
+  angleBetweenTolDegrees,
+  angleFromQuatErr,
+  anglePerturbationDistance,
+  axisFromQuatErr,
+  degreesErr,
+  gamma,
+  lockMissDistance,
+  oneMoreTurnErr,
+  reformedTurnErr,
+  slerpErr,
+  threeAngleTolDegrees,
+} from '../bounds'
+
+/** |actual − expected| ≤ bound. */
+function within(actual: number, expected: number, bound: number): void {
+  expect(Math.abs(actual - expected)).toBeLessThanOrEqual(bound)
+}
+/**
+ * lerp's angles (1 − t)·a + t·b in radians, each a = fl(d·DEG) (2u relative) and two products and a sum (2u
+ * relative more, of terms ≤ the larger angle): the orientation moves by ≤ anglePerturbationDistance of their sum, on
+ * top of toQuat's ORIENTATION_ERR.
+ */
+function lerpErr(maxAngles: number[]): number {
+  return ORIENTATION_ERR + anglePerturbationDistance(4 * U * maxAngles.reduce((x, y) => x + Math.abs(y), 0))
+}
 
 const NOSE = [1, 0, 0]
 const WING = [0, -1, 0]
@@ -35,21 +63,30 @@ describe('the slide example (0, 90, 0) → (90, 45, 90), fixed x-y-z', () => {
 
   it('lerp at t = ½ is (45, 67.5, 45): 22.5° from the start, 32.96° from the end (DIGEST §4)', () => {
     const s = model.sample('lerp', 0.5)
-    expect(s.anglesDegrees[0]).toBeCloseTo(45, 12)
-    expect(s.anglesDegrees[1]).toBeCloseTo(67.5, 12)
-    expect(s.anglesDegrees[2]).toBeCloseTo(45, 12)
-    expect(s.fromStartDegrees).toBeCloseTo(22.5, 10)
-    expect(s.toEndDegrees).toBeCloseTo(32.96, 2)
+    // (½·a + ½·b)/DEG with a, b = fl(d·DEG): 2u relative per term, u for the sum, 2u for /DEG.
+    within(s.anglesDegrees[0], 45, 4 * U * 45)
+    within(s.anglesDegrees[1], 67.5, 5 * U * 67.5)
+    within(s.anglesDegrees[2], 45, 4 * U * 45)
+    const lerpAtHalf = lerpErr([90 * DEG, 90 * DEG, 90 * DEG])
+    within(s.fromStartDegrees, 22.5, angleBetweenTolDegrees(ORIENTATION_ERR, lerpAtHalf, 22.5))
+    // The digest gives 32.96° (two decimals): within half a unit of the last.
+    within(s.toEndDegrees, 32.96, 0.005)
     // The same distances by three.js.
     const naive = threeFixedXyz([45, 67.5, 45])
-    expect(angleBetweenThree(threeFixedXyz([0, 90, 0]), naive)).toBeCloseTo(22.5, 6)
-    expect(angleBetweenThree(naive, threeFixedXyz([90, 45, 90]))).toBeCloseTo(32.96, 2)
+    within(
+      angleBetweenThree(threeFixedXyz([0, 90, 0]), naive),
+      22.5,
+      threeAngleTolDegrees(ORIENTATION_ERR, ORIENTATION_ERR, 22.5),
+    )
+    within(angleBetweenThree(naive, threeFixedXyz([90, 45, 90])), 32.96, 0.005)
   })
 
   it('slerp at t = ½ is (90, 67.5, 90), 22.5° from each end; along the path the angles are (90, 90 − 45t, 90)', () => {
     const s = model.sample('slerp', 0.5)
-    expect(s.fromStartDegrees).toBeCloseTo(22.5, 10)
-    expect(s.toEndDegrees).toBeCloseTo(22.5, 10)
+    // 45° apart: the 4D angle θ is 22.5°.
+    const mid = slerpErr(ORIENTATION_ERR, ORIENTATION_ERR, 22.5 * DEG, 0.5)
+    within(s.fromStartDegrees, 22.5, angleBetweenTolDegrees(ORIENTATION_ERR, mid, 22.5))
+    within(s.toEndDegrees, 22.5, angleBetweenTolDegrees(mid, ORIENTATION_ERR, 22.5))
     for (const t of [0.1, 0.25, 0.5, 0.75, 0.9]) {
       const a = model.sample('slerp', t).anglesDegrees
       expect(a[0]).toBeCloseTo(90, 9)
@@ -64,7 +101,13 @@ describe('the slide example (0, 90, 0) → (90, 45, 90), fixed x-y-z', () => {
       const expected = new Quaternion().setFromAxisAngle(new Vector3(1, 0, 0), 45 * t * DEG).multiply(start)
       const q = model.sample('slerp', t).quaternion
       const got = new Quaternion(q[1], q[2], q[3], q[0])
-      expect(angleBetweenThree(got, expected)).toBeLessThan(1e-6)
+      expect(angleBetweenThree(got, expected)).toBeLessThanOrEqual(
+        threeAngleTolDegrees(
+          slerpErr(ORIENTATION_ERR, ORIENTATION_ERR, 22.5 * DEG, t),
+          oneMoreTurnErr(ORIENTATION_ERR, 45 * t * DEG),
+          0,
+        ),
+      )
     }
   })
 
@@ -72,15 +115,28 @@ describe('the slide example (0, 90, 0) → (90, 45, 90), fixed x-y-z', () => {
     // (90, 22.5, 90) is (0, 90, 0) turned 67.5° about the global x axis, so slerp covers 67.5° at constant speed
     const pair = new Interpolation([0, 90, 0], [90, 22.5, 90], 'xyz', true)
     for (const t of [0.5, 1]) {
-      expect(pair.sample('slerp', t).fromStartDegrees).toBeCloseTo(67.5 * t, 9)
-      expect(pair.sample('slerp', t).toEndDegrees).toBeCloseTo(67.5 * (1 - t), 9)
+      const q = slerpErr(ORIENTATION_ERR, ORIENTATION_ERR, (67.5 / 2) * DEG, t)
+      within(
+        pair.sample('slerp', t).fromStartDegrees,
+        67.5 * t,
+        angleBetweenTolDegrees(ORIENTATION_ERR, q, 67.5 * t),
+      )
+      within(
+        pair.sample('slerp', t).toEndDegrees,
+        67.5 * (1 - t),
+        angleBetweenTolDegrees(q, ORIENTATION_ERR, 67.5 * (1 - t)),
+      )
     }
   })
 
   it('slerp has a constant angular speed equal to the 45° separation; lerp does not', () => {
     const slerp = summarizeSpeed(model.curves('slerp', NOSE, WING).speedDegrees)
-    expect(slerp.mean).toBeCloseTo(45, 9)
-    expect(slerp.maxDeviation).toBeLessThan(1e-9)
+    // Each speed is n times an angleBetween of two slerp samples 45°/n apart (θ = 22.5°); the mean is their sum.
+    const n = SAMPLE_SEGMENTS
+    const step = slerpErr(ORIENTATION_ERR, ORIENTATION_ERR, 22.5 * DEG, 1)
+    const speedErr = n * angleBetweenTolDegrees(step, step, 45 / n) + gamma(n) * 45
+    within(slerp.mean, 45, speedErr)
+    expect(slerp.maxDeviation).toBeLessThanOrEqual(2 * speedErr)
     const lerp = summarizeSpeed(model.curves('lerp', NOSE, WING).speedDegrees)
     expect(lerp.maxDeviation).toBeGreaterThan(5)
     const nlerp = summarizeSpeed(model.curves('nlerp', NOSE, WING).speedDegrees)
@@ -104,28 +160,40 @@ describe('the slide example (0, 90, 0) → (90, 45, 90), fixed x-y-z', () => {
     const b = new Float64Array(
       phi.flatMap((p, i) => [2 * Math.cos((p + delta[i]) * DEG), 2 * Math.sin((p + delta[i]) * DEG), 0]),
     )
-    expect(maxTrailSeparation(a, b)).toBeCloseTo(179, 9)
-    expect(maxTrailSeparation(a.subarray(0, 12), b.subarray(0, 12))).toBeCloseTo(35, 9)
+    // Each point's direction is within 2u·|φ| (the angle fl(φ°·DEG)) + 2u (cos, sin) of exact (×2 is exact); the
+    // atan2(|a × b|, a·b) readout adds 2γ₃ and 1 ulp, /DEG 2u: in degrees.
+    const tol = (pa: number, pb: number, degrees: number): number =>
+      (2 * U * (pa + pb) * DEG + 4 * U + 2 * gamma(3)) / DEG + 4 * U * degrees
+    within(maxTrailSeparation(a, b), 179, tol(300, 479, 179))
+    within(maxTrailSeparation(a.subarray(0, 12), b.subarray(0, 12)), 35, tol(100, 135, 35))
     expect(maxTrailSeparation(b.subarray(0, 3), a.subarray(0, 3))).toBe(0)
   })
 
   it('every method starts at the start and ends at the end', () => {
+    // Against the end quaternions themselves: lerp's angles at t = 0, 1 are the ends' exactly; slerp at 0 is â, at
+    // 1 within slerpErr(0, 0, θ, 1) of b̂; nlerp normalizes (3u); the axis–angle pairs are read off the ends and re-formed
+    // (reformedTurnErr(0, ·) ≤ its value at π).
+    const endErr = Math.max(slerpErr(0, 0, 22.5 * DEG, 1), reformedTurnErr(0, Math.PI), 3 * U)
     for (const method of ['lerp', 'slerp', 'axisAngle', 'nlerp'] as const) {
       const c = model.curves(method, NOSE, WING)
-      expect(c.fromStartDegrees[0]).toBeLessThan(1e-6)
-      expect(c.toEndDegrees[SAMPLE_SEGMENTS]).toBeLessThan(1e-6)
+      expect(c.fromStartDegrees[0]).toBeLessThanOrEqual(angleBetweenTolDegrees(0, endErr, 0))
+      expect(c.toEndDegrees[SAMPLE_SEGMENTS]).toBeLessThanOrEqual(angleBetweenTolDegrees(endErr, 0, 0))
     }
   })
 })
 
 describe('renaming the start (90, 90, 90)', () => {
   it('is the same orientation as (0, 90, 0), and interpolating from it follows the true arc', () => {
-    expect(angleBetweenThree(threeFixedXyz([0, 90, 0]), threeFixedXyz([90, 90, 90]))).toBeLessThan(1e-6)
+    // Exactly the same at β = 90°; fl(90·DEG) misses the lock (lockMissDistance of the 90° moved).
+    expect(angleBetweenThree(threeFixedXyz([0, 90, 0]), threeFixedXyz([90, 90, 90]))).toBeLessThanOrEqual(
+      threeAngleTolDegrees(ORIENTATION_ERR + lockMissDistance(90 * DEG), ORIENTATION_ERR, 0),
+    )
     const renamed = new Interpolation([90, 90, 90], [90, 45, 90], 'xyz', true)
     for (const t of [0.25, 0.5, 0.75]) {
       const lerp = renamed.sample('lerp', t)
-      expect(lerp.fromStartDegrees).toBeCloseTo(45 * t, 9)
-      expect(lerp.toEndDegrees).toBeCloseTo(45 * (1 - t), 9)
+      const q = lerpErr([90 * DEG, 90 * DEG, 90 * DEG])
+      within(lerp.fromStartDegrees, 45 * t, angleBetweenTolDegrees(ORIENTATION_ERR, q, 45 * t))
+      within(lerp.toEndDegrees, 45 * (1 - t), angleBetweenTolDegrees(q, ORIENTATION_ERR, 45 * (1 - t)))
     }
   })
 })
@@ -133,18 +201,50 @@ describe('renaming the start (90, 90, 90)', () => {
 describe('the shorter arc: (170, 0, 0) → (−170, 0, 0)', () => {
   it('is a 20° turn; q₁·q₂ = cos 170° < 0, so slerp flips q₂ and turns 20°, or 340° without the flip', () => {
     const m = new Interpolation([170, 0, 0], [-170, 0, 0], 'xyz', true)
-    expect(m.separation / DEG).toBeCloseTo(20, 9)
-    expect(m.dot).toBeCloseTo(Math.cos(170 * DEG), 12)
+    const n = SAMPLE_SEGMENTS
+    within(m.separation / DEG, 20, angleBetweenTolDegrees(ORIENTATION_ERR, ORIENTATION_ERR, 20))
+    // q₁·q₂: each within ORIENTATION_ERR, the 4-term sum γ₄; cos(fl(170·DEG)) moves by sin 170°·2u·2.97 ≈ u, plus 1 ulp.
+    within(m.dot, Math.cos(170 * DEG), 2 * ORIENTATION_ERR + gamma(4) + 2 * U)
     expect(m.flipped).toBe(true)
-    expect(summarizeSpeed(m.curves('slerp', NOSE, WING).speedDegrees).mean).toBeCloseTo(20, 9)
-    // The angles go the long way round: 340° of rotation, through 0.
-    expect(m.curves('lerp', NOSE, WING).travelDegrees).toBeCloseTo(340, 6)
+    // The mean speed is the sum of the n steps, each an angleBetween of two slerp samples 20°/n apart (θ = 10°).
+    const shortStep = slerpErr(ORIENTATION_ERR, ORIENTATION_ERR, 10 * DEG, 1)
+    within(
+      summarizeSpeed(m.curves('slerp', NOSE, WING).speedDegrees).mean,
+      20,
+      n * angleBetweenTolDegrees(shortStep, shortStep, 20 / n) + gamma(n) * 20,
+    )
+    // The angles go the long way round: 340° of rotation, through 0 (lerp's angles, each step 340°/n about x).
+    const lerpStep = lerpErr([170 * DEG, 0, 0])
+    within(
+      m.curves('lerp', NOSE, WING).travelDegrees,
+      340,
+      n * angleBetweenTolDegrees(lerpStep, lerpStep, 340 / n) + gamma(n) * 340,
+    )
     const long = new Interpolation([170, 0, 0], [-170, 0, 0], 'xyz', false)
     expect(long.flipped).toBe(false)
-    expect(long.slerpTravel / DEG).toBeCloseTo(340, 9)
-    expect(long.curves('slerp', NOSE, WING).travelDegrees).toBeCloseTo(340, 6)
+    // 2π − separation: the separation's error, and 2π's rounding (u·2π), /DEG.
+    within(
+      long.slerpTravel / DEG,
+      340,
+      angleBetweenTolDegrees(ORIENTATION_ERR, ORIENTATION_ERR, 20) + degreesErr(4 * U * Math.PI, 340),
+    )
+    // Without the flip the 4D angle is θ = 170°, so slerp's c/|c| is ill-conditioned by 1/sin 170°.
+    const longStep = slerpErr(ORIENTATION_ERR, ORIENTATION_ERR, 170 * DEG, 1)
+    within(
+      long.curves('slerp', NOSE, WING).travelDegrees,
+      340,
+      n * angleBetweenTolDegrees(longStep, longStep, 340 / n) + gamma(n) * 340,
+    )
     // Halfway the long slerp passes through the initial pose (α = 0), 170° from either end.
-    expect(long.sample('slerp', 0.5).fromStartDegrees).toBeCloseTo(170, 6)
+    within(
+      long.sample('slerp', 0.5).fromStartDegrees,
+      170,
+      angleBetweenTolDegrees(
+        ORIENTATION_ERR,
+        slerpErr(ORIENTATION_ERR, ORIENTATION_ERR, 170 * DEG, 0.5),
+        170,
+      ),
+    )
   })
 })
 
@@ -152,7 +252,7 @@ describe('the near-lock preset', () => {
   it('is 20° apart while the angles sweep 180° each, and lerp travels far more than 20°', () => {
     const preset = PRESETS.find((p) => p.id === 'nearLock')!
     const m = new Interpolation(preset.fromDegrees, preset.toDegrees, 'xyz', true)
-    expect(m.separation / DEG).toBeCloseTo(20, 6)
+    within(m.separation / DEG, 20, angleBetweenTolDegrees(ORIENTATION_ERR, ORIENTATION_ERR, 20))
     expect(m.curves('lerp', NOSE, WING).travelDegrees).toBeGreaterThan(300)
   })
 })
@@ -161,11 +261,18 @@ describe("the lecture's axis–angle interpolation", () => {
   it('interpolates the axis–angle pairs of the two orientations: θ_k = (1 − k)θ₁ + kθ₂', () => {
     const m = new Interpolation([0, 90, 0], [90, 45, 90], 'xyz', true)
     // Start: 90° about y (an independent reading of Ry(90°)).
-    expect(m.axisAngleFrom.angle / DEG).toBeCloseTo(90, 9)
-    expect(m.axisAngleFrom.axis[1]).toBeCloseTo(1, 9)
+    within(m.axisAngleFrom.angle / DEG, 90, degreesErr(angleFromQuatErr(ORIENTATION_ERR, 90 * DEG), 90))
+    within(m.axisAngleFrom.axis[1], 1, axisFromQuatErr(ORIENTATION_ERR, 90 * DEG))
     const mid = m.sample('axisAngle', 0.5).quaternion
     const angle = (2 * Math.acos(Math.min(1, Math.abs(mid[0])))) / DEG
-    expect(angle).toBeCloseTo((m.axisAngleFrom.angle + m.axisAngleTo.angle) / 2 / DEG, 6)
+    // θ_½ = ½θ₁ + ½θ₂ is (θ₁ + θ₂)/2 bit for bit; mid[0] = cos(θ_½/2) within 1 ulp (2u·|cos|), which acos turns into
+    // 2u·cot(θ_½/2), plus acos's ulp; doubled, in degrees.
+    const half = (m.axisAngleFrom.angle + m.axisAngleTo.angle) / 4
+    within(
+      angle,
+      (2 * half) / DEG,
+      degreesErr(2 * (2 * U * (Math.cos(half) / Math.sin(half)) + 2 * U * half), (2 * half) / DEG),
+    )
   })
 })
 
