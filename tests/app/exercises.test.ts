@@ -3,6 +3,23 @@ import { Euler, Quaternion } from 'three'
 import { checkAnswers, seededRandom, type ExerciseDefinition } from '../../src/app/exercise'
 import { LANGS } from '../../src/app/i18n'
 import { SCENE_ORDER } from '../../src/app/scene-order'
+import {
+  ORIENTATION_ERR,
+  U,
+  angleBetweenTolDegrees,
+  angleFromQuatErr,
+  anglePerturbationDistance,
+  degreesErr,
+  expectAllWithin,
+  expectWithin,
+  gamma,
+  rotationProductEntryErr,
+  slerpErr,
+} from '../bounds'
+import { expectSameOrientation, sxyz } from '../gimbal/oracle'
+
+/** tests/orthonormalization/model.test.ts MEASURED.slideDet (scripts/measure-bounds/scenes.ts repairs). */
+const SLIDE_DET_MEASURED = 6.661e-16
 
 /** A number as the exercises write it (the true minus sign) read back. */
 const fromScreen = (text: string): number => Number(text.replace('−', '-'))
@@ -87,26 +104,42 @@ describe('variant 1 is the lecture’s own example', () => {
   })
   it('interpolation: the angle midpoint is (45, 67.5, 45), 22.5° from the start; slerp halfway is 22.5° (lecture)', () => {
     expect(expected('interpolation', 1)).toEqual([45, 67.5, 45])
-    expect(expected('interpolation', 2)[0]).toBeCloseTo(22.5, 6)
-    expect(expected('interpolation', 3)[0]).toBeCloseTo(22.5, 6)
+    // The naive midpoint (lerp's angles, 4u relative each, on toQuat) and slerp at ½ (θ = 22.5°), each an
+    // angleBetween from the start (tests/bounds.ts; as in tests/interpolation/issue14.test.ts).
+    const lerp = ORIENTATION_ERR + anglePerturbationDistance(4 * U * (45 + 67.5 + 45) * DEG)
+    const slerpMid = slerpErr(ORIENTATION_ERR, ORIENTATION_ERR, 22.5 * DEG, 0.5)
+    expectWithin(expected('interpolation', 2)[0]!, 22.5, angleBetweenTolDegrees(ORIENTATION_ERR, lerp, 22.5))
+    expectWithin(
+      expected('interpolation', 3)[0]!,
+      22.5,
+      angleBetweenTolDegrees(ORIENTATION_ERR, slerpMid, 22.5),
+    )
   })
   it('gimbal: (90, 90, 90) is (0, 90, 0) (lecture)', () => {
     expect(expected('gimbal', 3)[0]).toBe(0)
   })
   it('scale: float32 spacing at 1000 km is 6.25 cm (lecture); 1 cm holds to 2^17 m', () => {
-    expect(expected('scale', 1)[0]).toBeCloseTo(6.25, 10)
-    expect(expected('scale', 2)[0]).toBeCloseTo(131.072, 9)
+    expect(expected('scale', 1)[0]).toBe(6.25)
+    expect(expected('scale', 2)[0]).toBe(131.072)
   })
   it('moon: 5° a frame is 72 frames an orbit', () => {
     expect(expected('moon', 1)[0]).toBe(72)
   })
   it('orthonormalization: the slide-literal recipe gives det −1 (erratum)', () => {
     for (let seed = 1; seed < 20; seed++) {
-      expect(byScene.orthonormalization[2].create(seed, 'en').answers[0].expected).toBeCloseTo(-1, 12)
+      // A rotation with a few per cent of noise: within the family of scripts/measure-bounds/scenes.ts repairs
+      // (slide-literal |det + 1| measured, tests/orthonormalization/model.test.ts), margin 4.
+      expectWithin(
+        byScene.orthonormalization[2].create(seed, 'en').answers[0].expected!,
+        -1,
+        4 * SLIDE_DET_MEASURED,
+      )
     }
   })
   it('axis-angle: 90° about x then 90° about y is one turn of 120°', () => {
-    expect(expected('axis-angle', 3)[0]).toBeCloseTo(120, 9)
+    // q₂q₁ of two axis quaternions of 90° (u·θ + 2u each) and the product's 2γ₄, read off (tests/bounds.ts).
+    const productErr = 2 * (U * 90 * DEG + 2 * U) + 2 * gamma(4)
+    expectWithin(expected('axis-angle', 3)[0]!, 120, degreesErr(angleFromQuatErr(productErr, 120 * DEG), 120))
   })
 })
 
@@ -138,7 +171,8 @@ describe('answers agree with three.js', () => {
         )
         q.premultiply(turn)
       })
-      expect(Math.abs(q.dot(target))).toBeCloseTo(1, 12)
+      // Three axis turns against three.js's Euler: two orientations from three angles (tests/bounds.ts).
+      expectSameOrientation(sxyz(q), sxyz(target))
     }
   })
 
@@ -159,9 +193,12 @@ describe('answers agree with three.js', () => {
       const r = nose.clone().multiply(p).multiply(nose.clone().conjugate())
       Object.assign(rotated, { x: r.x, y: r.y, z: r.z })
       const expected = exercise.answers.map((a) => a.expected!)
-      expect(expected[0]).toBeCloseTo(rotated.x, 12)
-      expect(expected[1]).toBeCloseTo(rotated.y, 12)
-      expect(expected[2]).toBeCloseTo(rotated.z, 12)
+      // Both rotate x̂ by an orientation within ORIENTATION_ERR (a point moves by ≤ 2|Δq|): three.js's q p q* adds two
+      // products (2·2γ₄); the exercise's own rotation is bounded the same way or as toMat3's first column
+      // (rotationProductEntryErr(3)), whichever is larger.
+      const threeErr = 2 * ORIENTATION_ERR + 4 * gamma(4)
+      const bound = threeErr + Math.max(threeErr, rotationProductEntryErr(3))
+      expectAllWithin(expected as number[], [rotated.x, rotated.y, rotated.z], bound)
     }
   })
 })

@@ -114,7 +114,7 @@ describe('slerp’s formula', () => {
         const a = Math.sin((1 - t) * omega) / Math.sin(omega)
         const b = Math.sin(t * omega) / Math.sin(omega)
         const q = model.sample('slerp', t).quaternion
-        // The weights move by ≤ 2·dΩ/sin²Ω (|∂a/∂Ω|, |∂b/∂Ω| ≤ 2/sin²Ω·… for the unit-size weights) and carry 6u of
+        // The weights move by ≤ 2·dΩ/sin²Ω (|∂a/∂Ω|, |∂b/∂Ω| ≤ ((1 − t) + 1)/sin²Ω) and carry 6u of
         // their own (sin, sin, division); the 2-term combination 3u; src's slerp of the same two quaternions
         // is within slerpErr(0, 0, Ω, t) of the exact one.
         const weights = (2 * dOmega) / Math.sin(omega) ** 2 + 6 * U
