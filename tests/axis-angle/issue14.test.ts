@@ -11,6 +11,16 @@ import { PRESETS } from '../../src/scenes/axis-angle/state'
 import { strings } from '../../src/scenes/axis-angle/strings'
 import { axisAngleExerciseStrings } from '../../src/scenes/axis-angle/exercise-strings'
 import { LECTURE_AXIS_TEX, exercises } from '../../src/scenes/axis-angle/exercises'
+import {
+  NORMALIZE_ERR,
+  ORIENTATION_360_ERR,
+  ORIENTATION_ERR,
+  angleBetweenTolDegrees,
+  axisFromQuatErr,
+  expectAllWithin,
+  reformedTurnErr,
+  slerpErr,
+} from '../bounds'
 
 const langs = ['pl', 'en'] as const
 const allTexts = (): string[] =>
@@ -81,6 +91,17 @@ describe('notation', () => {
   })
 })
 
+/**
+ * With one end at the identity the lecture's method turns about the other end's axis by k·θ: that pair is read off
+ * an orientation within ORIENTATION_360_ERR (the starts include 360°) and re-formed (reformedTurnErr); slerp between the
+ * two ends (4D angle θ/2) is within slerpErr. maxLectureDeviation is quat.angleBetween of the two, in degrees.
+ */
+function identityDeviationTol(theta: number): number {
+  const lecture = reformedTurnErr(ORIENTATION_360_ERR, theta)
+  const slerp = slerpErr(ORIENTATION_360_ERR, ORIENTATION_360_ERR, theta / 2, 1)
+  return angleBetweenTolDegrees(lecture, slerp, 0)
+}
+
 describe('an orientation at the identity borrows the other’s axis (A₁ := A₂)', () => {
   it('preset 2 starts at the identity: θ₁ = 0, A₁ = A₂, B = 0, φ = 0', () => {
     const preset = PRESETS[1]
@@ -88,9 +109,10 @@ describe('an orientation at the identity borrows the other’s axis (A₁ := A�
     const turn = new EulerTurn(preset.fromDegrees, preset.toDegrees, 'xyz')
     expect(turn.first.angle).toBe(0)
     expect(turn.borrowedAxis).toBe('first')
-    turn.first.axis.forEach((v, i) => expect(v).toBeCloseTo(turn.second.axis[i], 12))
-    turn.lectureB.forEach((v) => expect(Math.abs(v)).toBeLessThan(1e-12))
-    expect(turn.lecturePhi).toBeCloseTo(0, 12)
+    // A₁ is a copy of A₂, so A₁ × A₂ is 0 and φ = atan2(0, A₁·A₂ > 0) = 0, exactly.
+    expect(turn.first.axis).toEqual(turn.second.axis)
+    turn.lectureB.forEach((v) => expect(Math.abs(v)).toBe(0))
+    expect(turn.lecturePhi).toBe(0)
   })
 
   it('then the lecture’s method is slerp from the identity: a turn about A₂ by kθ₂ (it was 41.8° off)', () => {
@@ -110,10 +132,14 @@ describe('an orientation at the identity borrows the other’s axis (A₁ := A�
     ]) {
       const turn = new EulerTurn(from, to, 'xyz')
       expect(turn.borrowedAxis).toBe('first')
-      expect(turn.maxLectureDeviation() / DEG).toBeLessThan(1e-6)
+      expect(turn.maxLectureDeviation() / DEG).toBeLessThanOrEqual(identityDeviationTol(turn.second.angle))
       for (const k of [0.25, 0.5, 0.75]) {
+        // θ_k = (1 − k)·0 + k·θ₂ is k·θ₂ bit for bit; the axis is A₂ normalized once more (3u), and fromAxisAngle
+        // normalizes it again: the two quaternions are within 2·NORMALIZE_ERR.
         const closed = quat.fromAxisAngle(turn.second.axis, k * turn.second.angle)
-        expect(quat.angleBetween(turn.lectureAt(k).quaternion, closed) / DEG).toBeLessThan(1e-9)
+        expect(quat.angleBetween(turn.lectureAt(k).quaternion, closed) / DEG).toBeLessThanOrEqual(
+          angleBetweenTolDegrees(0, 2 * NORMALIZE_ERR, 0),
+        )
       }
     }
   })
@@ -121,13 +147,13 @@ describe('an orientation at the identity borrows the other’s axis (A₁ := A�
   it('the end at the identity borrows the start’s axis (A₂ := A₁)', () => {
     const turn = new EulerTurn([10, 45, 90], [0, 0, 0], 'xyz')
     expect(turn.borrowedAxis).toBe('second')
-    expect(turn.maxLectureDeviation() / DEG).toBeLessThan(1e-6)
+    expect(turn.maxLectureDeviation() / DEG).toBeLessThanOrEqual(identityDeviationTol(turn.first.angle))
   })
 
   it('other pairs keep their own axes', () => {
     const turn = new EulerTurn([0, 90, 0], [90, 45, 90], 'xyz')
     expect(turn.borrowedAxis).toBeNull()
-    turn.first.axis.forEach((v, i) => expect(v).toBeCloseTo([0, 1, 0][i], 12))
+    expectAllWithin(turn.first.axis, [0, 1, 0], axisFromQuatErr(ORIENTATION_ERR, 90 * DEG))
   })
 
   it('the scene says so, in both languages', () => {
