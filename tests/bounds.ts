@@ -6,7 +6,7 @@
  * for quaternions and vectors unless they say otherwise.
  */
 import { expect } from 'vitest'
-import { NORMALIZE_ERR, U, gamma } from './math/helpers'
+import { MAT3_LIPSCHITZ, NORMALIZE_ERR, U, gamma, toMat3EntryBound } from './math/helpers'
 
 export { NORMALIZE_ERR, U, gamma }
 
@@ -220,4 +220,26 @@ export function slerpErr(ea: number, eb: number, theta: number, t: number): numb
   return (
     a + Math.abs(Math.sin(t * theta)) * ((2 * num) / Math.sin(theta) + 2 * U) + t * Math.SQRT2 * num + 7 * U
   )
+}
+
+/**
+ * src angles.fromQuat (Tait–Bryan) of a quaternion q within S of an exact unit quaternion whose middle angle is β:
+ * quat.toMat3 moves each entry by ≤ MAT3_LIPSCHITZ·S plus its own toMat3EntryBound(q) (tests/math/helpers.ts): e.
+ * Day's extraction (src/math/angles.ts): B = atan2(±R_ik, hypot of two entries), a point of the unit circle moved
+ * by ≤ √3·e; A = atan2 of two entries of size cos β (moved by ≤ √2·e, so ΔA ≤ √2·e/(cos β − √2·e)), 0 when locked;
+ * C = atan2 of combinations of size 1 that turn with A (≤ √2·ΔA) and carry ≤ 2√2·e. Each atan2 adds 1 ulp (2u·|angle|,
+ * here ≤ 2u·π) and hypot 2u. Returns [ΔA, ΔB, ΔC] in radians; `locked` for the A := 0 branch.
+ */
+export function fixedAnglesReadoutErr(
+  S: number,
+  q: ArrayLike<number>,
+  betaRadians: number,
+  locked = false,
+): [number, number, number] {
+  const e = MAT3_LIPSCHITZ * S + toMat3EntryBound(q)
+  const ulp = 2 * U * Math.PI
+  const dB = Math.sqrt(3) * e + ulp + 2 * U
+  const dA = locked ? 0 : (Math.SQRT2 * e) / (Math.abs(Math.cos(betaRadians)) - Math.SQRT2 * e) + ulp
+  const dC = Math.SQRT2 * dA + 2 * Math.SQRT2 * e + ulp
+  return [dA, dB, dC]
 }

@@ -14,6 +14,8 @@ import {
   ORIENTATION_ERR,
   U,
   angleBetweenTolDegrees,
+  degreesErr,
+  fixedAnglesReadoutErr,
   anglePerturbationDistance,
   gamma,
   lockMissDistance,
@@ -137,10 +139,24 @@ describe('slerp’s formula', () => {
 describe('the readout jump at the locked start', () => {
   it('slerp reads (0, 90, 0) at t = 0 and (90, 90 − 45t, 90) just after (DIGEST §4)', () => {
     const model = new Interpolation([0, 90, 0], [90, 45, 90], 'xyz', true)
-    model.sample('slerp', 0).anglesDegrees.forEach((v, i) => expect(v).toBeCloseTo([0, 90, 0][i], 9))
+    // Read off slerp's quaternion (tests/bounds.ts fixedAnglesReadoutErr): at t = 0 it is q_from itself, in the lock
+    // (A := 0); after it, within slerpErr, near the lock for small t. 90 − 45t rounds once (u·90).
+    const start = model.sample('slerp', 0)
+    const [, dB0, dC0] = fixedAnglesReadoutErr(ORIENTATION_ERR, start.quaternion, 90 * DEG, true)
+    within(start.anglesDegrees[0], 0, 0)
+    within(start.anglesDegrees[1], 90, degreesErr(dB0, 90))
+    within(start.anglesDegrees[2], 0, degreesErr(dC0, 0))
     for (const t of [0.001, 0.005, 0.25, 0.5, 0.9]) {
-      const abc = model.sample('slerp', t).anglesDegrees
-      abc.forEach((v, i) => expect(v).toBeCloseTo([90, 90 - 45 * t, 90][i], 6))
+      const sample = model.sample('slerp', t)
+      const beta = 90 - 45 * t
+      const [dA, dB, dC] = fixedAnglesReadoutErr(
+        slerpErr(ORIENTATION_ERR, ORIENTATION_ERR, 22.5 * DEG, t),
+        sample.quaternion,
+        beta * DEG,
+      )
+      within(sample.anglesDegrees[0], 90, degreesErr(dA, 90))
+      within(sample.anglesDegrees[1], beta, degreesErr(dB, beta) + U * 90)
+      within(sample.anglesDegrees[2], 90, degreesErr(dC, 90))
     }
     // One orientation, two names: (0, 90, 0) and (90, 90, 90).
     expect(angleDegrees(fixedXyz([0, 90, 0]), fixedXyz([90, 90, 90]))).toBeLessThanOrEqual(

@@ -21,6 +21,7 @@ import {
   anglePerturbationDistance,
   axisFromQuatErr,
   degreesErr,
+  fixedAnglesReadoutErr,
   gamma,
   lockMissDistance,
   oneMoreTurnErr,
@@ -88,10 +89,19 @@ describe('the slide example (0, 90, 0) → (90, 45, 90), fixed x-y-z', () => {
     within(s.fromStartDegrees, 22.5, angleBetweenTolDegrees(ORIENTATION_ERR, mid, 22.5))
     within(s.toEndDegrees, 22.5, angleBetweenTolDegrees(mid, ORIENTATION_ERR, 22.5))
     for (const t of [0.1, 0.25, 0.5, 0.75, 0.9]) {
-      const a = model.sample('slerp', t).anglesDegrees
-      expect(a[0]).toBeCloseTo(90, 9)
-      expect(a[1]).toBeCloseTo(90 - 45 * t, 9)
-      expect(a[2]).toBeCloseTo(90, 9)
+      const sample = model.sample('slerp', t)
+      const a = sample.anglesDegrees
+      // Read off slerp's quaternion (within slerpErr), near the lock for small t (tests/bounds.ts
+      // fixedAnglesReadoutErr); 90 − 45t rounds once (u·90).
+      const beta = 90 - 45 * t
+      const [dA, dB, dC] = fixedAnglesReadoutErr(
+        slerpErr(ORIENTATION_ERR, ORIENTATION_ERR, 22.5 * DEG, t),
+        sample.quaternion,
+        beta * DEG,
+      )
+      within(a[0], 90, degreesErr(dA, 90))
+      within(a[1], beta, degreesErr(dB, beta) + U * 90)
+      within(a[2], 90, degreesErr(dC, 90))
     }
   })
 
