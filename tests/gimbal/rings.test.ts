@@ -19,6 +19,17 @@ const triple = fc.tuple(angle, angle, angle)
 
 const FRAMES = ['gimbal-outer', 'gimbal-middle', 'gimbal-inner']
 
+/**
+ * Measured (scripts/measure-bounds/scenes.ts rings: every order and kind, angles as in tests/bounds.ts
+ * ORIENTATION_MEASURED; at the lock exactly with random outer angles, at rest, a random ring's own angle changed):
+ * the closed forms are |n₀·n₁| = |axis₀·axis₂| = 1 at the lock, nᵢ·nⱼ = 0 at rest, and an unmoved axis. Margin 4.
+ */
+const MEASURED = {
+  lockNormals: 1.776e-15, // 1 − |n₀·n₁|
+  lockAxes: 6.661e-16, // 1 − |axis₀·axis₂|
+  rest: 2.22e-16, // |nᵢ·nⱼ|
+}
+
 /** The ring meshes, outer → inner (each is a child of its ring's frame). */
 function ringMeshes(rings: ReturnType<typeof createGimbalRings>): Mesh[] {
   const meshes: Mesh[] = []
@@ -86,11 +97,13 @@ describe('gimbal lock in the rings', () => {
           rings.setAngles([25 * DEG, lockValue * DEG, -40 * DEG])
           const outerNormal = ringNormalWorld(rings, 0)
           const middleNormal = ringNormalWorld(rings, 1)
-          expect(Math.abs(outerNormal.dot(middleNormal)), `${order} ${kind} at ${lockValue}°`).toBeCloseTo(
-            1,
-            12,
+          expect(
+            1 - Math.abs(outerNormal.dot(middleNormal)),
+            `${order} ${kind} at ${lockValue}°`,
+          ).toBeLessThanOrEqual(4 * MEASURED.lockNormals)
+          expect(1 - Math.abs(rings.axisWorld(0).dot(rings.axisWorld(2)))).toBeLessThanOrEqual(
+            4 * MEASURED.lockAxes,
           )
-          expect(Math.abs(rings.axisWorld(0).dot(rings.axisWorld(2)))).toBeCloseTo(1, 12)
           rings.setAngles([25 * DEG, (lockValue + 35) * DEG, -40 * DEG])
           const free = Math.abs(ringNormalWorld(rings, 0).dot(ringNormalWorld(rings, 1)))
           expect(free, `${order} ${kind} 35° from the lock`).toBeLessThan(0.9)
@@ -106,9 +119,9 @@ describe('gimbal lock in the rings', () => {
         const rings = createGimbalRings(order, kind)
         rings.setAngles([0, 0, 0])
         const normals = [0, 1, 2].map((index) => ringNormalWorld(rings, index))
-        expect(Math.abs(normals[0].dot(normals[1]))).toBeLessThan(1e-12)
-        expect(Math.abs(normals[1].dot(normals[2]))).toBeLessThan(1e-12)
-        expect(Math.abs(normals[0].dot(normals[2]))).toBeLessThan(1e-12)
+        expect(Math.abs(normals[0].dot(normals[1]))).toBeLessThanOrEqual(4 * MEASURED.rest)
+        expect(Math.abs(normals[1].dot(normals[2]))).toBeLessThanOrEqual(4 * MEASURED.rest)
+        expect(Math.abs(normals[0].dot(normals[2]))).toBeLessThanOrEqual(4 * MEASURED.rest)
         rings.dispose()
       }
   })
@@ -121,7 +134,8 @@ describe('gimbal lock in the rings', () => {
       const abc = [10 * DEG, 20 * DEG, 30 * DEG]
       abc[rings.nesting.angleIndex[ring]] += 50 * DEG
       rings.setAngles(abc)
-      expect(rings.axisWorld(ring).distanceTo(before)).toBeLessThan(1e-12)
+      // Measured: never moved at all (the axis depends only on the frames outside its ring).
+      expect(rings.axisWorld(ring).distanceTo(before)).toBe(0)
     }
     rings.dispose()
   })
