@@ -155,8 +155,14 @@ describe('the slide example (0, 90, 0) → (90, 45, 90), fixed x-y-z', () => {
 
   it("the nose and wing of slerp move on a 45° great arc (both are ⟂ the x axis); the angles' trail is longer", () => {
     const slerp = model.curves('slerp', NOSE, WING)
-    expect(slerp.trail.noseLengthDegrees).toBeCloseTo(45, 6)
-    expect(slerp.trail.wingLengthDegrees).toBeCloseTo(45, 6)
+    // Each trail point is quat.rotate of a unit vector by a slerp sample (within S): it moves by ≤ 2S, and quat.rotate
+    // itself is within 8ε = 16u of the exact rotation (issue 15 §1.3, tests/math). Each of the n arcs
+    // atan2(|a × b|, a·b) then moves by ≤ 2(|Δa| + |Δb|) + 2γ₃ (+ 1 ulp); the sum of n rounds γₙ. In degrees.
+    const n = SAMPLE_SEGMENTS
+    const point = 2 * slerpErr(ORIENTATION_ERR, ORIENTATION_ERR, 22.5 * DEG, 1) + 16 * U
+    const arcErr = degreesErr(n * (4 * point + 2 * gamma(3)) + 2 * U * 45 * DEG, 45) + gamma(n) * 45
+    within(slerp.trail.noseLengthDegrees, 45, arcErr)
+    within(slerp.trail.wingLengthDegrees, 45, arcErr)
     const lerp = model.curves('lerp', NOSE, WING)
     expect(lerp.trail.noseLengthDegrees).toBeGreaterThan(46)
     expect(maxTrailSeparation(lerp.trail.nose, slerp.trail.nose)).toBeGreaterThan(5)
