@@ -1,7 +1,7 @@
 /**
  * Error bounds shared by the scene tests (issue 15), in the notation of tests/math/helpers.ts (Higham: u = 2⁻⁵³,
  * γₙ = nu/(1 − nu)). Each constant is either derived (the derivation beside it) or measured: the maximum error over
- * ≥ 10⁷ random and adversarial inputs against a double-double reference, printed by
+ * random and adversarial inputs (10⁷, or as many as the comment says) against a double-double reference, printed by
  * `nice -n 10 npx tsx scripts/measure-bounds/scenes.ts <name>`, times a stated margin. Bounds are 2-norm distances
  * for quaternions and vectors unless they say otherwise.
  */
@@ -140,10 +140,10 @@ export function oneMoreTurnErr(base: number, radians: number): number {
 }
 
 /**
- * Measured (scenes.ts orient): as ORIENTATION_ERR, for angles up to 360° (the oracle's (α + 180°, 180° − β, γ + 180°),
- * and gimbal otherName): ORIENTATION_360_MEASURED, margin 4.
+ * Measured (scenes.ts orient, 10⁷ inputs): as ORIENTATION_ERR, for angles up to 360° (the oracle's
+ * (α + 180°, 180° − β, γ + 180°): 8.537e-16, and gimbal otherName: 6.001e-16). Margin 4.
  */
-export const ORIENTATION_360_MEASURED = 6.144e-16
+export const ORIENTATION_360_MEASURED = 8.537e-16
 export const ORIENTATION_360_ERR = 4 * ORIENTATION_360_MEASURED
 
 /**

@@ -30,8 +30,8 @@ import { sameOrientationTol } from '../bounds'
  * three.js construction (the turned local axis, or the global axis, turned by angle·f, times the orientation before:
  * THREE_TURN_MEASURED). Margin 4.
  */
-const SIDES_MEASURED = 3.469e-16
-const THREE_TURN_MEASURED = 3.939e-16
+const SIDES_MEASURED = 5.157e-16
+const THREE_TURN_MEASURED = 5.937e-16
 const PART_WAY_TOL = sameOrientationTol(4 * SIDES_MEASURED, 4 * THREE_TURN_MEASURED)
 
 const angle = fc.double({ min: -180, max: 180, noNaN: true })

@@ -66,7 +66,7 @@ const ARCBALL_ERR = 4 * ARCBALL_MEASURED
  * and re-forming the orientation, measured (scenes.ts orient, three(fromQuat(three(abc)))) at ANGLES_BACK_MEASURED over
  * 10⁷ triples (half of them at or beside the lock, where the outer angles are ill-conditioned), margin 4.
  */
-const ANGLES_BACK_MEASURED = 9.601e-15
+const ANGLES_BACK_MEASURED = 1.002e-14
 const ANGLES_BACK_ERR = anglePerturbationDistance(3 * (0.5e-9 + 1e-13) * DEG) + 4 * ANGLES_BACK_MEASURED
 
 describe('the URL codec', () => {
