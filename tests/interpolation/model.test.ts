@@ -150,7 +150,10 @@ describe('the slide example (0, 90, 0) → (90, 45, 90), fixed x-y-z', () => {
     const lerp = summarizeSpeed(model.curves('lerp', NOSE, WING).speedDegrees)
     expect(lerp.maxDeviation).toBeGreaterThan(5)
     const nlerp = summarizeSpeed(model.curves('nlerp', NOSE, WING).speedDegrees)
-    expect(nlerp.maxDeviation).toBeGreaterThan(1e-3) // nlerp: the same path at a varying speed
+    // nlerp: the same path at a varying speed. Its exact angular speed is 2 sin Ω/((1 − t)² + 2t(1 − t)cos Ω + t²)
+    // (Ω = 22.5°): 2 sin Ω = 43.85°/unit t at the ends against the mean 45°; the first segment's average is within
+    // 0.1% of the end value (n = 120), so the deviation is more than half that deficit.
+    expect(nlerp.maxDeviation).toBeGreaterThan((45 - (2 * Math.sin(22.5 * DEG)) / DEG) / 2)
   })
 
   it("the nose and wing of slerp move on a 45° great arc (both are ⟂ the x axis); the angles' trail is longer", () => {
