@@ -241,6 +241,12 @@ export default defineConfig(({ mode }) => {
       include: ['tests/**/*.test.ts'],
       environment: 'node',
       setupFiles: ['tests/setup.ts'],
+      // vitest's 5 s default sat too near the heaviest property tests on a loaded machine (issue 15). Measured on this
+      // 2-core machine at a load average of 8–10 (722 tests, one vitest run): the slowest test without a limit of its
+      // own took 1.55 s (math/basics' Into variants), the next ones 0.8–1.35 s. A load of 12–20 slows CPU-bound tests
+      // up to ~4× (issue 15 saw the moon's 0.9 s tests reach ~5 s), so ~6.2 s; 20 s is over 3× that. Tests that are
+      // heavier still (moon status, KaTeX format, the moon's long runs) keep their own, longer limits.
+      testTimeout: 20_000,
     },
   }
 })
