@@ -46,7 +46,7 @@ import {
 } from 'three'
 import type { AngleKind, Order } from '../math'
 import { disposeObject } from './dispose'
-import { AXIS_COLORS } from './stage'
+import { AXIS_COLORS, withVertexColor } from './stage'
 
 const AXIS_NAMES = ['x', 'y', 'z'] as const
 const AXIS_INDEX: Record<string, number> = { x: 0, y: 1, z: 2 }
@@ -121,6 +121,13 @@ export interface GimbalRings {
 /** The lock highlight colour: amber reads on the light stage and differs from all three axis colours. */
 const LOCK_GLOW = 0xffa000
 const STAND_COLOR = 0x6b7280
+/**
+ * The tori's tessellation. A ring 2.25 in radius split into 64 chords is off the circle by at most
+ * r·(1 − cos(π/64)) = 0.0027 units, under half a pixel even when the gimbal fills a 1080-pixel-high view; the tube
+ * (0.055 in radius, a few pixels thick) is shaded smooth, so 8 sides read as round.
+ */
+const RING_SEGMENTS = 64
+const RING_TUBE_SEGMENTS = 8
 
 const scratchQuaternion = /*@__PURE__*/ new Quaternion()
 const scratchVector = /*@__PURE__*/ new Vector3()
@@ -171,15 +178,24 @@ export function createGimbalRings(
     nesting.axes.forEach((axisIndex, ring) => {
       const axis = UNIT_AXES[axisIndex]
       const color = AXIS_COLORS[AXIS_NAMES[axisIndex]]
-      const material = new MeshStandardMaterial({ color, roughness: 0.45, metalness: 0.15 })
-      const torus = new Mesh(new TorusGeometry(radii[ring], tube, 12, 96), material)
+      // vertexColors (white) on every lit part: one program with the aircraft's (see withVertexColor).
+      const material = new MeshStandardMaterial({
+        color,
+        roughness: 0.45,
+        metalness: 0.15,
+        vertexColors: true,
+      })
+      const torus = new Mesh(
+        withVertexColor(new TorusGeometry(radii[ring], tube, RING_TUBE_SEGMENTS, RING_SEGMENTS)),
+        material,
+      )
       torus.name = `ring-${AXIS_NAMES[axisIndex]}`
       orient(torus, Z_UP, nesting.normals[ring])
       if (ring < 2) {
         // An amber outline marks the lock: the back faces of a thicker torus show only around the ring's edges,
         // so the ring keeps its axis colour (the classic inverted-hull outline).
         const halo = new Mesh(
-          new TorusGeometry(radii[ring], tube * 2.3, 10, 96),
+          new TorusGeometry(radii[ring], tube * 2.3, RING_TUBE_SEGMENTS, RING_SEGMENTS),
           new MeshBasicMaterial({
             color: LOCK_GLOW,
             transparent: true,
@@ -196,8 +212,13 @@ export function createGimbalRings(
       // The pins along the ring's own axis, reaching out to the parent ring (or to the stand).
       const outerRadius = ring === 0 ? radii[0] + 0.4 : radii[ring - 1]
       const pinLength = outerRadius - radii[ring] + 2 * tube
-      const pinGeometry = new CylinderGeometry(tube * 0.75, tube * 0.75, pinLength, 10)
-      const pinMaterial = new MeshStandardMaterial({ color, roughness: 0.5, metalness: 0.2 })
+      const pinGeometry = withVertexColor(new CylinderGeometry(tube * 0.75, tube * 0.75, pinLength, 10))
+      const pinMaterial = new MeshStandardMaterial({
+        color,
+        roughness: 0.5,
+        metalness: 0.2,
+        vertexColors: true,
+      })
       const pinCentre = (radii[ring] + outerRadius) / 2
       for (const sign of [1, -1]) {
         const pin = new Mesh(
@@ -211,9 +232,10 @@ export function createGimbalRings(
       // The axis as a thin line through the centre: at the lock the outer and the inner lines coincide.
       const lineLength = 2 * (radii[0] + 0.75)
       const line = new Mesh(
-        new CylinderGeometry(0.014, 0.014, lineLength, 6),
+        withVertexColor(new CylinderGeometry(0.014, 0.014, lineLength, 6)),
         new MeshStandardMaterial({
           color,
+          vertexColors: true,
           roughness: 0.6,
           transparent: true,
           opacity: 0.55,
@@ -232,8 +254,8 @@ export function createGimbalRings(
     const outerAxis = UNIT_AXES[nesting.axes[0]]
     for (const sign of [1, -1]) {
       const bearing = new Mesh(
-        new SphereGeometry(tube * 2.4, 14, 10),
-        new MeshStandardMaterial({ color: STAND_COLOR, roughness: 0.7 }),
+        withVertexColor(new SphereGeometry(tube * 2.4, 14, 10)),
+        new MeshStandardMaterial({ color: STAND_COLOR, roughness: 0.7, vertexColors: true }),
       )
       bearing.name = 'stand'
       bearing.position

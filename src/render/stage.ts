@@ -5,10 +5,13 @@
 import {
   AmbientLight,
   ArrowHelper,
+  type BufferGeometry,
   CanvasTexture,
   Color,
   DirectionalLight,
+  Float32BufferAttribute,
   Group,
+  type Material,
   PerspectiveCamera,
   Scene,
   SRGBColorSpace,
@@ -41,6 +44,11 @@ export interface StageOptions {
    * the horizontal field of view. A zoom the person made is kept as a ratio to that distance.
    */
   fitRadius?: number
+  /**
+   * Draws the scene's alpha-1 materials blended as well (see blendOpaqueMaterials), so they share shader
+   * programs and pipeline state with its translucent ones: fewer to compile before the first frame.
+   */
+  blendOpaque?: boolean
 }
 
 export interface Stage {
@@ -82,6 +90,7 @@ export function createStage(
     controls.update()
     controls.addEventListener('change', renderer.requestRender)
   }
+  if (options.blendOpaque) blendOpaqueMaterials(scene)
   const view: View = { element, scene, camera }
   /** The aspect and distance the camera was last fitted for (fitRadius), so a zoom is kept as a ratio. */
   let fitted = { aspect: 0, distance: 0 }
@@ -191,4 +200,53 @@ export function createAxes(length = 1.5, names: [string, string, string] = ['x',
     group.add(label)
   })
   return group
+}
+
+/** The render order of an alpha-1 mesh drawn blended: before every translucent object (order 0), as if opaque. */
+const ALPHA_ONE_ORDER = -1
+
+/**
+ * Makes every material in the scene draw with blending (three's `transparent`), checked before each render.
+ *
+ * Why: three compiles an opaque and a blended variant of a material type as two programs, and SwiftShader
+ * compiles one more pipeline for each (program, blend state) on its first draw; both come before the first
+ * frame. A material of opacity 1 drawn blended looks the same: each sample becomes the source colour with
+ * alpha 1, whatever was behind it. Its object is drawn with render order −1, before the translucent objects
+ * (order 0, sorted back to front among themselves as before) and the labels (10), so the translucent objects
+ * still blend over everything that was opaque. While such a material's opacity is below 1 (a scene fades
+ * it), its object is drawn at order 0 among the translucent ones again.
+ *
+ * The cost: alpha-1 objects are sorted back to front instead of front to back, so hidden surfaces are shaded
+ * more often. Scenes with much overdraw should not use it.
+ */
+export function blendOpaqueMaterials(scene: Scene): void {
+  scene.onBeforeRender = () => {
+    scene.traverse((node) => {
+      const material = (node as { material?: Material | Material[] }).material
+      if (!material || Array.isArray(material)) return
+      if (!material.transparent) {
+        material.transparent = true
+        material.userData.drawnBlended = true
+      }
+      if (
+        material.userData.drawnBlended &&
+        (node.renderOrder === 0 || node.renderOrder === ALPHA_ONE_ORDER)
+      ) {
+        node.renderOrder = material.opacity >= 1 ? ALPHA_ONE_ORDER : 0
+      }
+    })
+  }
+}
+
+/**
+ * Gives a geometry a vertex colour (white by default: it leaves the material's colour as it is), so a plain mesh
+ * can share the vertex-coloured aircraft's program (`vertexColors: true`). Returns the geometry.
+ */
+export function withVertexColor<T extends BufferGeometry>(geometry: T, hex = 0xffffff): T {
+  const count = geometry.getAttribute('position').count
+  const color = new Color(hex)
+  const colors = new Float32Array(count * 3)
+  for (let i = 0; i < count; i++) color.toArray(colors, 3 * i)
+  geometry.setAttribute('color', new Float32BufferAttribute(colors, 3))
+  return geometry
 }

@@ -20,7 +20,7 @@ import {
 } from 'three'
 import { LineMaterial } from 'three/addons/lines/LineMaterial.js'
 import type { SharedRenderer } from '../../app/renderer'
-import { createAxes, createLabel, createStage, type Stage } from '../../render/stage'
+import { createAxes, createLabel, createStage, withVertexColor, type Stage } from '../../render/stage'
 import { AIRCRAFT_POINTS, createAircraft, type Aircraft } from '../../render/aircraft'
 import { toThreeQuaternion, toThreeVector } from '../../render/convert'
 import { WideLine, WideLineGeometry } from '../../render/wide-line'
@@ -61,11 +61,12 @@ function createArrow(
   through = false,
 ): Group {
   const group = new Group()
-  const material = new MeshStandardMaterial({ color, roughness: 0.5 })
+  // vertexColors (white): the same program as the aircraft's (withVertexColor).
+  const material = new MeshStandardMaterial({ color, roughness: 0.5, vertexColors: true })
   const shaftLength = through ? 2 * length : length
-  const shaft = new Mesh(new CylinderGeometry(0.03, 0.03, shaftLength, 12), material)
+  const shaft = new Mesh(withVertexColor(new CylinderGeometry(0.03, 0.03, shaftLength, 12)), material)
   shaft.position.y = through ? 0 : length / 2
-  const head = new Mesh(new ConeGeometry(0.09, 0.26, 16), material.clone())
+  const head = new Mesh(withVertexColor(new ConeGeometry(0.09, 0.26, 16)), material.clone())
   head.position.y = length + 0.13
   const text = createLabel(label, labelColor, 0.32)
   text.position.y = length + 0.36
@@ -139,6 +140,7 @@ export function createAxisAngleViews(options: {
     )
     bands.push({ main, more })
     const stage = createStage(renderer, view, {
+      blendOpaque: true,
       up: [0, 0, 1],
       cameraPosition: CAMERA_POSITION,
       fov: 40,

@@ -50,6 +50,7 @@ function fadeMaterials(root: Object3D, opacity: number): void {
 
 function createSideView(renderer: SharedRenderer, element: HTMLElement, local: boolean): SideView {
   const stage = createStage(renderer, element, {
+    blendOpaque: true,
     up: [0, 0, 1],
     cameraPosition: [5.2, 3.6, 2.9],
     fov: 40,

@@ -54,6 +54,7 @@ export function createGimbalView(
   initial: GimbalState,
 ): GimbalView {
   const stage = createStage(renderer, element, {
+    blendOpaque: true,
     up: [0, 0, 1],
     cameraPosition: [6.4, 4.6, 3.6],
     fov: 42,

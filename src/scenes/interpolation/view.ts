@@ -279,6 +279,7 @@ export function createInterpolationViews(options: {
       const numbers = el('span', { className: 'view-numbers' })
       band.append(caption, numbers)
       const stage = createStage(renderer, view, {
+        blendOpaque: true,
         up: [0, 0, 1],
         cameraPosition: CAMERA_POSITION,
         fov: 40,

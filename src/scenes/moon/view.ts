@@ -42,6 +42,7 @@ export function createMoonView(
   // From 50° above the orbit plane, at the distance where the whole orbit (radius r plus the moon) fits the view
   // for any aspect ratio, from frame 0: tall phone cells and wide lecture cells alike.
   const stage = createStage(renderer, element, {
+    blendOpaque: true,
     cameraPosition: [0, 2.3, 1.93],
     target: [0, 0, 0],
     fov: 42,

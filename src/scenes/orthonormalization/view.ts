@@ -257,6 +257,7 @@ export function createOrthoView(
   columnNames: string[],
 ): OrthoView {
   const stage = createStage(renderer, element, {
+    blendOpaque: true,
     cameraPosition: [2.5, 2.2, 3.25],
     target: [0, 0.3, 0],
     fitRadius: FIT_RADIUS,
