@@ -85,6 +85,9 @@ export function createAircraft(options: { bodyColor?: number; opacity?: number }
     parts.push(geometry)
   }
 
+  // Tessellation: the wing-tip lights are a few pixels wide even in a 1920×1080 lecture view, and the cockpit
+  // is a small dome, so they have fewer facets than the fuselage, whose outline is the longest curve on the model
+  // (SwiftShader's frame cost grows with triangles: several aircraft are drawn at once).
   // Fuselage along x: CylinderGeometry is built along y, so turn it onto x.
   part(new CylinderGeometry(0.16, 0.11, 2.1, 20), bodyColor, {
     position: [0.05, 0, 0],
@@ -94,17 +97,17 @@ export function createAircraft(options: { bodyColor?: number; opacity?: number }
     position: [1.25, 0, 0],
     rotation: [0, 0, -Math.PI / 2],
   })
-  part(new SphereGeometry(0.13, 16, 10, 0, Math.PI * 2, 0, Math.PI / 2), AIRCRAFT_COLORS.cockpit, {
+  part(new SphereGeometry(0.13, 12, 6, 0, Math.PI * 2, 0, Math.PI / 2), AIRCRAFT_COLORS.cockpit, {
     position: [0.62, 0, 0.1],
     scale: [2.0, 1, 0.9],
   })
   // Wings along y; the right wing (−y) gets a stripe.
   part(new BoxGeometry(0.5, 2.4, 0.05), bodyColor, { position: [-0.05, 0, 0] })
   part(new BoxGeometry(0.2, 0.9, 0.055), AIRCRAFT_COLORS.rightStripe, { position: [-0.05, -0.7, 0.002] })
-  part(new SphereGeometry(0.07, 12, 8), AIRCRAFT_COLORS.leftLight, {
+  part(new SphereGeometry(0.07, 8, 6), AIRCRAFT_COLORS.leftLight, {
     position: AIRCRAFT_POINTS.leftWingTip.toArray(),
   })
-  part(new SphereGeometry(0.07, 12, 8), AIRCRAFT_COLORS.rightLight, {
+  part(new SphereGeometry(0.07, 8, 6), AIRCRAFT_COLORS.rightLight, {
     position: AIRCRAFT_POINTS.rightWingTip.toArray(),
   })
   // Tail: horizontal stabiliser and the fin (up, +z).

@@ -240,7 +240,8 @@ export function createRotationView(
   // The unit sphere (v̂ lives on it): a faint shell and three great circles.
   scene.add(
     new Mesh(
-      new SphereGeometry(1, 48, 24),
+      // 32 × 16: at opacity 0.1 its outline, off the circle by at most 1 − cos(π/32) ≈ 0.5% of the radius, is not seen.
+      new SphereGeometry(1, 32, 16),
       new MeshBasicMaterial({ color: 0x8fa3bf, transparent: true, opacity: 0.1, depthWrite: false }),
     ),
   )
@@ -262,17 +263,18 @@ export function createRotationView(
     scene.add(new LineLoop(g, greatCircleMaterial))
   }
 
-  // The axis: a rod through the origin, the knob at v̂, and its label.
+  // The axis: a rod through the origin, the knob at v̂, and its label. The closed meshes are double-sided like the
+  // open arc tubes (their back faces are hidden behind their front faces): one lit program for all of them.
   const axisGroup = new Group()
   const rod = new Mesh(
     new CylinderGeometry(0.018, 0.018, 3.2, 12),
-    new MeshStandardMaterial({ color: COLORS.axis }),
+    new MeshStandardMaterial({ color: COLORS.axis, side: DoubleSide }),
   )
   axisGroup.add(rod)
   scene.add(axisGroup)
   const knob = new Mesh(
-    new SphereGeometry(KNOB_RADIUS, 24, 16),
-    new MeshStandardMaterial({ color: COLORS.axis, emissive: 0x2a0a45 }),
+    new SphereGeometry(KNOB_RADIUS, 16, 12),
+    new MeshStandardMaterial({ color: COLORS.axis, emissive: 0x2a0a45, side: DoubleSide }),
   )
   scene.add(knob)
   const axisLabel = textSprite(labels.axis, css(COLORS.axis))
@@ -286,7 +288,8 @@ export function createRotationView(
   scene.add(forward.mesh, forward.head, backward.mesh, backward.head)
 
   const marker = (color: number, radius: number): Mesh =>
-    new Mesh(new SphereGeometry(radius, 24, 16), new MeshStandardMaterial({ color }))
+    // 16 × 12 facets: the markers are a few dozen pixels wide, shaded smooth (SwiftShader pays per triangle).
+    new Mesh(new SphereGeometry(radius, 16, 12), new MeshStandardMaterial({ color, side: DoubleSide }))
   const pointMarker = marker(COLORS.point, 0.065)
   const rotatedMarker = marker(COLORS.rotated, 0.07)
   const inverseMarker = marker(COLORS.inverse, 0.07)
