@@ -22,23 +22,22 @@ const DEG = Math.PI / 180
 const close = expectAllWithin
 
 /**
- * Measured (scripts/measure-bounds/scenes.ts rotation and composition: 4·10⁶ inputs each — stopped there for time on
- * a loaded machine, short of issue 15's 10⁷ — of axes in [−10, 10]³ with fc.double-like tiny, subnormal and
- * huge-ratio components, angles in [−2π, 2π] with 0, ±π, ±2π, points in [−2, 2]³), the largest entry error against
- * the exact rotation of the exact (axis, θ), in double-double. Margin 4 on each; a comparison of two of them allows
- * the sum.
+ * Measured (scripts/measure-bounds/scenes.ts rotation and composition: 10⁷ inputs each, of axes in [−10, 10]³ with
+ * fc.double-like tiny, subnormal and huge-ratio components, angles in [−2π, 2π] with 0, ±π, ±2π, points in [−2, 2]³),
+ * the largest entry error against the exact rotation of the exact (axis, θ), in double-double. Margin 4 on each; a
+ * comparison of two of them allows the sum.
  */
 const MEASURED = {
-  rotated: 1.411e-15, // src q p q⁻¹ (rotated, rotatedByNegative; rotatedInverse 1.392e-15)
-  matrixTimesPoint: 3.153e-15, // src R p
-  threeRotate: 3.215e-15, // three.js Vector3.applyAxisAngle (θ and −θ)
-  matrix: 1.6e-15, // src quat.toMat3 (and three.js makeRotationFromQuaternion of src's q: 1.600e-15)
-  circle: 3.13e-15, // the circle's point at ±θ, drawn with this test's cos/sin (at 0: 4.441e-16 from p)
+  rotated: 1.533e-15, // src q p q⁻¹: rotatedInverse 1.533e-15 (rotated and rotatedByNegative 1.529e-15)
+  matrixTimesPoint: 3.201e-15, // src R p
+  threeRotate: 3.215e-15, // three.js Vector3.applyAxisAngle (θ and −θ; θ alone 3.119e-15)
+  matrix: 1.613e-15, // src quat.toMat3 (and three.js makeRotationFromQuaternion of src's q: 1.613e-15)
+  circle: 3.395e-15, // the circle's point at ±θ, drawn with this test's cos/sin (at 0: 4.441e-16 from p)
   circleAtZero: 4.441e-16,
   inTurn: 2.025e-15, // src composition in turn and in one go (in one go 2.025e-15, in turn 1.999e-15)
-  throughMatrices: 3.882e-15, // src R2·R1·p
+  throughMatrices: 4.446e-15, // src R2·R1·p
   otherOrder: 1.764e-15,
-  threeInTurn: 4.248e-15, // three.js applyAxisAngle twice
+  threeInTurn: 4.621e-15, // three.js applyAxisAngle twice (R2 R1 p; R1 R2 p 4.214e-15)
 }
 const ERR = Object.fromEntries(Object.entries(MEASURED).map(([k, v]) => [k, 4 * v])) as typeof MEASURED
 /** three.js stores (x, y, z, w); the lecture writes [s, x, y, z]. */
