@@ -8,6 +8,7 @@ import {
   CanvasTexture,
   Color,
   DirectionalLight,
+  EventDispatcher,
   Group,
   PerspectiveCamera,
   Scene,
@@ -16,8 +17,9 @@ import {
   SpriteMaterial,
   Vector3,
 } from 'three'
-import { OrbitControls } from 'three/addons/controls/OrbitControls.js'
+import type { OrbitControls } from 'three/addons/controls/OrbitControls.js'
 import type { SharedRenderer, View } from '../app/renderer'
+import { afterFirstFrame } from '../ui/after-first-frame'
 import { disposeObject } from './dispose'
 
 /** Light and neutral: projectors wash out dark backgrounds, and the axis colours stay saturated on it. */
@@ -43,10 +45,87 @@ export interface StageOptions {
   fitRadius?: number
 }
 
+/**
+ * The camera's orbit controls as a view sees them, from the first frame on. three.js's OrbitControls
+ * (5 kB gzip) is not needed to draw the first frame, so it loads after it (src/ui/after-first-frame.ts) and
+ * attaches a moment later: until then `target` and `enabled` are kept here and `update()` turns the camera
+ * to the target; once attached they are the real controls' (the same Vector3), and its `change`, `start`
+ * and `end` events are passed on.
+ */
+export interface StageControls {
+  readonly target: Vector3
+  enabled: boolean
+  update(): void
+  addEventListener(type: ControlsEvent, listener: () => void): void
+  removeEventListener(type: ControlsEvent, listener: () => void): void
+  /** Resolves once the real OrbitControls listen to the view element (for tests and benchmarks). */
+  readonly attached: Promise<void>
+}
+
+type ControlsEvent = 'change' | 'start' | 'end'
+
+let orbitControlsModule: Promise<typeof import('three/addons/controls/OrbitControls.js')> | undefined
+
+/** OrbitControls' module, loaded once, after the first frame. */
+function loadOrbitControls(): Promise<typeof import('three/addons/controls/OrbitControls.js')> {
+  orbitControlsModule ??= afterFirstFrame().then(() => import('three/addons/controls/OrbitControls.js'))
+  return orbitControlsModule
+}
+
+function createControls(
+  camera: PerspectiveCamera,
+  element: HTMLElement,
+  target: Vector3,
+  onChange: () => void,
+): StageControls & { dispose(): void } {
+  const events = new EventDispatcher<Record<ControlsEvent, object>>()
+  let real: OrbitControls | null = null
+  let enabled = true
+  let disposed = false
+  const forward = (type: ControlsEvent) => () => events.dispatchEvent({ type })
+  const forwards = { change: forward('change'), start: forward('start'), end: forward('end') }
+  events.addEventListener('change', onChange)
+  const attached = loadOrbitControls().then(({ OrbitControls }) => {
+    if (disposed) return
+    const controls = new OrbitControls(camera, element)
+    // The view's target vector is the controls' own: whatever a view set on it before is kept.
+    controls.target = target
+    controls.enableDamping = false
+    controls.enabled = enabled
+    controls.update()
+    for (const type of ['change', 'start', 'end'] as const) controls.addEventListener(type, forwards[type])
+    real = controls
+  })
+  attached.catch((error: unknown) => console.warn('orbit controls failed to load', error))
+  return {
+    target,
+    get enabled() {
+      return real?.enabled ?? enabled
+    },
+    set enabled(on: boolean) {
+      enabled = on
+      if (real) real.enabled = on
+    },
+    update() {
+      if (real) real.update()
+      else camera.lookAt(target)
+    },
+    addEventListener: (type, listener) => events.addEventListener(type, listener),
+    removeEventListener: (type, listener) => events.removeEventListener(type, listener),
+    attached: attached.catch(() => undefined),
+    dispose() {
+      disposed = true
+      events.removeEventListener('change', onChange)
+      real?.dispose()
+      real = null
+    },
+  }
+}
+
 export interface Stage {
   readonly scene: Scene
   readonly camera: PerspectiveCamera
-  readonly controls: OrbitControls | null
+  readonly controls: StageControls | null
   readonly view: View
   /** Redraws once (use after changing the scene while nothing animates). */
   requestRender(): void
@@ -74,14 +153,8 @@ export function createStage(
   fill.position.set(-4, -2, -3)
   scene.add(fill)
 
-  let controls: OrbitControls | null = null
-  if (options.controls !== false) {
-    controls = new OrbitControls(camera, element)
-    controls.target.copy(target)
-    controls.enableDamping = false
-    controls.update()
-    controls.addEventListener('change', renderer.requestRender)
-  }
+  const controls =
+    options.controls === false ? null : createControls(camera, element, target, renderer.requestRender)
   const view: View = { element, scene, camera }
   /** The aspect and distance the camera was last fitted for (fitRadius), so a zoom is kept as a ratio. */
   let fitted = { aspect: 0, distance: 0 }
@@ -92,7 +165,7 @@ export function createStage(
       const aspect = width / height
       if (aspect === fitted.aspect || !(aspect > 0)) return
       const distance = fitDistance(radius, camera.fov, aspect)
-      const pivot = controls?.target ?? target
+      const pivot = target
       offset.subVectors(camera.position, pivot)
       const zoom = fitted.distance > 0 ? offset.length() / fitted.distance : 1
       offset.setLength(distance * zoom)
@@ -104,7 +177,7 @@ export function createStage(
   view.saveCamera = () => ({
     position: camera.position.toArray(),
     quaternion: camera.quaternion.toArray(),
-    target: (controls?.target ?? target).toArray(),
+    target: target.toArray(),
     fitted: { ...fitted },
   })
   view.restoreCamera = (saved) => {
@@ -116,7 +189,7 @@ export function createStage(
     }
     camera.position.fromArray(camera0.position)
     camera.quaternion.fromArray(camera0.quaternion)
-    controls?.target.fromArray(camera0.target)
+    if (controls) target.fromArray(camera0.target)
     fitted = { ...camera0.fitted }
     controls?.update()
   }
@@ -129,7 +202,6 @@ export function createStage(
     requestRender: renderer.requestRender,
     dispose() {
       removeView()
-      controls?.removeEventListener('change', renderer.requestRender)
       controls?.dispose()
       for (const child of [...scene.children]) disposeObject(child)
     },
