@@ -73,6 +73,12 @@ export interface SceneInstance {
    * and the exercise checker. Exposed as window.animationLab.inspect().
    */
   inspect(): unknown
+  /**
+   * Resolves once what the scene loads after its first frame (its panel: src/ui/after-first-frame.ts) is in
+   * place. The shell marks the page ready (body[data-ready], which the browser tests wait for) only then;
+   * without it, as soon as mount() returns.
+   */
+  readonly loaded?: Promise<void>
   /** Frees everything: three.js geometries, materials, textures, views, listeners, animation frames, observers. */
   dispose(): void
 }

@@ -301,7 +301,18 @@ export class Shell {
         state,
       )
       this.buildShellTools(mounted)
-      document.body.dataset.ready = 'true'
+      const loaded = mounted.instance.loaded
+      if (!loaded) document.body.dataset.ready = 'true'
+      else
+        loaded.then(
+          () => {
+            if (this.mounted === mounted) document.body.dataset.ready = 'true'
+          },
+          (error: unknown) => {
+            console.error('scene failed to load its panel', error)
+            if (this.mounted === mounted) document.body.dataset.ready = 'error'
+          },
+        )
     } catch (error) {
       // An error, not a warning: a scene that cannot mount is a bug, and the tests must see it.
       console.error('scene failed to mount', error)

@@ -16,7 +16,8 @@ export function advance(value: number, step: number, loop: boolean): { value: nu
 
 export interface ParameterPlayerOptions {
   renderer: Pick<SharedRenderer, 'animate'>
-  button: HTMLButtonElement
+  /** The play button; a scene whose panel loads after the first frame gives it later (setButton). */
+  button?: HTMLButtonElement
   labels: { play: string; pause: string }
   get(): number
   /** Shows a new value while playing (without reporting it to the URL every frame). */
@@ -32,15 +33,19 @@ export interface ParameterPlayer {
   readonly playing: boolean
   setPlaying(on: boolean): void
   toggle(): void
+  /** The play button, once it exists: it shows the current state from then on. */
+  setButton(button: HTMLButtonElement): void
   /** Stops the frame loop (on dispose), without reporting. */
   dispose(): void
 }
 
 export function createParameterPlayer(options: ParameterPlayerOptions): ParameterPlayer {
   let stop: (() => void) | null = null
+  let playButton = options.button
   const showButton = (on: boolean): void => {
-    options.button.textContent = on ? options.labels.pause : options.labels.play
-    options.button.setAttribute('aria-pressed', String(on))
+    if (!playButton) return
+    playButton.textContent = on ? options.labels.pause : options.labels.play
+    playButton.setAttribute('aria-pressed', String(on))
   }
   const setPlaying = (on: boolean): void => {
     if (on === (stop !== null)) return
@@ -64,6 +69,10 @@ export function createParameterPlayer(options: ParameterPlayerOptions): Paramete
     },
     setPlaying,
     toggle: () => setPlaying(stop === null),
+    setButton(button) {
+      playButton = button
+      showButton(stop !== null)
+    },
     dispose() {
       stop?.()
       stop = null

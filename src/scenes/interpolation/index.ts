@@ -4,7 +4,7 @@
  * interpolation and by nlerp. Side by side (one view per method, cameras in step) or overlaid as ghosts.
  *
  * Wiring only: the numbers come from model.ts (pure, unit-tested), the state from state.ts, the views from
- * view.ts, the plots from plots.ts, the DOM from panel.ts.
+ * view.ts, the plots from plots.ts, the DOM from panel.ts (loaded after the first frame, docs/scenes.md).
  */
 import type { SceneDefinition, SceneInstance } from '../../app/scene'
 import { translator } from '../../app/i18n'
@@ -28,7 +28,8 @@ import {
 } from './state'
 import { NOSE_BODY, WING_BODY, createInterpolationViews, type DragTarget } from './view'
 import { createInterpolationPlots } from './plots'
-import { createInterpolationPanel } from './panel'
+import type { InterpolationPanel, PanelActions } from './panel'
+import { afterFirstFrame } from '../../ui/after-first-frame'
 import './interpolation.css'
 
 /** The keys that change the two keyframes (and so every curve). */
@@ -72,25 +73,21 @@ const definition: SceneDefinition<InterpolationState> = {
       },
     })
     const plots = createInterpolationPlots({ t, lang, time: () => store.value.t })
-    const panel = createInterpolationPanel(
-      frame,
-      initial,
-      t,
-      lang,
-      {
-        set: (patch) => store.set(patch),
-        togglePlay: () => player.toggle(),
-        scrub(value) {
-          player.setPlaying(false)
-          store.set({ t: value })
-        },
-        setDragTarget(target) {
-          dragTarget = target
-          views.setDragTarget(target)
-        },
+    const actions: PanelActions = {
+      set: (patch) => store.set(patch),
+      togglePlay: () => player.toggle(),
+      scrub(value) {
+        player.setPlaying(false)
+        store.set({ t: value })
       },
-      plots.element,
-    )
+      setDragTarget(target) {
+        dragTarget = target
+        views.setDragTarget(target)
+      },
+    }
+    /** The panel, once it has loaded (after the first frame); until then the effects skip it. */
+    let panel: InterpolationPanel | null = null
+    let disposed = false
 
     const samplesAt = (state: InterpolationState): Map<Method, ReturnType<Interpolation['sample']>> =>
       new Map(shownMethods(state).map((m) => [m, model.sample(m, state.t)]))
@@ -103,7 +100,7 @@ const definition: SceneDefinition<InterpolationState> = {
             model = new Interpolation(state.fromDegrees, state.toDegrees, state.order, state.shortest)
             // Curves for all four methods are cheap (4 × 121 samples) and keep inspect() complete.
             curves = new Map(METHODS.map((m) => [m, model.curves(m, NOSE_BODY, WING_BODY)]))
-            panel.updateKeyframes(state, model)
+            panel?.updateKeyframes(state, model)
           },
         },
         {
@@ -116,14 +113,14 @@ const definition: SceneDefinition<InterpolationState> = {
         },
         {
           keys: [...KEYFRAME_KEYS, ...VIEW_KEYS, 'trails', 'speed', 'loop'],
-          run: (state) => panel.sync(state),
+          run: (state) => panel?.sync(state),
         },
         {
           keys: 'any',
           run(state) {
             const samples = samplesAt(state)
             views.update(state, model, samples)
-            panel.updateTime(state, samples)
+            panel?.updateTime(state, samples)
             plots.redraw()
           },
         },
@@ -133,7 +130,6 @@ const definition: SceneDefinition<InterpolationState> = {
 
     const player = createParameterPlayer({
       renderer: context.renderer,
-      button: panel.playButton,
       labels: { play: t('play'), pause: t('pause') },
       get: () => store.value.t,
       set: (value) => store.set({ t: value }),
@@ -155,6 +151,20 @@ const definition: SceneDefinition<InterpolationState> = {
     }
 
     store.refresh()
+
+    // The panel is built from the state as it is when its module arrives.
+    const loaded = afterFirstFrame()
+      .then(() => import('./panel'))
+      .then(({ createInterpolationPanel }) => {
+        if (disposed) return
+        const state = store.value
+        const shown = createInterpolationPanel(frame, state, t, lang, actions, plots.element)
+        panel = shown
+        player.setButton(shown.playButton)
+        shown.updateKeyframes(state, model)
+        shown.sync(state)
+        shown.updateTime(state, samplesAt(state))
+      })
 
     const inspect = (): unknown => {
       const state = store.value
@@ -243,7 +253,9 @@ const definition: SceneDefinition<InterpolationState> = {
         return false
       },
       inspect,
+      loaded,
       dispose() {
+        disposed = true
         player.dispose()
         plots.dispose()
         views.dispose()
