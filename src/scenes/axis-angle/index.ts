@@ -5,7 +5,7 @@
  * 3. two rotations in a row and their single equivalent via quaternions (q₂q₁).
  *
  * Wiring only: the numbers come from model.ts (pure, unit-tested), the state from state.ts, the views from
- * view.ts, the DOM from panel.ts.
+ * view.ts, the views' band text from bands.ts, the DOM from panel.ts (loaded after the first frame, docs/scenes.md).
  */
 import type { SceneDefinition, SceneInstance } from '../../app/scene'
 import { translator } from '../../app/i18n'
@@ -16,7 +16,9 @@ import { strings } from './strings'
 import { EulerTurn, compose, compositionAt, sphericalZUp, type Composition } from './model'
 import { K_STEP, LIMITS, PRESETS, decode, defaults, encode, type AxisAngleState } from './state'
 import { createAxisAngleViews } from './view'
-import { createAxisAnglePanel, type AtK } from './panel'
+import type { AxisAnglePanel, PanelActions } from './panel'
+import { bandTexts, type AtK } from './bands'
+import { afterFirstFrame } from '../../ui/after-first-frame'
 import './axis-angle.css'
 
 const KEYFRAME_KEYS = ['fromDegrees', 'toDegrees', 'order'] as const
@@ -38,14 +40,17 @@ const definition: SceneDefinition<AxisAngleState> = {
     let maxDeviation = turn.maxLectureDeviation()
 
     const views = createAxisAngleViews({ renderer: context.renderer, frame, t })
-    const panel = createAxisAnglePanel(frame, initial, t, lang, {
+    const actions: PanelActions = {
       set: (patch) => store.set(patch),
       togglePlay: () => player.toggle(),
       scrub(k) {
         player.setPlaying(false)
         store.set({ k })
       },
-    })
+    }
+    /** The panel, once it has loaded (after the first frame); until then the effects skip it. */
+    let panel: AxisAnglePanel | null = null
+    let disposed = false
 
     const atK = (k: number): AtK => {
       const lecture = turn.lectureAt(k)
@@ -61,7 +66,7 @@ const definition: SceneDefinition<AxisAngleState> = {
             turn = new EulerTurn(state.fromDegrees, state.toDegrees, state.order)
             maxDeviation = turn.maxLectureDeviation()
             views.setKeyframes(turn)
-            panel.setKeyframes(turn, maxDeviation)
+            panel?.setKeyframes(turn, maxDeviation)
           },
         },
         {
@@ -69,12 +74,12 @@ const definition: SceneDefinition<AxisAngleState> = {
           run(state) {
             composition = composeOf(state)
             views.setComposition(state.firstAxis, state.secondAxis, composition)
-            panel.setComposition(composition)
+            panel?.setComposition(composition)
           },
         },
         {
           keys: [...KEYFRAME_KEYS, ...COMPOSITION_KEYS, 'loop'],
-          run: (state) => panel.sync(state),
+          run: (state) => panel?.sync(state),
         },
         {
           keys: 'any',
@@ -96,7 +101,8 @@ const definition: SceneDefinition<AxisAngleState> = {
               stepwise: stepped.stepwise,
               single: stepped.single,
             })
-            views.setBands(...panel.update(turn, composition, at))
+            views.setBands(...bandTexts(turn, composition, at, t, lang))
+            panel?.update(turn, at)
           },
         },
       ],
@@ -105,7 +111,6 @@ const definition: SceneDefinition<AxisAngleState> = {
 
     const player = createParameterPlayer({
       renderer: context.renderer,
-      button: panel.playButton,
       labels: { play: t('play'), pause: t('pause') },
       get: () => store.value.k,
       set: (k) => store.set({ k }),
@@ -127,6 +132,21 @@ const definition: SceneDefinition<AxisAngleState> = {
     }
 
     store.refresh()
+
+    // The panel is built from the state as it is when its module arrives.
+    const loaded = afterFirstFrame()
+      .then(() => import('./panel'))
+      .then(({ createAxisAnglePanel }) => {
+        if (disposed) return
+        const state = store.value
+        const shown = createAxisAnglePanel(frame, state, t, lang, actions)
+        panel = shown
+        player.setButton(shown.playButton)
+        shown.setKeyframes(turn, maxDeviation)
+        shown.setComposition(composition)
+        shown.sync(state)
+        shown.update(turn, atK(state.k))
+      })
 
     const instance: SceneInstance = {
       presets: PRESETS.map((p) => t(`preset.${p.id}`)),
@@ -185,7 +205,9 @@ const definition: SceneDefinition<AxisAngleState> = {
           axisArrowDirection: views.axisArrowDirection(),
         }
       },
+      loaded,
       dispose() {
+        disposed = true
         player.dispose()
         views.dispose()
       },

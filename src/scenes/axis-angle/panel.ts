@@ -14,23 +14,16 @@ import { DEG, quat, type Quat } from '../../math'
 import { parseAxis, type AxisAnglePair, type Composition, type EulerTurn } from './model'
 import { LIMITS, ORDER_CHOICES, type AxisAngleState } from './state'
 import type { Translate } from './strings'
-import { COLORS, type BandText } from './view'
-
-/** What the panel shows at k. */
-export interface AtK {
-  k: number
-  lecture: AxisAnglePair & { quaternion: Quat }
-  slerp: Quat
-  deviation: number
-}
+import { COLORS } from './view'
+import type { AtK } from './bands'
 
 export interface AxisAnglePanel {
   readonly playButton: HTMLButtonElement
   sync(state: AxisAngleState): void
   setKeyframes(turn: EulerTurn, maxDeviation: number): void
   setComposition(composition: Composition): void
-  /** The readouts at k, and the text for the three bands. */
-  update(turn: EulerTurn, composition: Composition, at: AtK): [BandText, BandText, BandText]
+  /** The readouts at k (the bands' text is bands.ts'). */
+  update(turn: EulerTurn, at: AtK): void
 }
 
 export interface PanelActions {
@@ -250,7 +243,7 @@ export function createAxisAnglePanel(
         })}`,
       )
     },
-    update(turn, composition, at) {
+    update(turn, at) {
       kSlider.value = String(at.k)
       kValue.textContent = formatValue(at.k, lang, { digits: 3 })
       const turned = degrees(at.k * turn.turn.angle)
@@ -278,19 +271,6 @@ export function createAxisAnglePanel(
           return row
         }),
       )
-      return [
-        {
-          main: `θ = ${degrees(turn.turn.angle)} · kθ = ${turned}`,
-          more: [
-            `${t('longitude')} ${degrees(turn.spherical.longitude)} · ${t('latitude')} ${degrees(turn.spherical.latitude)}`,
-          ],
-        },
-        {
-          main: `θₖ = ${degrees(at.lecture.angle)}`,
-          more: [`Aₖ = ${tuple(at.lecture.axis, 2)}`, `${t('lectureVsSlerp')}: ${degrees(at.deviation)}`],
-        },
-        { main: `q₂q₁: ${degrees(composition.equivalent.angle)}`, more: [] },
-      ]
     },
   }
 }
