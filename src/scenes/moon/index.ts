@@ -4,15 +4,18 @@
  *
  * Wiring only: the simulation (model.ts, pure and tested in node), the four linked views (view.ts), the time
  * controls (runner.ts), the toolbar, bands, readouts and controls (panel.ts), and the plot and pseudocode
- * (notes.ts), all driven through one state store.
+ * (notes.ts), all driven through one state store. The panel and the notes load after the first frame
+ * (docs/scenes.md): until they are there, what they would show is skipped, and they start from the state as it
+ * is when they arrive.
  */
 import { translator } from '../../app/i18n'
 import type { SceneDefinition } from '../../app/scene'
 import { DisposeBag } from '../../render/dispose'
 import { createSceneState } from '../../ui/scene-state'
 import { createMoonMesh, frameAngle, METHODS, MoonSimulation, type Measurement, type MethodId } from './model'
-import { createMoonNotes } from './notes'
-import { createMoonPanel } from './panel'
+import type { MoonNotes } from './notes'
+import type { MoonPanel, PanelActions } from './panel'
+import { afterFirstFrame } from '../../ui/after-first-frame'
 import { METHOD_COLORS } from './plot'
 import { createMoonRunner } from './runner'
 import {
@@ -63,16 +66,23 @@ const definition: SceneDefinition<MoonState> = {
     }
     const views = createMoonViews(context.renderer, elements, mesh, METHOD_COLORS)
     bag.add(() => views.dispose())
-    const notes = createMoonNotes(context.frame.notes, t, context.lang, context)
-    bag.add(() => notes.dispose())
+    /** The panel and the notes, once they have loaded (after the first frame). */
+    let panel: MoonPanel | null = null
+    let notes: MoonNotes | null = null
+    let disposed = false
+    bag.add(() => {
+      disposed = true
+      notes?.dispose()
+    })
+    let drawn: Parameters<MoonPanel['show']>[3] | null = null
 
     // ----- showing the simulation -----
     const show = (): void => {
       const state = store.value
       measurement = sim.measure()
-      const drawn = views.show(sim, frameAngle(sim.frame, state.step), state.magnify)
-      panel.show(sim, state, measurement, drawn)
-      notes.updatePlot(sim.history, runner.playing)
+      drawn = views.show(sim, frameAngle(sim.frame, state.step), state.magnify)
+      panel?.show(sim, state, measurement, drawn)
+      notes?.updatePlot(sim.history, runner.playing)
     }
     /** The frame moved: show it and report it (the shell throttles the URL). */
     const showFrame = (): void => {
@@ -85,13 +95,13 @@ const definition: SceneDefinition<MoonState> = {
       speed: () => store.value.speed,
       maxFrame: LIMITS.frame.max,
       show: showFrame,
-      progress: (job, kind) => panel.progress(job, kind),
+      progress: (job, kind) => panel?.progress(job, kind),
       playing: (playing) => {
-        notes.stopHighlight()
-        panel.playing(playing)
+        notes?.stopHighlight()
+        panel?.playing(playing)
       },
-      cancelled: () => panel.cancelled(),
-      stepped: () => notes.animateLines(store.value),
+      cancelled: () => panel?.cancelled(),
+      stepped: () => notes?.animateLines(store.value),
     })
     bag.add(() => runner.dispose())
 
@@ -99,7 +109,7 @@ const definition: SceneDefinition<MoonState> = {
     const rebuild = (state: Readonly<MoonState>): void => {
       simState = { ...state }
       sim = new MoonSimulation(simulationSettings(state), mesh)
-      notes.renderCode(state)
+      notes?.renderCode(state)
     }
 
     const store = createSceneState<MoonState>(initial, {
@@ -114,36 +124,29 @@ const definition: SceneDefinition<MoonState> = {
           },
         },
         { keys: ['magnify'], run: () => show() },
-        { keys: FIELD_KEYS, run: (state) => panel.sync(state) },
+        { keys: FIELD_KEYS, run: (state) => panel?.sync(state) },
       ],
       report: context.stateChanged,
     })
 
-    const panel = createMoonPanel(
-      context.frame,
-      bands,
-      t,
-      context.lang,
-      {
-        togglePlay: () => runner.togglePlay(),
-        step: (direction) => runner.step(direction),
-        reset: () => runner.reset(),
-        jump: (frames) => runner.jump(frames),
-        cancel: () => runner.cancel(),
-        change(patch) {
-          const next = { ...store.value, ...patch }
-          // A new simulation starts at frame 0; a view setting keeps the frame.
-          store.set(sameSimulation(simState, next) ? patch : { ...patch, frame: 0 })
-        },
+    const actions: PanelActions = {
+      togglePlay: () => runner.togglePlay(),
+      step: (direction) => runner.step(direction),
+      reset: () => runner.reset(),
+      jump: (frames) => runner.jump(frames),
+      cancel: () => runner.cancel(),
+      change(patch) {
+        const next = { ...store.value, ...patch }
+        // A new simulation starts at frame 0; a view setting keeps the frame.
+        store.set(sameSimulation(simState, next) ? patch : { ...patch, frame: 0 })
       },
-      context.embed,
-    )
+    }
 
     const applyPreset = (index: number): void => {
       const id = PRESET_IDS[index]
       if (!id) return
       const { state: next, play } = preset(id)
-      notes.stopHighlight()
+      notes?.stopHighlight()
       runner.restart(false)
       rebuild(next)
       store.set({ ...next, frame: 0 }, { report: next.frame === 0 })
@@ -153,11 +156,22 @@ const definition: SceneDefinition<MoonState> = {
     }
 
     // ----- start -----
-    panel.sync(initial)
-    panel.playing(false)
-    notes.renderCode(initial)
     show()
     if (initial.frame > 0) runner.seek(initial.frame)
+
+    const loaded = afterFirstFrame()
+      .then(() => Promise.all([import('./panel'), import('./notes')]))
+      .then(([{ createMoonPanel }, { createMoonNotes }]) => {
+        if (disposed) return
+        const state = store.value
+        panel = createMoonPanel(context.frame, bands, t, context.lang, actions, context.embed)
+        panel.sync(state)
+        panel.playing(runner.playing)
+        if (drawn) panel.show(sim, state, measurement, drawn)
+        notes = createMoonNotes(context.frame.notes, t, context.lang, context)
+        notes.renderCode(simState)
+        notes.updatePlot(sim.history, runner.playing)
+      })
 
     return {
       presets: PRESETS.map((p) => t(p.label)),
@@ -175,8 +189,9 @@ const definition: SceneDefinition<MoonState> = {
       ],
       onKey(event) {
         if (event.key === 'r') runner.reset()
-        else if (event.key === 'j') runner.jump(panel.jumpFrames())
-        else if (event.key !== 'Escape' || !runner.cancel()) return false
+        else if (event.key === 'j') {
+          if (panel) runner.jump(panel.jumpFrames())
+        } else if (event.key !== 'Escape' || !runner.cancel()) return false
         return true
       },
       inspect: () => ({
@@ -197,6 +212,7 @@ const definition: SceneDefinition<MoonState> = {
         history: { length: sim.history.length, stride: sim.history.stride },
         pointCount: mesh.pointCount,
       }),
+      loaded,
       dispose: () => bag.dispose(),
     }
   },
