@@ -4,14 +4,15 @@
  * Left: the three rotations about the aircraft's LOCAL axes (Euler order 1-2-3). Right: the same angles as fixed
  * angles in the reverse order 3-2-1, about the GLOBAL axes. Both end in the same orientation; the notes show the
  * lecture's derivation with the current step highlighted. This file wires the parts together: the state and its
- * codec (state.ts), the pure logic (model.ts), the 3D views (view.ts) and the DOM (panel.ts).
+ * codec (state.ts), the pure logic (model.ts), the 3D views (view.ts) and the DOM (panel.ts, loaded after the
+ * first frame and built from the state as it is then: docs/scenes.md).
  */
 import type { SceneDefinition } from '../../app/scene'
 import { translator } from '../../app/i18n'
 import { angles as anglesCore, DEG } from '../../math'
 import { createSceneState } from '../../ui/scene-state'
 import { reversedOrder, sideQuaternions } from './model'
-import { createCaptions, createControls, createNotes, createReadouts, createStepButtons } from './panel'
+import { afterFirstFrame } from '../../ui/after-first-frame'
 import {
   PRESETS,
   STEP_COUNT,
@@ -43,43 +44,21 @@ const definition: SceneDefinition<EulerState> = {
     const global = frame.addView({ label: t('globalView'), className: 'euler-view' })
     local.band.classList.add('euler-band')
     global.band.classList.add('euler-band')
-    const captions = createCaptions(t, lang, local.band, global.band)
-    const buttons = createStepButtons(t, {
-      reset: () => goTo(0, false),
-      previous: () => step(-1),
-      togglePlay: () => togglePlay(),
-      next: () => step(1),
-    })
-    frame.toolbar.append(...buttons.elements)
-    const readouts = createReadouts(t, lang)
-    frame.readouts.append(...readouts.elements)
-    const controls = createControls(t, lang, initial, {
-      order: (order) => {
-        stopAnimation()
-        // A new order starts from the last whole step, so the view and the URL agree.
-        progress = Math.floor(progress + 1e-9)
-        store.set({ order, step: progress })
-      },
-      angle: (index, value) => {
-        const next: [number, number, number] = [...store.value.angles]
-        next[index] = value
-        store.set({ angles: next })
-      },
-    })
-    frame.controls.append(...controls.elements)
-    const notes = createNotes(t)
-    frame.notes.append(...notes.elements)
+    /** The panel's parts, once panel.ts has loaded (after the first frame); until then render() skips them. */
+    let panel: ReturnType<typeof buildPanel> | null = null
+    let disposed = false
     const views = createEulerViews(context.renderer, local.view, global.view)
 
     // ----- state → screen -----
     const render = (): void => {
       const state = store.value
       views.update(state.angles, state.order, progress)
-      captions.update(state, progress)
-      notes.update(state.order, progress)
-      controls.update(state)
-      readouts.update(state, progress)
-      buttons.update(progress, animation !== null, Boolean(animation?.playing))
+      if (!panel) return
+      panel.captions.update(state, progress)
+      panel.notes.update(state.order, progress)
+      panel.controls.update(state)
+      panel.readouts.update(state, progress)
+      panel.buttons.update(progress, animation !== null, Boolean(animation?.playing))
     }
     const store = createSceneState<EulerState>(
       { angles: [...initial.angles], order: initial.order, step: initial.step },
@@ -146,6 +125,43 @@ const definition: SceneDefinition<EulerState> = {
 
     store.refresh()
 
+    const buildPanel = (panelModule: typeof import('./panel')) => {
+      const captions = panelModule.createCaptions(t, lang, local.band, global.band)
+      const buttons = panelModule.createStepButtons(t, {
+        reset: () => goTo(0, false),
+        previous: () => step(-1),
+        togglePlay: () => togglePlay(),
+        next: () => step(1),
+      })
+      frame.toolbar.append(...buttons.elements)
+      const readouts = panelModule.createReadouts(t, lang)
+      frame.readouts.append(...readouts.elements)
+      const controls = panelModule.createControls(t, lang, store.value, {
+        order: (order) => {
+          stopAnimation()
+          // A new order starts from the last whole step, so the view and the URL agree.
+          progress = Math.floor(progress + 1e-9)
+          store.set({ order, step: progress })
+        },
+        angle: (index, value) => {
+          const next: [number, number, number] = [...store.value.angles]
+          next[index] = value
+          store.set({ angles: next })
+        },
+      })
+      frame.controls.append(...controls.elements)
+      const notes = panelModule.createNotes(t)
+      frame.notes.append(...notes.elements)
+      return { captions, buttons, readouts, controls, notes }
+    }
+    const loaded = afterFirstFrame()
+      .then(() => import('./panel'))
+      .then((panelModule) => {
+        if (disposed) return
+        panel = buildPanel(panelModule)
+        render()
+      })
+
     return {
       presets: PRESETS.map((preset) => t(preset.label)),
       applyPreset(index) {
@@ -189,10 +205,12 @@ const definition: SceneDefinition<EulerState> = {
           matrix: anglesCore.toMat3(radians, state.order, 'euler'),
           lock: { distanceDegrees: lock.distance / DEG, locked: lock.locked },
           aircraftQuaternions: views.aircraftQuaternions(),
-          currentRow: notes.currentRow(),
+          currentRow: panel?.notes.currentRow() ?? null,
         }
       },
+      loaded,
       dispose() {
+        disposed = true
         stopAnimation()
         views.dispose()
       },

@@ -5,14 +5,16 @@
  * from a person. With world coordinates in the float32 vertex buffers the picture snaps and jitters; the lecture's
  * remedy, a local data set with its own origin, makes it exact again (view.ts says how).
  *
- * This file is wiring only: the state (state.ts) through one store, the view (view.ts), the panel (panel.ts).
+ * This file is wiring only: the state (state.ts) through one store, the view (view.ts), the panel (panel.ts,
+ * loaded after the first frame and built from the state as it is then: docs/scenes.md).
  */
 import type { SceneDefinition } from '../../app/scene'
 import { translator } from '../../app/i18n'
 import { DisposeBag } from '../../render/dispose'
 import { createSceneState } from '../../ui/scene-state'
 import { float32Spacing, sliderFromDistance } from './model'
-import { createScalePanel } from './panel'
+import type { ScalePanel, ScalePanelActions } from './panel'
+import { afterFirstFrame } from '../../ui/after-first-frame'
 import { LIMITS, PRESETS, decode, defaults, encode, type State } from './state'
 import { strings } from './strings'
 import { createScaleView } from './view'
@@ -38,12 +40,16 @@ const definition: SceneDefinition<State> = {
     }
     const toggleRemedy = (): void => void store.set({ localOrigin: !store.value.localOrigin })
     const togglePlay = (): void => void store.set({ drift: !store.value.drift })
-    const panel = createScalePanel(context.frame, band, t, context.lang, {
+    const actions: ScalePanelActions = {
       setDistance,
       toggleRemedy,
       togglePlay,
       resetCamera: () => view.resetCamera(),
-    })
+    }
+    /** The panel, once it has loaded (after the first frame); until then the effects skip it. */
+    let panel: ScalePanel | null = null
+    let disposed = false
+    bag.add(() => (disposed = true))
 
     // ----- animation: the camera drift -----
     let stopAnimation: (() => void) | null = null
@@ -63,7 +69,7 @@ const definition: SceneDefinition<State> = {
       const now = performance.now()
       if (now - lastReadout > READOUT_INTERVAL_MS || !stopAnimation) {
         lastReadout = now
-        panel.showError(error)
+        panel?.showError(error)
       }
     })
 
@@ -76,8 +82,8 @@ const definition: SceneDefinition<State> = {
           {
             keys: 'any',
             run: (s) => {
-              panel.show(s, view.largestBufferCoordinate())
-              panel.showError(view.measure())
+              panel?.show(s, view.largestBufferCoordinate())
+              panel?.showError(view.measure())
             },
           },
         ],
@@ -85,6 +91,15 @@ const definition: SceneDefinition<State> = {
       },
     )
     store.refresh()
+
+    const loaded = afterFirstFrame()
+      .then(() => import('./panel'))
+      .then(({ createScalePanel }) => {
+        if (disposed) return
+        panel = createScalePanel(context.frame, band, t, context.lang, actions)
+        panel.show(store.value, view.largestBufferCoordinate())
+        panel.showError(view.measure())
+      })
 
     return {
       presets: PRESETS.map((p) => t(p.label)),
@@ -110,8 +125,9 @@ const definition: SceneDefinition<State> = {
         vertexError: view.measure(),
         largestBufferCoordinate: view.largestBufferCoordinate(),
         cameraDistanceToMarker: view.cameraDistanceToMarker(),
-        readouts: panel.readouts(),
+        readouts: panel?.readouts() ?? null,
       }),
+      loaded,
       dispose: () => bag.dispose(),
     }
   },
