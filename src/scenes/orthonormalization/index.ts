@@ -8,7 +8,8 @@
  * erratum (row1 × row3 gives det −1).
  *
  * The state and presets are in ./state.ts, the logic in ./model.ts, the 3D view in ./view.ts, the controls in
- * ./panel.ts, the readouts and the recipe in ./readouts.ts; this file wires them.
+ * ./panel.ts, the readouts and the recipe in ./readouts.ts; this file wires them. The controls and the readouts
+ * load after the first frame and start from the state as it is then (docs/scenes.md).
  */
 import type { SceneDefinition } from '../../app/scene'
 import { translator } from '../../app/i18n'
@@ -16,8 +17,9 @@ import { mat3 } from '../../math'
 import { createSceneState } from '../../ui/scene-state'
 import { frobeniusDistance, orthonormalityErrorScaled, derive, COMPARED, type Repair } from './model'
 import { LIMITS, PRESETS, decode, defaults, encode, presetState, type State } from './state'
-import { createOrthoControls } from './panel'
-import { createOrthoReadouts } from './readouts'
+import type { OrthoControls, PanelActions } from './panel'
+import type { OrthoReadouts } from './readouts'
+import { afterFirstFrame } from '../../ui/after-first-frame'
 import { strings } from './strings'
 import { createOrthoView } from './view'
 import './orthonormalization.css'
@@ -41,7 +43,10 @@ const definition: SceneDefinition<State> = {
       SUBSCRIPTS.map((s) => t('rowSymbol') + s),
       SUBSCRIPTS.map((s) => t('columnSymbol') + s),
     )
-    const readouts = createOrthoReadouts(frame, band, t, context.lang)
+    /** The readouts and the controls, once they have loaded (after the first frame). */
+    let readouts: OrthoReadouts | null = null
+    let controls: OrthoControls | null = null
+    let disposed = false
 
     const store = createSceneState<State>(structuredClone(initial), {
       effects: [
@@ -50,8 +55,8 @@ const definition: SceneDefinition<State> = {
           run: (state) => {
             derived = derive(state)
             view.update(state, derived)
-            readouts.update(state, derived)
-            controls.update(state, derived.a, derived.steps !== null)
+            readouts?.update(state, derived)
+            controls?.update(state, derived.a, derived.steps !== null)
           },
         },
       ],
@@ -63,7 +68,7 @@ const definition: SceneDefinition<State> = {
     const newSeed = (): void => {
       store.set({ seed: (store.value.seed + 1) % (LIMITS.seed.max + 1) })
     }
-    const controls = createOrthoControls(frame, t, context.lang, initial, {
+    const actions: PanelActions = {
       set: (patch) => store.set(patch),
       setCell(index, value) {
         const matrix = [...derived.a]
@@ -75,15 +80,26 @@ const definition: SceneDefinition<State> = {
       setStep,
       newSeed,
       state: () => store.value,
-    })
+    }
 
     const applyPreset = (index: number): void => {
       const next = presetState(index)
-      controls.sync(next)
+      controls?.sync(next)
       store.set(next)
     }
 
     store.refresh()
+
+    const loaded = afterFirstFrame()
+      .then(() => Promise.all([import('./readouts'), import('./panel')]))
+      .then(([{ createOrthoReadouts }, { createOrthoControls }]) => {
+        if (disposed) return
+        const state = store.value
+        readouts = createOrthoReadouts(frame, band, t, context.lang)
+        controls = createOrthoControls(frame, t, context.lang, state, actions)
+        readouts.update(state, derived)
+        controls.update(state, derived.a, derived.steps !== null)
+      })
 
     const summary = (r: Repair | null): unknown =>
       r && {
@@ -133,10 +149,14 @@ const definition: SceneDefinition<State> = {
             ? frobeniusDistance(derived.rows.matrix, derived.columns.matrix)
             : null,
         repairs: derived.all.map((r, i) => ({ ...COMPARED[i], ...(summary(r) as object) })),
-        mirror: readouts.mirror,
-        readouts: readouts.texts,
+        mirror: readouts?.mirror ?? null,
+        readouts: readouts?.texts ?? null,
       }),
-      dispose: () => view.dispose(),
+      loaded,
+      dispose() {
+        disposed = true
+        view.dispose()
+      },
     }
   },
 }

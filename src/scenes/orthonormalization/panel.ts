@@ -20,21 +20,23 @@ export interface OrthoControls {
   update(state: State, a: Mat3, canRepair: boolean): void
 }
 
+export interface PanelActions {
+  set(patch: Partial<State>): void
+  /** A cell of the grid was typed: the new A (the source becomes 'grid'). */
+  setCell(index: number, value: number): void
+  /** Switching to the grid starts it from the matrix shown. */
+  setSource(source: State['source']): void
+  setStep(step: number): void
+  newSeed(): void
+  state(): State
+}
+
 export function createOrthoControls(
   frame: SceneFrame,
   t: T,
   lang: Lang,
   initial: State,
-  handlers: {
-    set(patch: Partial<State>): void
-    /** A cell of the grid was typed: the new A (the source becomes 'grid'). */
-    setCell(index: number, value: number): void
-    /** Switching to the grid starts it from the matrix shown. */
-    setSource(source: State['source']): void
-    setStep(step: number): void
-    newSeed(): void
-    state(): State
-  },
+  handlers: PanelActions,
 ): OrthoControls {
   const { set } = handlers
   /** A cell's text: five decimals without trailing zeros ("0", "0,5", "−0,98481"), noise (8.7·10⁻¹⁷) as 0. */
