@@ -4,18 +4,20 @@
  * An aircraft in a physical gimbal (src/render/gimbal-rings.ts) for any of the 12 orders, fixed or Euler angles.
  * The state (angles in degrees, order, kind; ./state.ts) is set by the fields, the presets, the keyboard, the lock
  * demonstration and by dragging the aircraft (./drag.ts). The pure logic is in ./model.ts, the 3D view in
- * ./view.ts, the DOM in ./panel.ts; this file wires them.
+ * ./view.ts, the DOM in ./panel.ts (loaded after the first frame, built from the state as it is then:
+ * docs/scenes.md); this file wires them.
  */
 import type { SceneDefinition } from '../../app/scene'
 import { translator } from '../../app/i18n'
 import { createSceneState } from '../../ui/scene-state'
 import { ANGLE_JUMP_DEGREES, demoAngles, derive, largestAngleChange, type DemoPhase } from './model'
 import { LIMITS, PRESETS, decodeState, defaults, encodeState, type GimbalState } from './state'
-import { createGimbalPanel, SYMBOLS } from './panel'
+import type { GimbalPanel, PanelHandlers } from './panel'
+import { afterFirstFrame } from '../../ui/after-first-frame'
 import { createGimbalView } from './view'
 import { attachAircraftDrag } from './drag'
 import { createSlidePair, SLIDE_POSE } from './slide-pair'
-import { strings } from './strings'
+import { strings, SYMBOLS } from './strings'
 import { formatTuple } from '../../ui/format'
 import './gimbal.css'
 
@@ -45,7 +47,7 @@ const definition: SceneDefinition<GimbalState> = {
     const render = (state: Readonly<GimbalState>): void => {
       const derived = derive(state)
       view.update(state, derived)
-      panel.update(state, derived, { selectedAngle, jumped, nesting: view.rings.nesting })
+      panel?.update(state, derived, { selectedAngle, jumped, nesting: view.rings.nesting })
       viewElement.classList.toggle('locked', derived.lock.warning)
     }
     const store = createSceneState<GimbalState>(
@@ -64,27 +66,23 @@ const definition: SceneDefinition<GimbalState> = {
       return next
     }
 
-    const panel = createGimbalPanel(
-      frame,
-      band,
-      t,
-      context.lang,
-      {
-        setAngle(index, value) {
-          selectedAngle = index
-          stopDemo()
-          change({ angles: withAngle(index, value) })
-        },
-        setOrder: (order) => change({ order }),
-        setKind: (kind) => change({ kind }),
-        select(index) {
-          selectedAngle = index
-          panel.showSelection(index)
-        },
-        toggleDemo: () => toggleDemo(),
+    const handlers: PanelHandlers = {
+      setAngle(index, value) {
+        selectedAngle = index
+        stopDemo()
+        change({ angles: withAngle(index, value) })
       },
-      initial,
-    )
+      setOrder: (order) => change({ order }),
+      setKind: (kind) => change({ kind }),
+      select(index) {
+        selectedAngle = index
+        panel?.showSelection(index)
+      },
+      toggleDemo: () => toggleDemo(),
+    }
+    /** The panel, once it has loaded (after the first frame); until then render() skips it. */
+    let panel: GimbalPanel | null = null
+    let disposed = false
 
     // The slide's two aircraft side by side, on request (in the notes: the main view's layout stays as it is).
     const tuple = (values: readonly number[]): string =>
@@ -133,7 +131,7 @@ const definition: SceneDefinition<GimbalState> = {
       if (!demo) return
       demo.stop()
       demo = null
-      panel.showDemo(false, caption)
+      panel?.showDemo(false, caption)
     }
 
     function toggleDemo(): void {
@@ -145,12 +143,12 @@ const definition: SceneDefinition<GimbalState> = {
       let time = 0
       const running = { phase: 'toLock' as DemoPhase, stop: () => {} }
       demo = running
-      panel.showDemo(true, captionFor('toLock'))
+      panel?.showDemo(true, captionFor('toLock'))
       running.stop = context.renderer.animate((delta) => {
         time += delta
         const step = demoAngles([...start], order, kind, time)
         running.phase = step.phase
-        panel.showDemo(true, captionFor(step.phase))
+        panel?.showDemo(true, captionFor(step.phase))
         change({ angles: step.angles, order, kind })
         if (step.phase === 'done') stopDemo(t('demoDone'))
       })
@@ -169,6 +167,17 @@ const definition: SceneDefinition<GimbalState> = {
     })
 
     store.refresh()
+
+    const loaded = afterFirstFrame()
+      .then(() => import('./panel'))
+      .then(({ createGimbalPanel }) => {
+        if (disposed) return
+        const state = store.value
+        panel = createGimbalPanel(frame, band, t, context.lang, handlers, state)
+        render(state)
+        panel.showSelection(selectedAngle)
+        if (demo) panel.showDemo(true, captionFor(demo.phase))
+      })
 
     // The tour's next step of this scene (src/tour): the angles turn to their new values, or jump.
     let stopTurn: (() => void) | null = null
@@ -212,7 +221,7 @@ const definition: SceneDefinition<GimbalState> = {
           case 'ArrowUp':
           case 'ArrowDown':
             selectedAngle = (selectedAngle + (event.key === 'ArrowUp' ? 2 : 1)) % 3
-            panel.showSelection(selectedAngle)
+            panel?.showSelection(selectedAngle)
             return true
           case 'ArrowLeft':
           case 'ArrowRight':
@@ -242,18 +251,20 @@ const definition: SceneDefinition<GimbalState> = {
           quaternion: derived.quaternion,
           matrix: derived.matrix,
           aircraftQuaternion: view.aircraftQuaternion(),
-          lock: { ...derived.lock, warningVisible: panel.lockWarningVisible },
+          lock: { ...derived.lock, warningVisible: panel?.lockWarningVisible ?? null },
           rings: view.rings.nesting.axes.map((axis) => 'xyz'[axis]),
           ringAngles: view.rings.nesting.angleIndex.map((index) => SYMBOLS[index]),
           selectedAngle,
           demo: demo ? demo.phase : null,
           jumped,
-          formula: panel.formula,
+          formula: panel?.formula ?? null,
           probe: view.probe(),
           slidePair: pair.shown,
         }
       },
+      loaded,
       dispose() {
+        disposed = true
         stopDemo()
         stopTurn?.()
         drag.dispose()

@@ -13,9 +13,7 @@ import { renderFormula } from '../../ui/formula'
 import { angles as anglesCore, type AngleKind, type Order } from '../../math'
 import { displayNumber, formulaTex, lockCompensation, otherName, type Derived } from './model'
 import { KINDS, LIMITS, ORDERS, PRESETS, type GimbalState } from './state'
-import type { strings } from './strings'
-
-export const SYMBOLS = ['α', 'β', 'γ'] as const
+import { SYMBOLS, type strings } from './strings'
 
 type T = Translate<keyof (typeof strings)['en']>
 

@@ -1,5 +1,8 @@
 import { defineStrings } from '../../app/i18n'
 
+/** The three angles' symbols, in the order's sequence (the same in both languages). */
+export const SYMBOLS = ['α', 'β', 'γ'] as const
+
 export const strings = defineStrings({
   pl: {
     view: 'Samolot w zawieszeniu Cardana: przeciągnij samolot, aby go obrócić; przeciągnij tło, aby obrócić kamerę',
