@@ -5,7 +5,8 @@
  * does it, its matrix form, the other operations and the i, j, k table: ./algebra-panel.ts) and the rotation
  * q p q⁻¹ in 3D (axis, angle, point, the lecture's matrix, the double cover and composition: ./rotation-panel.ts
  * and ./view.ts). Pure logic lives in parse.ts (text ↔ quaternion), model.ts (the derived numbers), format.ts
- * (numbers and TeX) and state.ts (the URL codec, the presets, the limits). This file wires them together.
+ * (numbers and TeX) and state.ts (the URL codec, the presets, the limits). This file wires them together. The
+ * algebra part loads after the first frame (docs/scenes.md) and is built from the state as it is then.
  */
 import type { SceneDefinition, SceneInstance } from '../../app/scene'
 import { translator } from '../../app/i18n'
@@ -13,7 +14,8 @@ import { DisposeBag } from '../../render/dispose'
 import { button, el, type FieldHandle } from '../../ui/controls'
 import { createParameterPlayer } from '../../ui/player'
 import { createSceneState } from '../../ui/scene-state'
-import { createAlgebraPanel } from './algebra-panel'
+import type { AlgebraPanel } from './algebra-panel'
+import { afterFirstFrame } from '../../ui/after-first-frame'
 import type { Key, Lab } from './fields'
 import { createRotationPanel } from './rotation-panel'
 import {
@@ -48,7 +50,7 @@ const definition: SceneDefinition<State> = {
     const store = createSceneState<State>(structuredClone(initial), {
       effects: [
         { keys: ['part'], run: (s) => showPart(s.part) },
-        { keys: ['qa', 'qb', 'lambda'], run: (s) => algebra.sync(s) },
+        { keys: ['qa', 'qb', 'lambda'], run: (s) => algebra?.sync(s) },
         { keys: ['qa', 'qb', 'lambda', 'part'], run: (s) => computeAlgebra(s) },
         { keys: ROTATION_KEYS, run: (s) => rotation.sync(s) },
         { keys: ROTATION_KEYS, run: (s) => computeRotation(s) },
@@ -83,15 +85,15 @@ const definition: SceneDefinition<State> = {
       ]),
       playButton,
     )
-    const algebra = createAlgebraPanel(lab)
+    /** The algebra part, once it has loaded (after the first frame); until then what it would show is skipped. */
+    let algebra: AlgebraPanel | null = null
+    let disposed = false
     const rotationCell = frame.addView({ label: t('view'), className: 'quat-view' })
     rotationCell.band.classList.add('quat-band')
     const rotation = createRotationPanel(lab, rotationCell.band)
     frame.readouts.append(rotation.readouts)
-    frame.controls.append(algebra.controls, rotation.controls)
-    // The notes: the definition and the properties (algebra), the rotation matrix and q p q⁻¹ in 4×4 form, history.
-    const [definitionNote, propertiesNote, ...otherNotes] = algebra.notes
-    frame.notes.append(definitionNote, propertiesNote, rotation.notes, ...otherNotes)
+    frame.controls.append(rotation.controls)
+    frame.notes.append(rotation.notes)
     bag.add(() => rotation.dispose())
 
     const view = createRotationView(
@@ -113,7 +115,7 @@ const definition: SceneDefinition<State> = {
         console.warn('quaternions: could not compute', error)
       }
     }
-    const computeAlgebra = (s: State): void => compute(() => algebra.update(s))
+    const computeAlgebra = (s: State): void => compute(() => algebra?.update(s))
     const computeRotation = (s: State): void =>
       compute(() => {
         const { rotation: r, composition: c, orderMatters } = rotation.update(s)
@@ -131,15 +133,15 @@ const definition: SceneDefinition<State> = {
     function showPart(part: Part): void {
       for (const name of ['algebra', 'rotation'] as const)
         partButtons[name].setAttribute('aria-pressed', String(part === name))
-      algebra.controls.hidden = part !== 'algebra'
+      if (algebra) algebra.controls.hidden = part !== 'algebra'
       rotation.controls.hidden = part !== 'rotation'
       rotation.readouts.hidden = part !== 'rotation'
       // The part not shown leaves the views: a hidden .view would be an invisible canvas for anyone looking for
       // the scene's view (the renderer skips detached views), and the grid fits the cells that are there.
       const [shown, gone] =
-        part === 'algebra' ? [algebra.cell, rotationCell.cell] : [rotationCell.cell, algebra.cell]
-      gone.remove()
-      if (!shown.isConnected) frame.views.append(shown)
+        part === 'algebra' ? [algebra?.cell, rotationCell.cell] : [rotationCell.cell, algebra?.cell]
+      gone?.remove()
+      if (shown && !shown.isConnected) frame.views.append(shown)
     }
 
     const setPart = (part: Part): void => {
@@ -165,6 +167,24 @@ const definition: SceneDefinition<State> = {
       if (!player.playing && store.value.part !== 'rotation') store.set({ part: 'rotation' })
       player.toggle()
     }
+
+    const loaded = afterFirstFrame()
+      .then(() => import('./algebra-panel'))
+      .then(({ createAlgebraPanel }) => {
+        if (disposed) return
+        const shown = createAlgebraPanel(lab)
+        algebra = shown
+        rotation.controls.before(shown.controls)
+        // The notes: the definition and the properties (algebra), the rotation matrix and q p q⁻¹ in 4×4 form,
+        // history.
+        const [definitionNote, propertiesNote, ...otherNotes] = shown.notes
+        rotation.notes.before(definitionNote, propertiesNote)
+        rotation.notes.after(...otherNotes)
+        const state = store.value
+        showPart(state.part)
+        shown.sync(state)
+        computeAlgebra(state)
+      })
 
     const instance: SceneInstance = {
       presets: PRESETS.map((p) =>
@@ -203,7 +223,7 @@ const definition: SceneDefinition<State> = {
           const message = field.element.querySelector('.field-error')?.textContent
           if (message) errors[name] = message
         }
-        const { selectedCell, ...algebraSnapshot } = algebra.snapshot()
+        const { selectedCell, ...algebraSnapshot } = algebra?.snapshot() ?? { selectedCell: null }
         return JSON.parse(
           JSON.stringify({
             state: store.value,
@@ -216,7 +236,9 @@ const definition: SceneDefinition<State> = {
           }),
         )
       },
+      loaded,
       dispose() {
+        disposed = true
         bag.dispose()
         context.root.classList.remove('quat-lab')
       },
