@@ -4,7 +4,7 @@
  * interpolation and by nlerp. Side by side (one view per method, cameras in step) or overlaid as ghosts.
  *
  * Wiring only: the numbers come from model.ts (pure, unit-tested), the state from state.ts, the views from
- * view.ts, the plots from plots.ts, the DOM from panel.ts (loaded after the first frame, docs/scenes.md).
+ * view.ts, the plots from plots.ts, the DOM from panel.ts (both loaded after the first frame, docs/scenes.md).
  */
 import type { SceneDefinition, SceneInstance } from '../../app/scene'
 import { translator } from '../../app/i18n'
@@ -27,7 +27,7 @@ import {
   type Method,
 } from './state'
 import { NOSE_BODY, WING_BODY, createInterpolationViews, type DragTarget } from './view'
-import { createInterpolationPlots } from './plots'
+import type { InterpolationPlots } from './plots'
 import type { InterpolationPanel, PanelActions } from './panel'
 import { afterFirstFrame } from '../../ui/after-first-frame'
 import './interpolation.css'
@@ -67,12 +67,13 @@ const definition: SceneDefinition<InterpolationState> = {
           store.set(which === 'from' ? { fromDegrees: degrees } : { toDegrees: degrees }),
         end() {
           dragging = false
-          plots.build(shownMethods(store.value), curves)
+          plots?.build(shownMethods(store.value), curves)
         },
         order: () => store.value.order,
       },
     })
-    const plots = createInterpolationPlots({ t, lang, time: () => store.value.t })
+    /** The plots, with the panel (after the first frame). */
+    let plots: InterpolationPlots | null = null
     const actions: PanelActions = {
       set: (patch) => store.set(patch),
       togglePlay: () => player.toggle(),
@@ -108,7 +109,7 @@ const definition: SceneDefinition<InterpolationState> = {
           run(state, changed) {
             if (VIEW_KEYS.some((key) => changed.has(key))) views.rebuild(state, curves)
             else views.rebuildTrails(curves)
-            if (!dragging) plots.build(shownMethods(state), curves)
+            if (!dragging) plots?.build(shownMethods(state), curves)
           },
         },
         {
@@ -121,7 +122,7 @@ const definition: SceneDefinition<InterpolationState> = {
             const samples = samplesAt(state)
             views.update(state, model, samples)
             panel?.updateTime(state, samples)
-            plots.redraw()
+            plots?.redraw()
           },
         },
       ],
@@ -154,11 +155,13 @@ const definition: SceneDefinition<InterpolationState> = {
 
     // The panel is built from the state as it is when its module arrives.
     const loaded = afterFirstFrame()
-      .then(() => import('./panel'))
-      .then(({ createInterpolationPanel }) => {
+      .then(() => Promise.all([import('./panel'), import('./plots')]))
+      .then(([{ createInterpolationPanel }, { createInterpolationPlots }]) => {
         if (disposed) return
         const state = store.value
+        plots = createInterpolationPlots({ t, lang, time: () => store.value.t })
         const shown = createInterpolationPanel(frame, state, t, lang, actions, plots.element)
+        plots.build(shownMethods(state), curves)
         panel = shown
         player.setButton(shown.playButton)
         shown.updateKeyframes(state, model)
@@ -257,7 +260,7 @@ const definition: SceneDefinition<InterpolationState> = {
       dispose() {
         disposed = true
         player.dispose()
-        plots.dispose()
+        plots?.dispose()
         views.dispose()
       },
     }
