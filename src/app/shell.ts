@@ -18,7 +18,7 @@ import { createSceneFrame, type SceneFrame } from '../ui/scene-frame'
 import { icon } from '../ui/icons'
 import { afterFirstFrame } from '../ui/after-first-frame'
 import type { ExercisePanel, ExerciseSelection } from './exercise-panel'
-import { MAX_SEED, type ExerciseDefinition } from './exercise'
+import type { ExerciseDefinition } from './exercise'
 import type { Tour } from '../tour/tour'
 import type { HostBridge, ShellPort } from './host-api'
 import { shareStrings } from './share-strings'
@@ -76,6 +76,8 @@ export class Shell {
   private readonly notices: HTMLElement
   private readonly overlay: HTMLElement
   private helpDialog: HTMLElement | null = null
+  /** The help dialog being loaded (a token: a newer opening replaces it). */
+  private helpOpening: object | null = null
   private exercisePanel: ExercisePanel | null = null
   /** The lecture's guided path (src/tour), loaded with the first #/tour route. */
   private tour: Tour | null = null
@@ -493,13 +495,19 @@ export class Shell {
     // The panel and the exercises load with the scene, not with the home page.
     let definitions: readonly ExerciseDefinition[]
     let createExercisePanel: typeof import('./exercise-panel').createExercisePanel
+    let maxSeed: number
     try {
       // After the scene's first frame: the exercises are read after the view is seen.
       await afterFirstFrame()
       if (this.mounted !== mounted) return
-      const [module, panelModule] = await Promise.all([load(), import('./exercise-panel')])
+      const [module, panelModule, exercise] = await Promise.all([
+        load(),
+        import('./exercise-panel'),
+        import('./exercise'),
+      ])
       definitions = module.exercises
       createExercisePanel = panelModule.createExercisePanel
+      maxSeed = exercise.MAX_SEED
     } catch (error) {
       console.warn('exercises failed to load', error)
       return
@@ -511,7 +519,7 @@ export class Shell {
     const selection: ExerciseSelection = {
       exercise:
         Number.isInteger(exercise) && exercise >= 1 && exercise <= definitions.length ? exercise : null,
-      seed: Number.isInteger(seed) && seed >= 1 && seed <= MAX_SEED ? seed : 1,
+      seed: Number.isInteger(seed) && seed >= 1 && seed <= maxSeed ? seed : 1,
     }
     const badParams = [
       invalidAtStart.includes('exercise') ||
@@ -845,62 +853,39 @@ export class Shell {
     else void document.documentElement.requestFullscreen?.().catch(() => {})
   }
 
+  /** The help dialog (src/app/help-dialog.ts), loaded on first use. */
   private toggleHelp(): void {
     if (this.helpDialog) {
       this.helpDialog.remove()
       this.helpDialog = null
       return
     }
-    const t = this.t
-    const instance = this.mounted?.instance
-    const own = instance?.shortcuts ?? []
-    // The general keys this scene really has; a key the scene gives a meaning of its own is listed once, with it.
-    const general: [string, string, boolean][] = [
-      [t('keySpace'), t('keyPlay'), Boolean(instance?.togglePlay)],
-      ['← →', t('keyStep'), Boolean(instance?.step)],
-      ['1–9', t('keyPresets'), Boolean(instance?.presets?.length)],
-      ['f', t('keyFullscreen'), true],
-      ['c', t('keyPanel'), Boolean(this.mounted)],
-      ['l', t('keyLanguage'), true],
-      ['s', translator(shareStrings, this.lang)('shareLabel'), Boolean(this.mounted)],
-      ['?', t('keyHelp'), true],
-      ['Esc', t('keyEscape'), true],
-    ]
-    const ownKeys = new Set(own.flatMap((shortcut) => shortcut.key.split(/\s+|\/|,/).filter(Boolean)))
-    const rows: [string, string][] = general
-      .filter(([key, , available]) => available && !key.split(' ').some((k) => ownKeys.has(k)))
-      .map(([key, label]) => [key, label])
-    for (const shortcut of own) rows.push([shortcut.key, withoutKey(shortcut.label, shortcut.key)])
-    const table = el(
-      'dl',
-      { className: 'shortcut-list' },
-      rows.flatMap(([key, label]) => [el('dt', {}, [el('kbd', { text: key })]), el('dd', { text: label })]),
-    )
-    const presets = instance?.presets?.length
-      ? [
-          el('h3', { text: t('presetsOfScene') }),
-          el(
-            'ol',
-            { className: 'preset-list' },
-            instance.presets.slice(0, 9).map((p) => el('li', { text: p })),
-          ),
-        ]
-      : []
-    const closeButton = button(t('close'), () => this.toggleHelp())
-    const dialog = el(
-      'div',
-      {
-        className: 'help-dialog',
-        attrs: { role: 'dialog', 'aria-modal': 'true', 'aria-labelledby': 'help-title' },
-      },
-      [el('h2', { text: t('helpTitle'), attrs: { id: 'help-title' } }), table, ...presets, closeButton],
-    )
-    // The dialog opens at its top, with focus on the dialog itself (its heading and the general keys in view).
-    dialog.tabIndex = -1
-    document.body.append(dialog)
-    this.helpDialog = dialog
-    dialog.scrollTop = 0
-    dialog.focus({ preventScroll: true })
+    // Pressed again while it loads: it does not open.
+    if (this.helpOpening) {
+      this.helpOpening = null
+      return
+    }
+    const opening = (this.helpOpening = {})
+    import('./help-dialog')
+      .then(({ createHelpDialog }) => {
+        // Closed again while the module loaded: this opening is void.
+        if (this.helpOpening !== opening || this.helpDialog) return
+        this.helpOpening = null
+        const dialog = createHelpDialog({
+          t: this.t,
+          lang: this.lang,
+          instance: this.mounted?.instance ?? null,
+          mounted: Boolean(this.mounted),
+          close: () => this.toggleHelp(),
+        })
+        // The dialog opens at its top, with focus on the dialog itself (its heading and the general keys in view).
+        dialog.tabIndex = -1
+        document.body.append(dialog)
+        this.helpDialog = dialog
+        dialog.scrollTop = 0
+        dialog.focus({ preventScroll: true })
+      })
+      .catch((error: unknown) => console.warn('help failed to load', error))
   }
 
   private readonly handleKey = (event: KeyboardEvent): void => {
@@ -1019,12 +1004,6 @@ export class Shell {
 
 /** Host messages held while the host API loads: as many as its bridge reads in a second (LIMITS.perSecond). */
 const EARLY_HOST_MESSAGES = 200
-
-/** A shortcut's label without its key repeated at the start ("o: side by side" under the key o). */
-export function withoutKey(label: string, key: string): string {
-  const escaped = key.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')
-  return label.replace(new RegExp(`^${escaped}\\s*[:—–-]\\s*`), '')
-}
 
 function safeStorage(): Storage | null {
   try {
