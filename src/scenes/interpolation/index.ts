@@ -4,7 +4,7 @@
  * interpolation and by nlerp. Side by side (one view per method, cameras in step) or overlaid as ghosts.
  *
  * Wiring only: the numbers come from model.ts (pure, unit-tested), the state from state.ts, the views from
- * view.ts, the plots from plots.ts, the DOM from panel.ts.
+ * view.ts, the plots from plots.ts, the DOM from panel.ts (both loaded after the first frame, docs/scenes.md).
  */
 import type { SceneDefinition, SceneInstance } from '../../app/scene'
 import { translator } from '../../app/i18n'
@@ -27,8 +27,9 @@ import {
   type Method,
 } from './state'
 import { NOSE_BODY, WING_BODY, createInterpolationViews, type DragTarget } from './view'
-import { createInterpolationPlots } from './plots'
-import { createInterpolationPanel } from './panel'
+import type { InterpolationPlots } from './plots'
+import type { InterpolationPanel, PanelActions } from './panel'
+import { afterFirstFrame } from '../../ui/after-first-frame'
 import './interpolation.css'
 
 /** The keys that change the two keyframes (and so every curve). */
@@ -66,31 +67,28 @@ const definition: SceneDefinition<InterpolationState> = {
           store.set(which === 'from' ? { fromDegrees: degrees } : { toDegrees: degrees }),
         end() {
           dragging = false
-          plots.build(shownMethods(store.value), curves)
+          plots?.build(shownMethods(store.value), curves)
         },
         order: () => store.value.order,
       },
     })
-    const plots = createInterpolationPlots({ t, lang, time: () => store.value.t })
-    const panel = createInterpolationPanel(
-      frame,
-      initial,
-      t,
-      lang,
-      {
-        set: (patch) => store.set(patch),
-        togglePlay: () => player.toggle(),
-        scrub(value) {
-          player.setPlaying(false)
-          store.set({ t: value })
-        },
-        setDragTarget(target) {
-          dragTarget = target
-          views.setDragTarget(target)
-        },
+    /** The plots, with the panel (after the first frame). */
+    let plots: InterpolationPlots | null = null
+    const actions: PanelActions = {
+      set: (patch) => store.set(patch),
+      togglePlay: () => player.toggle(),
+      scrub(value) {
+        player.setPlaying(false)
+        store.set({ t: value })
       },
-      plots.element,
-    )
+      setDragTarget(target) {
+        dragTarget = target
+        views.setDragTarget(target)
+      },
+    }
+    /** The panel, once it has loaded (after the first frame); until then the effects skip it. */
+    let panel: InterpolationPanel | null = null
+    let disposed = false
 
     const samplesAt = (state: InterpolationState): Map<Method, ReturnType<Interpolation['sample']>> =>
       new Map(shownMethods(state).map((m) => [m, model.sample(m, state.t)]))
@@ -103,7 +101,7 @@ const definition: SceneDefinition<InterpolationState> = {
             model = new Interpolation(state.fromDegrees, state.toDegrees, state.order, state.shortest)
             // Curves for all four methods are cheap (4 × 121 samples) and keep inspect() complete.
             curves = new Map(METHODS.map((m) => [m, model.curves(m, NOSE_BODY, WING_BODY)]))
-            panel.updateKeyframes(state, model)
+            panel?.updateKeyframes(state, model)
           },
         },
         {
@@ -111,20 +109,20 @@ const definition: SceneDefinition<InterpolationState> = {
           run(state, changed) {
             if (VIEW_KEYS.some((key) => changed.has(key))) views.rebuild(state, curves)
             else views.rebuildTrails(curves)
-            if (!dragging) plots.build(shownMethods(state), curves)
+            if (!dragging) plots?.build(shownMethods(state), curves)
           },
         },
         {
           keys: [...KEYFRAME_KEYS, ...VIEW_KEYS, 'trails', 'speed', 'loop'],
-          run: (state) => panel.sync(state),
+          run: (state) => panel?.sync(state),
         },
         {
           keys: 'any',
           run(state) {
             const samples = samplesAt(state)
             views.update(state, model, samples)
-            panel.updateTime(state, samples)
-            plots.redraw()
+            panel?.updateTime(state, samples)
+            plots?.redraw()
           },
         },
       ],
@@ -133,7 +131,6 @@ const definition: SceneDefinition<InterpolationState> = {
 
     const player = createParameterPlayer({
       renderer: context.renderer,
-      button: panel.playButton,
       labels: { play: t('play'), pause: t('pause') },
       get: () => store.value.t,
       set: (value) => store.set({ t: value }),
@@ -155,6 +152,22 @@ const definition: SceneDefinition<InterpolationState> = {
     }
 
     store.refresh()
+
+    // The panel is built from the state as it is when its module arrives.
+    const loaded = afterFirstFrame()
+      .then(() => Promise.all([import('./panel'), import('./plots')]))
+      .then(([{ createInterpolationPanel }, { createInterpolationPlots }]) => {
+        if (disposed) return
+        const state = store.value
+        plots = createInterpolationPlots({ t, lang, time: () => store.value.t })
+        const shown = createInterpolationPanel(frame, state, t, lang, actions, plots.element)
+        plots.build(shownMethods(state), curves)
+        panel = shown
+        player.setButton(shown.playButton)
+        shown.updateKeyframes(state, model)
+        shown.sync(state)
+        shown.updateTime(state, samplesAt(state))
+      })
 
     const inspect = (): unknown => {
       const state = store.value
@@ -243,9 +256,11 @@ const definition: SceneDefinition<InterpolationState> = {
         return false
       },
       inspect,
+      loaded,
       dispose() {
+        disposed = true
         player.dispose()
-        plots.dispose()
+        plots?.dispose()
         views.dispose()
       },
     }
