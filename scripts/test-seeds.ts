@@ -1,5 +1,5 @@
 /**
- * `npm run test:seeds -- N [firstSeed]`: runs every test file that uses fast-check with N seeds, in one vitest
+ * `npm run test:seeds -- N [firstSeed] [--only <path part>]`: runs every test file that uses fast-check with N seeds, in one vitest
  * process (the files are transformed once; each seed is a rerun with the seed passed to tests/setup.ts as the
  * provided value `fcSeed`). Prints each failing test with its seed and fast-check's counterexample, then a summary.
  * Seeds are random 32-bit integers unless firstSeed is given (then firstSeed, firstSeed + 1, …). Replay a failure
@@ -9,6 +9,9 @@ import { readFileSync, readdirSync, statSync } from 'node:fs'
 import { join, relative } from 'node:path'
 import { createVitest } from 'vitest/node'
 
+const onlyAt = process.argv.indexOf('--only')
+/** `--only <text>`: only the property files whose path contains it (to re-sweep one file after a fix). */
+const only = onlyAt > 0 ? process.argv.splice(onlyAt, 2)[1] : ''
 const n = Number(process.argv[2] ?? 20)
 const first = process.argv[3] === undefined ? undefined : Number(process.argv[3])
 if (!(Number.isInteger(n) && n > 0) || (first !== undefined && !Number.isInteger(first))) {
@@ -24,7 +27,7 @@ function testFiles(dir: string): string[] {
 }
 const root = process.cwd()
 const files = testFiles(join(root, 'tests'))
-  .filter((f) => /from 'fast-check'/.test(readFileSync(f, 'utf8')))
+  .filter((f) => /from 'fast-check'/.test(readFileSync(f, 'utf8')) && f.includes(only))
   .map((f) => relative(root, f))
   .sort()
 

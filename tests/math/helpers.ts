@@ -97,6 +97,33 @@ export function permanentAbs(m: ArrayLike<number>): number {
  */
 export const NORMALIZE_ERR = 3 * U
 
+/**
+ * η = 2⁻¹⁰⁷⁵, half the smallest subnormal, is the absolute error a product that underflows may add (Higham (2.8)). It
+ * is not itself a double (Number.MIN_VALUE / 2 rounds to 0), so bounds are written in whole units of
+ * Number.MIN_VALUE = 2η: etas(k) is k·η rounded up to a representable multiple of 2η.
+ */
+export function etas(k: number): number {
+  return Math.ceil(k / 2) * Number.MIN_VALUE
+}
+
+/**
+ * The absolute (underflow) part of quat.rotate's error in each component, for a point with subnormal components,
+ * where no relative bound holds. In Higham's model with underflow, fl(a·b) = ab(1 + δ) + η′ with |η′| ≤ η, and a
+ * sum or difference whose result is subnormal is exact. rotate computes, for component 0 (the others alike),
+ * u = v × p, w = v × u, out₀ = p₀ + f(s·u₀ + w₀) with f = 2/n, n = |q|²:
+ * - u₁, u₂: two products each, ≤ 2η′;
+ * - w₀ = y·u₂ − z·u₁: (|y| + |z|)·2η′ carried, plus 2η′ of its own products; s·u₀: |s|·2η′ + η′;
+ * - so s·u₀ + w₀ carries ≤ (2(|s| + |y| + |z|) + 3)·η, f multiplies it, and the product by f adds η; the final
+ *   sum p₀ + … adds none.
+ * Bounding |s| + |y| + |z| by Σ|qᵢ|: ≤ (2/n)(2Σ|qᵢ| + 3)·η + η per component (15η for a unit q). The relative
+ * part of the error is the measured or derived bound it is added to.
+ */
+export function rotateUnderflowBound(q: ArrayLike<number>): number {
+  const n = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]
+  const sum = Math.abs(q[0]) + Math.abs(q[1]) + Math.abs(q[2]) + Math.abs(q[3])
+  return etas((2 / n) * (2 * sum + 3) + 1)
+}
+
 /** fl(x·DEG) for an exact number of degrees x, DEG = fl(fl(π)/180): three roundings, within 3u relative of x·π/180. */
 export function degErr(radians: number): number {
   return 3 * U * Math.abs(radians)

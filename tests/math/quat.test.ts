@@ -23,6 +23,8 @@ import {
   toMat3EntryBound,
   U,
   measured,
+  etas,
+  rotateUnderflowBound,
 } from './helpers'
 
 const I3 = [1, 0, 0, 0, 1, 0, 0, 0, 1]
@@ -115,14 +117,24 @@ describe('rotation (properties)', () => {
           const qp = quat.rotate(q, p),
             qr = quat.rotate(q, r)
           const np = norm(p)
-          expect(Math.abs(norm(qp) - np)).toBeLessThanOrEqual(measured('rotateNorm') * np + TINY)
+          // Subnormal points: each component of a rotated point carries up to rotateUnderflowBound absolutely, √3 of
+          // it as a vector; a norm or a dot of subnormal vectors adds up to 2η per rounding of its own (etas, in
+          // whole units of 2η).
+          const under = rotateUnderflowBound(q)
+          expect(Math.abs(norm(qp) - np)).toBeLessThanOrEqual(
+            measured('rotateNorm') * np + Math.sqrt(3) * under + etas(4),
+          )
           const dot = (u: number[], v: number[]) => u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
           expect(Math.abs(dot(qp, qr) - dot(p, r))).toBeLessThanOrEqual(
-            measured('rotateDot') * np * norm(r) + TINY,
+            measured('rotateDot') * np * norm(r) +
+              Math.sqrt(3) * under * (np + norm(r)) +
+              3 * under ** 2 +
+              etas(6),
           )
           // −q negates s and v, so every product in rotate keeps its value and sign: equal (±0 aside)
           expectClose(quat.rotate(quat.negate(q), p), qp, 0)
-          expectClose(quat.rotate(quat.scale(q, k), p), qp, measured('rotateScale') * np + TINY)
+          const kq = quat.scale(q, k)
+          expectClose(quat.rotate(kq, p), qp, measured('rotateScale') * np + under + rotateUnderflowBound(kq))
         },
       ),
       RUNS,
@@ -134,7 +146,11 @@ describe('rotation (properties)', () => {
         expectClose(
           quat.rotate(quat.compose(q1, q2), p),
           quat.rotate(q2, quat.rotate(q1, p)),
-          measured('rotateCompose') * norm(p) + TINY,
+          // the inner rotation's underflow (√3 of it as a vector) is carried through the outer one, which adds its own
+          measured('rotateCompose') * norm(p) +
+            rotateUnderflowBound(quat.compose(q1, q2)) +
+            Math.sqrt(3) * (1 + 4 * U) * rotateUnderflowBound(q1) +
+            rotateUnderflowBound(q2),
         )
       }),
       RUNS,
@@ -144,7 +160,11 @@ describe('rotation (properties)', () => {
     fc.assert(
       fc.property(axisArb, angleArb, vec3Arb, (axis, theta, p) => {
         const q = quat.fromAxisAngle(axis, theta)
-        expectClose(quat.rotateInverse(q, quat.rotate(q, p)), p, measured('rotateUndo') * norm(p) + TINY)
+        expectClose(
+          quat.rotateInverse(q, quat.rotate(q, p)),
+          p,
+          measured('rotateUndo') * norm(p) + (Math.sqrt(3) * (1 + 4 * U) + 1) * rotateUnderflowBound(q),
+        )
         // fromAxisAngle(axis, −θ) is q* to the bit (cos is even, sin odd), and rotateInverse rotates by −q* = [−s, v],
         // whose products in rotate all equal those of q* (see −q above): equal, ±0 aside (measured: 0 in 10⁷, rotate-inverse)
         expectClose(quat.rotateInverse(q, p), quat.rotate(quat.fromAxisAngle(axis, -theta), p), 0)
@@ -158,7 +178,12 @@ describe('rotation (properties)', () => {
         const M = quat.toMat3(q)
         expectClose(mul(transposed(M), M), I3, measured('toMat3Orthonormal'))
         expect(Math.abs(det(M) - 1)).toBeLessThanOrEqual(measured('toMat3Det'))
-        expectClose(mulVec(M, p), quat.rotate(q, p), measured('toMat3Apply') * norm(p) + TINY)
+        // M p: three products of entries ≤ 1 per component, ≤ 3η absolutely
+        expectClose(
+          mulVec(M, p),
+          quat.rotate(q, p),
+          measured('toMat3Apply') * norm(p) + rotateUnderflowBound(q) + etas(3),
+        )
       }),
       RUNS,
     )
