@@ -202,11 +202,11 @@ try {
   const pad = (text: string, width: number): string => text.padStart(width)
   console.log('\nLoad, first frame and frame cost against a hello-cube three.js page (same vite, same run)')
   console.log(
-    `  ${'page'.padEnd(18)}${pad('JS gzip kB', 11)}${pad('1st frame ms', 13)}${pad('frame ms', 10)}${pad('views', 6)}` +
+    `  ${'page'.padEnd(22)}${pad('JS gzip kB', 11)}${pad('1st frame ms', 13)}${pad('frame ms', 10)}${pad('views', 6)}` +
       `${pad('lecture ms', 11)}${pad('views', 6)}${pad('calls', 7)}${pad('triangles', 10)}${pad('lines', 7)}${pad('progs', 6)}`,
   )
   console.log(
-    `  ${'hello cube'.padEnd(18)}${pad(cubeKb.toFixed(1), 11)}${pad(cubeFirst.toFixed(0), 13)}` +
+    `  ${'hello cube'.padEnd(22)}${pad(cubeKb.toFixed(1), 11)}${pad(cubeFirst.toFixed(0), 13)}` +
       `${pad(cubeFrame.toFixed(2), 10)}${pad('1', 6)}${pad(cubeFrameLecture.toFixed(2), 11)}${pad('1', 6)}` +
       `${pad('1', 7)}${pad('12', 10)}${pad('0', 7)}${pad('1', 6)}`,
   )
@@ -214,7 +214,7 @@ try {
     const kb = median(first[id].map((f) => f.kb))
     const ms = median(first[id].map((f) => f.ms))
     console.log(
-      `  ${('#/' + id).padEnd(18)}${pad(kb.toFixed(1), 11)}${pad(ms.toFixed(0), 13)}` +
+      `  ${('#/' + id).padEnd(22)}${pad(kb.toFixed(1), 11)}${pad(ms.toFixed(0), 13)}` +
         `${pad(cost[id].total.toFixed(2), 10)}${pad(String(cost[id].views), 6)}` +
         `${pad(lecture[id].total.toFixed(2), 11)}${pad(String(lecture[id].views), 6)}` +
         `${pad(String(cost[id].calls), 7)}${pad(String(cost[id].triangles), 10)}` +
@@ -223,14 +223,14 @@ try {
   }
 
   console.log('\nGoals (ratio to the hello cube, measured in this run)')
-  console.log(`  ${'scene'.padEnd(18)}${'measure'.padEnd(26)}${pad('goal', 8)}${pad('ratio', 8)}  result`)
+  console.log(`  ${'scene'.padEnd(22)}${'measure'.padEnd(26)}${pad('goal', 8)}${pad('ratio', 8)}  result`)
   let failures = 0
   const row = (id: string, measure: string, goal: number, ratio: number, valid = true): void => {
     const pass = valid && ratio <= goal
     if (!pass) failures++
     const result = valid ? (pass ? 'pass' : 'FAIL') : 'FAIL (no view drawn)'
     console.log(
-      `  ${('#/' + id).padEnd(18)}${measure.padEnd(26)}${pad(`≤ ${goal}×`, 8)}${pad(ratio.toFixed(2), 8)}  ${result}`,
+      `  ${('#/' + id).padEnd(22)}${measure.padEnd(26)}${pad(`≤ ${goal}×`, 8)}${pad(ratio.toFixed(2), 8)}  ${result}`,
     )
   }
   for (const id of SCENE_IDS) {
