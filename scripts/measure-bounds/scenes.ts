@@ -27,6 +27,7 @@ import {
   repair as repairMatrix,
   rotationAngleBetween,
   scaledRotation,
+  seededRandom,
 } from '../../src/scenes/orthonormalization/model'
 import { precision } from '../../src/math'
 import { mat3, orthonormalize, quat } from '../../src/math'
@@ -54,18 +55,8 @@ import {
   type QDD,
 } from './dd'
 
-/** A reproducible uniform generator (mulberry32), so a run can be repeated. */
-function rng(seed: number): () => number {
-  let a = seed >>> 0
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0
-    let t = a
-    t = Math.imul(t ^ (t >>> 15), t | 1)
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61)
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296
-  }
-}
-const random = rng(20261215)
+/** A reproducible uniform generator (the orthonormalization model's mulberry32), so a run can be repeated. */
+const random = seededRandom(20261215)
 const pick = <T>(xs: readonly T[]): T => xs[Math.floor(random() * xs.length)]
 
 /** Like fc.double: uniform over encodings, i.e. any exponent, subnormals included, bounded by |x| ≤ max. */

@@ -52,12 +52,8 @@ export function sxyz(q: Quaternion): number[] {
   return [q.w, q.x, q.y, q.z]
 }
 
-/**
- * The distance between two orientations: min over the sign of |â − b̂|₂, the quaternions normalized. Unlike 1 − |â·b̂|
- * (which is quadratic in the difference: 1e-12 there lets the orientations differ by 3e-6 rad), it is linear in the
- * error, so a bound in ulps means what it says.
- */
-export function orientationDistance(a: ArrayLike<number>, b: ArrayLike<number>): number {
+/** |â − b̂|² and |â + b̂|² of two quaternions, each normalized: the two signs of the same orientation. */
+function signedSquaredDistances(a: ArrayLike<number>, b: ArrayLike<number>): { minus: number; plus: number } {
   const na = Math.hypot(a[0], a[1], a[2], a[3])
   const nb = Math.hypot(b[0], b[1], b[2], b[3])
   let minus = 0
@@ -66,6 +62,16 @@ export function orientationDistance(a: ArrayLike<number>, b: ArrayLike<number>):
     minus += (a[i] / na - b[i] / nb) ** 2
     plus += (a[i] / na + b[i] / nb) ** 2
   }
+  return { minus, plus }
+}
+
+/**
+ * The distance between two orientations: min over the sign of |â − b̂|₂, the quaternions normalized. Unlike 1 − |â·b̂|
+ * (which is quadratic in the difference: 1e-12 there lets the orientations differ by 3e-6 rad), it is linear in the
+ * error, so a bound in ulps means what it says.
+ */
+export function orientationDistance(a: ArrayLike<number>, b: ArrayLike<number>): number {
+  const { minus, plus } = signedSquaredDistances(a, b)
   return Math.sqrt(Math.min(minus, plus))
 }
 
@@ -90,14 +96,7 @@ export function expectSameOrientation(
  * 2·acos|â·b̂| loses half the digits near 0); its error: tests/bounds.ts angleBetweenTolDegrees.
  */
 export function angleBetweenDegrees(a: ArrayLike<number>, b: ArrayLike<number>): number {
-  const na = Math.hypot(a[0], a[1], a[2], a[3])
-  const nb = Math.hypot(b[0], b[1], b[2], b[3])
-  let minus = 0
-  let plus = 0
-  for (let i = 0; i < 4; i++) {
-    minus += (a[i] / na - b[i] / nb) ** 2
-    plus += (a[i] / na + b[i] / nb) ** 2
-  }
+  const { minus, plus } = signedSquaredDistances(a, b)
   return (4 * Math.atan2(Math.sqrt(Math.min(minus, plus)), Math.sqrt(Math.max(minus, plus)))) / DEG
 }
 
