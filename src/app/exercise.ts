@@ -6,6 +6,7 @@
  * Each scene's exercises live in src/scenes/<id>/exercises.ts (strings beside them in
  * exercise-strings.ts); the shell shows them below the scene (src/app/exercise-panel.ts).
  */
+import { mulberry32 } from '../math/random'
 import type { Lang } from './i18n'
 
 export interface AnswerField {
@@ -55,18 +56,11 @@ export function checkAnswers(exercise: Exercise, values: Record<string, number>)
 }
 
 /**
- * A small seeded generator (mulberry32, Tommy Ettinger's public-domain design): the same seed
- * gives the same variant in every browser. Not for anything secret.
+ * The exercises' seeded generator: mulberry32 (src/math/random.ts), with seed 0 (and any multiple of 2³²) taken
+ * as 0x9e3779b9, as it always was here, so that every variant keeps its numbers.
  */
 export function seededRandom(seed: number): () => number {
-  let state = seed >>> 0 || 0x9e3779b9
-  return () => {
-    state = (state + 0x6d2b79f5) >>> 0
-    let t = state
-    t = Math.imul(t ^ (t >>> 15), t | 1)
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61)
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296
-  }
+  return mulberry32(seed >>> 0 || 0x9e3779b9)
 }
 
 /** A whole number in [min, max] from the generator. */

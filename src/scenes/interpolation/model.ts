@@ -11,6 +11,7 @@
  *
  * Angles are in degrees in the state (the UI edge) and radians everywhere else; the names say which.
  */
+import { mulberry32 } from '../../math/random'
 import { DEG, angles, axisAngle, quat, type Order, type Quat, type Vec3 } from '../../math'
 import type { Lang } from '../../app/i18n'
 import { SLIDE_FROM, SLIDE_TO, type Method } from './state'
@@ -20,16 +21,8 @@ export const SAMPLE_SEGMENTS = 120
 
 // ----- the random preset -----
 
-/** mulberry32 (T. Ettinger): a tiny seeded generator, so a "random" preset is reproducible. */
-export function seededRandom(seed: number): () => number {
-  let a = seed >>> 0
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0
-    let r = Math.imul(a ^ (a >>> 15), 1 | a)
-    r = (r + Math.imul(r ^ (r >>> 7), 61 | r)) ^ r
-    return ((r ^ (r >>> 14)) >>> 0) / 4294967296
-  }
-}
+/** The seeded generator (mulberry32), so a "random" case is reproducible from its seed. */
+export const seededRandom = mulberry32
 
 /** A random pair of keyframes in whole degrees: outer angles in [−180, 180), middle angle in [−90, 90]. */
 export function randomPair(seed: number): { fromDegrees: number[]; toDegrees: number[] } {

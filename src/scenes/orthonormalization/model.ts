@@ -9,6 +9,7 @@
  * The repair itself is the math core's `orthonormalize()`; the step-by-step walk below exists so a student can see
  * each line of the recipe act, and the tests check that its last step equals `orthonormalize()`.
  */
+import { mulberry32 } from '../../math/random'
 import { DEG, angles, mat3, orthonormalize, precision, quat, vec3 } from '../../math'
 import { PARALLEL_TOLERANCE } from '../../math/orthonormalize'
 import type { Mat3 } from '../../math'
@@ -25,20 +26,8 @@ export const MOON_STEP_DEGREES = 5
 
 // ----- seeded noise -----
 
-/**
- * mulberry32 (Tommy Ettinger, public domain): a tiny 32-bit generator, enough for reproducible classroom noise.
- * Returns numbers in [0, 1).
- */
-export function seededRandom(seed: number): () => number {
-  let a = seed >>> 0
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0
-    let t = a
-    t = Math.imul(t ^ (t >>> 15), t | 1)
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61)
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296
-  }
-}
+/** The seeded generator (mulberry32), so a "random" case is reproducible from its seed. */
+export const seededRandom = mulberry32
 
 /** Nine numbers uniform in [−1, 1), the same for the same seed. */
 export function noiseMatrix(seed: number): Mat3 {
