@@ -14,13 +14,13 @@ const DEG = Math.PI / 180
 
 /**
  * Measured (`scenes.ts orient`: 10⁷ random (order, kind, triple) inputs over all 12 orders and both kinds, half of
- * them with the middle angle at or beside the lock, with ±180°, tiny and subnormal angles; `scenes.ts rings` for the
- * rings' mount): the largest distance from the direction of an orientation built from three angles in degrees to the
+ * them with the middle angle at or beside the lock, with ±180°, tiny and subnormal angles; `scenes.ts rings`,
+ * 10⁷ inputs, for the rings' mount): the largest distance from the direction of an orientation built from three angles in degrees to the
  * exact one (double-double), over three.js's axis product (tests/gimbal/oracle.ts threeOrientation), three.js's
  * Euler class, src's angles.toQuat (gimbal derive, Euler sideQuaternions) and the gimbal rings' mount
  * (Object3D.getWorldQuaternion). Margin 4.
  */
-export const ORIENTATION_MEASURED = 5.576e-16
+export const ORIENTATION_MEASURED = 5.867e-16 // the rings' mount at 10⁷ (orient alone: 5.576e-16)
 export const ORIENTATION_ERR = 4 * ORIENTATION_MEASURED
 
 /**
