@@ -32,9 +32,10 @@ const U = 2 ** -53 // Higham's u (tests/math/helpers.ts)
  * - repairs: 2·10⁶ matrices (stopped there for time on a loaded machine, short of issue 15's 10⁷) s·R + noise (R three.js rotations about random axes, s ∈ {1, 2, [0.5, 3]}, noise ≤ 0.1 incl.
  *   0 and tiny), one repair of each kind per matrix: the statistics the tests check, whose exact values are the closed
  *   forms 0, 1, −1, L³, L;
- * - ortho: 6·10⁶ matrices (stopped there for time, short of 10⁷) of entries k/1000 in [−2, 2] with |det| > 1e-3, half of them with a second row (or column)
- *   nearly parallel to the first and a large third (the ill-conditioned end): the lecture's recipe and Gram–Schmidt
- *   against the exact frame (double-double), and the tests' statistics;
+ * - ortho: 10⁷ matrices (1056 s niced; the maxima were the same at 6·10⁶) of entries k/1000 in [−2, 2] with
+ *   |det| > 1e-3, half of them with a second row (or column) nearly parallel to the first and a large third (the
+ *   ill-conditioned end): the lecture's recipe and Gram–Schmidt against the exact frame (double-double), and the tests'
+ *   statistics;
  * - moon-repair: the moon's float32 R (method (b)) at every frame 1…72 000 (1000 orbits; deterministic), repaired.
  */
 const MEASURED = {
