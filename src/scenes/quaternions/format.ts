@@ -182,15 +182,21 @@ export function productTex(steps: ProductSteps, names: FactorNames, lang: Lang):
   const group = (v: ArrayLike<number>): string => `(${texVectorPart(v, lang)})`
   const P = bold(p)
   const Q = bold(q)
+  // One step or one term a line, so that the steps fit a cell beside the other product (and a phone).
   return [
     '\\begin{aligned}',
-    `s &= s_${p} s_${q} - ${P}\\cdot ${Q} = ${times(sa, sb)} - \\big(${dotSum}\\big)\\\\`,
+    `s &= s_${p} s_${q} - ${P}\\cdot ${Q}\\\\`,
+    `&= ${times(sa, sb)} - \\big(${dotSum}\\big)\\\\`,
     `&= ${n(steps.scalarProduct)} - ${f(steps.dot)} = ${n(steps.scalar)}\\\\[4pt]`,
-    `${P}\\times ${Q} &= \\big(${times(ay, bz)} - ${times(az, by)}\\big)i - \\big(${times(ax, bz)} - ${times(az, bx)}\\big)j\\\\`,
-    `&\\quad + \\big(${times(ax, by)} - ${times(ay, bx)}\\big)k = ${texVectorPart(steps.cross, lang)}\\\\[4pt]`,
+    `${P}\\times ${Q} &= \\big(${times(ay, bz)} - ${times(az, by)}\\big)i\\\\`,
+    `&\\quad - \\big(${times(ax, bz)} - ${times(az, bx)}\\big)j\\\\`,
+    `&\\quad + \\big(${times(ax, by)} - ${times(ay, bx)}\\big)k\\\\`,
+    `&= ${texVectorPart(steps.cross, lang)}\\\\[4pt]`,
     `${bold('v')} &= s_${p}${Q} + s_${q}${P} + ${P}\\times ${Q}\\\\`,
-    `&= ${f(sa)}(${texVectorPart(steps.b.slice(1), lang)}) + ${f(sb)}(${texVectorPart(steps.a.slice(1), lang)}) + ${group(steps.cross)}\\\\`,
-    `&= ${group(steps.saB)} + ${group(steps.sbA)} + ${group(steps.cross)}\\\\`,
+    `&= ${f(sa)}(${texVectorPart(steps.b.slice(1), lang)}) + ${f(sb)}(${texVectorPart(steps.a.slice(1), lang)})\\\\`,
+    `&\\quad + ${group(steps.cross)}\\\\`,
+    `&= ${group(steps.saB)} + ${group(steps.sbA)}\\\\`,
+    `&\\quad + ${group(steps.cross)}\\\\`,
     `&= ${texVectorPart(steps.vector, lang)}\\\\[4pt]`,
     `q_${p} q_${q} &= [${n(steps.scalar)}${texSeparator(lang)}\\ ${texVectorPart(steps.vector, lang)}]`,
     '\\end{aligned}',
