@@ -10,6 +10,12 @@ const PATHS = {
   /** Three joined dots: share. */
   share:
     'M18 5.5a2.5 2.5 0 1 1-.01 0M6 12a2.5 2.5 0 1 1-.01 0M18 18.5a2.5 2.5 0 1 1-.01 0M8.3 10.8l7.4-4.1M8.3 13.2l7.4 4.1',
+  /** Three sliders: the controls tab. */
+  controls: 'M4 6h16M4 12h16M4 18h16M9 3.5v5M15 9.5v5M7 15.5v5',
+  /** A page with lines: the notes tab. */
+  notes: 'M6 3h8l4 4v14H6zM14 3v4h4M9 12h6M9 16h6',
+  /** A pencil: the exercise tab. */
+  exercise: 'M4 20h4L19 9l-4-4L4 16zM13 7l4 4',
 } as const
 
 export function icon(name: keyof typeof PATHS): SVGSVGElement {

@@ -23,6 +23,7 @@
  * each view the largest square, for any number of views and any aspect ratio.
  */
 import { el } from './controls'
+import { icon } from './icons'
 
 export type FrameTab = 'controls' | 'notes' | 'exercise'
 
@@ -122,11 +123,20 @@ export function createSceneFrame(sceneId: string, labels: FrameLabels): SceneFra
   const exercise = el('div', { className: 'frame-exercise', attrs: { id: `${sceneId}-exercise` } })
   const regions: Record<FrameTab, HTMLElement> = { controls: side, notes, exercise }
   const tabButtons = (Object.keys(regions) as FrameTab[]).map((tab) => {
-    const tabButton = el('button', {
-      className: `frame-tab frame-tab-${tab}`,
-      text: labels.tabs[tab],
-      attrs: { type: 'button', role: 'tab', 'aria-controls': regions[tab].id, 'data-tab': tab },
-    })
+    const tabButton = el(
+      'button',
+      {
+        className: `frame-tab frame-tab-${tab}`,
+        attrs: {
+          type: 'button',
+          role: 'tab',
+          'aria-controls': regions[tab].id,
+          'data-tab': tab,
+          title: labels.tabs[tab],
+        },
+      },
+      [icon(tab), el('span', { className: 'frame-tab-label', text: labels.tabs[tab] })],
+    )
     tabButton.addEventListener('click', () => showTab(tab))
     return tabButton
   })
@@ -151,6 +161,18 @@ export function createSceneFrame(sceneId: string, labels: FrameLabels): SceneFra
     element.dataset.tab = tab
     for (const tabButton of tabButtons)
       tabButton.setAttribute('aria-selected', String(tabButton.dataset.tab === tab))
+    fitTabs()
+  }
+
+  // The tabs keep one row (lecture, embed): the labels where they all fit (at 20 px, "Sterowanie Uwagi
+  // Ćwiczenie" takes 351 px), else the icons with the open tab's label, else the icons alone. A hidden
+  // label stays the tab's name for screen readers, and its title shows it to the pointer.
+  function fitTabs(): void {
+    for (const level of ['', 'open', 'icons'] as const) {
+      if (level) tabs.dataset.compact = level
+      else delete tabs.dataset.compact
+      if (tabs.scrollWidth <= tabs.clientWidth + 1) return
+    }
   }
   showTab('controls')
 
@@ -161,6 +183,7 @@ export function createSceneFrame(sceneId: string, labels: FrameLabels): SceneFra
       tabButton.hidden = region.childElementCount === 0
     }
     if (regions[element.dataset.tab as FrameTab].childElementCount === 0) showTab('controls')
+    fitTabs()
   }
   const contentObserver = new MutationObserver(refreshTabs)
   for (const region of [notes, exercise]) contentObserver.observe(region, { childList: true })
@@ -177,6 +200,9 @@ export function createSceneFrame(sceneId: string, labels: FrameLabels): SceneFra
   }
   const sizeObserver = new ResizeObserver(fit)
   sizeObserver.observe(views)
+  // The panel's width is set by the layout, not by the tabs: fitting them cannot resize what is observed.
+  const panelObserver = new ResizeObserver(fitTabs)
+  panelObserver.observe(panel)
   const cellObserver = new MutationObserver(fit)
   cellObserver.observe(views, { childList: true, subtree: true, attributeFilter: ['hidden'] })
 
@@ -198,6 +224,7 @@ export function createSceneFrame(sceneId: string, labels: FrameLabels): SceneFra
     dispose() {
       contentObserver.disconnect()
       sizeObserver.disconnect()
+      panelObserver.disconnect()
       cellObserver.disconnect()
       element.remove()
     },
