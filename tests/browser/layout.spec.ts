@@ -113,6 +113,63 @@ async function measure(page: Page): Promise<Measure> {
   })
 }
 
+/**
+ * What does not fit its box in the given regions (issue 15, the layout flaws):
+ * - any element wider than its own box (scrollWidth > clientWidth + 1): it scrolls sideways or clips;
+ * - a presets menu narrower than its name ("Presets…") and its arrow;
+ * - panel tabs on more than one row.
+ * Left out: KaTeX's inner boxes (the formula's own box is measured), SVG, text inputs (a value longer than
+ * its field scrolls under the caret by design), visually hidden text (1 px, clipped) and one-line captions
+ * that end in an ellipsis on purpose.
+ */
+async function cramped(page: Page, regions: string[]): Promise<string[]> {
+  await settle(page)
+  return page.evaluate((selectors) => {
+    const found: string[] = []
+    const name = (e: Element): string =>
+      `${e.tagName.toLowerCase()}${typeof e.className === 'string' && e.className ? '.' + e.className.trim().split(/\s+/).slice(0, 2).join('.') : ''}`
+    const visible = (e: Element): boolean => e.getClientRects().length > 0
+    for (const root of selectors.flatMap((s) => [...document.querySelectorAll<HTMLElement>(s)])) {
+      if (!visible(root)) continue
+      for (const e of [root, ...root.querySelectorAll<HTMLElement>('*')]) {
+        if (!visible(e) || e.closest('.katex-html, .katex-mathml, svg') || e.tagName === 'INPUT') continue
+        const style = getComputedStyle(e)
+        if (style.textOverflow === 'ellipsis' || style.clipPath !== 'none') continue
+        if (e.clientWidth > 1 && e.scrollWidth > e.clientWidth + 1)
+          found.push(
+            `${name(e)} ${e.scrollWidth} > ${e.clientWidth} px "${(e.textContent ?? '').trim().slice(0, 30)}"`,
+          )
+      }
+    }
+    // The presets menu shows its name; Chromium's arrow takes 20 px beside the text (measured on a menu
+    // sized to its content, field-sizing: content), none where the menu has no arrow (appearance: none).
+    const context = document.createElement('canvas').getContext('2d')!
+    for (const select of document.querySelectorAll<HTMLSelectElement>('.preset-select')) {
+      if (!visible(select)) continue
+      const style = getComputedStyle(select)
+      context.font = `${style.fontWeight} ${style.fontSize} ${style.fontFamily}`
+      const text = select.selectedOptions[0]?.text ?? ''
+      const arrow = style.appearance === 'none' ? 0 : 19
+      const room = select.clientWidth - parseFloat(style.paddingLeft) - parseFloat(style.paddingRight) - arrow
+      const need = context.measureText(text).width
+      if (need > room + 1)
+        found.push(`presets menu "${text}" needs ${need.toFixed(0)} px, has ${room.toFixed(0)}`)
+    }
+    const tabs = [...document.querySelectorAll<HTMLElement>('.frame-tab')].filter(visible)
+    const rows = new Set(tabs.map((tab) => Math.round(tab.getBoundingClientRect().top)))
+    if (rows.size > 1) found.push(`tabs on ${rows.size} rows`)
+    return found
+  }, regions)
+}
+
+/**
+ * The regions measured: the side panel's open tab and the toolbar (lecture, embed); on the page and the
+ * phone, the views' column, the toolbar and the side panel. (The notes keep their wide tables and
+ * pseudocode in boxes that scroll sideways on purpose.)
+ */
+const PANEL = ['.frame-panel', '.frame-toolbar']
+const FRAME = ['.frame-views', '.frame-toolbar', '.frame-side']
+
 function expectInside(m: Measure, label: string): void {
   expect(m.views.length, `${label}: views shown`).toBeGreaterThan(0)
   for (const v of m.views) {
@@ -152,6 +209,8 @@ for (const id of SCENE_IDS) {
             expect(b.band, `${label}: caption band`).toBeLessThanOrEqual(0.15 * b.view + 0.5)
           expect(m.smallText, `${label}: text under 20 px`).toEqual([])
           expect(m.covered, `${label}: something over a view`).toEqual([])
+          // Not yet at 1024×768, where the side panel is 246–330 px (see the issue's note).
+          if (width !== 1024) expect(await cramped(page, PANEL), `${label}: wider than its box`).toEqual([])
           if (width === 1920 || width === 1024)
             await page.screenshot({ path: `screenshots/layout-${id}-lecture-${width}-${lang}.png` })
         }
@@ -189,6 +248,12 @@ for (const id of SCENE_IDS) {
           // No exercise was asked for: no exercise panel.
           await expect(page.locator('.exercises')).toHaveCount(0)
           await page.screenshot({ path: `screenshots/layout-${id}-embed-${width}-${lang}.png` })
+          // The drawer and the toolbar: nothing wider than its box.
+          if (width !== 900) {
+            if (!(await page.locator('.frame-panel').isVisible())) await page.locator('.tool-panel').click()
+            await expect(page.locator('.frame-panel')).toBeVisible()
+            expect(await cramped(page, PANEL), `${label}: wider than its box`).toEqual([])
+          }
         }
       })
     }
@@ -208,7 +273,16 @@ for (const id of SCENE_IDS) {
         expect(top, `${label}: the view comes first`).toBeLessThanOrEqual(header!.height + 80)
         expect(bottom - top, `${label}: views' height`).toBeLessThanOrEqual(0.6 * PHONE[1] + 1)
         expect(m.covered, `${label}: something over a view`).toEqual([])
+        expect(await cramped(page, FRAME), `${label}: wider than its box`).toEqual([])
         await page.screenshot({ path: `screenshots/layout-${id}-phone-${lang}.png` })
+      }
+    })
+
+    // The page presentation (the quaternion lab's algebra: its step-by-step formulas sit in two cells).
+    test('page 1280×720: nothing wider than its box', async ({ page }) => {
+      for (const lang of ['pl', 'en'] as const) {
+        await openScene(page, id === 'quaternions' ? 'quaternions?part=algebra' : id, { lang })
+        expect(await cramped(page, FRAME), `${id} page ${lang}: wider than its box`).toEqual([])
       }
     })
   })
