@@ -184,6 +184,92 @@ function subsetKatexFonts(): Plugin {
 }
 
 /**
+ * Before a scene's first frame only its language's text is fetched. Each dictionary on that path (the shell's,
+ * src/app/strings.ts, and every scene's strings.ts) is written as `defineStrings({ pl: {…}, en: {…} })`, where
+ * the type keeps both languages' keys the same; in the built app each language's table becomes a module of
+ * its own, and the dictionary an object that the shell fills with `loadLanguage(lang)` (src/app/i18n.ts)
+ * before the shell's chrome, before each scene's mount and before a language switch. A table that is not
+ * plain text (anything but string literals) is left as it is, with both languages.
+ * The dev server, the unit tests and the single file keep the source as written.
+ */
+const SPLIT_DICTIONARY = /[\\/]src[\\/](app|scenes[\\/][^\\/]+)[\\/]strings\.ts$/
+const SPLIT_QUERY = '?strings='
+
+interface AstNode {
+  type: string
+  start: number
+  end: number
+  [key: string]: unknown
+}
+
+function splitStringsByLanguage(): Plugin {
+  const tables = new Map<string, string>()
+  const isText = (node: AstNode): boolean =>
+    (node.type === 'Literal' && typeof node.value === 'string') ||
+    (node.type === 'TemplateLiteral' && (node.expressions as AstNode[]).length === 0) ||
+    (node.type === 'BinaryExpression' &&
+      node.operator === '+' &&
+      isText(node.left as AstNode) &&
+      isText(node.right as AstNode))
+  const table = (node: AstNode | undefined): boolean =>
+    node?.type === 'ObjectExpression' &&
+    (node.properties as AstNode[]).every(
+      (p) => p.type === 'Property' && !p.computed && !p.method && isText(p.value as AstNode),
+    )
+  return {
+    name: 'animation-lab:split-strings',
+    apply: 'build',
+    resolveId(source) {
+      return source.includes(SPLIT_QUERY) ? source : null
+    },
+    load(id) {
+      return id.includes(SPLIT_QUERY) ? `export default ${tables.get(id)};\n` : null
+    },
+    transform(code, id) {
+      if (!SPLIT_DICTIONARY.test(id)) return null
+      const calls: AstNode[] = []
+      const visit = (node: unknown): void => {
+        if (!node || typeof node !== 'object') return
+        if (Array.isArray(node)) return node.forEach(visit)
+        const n = node as AstNode
+        if (
+          n.type === 'CallExpression' &&
+          (n.callee as AstNode).type === 'Identifier' &&
+          (n.callee as { name: string }).name === 'defineStrings'
+        )
+          calls.push(n)
+        for (const value of Object.values(n)) if (value && typeof value === 'object') visit(value)
+      }
+      visit(this.parse(code))
+      let out = code
+      let split = 0
+      for (const call of calls.sort((a, b) => b.start - a.start)) {
+        const [arg] = call.arguments as AstNode[]
+        if (arg?.type !== 'ObjectExpression') continue
+        const languages = new Map(
+          (arg.properties as AstNode[]).map((p) => [(p.key as { name?: string }).name, p.value as AstNode]),
+        )
+        if (languages.size !== 2 || !table(languages.get('pl')) || !table(languages.get('en'))) continue
+        const loaders = ['pl', 'en'].map((lang) => {
+          const module = `${id}${SPLIT_QUERY}${lang}&n=${call.start}`
+          const value = languages.get(lang)!
+          tables.set(module, code.slice(value.start, value.end))
+          return `${lang}: () => import(${JSON.stringify(module)})`
+        })
+        out = `${out.slice(0, call.start)}__lazyStrings({ ${loaders.join(', ')} })${out.slice(call.end)}`
+        split++
+      }
+      if (split === 0) return null
+      const i18n = join(import.meta.dirname, 'src', 'app', 'i18n.ts')
+      return {
+        code: `import { lazyStrings as __lazyStrings } from ${JSON.stringify(i18n)};\n${out}`,
+        map: null,
+      }
+    },
+  }
+}
+
+/**
  * The preview server (and so every browser test) serves the app under the strict policy a
  * course platform may use: scripts only from the same origin, no eval, nothing from elsewhere.
  */
@@ -229,7 +315,7 @@ export default defineConfig(({ mode }) => {
         },
     plugins: single
       ? [keepOnlyWoff2(), trimKatex(), viteSingleFile({ removeViteModuleLoader: true }), subsetKatexFonts()]
-      : [],
+      : [splitStringsByLanguage()],
     server: { host: '127.0.0.1' },
     preview: {
       host: '127.0.0.1',

@@ -6,7 +6,7 @@ import { translator, type Lang, type Translate } from './i18n'
 import type { SceneInstance } from './scene'
 import { shareStrings } from './share-strings'
 import type { ShellKey } from './strings'
-import { button, el } from '../ui/controls'
+import { button, el } from '../ui/dom'
 
 export interface HelpOptions {
   t: Translate<ShellKey>

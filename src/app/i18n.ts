@@ -17,6 +17,37 @@ export function defineStrings<K extends string>(strings: Strings<K>): Strings<K>
   return strings
 }
 
+type TableLoader = () => Promise<{ default: Record<string, string> }>
+
+/** Dictionaries whose languages load on demand, and how to load each language's table. */
+const lazyDictionaries: { strings: Partial<Strings<string>>; load: Record<Lang, TableLoader> }[] = []
+
+/**
+ * What `defineStrings(…)` becomes in the built app (vite.config.ts, splitStringsByLanguage): a dictionary
+ * whose tables arrive with `loadLanguage`. Never called from the source.
+ */
+export function lazyStrings(load: Record<Lang, TableLoader>): Strings<string> {
+  const strings: Partial<Strings<string>> = {}
+  lazyDictionaries.push({ strings, load })
+  return strings as Strings<string>
+}
+
+/**
+ * Loads `lang`'s table of every dictionary that has been evaluated and not yet got it. The shell waits for it
+ * before its chrome, before each scene's mount (the scene's module is evaluated by then) and before it
+ * switches the language. With the source as written (dev server, unit tests, the single file) there is
+ * nothing to load.
+ */
+export async function loadLanguage(lang: Lang): Promise<void> {
+  await Promise.all(
+    lazyDictionaries
+      .filter(({ strings }) => !strings[lang])
+      .map(async ({ strings, load }) => {
+        strings[lang] ??= (await load[lang]()).default
+      }),
+  )
+}
+
 /**
  * A translator for one dictionary in one language. `{name}` placeholders are filled from `vars`; a number
  * is written as the language writes it (the true minus "−", Polish's decimal comma), never as JavaScript
@@ -25,9 +56,9 @@ export function defineStrings<K extends string>(strings: Strings<K>): Strings<K>
 export type Translate<K extends string> = (key: K, vars?: Record<string, string | number>) => string
 
 export function translator<K extends string>(strings: Strings<K>, lang: Lang): Translate<K> {
-  const table = strings[lang]
   return (key, vars) => {
-    let text = table[key] ?? strings.en[key] ?? key
+    // Looked up at each call: in the built app a table may arrive after the translator is made (loadLanguage).
+    let text = strings[lang]?.[key] ?? strings.en?.[key] ?? key
     if (vars)
       for (const [name, value] of Object.entries(vars))
         text = text.split(`{${name}}`).join(typeof value === 'number' ? writeNumber(value, lang) : value)

@@ -4,7 +4,7 @@
 import { translator } from './i18n'
 import type { SceneDefinition } from './scene'
 import { shellStrings } from './strings'
-import { el } from '../ui/controls'
+import { el } from '../ui/dom'
 
 export function comingSoon(id: string): SceneDefinition<Record<string, never>> {
   return {

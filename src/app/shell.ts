@@ -6,22 +6,20 @@
  * state back to the URL whenever the scene reports a change, and re-mounts the scene from that
  * state on a language switch or a restored WebGL context.
  */
-import { chooseLang, isLang, rememberLang, translator, type Lang, type Translate } from './i18n'
+import { chooseLang, isLang, loadLanguage, rememberLang, translator, type Lang, type Translate } from './i18n'
 import { findScene, SCENES, type SceneEntry } from './registry'
 import type { SharedRenderer } from './renderer'
 import { formatRoute, parseOrigin, parseRoute, type Route } from './route'
 import type { SceneDefinition, SceneInstance } from './scene'
 import { shellStrings, type ShellKey } from './strings'
-import { el, button } from '../ui/controls'
+import { el, button } from '../ui/dom'
 import { createUrlWriter } from './url-writer'
 import { createSceneFrame, type SceneFrame } from '../ui/scene-frame'
-import { icon } from '../ui/icons'
 import { afterFirstFrame } from '../ui/after-first-frame'
-import type { ExercisePanel, ExerciseSelection } from './exercise-panel'
+import type { ExercisePanel } from './exercise-panel'
 import type { ExerciseDefinition } from './exercise'
 import type { Tour } from '../tour/tour'
 import type { HostBridge, ShellPort } from './host-api'
-import { shareStrings } from './share-strings'
 
 /** Each scene's exercises, loaded with the scene (src/scenes/<id>/exercises.ts). */
 const exerciseModules = import.meta.glob<{ exercises: readonly ExerciseDefinition[] }>(
@@ -127,13 +125,16 @@ export class Shell {
     document.addEventListener('click', this.flushBeforeLink, { capture: true })
     window.addEventListener('pagehide', () => this.urlWriter.flush())
     this.installTestHook()
-    this.renderChrome()
     const origin = parseOrigin(route.shellParams.get('origin'))
     // Outside a frame the bridge would be inert: the host API loads only inside one.
     if (window.parent !== window && !origin.invalid) this.connectHost(origin)
-    void this.showRoute().then(() => {
-      if (origin.invalid) this.notify(this.t('invalidParams', { names: 'origin' }))
-    })
+    // The chrome waits for its language's text (src/app/i18n.ts, loadLanguage), fetched beside the scene's code.
+    void loadLanguage(this.lang)
+      .then(() => this.renderChrome())
+      .then(() => this.showRoute())
+      .then(() => {
+        if (origin.invalid) this.notify(this.t('invalidParams', { names: 'origin' }))
+      })
   }
 
   // ----- routes and the scene lifecycle -----
@@ -169,6 +170,10 @@ export class Shell {
     this.suspended = null
     let route = parseRoute(location.hash, location.search)
     const ticket = ++this.navigation
+    // A link may name another language: its text first.
+    const linkLang = route.shellParams.get('lang')
+    await loadLanguage(isLang(linkLang) ? linkLang : this.lang)
+    if (ticket !== this.navigation) return
     // Tour hook 1/3 (src/tour/tour.ts): #/tour/N becomes step N's scene route; the presenter view is the tour's page.
     if (route.path.split('/')[0] === 'tour' || this.tour) {
       this.tour ??= (await import('../tour/tour')).createTour()
@@ -205,6 +210,8 @@ export class Shell {
     try {
       const [module] = await Promise.all([entry.load(), this.getRenderer()])
       definition = module.default
+      // The scene's module is evaluated: its text in this language (src/app/i18n.ts), before mount.
+      await loadLanguage(this.lang)
     } catch (error) {
       console.warn('scene failed to load', error)
       if (ticket === this.navigation) this.main.replaceChildren(this.messageCard(this.t('sceneFailed')))
@@ -302,19 +309,19 @@ export class Shell {
         },
         state,
       )
-      this.buildShellTools(mounted)
-      const loaded = mounted.instance.loaded
-      if (!loaded) document.body.dataset.ready = 'true'
-      else
-        loaded.then(
-          () => {
-            if (this.mounted === mounted) document.body.dataset.ready = 'true'
-          },
-          (error: unknown) => {
-            console.error('scene failed to load its panel', error)
-            if (this.mounted === mounted) document.body.dataset.ready = 'error'
-          },
-        )
+      // Ready once the scene's panel (if it loads later) and the shell's tools are in place.
+      const tools = this.buildShellTools(mounted).catch((error: unknown) => {
+        console.warn('toolbar failed to load', error)
+      })
+      Promise.all([mounted.instance.loaded, tools]).then(
+        () => {
+          if (this.mounted === mounted) document.body.dataset.ready = 'true'
+        },
+        (error: unknown) => {
+          console.error('scene failed to load its panel', error)
+          if (this.mounted === mounted) document.body.dataset.ready = 'error'
+        },
+      )
     } catch (error) {
       // An error, not a warning: a scene that cannot mount is a bug, and the tests must see it.
       console.error('scene failed to mount', error)
@@ -363,82 +370,27 @@ export class Shell {
       })
   }
 
-  /** The shell's part of the toolbar: presets, fullscreen, the side panel, and (embedded) the link out. */
-  private buildShellTools(mounted: Mounted): void {
-    const instance = mounted.instance
-    const tools: HTMLElement[] = []
-    if (instance?.presets?.length && instance.applyPreset) {
-      const placeholder = el('option', { text: `${this.t('presets')}…`, attrs: { value: '' } })
-      const select = el(
-        'select',
-        { className: 'preset-select', attrs: { 'aria-label': this.t('presetsLabel') } },
-        [
-          placeholder,
-          ...instance.presets.map((label, index) =>
-            el('option', {
-              text: index < 9 ? `${index + 1}. ${label}` : label,
-              attrs: { value: String(index) },
-            }),
-          ),
-        ],
-      )
-      select.addEventListener('change', () => {
-        const index = select.value === '' ? -1 : Number(select.value)
-        select.value = '' // the list is a menu of actions, not a setting: it shows its name again
-        if (Number.isInteger(index) && index >= 0) instance.applyPreset?.(index)
-      })
-      tools.push(select)
-    }
-    const share = translator(shareStrings, this.lang)
-    // An icon, and a label that lecture and embed leave out (the toolbar must stay one row there).
-    const shareButton = button('', () => this.toggleShare(), {
-      class: 'tool-share',
-      'aria-label': share('shareLabel'),
-      title: share('shareLabel'),
+  /**
+   * The shell's part of the toolbar: presets, share, fullscreen, the side panel, and (embedded) the link out
+   * (src/app/shell-tools.ts). It loads after the first frame; the promise resolves once it is in place.
+   */
+  private async buildShellTools(mounted: Mounted): Promise<void> {
+    await afterFirstFrame()
+    if (this.mounted !== mounted) return
+    const { buildShellTools } = await import('./shell-tools')
+    if (this.mounted !== mounted) return
+    const tools = buildShellTools({
+      sceneId: mounted.entry.id,
+      instance: mounted.instance,
+      t: this.t,
+      lang: this.lang,
+      embed: this.embed,
+      panelOpen: () => this.panelOpen(),
+      toggleShare: () => this.toggleShare(),
+      toggleFullscreen: () => this.toggleFullscreen(),
+      togglePanel: () => this.togglePanel(),
+      appAddress: () => this.appAddress(),
     })
-    shareButton.append(icon('share'), el('span', { className: 'tool-label', text: share('shareButton') }))
-    tools.push(shareButton)
-    const fullscreenButton = button('', () => this.toggleFullscreen(), {
-      class: 'tool-fullscreen',
-      'aria-label': this.t('fullscreenLabel'),
-      title: this.t('fullscreenLabel'),
-    })
-    fullscreenButton.append(icon('fullscreen'))
-    tools.push(fullscreenButton)
-    const panelButton = button(this.t('panelButton'), () => this.togglePanel(), {
-      class: 'tool-panel',
-      'aria-controls': `${mounted.entry.id}-panel`,
-      'aria-expanded': String(this.panelOpen()),
-      title: this.t('panelLabel'),
-    })
-    tools.push(panelButton)
-    if (this.embed) {
-      // A long and a short label: CSS shows the short one where the frame is narrow.
-      const link = el(
-        'a',
-        {
-          className: 'tool-open-app',
-          attrs: {
-            href: this.appAddress(),
-            target: '_blank',
-            rel: 'noopener',
-            'aria-label': this.t('openInApp'),
-            title: this.t('openInApp'),
-          },
-        },
-        [
-          el('span', { className: 'label-long', text: this.t('openInApp') }),
-          el('span', { className: 'label-short', text: this.t('openInAppShort') }),
-          ' ↗',
-        ],
-      )
-      // The state changes after the link is made: it points at the current state when it is used.
-      const refresh = (): void => link.setAttribute('href', this.appAddress())
-      link.addEventListener('pointerdown', refresh)
-      link.addEventListener('focus', refresh)
-      link.addEventListener('click', refresh)
-      tools.push(link)
-    }
     mounted.frame.shellTools.replaceChildren(...tools)
   }
 
@@ -494,71 +446,31 @@ export class Shell {
     if (!load) return
     // The panel and the exercises load with the scene, not with the home page.
     let definitions: readonly ExerciseDefinition[]
-    let createExercisePanel: typeof import('./exercise-panel').createExercisePanel
-    let maxSeed: number
+    let mountExercisePanel: typeof import('./exercise-mount').mountExercisePanel
     try {
       // After the scene's first frame: the exercises are read after the view is seen.
       await afterFirstFrame()
       if (this.mounted !== mounted) return
-      const [module, panelModule, exercise] = await Promise.all([
-        load(),
-        import('./exercise-panel'),
-        import('./exercise'),
-      ])
+      const [module, mount] = await Promise.all([load(), import('./exercise-mount')])
       definitions = module.exercises
-      createExercisePanel = panelModule.createExercisePanel
-      maxSeed = exercise.MAX_SEED
+      mountExercisePanel = mount.mountExercisePanel
     } catch (error) {
       console.warn('exercises failed to load', error)
       return
     }
-    if (this.mounted !== mounted || definitions.length === 0) return
-    const route = parseRoute(location.hash, location.search)
-    const exercise = Number(route.shellParams.get('exercise'))
-    const seed = Number(route.shellParams.get('seed'))
-    const selection: ExerciseSelection = {
-      exercise:
-        Number.isInteger(exercise) && exercise >= 1 && exercise <= definitions.length ? exercise : null,
-      seed: Number.isInteger(seed) && seed >= 1 && seed <= maxSeed ? seed : 1,
-    }
-    const badParams = [
-      invalidAtStart.includes('exercise') ||
-      (route.shellParams.has('exercise') && selection.exercise === null)
-        ? 'exercise'
-        : '',
-      invalidAtStart.includes('seed') || (route.shellParams.has('seed') && selection.seed !== seed)
-        ? 'seed'
-        : '',
-    ].filter(Boolean)
-    if (badParams.length > 0) this.notify(this.t('invalidParams', { names: badParams.join(', ') }))
-    // Embedded, the exercise is there only when the address asks for one.
-    if (this.embed && selection.exercise === null) return
-    const panel = createExercisePanel({
+    if (this.mounted !== mounted) return
+    this.exercisePanel = mountExercisePanel({
       sceneId: mounted.entry.id,
-      lang: this.lang,
+      frame: mounted.frame,
       definitions,
-      selection,
-      onSelect: (next) => {
-        const current = parseRoute(location.hash, location.search)
-        if (next.exercise === null) {
-          current.shellParams.delete('exercise')
-          current.shellParams.delete('seed')
-        } else {
-          current.shellParams.set('exercise', String(next.exercise))
-          current.shellParams.set('seed', String(next.seed))
-        }
-        this.replaceAddress(formatRoute(current.path, current.sceneParams, current.shellParams))
-      },
+      lang: this.lang,
+      t: this.t,
+      embed: this.embed,
+      invalidAtStart,
+      notify: (message) => this.notify(message),
+      replaceAddress: (url) => this.replaceAddress(url),
+      openPanel: () => this.togglePanel(true),
     })
-    this.exercisePanel = panel
-    mounted.frame.exercise.append(panel.element)
-    if (selection.exercise !== null) {
-      mounted.frame.showTab('exercise')
-      if (this.embed) this.togglePanel(true)
-      // The address asked for this exercise: bring it into view, ready to type into.
-      panel.element.scrollIntoView({ block: 'start' })
-      panel.element.querySelector<HTMLInputElement>('.exercise-answers input')?.focus({ preventScroll: true })
-    }
   }
 
   private unmount(): void {
@@ -684,9 +596,7 @@ export class Shell {
         const instance = this.mounted?.instance
         if (instance?.applyPreset && index < (instance.presets?.length ?? 0)) instance.applyPreset(index)
       },
-      lang: (lang) => {
-        if (lang !== this.lang) this.switchLanguage()
-      },
+      lang: (lang) => this.switchLanguage(lang),
     }
   }
 
@@ -758,37 +668,26 @@ export class Shell {
     }
   }
 
+  /** The home page (src/app/home.ts), loaded when it is shown. */
   private renderHome(): void {
     document.title = `${this.t('appTitle')} · ${this.t('appSubtitle')}`
     this.chrome.querySelector('.chrome-scene-title')?.replaceChildren()
     document.body.dataset.scene = 'home'
-    const part = (name: SceneEntry['part'], heading: ShellKey): HTMLElement =>
-      el('section', { className: 'home-part' }, [
-        el('h2', { text: this.t(heading) }),
-        el(
-          'ul',
-          { className: 'scene-cards' },
-          SCENES.filter((s) => s.part === name).map((scene) =>
-            el('li', {}, [
-              el('a', { className: 'scene-card', attrs: { href: `#/${scene.id}` } }, [
-                el('img', { attrs: { src: scene.meta.thumbnail, alt: '', width: '160', height: '100' } }),
-                el('span', { className: 'scene-card-title', text: scene.meta.title[this.lang] }),
-                el('span', { className: 'scene-card-summary', text: scene.meta.summary[this.lang] }),
-              ]),
-            ]),
-          ),
-        ),
-      ])
-    this.main.replaceChildren(
-      el('div', { className: 'home' }, [
-        el('h1', { text: this.t('appTitle') }),
-        el('p', { className: 'home-subtitle', text: this.t('appSubtitle') }),
-        part('errors', 'partErrors'),
-        part('orientation', 'partOrientation'),
-      ]),
-    )
-    document.body.dataset.ready = 'true'
     this.markCurrentNav()
+    this.main.replaceChildren()
+    const ticket = this.navigation
+    const lang = this.lang
+    import('./home')
+      .then(({ createHome }) => {
+        // Navigated on, or the language switched, meanwhile: that showing wins.
+        if (ticket !== this.navigation || lang !== this.lang || this.mounted) return
+        this.main.replaceChildren(createHome(this.t, this.lang))
+        document.body.dataset.ready = 'true'
+      })
+      .catch((error: unknown) => {
+        console.warn('home page failed to load', error)
+        this.main.replaceChildren(this.messageCard(this.t('sceneFailed')))
+      })
   }
 
   private messageCard(text: string): HTMLElement {
@@ -817,8 +716,23 @@ export class Shell {
 
   // ----- language, lecture mode, help, keyboard -----
 
-  private switchLanguage(): void {
-    this.lang = this.lang === 'pl' ? 'en' : 'pl'
+  /** Language switches in order: each waits for the one before and for its language's text. */
+  private switching: Promise<void> = Promise.resolve()
+
+  /** `to`: the language the host asked for; without it, the other one (as it is when the switch's turn comes). */
+  private switchLanguage(to?: Lang): void {
+    this.switching = this.switching
+      .then(async () => {
+        const next = to ?? (this.lang === 'pl' ? 'en' : 'pl')
+        if (next === this.lang) return
+        await loadLanguage(next)
+        this.applyLanguage(next)
+      })
+      .catch((error: unknown) => console.error('language switch failed', error))
+  }
+
+  private applyLanguage(lang: Lang): void {
+    this.lang = lang
     this.t = translator(shellStrings, this.lang)
     rememberLang(this.lang, safeStorage())
     const route = parseRoute(location.hash, location.search)

@@ -21,7 +21,7 @@ import {
 import { translator, type Lang } from '../app/i18n'
 import { SCENES } from '../app/registry'
 import { formatRoute, parseRoute } from '../app/route'
-import { button, el } from '../ui/controls'
+import { button, el } from '../ui/dom'
 import { call, findApi, type Scorm12Api } from './api'
 import {
   formatAssignment,

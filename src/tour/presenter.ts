@@ -9,7 +9,7 @@
  */
 import type { Lang } from '../app/i18n'
 import { translator } from '../app/i18n'
-import { button, el } from '../ui/controls'
+import { button, el } from '../ui/dom'
 import { STEPS, type TourStep } from './steps'
 import { strings } from './strings'
 

@@ -21,7 +21,7 @@
  */
 import { translator, type Lang, type Translate } from '../app/i18n'
 import { formatRoute, parseRoute, type Route } from '../app/route'
-import { button, el } from '../ui/controls'
+import { button, el } from '../ui/dom'
 import {
   createPresenterView,
   createStepChannel,

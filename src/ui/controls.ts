@@ -9,22 +9,9 @@
 import { formatNumber, parseNumber, translator, type Lang } from '../app/i18n'
 import { controlStrings } from './strings'
 import { formatValue } from './format'
+import { el } from './dom'
 
-type Child = Node | string | null | undefined | false
-
-/** Creates an element with a class, text or attributes, and children. */
-export function el<K extends keyof HTMLElementTagNameMap>(
-  tag: K,
-  props: { className?: string; text?: string; attrs?: Record<string, string> } = {},
-  children: Child[] = [],
-): HTMLElementTagNameMap[K] {
-  const element = document.createElement(tag)
-  if (props.className) element.className = props.className
-  if (props.text !== undefined) element.textContent = props.text
-  if (props.attrs) for (const [name, value] of Object.entries(props.attrs)) element.setAttribute(name, value)
-  for (const child of children) if (child) element.append(child)
-  return element
-}
+export { el, button } from './dom'
 
 let nextId = 0
 /** A unique id for label/field pairs. */
@@ -228,16 +215,6 @@ export function selectField<T extends string>(
     select,
   ])
   return { element, select, set: (value) => (select.value = value) }
-}
-
-export function button(
-  label: string,
-  onClick: () => void,
-  attrs: Record<string, string> = {},
-): HTMLButtonElement {
-  const b = el('button', { text: label, attrs: { type: 'button', ...attrs } })
-  b.addEventListener('click', onClick)
-  return b
 }
 
 export function checkbox(

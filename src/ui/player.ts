@@ -4,7 +4,7 @@
  * `loop()` is on and stops otherwise. The button shows Play or Pause, with aria-pressed.
  */
 import type { SharedRenderer } from '../app/renderer'
-import { button, el } from './controls'
+import { button, el } from './dom'
 
 /** One frame's step: the next value, and whether playing ends there (at 1, without looping). */
 export function advance(value: number, step: number, loop: boolean): { value: number; ended: boolean } {

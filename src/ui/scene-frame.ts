@@ -22,7 +22,7 @@
  * Where the views fill a box (lecture, embed, phone), `fitGrid` chooses the columns and rows that give
  * each view the largest square, for any number of views and any aspect ratio.
  */
-import { el } from './controls'
+import { el } from './dom'
 
 export type FrameTab = 'controls' | 'notes' | 'exercise'
 

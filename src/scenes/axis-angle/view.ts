@@ -24,7 +24,7 @@ import { createAxes, createLabel, createStage, withVertexColor, type Stage } fro
 import { AIRCRAFT_POINTS, createAircraft, type Aircraft } from '../../render/aircraft'
 import { toThreeQuaternion, toThreeVector } from '../../render/convert'
 import { WideLine, WideLineGeometry } from '../../render/wide-line'
-import { el } from '../../ui/controls'
+import { el } from '../../ui/dom'
 import type { SceneFrame } from '../../ui/scene-frame'
 import type { Quat } from '../../math'
 import { SAMPLE_SEGMENTS, type Composition, type EulerTurn } from './model'

@@ -8,7 +8,7 @@ import { angles as anglesCore, toRadians } from '../../math'
 import { createAircraft } from '../../render/aircraft'
 import { toThreeQuaternion } from '../../render/convert'
 import { createAxes, createStage, type Stage } from '../../render/stage'
-import { button, el } from '../../ui/controls'
+import { button, el } from '../../ui/dom'
 import { createViewCell } from '../../ui/scene-frame'
 
 /** The slide's second pose, fixed x-y-z angles in degrees. */

@@ -3,7 +3,7 @@
  * and the angle left to the end. A dashed line marks the current t.
  */
 import type { Lang } from '../../app/i18n'
-import { el } from '../../ui/controls'
+import { el } from '../../ui/dom'
 import { formatValue } from '../../ui/format'
 import { loadUPlot } from '../../ui/plot'
 import type { MethodCurves } from './model'

@@ -3,7 +3,7 @@
  * its current line, and the lecturer's notes on the slides.
  */
 import { formatNumber, type Lang, type Translate } from '../../app/i18n'
-import { el } from '../../ui/controls'
+import { el } from '../../ui/dom'
 import { METHODS, pseudocode, type ErrorHistory, type MethodId } from './model'
 import { createErrorPlot, METHOD_COLORS } from './plot'
 import type { MoonState } from './state'

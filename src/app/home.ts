@@ -1,0 +1,31 @@
+/** The home page: the scenes as cards, grouped by the lecture's parts. Loaded only when it is shown. */
+import type { Lang, Translate } from './i18n'
+import { SCENES, type SceneEntry } from './registry'
+import type { ShellKey } from './strings'
+import { el } from '../ui/dom'
+
+export function createHome(t: Translate<ShellKey>, lang: Lang): HTMLElement {
+  const part = (name: SceneEntry['part'], heading: ShellKey): HTMLElement =>
+    el('section', { className: 'home-part' }, [
+      el('h2', { text: t(heading) }),
+      el(
+        'ul',
+        { className: 'scene-cards' },
+        SCENES.filter((s) => s.part === name).map((scene) =>
+          el('li', {}, [
+            el('a', { className: 'scene-card', attrs: { href: `#/${scene.id}` } }, [
+              el('img', { attrs: { src: scene.meta.thumbnail, alt: '', width: '160', height: '100' } }),
+              el('span', { className: 'scene-card-title', text: scene.meta.title[lang] }),
+              el('span', { className: 'scene-card-summary', text: scene.meta.summary[lang] }),
+            ]),
+          ]),
+        ),
+      ),
+    ])
+  return el('div', { className: 'home' }, [
+    el('h1', { text: t('appTitle') }),
+    el('p', { className: 'home-subtitle', text: t('appSubtitle') }),
+    part('errors', 'partErrors'),
+    part('orientation', 'partOrientation'),
+  ])
+}

@@ -1,0 +1,100 @@
+/**
+ * The shell's part of a scene's toolbar: the presets menu, share, fullscreen, the side panel and (embedded)
+ * the link out to the full app. It loads after the scene's first frame (src/ui/after-first-frame.ts), like
+ * the scene's own panel; the page is marked ready only once it is in place.
+ */
+import type { Lang, Translate } from './i18n'
+import { translator } from './i18n'
+import type { SceneInstance } from './scene'
+import type { ShellKey } from './strings'
+import { shareStrings } from './share-strings'
+import { button, el } from '../ui/dom'
+import { icon } from '../ui/icons'
+
+export interface ShellToolsOptions {
+  sceneId: string
+  instance: SceneInstance | null
+  t: Translate<ShellKey>
+  lang: Lang
+  embed: boolean
+  panelOpen(): boolean
+  toggleShare(): void
+  toggleFullscreen(): void
+  togglePanel(): void
+  /** The full app at the scene's current state. */
+  appAddress(): string
+}
+
+export function buildShellTools(options: ShellToolsOptions): HTMLElement[] {
+  const { instance, t } = options
+  const tools: HTMLElement[] = []
+  if (instance?.presets?.length && instance.applyPreset) {
+    const placeholder = el('option', { text: `${t('presets')}…`, attrs: { value: '' } })
+    const select = el('select', { className: 'preset-select', attrs: { 'aria-label': t('presetsLabel') } }, [
+      placeholder,
+      ...instance.presets.map((label, index) =>
+        el('option', {
+          text: index < 9 ? `${index + 1}. ${label}` : label,
+          attrs: { value: String(index) },
+        }),
+      ),
+    ])
+    select.addEventListener('change', () => {
+      const index = select.value === '' ? -1 : Number(select.value)
+      select.value = '' // the list is a menu of actions, not a setting: it shows its name again
+      if (Number.isInteger(index) && index >= 0) instance.applyPreset?.(index)
+    })
+    tools.push(select)
+  }
+  const share = translator(shareStrings, options.lang)
+  // An icon, and a label that lecture and embed leave out (the toolbar must stay one row there).
+  const shareButton = button('', options.toggleShare, {
+    class: 'tool-share',
+    'aria-label': share('shareLabel'),
+    title: share('shareLabel'),
+  })
+  shareButton.append(icon('share'), el('span', { className: 'tool-label', text: share('shareButton') }))
+  tools.push(shareButton)
+  const fullscreenButton = button('', options.toggleFullscreen, {
+    class: 'tool-fullscreen',
+    'aria-label': t('fullscreenLabel'),
+    title: t('fullscreenLabel'),
+  })
+  fullscreenButton.append(icon('fullscreen'))
+  tools.push(fullscreenButton)
+  const panelButton = button(t('panelButton'), options.togglePanel, {
+    class: 'tool-panel',
+    'aria-controls': `${options.sceneId}-panel`,
+    'aria-expanded': String(options.panelOpen()),
+    title: t('panelLabel'),
+  })
+  tools.push(panelButton)
+  if (options.embed) {
+    // A long and a short label: CSS shows the short one where the frame is narrow.
+    const link = el(
+      'a',
+      {
+        className: 'tool-open-app',
+        attrs: {
+          href: options.appAddress(),
+          target: '_blank',
+          rel: 'noopener',
+          'aria-label': t('openInApp'),
+          title: t('openInApp'),
+        },
+      },
+      [
+        el('span', { className: 'label-long', text: t('openInApp') }),
+        el('span', { className: 'label-short', text: t('openInAppShort') }),
+        ' ↗',
+      ],
+    )
+    // The state changes after the link is made: it points at the current state when it is used.
+    const refresh = (): void => link.setAttribute('href', options.appAddress())
+    link.addEventListener('pointerdown', refresh)
+    link.addEventListener('focus', refresh)
+    link.addEventListener('click', refresh)
+    tools.push(link)
+  }
+  return tools
+}
