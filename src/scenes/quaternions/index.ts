@@ -6,18 +6,23 @@
  * q p q⁻¹ in 3D (axis, angle, point, the lecture's matrix, the double cover and composition: ./rotation-panel.ts
  * and ./view.ts). Pure logic lives in parse.ts (text ↔ quaternion), model.ts (the derived numbers), format.ts
  * (numbers and TeX) and state.ts (the URL codec, the presets, the limits). This file wires them together. The
- * algebra part loads after the first frame (docs/scenes.md) and is built from the state as it is then.
+ * two panels load after the first frame (docs/scenes.md) and are built from the state as it is then; the view, its
+ * caption band (./band.ts) and the numbers it shows (model.ts, rotationLab) are there from the start.
  */
 import type { SceneDefinition, SceneInstance } from '../../app/scene'
 import { translator } from '../../app/i18n'
 import { DisposeBag } from '../../render/dispose'
-import { button, el, type FieldHandle } from '../../ui/controls'
+import { button, el } from '../../ui/dom'
+import type { FieldHandle } from '../../ui/controls'
 import { createParameterPlayer } from '../../ui/player'
 import { createSceneState } from '../../ui/scene-state'
 import type { AlgebraPanel } from './algebra-panel'
 import { afterFirstFrame } from '../../ui/after-first-frame'
 import type { Key, Lab } from './fields'
-import { createRotationPanel } from './rotation-panel'
+import type { RotationPanel } from './rotation-panel'
+import { createRotationBand } from './band'
+import { rotationLab } from './model'
+import { DEG } from '../../math/units'
 import {
   ANGLE_LIMIT_DEGREES,
   decode,
@@ -52,7 +57,7 @@ const definition: SceneDefinition<State> = {
         { keys: ['part'], run: (s) => showPart(s.part) },
         { keys: ['qa', 'qb', 'lambda'], run: (s) => algebra?.sync(s) },
         { keys: ['qa', 'qb', 'lambda', 'part'], run: (s) => computeAlgebra(s) },
-        { keys: ROTATION_KEYS, run: (s) => rotation.sync(s) },
+        { keys: ROTATION_KEYS, run: (s) => rotation?.sync(s) },
         { keys: ROTATION_KEYS, run: (s) => computeRotation(s) },
         { keys: 'any', run: () => context.renderer.requestRender() },
       ],
@@ -85,16 +90,14 @@ const definition: SceneDefinition<State> = {
       ]),
       playButton,
     )
-    /** The algebra part, once it has loaded (after the first frame); until then what it would show is skipped. */
+    /** The panels, once they have loaded (after the first frame); until then what they would show is skipped. */
     let algebra: AlgebraPanel | null = null
+    let rotation: RotationPanel | null = null
     let disposed = false
     const rotationCell = frame.addView({ label: t('view'), className: 'quat-view' })
     rotationCell.band.classList.add('quat-band')
-    const rotation = createRotationPanel(lab, rotationCell.band)
-    frame.readouts.append(rotation.readouts)
-    frame.controls.append(rotation.controls)
-    frame.notes.append(rotation.notes)
-    bag.add(() => rotation.dispose())
+    const band = createRotationBand(t, rotationCell.band)
+    bag.add(() => rotation?.dispose())
 
     const view = createRotationView(
       context.renderer,
@@ -118,7 +121,14 @@ const definition: SceneDefinition<State> = {
     const computeAlgebra = (s: State): void => compute(() => algebra?.update(s))
     const computeRotation = (s: State): void =>
       compute(() => {
-        const { rotation: r, composition: c, orderMatters } = rotation.update(s)
+        const numbers = rotationLab({
+          ...s,
+          thetaRadians: s.thetaDegrees * DEG,
+          theta2Radians: s.theta2Degrees * DEG,
+        })
+        const { rotation: r, composition: c, orderMatters } = numbers
+        band.showComposition(s.showComposition)
+        rotation?.update(s, numbers)
         view.update({
           axis: r.axis,
           thetaRadians: r.thetaRadians,
@@ -134,8 +144,10 @@ const definition: SceneDefinition<State> = {
       for (const name of ['algebra', 'rotation'] as const)
         partButtons[name].setAttribute('aria-pressed', String(part === name))
       if (algebra) algebra.controls.hidden = part !== 'algebra'
-      rotation.controls.hidden = part !== 'rotation'
-      rotation.readouts.hidden = part !== 'rotation'
+      if (rotation) {
+        rotation.controls.hidden = part !== 'rotation'
+        rotation.readouts.hidden = part !== 'rotation'
+      }
       // The part not shown leaves the views: a hidden .view would be an invisible canvas for anyone looking for
       // the scene's view (the renderer skips detached views), and the grid fits the cells that are there.
       const [shown, gone] =
@@ -169,21 +181,28 @@ const definition: SceneDefinition<State> = {
     }
 
     const loaded = afterFirstFrame()
-      .then(() => import('./algebra-panel'))
-      .then(({ createAlgebraPanel }) => {
+      .then(() => Promise.all([import('./algebra-panel'), import('./rotation-panel')]))
+      .then(([{ createAlgebraPanel }, { createRotationPanel }]) => {
         if (disposed) return
+        const turning = createRotationPanel(lab)
+        rotation = turning
+        frame.readouts.append(turning.readouts)
+        frame.controls.append(turning.controls)
+        frame.notes.append(turning.notes)
         const shown = createAlgebraPanel(lab)
         algebra = shown
-        rotation.controls.before(shown.controls)
+        turning.controls.before(shown.controls)
         // The notes: the definition and the properties (algebra), the rotation matrix and q p q⁻¹ in 4×4 form,
         // history.
         const [definitionNote, propertiesNote, ...otherNotes] = shown.notes
-        rotation.notes.before(definitionNote, propertiesNote)
-        rotation.notes.after(...otherNotes)
+        turning.notes.before(definitionNote, propertiesNote)
+        turning.notes.after(...otherNotes)
         const state = store.value
         showPart(state.part)
         shown.sync(state)
         computeAlgebra(state)
+        turning.sync(state)
+        computeRotation(state)
       })
 
     const instance: SceneInstance = {

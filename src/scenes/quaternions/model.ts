@@ -241,6 +241,33 @@ export function compositionReadout(
   }
 }
 
+/** The rotation part's numbers: q p q⁻¹ (θ about the axis), the composition with q₂ (θ₂ about axis2), and the verdict. */
+export interface RotationLab {
+  rotation: RotationReadout
+  composition: CompositionReadout
+  /** Whether q₂q₁ and q₁q₂ move the point to different places. */
+  orderMatters: boolean
+}
+
+export function rotationLab(input: {
+  axis: ArrayLike<number>
+  thetaRadians: number
+  point: ArrayLike<number>
+  axis2: ArrayLike<number>
+  theta2Radians: number
+}): RotationLab {
+  const rotation = rotationReadout(input.axis, input.thetaRadians, input.point)
+  const composition = compositionReadout(
+    rotation.q,
+    quat.fromAxisAngle(input.axis2, input.theta2Radians),
+    input.point,
+  )
+  const { inOneGo, otherOrder } = composition
+  const apart = Math.hypot(inOneGo[0] - otherOrder[0], inOneGo[1] - otherOrder[1], inOneGo[2] - otherOrder[2])
+  // 1e-9: far below what the screen shows (4 decimals), far above float64 noise (~1e-16).
+  return { rotation, composition, orderMatters: apart > 1e-9 }
+}
+
 /**
  * The circle a point moves on when it turns about a unit axis through the origin: its centre c = (p·â)â, radius
  * r = ‖p − c‖, and the in-plane basis u = (p − c)/r, w = â × u, so that the point at angle α is

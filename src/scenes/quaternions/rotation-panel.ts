@@ -3,7 +3,6 @@
  * the double cover), the controls (axis, angle, point, and the composition q₂q₁ with its own readouts), and the
  * legend and hint in the 3D view's caption band. The 3D view itself is ./view.ts.
  */
-import { DEG, quat } from '../../math'
 import { button, checkbox, el, textField, type FieldHandle, type ParseResult } from '../../ui/controls'
 import {
   displayNumber,
@@ -15,17 +14,13 @@ import {
 import { renderFormula } from '../../ui/formula'
 import { errorMessage, fieldNumber, rich, showInField, type Key, type Lab } from './fields'
 import {
-  compositionReadout,
   MATRIX_PRODUCT_MULTIPLICATIONS,
   QUATERNION_PRODUCT_MULTIPLICATIONS,
-  rotationReadout,
   snap,
-  type CompositionReadout,
-  type RotationReadout,
+  type RotationLab,
 } from './model'
 import { MAX_COMPONENT, parseScalar } from './parse'
 import { ANGLE_LIMIT_DEGREES, normalized, POINT_LIMIT, type State } from './state'
-import { CSS_COLORS } from './view'
 
 export interface RotationPanel {
   /** The readouts (for frame.readouts). */
@@ -38,38 +33,17 @@ export interface RotationPanel {
   dispose(): void
   /** Shows the state's vectors and angles in the fields and sliders (those not being typed in). */
   sync(state: State): void
-  /** Recomputes the readouts; returns the numbers the 3D view and inspect() need. */
-  update(state: State): { rotation: RotationReadout; composition: CompositionReadout; orderMatters: boolean }
+  /** Shows the rotation's numbers (computed by index.ts from the state: model.ts, rotationLab). */
+  update(state: State, numbers: RotationLab): void
 }
 
 type VectorName = 'axis' | 'point' | 'axis2'
 type AngleName = 'thetaDegrees' | 'theta2Degrees'
 
-export function createRotationPanel(lab: Lab, band: HTMLElement): RotationPanel {
+export function createRotationPanel(lab: Lab): RotationPanel {
   const { t, lang, store, register } = lab
   const q = (v: ArrayLike<number>): string => displayQuaternion(v, lang)
   const vector = (v: ArrayLike<number>): string => displayVector(snap(v), lang)
-
-  // ----- the band under the view: the legend and the hint -----
-  const swatch = (color: string, text: string): HTMLElement => {
-    const dot = el('span', { className: 'quat-swatch' })
-    dot.style.setProperty('background-color', color) // the CSSOM: allowed under style-src 'self'
-    return el('span', { className: 'quat-legend-item' }, [dot, text])
-  }
-  const compositionLegend = el('span', { className: 'quat-legend-composition' }, [
-    swatch(CSS_COLORS.composed, t('legendComposed')),
-    swatch(CSS_COLORS.otherOrder, t('legendOtherOrder')),
-  ])
-  band.append(
-    el('span', { className: 'quat-legend' }, [
-      swatch(CSS_COLORS.point, t('legendPoint')),
-      swatch(CSS_COLORS.rotated, t('legendRotated')),
-      swatch(CSS_COLORS.inverse, t('legendInverse')),
-      swatch(CSS_COLORS.axis, t('legendAxis')),
-      compositionLegend,
-    ]),
-    el('span', { className: 'quat-drag-hint', text: t('dragHint') }),
-  )
 
   const readoutLine = (label: string, className = ''): { element: HTMLElement; value: HTMLElement } => {
     const value = el('output', { className: 'quat-readout-value mono' })
@@ -328,8 +302,7 @@ export function createRotationPanel(lab: Lab, band: HTMLElement): RotationPanel 
       }
       compositionToggle.input.checked = state.showComposition
     },
-    update(state) {
-      const r = rotationReadout(state.axis, state.thetaDegrees * DEG, state.point)
+    update(state, { rotation: r, composition: c, orderMatters }) {
       rq.value.textContent = q(snap(r.q))
       rp.value.textContent = q(r.pure)
       rRotated.value.textContent = q([0, ...snap(r.rotated)])
@@ -339,25 +312,14 @@ export function createRotationPanel(lab: Lab, band: HTMLElement): RotationPanel 
       showSandwich(sandwichMatrixTex(r.q, r.matrix, state.point, r.rotated, lang))
       rNegative.value.textContent = q(snap(r.negativeQ))
       rNegativeRotated.value.textContent = q([0, ...snap(r.rotatedByNegative)])
-      const q2 = quat.fromAxisAngle(state.axis2, state.theta2Degrees * DEG)
-      const c = compositionReadout(r.q, q2, state.point)
-      rQ2.value.textContent = q(snap(q2))
+      rQ2.value.textContent = q(snap(c.q2))
       rComposed.value.textContent = q(snap(c.composed))
       rInTurn.value.textContent = vector(c.inTurn)
       rInOneGo.value.textContent = vector(c.inOneGo)
       rMatrices.value.textContent = vector(c.throughMatrices)
       rComposedOther.value.textContent = q(snap(c.composedOtherOrder))
       rOtherOrder.value.textContent = vector(c.otherOrder)
-      const apart = Math.hypot(
-        c.inOneGo[0] - c.otherOrder[0],
-        c.inOneGo[1] - c.otherOrder[1],
-        c.inOneGo[2] - c.otherOrder[2],
-      )
-      // 1e-9: far below what the screen shows (4 decimals), far above float64 noise (~1e-16).
-      const orderMatters = apart > 1e-9
       orderVerdict.textContent = orderMatters ? t('orderMatters') : t('orderSame')
-      compositionLegend.hidden = !state.showComposition
-      return { rotation: r, composition: c, orderMatters }
     },
   }
 }
