@@ -184,6 +184,31 @@ function subsetKatexFonts(): Plugin {
 }
 
 /**
+ * In the single file every module is there from the start, so what the app loads on demand elsewhere (scenes,
+ * panels, dialogs, the tour) is imported statically: a dynamic import inside one file would only add a loader
+ * and a lazily run wrapper around each module (about 2 kB gzip over the app). `import('…')` of the app's own
+ * modules becomes a promise of the module's namespace; the order the code runs in stays as it was written,
+ * as the modules have no effects at import but their CSS, which the single file has in one sheet anyway.
+ */
+function staticImportsInOneFile(): Plugin {
+  return {
+    name: 'animation-lab:static-imports-in-one-file',
+    enforce: 'post',
+    transform(code, id) {
+      if (!/[\\/]src[\\/].*\.ts$/.test(id)) return null
+      const imports: string[] = []
+      const out = code.replace(/\bimport\(\s*(["'])([^"'\n]+)\1\s*\)/g, (_, _quote, source: string) => {
+        const name = `__module${imports.length}`
+        imports.push(`import * as ${name} from ${JSON.stringify(source)};`)
+        return `Promise.resolve(${name})`
+      })
+      if (imports.length === 0) return null
+      return { code: `${imports.join('\n')}\n${out}`, map: null }
+    },
+  }
+}
+
+/**
  * Before a scene's first frame only its language's text is fetched. Each dictionary on that path (the shell's,
  * src/app/strings.ts, and every scene's strings.ts) is written as `defineStrings({ pl: {…}, en: {…} })`, where
  * the type keeps both languages' keys the same; in the built app each language's table becomes a module of
@@ -314,7 +339,13 @@ export default defineConfig(({ mode }) => {
           },
         },
     plugins: single
-      ? [keepOnlyWoff2(), trimKatex(), viteSingleFile({ removeViteModuleLoader: true }), subsetKatexFonts()]
+      ? [
+          keepOnlyWoff2(),
+          trimKatex(),
+          staticImportsInOneFile(),
+          viteSingleFile({ removeViteModuleLoader: true }),
+          subsetKatexFonts(),
+        ]
       : [splitStringsByLanguage()],
     server: { host: '127.0.0.1' },
     preview: {
