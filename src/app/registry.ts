@@ -1,7 +1,8 @@
 /**
- * The lecture's scenes, found in their folders: every src/scenes/<id>/meta.ts is read at start (titles,
- * summaries, pictures: a few kB), and each scene's code (index.ts) is loaded with a dynamic import only
- * when its route is opened, so the home page and any one scene load fast. The order is SCENE_ORDER's.
+ * The lecture's scenes, found in their folders: every src/scenes/<id>/meta.ts is read at start (ids, parts,
+ * titles), and each scene's code (index.ts) is loaded with a dynamic import only when its route is opened, so
+ * the home page and any one scene load fast; the home cards (card.ts) load with the home page (home.ts). The
+ * order is SCENE_ORDER's.
  */
 import type { SceneDefinition } from './scene'
 import type { SceneMeta } from './scene-meta'

@@ -1,4 +1,4 @@
-/** What the home page, the navigation and the title need of a scene, without loading it (src/scenes/<id>/meta.ts). */
+/** What the navigation and the title need of a scene, without loading it (src/scenes/<id>/meta.ts). */
 import type { Lang } from './i18n'
 
 export interface SceneMeta {
@@ -7,8 +7,12 @@ export interface SceneMeta {
   /** The lecture's half: errors in computation, or representing orientation. */
   readonly part: 'errors' | 'orientation'
   readonly title: Readonly<Record<Lang, string>>
+}
+
+/** A scene's home card (src/scenes/<id>/card.ts): only the home page loads it. */
+export interface SceneCard {
   /** One sentence for the home card. */
   readonly summary: Readonly<Record<Lang, string>>
-  /** The home card's picture (an SVG in the folder, inlined by vite). */
+  /** The home card's picture (an SVG file in the folder). */
   readonly thumbnail: string
 }

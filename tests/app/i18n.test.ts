@@ -38,7 +38,8 @@ describe('dictionaries', () => {
 
   it('uses the lecture’s Polish terms in the scene titles and summaries', async () => {
     const { SCENES } = await import('../../src/app/registry')
-    const polish = SCENES.map((scene) => `${scene.meta.title.pl} ${scene.meta.summary.pl}`).join(' ')
+    const { cardOf } = await import('../../src/app/home')
+    const polish = SCENES.map((scene) => `${scene.meta.title.pl} ${cardOf(scene.id)?.summary.pl}`).join(' ')
     for (const term of [
       'Kąty Eulera',
       'Kwaterniony',

@@ -1,10 +1,11 @@
 import { describe, expect, it } from 'vitest'
 import { SCENES, buildRegistry } from '../../src/app/registry'
+import { cardOf } from '../../src/app/home'
 import { SCENE_ORDER } from '../../src/app/scene-order'
 import type { SceneMeta } from '../../src/app/scene-meta'
 
 const meta = (id: string): { meta: SceneMeta } => ({
-  meta: { id, part: 'errors', title: { pl: id, en: id }, summary: { pl: id, en: id }, thumbnail: '' },
+  meta: { id, part: 'errors', title: { pl: id, en: id } },
 })
 const load = async () => ({ default: {} as never })
 
@@ -25,7 +26,11 @@ describe('the registry finds the scenes in their folders', () => {
     for (const scene of SCENES) {
       expect(scene.meta.title.pl.length).toBeGreaterThan(0)
       expect(scene.meta.title.en.length).toBeGreaterThan(0)
-      expect(scene.meta.thumbnail).toMatch(/^data:image\/svg\+xml|\.svg$/)
+      // The home card (card.ts, loaded with the home page only): a sentence in each language and a picture.
+      const card = cardOf(scene.id)
+      expect(card?.thumbnail).toMatch(/^data:image\/svg\+xml|\.svg$/)
+      expect(card?.summary.pl.length).toBeGreaterThan(0)
+      expect(card?.summary.en.length).toBeGreaterThan(0)
     }
   })
 

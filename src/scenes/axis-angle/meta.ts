@@ -1,6 +1,5 @@
-/** The home card and the title of #/axis-angle. */
+/** The title of #/axis-angle (the navigation and the page title); its home card is ./card.ts. */
 import type { SceneMeta } from '../../app/scene-meta'
-import thumbnail from './thumbnail.svg'
 
 export const meta: SceneMeta = {
   id: 'axis-angle',
@@ -9,9 +8,4 @@ export const meta: SceneMeta = {
     pl: 'Kąt i oś obrotu',
     en: 'Axis and angle',
   },
-  summary: {
-    pl: 'Twierdzenie Eulera: jedna oś i jeden kąt między dowolnymi dwoma położeniami kątowymi.',
-    en: "Euler's theorem: one axis and one angle between any two orientations.",
-  },
-  thumbnail,
 }

@@ -1,6 +1,5 @@
-/** The home card and the title of #/euler. */
+/** The title of #/euler (the navigation and the page title); its home card is ./card.ts. */
 import type { SceneMeta } from '../../app/scene-meta'
-import thumbnail from './thumbnail.svg'
 
 export const meta: SceneMeta = {
   id: 'euler',
@@ -9,9 +8,4 @@ export const meta: SceneMeta = {
     pl: 'Kąty Eulera',
     en: 'Euler angles',
   },
-  summary: {
-    pl: 'Obroty wokół osi lokalnych, krok po kroku: x-y-z lokalnie to z-y-x globalnie.',
-    en: 'Rotations about the local axes, step by step: local x-y-z is global z-y-x.',
-  },
-  thumbnail,
 }

@@ -1,6 +1,5 @@
-/** The home card and the title of #/gimbal. */
+/** The title of #/gimbal (the navigation and the page title); its home card is ./card.ts. */
 import type { SceneMeta } from '../../app/scene-meta'
-import thumbnail from './thumbnail.svg'
 
 export const meta: SceneMeta = {
   id: 'gimbal',
@@ -9,9 +8,4 @@ export const meta: SceneMeta = {
     pl: 'Ustalone osie i blokada przegubu',
     en: 'Fixed angles and gimbal lock',
   },
-  summary: {
-    pl: 'Samolot w zawieszeniu Cardana: trzy kąty, kolejność osi i utracony stopień swobody.',
-    en: 'An aircraft in a gimbal: three angles, the order of the axes, and the lost degree of freedom.',
-  },
-  thumbnail,
 }

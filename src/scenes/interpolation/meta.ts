@@ -1,6 +1,5 @@
-/** The home card and the title of #/interpolation. */
+/** The title of #/interpolation (the navigation and the page title); its home card is ./card.ts. */
 import type { SceneMeta } from '../../app/scene-meta'
-import thumbnail from './thumbnail.svg'
 
 export const meta: SceneMeta = {
   id: 'interpolation',
@@ -9,9 +8,4 @@ export const meta: SceneMeta = {
     pl: 'Interpolacja: kąty a kwaterniony',
     en: 'Interpolation: angles vs quaternions',
   },
-  summary: {
-    pl: 'Ten sam początek i koniec: interpolacja ustalonych kątów obok slerp.',
-    en: 'The same start and end: interpolating fixed angles beside slerp.',
-  },
-  thumbnail,
 }

@@ -16,7 +16,7 @@ import { createMoonMesh, frameAngle, METHODS, MoonSimulation, type Measurement, 
 import type { MoonNotes } from './notes'
 import type { MoonPanel, PanelActions } from './panel'
 import { afterFirstFrame } from '../../ui/after-first-frame'
-import { METHOD_COLORS } from './plot'
+import { METHOD_COLORS } from './colors'
 import { createMoonRunner } from './runner'
 import {
   decode,

@@ -1,6 +1,5 @@
-/** The home card and the title of #/moon. */
+/** The title of #/moon (the navigation and the page title); its home card is ./card.ts. */
 import type { SceneMeta } from '../../app/scene-meta'
-import thumbnail from './thumbnail.svg'
 
 export const meta: SceneMeta = {
   id: 'moon',
@@ -9,9 +8,4 @@ export const meta: SceneMeta = {
     pl: 'Akumulacja błędów zaokrągleń',
     en: 'Accumulation of rounding errors',
   },
-  summary: {
-    pl: 'Księżyc krąży wokół Ziemi: trzy sposoby liczenia obrotu z wykładu, czwarty z gl-matrix we float32, i narastający błąd.',
-    en: 'The moon orbits the earth: the lecture’s three ways to compute the rotation, a fourth with gl-matrix in float32, and the error that builds up.',
-  },
-  thumbnail,
 }

@@ -4,7 +4,7 @@
  */
 import { formatNumber, type Lang } from '../../app/i18n'
 import { loadUPlot } from '../../ui/plot'
-import type { ErrorHistory, MethodId, SeriesId } from './model'
+import type { ErrorHistory, SeriesId } from './model'
 import { SERIES } from './model'
 
 type UPlotInstance = InstanceType<Awaited<ReturnType<typeof loadUPlot>>>
@@ -113,10 +113,5 @@ function powerOfTenLabel(v: number): string {
   return `10${exponent < 0 ? '⁻' : ''}${digits}`
 }
 
-export const METHOD_COLORS: Record<MethodId, string> = {
-  // Okabe–Ito: told apart with the common colour-vision deficiencies, saturated enough for a projector.
-  a: '#E69F00',
-  b: '#0072B2',
-  c: '#009E73',
-  d: '#CC79A7',
-}
+// The methods' colours are in ./colors.ts: the views need them from the first frame, the plot only later.
+export { METHOD_COLORS } from './colors'

@@ -1,6 +1,5 @@
-/** The home card and the title of #/orthonormalization. */
+/** The title of #/orthonormalization (the navigation and the page title); its home card is ./card.ts. */
 import type { SceneMeta } from '../../app/scene-meta'
-import thumbnail from './thumbnail.svg'
 
 export const meta: SceneMeta = {
   id: 'orthonormalization',
@@ -9,9 +8,4 @@ export const meta: SceneMeta = {
     pl: 'Ortonormalizacja',
     en: 'Orthonormalization',
   },
-  summary: {
-    pl: 'Naprawa macierzy obrotu zepsutej przez zaokrąglenia: wiersze, kolumny, Gram–Schmidt.',
-    en: 'Repairing a rotation matrix broken by rounding: rows, columns, Gram–Schmidt.',
-  },
-  thumbnail,
 }

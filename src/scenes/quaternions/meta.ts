@@ -1,6 +1,5 @@
-/** The home card and the title of #/quaternions. */
+/** The title of #/quaternions (the navigation and the page title); its home card is ./card.ts. */
 import type { SceneMeta } from '../../app/scene-meta'
-import thumbnail from './thumbnail.svg'
 
 export const meta: SceneMeta = {
   id: 'quaternions',
@@ -9,9 +8,4 @@ export const meta: SceneMeta = {
     pl: 'Kwaterniony',
     en: 'Quaternions',
   },
-  summary: {
-    pl: 'Algebra kwaternionów krok po kroku i obrót punktu przez q p q⁻¹.',
-    en: 'Quaternion algebra step by step, and rotating a point by q p q⁻¹.',
-  },
-  thumbnail,
 }

@@ -1,6 +1,5 @@
-/** The home card and the title of #/scale. */
+/** The title of #/scale (the navigation and the page title); its home card is ./card.ts. */
 import type { SceneMeta } from '../../app/scene-meta'
-import thumbnail from './thumbnail.svg'
 
 export const meta: SceneMeta = {
   id: 'scale',
@@ -9,9 +8,4 @@ export const meta: SceneMeta = {
     pl: 'Problemy skalowania',
     en: 'Scale problems',
   },
-  summary: {
-    pl: 'Lotnisko tysiące kilometrów od początku układu: precyzja float32 i lokalne układy.',
-    en: 'An airport thousands of kilometres from the origin: float32 precision and local origins.',
-  },
-  thumbnail,
 }
