@@ -120,6 +120,9 @@ export function createMoonRunner(host: RunnerHost): MoonRunner {
       return job ? { kind: jobKind, progress: job.progress, target: job.target } : null
     },
     togglePlay() {
+      // While a seek reaches the state's frame (an address, a preset, the scene mounted again after a language
+      // switch or a lost context), play waits for it and goes on from there; Cancel stops both.
+      if (job && jobKind === 'seek') return setPlaying(!playing)
       if (job && jobKind !== 'play') return // a jump is running; Cancel stops it
       setPlaying(!playing)
       if (playing) ensureLoop()
