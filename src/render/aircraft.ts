@@ -19,7 +19,7 @@ import {
   Group,
   Matrix4,
   Mesh,
-  MeshStandardMaterial,
+  MeshLambertMaterial,
   Quaternion,
   SphereGeometry,
   Vector3,
@@ -119,10 +119,8 @@ export function createAircraft(options: { bodyColor?: number; opacity?: number }
 
   const geometry = mergeGeometries(parts)
   for (const piece of parts) piece.dispose()
-  const material = new MeshStandardMaterial({
+  const material = new MeshLambertMaterial({
     vertexColors: true,
-    roughness: 0.55,
-    metalness: 0.1,
     transparent,
     opacity: options.opacity ?? 1,
     depthWrite: !transparent,

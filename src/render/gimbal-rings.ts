@@ -37,7 +37,7 @@ import {
   Group,
   Mesh,
   MeshBasicMaterial,
-  MeshStandardMaterial,
+  MeshLambertMaterial,
   Quaternion,
   SphereGeometry,
   TorusGeometry,
@@ -179,10 +179,8 @@ export function createGimbalRings(
       const axis = UNIT_AXES[axisIndex]
       const color = AXIS_COLORS[AXIS_NAMES[axisIndex]]
       // vertexColors (white) on every lit part: one program with the aircraft's (see withVertexColor).
-      const material = new MeshStandardMaterial({
+      const material = new MeshLambertMaterial({
         color,
-        roughness: 0.45,
-        metalness: 0.15,
         vertexColors: true,
       })
       const torus = new Mesh(
@@ -213,10 +211,8 @@ export function createGimbalRings(
       const outerRadius = ring === 0 ? radii[0] + 0.4 : radii[ring - 1]
       const pinLength = outerRadius - radii[ring] + 2 * tube
       const pinGeometry = withVertexColor(new CylinderGeometry(tube * 0.75, tube * 0.75, pinLength, 10))
-      const pinMaterial = new MeshStandardMaterial({
+      const pinMaterial = new MeshLambertMaterial({
         color,
-        roughness: 0.5,
-        metalness: 0.2,
         vertexColors: true,
       })
       const pinCentre = (radii[ring] + outerRadius) / 2
@@ -233,10 +229,9 @@ export function createGimbalRings(
       const lineLength = 2 * (radii[0] + 0.75)
       const line = new Mesh(
         withVertexColor(new CylinderGeometry(0.014, 0.014, lineLength, 6)),
-        new MeshStandardMaterial({
+        new MeshLambertMaterial({
           color,
           vertexColors: true,
-          roughness: 0.6,
           transparent: true,
           opacity: 0.55,
           emissive: LOCK_GLOW,
@@ -255,7 +250,7 @@ export function createGimbalRings(
     for (const sign of [1, -1]) {
       const bearing = new Mesh(
         withVertexColor(new SphereGeometry(tube * 2.4, 14, 10)),
-        new MeshStandardMaterial({ color: STAND_COLOR, roughness: 0.7, vertexColors: true }),
+        new MeshLambertMaterial({ color: STAND_COLOR, vertexColors: true }),
       )
       bearing.name = 'stand'
       bearing.position
@@ -302,7 +297,7 @@ export function createGimbalRings(
         ;(halo.material as MeshBasicMaterial).opacity = 0.85 * glow
       }
       ;[axisLines[0], axisLines[2]].forEach((line) => {
-        const material = line.material as MeshStandardMaterial
+        const material = line.material as MeshLambertMaterial
         material.emissiveIntensity = 0.8 * glow
         material.opacity = 0.55 + 0.45 * glow
         const thickness = 1 + 2.5 * glow

@@ -1,5 +1,5 @@
 import fc from 'fast-check'
-import { Mesh, MeshStandardMaterial, Quaternion, Vector3 } from 'three'
+import { Mesh, MeshLambertMaterial, Quaternion, Vector3 } from 'three'
 import { describe, expect, it } from 'vitest'
 import { createGimbalRings, gimbalNesting } from '../../src/render/gimbal-rings'
 import { AXIS_COLORS } from '../../src/render/stage'
@@ -79,7 +79,7 @@ describe('the gimbal nesting', () => {
         const rings = createGimbalRings(order, kind)
         const meshes = ringMeshes(rings)
         const axes = meshes.map((mesh) => mesh.name.slice(5))
-        const colours = meshes.map((mesh) => (mesh.material as MeshStandardMaterial).color.getHex())
+        const colours = meshes.map((mesh) => (mesh.material as MeshLambertMaterial).color.getHex())
         const expectedAxes = kind === 'fixed' ? [...order].reverse() : [...order]
         expect(axes).toEqual(expectedAxes)
         expect(colours).toEqual(expectedAxes.map((a) => AXIS_COLORS[a as 'x' | 'y' | 'z']))

@@ -12,15 +12,14 @@ import {
   LineBasicMaterial,
   LineSegments,
   Mesh,
-  MeshStandardMaterial,
+  MeshLambertMaterial,
   Quaternion,
-  SphereGeometry,
   Vector3,
-  WireframeGeometry,
 } from 'three'
 import { LineMaterial } from 'three/addons/lines/LineMaterial.js'
 import type { SharedRenderer } from '../../app/renderer'
 import { createAxes, createLabel, createStage, withVertexColor, type Stage } from '../../render/stage'
+import { sphereGrid } from '../../render/sphere-grid'
 import { AIRCRAFT_POINTS, createAircraft, type Aircraft } from '../../render/aircraft'
 import { toThreeQuaternion, toThreeVector } from '../../render/convert'
 import { WideLine, WideLineGeometry } from '../../render/wide-line'
@@ -62,7 +61,7 @@ function createArrow(
 ): Group {
   const group = new Group()
   // vertexColors (white): the same program as the aircraft's (withVertexColor).
-  const material = new MeshStandardMaterial({ color, roughness: 0.5, vertexColors: true })
+  const material = new MeshLambertMaterial({ color, vertexColors: true })
   const shaftLength = through ? 2 * length : length
   const shaft = new Mesh(withVertexColor(new CylinderGeometry(0.03, 0.03, shaftLength, 12)), material)
   shaft.position.y = through ? 0 : length / 2
@@ -149,7 +148,7 @@ export function createAxisAngleViews(options: {
     stage.scene.add(createAxes(2.3))
     stage.scene.add(
       new LineSegments(
-        new WireframeGeometry(new SphereGeometry(TRAIL_RADIUS, 24, 12)),
+        sphereGrid(TRAIL_RADIUS, 24, 12),
         new LineBasicMaterial({ color: 0x8a94a6, transparent: true, opacity: 0.14, depthWrite: false }),
       ),
     )

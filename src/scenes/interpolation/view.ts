@@ -14,12 +14,12 @@ import {
   Quaternion,
   SphereGeometry,
   Vector3,
-  WireframeGeometry,
 } from 'three'
 import { LineMaterial } from 'three/addons/lines/LineMaterial.js'
 import type { SharedRenderer } from '../../app/renderer'
 import type { Lang } from '../../app/i18n'
 import { createStage, createAxes, type Stage } from '../../render/stage'
+import { sphereGrid } from '../../render/sphere-grid'
 import { DisposeBag, disposeObject } from '../../render/dispose'
 import { createAircraft, AIRCRAFT_POINTS, type Aircraft } from '../../render/aircraft'
 import { toThreeQuaternion } from '../../render/convert'
@@ -288,7 +288,7 @@ export function createInterpolationViews(options: {
       stage.scene.add(createAxes(2.3))
       stage.scene.add(
         new LineSegments(
-          new WireframeGeometry(new SphereGeometry(TRAIL_RADIUS, 24, 12)),
+          sphereGrid(TRAIL_RADIUS, 24, 12),
           new LineBasicMaterial({ color: 0x8a94a6, transparent: true, opacity: 0.16, depthWrite: false }),
         ),
       )

@@ -10,12 +10,12 @@ import {
   LineLoop,
   LineSegments,
   Mesh,
-  MeshStandardMaterial,
+  MeshLambertMaterial,
   SphereGeometry,
-  WireframeGeometry,
 } from 'three'
 import type { SharedRenderer } from '../../app/renderer'
 import { createStage, type Stage } from '../../render/stage'
+import { sphereGrid } from '../../render/sphere-grid'
 import { METHODS, type MethodId, type MoonMesh, type MoonSimulation } from './model'
 
 export const EARTH_RADIUS = 0.3
@@ -52,7 +52,7 @@ export function createMoonView(
 
   const earth = new Mesh(
     new SphereGeometry(EARTH_RADIUS, 32, 16),
-    new MeshStandardMaterial({ color: 0x4b5563, roughness: 0.8 }),
+    new MeshLambertMaterial({ color: 0x4b5563 }),
   )
   scene.add(earth)
 
@@ -66,12 +66,10 @@ export function createMoonView(
   orbitGeometry.setAttribute('position', new BufferAttribute(orbitPoints, 3))
   scene.add(new LineLoop(orbitGeometry, new LineBasicMaterial({ color: 0x6b7280 })))
 
-  const ghostSphere = new SphereGeometry(mesh.moonRadius, 18, 9)
   const ghost = new LineSegments(
-    new WireframeGeometry(ghostSphere),
+    sphereGrid(mesh.moonRadius, 18, 9),
     new LineBasicMaterial({ color: 0x6b7280, transparent: true, opacity: 0.55 }),
   )
-  ghostSphere.dispose()
   scene.add(ghost)
 
   const positions = new Float32Array(mesh.points.length)
@@ -79,10 +77,7 @@ export function createMoonView(
   const positionAttribute = new BufferAttribute(positions, 3)
   geometry.setAttribute('position', positionAttribute)
   geometry.setIndex(new BufferAttribute(mesh.triangles, 1))
-  const moon = new Mesh(
-    geometry,
-    new MeshStandardMaterial({ color: new Color(color), roughness: 0.55, metalness: 0 }),
-  )
+  const moon = new Mesh(geometry, new MeshLambertMaterial({ color: new Color(color) }))
   // Culling would need a bounding sphere of points that may be wild; the moon is always near the orbit or hidden.
   moon.frustumCulled = false
   scene.add(moon)

@@ -17,7 +17,7 @@ import {
   LineLoop,
   Mesh,
   MeshBasicMaterial,
-  MeshStandardMaterial,
+  MeshLambertMaterial,
   Ray,
   SRGBColorSpace,
   Raycaster,
@@ -115,7 +115,7 @@ class ArcTube {
     this.geometry.setIndex(index)
     this.geometry.setAttribute('position', new BufferAttribute(this.positions, 3))
     this.geometry.setAttribute('normal', new BufferAttribute(this.normals, 3))
-    const material = new MeshStandardMaterial({ color, roughness: 0.5, side: DoubleSide })
+    const material = new MeshLambertMaterial({ color, side: DoubleSide })
     this.mesh = new Mesh(this.geometry, material)
     this.mesh.frustumCulled = false
     this.head = new Mesh(new ConeGeometry(0.06, 0.16, 16), material)
@@ -268,13 +268,13 @@ export function createRotationView(
   const axisGroup = new Group()
   const rod = new Mesh(
     new CylinderGeometry(0.018, 0.018, 3.2, 12),
-    new MeshStandardMaterial({ color: COLORS.axis, side: DoubleSide }),
+    new MeshLambertMaterial({ color: COLORS.axis, side: DoubleSide }),
   )
   axisGroup.add(rod)
   scene.add(axisGroup)
   const knob = new Mesh(
     new SphereGeometry(KNOB_RADIUS, 16, 12),
-    new MeshStandardMaterial({ color: COLORS.axis, emissive: 0x2a0a45, side: DoubleSide }),
+    new MeshLambertMaterial({ color: COLORS.axis, emissive: 0x2a0a45, side: DoubleSide }),
   )
   scene.add(knob)
   const axisLabel = textSprite(labels.axis, css(COLORS.axis))
@@ -289,7 +289,7 @@ export function createRotationView(
 
   const marker = (color: number, radius: number): Mesh =>
     // 16 × 12 facets: the markers are a few dozen pixels wide, shaded smooth (SwiftShader pays per triangle).
-    new Mesh(new SphereGeometry(radius, 16, 12), new MeshStandardMaterial({ color, side: DoubleSide }))
+    new Mesh(new SphereGeometry(radius, 16, 12), new MeshLambertMaterial({ color, side: DoubleSide }))
   const pointMarker = marker(COLORS.point, 0.065)
   const rotatedMarker = marker(COLORS.rotated, 0.07)
   const inverseMarker = marker(COLORS.inverse, 0.07)

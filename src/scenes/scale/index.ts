@@ -64,12 +64,13 @@ const definition: SceneDefinition<State> = {
 
     // The error is measured on the matrices of each draw; while drifting the readout follows at a readable pace.
     let lastReadout = 0
+    // The measurement runs only for a readout that is shown (it walks the person's vertex buffer).
     view.onBeforeRender(() => {
-      const error = view.measure()
+      if (!panel) return
       const now = performance.now()
       if (now - lastReadout > READOUT_INTERVAL_MS || !stopAnimation) {
         lastReadout = now
-        panel?.showError(error)
+        panel.showError(view.measure())
       }
     })
 

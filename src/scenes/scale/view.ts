@@ -10,6 +10,7 @@
  */
 import { Matrix4, Vector3 } from 'three'
 import type { SharedRenderer } from '../../app/renderer'
+import { lightsOf } from '../../render/bake-lambert'
 import { createStage } from '../../render/stage'
 import { largestCoordinate, vertexError } from './model'
 import type { State } from './state'
@@ -46,7 +47,7 @@ export function createScaleView(renderer: SharedRenderer, element: HTMLElement):
   camera.near = 0.1 // depth precision for 1 cm decals at 150 m
   camera.far = 6000
   camera.updateProjectionMatrix()
-  const airport = createAirport()
+  const airport = createAirport(lightsOf(stage.scene.children))
   stage.scene.add(airport.group)
 
   const origin = new Vector3(Number.NaN, 0, 0)

@@ -7,7 +7,10 @@
  * - a local data set with its own origin (the remedy): the buffers hold the local coordinates and the mesh's
  *   position is the origin, which three.js folds into the model-view matrix in float64 on the CPU.
  *
- * Everything of one kind is merged into one geometry with vertex colours (three draw calls for the whole world).
+ * Everything of one kind is merged into one geometry with vertex colours (four draw calls for the whole world). The
+ * flat-faced parts (ground, markings, buildings, mat, ruler) have the stage's Lambert lighting baked into their vertex
+ * colours and draw with MeshBasicMaterial (src/render/bake-lambert.ts: exact for flat faces, and the lights and the
+ * airport never turn); the curved ones (tower, parked aircraft, the person) keep MeshLambertMaterial.
  */
 import {
   BoxGeometry,
@@ -19,6 +22,7 @@ import {
   Group,
   Matrix4,
   Mesh,
+  MeshBasicMaterial,
   MeshLambertMaterial,
   PlaneGeometry,
   SphereGeometry,
@@ -27,6 +31,7 @@ import {
 } from 'three'
 import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js'
 import { createAircraft } from '../../render/aircraft'
+import { bakeLambert, type BakedLights } from '../../render/bake-lambert'
 import { disposeObject } from '../../render/dispose'
 import { writeVertexBuffer } from './model'
 
@@ -68,7 +73,10 @@ export interface WorldPart {
 
 export interface Airport {
   readonly group: Group
+  /** Ground, markings, hangar, mat: flat faces, lighting baked. */
   readonly terrain: WorldPart
+  /** The tower and the parked aircraft: curved, lit per fragment. */
+  readonly landmarks: WorldPart
   readonly ruler: WorldPart
   readonly marker: WorldPart
   /** Writes the vertex buffers for an airport at `origin`: world coordinates, or local ones with the mesh at origin. */
@@ -141,14 +149,21 @@ function terrainPieces(): BufferGeometry[] {
   // Hangar and tower.
   pieces.push(box(40, 12, 25, -50, 6, -34, c.hangar))
   pieces.push(box(30, 9, 0.3, -50, 4.5, -21.4, c.hangarDoor))
-  pieces.push(piece(new CylinderGeometry(2.5, 3, 20, 16), c.tower, at(22, 10, -34)))
-  pieces.push(piece(new CylinderGeometry(4, 3.5, 3, 16), c.towerCab, at(22, 21.5, -34)))
   // A 2 m × 2 m chequered mat of 10 cm squares in front of the person.
   pieces.push(box(2, 0.004, 2, 0, 0.042, 0.9, c.boardLight))
   for (let i = 0; i < 20; i++)
     for (let j = 0; j < 20; j++)
       if ((i + j) % 2 === 0)
         pieces.push(box(0.1, 0.002, 0.1, -0.95 + 0.1 * i, 0.0445, -0.05 + 0.1 * j, c.boardDark))
+  return pieces
+}
+
+/** The curved landmarks: the tower and a parked aircraft. */
+function landmarkPieces(): BufferGeometry[] {
+  const c = WORLD_COLORS
+  const pieces: BufferGeometry[] = []
+  pieces.push(piece(new CylinderGeometry(2.5, 3, 20, 16), c.tower, at(22, 10, -34)))
+  pieces.push(piece(new CylinderGeometry(4, 3.5, 3, 16), c.towerCab, at(22, 21.5, -34)))
   // A parked aircraft (the shared model, z up, scaled to ~9.5 m), turned to the world's y up and baked in.
   const aircraft = createAircraft()
   const object = aircraft.object
@@ -193,26 +208,34 @@ function markerPieces(): BufferGeometry[] {
   ]
 }
 
-export function createAirport(): Airport {
+/** The airport, lit by `lights` (the stage's): they light the baked parts' vertex colours once, here. */
+export function createAirport(lights: BakedLights): Airport {
   const group = new Group()
   group.name = 'airport'
-  const material = new MeshLambertMaterial({ vertexColors: true })
-  const part = (pieces: BufferGeometry[]): WorldPart => {
+  const lit = new MeshLambertMaterial({ vertexColors: true })
+  const baked = new MeshBasicMaterial({ vertexColors: true })
+  const part = (pieces: BufferGeometry[], bake = false): WorldPart => {
     const geometry = merge(pieces)
+    if (bake) {
+      bakeLambert(geometry, lights)
+      geometry.deleteAttribute('normal') // MeshBasicMaterial does not read it
+    }
     const positions = geometry.getAttribute('position') as BufferAttribute
     const local = new Float32Array(positions.array as Float32Array)
-    const mesh = new Mesh(geometry, material)
+    const mesh = new Mesh(geometry, bake ? baked : lit)
     mesh.matrixAutoUpdate = true
     group.add(mesh)
     return { mesh, local }
   }
-  const terrain = part(terrainPieces())
-  const ruler = part(rulerPieces())
+  const terrain = part(terrainPieces(), true)
+  const landmarks = part(landmarkPieces())
+  const ruler = part(rulerPieces(), true)
   const marker = part(markerPieces())
-  const parts = [terrain, ruler, marker]
+  const parts = [terrain, landmarks, ruler, marker]
   return {
     group,
     terrain,
+    landmarks,
     ruler,
     marker,
     place(origin, localOrigin) {

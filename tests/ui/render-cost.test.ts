@@ -1,0 +1,112 @@
+/**
+ * The cheaper drawing of src/render: sphereGrid (a sphere's meridians and parallels only) and bakeLambert (Lambert
+ * shading of flat faces baked into vertex colours).
+ */
+import { describe, expect, it } from 'vitest'
+import {
+  AmbientLight,
+  BoxGeometry,
+  DirectionalLight,
+  Float32BufferAttribute,
+  SphereGeometry,
+  Vector3,
+  WireframeGeometry,
+} from 'three'
+import { bakeLambert, lightsOf } from '../../src/render/bake-lambert'
+import { sphereGrid } from '../../src/render/sphere-grid'
+
+describe('sphereGrid', () => {
+  for (const [w, h] of [
+    [24, 12],
+    [18, 9],
+  ] as const) {
+    it(`${w} × ${h}: w meridians of h segments and h − 1 parallels of w, nothing else`, () => {
+      const grid = sphereGrid(1, w, h)
+      const position = grid.getAttribute('position')
+      const segments = position.count / 2
+      expect(segments).toBe(w * h + (h - 1) * w)
+      // Each segment joins two neighbours of the lattice: the same longitude (a meridian; a pole has every
+      // longitude) and adjacent latitudes, or the same latitude and adjacent longitudes.
+      const a = new Vector3()
+      const b = new Vector3()
+      const latitudeStep = Math.PI / h
+      const longitudeStep = (2 * Math.PI) / w
+      // A classification, not an error bound: is an angle a multiple of the step? The stored points are float32
+      // (2⁻²⁴ relative), which moves acos(y) by at most 2⁻²⁴/sin(latitude) ≤ 2.3e-7 rad on the rings nearest the
+      // poles (sin ≥ sin 15°), and atan2 by less; a point off the lattice is at least half a step (≥ 0.13 rad)
+      // away. Any threshold between the two gives the same verdict; 1e-5 rad sits well inside.
+      const onLattice = (angle: number, step: number): boolean =>
+        Math.abs(angle / step - Math.round(angle / step)) * step < 1e-5
+      for (let i = 0; i < position.count; i += 2) {
+        a.fromBufferAttribute(position, i)
+        b.fromBufferAttribute(position, i + 1)
+        const latA = Math.acos(Math.max(-1, Math.min(1, a.y)))
+        const latB = Math.acos(Math.max(-1, Math.min(1, b.y)))
+        expect(onLattice(latA, latitudeStep) && onLattice(latB, latitudeStep)).toBe(true)
+        const pole = latA < 1e-5 || latB < 1e-5 || Math.PI - latA < 1e-5 || Math.PI - latB < 1e-5
+        const lonA = Math.atan2(a.z, a.x)
+        const lonB = Math.atan2(b.z, b.x)
+        const sameLongitude = pole || onLattice(Math.abs(lonA - lonB), 2 * Math.PI)
+        const sameLatitude = Math.abs(latA - latB) < 1e-5
+        if (sameLatitude) expect(onLattice(Math.abs(lonA - lonB), longitudeStep)).toBe(true)
+        else {
+          expect(sameLongitude).toBe(true)
+          expect(Math.round(Math.abs(latA - latB) / latitudeStep)).toBe(1)
+        }
+      }
+    })
+  }
+
+  it('has fewer segments than the wireframe it replaces (24 × 12: the quads’ diagonals are gone)', () => {
+    const wireframe = new WireframeGeometry(new SphereGeometry(1, 24, 12)).getAttribute('position').count / 2
+    const grid = sphereGrid(1, 24, 12).getAttribute('position').count / 2
+    // Every quad away from the poles had one diagonal: (h − 2)·w of them.
+    expect(wireframe - grid).toBeGreaterThanOrEqual((12 - 2) * 24)
+  })
+})
+
+describe('bakeLambert', () => {
+  // The stage's lights (src/render/stage.ts): ambient 1.2, sun 2.2 from (3, 5, 4), fill 0.8 from (−4, −2, −3).
+  const ambient = new AmbientLight(0xffffff, 1.2)
+  const sun = new DirectionalLight(0xffffff, 2.2)
+  sun.position.set(3, 5, 4)
+  const fill = new DirectionalLight(0xffffff, 0.8)
+  fill.position.set(-4, -2, -3)
+  const lights = lightsOf([ambient, sun, fill])
+
+  it('gives each face of a box c/π · (ambient + Σ max(0, n·l) E), worked by hand', () => {
+    const box = bakeLambert(new BoxGeometry(), lights)
+    const color = box.getAttribute('color')
+    const normal = box.getAttribute('normal')
+    // n · l for the six face normals, from l = (3, 5, 4)/√50 and (−4, −2, −3)/√29.
+    const s50 = Math.sqrt(50)
+    const s29 = Math.sqrt(29)
+    const expected = (n: Vector3): number =>
+      (1.2 +
+        2.2 * Math.max(0, (3 * n.x + 5 * n.y + 4 * n.z) / s50) +
+        0.8 * Math.max(0, (-4 * n.x - 2 * n.y - 3 * n.z) / s29)) /
+      Math.PI
+    const n = new Vector3()
+    for (let i = 0; i < color.count; i++) {
+      n.fromBufferAttribute(normal, i)
+      const value = expected(n)
+      // The bake's float64 arithmetic (normalize, three dot products and sums, a product and a quotient: under 20
+      // operations, γ₂₀ < 20·2⁻⁵³ relative) is far below the float32 storage's half-ulp, 2⁻²⁴ relative; the
+      // expected value's own float64 rounding is of the bake's size.
+      const bound = value * (2 ** -24 + 40 * 2 ** -53)
+      expect(Math.abs(color.getX(i) - value)).toBeLessThanOrEqual(bound)
+      expect(Math.abs(color.getY(i) - value)).toBeLessThanOrEqual(bound)
+      expect(Math.abs(color.getZ(i) - value)).toBeLessThanOrEqual(bound)
+    }
+  })
+
+  it('multiplies an existing vertex colour', () => {
+    const white = bakeLambert(new BoxGeometry(), lights).getAttribute('color')
+    const painted = new BoxGeometry()
+    const count = painted.getAttribute('position').count
+    painted.setAttribute('color', new Float32BufferAttribute(new Float32Array(count * 3).fill(0.5), 3))
+    const baked = bakeLambert(painted, lights).getAttribute('color')
+    // 0.5·x is exact in binary, and float32(0.5·x) = 0.5·float32(x) away from underflow.
+    for (let i = 0; i < count; i++) expect(baked.getX(i)).toBe(0.5 * white.getX(i))
+  })
+})
