@@ -151,6 +151,45 @@ describe('the moon mesh', () => {
     expect(used.has(0)).toBe(false)
     expect(used.size).toBe(moon.pointCount - 1)
   })
+
+  it('draws the same sphere over every second ring and point: outward, closed, a quarter of the triangles', () => {
+    const P = moon.points
+    const T = moon.drawnTriangles
+    const used = new Set<number>()
+    const edges = new Map<string, number>()
+    for (let t = 0; t < T.length; t += 3) {
+      const [i, j, k] = [T[t], T[t + 1], T[t + 2]]
+      ;[i, j, k].forEach((v) => used.add(v))
+      const u = [P[3 * j] - P[3 * i], P[3 * j + 1] - P[3 * i + 1], P[3 * j + 2] - P[3 * i + 2]]
+      const v = [P[3 * k] - P[3 * i], P[3 * k + 1] - P[3 * i + 1], P[3 * k + 2] - P[3 * i + 2]]
+      const normal = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
+      const out = [P[3 * i] - 1, P[3 * i + 1], P[3 * i + 2]]
+      expect(normal[0] * out[0] + normal[1] * out[1] + normal[2] * out[2]).toBeGreaterThan(0)
+      for (const [a, b] of [
+        [i, j],
+        [j, k],
+        [k, i],
+      ])
+        edges.set(`${a},${b}`, (edges.get(`${a},${b}`) ?? 0) + 1)
+    }
+    // Closed and consistently wound: every directed edge once, and its reverse once.
+    for (const [edge, count] of edges) {
+      expect(count).toBe(1)
+      const [a, b] = edge.split(',')
+      expect(edges.get(`${b},${a}`)).toBe(1)
+    }
+    // The default mesh: 36 rings of 72 points → 18 of 36 (17 rings of points between the poles).
+    expect(used.size).toBe(2 + 17 * 36)
+    for (const point of used) {
+      if (point === 1 || point === moon.pointCount - 1) continue
+      const ring = Math.floor((point - 2) / 72) + 1
+      expect(ring % 2).toBe(0)
+      expect(((point - 2) % 72) % 2).toBe(0)
+    }
+    // Two pole fans of 36 and 16 bands of 36 quads of two: 1224, against 2·72 + 34·72·2 = 5040 in the full mesh.
+    expect(T.length / 3).toBe(2 * 36 + 16 * 36 * 2)
+    expect(moon.triangles.length / 3).toBe(2 * 72 + 34 * 72 * 2)
+  })
 })
 
 describe('the simulation equals the slides’ loops run frame by frame', () => {

@@ -6,6 +6,13 @@ export interface MoonMesh {
   readonly pointCount: number
   /** Triangles over the points (indices, 3 a triangle; the centre is in none), counter-clockwise seen from outside. */
   readonly triangles: Uint32Array
+  /**
+   * The triangles the views draw: the same sphere over every second ring and every second point of a ring (a
+   * quarter of the triangles). The moon is 40–80 pixels across in its views, so the full mesh's triangles are each
+   * under a pixel there (software GL pays per triangle); the drawn points are simulated points, so the drawn moon
+   * shows the same errors. The full mesh where rings or segments are odd.
+   */
+  readonly drawnTriangles: Uint32Array
   readonly orbitRadius: number
   readonly moonRadius: number
 }
@@ -41,20 +48,39 @@ export function createMoonMesh(orbitRadius = 1, moonRadius = 0.2, rings = 36, se
       set(ringStart(k) + s, radius * Math.cos(azimuth), y, radius * Math.sin(azimuth))
     }
   }
+  const step = rings % 2 === 0 && segments % 2 === 0 ? 2 : 1
+  return {
+    points,
+    pointCount,
+    triangles: latLongTriangles(rings, segments, 1),
+    drawnTriangles: latLongTriangles(rings, segments, step),
+    orbitRadius,
+    moonRadius,
+  }
+}
+
+/**
+ * The triangles of the sphere's points (numbered as createMoonMesh numbers them) over rings step, 2·step, … and
+ * points 0, step, 2·step, … of each ring; `step` divides rings and segments.
+ */
+function latLongTriangles(rings: number, segments: number, step: number): Uint32Array {
+  const north = 1
+  const south = 2 + (rings - 1) * segments
+  const ringStart = (k: number): number => 2 + (k - 1) * segments // first point of ring k (1…rings−1)
   const triangles: number[] = []
-  for (let s = 0; s < segments; s++) {
-    const t = (s + 1) % segments
+  for (let s = 0; s < segments; s += step) {
+    const t = (s + step) % segments
     // Around the poles. Seen from outside (from +y at the north pole), azimuth s → s+1 turns from x toward z,
     // which is clockwise seen from +y, so the fan is (pole, t, s).
-    triangles.push(north, ringStart(1) + t, ringStart(1) + s)
-    triangles.push(south, ringStart(rings - 1) + s, ringStart(rings - 1) + t)
-    for (let k = 1; k < rings - 1; k++) {
+    triangles.push(north, ringStart(step) + t, ringStart(step) + s)
+    triangles.push(south, ringStart(rings - step) + s, ringStart(rings - step) + t)
+    for (let k = step; k < rings - step; k += step) {
       const a = ringStart(k) + s,
         b = ringStart(k) + t,
-        c = ringStart(k + 1) + s,
-        d = ringStart(k + 1) + t
+        c = ringStart(k + step) + s,
+        d = ringStart(k + step) + t
       triangles.push(a, b, c, b, d, c)
     }
   }
-  return { points, pointCount, triangles: Uint32Array.from(triangles), orbitRadius, moonRadius }
+  return Uint32Array.from(triangles)
 }

@@ -50,8 +50,10 @@ export function createMoonView(
   })
   const { scene } = stage
 
+  // 24 × 12: the earth is about 60 px across in a 1280 × 720 view and 90 px in the lecture's; a 24-gon outline of
+  // that size strays from the circle by r(1 − cos 7.5°) < 0.4 px (32 × 16 drew 960 triangles for the same picture).
   const earth = new Mesh(
-    new SphereGeometry(EARTH_RADIUS, 32, 16),
+    new SphereGeometry(EARTH_RADIUS, 24, 12),
     new MeshLambertMaterial({ color: 0x4b5563 }),
   )
   scene.add(earth)
@@ -76,7 +78,7 @@ export function createMoonView(
   const geometry = new BufferGeometry()
   const positionAttribute = new BufferAttribute(positions, 3)
   geometry.setAttribute('position', positionAttribute)
-  geometry.setIndex(new BufferAttribute(mesh.triangles, 1))
+  geometry.setIndex(new BufferAttribute(mesh.drawnTriangles, 1))
   const moon = new Mesh(geometry, new MeshLambertMaterial({ color: new Color(color) }))
   // Culling would need a bounding sphere of points that may be wild; the moon is always near the orbit or hidden.
   moon.frustumCulled = false
