@@ -17,6 +17,7 @@ import {
   Vector3,
 } from 'three'
 import { LineMaterial } from 'three/addons/lines/LineMaterial.js'
+import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js'
 import type { SharedRenderer } from '../../app/renderer'
 import { createAxes, createLabel, createStage, withVertexColor, type Stage } from '../../render/stage'
 import { sphereGrid } from '../../render/sphere-grid'
@@ -63,13 +64,16 @@ function createArrow(
   // vertexColors (white): the same program as the aircraft's (withVertexColor).
   const material = new MeshLambertMaterial({ color, vertexColors: true })
   const shaftLength = through ? 2 * length : length
-  const shaft = new Mesh(withVertexColor(new CylinderGeometry(0.03, 0.03, shaftLength, 12)), material)
-  shaft.position.y = through ? 0 : length / 2
-  const head = new Mesh(withVertexColor(new ConeGeometry(0.09, 0.26, 16)), material.clone())
-  head.position.y = length + 0.13
+  // Shaft and head in one geometry: one draw call an arrow (the views show ten arrows).
+  const shaft = new CylinderGeometry(0.03, 0.03, shaftLength, 12).translate(0, through ? 0 : length / 2, 0)
+  const head = new ConeGeometry(0.09, 0.26, 16).translate(0, length + 0.13, 0)
+  const geometry = mergeGeometries([shaft, head])
+  shaft.dispose()
+  head.dispose()
+  const arrow = new Mesh(withVertexColor(geometry), material)
   const text = createLabel(label, labelColor, 0.32)
   text.position.y = length + 0.36
-  group.add(shaft, head, text)
+  group.add(arrow, text)
   return group
 }
 const Y_AXIS = new Vector3(0, 1, 0)
