@@ -113,6 +113,20 @@ function box(
   return piece(new BoxGeometry(w, h, d), color, at(x, y, z))
 }
 
+/**
+ * The top face of a box(w, h, d, x, y, z) alone, at height `top` = y + h/2: for markings a few millimetres thick,
+ * whose sides are under a pixel tall from where the person stands (at 3 m a pixel of the view spans about 6 mm) and
+ * whose bottom lies inside what they rest on. Two triangles instead of twelve: software GL's frame cost here grows
+ * with triangles (the 200 chequer squares as boxes took a quarter of the frame).
+ */
+function plate(w: number, d: number, x: number, top: number, z: number, color: number): BufferGeometry {
+  return piece(
+    new PlaneGeometry(w, d),
+    color,
+    at(x, top, z).multiply(new Matrix4().makeRotationX(-Math.PI / 2)),
+  )
+}
+
 function merge(pieces: BufferGeometry[]): BufferGeometry {
   const merged = mergeGeometries(pieces, false)
   for (const p of pieces) p.dispose()
@@ -135,12 +149,12 @@ function terrainPieces(): BufferGeometry[] {
   pieces.push(box(2000, 0.06, 45, 0, 0.03, runwayZ, c.asphalt))
   const top = 0.065
   // Centreline dashes: 30 m long, 0.9 m wide, every 50 m; edge lines; threshold "piano keys" at both ends.
-  for (let x = -925; x <= 925; x += 50) pieces.push(box(30, 0.01, 0.9, x, top, runwayZ, c.marking))
-  for (const side of [-1, 1]) pieces.push(box(1990, 0.01, 0.9, 0, top, runwayZ + side * 21.5, c.marking))
+  for (let x = -925; x <= 925; x += 50) pieces.push(plate(30, 0.9, x, top + 0.005, runwayZ, c.marking))
+  for (const side of [-1, 1]) pieces.push(plate(1990, 0.9, 0, top + 0.005, runwayZ + side * 21.5, c.marking))
   for (const end of [-1, 1]) {
     for (let k = 0; k < 12; k++) {
       const z = runwayZ - 19.8 + k * 3.6 + (k >= 6 ? 3.6 : 0) - 1.8
-      pieces.push(box(30, 0.01, 1.8, end * 970, top, z, c.marking))
+      pieces.push(plate(30, 1.8, end * 970, top + 0.005, z, c.marking))
     }
   }
   // Yellow taxi lines, 15 cm wide: along the taxiway and across the apron, passing in front of the person.
@@ -154,7 +168,7 @@ function terrainPieces(): BufferGeometry[] {
   for (let i = 0; i < 20; i++)
     for (let j = 0; j < 20; j++)
       if ((i + j) % 2 === 0)
-        pieces.push(box(0.1, 0.002, 0.1, -0.95 + 0.1 * i, 0.0445, -0.05 + 0.1 * j, c.boardDark))
+        pieces.push(plate(0.1, 0.1, -0.95 + 0.1 * i, 0.0455, -0.05 + 0.1 * j, c.boardDark))
   return pieces
 }
 
