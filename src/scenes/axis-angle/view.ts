@@ -12,15 +12,15 @@ import {
   LineBasicMaterial,
   LineSegments,
   Mesh,
-  MeshStandardMaterial,
+  MeshLambertMaterial,
   Quaternion,
-  SphereGeometry,
   Vector3,
-  WireframeGeometry,
 } from 'three'
 import { LineMaterial } from 'three/addons/lines/LineMaterial.js'
+import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js'
 import type { SharedRenderer } from '../../app/renderer'
 import { createAxes, createLabel, createStage, withVertexColor, type Stage } from '../../render/stage'
+import { sphereGrid } from '../../render/sphere-grid'
 import { AIRCRAFT_POINTS, createAircraft, type Aircraft } from '../../render/aircraft'
 import { toThreeQuaternion, toThreeVector } from '../../render/convert'
 import { WideLine, WideLineGeometry } from '../../render/wide-line'
@@ -62,15 +62,18 @@ function createArrow(
 ): Group {
   const group = new Group()
   // vertexColors (white): the same program as the aircraft's (withVertexColor).
-  const material = new MeshStandardMaterial({ color, roughness: 0.5, vertexColors: true })
+  const material = new MeshLambertMaterial({ color, vertexColors: true })
   const shaftLength = through ? 2 * length : length
-  const shaft = new Mesh(withVertexColor(new CylinderGeometry(0.03, 0.03, shaftLength, 12)), material)
-  shaft.position.y = through ? 0 : length / 2
-  const head = new Mesh(withVertexColor(new ConeGeometry(0.09, 0.26, 16)), material.clone())
-  head.position.y = length + 0.13
+  // Shaft and head in one geometry: one draw call an arrow (the views show ten arrows).
+  const shaft = new CylinderGeometry(0.03, 0.03, shaftLength, 12).translate(0, through ? 0 : length / 2, 0)
+  const head = new ConeGeometry(0.09, 0.26, 16).translate(0, length + 0.13, 0)
+  const geometry = mergeGeometries([shaft, head])
+  shaft.dispose()
+  head.dispose()
+  const arrow = new Mesh(withVertexColor(geometry), material)
   const text = createLabel(label, labelColor, 0.32)
   text.position.y = length + 0.36
-  group.add(shaft, head, text)
+  group.add(arrow, text)
   return group
 }
 const Y_AXIS = new Vector3(0, 1, 0)
@@ -149,7 +152,7 @@ export function createAxisAngleViews(options: {
     stage.scene.add(createAxes(2.3))
     stage.scene.add(
       new LineSegments(
-        new WireframeGeometry(new SphereGeometry(TRAIL_RADIUS, 24, 12)),
+        sphereGrid(TRAIL_RADIUS, 24, 12),
         new LineBasicMaterial({ color: 0x8a94a6, transparent: true, opacity: 0.14, depthWrite: false }),
       ),
     )
