@@ -29,8 +29,8 @@ const noisy = perturb(threeRotation([1, 2, 3], 40), 0.1, 7)
 const U = 2 ** -53 // Higham's u (tests/math/helpers.ts)
 /**
  * Measured (scripts/measure-bounds/scenes.ts, margin 4 unless said otherwise):
- * - repairs: 2·10⁶ matrices (stopped there for time on a loaded machine, short of issue 15's 10⁷) s·R + noise (R three.js rotations about random axes, s ∈ {1, 2, [0.5, 3]}, noise ≤ 0.1 incl.
- *   0 and tiny), one repair of each kind per matrix: the statistics the tests check, whose exact values are the closed
+ * - repairs: 10⁷ matrices (2744 s niced; six maxima grew by up to 25% from 2·10⁶) s·R + noise (R three.js rotations
+ *   about random axes, s ∈ {1, 2, [0.5, 3]}, noise ≤ 0.1 incl. 0 and tiny), one repair of each kind per matrix: the statistics the tests check, whose exact values are the closed
  *   forms 0, 1, −1, L³, L;
  * - ortho: 10⁷ matrices (1056 s niced; the maxima were the same at 6·10⁶) of entries k/1000 in [−2, 2] with
  *   |det| > 1e-3, half of them with a second row (or column) nearly parallel to the first and a large third (the
@@ -39,14 +39,14 @@ const U = 2 ** -53 // Higham's u (tests/math/helpers.ts)
  * - moon-repair: the moon's float32 R (method (b)) at every frame 1…72 000 (1000 orbits; deterministic), repaired.
  */
 const MEASURED = {
-  unitOrthonormality: 9.742e-16, // ‖RᵀR − I‖ after a unit repair (closed form 0)
+  unitOrthonormality: 1.045e-15, // ‖RᵀR − I‖ after a unit repair (closed form 0)
   unitDet: 8.882e-16, // |det − 1|
-  scaledOrthonormality: 2.193e-15, // 'first'/'mean': ‖(R/L)ᵀ(R/L) − I‖
-  scaledDet: 8.882e-16, // |det/L³ − 1|
-  scaledLength: 4.441e-16, // ||row| − L|/L
-  recipe: 2.897e-15, // recipeSteps' last step against orthonormalize (Frobenius; the same method, other roundings)
+  scaledOrthonormality: 2.315e-15, // 'first'/'mean': ‖(R/L)ᵀ(R/L) − I‖
+  scaledDet: 1.11e-15, // |det/L³ − 1|
+  scaledLength: 4.466e-16, // ||row| − L|/L
+  recipe: 3.025e-15, // recipeSteps' last step against orthonormalize (Frobenius; the same method, other roundings)
   slideDet: 6.661e-16, // |det + 1| of the slide's literal recipe
-  gsRecovers: 1.105e-15, // Gram–Schmidt undoing R·S, S·R, R·H: Frobenius to R
+  gsRecovers: 1.11e-15, // Gram–Schmidt undoing R·S, S·R, R·H: Frobenius to R
   gsAngle: 1.009e-15, // its angleToTrue
   angleBetween: 2.22e-15, // rotationAngleBetween of three.js rotations against the exact angle
   lectureVsExact: 2.129e-12, // ortho: the lecture's recipe against the exact frame (Frobenius)
