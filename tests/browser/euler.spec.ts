@@ -39,11 +39,19 @@ test('played step by step, Euler x-y-z (local) and fixed z-y-x (global) end equa
   // After one step the two sides differ (Rx(10°) against Rz(90°)).
   expect(sameOrientation(snapshot.localQuaternion, snapshot.globalQuaternion)).toBeLessThan(0.9)
 
-  // Play animates the remaining steps; a second press pauses at the last whole step.
+  // Play animates the remaining steps; a second press pauses at the last whole step. The second press is made
+  // inside the page on the first frame past step 1: from the test's side, a loaded machine could let the 3.2 s
+  // of animation end between the poll and the press, and a press at the end plays again from the start.
   await page.locator('.euler-play').click()
-  await expect.poll(async () => (await inspect<EulerSnapshot>(page)).progress).toBeGreaterThan(1)
-  await page.locator('.euler-play').click()
-  snapshot = await inspect<EulerSnapshot>(page)
+  snapshot = (await page.evaluate(async () => {
+    const hook = window.animationLab!
+    const progress = (): number => (hook.inspect() as { progress: number }).progress
+    while (progress() <= 1) await new Promise((resolve) => requestAnimationFrame(resolve))
+    document.querySelector<HTMLButtonElement>('.euler-play')!.click()
+    return hook.inspect()
+  })) as EulerSnapshot
+  expect(snapshot.progress).toBeGreaterThan(1)
+  expect(snapshot.progress).toBeLessThan(3)
   expect(snapshot.playing).toBe(false)
   expect(snapshot.step).toBe(Math.floor(snapshot.progress + 1e-9))
 
