@@ -14,7 +14,7 @@ import {
   stepPointsBits,
   stepPointsFloat32,
   stepPointsFloat64,
-} from '../../src/scenes/moon/kernels'
+} from '../../src/scenes/moon/step-kernels'
 import {
   createMoonMesh,
   multiplyRoundedInto,

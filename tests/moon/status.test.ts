@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest'
 import { translator } from '../../src/app/i18n'
-import { MoonSimulation } from '../../src/scenes/moon/simulation'
+import { MoonSimulation } from '../../src/scenes/moon/model'
 import { framesText, orbitsText, statusLines } from '../../src/scenes/moon/status'
 import { strings } from '../../src/scenes/moon/strings'
 

@@ -18,23 +18,19 @@ import {
   S_SHAPE_C,
   S_SHAPE_D,
 } from './history'
-import {
-  iteratePoint,
-  stepPointsBits,
-  stepPointsFloat32,
-  stepPointsFloat64,
-  transformBits,
-  transformFloat32,
-  transformFloat64,
-} from './kernels'
+import { transformBits, transformFloat32, transformFloat64 } from './kernels'
 import { errorsAgainstExact } from './measurement'
 import { CENTRE } from './mesh'
 import { orthonormalityError, orthonormalizeInPlace } from './repair'
-import { multiplyRoundedInto, transformPointsInto } from './rounding'
-import type { MoonSimulation } from './simulation'
-
-/** Beyond this a point's cycle is not stored (3 doubles a frame); the point is then simply iterated. */
-export const MAX_STORED_CYCLE = 1 << 17
+import { transformPointsInto } from './rounding'
+import { installAdvance, MAX_STORED_CYCLE, type MoonSimulation } from './simulation'
+import {
+  iteratePoint,
+  multiplyRoundedInto,
+  stepPointsBits,
+  stepPointsFloat32,
+  stepPointsFloat64,
+} from './step-kernels'
 
 /** What an advance of (a) keeps per point. */
 export interface PointScratch {
@@ -529,3 +525,5 @@ function brentStep<T extends Float64Array | Float32Array>(state: BrentState<T>, 
     state.lambda = 0
   }
 }
+
+installAdvance(AdvanceJob)

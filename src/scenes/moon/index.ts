@@ -12,7 +12,12 @@ import { translator } from '../../app/i18n'
 import type { SceneDefinition } from '../../app/scene'
 import { DisposeBag } from '../../render/dispose'
 import { createSceneState } from '../../ui/scene-state'
-import { createMoonMesh, frameAngle, METHODS, MoonSimulation, type Measurement, type MethodId } from './model'
+// Not './model': it loads advance.ts, which waits for the first frame (runner.ts).
+import { frameAngle } from './angles'
+import type { Measurement } from './measurement'
+import { createMoonMesh } from './mesh'
+import { METHODS, type MethodId } from './settings'
+import { MoonSimulation } from './simulation'
 import type { MoonNotes } from './notes'
 import type { MoonPanel, PanelActions } from './panel'
 import { afterFirstFrame } from '../../ui/after-first-frame'
@@ -96,6 +101,7 @@ const definition: SceneDefinition<MoonState> = {
       maxFrame: LIMITS.frame.max,
       show: showFrame,
       progress: (job, kind) => panel?.progress(job, kind),
+      loadAdvance: () => import('./advance'),
       playing: (playing) => {
         notes?.stopHighlight()
         panel?.playing(playing)
@@ -160,7 +166,7 @@ const definition: SceneDefinition<MoonState> = {
     if (initial.frame > 0) runner.seek(initial.frame)
 
     const loaded = afterFirstFrame()
-      .then(() => Promise.all([import('./panel'), import('./notes')]))
+      .then(() => Promise.all([import('./panel'), import('./notes'), import('./advance')]))
       .then(([{ createMoonPanel }, { createMoonNotes }]) => {
         if (disposed) return
         const state = store.value

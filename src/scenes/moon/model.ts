@@ -11,7 +11,7 @@
  * - history.ts: the plot's bounded, downsampled error history;
  * - simulation.ts: MoonSimulation, the four methods' state at a frame;
  * - advance.ts: advancing it in resumable slices, with cycle detection;
- * - kernels.ts: the hot loops; pseudocode.ts: the slides' pseudocode.
+ * - kernels.ts: the hot loops of a frame's transform; step-kernels.ts: those of an advance; pseudocode.ts: the slides' pseudocode.
  */
 export * from './settings'
 export * from './mesh'
@@ -22,4 +22,5 @@ export * from './measurement'
 export * from './history'
 export * from './simulation'
 export * from './advance'
+export { multiplyRoundedInto } from './step-kernels'
 export * from './pseudocode'

@@ -5,8 +5,8 @@
 import { formatNumber, type Lang, type Translate } from '../../app/i18n'
 import type { SceneFrame } from '../../ui/scene-frame'
 import { button, el, numberField, readout, selectField } from '../../ui/controls'
-import { METHODS, type AdvanceJob, type Measurement, type MethodId, type MoonSimulation } from './model'
-import type { JobKind } from './runner'
+import { METHODS, type Measurement, type MethodId, type MoonSimulation } from './model'
+import type { JobKind, JobProgress } from './runner'
 import { LIMITS, MAGNIFICATIONS, type MoonState } from './state'
 import { statusLines } from './status'
 import type { MoonKey } from './strings'
@@ -31,7 +31,7 @@ export interface MoonPanel {
     m: Measurement,
     drawn: Readonly<Record<MethodId, boolean>>,
   ): void
-  progress(job: AdvanceJob | null, kind: JobKind | null): void
+  progress(job: JobProgress | null, kind: JobKind | null): void
   playing(playing: boolean): void
   cancelled(): void
   /** The frames a jump takes (the field). */

@@ -3,15 +3,7 @@
  * (precision.roundToBits), after every multiplication and addition, as a machine without fused multiply-add would.
  */
 import { precision } from '../../math'
-import {
-  multiplyBits,
-  multiplyFloat32,
-  multiplyFloat64,
-  pointsInFastRange,
-  transformBits,
-  transformFloat32,
-  transformFloat64,
-} from './kernels'
+import { pointsInFastRange, transformBits, transformFloat32, transformFloat64 } from './kernels'
 import type { PrecisionKind } from './settings'
 
 /** How a loop rounds: 0 not at all (float64), 1 Math.fround (float32), 2 k bits by Veltkamp splitting. */
@@ -58,22 +50,6 @@ export function transformPointsInto(
   if (r.mode === 0) transformFloat64(out, matrix, points)
   else if (r.mode === 1) transformFloat32(out, matrix, points)
   else transformBits(out, matrix, points, r.splitter, r.round, pointsChecked)
-  return out
-}
-
-/**
- * out = a·b (row-major 3×3) rounded as precision.multiplyMat3Into(out, a, b, r.round), bit for bit, through the
- * kernel of r's precision (no call per rounding). Allocation-free; out may be a or b.
- */
-export function multiplyRoundedInto(
-  out: Float64Array,
-  a: Float64Array,
-  b: Float64Array,
-  r: Rounding,
-): Float64Array {
-  if (r.mode === 0) multiplyFloat64(out, a, b)
-  else if (r.mode === 1) multiplyFloat32(out, a, b)
-  else multiplyBits(out, a, b, r.splitter, r.round)
   return out
 }
 

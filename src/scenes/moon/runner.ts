@@ -2,8 +2,12 @@
  * The moon scene's time: play, step, reset, jump and seek. Long advances run in slices inside animation frames
  * (never more than SLICE_MS at a time), show their progress and can be cancelled. No three.js, no DOM building:
  * the scene is told what to show through the host.
+ *
+ * The advancing code (advance.ts) loads after the scene's first frame: a job asked for before it is there (a seek to
+ * the address's frame, play or a step at once) waits for it, showing no progress, and starts when it arrives.
  */
-import type { AdvanceJob, MoonSimulation } from './model'
+import type { AdvanceJob } from './advance'
+import { canAdvance, type MoonSimulation } from './simulation'
 
 /**
  * Work per animation frame (60 fps frames are 16.7 ms): while playing, the views must still be drawn; during a
@@ -16,6 +20,13 @@ const SLICE_UNITS = 20_000
 
 export type JobKind = 'play' | 'jump' | 'seek' | 'step'
 
+/** What the host is shown of a running job. */
+export interface JobProgress {
+  /** 0…1. */
+  readonly progress: number
+  readonly target: number
+}
+
 export interface RunnerHost {
   /** The simulation now (a setting change makes a new one). */
   simulation(): MoonSimulation
@@ -26,7 +37,9 @@ export interface RunnerHost {
   /** The simulation's frame changed: show it and report it. */
   show(): void
   /** A job started, moved on or ended (null: no job). */
-  progress(job: AdvanceJob | null, kind: JobKind | null): void
+  progress(job: JobProgress | null, kind: JobKind | null): void
+  /** Loads advance.ts (the runner asks for it when a job needs it before the scene has loaded it). */
+  loadAdvance(): Promise<unknown>
   playing(playing: boolean): void
   /** A jump or seek was cancelled: the state is as it was. */
   cancelled(): void
@@ -54,8 +67,31 @@ export interface MoonRunner {
   dispose(): void
 }
 
+/** An advance of `sim` to `target`, started once advance.ts has loaded (it works on copies, as AdvanceJob does). */
+class Job implements JobProgress {
+  private job: AdvanceJob | null = null
+  constructor(
+    private readonly sim: MoonSimulation,
+    private readonly requested: number,
+  ) {}
+  get done(): boolean {
+    return this.job?.done ?? false
+  }
+  get progress(): number {
+    return this.job?.progress ?? 0
+  }
+  get target(): number {
+    return this.job?.target ?? this.requested
+  }
+  /** Runs about `units` point-steps; true once done. Call only when canAdvance(). */
+  run(units: number): boolean {
+    this.job ??= this.sim.advance(this.requested)
+    return this.job.run(units)
+  }
+}
+
 export function createMoonRunner(host: RunnerHost): MoonRunner {
-  let job: AdvanceJob | null = null
+  let job: Job | null = null
   let jobKind: JobKind | null = null
   let playing = false
   let stopLoop: (() => void) | null = null
@@ -69,15 +105,17 @@ export function createMoonRunner(host: RunnerHost): MoonRunner {
   const tick = (): void => {
     if (disposed) return
     if (!job && playing) startJob(host.simulation().frame + host.speed(), 'play')
-    if (job) {
+    if (job && canAdvance()) {
       const deadline =
         performance.now() + (jobKind === 'jump' || jobKind === 'seek' ? JUMP_SLICE_MS : SLICE_MS)
       while (!job.run(SLICE_UNITS) && performance.now() < deadline);
       if (job.done) {
+        const kind = jobKind
         job = null
         jobKind = null
         host.progress(null, null)
         host.show()
+        if (kind === 'step') host.stepped()
       } else host.progress(job, jobKind)
     }
     if (!job && !playing) stopAnimation()
@@ -100,7 +138,8 @@ export function createMoonRunner(host: RunnerHost): MoonRunner {
   }
 
   const startJob = (target: number, kind: JobKind): void => {
-    job = host.simulation().advance(Math.min(target, host.maxFrame))
+    if (!canAdvance()) void host.loadAdvance()
+    job = new Job(host.simulation(), Math.min(target, host.maxFrame))
     jobKind = kind
     host.progress(job, jobKind)
     ensureLoop()
@@ -134,7 +173,8 @@ export function createMoonRunner(host: RunnerHost): MoonRunner {
       job = null
       jobKind = null
       const sim = host.simulation()
-      if (direction === 1) {
+      if (direction === 1 && !canAdvance()) startJob(sim.frame + 1, 'step')
+      else if (direction === 1) {
         sim.advanceNow(sim.frame + 1)
         host.show()
         host.stepped()

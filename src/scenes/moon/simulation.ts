@@ -21,7 +21,7 @@
  */
 import { mat3 as glMat3, vec3 as glVec3 } from 'gl-matrix'
 import { DEG, mat3 } from '../../math'
-import { AdvanceJob, MAX_STORED_CYCLE, type PointScratch } from './advance'
+import type { AdvanceJob, PointScratch } from './advance'
 import { frameAngle, rotationYRounded } from './angles'
 import { ErrorHistory, SERIES } from './history'
 import { errorsAgainstExact, type Measurement } from './measurement'
@@ -35,6 +35,26 @@ import { MATRIX_METHODS, type MatrixMethodId, type MethodId, type SimulationSett
  * advance spends on samples (each costs O(points) for (b), (c), (d)).
  */
 export const HISTORY_CAPACITY = 512
+
+/** Beyond this a point's cycle is not stored (3 doubles a frame); the point is then simply iterated. */
+export const MAX_STORED_CYCLE = 1 << 17
+
+/**
+ * Advancing lives in advance.ts (with its kernels), which the scene loads after its first frame: frame 0 needs no
+ * advancing. Loading advance.ts installs its AdvanceJob here (model.ts loads it, so whatever imports the model, as
+ * the tests and the benchmark do, can advance at once); until then advance() throws.
+ */
+let Job: typeof AdvanceJob | null = null
+
+/** @internal Called by advance.ts as it loads. */
+export function installAdvance(job: typeof AdvanceJob): void {
+  Job = job
+}
+
+/** advance.ts has loaded: MoonSimulation.advance and advanceNow can run. */
+export function canAdvance(): boolean {
+  return Job !== null
+}
 
 /** What is known about the periodicity of the rounded iteration (DIGEST §1: at 5°/frame it becomes periodic). */
 export interface Periodicity {
@@ -135,7 +155,8 @@ export class MoonSimulation {
 
   /** Starts advancing to `target` frames; the job works on copies, so cancelling leaves the simulation as it was. */
   advance(target: number, options: AdvanceOptions = {}): AdvanceJob {
-    return new AdvanceJob(this, Math.max(this.frame, Math.floor(target)), options.record ?? true)
+    if (!Job) throw new Error('MoonSimulation.advance: advance.ts is not loaded')
+    return new Job(this, Math.max(this.frame, Math.floor(target)), options.record ?? true)
   }
 
   /** Advances synchronously (tests, small steps). */

@@ -16,7 +16,9 @@ import {
 import type { SharedRenderer } from '../../app/renderer'
 import { createStage, type Stage } from '../../render/stage'
 import { sphereGrid } from '../../render/sphere-grid'
-import { METHODS, type MethodId, type MoonMesh, type MoonSimulation } from './model'
+import type { MoonMesh } from './mesh'
+import { METHODS, type MethodId } from './settings'
+import type { MoonSimulation } from './simulation'
 
 export const EARTH_RADIUS = 0.3
 /** Beyond this distance from the origin (in r) a point is off the picture; the moon is hidden and the overlay says why. */

@@ -1,0 +1,377 @@
+/**
+ * The hot loops that advance the simulation (advance.ts): many frames of P ← M·P (frame-major over the points, and
+ * one point at a time), and R ← R·Rdy, at each precision, as kernels.ts describes. They load with advance.ts, after
+ * the scene's first frame; the transforms the first frame needs stay in kernels.ts.
+ */
+import { precision } from '../../math'
+import { entriesInFastRange, inFastRange, split, transformPointRounded, zerosOfRotationY } from './kernels'
+import type { Rounding } from './rounding'
+
+const _v = new Float64Array(3)
+
+/** The points `active[0..count)` of `a` (3 numbers a point), each advanced `frames` times by P ← M·P, float64. */
+export function stepPointsFloat64(
+  a: Float64Array,
+  active: Int32Array,
+  count: number,
+  m: Float64Array,
+  frames: number,
+): void {
+  const m0 = m[0],
+    m1 = m[1],
+    m2 = m[2],
+    m3 = m[3],
+    m4 = m[4],
+    m5 = m[5],
+    m6 = m[6],
+    m7 = m[7],
+    m8 = m[8]
+  for (let f = 0; f < frames; f++) {
+    for (let k = 0; k < count; k++) {
+      const i = 3 * active[k]
+      const x = a[i],
+        y = a[i + 1],
+        z = a[i + 2]
+      a[i] = m0 * x + m1 * y + m2 * z
+      a[i + 1] = m3 * x + m4 * y + m5 * z
+      a[i + 2] = m6 * x + m7 * y + m8 * z
+    }
+  }
+}
+
+/** The same in float32. */
+export function stepPointsFloat32(
+  a: Float64Array,
+  active: Int32Array,
+  count: number,
+  m: Float64Array,
+  frames: number,
+): void {
+  if (zerosOfRotationY(m)) {
+    stepPointsFloat32RotationY(a, active, count, m, frames)
+    return
+  }
+  const r = Math.fround
+  const m0 = m[0],
+    m1 = m[1],
+    m2 = m[2],
+    m3 = m[3],
+    m4 = m[4],
+    m5 = m[5],
+    m6 = m[6],
+    m7 = m[7],
+    m8 = m[8]
+  for (let f = 0; f < frames; f++) {
+    for (let k = 0; k < count; k++) {
+      const i = 3 * active[k]
+      const x = a[i],
+        y = a[i + 1],
+        z = a[i + 2]
+      a[i] = r(r(r(m0 * x) + r(m1 * y)) + r(m2 * z))
+      a[i + 1] = r(r(r(m3 * x) + r(m4 * y)) + r(m5 * z))
+      a[i + 2] = r(r(r(m6 * x) + r(m7 * y)) + r(m8 * z))
+    }
+  }
+}
+
+/** The same with a k-bit mantissa (C = 2^(52 − k) + 1); outside the safe range through the math core's rounder. */
+export function stepPointsBits(
+  a: Float64Array,
+  active: Int32Array,
+  count: number,
+  m: Float64Array,
+  frames: number,
+  C: number,
+  round: (x: number) => number,
+): void {
+  const m0 = m[0],
+    m1 = m[1],
+    m2 = m[2],
+    m3 = m[3],
+    m4 = m[4],
+    m5 = m[5],
+    m6 = m[6],
+    m7 = m[7],
+    m8 = m[8]
+  const fast = entriesInFastRange(m)
+  if (fast && zerosOfRotationY(m)) {
+    stepPointsBitsRotationY(a, active, count, m, frames, C, round)
+    return
+  }
+  for (let f = 0; f < frames; f++) {
+    for (let k = 0; k < count; k++) {
+      const i = 3 * active[k]
+      const x = a[i],
+        y = a[i + 1],
+        z = a[i + 2]
+      if (fast && inFastRange(x, y, z)) {
+        a[i] = split(split(split(m0 * x, C) + split(m1 * y, C), C) + split(m2 * z, C), C)
+        a[i + 1] = split(split(split(m3 * x, C) + split(m4 * y, C), C) + split(m5 * z, C), C)
+        a[i + 2] = split(split(split(m6 * x, C) + split(m7 * y, C), C) + split(m8 * z, C), C)
+      } else {
+        _v[0] = x
+        _v[1] = y
+        _v[2] = z
+        precision.applyMat3Into(_v, m, _v, round)
+        a[i] = _v[0]
+        a[i + 1] = _v[1]
+        a[i + 2] = _v[2]
+      }
+    }
+  }
+}
+
+/** stepPointsFloat32 for a matrix with the zeros of Ry (see zerosOfRotationY). */
+function stepPointsFloat32RotationY(
+  a: Float64Array,
+  active: Int32Array,
+  count: number,
+  m: Float64Array,
+  frames: number,
+): void {
+  const r = Math.fround
+  const m0 = m[0],
+    m1 = m[1],
+    m2 = m[2],
+    m3 = m[3],
+    m4 = m[4],
+    m5 = m[5],
+    m6 = m[6],
+    m7 = m[7],
+    m8 = m[8]
+  for (let f = 0; f < frames; f++) {
+    for (let k = 0; k < count; k++) {
+      const i = 3 * active[k]
+      const z = a[i + 2],
+        y = a[i + 1],
+        x = a[i]
+      a[i + 2] = r(r(m6 * x) + m7 * y + r(m8 * z))
+      a[i + 1] = m3 * x + r(m4 * y) + m5 * z
+      a[i] = r(r(m0 * x) + m1 * y + r(m2 * z))
+    }
+  }
+}
+
+/** stepPointsBits for a matrix with the zeros of Ry and entries in the fast range. */
+function stepPointsBitsRotationY(
+  a: Float64Array,
+  active: Int32Array,
+  count: number,
+  m: Float64Array,
+  frames: number,
+  C: number,
+  round: (x: number) => number,
+): void {
+  const m0 = m[0],
+    m1 = m[1],
+    m2 = m[2],
+    m3 = m[3],
+    m4 = m[4],
+    m5 = m[5],
+    m6 = m[6],
+    m7 = m[7],
+    m8 = m[8]
+  for (let f = 0; f < frames; f++) {
+    for (let k = 0; k < count; k++) {
+      const i = 3 * active[k]
+      const z = a[i + 2],
+        y = a[i + 1],
+        x = a[i]
+      if (inFastRange(x, y, z)) {
+        a[i + 2] = split(split(m6 * x, C) + m7 * y + split(m8 * z, C), C)
+        a[i + 1] = m3 * x + split(m4 * y, C) + m5 * z
+        a[i] = split(split(m0 * x, C) + m1 * y + split(m2 * z, C), C)
+      } else transformPointRounded(a, i, m, a, round)
+    }
+  }
+}
+
+// The one-frame transforms, out = M·P for every point of `points` (out may be points; points.length a multiple of 3).
+// Each loop runs backwards and reads a point's last coordinate first: V8 then keeps one bounds check a point, not six
+// (bench/moon.bench.ts: the forward loop ran at 0.8× the hand-inlined one, this one at 1.1×).
+
+export function multiplyFloat64(out: Float64Array, a: Float64Array, b: Float64Array): void {
+  const a00 = a[0],
+    a01 = a[1],
+    a02 = a[2],
+    a10 = a[3],
+    a11 = a[4],
+    a12 = a[5],
+    a20 = a[6],
+    a21 = a[7],
+    a22 = a[8]
+  const b00 = b[0],
+    b01 = b[1],
+    b02 = b[2],
+    b10 = b[3],
+    b11 = b[4],
+    b12 = b[5],
+    b20 = b[6],
+    b21 = b[7],
+    b22 = b[8]
+  out[0] = a00 * b00 + a01 * b10 + a02 * b20
+  out[1] = a00 * b01 + a01 * b11 + a02 * b21
+  out[2] = a00 * b02 + a01 * b12 + a02 * b22
+  out[3] = a10 * b00 + a11 * b10 + a12 * b20
+  out[4] = a10 * b01 + a11 * b11 + a12 * b21
+  out[5] = a10 * b02 + a11 * b12 + a12 * b22
+  out[6] = a20 * b00 + a21 * b10 + a22 * b20
+  out[7] = a20 * b01 + a21 * b11 + a22 * b21
+  out[8] = a20 * b02 + a21 * b12 + a22 * b22
+}
+
+export function multiplyFloat32(out: Float64Array, a: Float64Array, b: Float64Array): void {
+  const r = Math.fround
+  const a00 = a[0],
+    a01 = a[1],
+    a02 = a[2],
+    a10 = a[3],
+    a11 = a[4],
+    a12 = a[5],
+    a20 = a[6],
+    a21 = a[7],
+    a22 = a[8]
+  const b00 = b[0],
+    b01 = b[1],
+    b02 = b[2],
+    b10 = b[3],
+    b11 = b[4],
+    b12 = b[5],
+    b20 = b[6],
+    b21 = b[7],
+    b22 = b[8]
+  out[0] = r(r(r(a00 * b00) + r(a01 * b10)) + r(a02 * b20))
+  out[1] = r(r(r(a00 * b01) + r(a01 * b11)) + r(a02 * b21))
+  out[2] = r(r(r(a00 * b02) + r(a01 * b12)) + r(a02 * b22))
+  out[3] = r(r(r(a10 * b00) + r(a11 * b10)) + r(a12 * b20))
+  out[4] = r(r(r(a10 * b01) + r(a11 * b11)) + r(a12 * b21))
+  out[5] = r(r(r(a10 * b02) + r(a11 * b12)) + r(a12 * b22))
+  out[6] = r(r(r(a20 * b00) + r(a21 * b10)) + r(a22 * b20))
+  out[7] = r(r(r(a20 * b01) + r(a21 * b11)) + r(a22 * b21))
+  out[8] = r(r(r(a20 * b02) + r(a21 * b12)) + r(a22 * b22))
+}
+
+/**
+ * k bits; entries in the fast range keep every product within [2^−116, 2^100] and so every value in the rounder's
+ * fast range (the argument above, with products for coordinates). Otherwise through the math core.
+ */
+export function multiplyBits(
+  out: Float64Array,
+  a: Float64Array,
+  b: Float64Array,
+  C: number,
+  round: (x: number) => number,
+): void {
+  if (!entriesInFastRange(a) || !entriesInFastRange(b)) {
+    precision.multiplyMat3Into(out, a, b, round)
+    return
+  }
+  const a00 = a[0],
+    a01 = a[1],
+    a02 = a[2],
+    a10 = a[3],
+    a11 = a[4],
+    a12 = a[5],
+    a20 = a[6],
+    a21 = a[7],
+    a22 = a[8]
+  const b00 = b[0],
+    b01 = b[1],
+    b02 = b[2],
+    b10 = b[3],
+    b11 = b[4],
+    b12 = b[5],
+    b20 = b[6],
+    b21 = b[7],
+    b22 = b[8]
+  out[0] = split(split(split(a00 * b00, C) + split(a01 * b10, C), C) + split(a02 * b20, C), C)
+  out[1] = split(split(split(a00 * b01, C) + split(a01 * b11, C), C) + split(a02 * b21, C), C)
+  out[2] = split(split(split(a00 * b02, C) + split(a01 * b12, C), C) + split(a02 * b22, C), C)
+  out[3] = split(split(split(a10 * b00, C) + split(a11 * b10, C), C) + split(a12 * b20, C), C)
+  out[4] = split(split(split(a10 * b01, C) + split(a11 * b11, C), C) + split(a12 * b21, C), C)
+  out[5] = split(split(split(a10 * b02, C) + split(a11 * b12, C), C) + split(a12 * b22, C), C)
+  out[6] = split(split(split(a20 * b00, C) + split(a21 * b10, C), C) + split(a22 * b20, C), C)
+  out[7] = split(split(split(a20 * b01, C) + split(a21 * b11, C), C) + split(a22 * b21, C), C)
+  out[8] = split(split(split(a20 * b02, C) + split(a21 * b12, C), C) + split(a22 * b22, C), C)
+}
+
+/**
+ * One point (x, y, z) = p[0..3) advanced `count` frames, storing the state after frame i at store[3i..3i+3) when
+ * `store` is given (for a point's cycle). A single point is a dependency chain, several times slower a step than
+ * the frame-major loops: use this only where it must be.
+ */
+export function iteratePoint(
+  p: Float64Array,
+  m: Float64Array,
+  count: number,
+  store: Float64Array | null,
+  mode: 0 | 1 | 2,
+  C: number,
+  round: (x: number) => number,
+): void {
+  const m0 = m[0],
+    m1 = m[1],
+    m2 = m[2],
+    m3 = m[3],
+    m4 = m[4],
+    m5 = m[5],
+    m6 = m[6],
+    m7 = m[7],
+    m8 = m[8]
+  const r = Math.fround
+  const fast = mode === 2 && entriesInFastRange(m)
+  let x = p[0],
+    y = p[1],
+    z = p[2]
+  for (let i = 1; i <= count; i++) {
+    let nx: number, ny: number, nz: number
+    if (mode === 0) {
+      nx = m0 * x + m1 * y + m2 * z
+      ny = m3 * x + m4 * y + m5 * z
+      nz = m6 * x + m7 * y + m8 * z
+    } else if (mode === 1) {
+      nx = r(r(r(m0 * x) + r(m1 * y)) + r(m2 * z))
+      ny = r(r(r(m3 * x) + r(m4 * y)) + r(m5 * z))
+      nz = r(r(r(m6 * x) + r(m7 * y)) + r(m8 * z))
+    } else if (fast && inFastRange(x, y, z)) {
+      nx = split(split(split(m0 * x, C) + split(m1 * y, C), C) + split(m2 * z, C), C)
+      ny = split(split(split(m3 * x, C) + split(m4 * y, C), C) + split(m5 * z, C), C)
+      nz = split(split(split(m6 * x, C) + split(m7 * y, C), C) + split(m8 * z, C), C)
+    } else {
+      _v[0] = x
+      _v[1] = y
+      _v[2] = z
+      precision.applyMat3Into(_v, m, _v, round)
+      nx = _v[0]
+      ny = _v[1]
+      nz = _v[2]
+    }
+    x = nx
+    y = ny
+    z = nz
+    if (store !== null) {
+      store[3 * i] = x
+      store[3 * i + 1] = y
+      store[3 * i + 2] = z
+    }
+  }
+  p[0] = x
+  p[1] = y
+  p[2] = z
+}
+
+/**
+ * out = a·b (row-major 3×3) rounded as precision.multiplyMat3Into(out, a, b, r.round), bit for bit, through the
+ * kernel of r's precision (no call per rounding). Allocation-free; out may be a or b.
+ */
+export function multiplyRoundedInto(
+  out: Float64Array,
+  a: Float64Array,
+  b: Float64Array,
+  r: Rounding,
+): Float64Array {
+  if (r.mode === 0) multiplyFloat64(out, a, b)
+  else if (r.mode === 1) multiplyFloat32(out, a, b)
+  else multiplyBits(out, a, b, r.splitter, r.round)
+  return out
+}
