@@ -21,7 +21,7 @@ import { afterFirstFrame } from '../../ui/after-first-frame'
 import type { Key, Lab } from './fields'
 import type { RotationPanel } from './rotation-panel'
 import { createRotationBand } from './band'
-import { rotationLab } from './model'
+import { rotationLab } from './rotation-model'
 import { DEG } from '../../math/units'
 import {
   ANGLE_LIMIT_DEGREES,

@@ -20,13 +20,13 @@
  * Errors are codes with small details (never the whole typed text: it may be huge, HTML, or "NaN"), so that the
  * scene can word them in both languages.
  */
+// The limits of a component live in components.ts: the scene's first frame needs them (state.ts), not the parser.
+import { MAX_COMPONENT, MIN_COMPONENT } from './components'
+
+export { MAX_COMPONENT, MIN_COMPONENT }
 
 /** No quaternion needs more; longer text is a paste accident or hostile. */
 export const MAX_TEXT_LENGTH = 200
-/** Components are limited to 10⁶ in size, so that products (≤ 4·10¹²), |q|² and inverses stay exact-ish and finite. */
-export const MAX_COMPONENT = 1e6
-/** …and non-zero components to at least 10⁻⁶, so that |q|² never underflows and q⁻¹ stays below 10⁶ per component. */
-export const MIN_COMPONENT = 1e-6
 
 export type ParseError =
   | { code: 'empty' }

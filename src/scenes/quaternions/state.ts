@@ -3,7 +3,7 @@
  * Angles are in degrees here because this is the UI edge; the names say so.
  */
 import { ParamReader, formatParamNumbers, formatParamNumber } from '../../app/params'
-import { MAX_COMPONENT, MIN_COMPONENT } from './parse'
+import { MAX_COMPONENT, MIN_COMPONENT } from './components'
 
 export type Part = 'algebra' | 'rotation'
 export const PARTS: readonly Part[] = ['algebra', 'rotation']

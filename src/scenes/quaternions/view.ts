@@ -32,7 +32,7 @@ import type { SharedRenderer } from '../../app/renderer'
 import { toThreeVector } from '../../render/convert'
 import { createAxes, createStage } from '../../render/stage'
 import type { DisposeBag } from '../../render/dispose'
-import { rotationCircleInto } from './model'
+import { rotationCircleInto } from './rotation-model'
 
 export const COLORS = {
   axis: 0x7b2cbf,
