@@ -1,5 +1,5 @@
 /**
- * Wide polylines (three's LineMaterial, as Line2 draws them) WITHOUT instancing.
+ * Wide polylines (three's LineMaterial, as Line2 draws them) WITHOUT instancing, and a compact material for them.
  *
  * Line2 draws one instance of an 8-vertex quad per segment. The software WebGL that the lecture-hall
  * fallback and the bench run on (SwiftShader) runs an instanced draw call as one draw per instance, so a
@@ -8,17 +8,27 @@
  * are written out into one ordinary indexed geometry, with the per-instance attributes repeated on each
  * of a segment's vertices. LineMaterial's shader reads the same attributes either way (instanceStart,
  * instanceEnd, instanceDistanceStart/End), so the picture is the same, in one real draw call.
+ *
+ * WideLineMaterial is LineMaterial's shader (three.js r187) cut down to what these scenes draw: a width in
+ * screen pixels, one colour, an opacity, and optionally dashes. LineMaterial also carries world-unit widths,
+ * per-vertex colours, alpha-to-coverage, fog, clipping and logarithmic depth (3.5 kB gzip of shader text,
+ * in the first frame's JavaScript); none of them is used here (no fog, clipping planes or logarithmic depth
+ * buffer anywhere in the app). The lines that remain are LineMaterial's, in its order, so the same pixels come
+ * out (checked by screenshots of #/axis-angle and #/interpolation before and after, pl/en, 1280×720 and a
+ * 640×400 embed).
  */
 import {
   BufferGeometry,
+  Color,
   Float32BufferAttribute,
   Mesh,
+  ShaderMaterial,
   Sphere,
   Uint32BufferAttribute,
+  Vector2,
   Vector3,
   Vector4,
 } from 'three'
-import type { LineMaterial } from 'three/addons/lines/LineMaterial.js'
 
 /** LineSegmentsGeometry's quad (three.js r187): its corners, uv and triangles, per segment. */
 const QUAD_POSITIONS = [-1, 2, 0, 1, 2, 0, -1, 1, 0, 1, 1, 0, -1, 0, 0, 1, 0, 0, -1, -1, 0, 1, -1, 0]
@@ -127,11 +137,151 @@ export class WideLineGeometry extends BufferGeometry {
   }
 }
 
+/** LineMaterial's vertex shader without WORLD_UNITS, vertex colours, log depth, clipping and fog. */
+const VERTEX = /* glsl */ `
+uniform float linewidth;
+uniform vec2 resolution;
+attribute vec3 instanceStart;
+attribute vec3 instanceEnd;
+varying vec2 vUv;
+#ifdef USE_DASH
+uniform float dashScale;
+attribute float instanceDistanceStart;
+attribute float instanceDistanceEnd;
+varying float vLineDistance;
+#endif
+float trimSegmentAlpha(const in vec4 start, const in vec4 end) {
+  float a = projectionMatrix[2][2];
+  float b = projectionMatrix[3][2];
+  float nearEstimate = (a > 0.0) ? (-b / (a + 1.0)) : (-0.5 * b / a);
+  return (nearEstimate - start.z) / (end.z - start.z);
+}
+void main() {
+  float aspect = resolution.x / resolution.y;
+  vec4 start = modelViewMatrix * vec4(instanceStart, 1.0);
+  vec4 end = modelViewMatrix * vec4(instanceEnd, 1.0);
+#ifdef USE_DASH
+  float lineDistanceStart = dashScale * instanceDistanceStart;
+  float lineDistanceEnd = dashScale * instanceDistanceEnd;
+#endif
+  vUv = uv;
+  bool perspective = (projectionMatrix[2][3] == -1.0);
+  if (perspective) {
+    if (start.z < 0.0 && end.z >= 0.0) {
+      float alpha = trimSegmentAlpha(start, end);
+      end.xyz = mix(start.xyz, end.xyz, alpha);
+#ifdef USE_DASH
+      lineDistanceEnd = mix(lineDistanceStart, lineDistanceEnd, alpha);
+#endif
+    } else if (end.z < 0.0 && start.z >= 0.0) {
+      float alpha = trimSegmentAlpha(end, start);
+      start.xyz = mix(end.xyz, start.xyz, alpha);
+#ifdef USE_DASH
+      lineDistanceStart = mix(lineDistanceEnd, lineDistanceStart, alpha);
+#endif
+    }
+  }
+#ifdef USE_DASH
+  vLineDistance = (position.y < 0.5) ? lineDistanceStart : lineDistanceEnd;
+#endif
+  vec4 clipStart = projectionMatrix * start;
+  vec4 clipEnd = projectionMatrix * end;
+  vec3 ndcStart = clipStart.xyz / clipStart.w;
+  vec3 ndcEnd = clipEnd.xyz / clipEnd.w;
+  vec2 dir = ndcEnd.xy - ndcStart.xy;
+  dir.x *= aspect;
+  dir = normalize(dir);
+  vec2 offset = vec2(dir.y, -dir.x);
+  dir.x /= aspect;
+  offset.x /= aspect;
+  if (position.x < 0.0) offset *= -1.0;
+  if (position.y < 0.0) {
+    offset += -dir;
+  } else if (position.y > 1.0) {
+    offset += dir;
+  }
+  offset *= linewidth;
+  offset /= resolution.y;
+  vec4 clip = (position.y < 0.5) ? clipStart : clipEnd;
+  offset *= clip.w;
+  clip.xy += offset;
+  gl_Position = clip;
+}
+`
+
+/** LineMaterial's fragment shader, likewise (round caps by discarding outside the unit disc; dashes). */
+const FRAGMENT = /* glsl */ `
+uniform vec3 diffuse;
+uniform float opacity;
+varying vec2 vUv;
+#ifdef USE_DASH
+uniform float dashOffset;
+uniform float dashSize;
+uniform float gapSize;
+varying float vLineDistance;
+#endif
+void main() {
+  float alpha = opacity;
+  vec4 diffuseColor = vec4(diffuse, alpha);
+#ifdef USE_DASH
+  if (vUv.y < -1.0 || vUv.y > 1.0) discard;
+  if (mod(vLineDistance + dashOffset, dashSize + gapSize) > dashSize) discard;
+#endif
+  if (abs(vUv.y) > 1.0) {
+    float a = vUv.x;
+    float b = (vUv.y > 0.0) ? vUv.y - 1.0 : vUv.y + 1.0;
+    float len2 = a * a + b * b;
+    if (len2 > 1.0) discard;
+  }
+  gl_FragColor = vec4(diffuseColor.rgb, alpha);
+  #include <tonemapping_fragment>
+  #include <colorspace_fragment>
+  #include <premultiplied_alpha_fragment>
+}
+`
+
+/** What a WideLineMaterial draws: LineMaterial's parameters of the same names (linewidth in CSS pixels). */
+export interface WideLineMaterialParameters {
+  color: number
+  linewidth: number
+  opacity?: number
+  transparent?: boolean
+  /** Dashes along the line (WideLineGeometry.computeLineDistances must have run), in world units. */
+  dashed?: { dashSize: number; gapSize: number }
+}
+
+/** LineMaterial for screen-space widths only (see the top of this file). */
+export class WideLineMaterial extends ShaderMaterial {
+  /** The size of the viewport the line is drawn into, in pixels (as LineMaterial.resolution). */
+  readonly resolution: Vector2
+
+  constructor(parameters: WideLineMaterialParameters) {
+    const resolution = new Vector2()
+    super({
+      uniforms: {
+        diffuse: { value: new Color(parameters.color) },
+        opacity: { value: parameters.opacity ?? 1 },
+        linewidth: { value: parameters.linewidth },
+        resolution: { value: resolution },
+        dashScale: { value: 1 },
+        dashOffset: { value: 0 },
+        dashSize: { value: parameters.dashed?.dashSize ?? 1 },
+        gapSize: { value: parameters.dashed?.gapSize ?? 1 },
+      },
+      defines: parameters.dashed ? { USE_DASH: '' } : {},
+      vertexShader: VERTEX,
+      fragmentShader: FRAGMENT,
+      transparent: parameters.transparent ?? false,
+    })
+    this.resolution = resolution
+  }
+}
+
 const _viewport = /*@__PURE__*/ new Vector4()
 
-/** A wide polyline: a mesh of WideLineGeometry drawn with a LineMaterial (Line2's look, no instancing). */
-export class WideLine extends Mesh<WideLineGeometry, LineMaterial> {
-  constructor(geometry = new WideLineGeometry(), material: LineMaterial) {
+/** A wide polyline: a mesh of WideLineGeometry drawn with a WideLineMaterial (Line2's look, no instancing). */
+export class WideLine extends Mesh<WideLineGeometry, WideLineMaterial> {
+  constructor(geometry = new WideLineGeometry(), material: WideLineMaterial) {
     super(geometry, material)
     // As Line2 does: the material's resolution is the viewport it is drawn into.
     this.onBeforeRender = (renderer) => {

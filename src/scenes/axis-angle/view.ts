@@ -16,14 +16,13 @@ import {
   Quaternion,
   Vector3,
 } from 'three'
-import { LineMaterial } from 'three/addons/lines/LineMaterial.js'
 import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js'
 import type { SharedRenderer } from '../../app/renderer'
 import { createAxes, createLabel, createStage, withVertexColor, type Stage } from '../../render/stage'
 import { sphereGrid } from '../../render/sphere-grid'
 import { AIRCRAFT_POINTS, createAircraft, type Aircraft } from '../../render/aircraft'
 import { toThreeQuaternion, toThreeVector } from '../../render/convert'
-import { WideLine, WideLineGeometry } from '../../render/wide-line'
+import { WideLine, WideLineGeometry, WideLineMaterial } from '../../render/wide-line'
 import { el } from '../../ui/dom'
 import type { SceneFrame } from '../../ui/scene-frame'
 import type { Quat } from '../../math'
@@ -125,7 +124,7 @@ export function createAxisAngleViews(options: {
 }): AxisAngleViews {
   const { renderer, frame, t } = options
   const stages: Stage[] = []
-  const materials: LineMaterial[] = []
+  const materials: WideLineMaterial[] = []
   const bands: { main: HTMLElement; more: HTMLElement }[] = []
 
   const makeStage = (caption: string, short: string, label: string, className: string): Stage => {
@@ -172,9 +171,9 @@ export function createAxisAngleViews(options: {
   const makeTrail = (stage: Stage, color: number, width: number): TrailPair => {
     const full = new WideLine(
       new WideLineGeometry(),
-      new LineMaterial({ color, linewidth: 2, transparent: true, opacity: 0.45 }),
+      new WideLineMaterial({ color, linewidth: 2, transparent: true, opacity: 0.45 }),
     )
-    const done = new WideLine(new WideLineGeometry(), new LineMaterial({ color, linewidth: width }))
+    const done = new WideLine(new WideLineGeometry(), new WideLineMaterial({ color, linewidth: width }))
     materials.push(full.material, done.material)
     stage.scene.add(full, done)
     return { full, done }

@@ -15,7 +15,6 @@ import {
   SphereGeometry,
   Vector3,
 } from 'three'
-import { LineMaterial } from 'three/addons/lines/LineMaterial.js'
 import type { SharedRenderer } from '../../app/renderer'
 import type { Lang } from '../../app/i18n'
 import { createStage, createAxes, type Stage } from '../../render/stage'
@@ -23,7 +22,7 @@ import { sphereGrid } from '../../render/sphere-grid'
 import { DisposeBag, disposeObject } from '../../render/dispose'
 import { createAircraft, AIRCRAFT_POINTS, type Aircraft } from '../../render/aircraft'
 import { toThreeQuaternion } from '../../render/convert'
-import { WideLine, WideLineGeometry } from '../../render/wide-line'
+import { WideLine, WideLineGeometry, WideLineMaterial } from '../../render/wide-line'
 import { el } from '../../ui/dom'
 import type { SceneFrame } from '../../ui/scene-frame'
 import { formatDegrees, formatTuple } from '../../ui/format'
@@ -68,7 +67,7 @@ interface ViewRecord {
   methods: Method[]
   aircraft: Map<Method, Aircraft>
   trails: Map<Method, { nose: TrailObjects; wing: TrailObjects }>
-  materials: LineMaterial[]
+  materials: WideLineMaterial[]
   /** slerp's trails, drawn thin in views that do not show slerp. */
   references: WideLine[]
   numbers: HTMLElement
@@ -114,17 +113,17 @@ export function createInterpolationViews(options: {
     positions: Float64Array,
     color: number,
     width: number,
-    materials: LineMaterial[],
+    materials: WideLineMaterial[],
   ): TrailObjects => {
     const points = new Float32Array(positions.length)
     for (let i = 0; i < positions.length; i++) points[i] = positions[i] * TRAIL_RADIUS
-    const fullMaterial = new LineMaterial({
+    const fullMaterial = new WideLineMaterial({
       color,
       linewidth: Math.max(1.5, width * 0.4),
       transparent: true,
       opacity: 0.45,
     })
-    const doneMaterial = new LineMaterial({ color, linewidth: width })
+    const doneMaterial = new WideLineMaterial({ color, linewidth: width })
     materials.push(fullMaterial, doneMaterial)
     const fullGeometry = new WideLineGeometry()
     fullGeometry.setPositions(points)
@@ -138,15 +137,13 @@ export function createInterpolationViews(options: {
     }
   }
 
-  const makeReferenceLine = (positions: Float64Array, materials: LineMaterial[]): WideLine => {
+  const makeReferenceLine = (positions: Float64Array, materials: WideLineMaterial[]): WideLine => {
     const points = new Float32Array(positions.length)
     for (let i = 0; i < positions.length; i++) points[i] = positions[i] * TRAIL_RADIUS
-    const material = new LineMaterial({
+    const material = new WideLineMaterial({
       color: METHOD_COLORS.slerp.line,
       linewidth: 2.5,
-      dashed: true,
-      dashSize: 0.08,
-      gapSize: 0.06,
+      dashed: { dashSize: 0.08, gapSize: 0.06 },
       transparent: true,
       opacity: 0.8,
     })
