@@ -24,7 +24,7 @@ import {
   SphereGeometry,
   Vector3,
 } from 'three'
-import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js'
+import { mergeIndexed } from './merge'
 import { disposeObject } from './dispose'
 
 export const AIRCRAFT_COLORS = {
@@ -117,7 +117,7 @@ export function createAircraft(options: { bodyColor?: number; opacity?: number }
     rotation: [0, -0.35, 0],
   })
 
-  const geometry = mergeGeometries(parts)
+  const geometry = mergeIndexed(parts)
   for (const piece of parts) piece.dispose()
   const material = new MeshLambertMaterial({
     vertexColors: true,

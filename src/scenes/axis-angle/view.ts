@@ -16,7 +16,7 @@ import {
   Quaternion,
   Vector3,
 } from 'three'
-import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js'
+import { mergeIndexed } from '../../render/merge'
 import type { SharedRenderer } from '../../app/renderer'
 import { createAxes, createLabel, createStage, withVertexColor, type Stage } from '../../render/stage'
 import { sphereGrid } from '../../render/sphere-grid'
@@ -66,7 +66,7 @@ function createArrow(
   // Shaft and head in one geometry: one draw call an arrow (the views show ten arrows).
   const shaft = new CylinderGeometry(0.03, 0.03, shaftLength, 12).translate(0, through ? 0 : length / 2, 0)
   const head = new ConeGeometry(0.09, 0.26, 16).translate(0, length + 0.13, 0)
-  const geometry = mergeGeometries([shaft, head])
+  const geometry = mergeIndexed([shaft, head])
   shaft.dispose()
   head.dispose()
   const arrow = new Mesh(withVertexColor(geometry), material)
