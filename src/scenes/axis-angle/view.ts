@@ -16,14 +16,13 @@ import {
   Quaternion,
   Vector3,
 } from 'three'
-import { LineMaterial } from 'three/addons/lines/LineMaterial.js'
-import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js'
+import { mergeIndexed } from '../../render/merge'
 import type { SharedRenderer } from '../../app/renderer'
 import { createAxes, createLabel, createStage, withVertexColor, type Stage } from '../../render/stage'
 import { sphereGrid } from '../../render/sphere-grid'
 import { AIRCRAFT_POINTS, createAircraft, type Aircraft } from '../../render/aircraft'
 import { toThreeQuaternion, toThreeVector } from '../../render/convert'
-import { WideLine, WideLineGeometry } from '../../render/wide-line'
+import { WideLine, WideLineGeometry, WideLineMaterial } from '../../render/wide-line'
 import { el } from '../../ui/dom'
 import type { SceneFrame } from '../../ui/scene-frame'
 import type { Quat } from '../../math'
@@ -67,7 +66,7 @@ function createArrow(
   // Shaft and head in one geometry: one draw call an arrow (the views show ten arrows).
   const shaft = new CylinderGeometry(0.03, 0.03, shaftLength, 12).translate(0, through ? 0 : length / 2, 0)
   const head = new ConeGeometry(0.09, 0.26, 16).translate(0, length + 0.13, 0)
-  const geometry = mergeGeometries([shaft, head])
+  const geometry = mergeIndexed([shaft, head])
   shaft.dispose()
   head.dispose()
   const arrow = new Mesh(withVertexColor(geometry), material)
@@ -125,7 +124,7 @@ export function createAxisAngleViews(options: {
 }): AxisAngleViews {
   const { renderer, frame, t } = options
   const stages: Stage[] = []
-  const materials: LineMaterial[] = []
+  const materials: WideLineMaterial[] = []
   const bands: { main: HTMLElement; more: HTMLElement }[] = []
 
   const makeStage = (caption: string, short: string, label: string, className: string): Stage => {
@@ -172,9 +171,9 @@ export function createAxisAngleViews(options: {
   const makeTrail = (stage: Stage, color: number, width: number): TrailPair => {
     const full = new WideLine(
       new WideLineGeometry(),
-      new LineMaterial({ color, linewidth: 2, transparent: true, opacity: 0.45 }),
+      new WideLineMaterial({ color, linewidth: 2, transparent: true, opacity: 0.45 }),
     )
-    const done = new WideLine(new WideLineGeometry(), new LineMaterial({ color, linewidth: width }))
+    const done = new WideLine(new WideLineGeometry(), new WideLineMaterial({ color, linewidth: width }))
     materials.push(full.material, done.material)
     stage.scene.add(full, done)
     return { full, done }
