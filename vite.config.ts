@@ -213,11 +213,14 @@ function staticImportsInOneFile(): Plugin {
  * src/app/strings.ts, and every scene's strings.ts) is written as `defineStrings({ pl: {…}, en: {…} })`, where
  * the type keeps both languages' keys the same; in the built app each language's table becomes a module of
  * its own, and the dictionary an object that the shell fills with `loadLanguage(lang)` (src/app/i18n.ts)
- * before the shell's chrome, before each scene's mount and before a language switch. A table that is not
- * plain text (anything but string literals) is left as it is, with both languages.
+ * before the shell's chrome, before each scene's mount and before a language switch. A scene's panel-strings.ts
+ * (the panel's own text, where a scene has one: src/app/panel-translator.ts) is split the same way; only the
+ * panel imports it, so its table loads after the first frame, and the scene awaits `loadLanguage` for it before
+ * it builds the panel. A table that is not plain text (anything but string literals) is left as it is, with
+ * both languages.
  * The dev server, the unit tests and the single file keep the source as written.
  */
-const SPLIT_DICTIONARY = /[\\/]src[\\/](app|scenes[\\/][^\\/]+)[\\/]strings\.ts$/
+const SPLIT_DICTIONARY = /[\\/]src[\\/](app[\\/]|scenes[\\/][^\\/]+[\\/](panel-)?)strings\.ts$/
 const SPLIT_QUERY = '?strings='
 
 interface AstNode {

@@ -1,7 +1,8 @@
 import { describe, expect, it } from 'vitest'
-import { chooseLang, formatNumber, parseNumber, type Strings } from '../../src/app/i18n'
+import { chooseLang, defineStrings, formatNumber, parseNumber, type Strings } from '../../src/app/i18n'
+import { panelTranslator } from '../../src/app/panel-translator'
 
-// Every dictionary in the app: the shell's, the controls', and each scene's strings.ts.
+// Every dictionary in the app: the shell's, the controls', each scene's strings.ts and panel-strings.ts.
 const modules = import.meta.glob<Record<string, unknown>>('../../src/**/*strings.ts', { eager: true })
 
 function dictionaries(): [string, Strings<string>][] {
@@ -36,6 +37,23 @@ describe('dictionaries', () => {
     },
   )
 
+  // A scene's panel translator looks a key up in panel-strings.ts first, then in strings.ts: a key in both would
+  // show the panel's text in the panel and the other in the views.
+  const panels = Object.entries(modules).filter(([file]) => file.endsWith('/panel-strings.ts'))
+  it('finds the panel dictionaries of the scenes that split their text', () => {
+    const scenes = panels.map(([file]) => /scenes\/([^/]+)\//.exec(file)?.[1])
+    expect(scenes).toEqual(expect.arrayContaining(['axis-angle', 'interpolation', 'quaternions']))
+  })
+  it.each(panels)('%s shares no key with the scene’s strings.ts', (file, module) => {
+    const scene = modules[file.replace('panel-strings.ts', 'strings.ts')]?.strings as
+      Strings<string> | undefined
+    const panel = module.panelStrings as Strings<string> | undefined
+    expect(scene, 'strings.ts exports strings').toBeDefined()
+    expect(panel, 'panel-strings.ts exports panelStrings').toBeDefined()
+    for (const lang of ['pl', 'en'] as const)
+      expect(Object.keys(panel![lang]).filter((key) => key in scene![lang])).toEqual([])
+  })
+
   it('uses the lecture’s Polish terms in the scene titles and summaries', async () => {
     const { SCENES } = await import('../../src/app/registry')
     const { cardOf } = await import('../../src/app/home')
@@ -49,6 +67,18 @@ describe('dictionaries', () => {
     ]) {
       expect(polish.toLowerCase()).toContain(term.toLowerCase())
     }
+  })
+})
+
+describe('panel translator', () => {
+  const scene = defineStrings({ pl: { play: 'Odtwarzaj', k: 'k = {k}' }, en: { play: 'Play', k: 'k = {k}' } })
+  const panel = defineStrings({ pl: { start: 'Początek {n}' }, en: { start: 'Start {n}' } })
+  it('reads the panel’s own keys from its table and the rest from the scene’s, in the language asked for', () => {
+    const pl = panelTranslator(scene, panel, 'pl')
+    expect(pl('start', { n: 1.5 })).toBe('Początek 1,5')
+    expect(pl('play')).toBe('Odtwarzaj')
+    expect(pl('k', { k: -0.25 })).toBe('k = −0,25')
+    expect(panelTranslator(scene, panel, 'en')('start', { n: 2 })).toBe('Start 2')
   })
 })
 

@@ -8,7 +8,8 @@ import katex from 'katex'
 import { DEG, quat } from '../../src/math'
 import { EulerTurn } from '../../src/scenes/axis-angle/model'
 import { PRESETS } from '../../src/scenes/axis-angle/state'
-import { strings } from '../../src/scenes/axis-angle/strings'
+import { strings as sceneStrings } from '../../src/scenes/axis-angle/strings'
+import { panelStrings } from '../../src/scenes/axis-angle/panel-strings'
 import { axisAngleExerciseStrings } from '../../src/scenes/axis-angle/exercise-strings'
 import { LECTURE_AXIS_TEX, exercises } from '../../src/scenes/axis-angle/exercises'
 import {
@@ -23,6 +24,11 @@ import {
 } from '../bounds'
 
 const langs = ['pl', 'en'] as const
+/** The scene's text: the first frame's (strings.ts) and the panel's (panel-strings.ts). */
+const strings = {
+  pl: { ...sceneStrings.pl, ...panelStrings.pl },
+  en: { ...sceneStrings.en, ...panelStrings.en },
+}
 const allTexts = (): string[] =>
   langs.flatMap((lang) => [...Object.values(strings[lang]), ...Object.values(axisAngleExerciseStrings[lang])])
 

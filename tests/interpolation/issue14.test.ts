@@ -8,7 +8,8 @@ import katex from 'katex'
 import { Euler, Quaternion } from 'three'
 import { DEG } from '../../src/math'
 import { Interpolation, countForm, slideMidpoint } from '../../src/scenes/interpolation/model'
-import { FLIP_TEX, OMEGA_TEX, SLERP_TEX, strings } from '../../src/scenes/interpolation/strings'
+import { strings as sceneStrings } from '../../src/scenes/interpolation/strings'
+import { FLIP_TEX, OMEGA_TEX, SLERP_TEX, panelStrings } from '../../src/scenes/interpolation/panel-strings'
 import { interpolationExerciseStrings } from '../../src/scenes/interpolation/exercise-strings'
 import {
   ORIENTATION_ERR,
@@ -29,6 +30,11 @@ function within(actual: number, expected: number, bound: number): void {
 }
 
 /** three.js: fixed x-y-z angles (α, β, γ) are R = Rz(γ)Ry(β)Rx(α), three.js's intrinsic order 'ZYX'. */
+/** The scene's text: the first frame's (strings.ts) and the panel's (panel-strings.ts). */
+const strings = {
+  pl: { ...sceneStrings.pl, ...panelStrings.pl },
+  en: { ...sceneStrings.en, ...panelStrings.en },
+}
 const fixedXyz = (abc: number[]): Quaternion =>
   new Quaternion().setFromEuler(new Euler(abc[0] * DEG, abc[1] * DEG, abc[2] * DEG, 'ZYX'))
 const angleDegrees = (a: Quaternion, b: Quaternion): number => {

@@ -19,7 +19,7 @@ import {
   rotationReadout,
 } from '../../src/scenes/quaternions/model'
 import { displayQuaternion } from '../../src/scenes/quaternions/format'
-import { strings } from '../../src/scenes/quaternions/strings'
+import { panelStrings } from '../../src/scenes/quaternions/panel-strings'
 
 const QA = [2, -2, 3, -4]
 const QB = [1, -2, 5, -6]
@@ -48,7 +48,7 @@ describe('the definition', () => {
     expect(tex).toContain('q = [s, \\mathbf{v}]')
     expect(tex).toContain('q_a = 2 - 2i + 3j - 4k = [2;\\ -2i + 3j - 4k]')
     valid(tex)
-    expect(strings.pl.definitionText).toContain('ℍ')
+    expect(panelStrings.pl.definitionText).toContain('ℍ')
   })
 })
 

@@ -8,7 +8,7 @@
  * view.ts, the views' band text from bands.ts, the DOM from panel.ts (loaded after the first frame, docs/scenes.md).
  */
 import type { SceneDefinition, SceneInstance } from '../../app/scene'
-import { translator } from '../../app/i18n'
+import { loadLanguage, translator } from '../../app/i18n'
 import { DEG, quat } from '../../math'
 import { createParameterPlayer } from '../../ui/player'
 import { createSceneState } from '../../ui/scene-state'
@@ -136,10 +136,12 @@ const definition: SceneDefinition<AxisAngleState> = {
     // The panel is built from the state as it is when its module arrives.
     const loaded = afterFirstFrame()
       .then(() => import('./panel'))
-      .then(({ createAxisAnglePanel }) => {
+      .then(async ({ createAxisAnglePanel }) => {
+        // The panel's own text (panel-strings.ts) arrives with it: its table in this language first.
+        await loadLanguage(lang)
         if (disposed) return
         const state = store.value
-        const shown = createAxisAnglePanel(frame, state, t, lang, actions)
+        const shown = createAxisAnglePanel(frame, state, lang, actions)
         panel = shown
         player.setButton(shown.playButton)
         shown.setKeyframes(turn, maxDeviation)

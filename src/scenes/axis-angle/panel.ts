@@ -13,7 +13,7 @@ import type { SceneFrame } from '../../ui/scene-frame'
 import { DEG, quat, type Quat } from '../../math'
 import { parseAxis, type AxisAnglePair, type Composition, type EulerTurn } from './model'
 import { LIMITS, ORDER_CHOICES, type AxisAngleState } from './state'
-import type { Translate } from './strings'
+import { panelTranslate } from './panel-strings'
 import { COLORS } from './view'
 import type { AtK } from './bands'
 
@@ -35,10 +35,10 @@ export interface PanelActions {
 export function createAxisAnglePanel(
   frame: SceneFrame,
   initial: AxisAngleState,
-  t: Translate,
   lang: Lang,
   actions: PanelActions,
 ): AxisAnglePanel {
+  const t = panelTranslate(lang)
   const degrees = (radians: number): string =>
     formatDegrees(radians / DEG, lang, { digits: 2, style: 'trim', scale: 360 })
   const tuple = (values: ArrayLike<number>, digits = 3): string =>

@@ -7,7 +7,7 @@
  * view.ts, the plots from plots.ts, the DOM from panel.ts (both loaded after the first frame, docs/scenes.md).
  */
 import type { SceneDefinition, SceneInstance } from '../../app/scene'
-import { translator } from '../../app/i18n'
+import { loadLanguage, translator } from '../../app/i18n'
 import { DEG } from '../../math'
 import { createParameterPlayer } from '../../ui/player'
 import { createSceneState } from '../../ui/scene-state'
@@ -156,11 +156,13 @@ const definition: SceneDefinition<InterpolationState> = {
     // The panel is built from the state as it is when its module arrives.
     const loaded = afterFirstFrame()
       .then(() => Promise.all([import('./panel'), import('./plots')]))
-      .then(([{ createInterpolationPanel }, { createInterpolationPlots }]) => {
+      .then(async ([{ createInterpolationPanel }, { createInterpolationPlots }]) => {
+        // Their own text (panel-strings.ts) arrives with them: its table in this language first.
+        await loadLanguage(lang)
         if (disposed) return
         const state = store.value
-        plots = createInterpolationPlots({ t, lang, time: () => store.value.t })
-        const shown = createInterpolationPanel(frame, state, t, lang, actions, plots.element)
+        plots = createInterpolationPlots({ lang, time: () => store.value.t })
+        const shown = createInterpolationPanel(frame, state, lang, actions, plots.element)
         plots.build(shownMethods(state), curves)
         panel = shown
         player.setButton(shown.playButton)

@@ -12,7 +12,7 @@ import type { SceneFrame } from '../../ui/scene-frame'
 import { DEG } from '../../math'
 import { countForm, nearGimbalLock, slideMidpoint, type Interpolation, type MethodSample } from './model'
 import { LIMITS, ORDER_CHOICES, shownMethods, type InterpolationState, type Method } from './state'
-import { FLIP_TEX, OMEGA_TEX, SLERP_TEX, type Translate } from './strings'
+import { FLIP_TEX, OMEGA_TEX, SLERP_TEX, panelTranslate } from './panel-strings'
 import { METHOD_COLORS, degrees, type DragTarget } from './view'
 
 export interface InterpolationPanel {
@@ -38,11 +38,11 @@ const orderName = (order: string): string => order.split('').join('-')
 export function createInterpolationPanel(
   frame: SceneFrame,
   initial: InterpolationState,
-  t: Translate,
   lang: Lang,
   actions: PanelActions,
   plots: HTMLElement,
 ): InterpolationPanel {
+  const t = panelTranslate(lang)
   const quaternion = (q: ArrayLike<number>): string => formatQuaternion(q, lang, { digits: 3 })
   /** "2,5 przejścia / 10 s", "5 przejść / 10 s": the unit agrees with the number in the field. */
   const speedUnit = (speed: number): string =>

@@ -8,7 +8,7 @@ import { formatValue } from '../../ui/format'
 import { loadUPlot } from '../../ui/plot'
 import type { MethodCurves } from './model'
 import type { Method } from './state'
-import type { Translate } from './strings'
+import { panelTranslate } from './panel-strings'
 import { METHOD_COLORS } from './view'
 
 type UPlotInstance = InstanceType<Awaited<ReturnType<typeof loadUPlot>>>
@@ -26,12 +26,12 @@ export interface InterpolationPlots {
 }
 
 export function createInterpolationPlots(options: {
-  t: Translate
   lang: Lang
   /** The current t, for the cursor line. */
   time(): number
 }): InterpolationPlots {
-  const { t, lang } = options
+  const { lang } = options
+  const t = panelTranslate(lang)
   const speedPlot = el('div', { className: 'plot plot-speed' }, [el('h3', { text: t('plotSpeed') })])
   const toEndPlot = el('div', { className: 'plot plot-to-end' }, [el('h3', { text: t('plotToEnd') })])
   const loading = el('p', { className: 'plot-loading', text: t('plotLoading') })

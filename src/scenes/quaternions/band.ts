@@ -4,7 +4,7 @@
  */
 import type { Translate } from '../../app/i18n'
 import { el } from '../../ui/dom'
-import type { Key } from './fields'
+import type { SceneKey } from './strings'
 import { CSS_COLORS } from './view'
 
 export interface RotationBand {
@@ -12,7 +12,7 @@ export interface RotationBand {
   showComposition(on: boolean): void
 }
 
-export function createRotationBand(t: Translate<Key>, band: HTMLElement): RotationBand {
+export function createRotationBand(t: Translate<SceneKey>, band: HTMLElement): RotationBand {
   const swatch = (color: string, text: string): HTMLElement => {
     const dot = el('span', { className: 'quat-swatch' })
     dot.style.setProperty('background-color', color) // the CSSOM: allowed under style-src 'self'

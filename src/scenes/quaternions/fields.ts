@@ -8,9 +8,11 @@ import type { SceneState } from '../../ui/scene-state'
 import { displayNumber } from './format'
 import { exactNumberText, type Parsed } from './parse'
 import type { State } from './state'
-import type { strings } from './strings'
+import type { panelStrings } from './panel-strings'
+import type { SceneKey } from './strings'
 
-export type Key = keyof (typeof strings)['en']
+/** The panels' keys: their own (panel-strings.ts) and the scene's (strings.ts). */
+export type Key = SceneKey | keyof (typeof panelStrings)['en']
 
 export interface Lab {
   readonly t: Translate<Key>

@@ -10,7 +10,7 @@
  * caption band (./band.ts) and the numbers it shows (model.ts, rotationLab) are there from the start.
  */
 import type { SceneDefinition, SceneInstance } from '../../app/scene'
-import { translator } from '../../app/i18n'
+import { loadLanguage, translator } from '../../app/i18n'
 import { DisposeBag } from '../../render/dispose'
 import { button, el } from '../../ui/dom'
 import type { FieldHandle } from '../../ui/controls'
@@ -18,7 +18,7 @@ import { createParameterPlayer } from '../../ui/player'
 import { createSceneState } from '../../ui/scene-state'
 import type { AlgebraPanel } from './algebra-panel'
 import { afterFirstFrame } from '../../ui/after-first-frame'
-import type { Key, Lab } from './fields'
+import type { Lab } from './fields'
 import type { RotationPanel } from './rotation-panel'
 import { createRotationBand } from './band'
 import { rotationLab } from './rotation-model'
@@ -33,7 +33,7 @@ import {
   type Part,
   type State,
 } from './state'
-import { strings } from './strings'
+import { strings, type SceneKey } from './strings'
 import { createRotationView } from './view'
 import './quaternions.css'
 
@@ -63,16 +63,6 @@ const definition: SceneDefinition<State> = {
       ],
       report: (s) => context.stateChanged(structuredClone(s)),
     })
-    const lab: Lab = {
-      t,
-      lang,
-      store,
-      register(name, field) {
-        fields.set(name, field as FieldHandle<unknown>)
-        field.element.dataset.field = name
-        return field
-      },
-    }
 
     // ----- the regions: each part has its cell in the views and its share of the side panel -----
     // The toolbar's part switch: short names (the whole one is the title).
@@ -181,9 +171,23 @@ const definition: SceneDefinition<State> = {
     }
 
     const loaded = afterFirstFrame()
-      .then(() => Promise.all([import('./algebra-panel'), import('./rotation-panel')]))
-      .then(([{ createAlgebraPanel }, { createRotationPanel }]) => {
+      .then(() =>
+        Promise.all([import('./algebra-panel'), import('./rotation-panel'), import('./panel-strings')]),
+      )
+      .then(async ([{ createAlgebraPanel }, { createRotationPanel }, { panelTranslate }]) => {
+        // The panels' own text (panel-strings.ts) arrives with them: its table in this language first.
+        await loadLanguage(lang)
         if (disposed) return
+        const lab: Lab = {
+          t: panelTranslate(lang),
+          lang,
+          store,
+          register(name, field) {
+            fields.set(name, field as FieldHandle<unknown>)
+            field.element.dataset.field = name
+            return field
+          },
+        }
         const turning = createRotationPanel(lab)
         rotation = turning
         frame.readouts.append(turning.readouts)
@@ -207,7 +211,7 @@ const definition: SceneDefinition<State> = {
 
     const instance: SceneInstance = {
       presets: PRESETS.map((p) =>
-        t(p.label as Key)
+        t(p.label as SceneKey)
           .replace(/q_a/g, 'qa')
           .replace(/q_b/g, 'qb'),
       ),
