@@ -155,11 +155,13 @@ const definition: SceneDefinition<InterpolationState> = {
 
     // The panel is built from the state as it is when its module arrives.
     const loaded = afterFirstFrame()
-      .then(() => Promise.all([import('./panel'), import('./plots')]))
-      .then(async ([{ createInterpolationPanel }, { createInterpolationPlots }]) => {
+      .then(() => Promise.all([import('./panel'), import('./plots'), import('./keyframe-drag')]))
+      .then(async ([{ createInterpolationPanel }, { createInterpolationPlots }, { attachKeyframeDrag }]) => {
         // Their own text (panel-strings.ts) arrives with them: its table in this language first.
         await loadLanguage(lang)
         if (disposed) return
+        // Before the panel, where a keyframe is chosen to drag.
+        views.enableKeyframeDrag(attachKeyframeDrag)
         const state = store.value
         plots = createInterpolationPlots({ lang, time: () => store.value.t })
         const shown = createInterpolationPanel(frame, state, lang, actions, plots.element)

@@ -26,7 +26,7 @@ import { WideLine, WideLineGeometry, WideLineMaterial } from '../../render/wide-
 import { el } from '../../ui/dom'
 import type { SceneFrame } from '../../ui/scene-frame'
 import { formatDegrees, formatTuple } from '../../ui/format'
-import { DEG, angles, quat, type Quat } from '../../math'
+import type { Quat } from '../../math'
 import { SAMPLE_SEGMENTS, type Interpolation, type MethodCurves, type MethodSample } from './model'
 import { shownMethods, type InterpolationState, type Method } from './state'
 import type { Translate } from './strings'
@@ -50,9 +50,6 @@ export const WING_BODY = [
   AIRCRAFT_POINTS.rightWingTip.z,
 ]
 const CAMERA_POSITION: [number, number, number] = [6.2, 2.5, 3.0]
-/** Dragging a keyframe: a 300-pixel drag turns it by about 86°. */
-const DRAG_RADIANS_PER_PIXEL = 0.005
-
 export type DragTarget = 'camera' | 'from' | 'to'
 
 interface TrailObjects {
@@ -64,6 +61,8 @@ interface TrailObjects {
 interface ViewRecord {
   stage: Stage
   cell: HTMLElement
+  /** The element the stage draws in (and a drag starts on). */
+  view: HTMLElement
   methods: Method[]
   aircraft: Map<Method, Aircraft>
   trails: Map<Method, { nose: TrailObjects; wing: TrailObjects }>
@@ -84,6 +83,14 @@ export interface KeyframeDrag {
   order(): InterpolationState['order']
 }
 
+/** Lets a drag on `element` turn the keyframe `drag` names (./keyframe-drag.ts); its listeners go in `bag`. */
+export type AttachKeyframeDrag = (
+  element: HTMLElement,
+  stage: Stage,
+  bag: DisposeBag,
+  drag: KeyframeDrag,
+) => void
+
 export interface InterpolationViews {
   /** Builds the views for the methods and layout of `state`, then their trails. */
   rebuild(state: InterpolationState, curves: Map<Method, MethodCurves>): void
@@ -93,6 +100,8 @@ export interface InterpolationViews {
   update(state: InterpolationState, model: Interpolation, samples: Map<Method, MethodSample>): void
   /** Dragging turns the camera only when the panel says so. */
   setDragTarget(target: DragTarget): void
+  /** Lets a drag turn a keyframe (./keyframe-drag.ts, loaded with the panel): in the views there are and to come. */
+  enableKeyframeDrag(attach: AttachKeyframeDrag): void
   readonly count: number
   dispose(): void
 }
@@ -154,52 +163,10 @@ export function createInterpolationViews(options: {
   }
 
   /**
-   * Dragging in a view turns the start or the end keyframe (when chosen in the panel): horizontal motion turns it
-   * about the camera's up direction, vertical motion about the camera's right direction, both through the origin.
-   * The keyframe's quaternion is accumulated during the drag and its fixed angles are read back by the math core.
+   * The keyframe drag (./keyframe-drag.ts) arrives with the panel, where a keyframe is chosen to drag: until then a
+   * drag turns the camera, as it does whenever the panel says "camera".
    */
-  const attachKeyframeDrag = (element: HTMLElement, stage: Stage, bag: DisposeBag): void => {
-    let last: { x: number; y: number } | null = null
-    let which: 'from' | 'to' = 'from'
-    let keyframe: number[] = [1, 0, 0, 0]
-    const onDown = (event: PointerEvent): void => {
-      const target = drag.target()
-      if (target === 'camera' || !event.isPrimary) return
-      which = target
-      element.setPointerCapture(event.pointerId)
-      last = { x: event.clientX, y: event.clientY }
-      keyframe = [...drag.start(which)]
-      event.preventDefault()
-    }
-    const onMove = (event: PointerEvent): void => {
-      if (!last) return
-      const dx = event.clientX - last.x
-      const dy = event.clientY - last.y
-      if (dx === 0 && dy === 0) return
-      last = { x: event.clientX, y: event.clientY }
-      const camera = stage.camera.matrixWorld.elements
-      const right = [camera[0], camera[1], camera[2]]
-      const up = [camera[4], camera[5], camera[6]]
-      const turn = quat.multiply(
-        quat.fromAxisAngle(up, dx * DRAG_RADIANS_PER_PIXEL),
-        quat.fromAxisAngle(right, dy * DRAG_RADIANS_PER_PIXEL),
-      )
-      keyframe = quat.normalize(quat.multiply(turn, keyframe))
-      const degrees = angles
-        .fromQuat(keyframe, drag.order(), 'fixed')
-        .map((a) => Math.round((a / DEG) * 10) / 10)
-      drag.move(which, degrees)
-    }
-    const onUp = (): void => {
-      if (!last) return
-      last = null
-      drag.end()
-    }
-    bag.listen(element, 'pointerdown', onDown)
-    bag.listen(element, 'pointermove', onMove)
-    bag.listen(element, 'pointerup', onUp)
-    bag.listen(element, 'pointercancel', onUp)
-  }
+  let attachKeyframeDrag: AttachKeyframeDrag | null = null
 
   const syncCameras = (source: ViewRecord): void => {
     if (syncingCameras) return
@@ -292,6 +259,7 @@ export function createInterpolationViews(options: {
       const record: ViewRecord = {
         stage,
         cell,
+        view,
         methods: group,
         aircraft: new Map(),
         trails: new Map(),
@@ -311,7 +279,7 @@ export function createInterpolationViews(options: {
       }
       stage.controls?.addEventListener('change', () => syncCameras(record))
       if (stage.controls) stage.controls.enabled = drag.target() === 'camera'
-      attachKeyframeDrag(view, stage, recordBag)
+      attachKeyframeDrag?.(view, stage, recordBag, drag)
       records.push(record)
     }
     rebuildTrails(curves)
@@ -379,6 +347,11 @@ export function createInterpolationViews(options: {
     rebuild,
     rebuildTrails,
     update,
+    enableKeyframeDrag(attach) {
+      if (attachKeyframeDrag) return
+      attachKeyframeDrag = attach
+      for (const record of records) attach(record.view, record.stage, recordBag, drag)
+    },
     setDragTarget(target) {
       for (const record of records)
         if (record.stage.controls) record.stage.controls.enabled = target === 'camera'
