@@ -5,7 +5,7 @@
  */
 import { checkAnswers, MAX_SEED, type Exercise, type ExerciseDefinition } from './exercise'
 import { parseNumber, translator, type Lang } from './i18n'
-import { shellStrings } from './strings'
+import { exercisePanelStrings } from './exercise-panel-strings'
 import { button, el, uniqueId } from '../ui/controls'
 import { renderFormula } from '../ui/formula'
 import { emitExerciseCheck, emptyWork, exerciseStore } from './exercise-storage'
@@ -55,7 +55,7 @@ export interface ExercisePanel {
 }
 
 export function createExercisePanel(options: ExercisePanelOptions): ExercisePanel {
-  const t = translator(shellStrings, options.lang)
+  const t = translator(exercisePanelStrings, options.lang)
   const element = el('section', { className: 'exercises', attrs: { 'aria-labelledby': 'exercises-title' } })
   const list = el('div', { className: 'exercise-list row' })
   const body = el('div', { className: 'exercise-body' })

@@ -4,6 +4,7 @@
  */
 import { translator, type Lang, type Translate } from './i18n'
 import type { SceneInstance } from './scene'
+import { helpStrings } from './help-strings'
 import { shareStrings } from './share-strings'
 import type { ShellKey } from './strings'
 import { button, el } from '../ui/dom'
@@ -18,7 +19,8 @@ export interface HelpOptions {
 }
 
 export function createHelpDialog(options: HelpOptions): HTMLElement {
-  const { t, instance } = options
+  const { instance } = options
+  const t = translator(helpStrings, options.lang)
   const own = instance?.shortcuts ?? []
   // The general keys this scene really has; a key the scene gives a meaning of its own is listed once, with it.
   const general: [string, string, boolean][] = [
@@ -52,7 +54,7 @@ export function createHelpDialog(options: HelpOptions): HTMLElement {
         ),
       ]
     : []
-  const closeButton = button(t('close'), options.close)
+  const closeButton = button(options.t('close'), options.close)
   return el(
     'div',
     {

@@ -1,0 +1,31 @@
+import { defineStrings } from './i18n'
+
+/** The help dialog's text (src/app/help-dialog.ts): it loads with the dialog, both languages, on first use. */
+export const helpStrings = defineStrings({
+  pl: {
+    helpTitle: 'Skróty klawiszowe',
+    keySpace: 'spacja',
+    keyPlay: 'odtwarzanie / pauza',
+    keyStep: 'krok wstecz / naprzód',
+    keyPresets: 'przykłady sceny',
+    keyFullscreen: 'pełny ekran',
+    keyLanguage: 'język (polski / angielski)',
+    keyHelp: 'ta pomoc',
+    keyEscape: 'zamknij okno',
+    presetsOfScene: 'Przykłady w tej scenie',
+    keyPanel: 'pokaż / ukryj panel sterowania',
+  },
+  en: {
+    helpTitle: 'Keyboard shortcuts',
+    keySpace: 'space',
+    keyPlay: 'play / pause',
+    keyStep: 'step back / forward',
+    keyPresets: "the scene's presets",
+    keyFullscreen: 'fullscreen',
+    keyLanguage: 'language (Polish / English)',
+    keyHelp: 'this help',
+    keyEscape: 'close a dialog',
+    presetsOfScene: 'Presets in this scene',
+    keyPanel: 'show / hide the control panel',
+  },
+})
