@@ -6,7 +6,7 @@
  */
 import { assertFinite, assertFiniteNumber, tinyRescale, unitVector, wrapAtan2 } from './check'
 import { fromMat3 as quatFromMat3, fromAxisAngle as quatFromAxisAngle } from './quat'
-import { rotationAxis } from './mat3'
+import { rotationAxis } from './rodrigues'
 import type { Mat3, Quat, Vec3 } from './types'
 
 /** The axis reported for the identity rotation (angle 0), where every axis is right: +x. */

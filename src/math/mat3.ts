@@ -6,7 +6,7 @@
  * return a new `number[]`. The `…Into` variants are for hot loops: allocation-free, safe when `out`
  * is one of the inputs, unchecked (NaN/±Infinity in the input propagate to `out`).
  */
-import { assertFinite, assertFiniteNumber, unitVector } from './check'
+import { assertFinite, assertFiniteNumber } from './check'
 import type { Mat3, Vec3, Writable } from './types'
 
 /** The identity matrix I. */
@@ -233,46 +233,7 @@ export function rotationAboutAxisIndexInto<T extends Writable>(out: T, k: number
 }
 
 /**
- * R_B(θ): rotation by θ about an arbitrary axis B (normalized here), right-handed. Rodrigues' formula
- * R = cos θ I + sin θ [b]× + (1 − cos θ) b bᵀ (lecture, "Kąt i oś obrotu": R_B; Parent, ch. 2).
- * RangeError for the zero axis, NaN or ±Infinity.
+ * R_B(θ), Rodrigues' formula (`rotationAxis`, checked; `rotationUnitAxisInto`, allocation-free): in ./rodrigues.ts,
+ * which axisAngle.ts imports without the rest of this module.
  */
-export function rotationAxis(axis: ArrayLike<number>, theta: number): Mat3 {
-  assertFinite(axis, 3, 'mat3.rotationAxis', 'axis')
-  assertFiniteNumber(theta, 'mat3.rotationAxis', 'theta')
-  const [x, y, z] = unitVector(
-    axis[0],
-    axis[1],
-    axis[2],
-    'mat3.rotationAxis: the zero vector is not a rotation axis',
-  )
-  return rotationUnitAxisInto(new Array<number>(9), x, y, z, theta)
-}
-
-/**
- * out = R_B(θ) for a unit axis (x, y, z) (not normalized here: pass a unit vector), allocation-free.
- * Rodrigues' formula, as {@link rotationAxis}. Unchecked.
- */
-export function rotationUnitAxisInto<T extends Writable>(
-  out: T,
-  x: number,
-  y: number,
-  z: number,
-  theta: number,
-): T {
-  const c = Math.cos(theta),
-    s = Math.sin(theta)
-  // 1 − cos θ = 2 sin²(θ/2): no cancellation for small θ (an angle of 1e-8 keeps its digits).
-  const h = Math.sin(theta / 2)
-  const t = 2 * h * h
-  out[0] = c + t * x * x
-  out[1] = t * x * y - s * z
-  out[2] = t * x * z + s * y
-  out[3] = t * x * y + s * z
-  out[4] = c + t * y * y
-  out[5] = t * y * z - s * x
-  out[6] = t * x * z - s * y
-  out[7] = t * y * z + s * x
-  out[8] = c + t * z * z
-  return out
-}
+export { rotationAxis, rotationUnitAxisInto } from './rodrigues'
