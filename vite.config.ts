@@ -1,5 +1,5 @@
 /// <reference types="vitest/config" />
-import { defineConfig, type Plugin } from 'vite'
+import { defineConfig, type Plugin, type Rollup } from 'vite'
 import { viteSingleFile } from 'vite-plugin-singlefile'
 import { readFile, writeFile } from 'node:fs/promises'
 import { join } from 'node:path'
@@ -298,6 +298,42 @@ function splitStringsByLanguage(): Plugin {
 }
 
 /**
+ * A dynamic import preloads the chunks it needs (`__vite__mapDeps`, a list of file names in the importing chunk).
+ * The chunks the importing chunk imports statically, directly or not, are loaded before it runs, so listing them
+ * again only adds their names (a hashed name gzips badly) to a chunk fetched before the first frame: each scene
+ * chunk listed the shell's chunk, the math core and the formats for its panel. This drops them from the list.
+ * The HTML's own preload tags (host index.html, no chunk) are left as they are.
+ */
+function preloadOnlyWhatIsMissing(): {
+  plugin: Plugin
+  resolveDependencies: (file: string, deps: string[], context: { hostId: string }) => string[]
+} {
+  let bundle: Rollup.OutputBundle | null = null
+  return {
+    plugin: {
+      name: 'animation-lab:preload-only-what-is-missing',
+      apply: 'build',
+      // Runs before Vite's own generateBundle (vite:build-import-analysis, a post plugin), which asks below.
+      generateBundle(_options, output) {
+        bundle = output
+      },
+    },
+    resolveDependencies(_file, deps, { hostId }) {
+      if (!bundle) throw new Error('preloadOnlyWhatIsMissing: the bundle is not known yet')
+      const loaded = new Set<string>()
+      const visit = (name: string): void => {
+        const chunk = bundle?.[name]
+        if (loaded.has(name) || chunk?.type !== 'chunk') return
+        loaded.add(name)
+        chunk.imports.forEach(visit)
+      }
+      visit(hostId)
+      return deps.filter((dep) => !loaded.has(dep))
+    },
+  }
+}
+
+/**
  * The preview server (and so every browser test) serves the app under the strict policy a
  * course platform may use: scripts only from the same origin, no eval, nothing from elsewhere.
  */
@@ -316,6 +352,7 @@ export const CONTENT_SECURITY_POLICY = [
 
 export default defineConfig(({ mode }) => {
   const single = mode === 'single'
+  const preload = preloadOnlyWhatIsMissing()
   return {
     // Relative paths: the build runs from any folder of a static server.
     base: './',
@@ -332,7 +369,7 @@ export default defineConfig(({ mode }) => {
           // The home cards' pictures are files of their own: inlined they were 2 kB of every page's first script.
           assetsInlineLimit: (file: string) => (file.endsWith('.svg') ? false : undefined),
           // The browsers the app supports all preload modules themselves.
-          modulePreload: { polyfill: false },
+          modulePreload: { polyfill: false, resolveDependencies: preload.resolveDependencies },
           // three.js as one chunk: split in two (its core and the WebGL renderer, which every scene loads
           // together) it gzips 1.2 kB larger.
           rolldownOptions: {
@@ -349,7 +386,7 @@ export default defineConfig(({ mode }) => {
           viteSingleFile({ removeViteModuleLoader: true }),
           subsetKatexFonts(),
         ]
-      : [splitStringsByLanguage()],
+      : [splitStringsByLanguage(), preload.plugin],
     server: { host: '127.0.0.1' },
     preview: {
       host: '127.0.0.1',
