@@ -47,8 +47,9 @@ export default tseslint.config(
     },
   },
   {
-    // A scene's state (codec, presets, limits) and model (pure logic) are testable in Node: no three.js, no DOM.
-    files: ['src/scenes/*/model.ts', 'src/scenes/*/state.ts'],
+    // A scene's state (codec, presets, limits) and model (pure logic: model.ts and its parts, rotation-model.ts,
+    // panel-model.ts) are testable in Node: no three.js, no DOM.
+    files: ['src/scenes/*/*model.ts', 'src/scenes/*/state.ts'],
     rules: {
       'no-restricted-imports': [
         'error',

@@ -8,10 +8,10 @@ import {
   Interpolation,
   SAMPLE_SEGMENTS,
   maxTrailSeparation,
-  nearGimbalLock,
   randomPair,
   summarizeSpeed,
 } from '../../src/scenes/interpolation/model'
+import { nearGimbalLock } from '../../src/scenes/interpolation/panel-model'
 import { PRESETS, decode, defaults, encode, shownMethods } from '../../src/scenes/interpolation/state'
 import {
   ORIENTATION_ERR,

@@ -13,8 +13,7 @@
  */
 import { mulberry32 } from '../../math/random'
 import { DEG, angles, axisAngle, quat, type Order, type Quat, type Vec3 } from '../../math'
-import type { Lang } from '../../app/i18n'
-import { SLIDE_FROM, SLIDE_TO, type Method } from './state'
+import type { Method } from './state'
 
 /** Trails and plots sample t at this many segments: smooth on a projector, and cheap to recompute on every edit. */
 export const SAMPLE_SEGMENTS = 120
@@ -235,35 +234,6 @@ export class Interpolation {
   }
 }
 
-/**
- * The slide's example at t = ½ (lecture, "Reprezentacja z ustalonymi osiami"; DIGEST §4): how far the naive
- * angle midpoint (45, 67.5, 45) lies from the start, from the end and from the true midpoint (slerp's), in degrees.
- */
-export function slideMidpoint(): {
-  fromStartDegrees: number
-  toEndDegrees: number
-  offTrueMidpointDegrees: number
-} {
-  const slide = new Interpolation(SLIDE_FROM, SLIDE_TO, 'xyz', true)
-  const naive = slide.sample('lerp', 0.5)
-  const slerp = slide.sample('slerp', 0.5)
-  return {
-    fromStartDegrees: naive.fromStartDegrees,
-    toEndDegrees: naive.toEndDegrees,
-    offTrueMidpointDegrees: quat.angleBetween(naive.quaternion, slerp.quaternion) / DEG,
-  }
-}
-
-/**
- * The plural form of a count as the number field shows it (an integer, or one decimal): Intl.PluralRules, so Polish
- * has "1 przejście", "2 przejścia", "5 przejść", "22 przejścia" and "2,5 przejścia".
- */
-export function countForm<T>(count: number, lang: Lang, forms: (rule: Intl.LDMLPluralRule) => T): T {
-  const digits = Number.isInteger(count) ? 0 : 1
-  const rules = new Intl.PluralRules(lang, { minimumFractionDigits: digits, maximumFractionDigits: digits })
-  return forms(rules.select(count))
-}
-
 export function summarizeSpeed(speed: ArrayLike<number>): SpeedSummary {
   let sum = 0,
     min = Infinity,
@@ -293,22 +263,6 @@ function angleBetweenPoints(a: Float64Array, i: number, b: Float64Array, j: numb
     a[i] * b[j + 1] - a[i + 1] * b[j],
   )
   return Math.atan2(cross, dot)
-}
-
-/** Whether an orientation given by fixed angles is in (or within `toleranceDegrees` of) gimbal lock. */
-export function nearGimbalLock(
-  abcDegrees: readonly number[],
-  order: Order,
-  toleranceDegrees = 1e-9,
-): boolean {
-  return (
-    angles.gimbalLock(
-      abcDegrees.map((a) => a * DEG),
-      order,
-      'fixed',
-    ).distance <=
-    toleranceDegrees * DEG
-  )
 }
 
 function toDegrees(radians: number): number {
