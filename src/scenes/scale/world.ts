@@ -134,14 +134,81 @@ function merge(pieces: BufferGeometry[]): BufferGeometry {
   return merged
 }
 
+/**
+ * Where the grass has a hole (x0, x1, z0, z1, metres): under the apron and under the runway, GRASS_INSET inside
+ * their edges, so the box drawn over it still covers the hole's rim. The grass there is never seen, but it is drawn
+ * before what lies on it, so the depth test cannot skip it, and software GL pays for every pixel it covers: the
+ * grass under the apron, which fills most of the view, took a quarter of the frame (frame CPU time 55 → 42 ms at
+ * 1280×720, 150 → 110 ms in the lecture presentation at 1920×1080).
+ */
+const GRASS_HOLES: readonly (readonly [number, number, number, number])[] = [
+  [-60, 60, -40, 20], // the apron: box(120, 0.04, 60, 0, 0.02, -10)
+  [-1000, 1000, -97.5, -52.5], // the runway: box(2000, 0.06, 45, 0, 0.03, -75)
+]
+/**
+ * How far inside a hole's box the hole's edge lies: more than half the float32 spacing at the largest distance
+ * (1 m at MAX_DISTANCE = 10⁷ m), by which the world-coordinate buffers move every x, so the rim stays covered.
+ */
+const GRASS_INSET = 5
+
+/**
+ * The grass, 4 km square, in 100 m cells: as two 4 km triangles it lost to the apron 4 cm above it in the software
+ * rasterizer (SwiftShader); smaller triangles keep the interpolated depth honest. A cell that a hole's edge crosses
+ * is cut along it, and the parts inside a hole are left out.
+ */
+export function grass(color: number): BufferGeometry {
+  const half = 2000
+  const cell = 100
+  const holes = GRASS_HOLES.map(([x0, x1, z0, z1]) => [
+    x0 + GRASS_INSET,
+    x1 - GRASS_INSET,
+    z0 + GRASS_INSET,
+    z1 - GRASS_INSET,
+  ])
+  /** The cell's edges a and b, and the edges of the holes that meet the cell between them. */
+  const cuts = (a: number, b: number, edges: number[]): number[] => [
+    a,
+    ...edges.filter((e) => e > a && e < b).sort((p, q) => p - q),
+    b,
+  ]
+  const inHole = (x: number, z: number): boolean =>
+    holes.some(([x0, x1, z0, z1]) => x > x0 && x < x1 && z > z0 && z < z1)
+  const positions: number[] = []
+  for (let x = -half; x < half; x += cell) {
+    for (let z = -half; z < half; z += cell) {
+      const meeting = holes.filter(([x0, x1, z0, z1]) => x0 < x + cell && x1 > x && z0 < z + cell && z1 > z)
+      const xs = cuts(
+        x,
+        x + cell,
+        meeting.flatMap(([x0, x1]) => [x0, x1]),
+      )
+      const zs = cuts(
+        z,
+        z + cell,
+        meeting.flatMap(([, , z0, z1]) => [z0, z1]),
+      )
+      for (let i = 0; i + 1 < xs.length; i++) {
+        for (let j = 0; j + 1 < zs.length; j++) {
+          const [xa, xb, za, zb] = [xs[i], xs[i + 1], zs[j], zs[j + 1]]
+          if (inHole((xa + xb) / 2, (za + zb) / 2)) continue
+          // Two triangles, counter-clockwise seen from above: they face up (+y).
+          positions.push(xa, 0, za, xa, 0, zb, xb, 0, za, xa, 0, zb, xb, 0, zb, xb, 0, za)
+        }
+      }
+    }
+  }
+  const geometry = new BufferGeometry()
+  geometry.setAttribute('position', new BufferAttribute(new Float32Array(positions), 3))
+  const normals = new Float32Array(positions.length)
+  for (let i = 1; i < normals.length; i += 3) normals[i] = 1
+  geometry.setAttribute('normal', new BufferAttribute(normals, 3))
+  return piece(geometry, color)
+}
+
 function terrainPieces(): BufferGeometry[] {
   const c = WORLD_COLORS
   const pieces: BufferGeometry[] = []
-  // The grass in 100 m cells: as two 4 km triangles it lost to the apron 4 cm above it in the software rasterizer
-  // (SwiftShader); smaller triangles keep the interpolated depth honest.
-  pieces.push(
-    piece(new PlaneGeometry(4000, 4000, 40, 40), c.grass, new Matrix4().makeRotationX(-Math.PI / 2)),
-  )
+  pieces.push(grass(c.grass))
   // Apron (the person stands on it), taxiway, runway 2 km × 45 m.
   pieces.push(box(120, 0.04, 60, 0, 0.02, -10, c.concrete))
   pieces.push(box(23, 0.04, 14, 40, 0.02, -46, c.taxiway))
