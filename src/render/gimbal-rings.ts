@@ -33,8 +33,10 @@
  */
 import {
   BackSide,
+  type BufferGeometry,
   CylinderGeometry,
   Group,
+  Matrix4,
   Mesh,
   MeshBasicMaterial,
   MeshLambertMaterial,
@@ -46,6 +48,7 @@ import {
 } from 'three'
 import type { AngleKind, Order } from '../math'
 import { disposeObject } from './dispose'
+import { mergeIndexed } from './merge'
 import { AXIS_COLORS, withVertexColor } from './stage'
 
 const AXIS_NAMES = ['x', 'y', 'z'] as const
@@ -142,6 +145,26 @@ function orient(object: Object3D, from: Vector3, direction: readonly number[]): 
   )
 }
 
+const placeMatrix = /*@__PURE__*/ new Matrix4()
+const placeQuaternion = /*@__PURE__*/ new Quaternion()
+const ONE = /*@__PURE__*/ new Vector3(1, 1, 1)
+/**
+ * A geometry turned from `from` onto `direction` (as orient turns an object; none where `from` is null) and moved
+ * `distance` along `direction`: the part as a mesh placed so would draw it, with the placement in its vertices.
+ */
+function placed<T extends BufferGeometry>(
+  geometry: T,
+  from: Vector3 | null,
+  direction: readonly number[],
+  distance: number,
+): T {
+  const unit = scratchVector.set(direction[0], direction[1], direction[2]).normalize()
+  if (from) placeQuaternion.setFromUnitVectors(from, unit)
+  else placeQuaternion.identity()
+  placeMatrix.compose(unit.multiplyScalar(distance), placeQuaternion, ONE)
+  return geometry.applyMatrix4(placeMatrix)
+}
+
 export function createGimbalRings(
   order: Order,
   kind: AngleKind,
@@ -210,21 +233,19 @@ export function createGimbalRings(
       // The pins along the ring's own axis, reaching out to the parent ring (or to the stand).
       const outerRadius = ring === 0 ? radii[0] + 0.4 : radii[ring - 1]
       const pinLength = outerRadius - radii[ring] + 2 * tube
-      const pinGeometry = withVertexColor(new CylinderGeometry(tube * 0.75, tube * 0.75, pinLength, 10))
-      const pinMaterial = new MeshLambertMaterial({
-        color,
-        vertexColors: true,
-      })
+      // Both pins in one mesh (one draw call instead of two), each placed in the ring's frame.
       const pinCentre = (radii[ring] + outerRadius) / 2
-      for (const sign of [1, -1]) {
-        const pin = new Mesh(
-          sign === 1 ? pinGeometry : pinGeometry.clone(),
-          sign === 1 ? pinMaterial : pinMaterial.clone(),
-        )
-        orient(pin, Y_UP, axis)
-        pin.position.set(axis[0], axis[1], axis[2]).multiplyScalar(sign * pinCentre)
-        torus.add(pin)
-      }
+      const pins = [1, -1].map((sign) =>
+        placed(
+          withVertexColor(new CylinderGeometry(tube * 0.75, tube * 0.75, pinLength, 10)),
+          Y_UP,
+          axis,
+          sign * pinCentre,
+        ),
+      )
+      const pin = new Mesh(mergeIndexed(pins), new MeshLambertMaterial({ color, vertexColors: true }))
+      for (const piece of pins) piece.dispose()
+      torus.add(pin)
       // The axis as a thin line through the centre: at the lock the outer and the inner lines coincide.
       const lineLength = 2 * (radii[0] + 0.75)
       const line = new Mesh(
@@ -247,18 +268,23 @@ export function createGimbalRings(
     })
     // The fixed stand: two grey bearings holding the outer ring's pins.
     const outerAxis = UNIT_AXES[nesting.axes[0]]
-    for (const sign of [1, -1]) {
-      const bearing = new Mesh(
+    // Both in one mesh: one draw call.
+    const bearings = [1, -1].map((sign) =>
+      placed(
         withVertexColor(new SphereGeometry(tube * 2.4, 14, 10)),
-        new MeshLambertMaterial({ color: STAND_COLOR, vertexColors: true }),
-      )
-      bearing.name = 'stand'
-      bearing.position
-        .set(outerAxis[0], outerAxis[1], outerAxis[2])
-        .multiplyScalar(sign * (radii[0] + 0.4 + tube))
-      object.add(bearing)
-      parts.push(bearing)
-    }
+        null,
+        outerAxis,
+        sign * (radii[0] + 0.4 + tube),
+      ),
+    )
+    const stand = new Mesh(
+      mergeIndexed(bearings),
+      new MeshLambertMaterial({ color: STAND_COLOR, vertexColors: true }),
+    )
+    for (const piece of bearings) piece.dispose()
+    stand.name = 'stand'
+    object.add(stand)
+    parts.push(stand)
   }
 
   const applyAngles = (): void => {
