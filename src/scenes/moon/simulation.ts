@@ -98,9 +98,17 @@ export class MoonSimulation {
   readonly scratchPoints: Float64Array
   readonly scratchFloat32: Float32Array
   private readonly scratchMatrix = new Float64Array(9)
-  readonly cycleBuffer: Float64Array
+  private cycleStore: Float64Array | null = null
   /** @internal Per-point scratch of an advance of (a) (one advance runs at a time). */
   readonly scratchA: PointScratch
+
+  /**
+   * @internal Where an advance of (a) stores a point's cycle: 3 MB, allocated when an advance first needs it (the
+   * first frame shows frame 0 and needs none), then kept.
+   */
+  get cycleBuffer(): Float64Array {
+    return (this.cycleStore ??= new Float64Array(3 * MAX_STORED_CYCLE))
+  }
 
   constructor(settings: SimulationSettings, mesh: MoonMesh = createMoonMesh()) {
     this.settings = { ...settings }
@@ -122,7 +130,6 @@ export class MoonSimulation {
     this.pointsA = new Float64Array(this.initial)
     this.scratchPoints = new Float64Array(n)
     this.scratchFloat32 = new Float32Array(n)
-    this.cycleBuffer = new Float64Array(3 * MAX_STORED_CYCLE)
     const count = mesh.pointCount
     this.scratchA = {
       active: new Int32Array(count),
