@@ -8,11 +8,16 @@ import {
   type BufferGeometry,
   CanvasTexture,
   Color,
+  type Combine,
   DirectionalLight,
   EventDispatcher,
   Float32BufferAttribute,
   Group,
+  type LineBasicMaterial,
   type Material,
+  type Mesh,
+  type MeshBasicMaterial,
+  MultiplyOperation,
   PerspectiveCamera,
   Scene,
   SRGBColorSpace,
@@ -164,6 +169,7 @@ export function createStage(
   const controls =
     options.controls === false ? null : createControls(camera, element, target, renderer.requestRender)
   if (options.blendOpaque) blendOpaqueMaterials(scene)
+  shareUnlitProgram(scene)
   const view: View = { element, scene, camera }
   /** The aspect and distance the camera was last fitted for (fitRadius), so a zoom is kept as a ratio. */
   let fitted = { aspect: 0, distance: 0 }
@@ -288,16 +294,23 @@ const ALPHA_ONE_ORDER = -1
  * still blend over everything that was opaque. While such a material's opacity is below 1 (a scene fades
  * it), its object is drawn at order 0 among the translucent ones again.
  *
+ * A double-sided one is drawn in a single pass (forceSinglePass), as it was opaque.
+ *
  * The cost: alpha-1 objects are sorted back to front instead of front to back, so hidden surfaces are shaded
  * more often. Scenes with much overdraw should not use it.
  */
 export function blendOpaqueMaterials(scene: Scene): void {
-  scene.onBeforeRender = () => {
+  const before = scene.onBeforeRender
+  scene.onBeforeRender = (...args) => {
+    before.apply(scene, args)
     scene.traverse((node) => {
       const material = (node as { material?: Material | Material[] }).material
       if (!material || Array.isArray(material)) return
       if (!material.transparent) {
         material.transparent = true
+        // Drawn in one pass, as when opaque: three draws a blended double-sided material as its back faces, then
+        // its front faces, with two programs (flipped and not) instead of the one double-sided program.
+        material.forceSinglePass = true
         material.userData.drawnBlended = true
       }
       if (
@@ -321,4 +334,49 @@ export function withVertexColor<T extends BufferGeometry>(geometry: T, hex = 0xf
   for (let i = 0; i < count; i++) color.toArray(colors, 3 * i)
   geometry.setAttribute('color', new Float32BufferAttribute(colors, 3))
   return geometry
+}
+
+/**
+ * Puts the scene's unlit meshes (MeshBasicMaterial) and its lines (LineBasicMaterial) in one shader program, once,
+ * before the scene's first render.
+ *
+ * Why: three.js keys a program by the shader and its parameters, and the two materials share the 'basic' shader but
+ * differ in two parameters that change nothing they draw, so each gets a program of its own (SwiftShader compiles and
+ * links each in 80–135 ms before the first frame):
+ * - `combine` (how an environment map mixes in): MeshBasicMaterial has MultiplyOperation, LineBasicMaterial none;
+ *   the shader reads it only with an envMap. The lines are given the meshes' value.
+ * - a normal attribute in the geometry (`#define HAS_NORMAL`): the basic shader reads normals only with an envMap or
+ *   for shadow maps (none here). A mesh's normals are dropped when every mesh of the scene that draws its geometry is
+ *   unlit without an envMap, before the geometry reaches the GPU (the cones of the axis arrows, markers, guides).
+ * Objects added after the first render are left as they are (a program they need is compiled when they appear).
+ */
+export function shareUnlitProgram(scene: Scene): void {
+  let done = false
+  const before = scene.onBeforeRender
+  scene.onBeforeRender = (...args) => {
+    if (!done) {
+      done = true
+      const lit = new Set<BufferGeometry>()
+      const unlit = new Set<BufferGeometry>()
+      scene.traverse((node) => {
+        const { material, geometry } = node as { material?: Material | Material[]; geometry?: BufferGeometry }
+        if (!material || !geometry) return
+        const materials = Array.isArray(material) ? material : [material]
+        for (const m of materials) {
+          if ((m as LineBasicMaterial).isLineBasicMaterial && !('combine' in m)) {
+            ;(m as LineBasicMaterial & { combine: Combine }).combine = MultiplyOperation
+          }
+        }
+        const basic = materials.every(
+          (m) => (m as MeshBasicMaterial).isMeshBasicMaterial && !(m as MeshBasicMaterial).envMap,
+        )
+        if ((node as Mesh).isMesh && basic) unlit.add(geometry)
+        else lit.add(geometry)
+      })
+      for (const geometry of unlit) {
+        if (!lit.has(geometry) && geometry.getAttribute('normal')) geometry.deleteAttribute('normal')
+      }
+    }
+    before.apply(scene, args)
+  }
 }

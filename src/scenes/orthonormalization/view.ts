@@ -25,7 +25,14 @@ import {
 } from 'three'
 import { disposeObject } from '../../render/dispose'
 import type { SharedRenderer } from '../../app/renderer'
-import { AXIS_COLORS, createAxes, createLabel, createStage, type Stage } from '../../render/stage'
+import {
+  AXIS_COLORS,
+  createAxes,
+  createLabel,
+  createStage,
+  withVertexColor,
+  type Stage,
+} from '../../render/stage'
 import type { Derived } from './model'
 import type { State } from './state'
 
@@ -141,11 +148,12 @@ export function createMatrixView(stage: Stage, rowNames: string[], columnNames: 
   )
   root.add(ghost)
 
-  // One shaft and one head geometry for all six arrows, with their base at the origin, along +y.
-  const shaftGeometry = new CylinderGeometry(1, 1, 1, 12).translate(0, 0.5, 0)
-  const headGeometry = new ConeGeometry(1, 1, 18).translate(0, 0.5, 0)
+  // One shaft and one head geometry for all six arrows, with their base at the origin, along +y. White vertex
+  // colours put them in the cube's lit program (vertexColors): one program fewer to compile before the first frame.
+  const shaftGeometry = withVertexColor(new CylinderGeometry(1, 1, 1, 12).translate(0, 0.5, 0))
+  const headGeometry = withVertexColor(new ConeGeometry(1, 1, 18).translate(0, 0.5, 0))
   const arrow = (color: number): ThickArrow => {
-    const material = new MeshLambertMaterial({ color })
+    const material = new MeshLambertMaterial({ color, vertexColors: true })
     const shaft = new Mesh(shaftGeometry, material)
     const head = new Mesh(headGeometry, material)
     const group = new Group()

@@ -228,6 +228,7 @@ export function createRotationView(
 ): RotationView {
   // fitRadius: the unit sphere, the axes (1.45) and their labels, for any aspect ratio.
   const stage = createStage(renderer, element, {
+    blendOpaque: true,
     up: [0, 0, 1],
     cameraPosition: [3.3, 2.3, 1.9],
     fov: 40,
