@@ -46,7 +46,7 @@ export class SharedRenderer {
   framesRendered = 0
   /** How many views the last frame drew (a view off-screen or of no size is skipped): the bench checks it. */
   viewsDrawn = 0
-  /** performance.now() of the first frame drawn (the benchmark's "first frame"). */
+  /** performance.now() of the first frame that drew a view (the benchmark's "first frame"). */
   firstFrameAt = 0
   /** What the last frame drew, summed over its views (the bench prints it). */
   readonly lastFrame = { calls: 0, triangles: 0, lines: 0, points: 0 }
@@ -189,7 +189,8 @@ export class SharedRenderer {
     const { calls, triangles, lines, points } = renderer.info.render
     Object.assign(this.lastFrame, { calls, triangles, lines, points })
     this.framesRendered++
-    if (this.firstFrameAt === 0 && this.views.size > 0) this.firstFrameAt = performance.now()
+    // A frame that drew no view (every view still of no size, or off-screen) is not the first frame.
+    if (this.firstFrameAt === 0 && drawnViews > 0) this.firstFrameAt = performance.now()
   }
 
   private readonly frame = (time: number): void => {
