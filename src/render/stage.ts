@@ -238,13 +238,15 @@ export function fitDistance(radius: number, fovDegrees: number, aspect: number):
 export function createLabel(text: string, color = '#111', size = 0.35): Sprite {
   const font = 'bold 44px system-ui, sans-serif'
   const canvas = document.createElement('canvas')
-  const measure = canvas.getContext('2d')
+  // A canvas in memory, not on the GPU: an accelerated 2D canvas costs the first frame a GPU command buffer of its
+  // own, and the texture upload a read back from it; the label is drawn once and uploaded once.
+  const measure = canvas.getContext('2d', { willReadFrequently: true })
   if (measure) measure.font = font
   // The canvas fits the text (a fixed width cut longer labels such as "oś obrotu").
   const textWidth = measure ? measure.measureText(text).width : 100
   canvas.width = Math.max(128, Math.ceil(textWidth + 24))
   canvas.height = 64
-  const context = canvas.getContext('2d')
+  const context = canvas.getContext('2d', { willReadFrequently: true })
   if (context) {
     context.font = font
     context.textAlign = 'center'

@@ -61,7 +61,8 @@ const KNOB_PICK_RADIUS = 0.2
 function textSprite(text: string, color: string, height = 0.2): Sprite {
   const canvas = document.createElement('canvas')
   const fontSize = 48
-  const context = canvas.getContext('2d')
+  // In memory, not on the GPU, as stage.createLabel's (drawn once, uploaded once).
+  const context = canvas.getContext('2d', { willReadFrequently: true })
   const font = `bold ${fontSize}px system-ui, 'DejaVu Sans', sans-serif`
   let width = 64
   if (context) {
