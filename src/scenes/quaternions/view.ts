@@ -61,7 +61,8 @@ const KNOB_PICK_RADIUS = 0.2
 function textSprite(text: string, color: string, height = 0.2): Sprite {
   const canvas = document.createElement('canvas')
   const fontSize = 48
-  const context = canvas.getContext('2d')
+  // In memory, not on the GPU, as stage.createLabel's (drawn once, uploaded once).
+  const context = canvas.getContext('2d', { willReadFrequently: true })
   const font = `bold ${fontSize}px system-ui, 'DejaVu Sans', sans-serif`
   let width = 64
   if (context) {
@@ -228,6 +229,7 @@ export function createRotationView(
 ): RotationView {
   // fitRadius: the unit sphere, the axes (1.45) and their labels, for any aspect ratio.
   const stage = createStage(renderer, element, {
+    blendOpaque: true,
     up: [0, 0, 1],
     cameraPosition: [3.3, 2.3, 1.9],
     fov: 40,
