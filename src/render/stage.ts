@@ -228,6 +228,9 @@ export function fitDistance(radius: number, fovDegrees: number, aspect: number):
   return radius / Math.sin(Math.min(vertical, horizontal) / 2)
 }
 
+/** The white outline around a label's text, in canvas pixels. */
+const LABEL_STROKE = 6
+
 /** A text label that always faces the camera (a sprite with a canvas texture). */
 export function createLabel(text: string, color = '#111', size = 0.35): Sprite {
   const font = 'bold 44px system-ui, sans-serif'
@@ -243,7 +246,7 @@ export function createLabel(text: string, color = '#111', size = 0.35): Sprite {
     context.font = font
     context.textAlign = 'center'
     context.textBaseline = 'middle'
-    context.lineWidth = 6
+    context.lineWidth = LABEL_STROKE
     context.strokeStyle = 'rgba(255,255,255,0.9)'
     context.strokeText(text, canvas.width / 2, 34)
     context.fillStyle = color
@@ -254,6 +257,9 @@ export function createLabel(text: string, color = '#111', size = 0.35): Sprite {
   const sprite = new Sprite(new SpriteMaterial({ map: texture, depthTest: false, transparent: true }))
   sprite.scale.set((size * canvas.width) / 64, size, 1)
   sprite.renderOrder = 10
+  // What labels.ts needs to tell where the text is drawn: its width as a share of the sprite's (stroke included).
+  sprite.userData.text = text
+  sprite.userData.inkWidth = Math.min(1, (textWidth + LABEL_STROKE) / canvas.width)
   return sprite
 }
 

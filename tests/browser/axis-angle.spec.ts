@@ -197,3 +197,34 @@ test('issue 14, in Polish: start and end, q₂q₁, KaTeX for R_B and arccos, A�
     'sprawdzenie: obrót o θ przeprowadza początek w koniec, błąd 0,000°',
   )
 })
+
+// Issue 15, layout flaws: at the default pose the axis is x, and its label ("oś" / "axis") was drawn on the x
+// axis's label. No arrow's label may sit on a coordinate axis's label (their text rectangles on the screen,
+// projected from the label sprites), in any presentation, before and after an orbit of the camera.
+test('arrow labels keep clear of the axis labels (default pose, four presentations, after an orbit)', async ({
+  page,
+}) => {
+  const overlaps = async (): Promise<string[]> => {
+    await settle(page)
+    return (await inspect<{ labelOverlaps: string[] }>(page)).labelOverlaps
+  }
+  for (const [width, height, route, embed] of [
+    [1280, 720, 'axis-angle', false],
+    [1024, 768, 'axis-angle?lecture=1', false],
+    [640, 400, 'axis-angle', true],
+    [390, 844, 'axis-angle', false],
+  ] as const) {
+    await page.setViewportSize({ width, height })
+    for (const lang of ['pl', 'en'] as const) {
+      await openScene(page, route, { lang, embed })
+      expect(await overlaps(), `${route} ${width}×${height} ${lang}`).toEqual([])
+    }
+  }
+  // An orbit: drag across the first view; the labels follow the camera.
+  const box = (await page.locator('.view').first().boundingBox())!
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2)
+  await page.mouse.down()
+  await page.mouse.move(box.x + box.width / 2 + 60, box.y + box.height / 2 + 25, { steps: 5 })
+  await page.mouse.up()
+  expect(await overlaps(), 'after an orbit').toEqual([])
+})

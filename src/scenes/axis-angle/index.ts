@@ -203,6 +203,7 @@ const definition: SceneDefinition<AxisAngleState> = {
           },
           views: views.count,
           axisArrowDirection: views.axisArrowDirection(),
+          labelOverlaps: views.labelOverlaps(),
         }
       },
       loaded,

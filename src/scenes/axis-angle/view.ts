@@ -14,11 +14,13 @@ import {
   Mesh,
   MeshLambertMaterial,
   Quaternion,
+  Sprite,
   Vector3,
 } from 'three'
 import { mergeIndexed } from '../../render/merge'
 import type { SharedRenderer } from '../../app/renderer'
 import { createAxes, createLabel, createStage, withVertexColor, type Stage } from '../../render/stage'
+import { labelRect, placeLabels } from '../../render/labels'
 import { sphereGrid } from '../../render/sphere-grid'
 import { AIRCRAFT_POINTS, createAircraft, type Aircraft } from '../../render/aircraft'
 import { toThreeQuaternion, toThreeVector } from '../../render/convert'
@@ -50,6 +52,8 @@ const TRAIL_RADIUS = 1.7
 const FIT_RADIUS = 2.7
 const NOSE_BODY = [AIRCRAFT_POINTS.noseTip.x, AIRCRAFT_POINTS.noseTip.y, AIRCRAFT_POINTS.noseTip.z]
 const CAMERA_POSITION: [number, number, number] = [5.6, 5.2, 3.4]
+/** Pixels between an arrow's label and an axis's label it steps aside from: their white outlines apart. */
+const LABEL_GAP = 2
 
 /** A thick arrow along +y of its group (turned onto a direction with `pointArrow`), with a label at the tip. */
 function createArrow(
@@ -113,6 +117,8 @@ export interface AxisAngleViews {
   setBands(turn: BandText, lecture: BandText, compose: BandText): void
   /** Where the turn view's axis arrow points (for tests). */
   axisArrowDirection(): number[]
+  /** Arrow labels drawn over a coordinate axis's label, as "oś on x" (for tests). */
+  labelOverlaps(): string[]
   readonly count: number
   dispose(): void
 }
@@ -126,6 +132,8 @@ export function createAxisAngleViews(options: {
   const stages: Stage[] = []
   const materials: WideLineMaterial[] = []
   const bands: { main: HTMLElement; more: HTMLElement }[] = []
+  /** Each stage's coordinate axis labels, and its arrows' labels that keep clear of them. */
+  const labels = new Map<Stage, { axes: Sprite[]; arrows: Sprite[] }>()
 
   const makeStage = (caption: string, short: string, label: string, className: string): Stage => {
     const { view, band } = frame.addView({ label, className: `aa-view ${className}` })
@@ -148,7 +156,9 @@ export function createAxisAngleViews(options: {
       fov: 40,
       fitRadius: FIT_RADIUS,
     })
-    stage.scene.add(createAxes(2.3))
+    const axes = createAxes(2.3)
+    stage.scene.add(axes)
+    labels.set(stage, { axes: axes.children.filter((c): c is Sprite => c instanceof Sprite), arrows: [] })
     stage.scene.add(
       new LineSegments(
         sphereGrid(TRAIL_RADIUS, 24, 12),
@@ -159,6 +169,9 @@ export function createAxisAngleViews(options: {
     stage.view.beforeRender = (width, height) => {
       fit?.(width, height)
       for (const material of materials) material.resolution.set(width, height)
+      // The arrows' labels step aside from the axes' labels (at the default pose the axis is x).
+      const own = labels.get(stage)!
+      placeLabels(own.arrows, own.axes, stage.camera, width, height, LABEL_GAP)
     }
     stages.push(stage)
     return stage
@@ -178,6 +191,10 @@ export function createAxisAngleViews(options: {
     stage.scene.add(full, done)
     return { full, done }
   }
+  const addArrows = (stage: Stage, ...arrows: Group[]): void => {
+    stage.scene.add(...arrows)
+    for (const arrow of arrows) labels.get(stage)!.arrows.push(arrow.children[1] as Sprite)
+  }
   const setTrail = (trail: TrailPair, points: Float64Array): void => {
     const scaled = new Float32Array(points.length)
     for (let i = 0; i < points.length; i++) scaled[i] = points[i] * TRAIL_RADIUS
@@ -189,7 +206,7 @@ export function createAxisAngleViews(options: {
   const ghostEnd = addAircraft(turnStage, { bodyColor: 0x5b6b82, opacity: 0.22 })
   const turning = addAircraft(turnStage, {})
   const turnAxisArrow = createArrow(COLORS.axis, 2.0, t('axisShort'), COLORS.axisCss, true)
-  turnStage.scene.add(turnAxisArrow)
+  addArrows(turnStage, turnAxisArrow)
   const turnTrail = makeTrail(turnStage, COLORS.axis, 6)
 
   const lectureStage = makeStage(
@@ -204,7 +221,7 @@ export function createAxisAngleViews(options: {
   const arrowA2 = createArrow(COLORS.a2, 1.75, 'A₂', '#000')
   const arrowAk = createArrow(COLORS.lecture, 2.0, 'Aₖ', COLORS.lectureCss)
   const arrowB = createArrow(COLORS.cross, 1.4, 'B', '#a8360b')
-  lectureStage.scene.add(arrowA1, arrowA2, arrowAk, arrowB)
+  addArrows(lectureStage, arrowA1, arrowA2, arrowAk, arrowB)
   const lectureTrail = makeTrail(lectureStage, COLORS.lecture, 6)
   const slerpTrail = makeTrail(lectureStage, COLORS.slerp, 6)
 
@@ -219,7 +236,7 @@ export function createAxisAngleViews(options: {
   const arrowFirst = createArrow(COLORS.a1, 1.75, '1', '#333')
   const arrowSecond = createArrow(COLORS.a2, 1.75, '2', '#000')
   const arrowEquivalent = createArrow(COLORS.axis, 2.0, '=', COLORS.axisCss, true)
-  composeStage.scene.add(arrowFirst, arrowSecond, arrowEquivalent)
+  addArrows(composeStage, arrowFirst, arrowSecond, arrowEquivalent)
 
   // Keep the cameras of the three views in step, so the poses compare at a glance.
   let syncing = false
@@ -283,6 +300,25 @@ export function createAxisAngleViews(options: {
       })
     },
     axisArrowDirection: () => toThreeVector([0, 1, 0]).applyQuaternion(turnAxisArrow.quaternion).toArray(),
+    labelOverlaps() {
+      const found: string[] = []
+      for (const stage of stages) {
+        const { width, height } = stage.view.element.getBoundingClientRect()
+        const { axes, arrows } = labels.get(stage)!
+        stage.camera.updateMatrixWorld()
+        stage.scene.updateMatrixWorld()
+        const rect = (s: Sprite) => labelRect(s, stage.camera, width, height)
+        for (const arrow of arrows) {
+          const a = rect(arrow)
+          for (const axis of axes) {
+            const b = rect(axis)
+            if (a && b && a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom)
+              found.push(`${arrow.userData.text} on ${axis.userData.text}`)
+          }
+        }
+      }
+      return found
+    },
     get count() {
       return stages.length
     },
