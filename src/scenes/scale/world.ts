@@ -26,7 +26,6 @@ import {
   MeshLambertMaterial,
   PlaneGeometry,
   SphereGeometry,
-  type Material,
   type Vector3,
 } from 'three'
 import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js'
@@ -84,12 +83,16 @@ export interface Airport {
   dispose(): void
 }
 
-/** A geometry, moved into place, without uv and index, with one vertex colour. */
-function piece(geometry: BufferGeometry, color: number, matrix?: Matrix4): BufferGeometry {
+/**
+ * A geometry, moved into place, without uv and index, with one vertex colour; or, given `'own'`, with the
+ * vertex colours it has (the shared aircraft carries its paint in them: one merged mesh, a white material).
+ */
+function piece(geometry: BufferGeometry, color: number | 'own', matrix?: Matrix4): BufferGeometry {
   const source = geometry.index ? geometry.toNonIndexed() : geometry
   if (source !== geometry) geometry.dispose()
   if (matrix) source.applyMatrix4(matrix)
   source.deleteAttribute('uv')
+  if (color === 'own') return source
   const count = source.getAttribute('position').count
   const colors = new Float32Array(count * 3)
   const c = new Color(color)
@@ -188,8 +191,7 @@ function landmarkPieces(): BufferGeometry[] {
   object.traverse((node) => {
     const mesh = node as Mesh
     if (!mesh.isMesh) return
-    const color = (mesh.material as Material & { color: Color }).color.getHex()
-    pieces.push(piece(mesh.geometry.clone(), color, mesh.matrixWorld))
+    pieces.push(piece(mesh.geometry.clone(), 'own', mesh.matrixWorld))
   })
   aircraft.dispose()
   return pieces
