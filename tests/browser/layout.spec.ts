@@ -116,50 +116,95 @@ async function measure(page: Page): Promise<Measure> {
 /**
  * What does not fit its box in the given regions (issue 15, the layout flaws):
  * - any element wider than its own box (scrollWidth > clientWidth + 1): it scrolls sideways or clips;
- * - a presets menu narrower than its name ("Presets…") and its arrow;
+ * - a menu (the presets, a method…) narrower than its chosen name and its arrow;
+ * - a text field narrower than the value the scene wrote in it (a matrix cell's "−0,98481");
+ * - in lecture, a presets menu much wider than its name (`wide`: it took a fixed share of the toolbar);
+ * - toolbar controls on top of one another or past the toolbar's edge (a group that overflows on the side it
+ *   is aligned to, so that scrollWidth does not see it);
  * - panel tabs on more than one row.
- * Left out: KaTeX's inner boxes (the formula's own box is measured), SVG, text inputs (a value longer than
- * its field scrolls under the caret by design), visually hidden text (1 px, clipped) and one-line captions
- * that end in an ellipsis on purpose.
+ * Left out: KaTeX's inner boxes (the formula's own box is measured), SVG, the scrolling of text inputs (a
+ * value being typed may run past its field under the caret), visually hidden text (1 px, clipped) and one-line
+ * captions that end in an ellipsis on purpose.
  */
-async function cramped(page: Page, regions: string[]): Promise<string[]> {
+/**
+ * How much room beyond its name a lecture presets menu may have, in px. Sized to its name (field-sizing:
+ * content), it has 0.9–1.0 px (measured on the 8 scenes at 1024, 1280 and 1920 px in pl and en: 48 menus);
+ * four times that maximum. Given a share of the toolbar (the flaw), they had 34–115 px.
+ */
+const WIDE_SLACK = 4
+
+async function cramped(page: Page, regions: string[], wide = false): Promise<string[]> {
   await settle(page)
-  return page.evaluate((selectors) => {
-    const found: string[] = []
-    const name = (e: Element): string =>
-      `${e.tagName.toLowerCase()}${typeof e.className === 'string' && e.className ? '.' + e.className.trim().split(/\s+/).slice(0, 2).join('.') : ''}`
-    const visible = (e: Element): boolean => e.getClientRects().length > 0
-    for (const root of selectors.flatMap((s) => [...document.querySelectorAll<HTMLElement>(s)])) {
-      if (!visible(root)) continue
-      for (const e of [root, ...root.querySelectorAll<HTMLElement>('*')]) {
-        if (!visible(e) || e.closest('.katex-html, .katex-mathml, svg') || e.tagName === 'INPUT') continue
-        const style = getComputedStyle(e)
-        if (style.textOverflow === 'ellipsis' || style.clipPath !== 'none') continue
-        if (e.clientWidth > 1 && e.scrollWidth > e.clientWidth + 1)
-          found.push(
-            `${name(e)} ${e.scrollWidth} > ${e.clientWidth} px "${(e.textContent ?? '').trim().slice(0, 30)}"`,
-          )
+  return page.evaluate(
+    ([selectors, slack]) => {
+      const found: string[] = []
+      const name = (e: Element): string =>
+        `${e.tagName.toLowerCase()}${typeof e.className === 'string' && e.className ? '.' + e.className.trim().split(/\s+/).slice(0, 2).join('.') : ''}`
+      const visible = (e: Element): boolean => e.getClientRects().length > 0
+      for (const root of selectors.flatMap((s) => [...document.querySelectorAll<HTMLElement>(s)])) {
+        if (!visible(root)) continue
+        for (const e of [root, ...root.querySelectorAll<HTMLElement>('*')]) {
+          if (!visible(e) || e.closest('.katex-html, .katex-mathml, svg') || e.tagName === 'INPUT') continue
+          const style = getComputedStyle(e)
+          if (style.textOverflow === 'ellipsis' || style.clipPath !== 'none') continue
+          if (e.clientWidth > 1 && e.scrollWidth > e.clientWidth + 1)
+            found.push(
+              `${name(e)} ${e.scrollWidth} > ${e.clientWidth} px "${(e.textContent ?? '').trim().slice(0, 30)}"`,
+            )
+        }
       }
-    }
-    // The presets menu shows its name; Chromium's arrow takes 20 px beside the text (measured on a menu
-    // sized to its content, field-sizing: content), none where the menu has no arrow (appearance: none).
-    const context = document.createElement('canvas').getContext('2d')!
-    for (const select of document.querySelectorAll<HTMLSelectElement>('.preset-select')) {
-      if (!visible(select)) continue
-      const style = getComputedStyle(select)
-      context.font = `${style.fontWeight} ${style.fontSize} ${style.fontFamily}`
-      const text = select.selectedOptions[0]?.text ?? ''
-      const arrow = style.appearance === 'none' ? 0 : 19
-      const room = select.clientWidth - parseFloat(style.paddingLeft) - parseFloat(style.paddingRight) - arrow
-      const need = context.measureText(text).width
-      if (need > room + 1)
-        found.push(`presets menu "${text}" needs ${need.toFixed(0)} px, has ${room.toFixed(0)}`)
-    }
-    const tabs = [...document.querySelectorAll<HTMLElement>('.frame-tab')].filter(visible)
-    const rows = new Set(tabs.map((tab) => Math.round(tab.getBoundingClientRect().top)))
-    if (rows.size > 1) found.push(`tabs on ${rows.size} rows`)
-    return found
-  }, regions)
+      // A menu shows its chosen name; Chromium's arrow takes 20 px beside the text (measured on a menu sized
+      // to its content, field-sizing: content), none where the menu has no arrow (appearance: none). A text
+      // field shows the value the scene wrote (no caret in it: the page was just opened).
+      const context = document.createElement('canvas').getContext('2d')!
+      const fields = selectors.flatMap((s) => [
+        ...document.querySelectorAll<HTMLSelectElement | HTMLInputElement>(
+          `${s} select, ${s} input[type='text']`,
+        ),
+      ])
+      for (const field of new Set(fields)) {
+        if (!visible(field)) continue
+        const style = getComputedStyle(field)
+        context.font = `${style.fontWeight} ${style.fontSize} ${style.fontFamily}`
+        const menu = field instanceof HTMLSelectElement
+        const text = menu ? (field.selectedOptions[0]?.text ?? '') : field.value
+        const arrow = menu && style.appearance !== 'none' ? 19 : 0
+        const room =
+          field.clientWidth - parseFloat(style.paddingLeft) - parseFloat(style.paddingRight) - arrow
+        const need = context.measureText(text).width
+        const what = field.classList.contains('preset-select') ? 'presets menu' : menu ? 'menu' : 'field'
+        if (need > room + 1)
+          found.push(`${what} "${text}" needs ${need.toFixed(0)} px, has ${room.toFixed(0)}`)
+        // A presets menu sized to its name (field-sizing: content) has 0–2 px to spare in Chromium (measured
+        // over the 8 scenes, lecture at 1024–1920 px, pl and en; WIDE_SLACK).
+        else if (what === 'presets menu' && room > need + slack)
+          found.push(`presets menu "${text}" needs ${need.toFixed(0)} px, takes ${room.toFixed(0)}`)
+      }
+      for (const toolbar of document.querySelectorAll<HTMLElement>('.frame-toolbar')) {
+        if (!visible(toolbar)) continue
+        const box = toolbar.getBoundingClientRect()
+        const controls = [...toolbar.querySelectorAll<HTMLElement>('button, select, a, input, output')]
+          .filter((e) => visible(e) && !e.closest('[hidden]') && getComputedStyle(e).clipPath === 'none')
+          .map((e) => ({ e, r: e.getBoundingClientRect() }))
+          .filter(({ r }) => r.width > 1)
+        for (const [i, { e, r }] of controls.entries()) {
+          if (r.left < box.left - 1 || r.right > box.right + 1)
+            found.push(`${name(e)} past the toolbar's edge "${(e.textContent ?? '').trim().slice(0, 20)}"`)
+          for (const { e: f, r: q } of controls.slice(i + 1)) {
+            const overlap = Math.min(r.right, q.right) - Math.max(r.left, q.left)
+            const overlapY = Math.min(r.bottom, q.bottom) - Math.max(r.top, q.top)
+            if (overlap > 1 && overlapY > 1 && !e.contains(f) && !f.contains(e))
+              found.push(`${name(f)} over ${name(e)} by ${overlap.toFixed(0)} px`)
+          }
+        }
+      }
+      const tabs = [...document.querySelectorAll<HTMLElement>('.frame-tab')].filter(visible)
+      const rows = new Set(tabs.map((tab) => Math.round(tab.getBoundingClientRect().top)))
+      if (rows.size > 1) found.push(`tabs on ${rows.size} rows`)
+      return found
+    },
+    [regions, wide ? WIDE_SLACK : Infinity] as const,
+  )
 }
 
 /**
@@ -209,8 +254,8 @@ for (const id of SCENE_IDS) {
             expect(b.band, `${label}: caption band`).toBeLessThanOrEqual(0.15 * b.view + 0.5)
           expect(m.smallText, `${label}: text under 20 px`).toEqual([])
           expect(m.covered, `${label}: something over a view`).toEqual([])
-          // Not yet at 1024×768, where the side panel is 246–330 px (see the issue's note).
-          if (width !== 1024) expect(await cramped(page, PANEL), `${label}: wider than its box`).toEqual([])
+          // At every size, 1024×768 too, where the side panel is 264–352 px.
+          expect(await cramped(page, PANEL, true), `${label}: wider than its box`).toEqual([])
           if (width === 1920 || width === 1024)
             await page.screenshot({ path: `screenshots/layout-${id}-lecture-${width}-${lang}.png` })
         }
