@@ -4,7 +4,8 @@
 import { describe, expect, it } from 'vitest'
 import { Euler, Quaternion, Vector3 } from 'three'
 import { DEG } from '../../src/math'
-import { EulerTurn, compose, compositionAt, parseAxis, sphericalZUp } from '../../src/scenes/axis-angle/model'
+import { EulerTurn, compose, compositionAt, sphericalZUp } from '../../src/scenes/axis-angle/model'
+import { parseAxis } from '../../src/scenes/axis-angle/panel-model'
 import { PRESETS, decode, defaults, encode } from '../../src/scenes/axis-angle/state'
 import {
   NORMALIZE_ERR,
