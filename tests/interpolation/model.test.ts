@@ -8,9 +8,9 @@ import {
   Interpolation,
   SAMPLE_SEGMENTS,
   maxTrailSeparation,
-  randomPair,
   summarizeSpeed,
 } from '../../src/scenes/interpolation/model'
+import { randomPair } from '../../src/scenes/interpolation/random-pair'
 import { nearGimbalLock } from '../../src/scenes/interpolation/panel-model'
 import { PRESETS, decode, defaults, encode, shownMethods } from '../../src/scenes/interpolation/state'
 import {

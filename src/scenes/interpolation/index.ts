@@ -12,7 +12,7 @@ import { DEG } from '../../math'
 import { createParameterPlayer } from '../../ui/player'
 import { createSceneState } from '../../ui/scene-state'
 import { strings } from './strings'
-import { Interpolation, maxTrailSeparation, randomPair, summarizeSpeed, type MethodCurves } from './model'
+import { Interpolation, maxTrailSeparation, summarizeSpeed, type MethodCurves } from './model'
 import {
   METHODS,
   PRESETS,
@@ -143,8 +143,23 @@ const definition: SceneDefinition<InterpolationState> = {
       const preset = PRESETS[index]
       if (!preset) return
       player.setPlaying(false)
-      const pair = preset.id === 'random' ? randomPair(randomSeed++) : preset
-      store.set({ fromDegrees: [...pair.fromDegrees], toDegrees: [...pair.toDegrees], order: 'xyz', t: 0.5 })
+      const apply = (pair: { fromDegrees: readonly number[]; toDegrees: readonly number[] }): void => {
+        store.set({
+          fromDegrees: [...pair.fromDegrees],
+          toDegrees: [...pair.toDegrees],
+          order: 'xyz',
+          t: 0.5,
+        })
+      }
+      if (preset.id !== 'random') {
+        apply(preset)
+        return
+      }
+      // The random pair's generator loads the first time it is asked for; pairs asked for in a row come in order.
+      const seed = randomSeed++
+      void import('./random-pair').then(({ randomPair }) => {
+        if (!disposed) apply(randomPair(seed))
+      })
     }
     const setTime = (value: number): void => {
       player.setPlaying(false)

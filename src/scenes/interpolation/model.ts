@@ -11,28 +11,11 @@
  *
  * Angles are in degrees in the state (the UI edge) and radians everywhere else; the names say which.
  */
-import { mulberry32 } from '../../math/random'
 import { DEG, angles, axisAngle, quat, type Order, type Quat, type Vec3 } from '../../math'
 import type { Method } from './state'
 
 /** Trails and plots sample t at this many segments: smooth on a projector, and cheap to recompute on every edit. */
 export const SAMPLE_SEGMENTS = 120
-
-// ----- the random preset -----
-
-/** The seeded generator (mulberry32), so a "random" case is reproducible from its seed. */
-export const seededRandom = mulberry32
-
-/** A random pair of keyframes in whole degrees: outer angles in [−180, 180), middle angle in [−90, 90]. */
-export function randomPair(seed: number): { fromDegrees: number[]; toDegrees: number[] } {
-  const next = seededRandom(seed)
-  const one = (): number[] => [
-    Math.floor(next() * 360) - 180,
-    Math.floor(next() * 181) - 90,
-    Math.floor(next() * 360) - 180,
-  ]
-  return { fromDegrees: one(), toDegrees: one() }
-}
 
 // ----- the interpolation -----
 
