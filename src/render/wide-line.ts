@@ -34,11 +34,16 @@ import {
 const QUAD_POSITIONS = [-1, 2, 0, 1, 2, 0, -1, 1, 0, 1, 1, 0, -1, 0, 0, 1, 0, 0, -1, -1, 0, 1, -1, 0]
 const QUAD_UVS = [-1, 2, 1, 2, -1, 1, 1, 1, -1, -1, 1, -1, -1, -2, 1, -2]
 const QUAD_INDEX = [0, 2, 1, 2, 3, 1, 2, 4, 3, 4, 5, 3, 4, 6, 5, 6, 7, 5]
-const QUAD_VERTICES = 8
+export const QUAD_VERTICES = 8
 
 /** A polyline for LineMaterial, as LineGeometry holds it, but as plain (non-instanced) vertices. */
 export class WideLineGeometry extends BufferGeometry {
-  private segments = 0
+  private segmentCount = 0
+
+  /** How many segments the polyline has (setPositions). */
+  get segments(): number {
+    return this.segmentCount
+  }
 
   /** A polyline through the points [x0, y0, z0, x1, …] (as LineGeometry.setPositions). */
   setPositions(points: ArrayLike<number>): this {
@@ -68,35 +73,6 @@ export class WideLineGeometry extends BufferGeometry {
     this.setDrawRange(0, Math.max(0, Math.min(count, this.segments)) * QUAD_INDEX.length)
   }
 
-  /**
-   * The distance along the line at each segment's ends, for dashed materials: as
-   * LineSegments2.computeLineDistances does it (summed in float32, segment by segment).
-   */
-  computeLineDistances(): this {
-    const start = this.getAttribute('instanceStart').array as Float32Array
-    const end = this.getAttribute('instanceEnd').array as Float32Array
-    const distances = new Float32Array(2 * this.segments)
-    const a = new Vector3()
-    const b = new Vector3()
-    for (let s = 0; s < this.segments; s++) {
-      const o = 3 * s * QUAD_VERTICES
-      a.fromArray(start, o)
-      b.fromArray(end, o)
-      distances[2 * s] = s === 0 ? 0 : distances[2 * s - 1]
-      distances[2 * s + 1] = distances[2 * s] + a.distanceTo(b)
-    }
-    const vertices = this.segments * QUAD_VERTICES
-    const d0 = new Float32Array(vertices)
-    const d1 = new Float32Array(vertices)
-    for (let s = 0; s < this.segments; s++) {
-      d0.fill(distances[2 * s], s * QUAD_VERTICES, (s + 1) * QUAD_VERTICES)
-      d1.fill(distances[2 * s + 1], s * QUAD_VERTICES, (s + 1) * QUAD_VERTICES)
-    }
-    this.setAttribute('instanceDistanceStart', new Float32BufferAttribute(d0, 1))
-    this.setAttribute('instanceDistanceEnd', new Float32BufferAttribute(d1, 1))
-    return this
-  }
-
   /** The sphere around the points (the quad corners in `position` are not places). */
   override computeBoundingSphere(): void {
     const start = this.getAttribute('instanceStart')
@@ -115,7 +91,7 @@ export class WideLineGeometry extends BufferGeometry {
   }
 
   private allocate(segments: number): void {
-    this.segments = segments
+    this.segmentCount = segments
     const vertices = segments * QUAD_VERTICES
     const position = new Float32Array(3 * vertices)
     const uv = new Float32Array(2 * vertices)
@@ -246,7 +222,7 @@ export interface WideLineMaterialParameters {
   linewidth: number
   opacity?: number
   transparent?: boolean
-  /** Dashes along the line (WideLineGeometry.computeLineDistances must have run), in world units. */
+  /** Dashes along the line (computeLineDistances, wide-line-dashes.ts, must have run), in world units. */
   dashed?: { dashSize: number; gapSize: number }
 }
 

@@ -23,6 +23,7 @@ import { DisposeBag, disposeObject } from '../../render/dispose'
 import { createAircraft, AIRCRAFT_POINTS, type Aircraft } from '../../render/aircraft'
 import { toThreeQuaternion } from '../../render/convert'
 import { WideLine, WideLineGeometry, WideLineMaterial } from '../../render/wide-line'
+import { computeLineDistances } from '../../render/wide-line-dashes'
 import { el } from '../../ui/dom'
 import type { SceneFrame } from '../../ui/scene-frame'
 import { formatDegrees, formatTuple } from '../../ui/format'
@@ -158,7 +159,7 @@ export function createInterpolationViews(options: {
     })
     materials.push(material)
     const geometry = new WideLineGeometry()
-    geometry.setPositions(points).computeLineDistances()
+    computeLineDistances(geometry.setPositions(points))
     return new WideLine(geometry, material)
   }
 
