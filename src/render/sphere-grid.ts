@@ -3,21 +3,35 @@
  * WireframeGeometry draws across every quad (24 × 12: 552 segments instead of 804). Software GL (SwiftShader)
  * pays per line segment, and the guide spheres of the orientation scenes fill their views.
  *
- * How: EdgesGeometry keeps an edge where the faces on either side turn by at least the threshold. Each quad of a
- * SphereGeometry is planar (its corners lie on two parallels at the same two longitudes: an isosceles trapezoid),
- * so the diagonal between its two triangles has a 0° turn (up to rounding, ~1e-7 rad) and is dropped. A parallel
- * between rows turns by 180°/h; a meridian between columns by 2·asin(sin(180°/w)·sin(c)) at a row whose normals
- * are c from the pole, least in the polar row (c = 90°/h): 1.96° for the 24 × 12 guide spheres, 3.45° for the
- * moon's 18 × 9. The threshold sits between rounding and those.
+ * The points are SphereGeometry's (three.js r187): longitude φ = 2π·i/w from −x towards +z, colatitude
+ * θ = π·j/h from +y, at (−r·cos φ·sin θ, r·cos θ, r·sin φ·sin θ). The segments are the edges that EdgesGeometry
+ * keeps of that sphere (tests/ui/render-cost.test.ts compares the two), written out directly: EdgesGeometry was
+ * 0.5 kB gzip of three.js that every scene fetched before its first frame for the sake of this one grid.
  */
-import { EdgesGeometry, SphereGeometry } from 'three'
+import { BufferGeometry, Float32BufferAttribute } from 'three'
 
-/** Degrees: above the diagonals' rounding, below the smallest turn of a grid line (≥ 1.96° for w ≤ 24, h ≤ 12). */
-const THRESHOLD_DEGREES = 0.5
-
-export function sphereGrid(radius: number, widthSegments: number, heightSegments: number): EdgesGeometry {
-  const sphere = new SphereGeometry(radius, widthSegments, heightSegments)
-  const grid = new EdgesGeometry(sphere, THRESHOLD_DEGREES)
-  sphere.dispose()
-  return grid
+export function sphereGrid(radius: number, widthSegments: number, heightSegments: number): BufferGeometry {
+  const positions: number[] = []
+  const add = (i: number, j: number): void => {
+    const phi = (i / widthSegments) * 2 * Math.PI
+    const theta = (j / heightSegments) * Math.PI
+    positions.push(
+      -radius * Math.cos(phi) * Math.sin(theta),
+      radius * Math.cos(theta),
+      radius * Math.sin(phi) * Math.sin(theta),
+    )
+  }
+  // Meridians: w of them, pole to pole in h segments.
+  for (let i = 0; i < widthSegments; i++)
+    for (let j = 0; j < heightSegments; j++) {
+      add(i, j)
+      add(i, j + 1)
+    }
+  // Parallels: the h − 1 rings between the poles, w segments each.
+  for (let j = 1; j < heightSegments; j++)
+    for (let i = 0; i < widthSegments; i++) {
+      add(i, j)
+      add(i + 1, j)
+    }
+  return new BufferGeometry().setAttribute('position', new Float32BufferAttribute(positions, 3))
 }

@@ -7,6 +7,7 @@ import {
   AmbientLight,
   BoxGeometry,
   DirectionalLight,
+  EdgesGeometry,
   Float32BufferAttribute,
   SphereGeometry,
   Vector3,
@@ -54,6 +55,31 @@ describe('sphereGrid', () => {
           expect(Math.round(Math.abs(latA - latB) / latitudeStep)).toBe(1)
         }
       }
+    })
+  }
+
+  // The oracle: three's EdgesGeometry of the same SphereGeometry keeps exactly the grid lines (a quad of the UV
+  // sphere is planar, so its diagonal turns by 0° up to rounding, ~1e-7 rad; a grid line turns by ≥ 1.96° for
+  // w ≤ 24, h ≤ 12), at a threshold between the two (0.5°). The two must hold the same segments.
+  for (const [w, h] of [
+    [24, 12],
+    [18, 9],
+  ] as const) {
+    it(`${w} × ${h}: the same segments as three's EdgesGeometry of SphereGeometry(r, ${w}, ${h})`, () => {
+      const radius = 1.7
+      // A segment as its two ends rounded to 1e-6 (the points are float32 of values ≤ 1.7: 2⁻²³·1.7 ≈ 2e-7 apart
+      // at most between two roundings of one point, and distinct lattice points are ≥ 0.2 apart), ends sorted.
+      const key = (p: ArrayLike<number>, i: number): string => {
+        const end = (k: number): string =>
+          [p[k], p[k + 1], p[k + 2]].map((v) => (Math.round(v * 1e6) / 1e6 + 0).toFixed(6)).join(',')
+        return [end(3 * i), end(3 * i + 3)].sort().join(' ')
+      }
+      const segments = (p: ArrayLike<number>): string[] =>
+        Array.from({ length: p.length / 6 }, (_, s) => key(p, 2 * s)).sort()
+      const ours = segments(sphereGrid(radius, w, h).getAttribute('position').array)
+      const sphere = new SphereGeometry(radius, w, h)
+      const theirs = segments(new EdgesGeometry(sphere, 0.5).getAttribute('position').array)
+      expect(ours).toEqual(theirs)
     })
   }
 
