@@ -27,8 +27,8 @@ import {
   repair as repairMatrix,
   rotationAngleBetween,
   scaledRotation,
-  seededRandom,
 } from '../../src/scenes/orthonormalization/model'
+import { mulberry32 } from '../../src/math/random'
 import { precision } from '../../src/math'
 import { mat3, orthonormalize, quat } from '../../src/math'
 import { compositionReadout, rotationCircleInto, rotationReadout } from '../../src/scenes/quaternions/model'
@@ -56,7 +56,7 @@ import {
 } from './dd'
 
 /** A reproducible uniform generator (the orthonormalization model's mulberry32), so a run can be repeated. */
-const random = seededRandom(20261215)
+const random = mulberry32(20261215)
 const pick = <T>(xs: readonly T[]): T => xs[Math.floor(random() * xs.length)]
 
 /** Like fc.double: uniform over encodings, i.e. any exponent, subnormals included, bounded by |x| ≤ max. */

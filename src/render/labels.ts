@@ -14,7 +14,8 @@ export interface Rect {
   bottom: number
 }
 
-const overlaps = (a: Rect, b: Rect): boolean =>
+/** Whether two rectangles share an area (touching edges do not). */
+export const overlaps = (a: Rect, b: Rect): boolean =>
   a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom
 
 const shifted = (r: Rect, dx: number, dy: number): Rect => ({

@@ -243,13 +243,13 @@ export function createLabel(text: string, color = '#111', size = 0.35): Sprite {
   const canvas = document.createElement('canvas')
   // A canvas in memory, not on the GPU: an accelerated 2D canvas costs the first frame a GPU command buffer of its
   // own, and the texture upload a read back from it; the label is drawn once and uploaded once.
-  const measure = canvas.getContext('2d', { willReadFrequently: true })
-  if (measure) measure.font = font
+  const context = canvas.getContext('2d', { willReadFrequently: true })
+  if (context) context.font = font
   // The canvas fits the text (a fixed width cut longer labels such as "oś obrotu").
-  const textWidth = measure ? measure.measureText(text).width : 100
+  const textWidth = context ? context.measureText(text).width : 100
+  // Resizing the canvas resets its context's state (the font among it), so the drawing sets it again.
   canvas.width = Math.max(128, Math.ceil(textWidth + 24))
   canvas.height = 64
-  const context = canvas.getContext('2d', { willReadFrequently: true })
   if (context) {
     context.font = font
     context.textAlign = 'center'

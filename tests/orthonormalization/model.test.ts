@@ -13,9 +13,9 @@ import {
   repair,
   rotationAngleBetween,
   scaledRotation,
-  seededRandom,
   type Method,
 } from '../../src/scenes/orthonormalization/model'
+import { mulberry32 } from '../../src/math/random'
 
 /** A rotation from three.js (an independent implementation), as a row-major 3×3. */
 function threeRotation(axis: [number, number, number], angleDeg: number): number[] {
@@ -61,7 +61,7 @@ describe('seeded noise', () => {
     expect(frobeniusDistance(noiseMatrix(42), noiseMatrix(43))).toBeGreaterThan(0.1)
   })
   it('stays within [−1, 1) and is roughly uniform', () => {
-    const random = seededRandom(1)
+    const random = mulberry32(1)
     let sum = 0
     let min = 1
     let max = 0

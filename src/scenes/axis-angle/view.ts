@@ -20,7 +20,7 @@ import {
 import { mergeIndexed } from '../../render/merge'
 import type { SharedRenderer } from '../../app/renderer'
 import { createAxes, createLabel, createStage, withVertexColor, type Stage } from '../../render/stage'
-import { labelRect, placeLabels } from '../../render/labels'
+import { labelRect, overlaps, placeLabels } from '../../render/labels'
 import { sphereGrid } from '../../render/sphere-grid'
 import { AIRCRAFT_POINTS, createAircraft, type Aircraft } from '../../render/aircraft'
 import { toThreeQuaternion, toThreeVector } from '../../render/convert'
@@ -312,8 +312,7 @@ export function createAxisAngleViews(options: {
           const a = rect(arrow)
           for (const axis of axes) {
             const b = rect(axis)
-            if (a && b && a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom)
-              found.push(`${arrow.userData.text} on ${axis.userData.text}`)
+            if (a && b && overlaps(a, b)) found.push(`${arrow.userData.text} on ${axis.userData.text}`)
           }
         }
       }

@@ -26,12 +26,9 @@ export const MOON_STEP_DEGREES = 5
 
 // ----- seeded noise -----
 
-/** The seeded generator (mulberry32), so a "random" case is reproducible from its seed. */
-export const seededRandom = mulberry32
-
 /** Nine numbers uniform in [−1, 1), the same for the same seed. */
 export function noiseMatrix(seed: number): Mat3 {
-  const random = seededRandom(seed)
+  const random = mulberry32(seed)
   return Array.from({ length: 9 }, () => 2 * random() - 1)
 }
 
