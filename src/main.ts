@@ -1,6 +1,7 @@
 import './styles.css'
 import { Shell } from './app/shell'
 import { detectAssignment } from './scorm/detect'
+import { holdFirstPaint } from './app/first-paint'
 
 const startShell = (): void => {
   new Shell(() => import('./app/renderer').then(({ SharedRenderer }) => SharedRenderer.create()))
@@ -10,4 +11,7 @@ const startShell = (): void => {
 // the plain app loads nothing more.
 const assignment = detectAssignment()
 if (assignment) import('./scorm/boot').then(({ boot }) => boot(assignment, startShell), startShell)
-else startShell()
+else {
+  holdFirstPaint()
+  startShell()
+}

@@ -28,6 +28,17 @@ export interface View {
   restoreCamera?(saved: unknown): void
 }
 
+/** A rectangle of the canvas in its pixels, bottom-up (WebGL's viewport and scissor). */
+interface CanvasArea {
+  left: number
+  bottom: number
+  width: number
+  height: number
+}
+
+const sameArea = (a: CanvasArea, b: CanvasArea): boolean =>
+  a.left === b.left && a.bottom === b.bottom && a.width === b.width && a.height === b.height
+
 export type FrameCallback = (deltaSeconds: number, timeSeconds: number) => void
 
 export class SharedRenderer {
@@ -37,6 +48,9 @@ export class SharedRenderer {
   private readonly frameCallbacks = new Set<FrameCallback>()
   private readonly lostListeners = new Set<() => void>()
   private readonly restoredListeners = new Set<() => void>()
+  /** The rectangles the last frame drew views into (cleared when a view leaves one). */
+  private lastAreas: CanvasArea[] = []
+  private readonly nextFrameCallbacks: ((viewsDrawn: number) => void)[] = []
   private readonly viewObserver: ResizeObserver
   private readonly canvasObserver: ResizeObserver
   private frameRequest = 0
@@ -133,6 +147,12 @@ export class SharedRenderer {
     if (this.frameRequest === 0) this.frameRequest = requestAnimationFrame(this.frame)
   }
 
+  /** Calls `callback` once, after the next frame is drawn, with how many views it drew. */
+  afterNextFrame(callback: (viewsDrawn: number) => void): void {
+    this.nextFrameCallbacks.push(callback)
+    this.requestRender()
+  }
+
   onContextLost(listener: () => void): () => void {
     this.lostListeners.add(listener)
     return () => this.lostListeners.delete(listener)
@@ -149,11 +169,8 @@ export class SharedRenderer {
     const renderer = this.three
     const viewportHeight = this.canvas.clientHeight
     renderer.info.reset()
-    renderer.setScissorTest(false)
-    renderer.setClearColor(0x000000, 0)
-    renderer.clear()
-    renderer.setScissorTest(true)
-    let drawnViews = 0
+    // Where each view goes this frame, in the canvas's pixels (bottom-up, as WebGL counts them).
+    const placed: { view: View; rect: DOMRect; area: CanvasArea }[] = []
     for (const view of this.views) {
       const rect = view.element.getBoundingClientRect()
       if (rect.width <= 0 || rect.height <= 0) continue
@@ -170,9 +187,26 @@ export class SharedRenderer {
       const top = Math.floor(rect.top)
       const width = Math.ceil(rect.right) - left
       const height = Math.ceil(rect.bottom) - top
-      const bottom = viewportHeight - top - height
-      renderer.setViewport(left, bottom, width, height)
-      renderer.setScissor(left, bottom, width, height)
+      placed.push({ view, rect, area: { left, bottom: viewportHeight - top - height, width, height } })
+    }
+    // Only what the views leave is cleared, not the whole canvas: each view clears its own rectangle (three's
+    // autoClear, under the scissor) and nothing draws outside the views, so the rest of the canvas stays
+    // transparent, except where a view was in the last frame and is not now (the page scrolled, a panel
+    // opened). The browser keeps the drawing buffer between frames here, so those rectangles are cleared.
+    // With software GL the whole-canvas clear was 2–4 ms of a 22–35 ms frame (bench/browser.bench.ts).
+    renderer.setClearColor(0x000000, 0)
+    // Set every frame: a restored context starts with three's state reset, the scissor test off.
+    renderer.setScissorTest(true)
+    for (const old of this.lastAreas) {
+      if (placed.some(({ area }) => sameArea(area, old))) continue
+      renderer.setScissor(old.left, old.bottom, old.width, old.height)
+      renderer.clear()
+    }
+    this.lastAreas = placed.map(({ area }) => area)
+    let drawnViews = 0
+    for (const { view, rect, area } of placed) {
+      renderer.setViewport(area.left, area.bottom, area.width, area.height)
+      renderer.setScissor(area.left, area.bottom, area.width, area.height)
       const camera = view.camera
       if (camera instanceof PerspectiveCamera) {
         const aspect = rect.width / rect.height
@@ -191,6 +225,7 @@ export class SharedRenderer {
     this.framesRendered++
     // A frame that drew no view (every view still of no size, or off-screen) is not the first frame.
     if (this.firstFrameAt === 0 && drawnViews > 0) this.firstFrameAt = performance.now()
+    for (const callback of this.nextFrameCallbacks.splice(0)) callback(drawnViews)
   }
 
   private readonly frame = (time: number): void => {

@@ -9,6 +9,7 @@
 import { chooseLang, isLang, loadLanguage, rememberLang, translator, type Lang, type Translate } from './i18n'
 import { findScene, SCENES, type SceneEntry } from './registry'
 import type { SharedRenderer } from './renderer'
+import { firstPaintHeld, releaseFirstPaint } from './first-paint'
 import { formatRoute, parseOrigin, parseRoute, type Route } from './route'
 import type { SceneDefinition, SceneInstance } from './scene'
 import { shellStrings, type ShellKey } from './strings'
@@ -132,9 +133,17 @@ export class Shell {
     void loadLanguage(this.lang)
       .then(() => this.renderChrome())
       .then(() => this.showRoute())
+      .finally(() => this.showFirstPaint())
       .then(() => {
         if (origin.invalid) this.notify(this.t('invalidParams', { names: 'origin' }))
       })
+  }
+
+  /** The first route is in place: the page appears whole with its first frame (src/app/first-paint.ts). */
+  private showFirstPaint(): void {
+    if (!firstPaintHeld()) return
+    if (!this.renderer || !this.mounted?.instance) releaseFirstPaint('no-view')
+    else this.renderer.afterNextFrame((views) => releaseFirstPaint(views > 0 ? 'frame' : 'no-view'))
   }
 
   // ----- routes and the scene lifecycle -----

@@ -38,3 +38,130 @@ for (const id of SCENE_IDS) {
     expect(programs).toBeLessThanOrEqual(PROGRAMS[id] ?? 3)
   })
 }
+
+/**
+ * The page is painted once, whole, with its first frame (src/app/first-paint.ts). An init script samples the
+ * page at every animation frame from the start: no sample may show the page before the first frame (unless
+ * the hold ran out, MAX_HOLD_MS), and none may keep it hidden once the first frame is drawn.
+ */
+const MAX_HOLD_MS = 1000
+
+test('#/euler shows the page with its first frame, not before', async ({ page }) => {
+  await page.addInitScript(() => {
+    const samples: [number, number, boolean][] = []
+    ;(window as unknown as { firstPaintSamples: typeof samples }).firstPaintSamples = samples
+    const sample = (): void => {
+      const held = document.documentElement.classList.contains('first-paint-held')
+      samples.push([performance.now(), window.animationLab?.firstFrameAt() ?? 0, held])
+      if (samples.length < 600) requestAnimationFrame(sample)
+    }
+    requestAnimationFrame(sample)
+  })
+  await page.goto('./#/euler?lang=en')
+  await page.waitForFunction(() => (window.animationLab?.firstFrameAt() ?? 0) > 0)
+  await page.waitForFunction(() => !document.documentElement.classList.contains('first-paint-held'))
+  const { samples, reason, visibility } = await page.evaluate(() => ({
+    samples: (window as unknown as { firstPaintSamples: [number, number, boolean][] }).firstPaintSamples,
+    reason: document.documentElement.dataset.firstPaint,
+    visibility: getComputedStyle(document.body).visibility,
+  }))
+  expect(visibility).toBe('visible')
+  const firstFrameAt = await page.evaluate(() => window.animationLab!.firstFrameAt())
+  const before = samples.filter(([, firstFrame]) => firstFrame === 0)
+  expect(before.length, 'frames sampled before the first frame').toBeGreaterThan(0)
+  expect(
+    samples.filter(([, firstFrame, held]) => firstFrame > 0 && held),
+    'hidden after the first frame',
+  ).toEqual([])
+  if (reason === 'timeout') {
+    // Only a machine too loaded to draw within the time limit sees the page before its first frame.
+    expect(firstFrameAt).toBeGreaterThan(MAX_HOLD_MS)
+  } else {
+    expect(reason).toBe('frame')
+    expect(
+      before.filter(([, , held]) => !held),
+      'shown before the first frame',
+    ).toEqual([])
+  }
+})
+
+for (const route of ['', 'quaternions']) {
+  test(`#/${route} has no 3D view at first and is shown once it is in place, without waiting for a frame`, async ({
+    page,
+  }) => {
+    // When the route's scene (or the home page) was put in place, and when the page was shown.
+    await page.addInitScript(() => {
+      const marks: { sceneAt?: number; shownAt?: number } = {}
+      ;(window as unknown as { firstPaintMarks: typeof marks }).firstPaintMarks = marks
+      new MutationObserver(() => {
+        if (document.body?.dataset.scene) marks.sceneAt ??= performance.now()
+        if (!document.documentElement.classList.contains('first-paint-held'))
+          marks.shownAt ??= performance.now()
+      }).observe(document, { attributes: true, subtree: true, attributeFilter: ['class', 'data-scene'] })
+    })
+    await page.goto(`./#/${route}?lang=en`)
+    await page.waitForFunction(() => document.documentElement.dataset.firstPaint !== undefined)
+    const { reason, marks, firstFrameAt } = await page.evaluate(() => ({
+      reason: document.documentElement.dataset.firstPaint,
+      marks: (window as unknown as { firstPaintMarks: { sceneAt?: number; shownAt?: number } })
+        .firstPaintMarks,
+      firstFrameAt: window.animationLab!.firstFrameAt(),
+    }))
+    expect(firstFrameAt, 'no view drawn').toBe(0)
+    if (reason === 'timeout') {
+      // Only a machine so loaded that the route was not even in place within the time limit.
+      expect(marks.sceneAt ?? Infinity).toBeGreaterThan(marks.shownAt!)
+    } else expect(reason).toBe('no-view')
+  })
+}
+
+/**
+ * A frame clears only its views' rectangles (src/app/renderer.ts): where a view was in the last frame shown and is
+ * not now, the canvas must be transparent because the browser cleared it after showing that frame
+ * (preserveDrawingBuffer is false). Read back in the same task as the frame, before it is shown.
+ */
+test('where a view was before the page scrolled, the next frame leaves the canvas transparent', async ({
+  page,
+}) => {
+  await page.setViewportSize({ width: 390, height: 844 })
+  await page.goto('./#/scale?lang=en')
+  await page.waitForFunction(() => document.body.dataset.ready === 'true')
+  const read = await page.evaluate(async () => {
+    const shown = (): Promise<void> =>
+      new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve())))
+    const hook = window.animationLab!
+    const gl = hook.gl()!
+    const view = document.querySelector<HTMLElement>('.frame-views .view')!
+    window.scrollTo(0, 0)
+    await shown()
+    const rect = view.getBoundingClientRect()
+    const shift = Math.min(120, Math.floor(rect.height / 3))
+    const x = Math.floor(rect.left + rect.width / 2)
+    // A point near the view's bottom edge: inside the view now, above it once the page scrolls by `shift`.
+    const y = Math.floor(rect.bottom - shift / 2)
+    const alphaAt = (): number => {
+      const pixel = new Uint8Array(4)
+      const ratio = gl.drawingBufferHeight / (gl.canvas as HTMLCanvasElement).clientHeight
+      gl.readPixels(
+        Math.floor(x * ratio),
+        gl.drawingBufferHeight - 1 - Math.floor(y * ratio),
+        1,
+        1,
+        gl.RGBA,
+        gl.UNSIGNED_BYTE,
+        pixel,
+      )
+      return pixel[3]
+    }
+    hook.renderNow()
+    const inside = alphaAt()
+    await shown()
+    window.scrollBy(0, shift)
+    const moved = rect.bottom - view.getBoundingClientRect().bottom
+    hook.renderNow()
+    return { inside, after: alphaAt(), moved, shift }
+  })
+  expect(read.moved, 'the page scrolled the view up').toBe(read.shift)
+  expect(read.inside, 'the view is drawn there before the scroll').toBe(255)
+  expect(read.after, 'the canvas is transparent where the view was').toBe(0)
+})
