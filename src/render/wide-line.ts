@@ -36,17 +36,40 @@ const QUAD_UVS = [-1, 2, 1, 2, -1, 1, 1, 1, -1, -1, 1, -1, -1, -2, 1, -2]
 const QUAD_INDEX = [0, 2, 1, 2, 3, 1, 2, 4, 3, 4, 5, 3, 4, 6, 5, 6, 7, 5]
 export const QUAD_VERTICES = 8
 
+/** Every `step`-th point of [x0, y0, z0, x1, …], and the last. */
+function everyStep(points: ArrayLike<number>, step: number): Float32Array {
+  const count = points.length / 3
+  const kept = Math.ceil((count - 1) / step) + 1
+  const out = new Float32Array(3 * Math.max(0, Math.min(count, kept)))
+  for (let k = 0; k < out.length / 3; k++) {
+    const i = Math.min(k * step, count - 1)
+    for (let c = 0; c < 3; c++) out[3 * k + c] = points[3 * i + c]
+  }
+  return out
+}
+
 /** A polyline for LineMaterial, as LineGeometry holds it, but as plain (non-instanced) vertices. */
 export class WideLineGeometry extends BufferGeometry {
   private segmentCount = 0
+  /** How many points setPositions was given, and every how many it drew through. */
+  private sampleCount = 0
+  private sampleStep = 1
 
   /** How many segments the polyline has (setPositions). */
   get segments(): number {
     return this.segmentCount
   }
 
-  /** A polyline through the points [x0, y0, z0, x1, …] (as LineGeometry.setPositions). */
-  setPositions(points: ArrayLike<number>): this {
+  /**
+   * A polyline through the points [x0, y0, z0, x1, …] (as LineGeometry.setPositions), or through every `step`-th of
+   * them and the last. A trail sampled finer than a pixel on the screen is drawn through fewer of its samples: each
+   * segment costs software GL its quad and two round caps (8 vertices, 6 triangles), and the caps of segments shorter
+   * than the line is wide lie over one another, each shaded and mostly discarded.
+   */
+  setPositions(source: ArrayLike<number>, step = 1): this {
+    this.sampleCount = source.length / 3
+    this.sampleStep = step
+    const points = step === 1 ? source : everyStep(source, step)
     const segments = Math.max(0, points.length / 3 - 1)
     const vertices = segments * QUAD_VERTICES
     if (segments !== this.segments || !this.getAttribute('position')) this.allocate(segments)
@@ -71,6 +94,11 @@ export class WideLineGeometry extends BufferGeometry {
   /** Draws only the first `count` segments (what LineGeometry's instanceCount does). */
   set segmentsDrawn(count: number) {
     this.setDrawRange(0, Math.max(0, Math.min(count, this.segments)) * QUAD_INDEX.length)
+  }
+
+  /** Draws the polyline from the first of setPositions's points to point `k` (or the last point drawn before it). */
+  set pointsDrawn(k: number) {
+    this.segmentsDrawn = k >= this.sampleCount - 1 ? this.segments : Math.floor(k / this.sampleStep)
   }
 
   /** The sphere around the points (the quad corners in `position` are not places). */

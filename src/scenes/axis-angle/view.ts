@@ -48,6 +48,14 @@ export const COLORS = {
   a2: 0x1b1f24,
 } as const
 const TRAIL_RADIUS = 1.7
+/**
+ * Trails are drawn through every other sample of the model's trails: a sample step is under a pixel on the
+ * screen (0.5 px in #/axis-angle's first view at 1280×720), and the chord of two steps stays within 0.03 px of the
+ * curve at the lecture's size. Each drawn segment costs software GL a quad and two overlapping round caps; this
+ * halves them (frame #/axis-angle 28.6 → 26.2 ms, #/interpolation 25.6 → 21.2 ms at 1280×720, one run).
+ * The readouts and plots keep every sample.
+ */
+const TRAIL_POINT_STEP = 2
 /** The camera frames the axes (2.3), the arrows and their labels (to about 2.4) in any aspect ratio. */
 const FIT_RADIUS = 2.7
 const NOSE_BODY = [AIRCRAFT_POINTS.noseTip.x, AIRCRAFT_POINTS.noseTip.y, AIRCRAFT_POINTS.noseTip.z]
@@ -198,7 +206,7 @@ export function createAxisAngleViews(options: {
   const setTrail = (trail: TrailPair, points: Float64Array): void => {
     const scaled = new Float32Array(points.length)
     for (let i = 0; i < points.length; i++) scaled[i] = points[i] * TRAIL_RADIUS
-    for (const line of [trail.full, trail.done]) line.geometry.setPositions(scaled)
+    for (const line of [trail.full, trail.done]) line.geometry.setPositions(scaled, TRAIL_POINT_STEP)
   }
 
   const turnStage = makeStage(t('viewTurn'), t('viewTurnShort'), t('viewTurnLabel'), 'aa-view-turn')
@@ -280,7 +288,7 @@ export function createAxisAngleViews(options: {
     update(poses) {
       const done = Math.round(poses.k * SAMPLE_SEGMENTS)
       for (const trail of [turnTrail, lectureTrail, slerpTrail]) {
-        trail.done.geometry.segmentsDrawn = done
+        trail.done.geometry.pointsDrawn = done
         trail.done.visible = done > 0
       }
       orient(turning, poses.turning)

@@ -42,6 +42,14 @@ export const METHOD_COLORS: Record<Method, { line: number; css: string; body: nu
 
 /** The trails lie on a sphere a little larger than the aircraft (nose tip at 1.35), so they stay visible. */
 const TRAIL_RADIUS = 1.85
+/**
+ * Trails are drawn through every other sample of the model's trails: a sample step is under a pixel on the
+ * screen (0.5 px in #/axis-angle's first view at 1280×720), and the chord of two steps stays within 0.03 px of the
+ * curve at the lecture's size. Each drawn segment costs software GL a quad and two overlapping round caps; this
+ * halves them (frame #/axis-angle 28.6 → 26.2 ms, #/interpolation 25.6 → 21.2 ms at 1280×720, one run).
+ * The readouts and plots keep every sample.
+ */
+const TRAIL_POINT_STEP = 2
 /** The camera frames the trail sphere and the axes (2.3 long, labels beyond) in any aspect ratio. */
 const FIT_RADIUS = 2.7
 export const NOSE_BODY = [AIRCRAFT_POINTS.noseTip.x, AIRCRAFT_POINTS.noseTip.y, AIRCRAFT_POINTS.noseTip.z]
@@ -136,10 +144,12 @@ export function createInterpolationViews(options: {
     const doneMaterial = new WideLineMaterial({ color, linewidth: width })
     materials.push(fullMaterial, doneMaterial)
     const fullGeometry = new WideLineGeometry()
-    fullGeometry.setPositions(points)
+    fullGeometry.setPositions(points, TRAIL_POINT_STEP)
     const doneGeometry = new WideLineGeometry()
-    doneGeometry.setPositions(points)
-    const marker = new Mesh(new SphereGeometry(width * 0.018, 16, 10), new MeshBasicMaterial({ color }))
+    doneGeometry.setPositions(points, TRAIL_POINT_STEP)
+    // A dot 5–8 px across at 1280×720: a 10 × 6 sphere's outline is within 0.4 px of a circle there, with 120
+    // triangles instead of 16 × 10's 288 (software GL pays for each).
+    const marker = new Mesh(new SphereGeometry(width * 0.018, 10, 6), new MeshBasicMaterial({ color }))
     return {
       full: new WideLine(fullGeometry, fullMaterial),
       done: new WideLine(doneGeometry, doneMaterial),
@@ -159,7 +169,7 @@ export function createInterpolationViews(options: {
     })
     materials.push(material)
     const geometry = new WideLineGeometry()
-    computeLineDistances(geometry.setPositions(points))
+    computeLineDistances(geometry.setPositions(points, TRAIL_POINT_STEP))
     return new WideLine(geometry, material)
   }
 
@@ -310,7 +320,7 @@ export function createInterpolationViews(options: {
           objects.full.visible = state.trails
           objects.done.visible = state.trails && done > 0
           objects.marker.visible = state.trails
-          objects.done.geometry.segmentsDrawn = done
+          objects.done.geometry.pointsDrawn = done
           scratchVector
             .set(body[0], body[1], body[2])
             .normalize()

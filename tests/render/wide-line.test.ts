@@ -1,0 +1,65 @@
+import { describe, expect, it } from 'vitest'
+import { QUAD_VERTICES, WideLineGeometry } from '../../src/render/wide-line'
+
+/** n points along a helix (no two alike), as [x0, y0, z0, x1, …]. */
+const helix = (n: number): Float32Array =>
+  Float32Array.from({ length: 3 * n }, (_, i) => {
+    const k = Math.floor(i / 3)
+    return [Math.cos(k / 7), Math.sin(k / 7), k / 50][i % 3]
+  })
+
+/** The polyline's points as the geometry holds them: each segment's start, then the last segment's end. */
+function vertices(geometry: WideLineGeometry): number[][] {
+  const start = geometry.getAttribute('instanceStart')
+  const end = geometry.getAttribute('instanceEnd')
+  const out: number[][] = []
+  for (let s = 0; s < geometry.segments; s++) {
+    const v = s * QUAD_VERTICES
+    out.push([start.getX(v), start.getY(v), start.getZ(v)])
+  }
+  const last = (geometry.segments - 1) * QUAD_VERTICES
+  out.push([end.getX(last), end.getY(last), end.getZ(last)])
+  return out
+}
+
+const point = (points: Float32Array, i: number): number[] => Array.from(points.subarray(3 * i, 3 * i + 3))
+/** Indices drawn per segment: LineSegmentsGeometry's quad, 6 triangles. */
+const PER_SEGMENT = 18
+
+describe('WideLineGeometry drawn through every step-th point', () => {
+  it('keeps every step-th point and the last, whether or not the step divides the count', () => {
+    for (const [count, step] of [
+      [97, 2],
+      [98, 2],
+      [121, 3],
+      [5, 1],
+      [2, 2],
+    ]) {
+      const points = helix(count)
+      const geometry = new WideLineGeometry().setPositions(points, step)
+      const kept = [...Array(count).keys()].filter((i) => i % step === 0 || i === count - 1)
+      expect(vertices(geometry), `${count} points, step ${step}`).toEqual(kept.map((i) => point(points, i)))
+      expect(geometry.segments).toBe(kept.length - 1)
+    }
+  })
+
+  it('draws up to point k: through the last kept point at or before it, and all of it at the last point', () => {
+    const geometry = new WideLineGeometry().setPositions(helix(98), 2)
+    const drawnSegments = (k: number): number => {
+      geometry.pointsDrawn = k
+      return geometry.drawRange.count / PER_SEGMENT
+    }
+    // Kept points 0, 2, …, 96, 97: up to point k the polyline reaches kept point 2·⌊k/2⌋.
+    expect([0, 1, 2, 3, 50, 95, 96].map(drawnSegments)).toEqual([0, 0, 1, 1, 25, 47, 48])
+    expect(drawnSegments(97)).toBe(geometry.segments)
+    expect(geometry.segments).toBe(49)
+  })
+
+  it('draws every point with the default step, as before', () => {
+    const points = helix(10)
+    const geometry = new WideLineGeometry().setPositions(points)
+    expect(vertices(geometry)).toEqual([...Array(10).keys()].map((i) => point(points, i)))
+    geometry.pointsDrawn = 4
+    expect(geometry.drawRange.count).toBe(4 * PER_SEGMENT)
+  })
+})
