@@ -53,6 +53,12 @@ const ARC_SEGMENTS = 96
 const TUBE_SIDES = 8
 const TUBE_RADIUS = 0.022
 const CIRCLE_POINTS = 128
+/**
+ * The facets of the point markers and the axis knob: they are 20–30 px across at 1280×720 (about 45 in the lecture's
+ * 1920×1080), shaded smooth, so a 12 × 8 sphere's outline stays within 0.5 px of a circle at 1280 (1 − cos 15° of a
+ * 15 px radius) with 176 triangles each instead of 16 × 12's 352: software GL pays for every triangle.
+ */
+const MARKER_SEGMENTS = [12, 8] as const
 const KNOB_RADIUS = 0.09
 /** The knob is easier to grab than it looks (a touch is a blunt pointer). */
 const KNOB_PICK_RADIUS = 0.2
@@ -275,7 +281,7 @@ export function createRotationView(
   axisGroup.add(rod)
   scene.add(axisGroup)
   const knob = new Mesh(
-    new SphereGeometry(KNOB_RADIUS, 16, 12),
+    new SphereGeometry(KNOB_RADIUS, MARKER_SEGMENTS[0], MARKER_SEGMENTS[1]),
     new MeshLambertMaterial({ color: COLORS.axis, emissive: 0x2a0a45, side: DoubleSide }),
   )
   scene.add(knob)
@@ -290,8 +296,10 @@ export function createRotationView(
   scene.add(forward.mesh, forward.head, backward.mesh, backward.head)
 
   const marker = (color: number, radius: number): Mesh =>
-    // 16 × 12 facets: the markers are a few dozen pixels wide, shaded smooth (SwiftShader pays per triangle).
-    new Mesh(new SphereGeometry(radius, 16, 12), new MeshLambertMaterial({ color, side: DoubleSide }))
+    new Mesh(
+      new SphereGeometry(radius, MARKER_SEGMENTS[0], MARKER_SEGMENTS[1]),
+      new MeshLambertMaterial({ color, side: DoubleSide }),
+    )
   const pointMarker = marker(COLORS.point, 0.065)
   const rotatedMarker = marker(COLORS.rotated, 0.07)
   const inverseMarker = marker(COLORS.inverse, 0.07)
