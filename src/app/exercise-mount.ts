@@ -9,6 +9,20 @@ import { formatRoute, parseRoute } from './route'
 import type { ShellKey } from './strings'
 import type { SceneFrame } from '../ui/scene-frame'
 
+/**
+ * Each scene's exercises (src/scenes/<id>/exercises.ts). The table of their chunks lives here, not in the shell, so
+ * the page does not fetch it before the first frame.
+ */
+const exerciseModules = import.meta.glob<{ exercises: readonly ExerciseDefinition[] }>(
+  '../scenes/*/exercises.ts',
+)
+
+/** The scene's exercises, or null where it has none. */
+export async function loadExercises(sceneId: string): Promise<readonly ExerciseDefinition[] | null> {
+  const load = exerciseModules[`../scenes/${sceneId}/exercises.ts`]
+  return load ? (await load()).exercises : null
+}
+
 export interface ExerciseMountOptions {
   sceneId: string
   frame: SceneFrame

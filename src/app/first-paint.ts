@@ -30,7 +30,3 @@ export function releaseFirstPaint(reason: FirstPaintReason): void {
   root.classList.remove(HELD_CLASS)
   root.dataset.firstPaint = reason
 }
-
-export function firstPaintHeld(): boolean {
-  return document.documentElement.classList.contains(HELD_CLASS)
-}

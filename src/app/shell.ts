@@ -9,7 +9,7 @@
 import { chooseLang, isLang, loadLanguage, rememberLang, translator, type Lang, type Translate } from './i18n'
 import { findScene, SCENES, type SceneEntry } from './registry'
 import type { SharedRenderer } from './renderer'
-import { firstPaintHeld, releaseFirstPaint } from './first-paint'
+import { releaseFirstPaint } from './first-paint'
 import { formatRoute, parseOrigin, parseRoute, type Route } from './route'
 import type { SceneDefinition, SceneInstance } from './scene'
 import { shellStrings, type ShellKey } from './strings'
@@ -20,12 +20,7 @@ import { afterFirstFrame } from '../ui/after-first-frame'
 import type { ExercisePanel } from './exercise-panel'
 import type { ExerciseDefinition } from './exercise'
 import type { Tour } from '../tour/tour'
-import type { HostBridge, ShellPort } from './host-api'
-
-/** Each scene's exercises, loaded with the scene (src/scenes/<id>/exercises.ts). */
-const exerciseModules = import.meta.glob<{ exercises: readonly ExerciseDefinition[] }>(
-  '../scenes/*/exercises.ts',
-)
+import type { HostBridge } from './host-api'
 
 interface Mounted {
   entry: SceneEntry
@@ -141,7 +136,6 @@ export class Shell {
 
   /** The first route is in place: the page appears whole with its first frame (src/app/first-paint.ts). */
   private showFirstPaint(): void {
-    if (!firstPaintHeld()) return
     if (!this.renderer || !this.mounted?.instance) releaseFirstPaint('no-view')
     else this.renderer.afterNextFrame((views) => releaseFirstPaint(views > 0 ? 'frame' : 'no-view'))
   }
@@ -363,10 +357,20 @@ export class Shell {
       if (early.length < EARLY_HOST_MESSAGES) early.push(event)
     }
     window.addEventListener('message', hold)
-    Promise.all([import('./host-api'), import('./exercise-storage')])
-      .then(([{ createHostBridge }, { onExerciseCheck }]) => {
+    Promise.all([import('./host-api'), import('./exercise-storage'), import('./shell-port')])
+      .then(([{ createHostBridge }, { onExerciseCheck }, { createShellPort }]) => {
         window.removeEventListener('message', hold)
-        const host = createHostBridge({ port: this.hostPort(), origin, early })
+        const port = createShellPort({
+          shown: () => this.mounted,
+          remountWith: (state) => {
+            if (!this.mounted) return
+            this.mounted.state = state
+            this.remount()
+            this.urlWriter.schedule()
+          },
+          switchLanguage: (lang) => this.switchLanguage(lang),
+        })
+        const host = createHostBridge({ port, origin, early })
         this.host = host
         onExerciseCheck((report) => host.exercise(report))
         const due = this.hostReadyDue
@@ -451,23 +455,20 @@ export class Shell {
   /** `invalidAtStart`: shell parameters the address had wrong when the scene was opened (exercise, seed). */
   private async mountExercises(mounted: Mounted, invalidAtStart: readonly string[] = []): Promise<void> {
     this.exercisePanel = null
-    const load = exerciseModules[`../scenes/${mounted.entry.id}/exercises.ts`]
-    if (!load) return
-    // The panel and the exercises load with the scene, not with the home page.
-    let definitions: readonly ExerciseDefinition[]
+    let definitions: readonly ExerciseDefinition[] | null
     let mountExercisePanel: typeof import('./exercise-mount').mountExercisePanel
     try {
       // After the scene's first frame: the exercises are read after the view is seen.
       await afterFirstFrame()
       if (this.mounted !== mounted) return
-      const [module, mount] = await Promise.all([load(), import('./exercise-mount')])
-      definitions = module.exercises
+      const mount = await import('./exercise-mount')
+      definitions = await mount.loadExercises(mounted.entry.id)
       mountExercisePanel = mount.mountExercisePanel
     } catch (error) {
       console.warn('exercises failed to load', error)
       return
     }
-    if (this.mounted !== mounted) return
+    if (this.mounted !== mounted || !definitions) return
     this.exercisePanel = mountExercisePanel({
       sceneId: mounted.entry.id,
       frame: mounted.frame,
@@ -562,53 +563,6 @@ export class Shell {
   }
 
   /** The host API's hooks into the shell (src/app/host-api.ts). */
-  private hostPort(): ShellPort {
-    const decode = (state: Record<string, string>) => {
-      const mounted = this.mounted
-      if (!mounted) return null
-      try {
-        return mounted.definition.decode(new URLSearchParams(state))
-      } catch {
-        return { state: null, invalid: Object.keys(state) }
-      }
-    }
-    return {
-      current: () => {
-        const mounted = this.mounted
-        if (!mounted?.instance) return null
-        try {
-          return {
-            scene: mounted.entry.id,
-            state: Object.fromEntries(mounted.definition.encode(mounted.state)),
-          }
-        } catch {
-          return null
-        }
-      },
-      check: (state) => decode(state)?.invalid ?? [],
-      apply: (state) => {
-        const decoded = decode(state)
-        if (!this.mounted || !decoded || decoded.invalid.length > 0) return
-        this.mounted.state = decoded.state
-        this.remount()
-        this.urlWriter.schedule()
-      },
-      setPlaying: (on) => {
-        const instance = this.mounted?.instance
-        if (!instance) return
-        if (instance.setPlaying) return instance.setPlaying(on)
-        const shown = instance.inspect() as { playing?: unknown } | null
-        const playing = instance.playing ?? shown?.playing
-        if (typeof playing === 'boolean' && playing !== on) instance.togglePlay?.()
-      },
-      preset: (index) => {
-        const instance = this.mounted?.instance
-        if (instance?.applyPreset && index < (instance.presets?.length ?? 0)) instance.applyPreset(index)
-      },
-      lang: (lang) => this.switchLanguage(lang),
-    }
-  }
-
   // ----- the page -----
 
   private renderChrome(): void {
