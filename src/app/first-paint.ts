@@ -5,7 +5,8 @@
  * Each of those steps is a frame the browser rasterizes and composites. With software GL (SwiftShader,
  * the bench's Chromium) the GPU thread spends 10–45 ms on each, and the WebGL context's creation and the
  * first render wait behind them: holding them back brought the first frame of #/gimbal, #/moon and
- * #/axis-angle forward by 60–120 ms (bench/browser.bench.ts's measure, 7 loads each, in one run).
+ * #/axis-angle forward by 60–120 ms (firstFrameAt as the bench reads it, medians of 7 loads each, side by side
+ * in one run).
  *
  * `holdFirstPaint` hides the body until `releaseFirstPaint`, which the shell calls once the first route
  * has drawn its first frame (or has nothing to draw). It lets go after `MAX_HOLD_MS` whatever happens, so

@@ -562,7 +562,6 @@ export class Shell {
     this.shownAddress = location.href
   }
 
-  /** The host API's hooks into the shell (src/app/host-api.ts). */
   // ----- the page -----
 
   private renderChrome(): void {

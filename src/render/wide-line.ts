@@ -36,6 +36,15 @@ const QUAD_UVS = [-1, 2, 1, 2, -1, 1, 1, 1, -1, -1, 1, -1, -1, -2, 1, -2]
 const QUAD_INDEX = [0, 2, 1, 2, 3, 1, 2, 4, 3, 4, 5, 3, 4, 6, 5, 6, 7, 5]
 export const QUAD_VERTICES = 8
 
+/**
+ * The scenes' trails (#/axis-angle, #/interpolation) are drawn through every other sample of their model's trail
+ * (setPositions's `step`): a sample step is under a pixel on the screen (0.5 px in axis-angle's first view at
+ * 1280×720), and the chord of two steps stays within 0.03 px of the curve at the lecture's size. It halves the quads
+ * and caps software GL draws (frame #/axis-angle 28.6 → 26.2 ms, #/interpolation 25.6 → 21.2 ms at 1280×720, one
+ * run). The readouts and plots keep every sample.
+ */
+export const TRAIL_POINT_STEP = 2
+
 /** Every `step`-th point of [x0, y0, z0, x1, …], and the last. */
 function everyStep(points: ArrayLike<number>, step: number): Float32Array {
   const count = points.length / 3

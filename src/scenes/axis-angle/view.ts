@@ -24,7 +24,7 @@ import { labelRect, overlaps, placeLabels } from '../../render/labels'
 import { sphereGrid } from '../../render/sphere-grid'
 import { AIRCRAFT_POINTS, createAircraft, type Aircraft } from '../../render/aircraft'
 import { toThreeQuaternion, toThreeVector } from '../../render/convert'
-import { WideLine, WideLineGeometry, WideLineMaterial } from '../../render/wide-line'
+import { TRAIL_POINT_STEP, WideLine, WideLineGeometry, WideLineMaterial } from '../../render/wide-line'
 import { el } from '../../ui/dom'
 import type { SceneFrame } from '../../ui/scene-frame'
 import type { Quat } from '../../math'
@@ -48,14 +48,6 @@ export const COLORS = {
   a2: 0x1b1f24,
 } as const
 const TRAIL_RADIUS = 1.7
-/**
- * Trails are drawn through every other sample of the model's trails: a sample step is under a pixel on the
- * screen (0.5 px in #/axis-angle's first view at 1280×720), and the chord of two steps stays within 0.03 px of the
- * curve at the lecture's size. Each drawn segment costs software GL a quad and two overlapping round caps; this
- * halves them (frame #/axis-angle 28.6 → 26.2 ms, #/interpolation 25.6 → 21.2 ms at 1280×720, one run).
- * The readouts and plots keep every sample.
- */
-const TRAIL_POINT_STEP = 2
 /** The camera frames the axes (2.3), the arrows and their labels (to about 2.4) in any aspect ratio. */
 const FIT_RADIUS = 2.7
 const NOSE_BODY = [AIRCRAFT_POINTS.noseTip.x, AIRCRAFT_POINTS.noseTip.y, AIRCRAFT_POINTS.noseTip.z]

@@ -22,7 +22,7 @@ import { sphereGrid } from '../../render/sphere-grid'
 import { DisposeBag, disposeObject } from '../../render/dispose'
 import { createAircraft, AIRCRAFT_POINTS, type Aircraft } from '../../render/aircraft'
 import { toThreeQuaternion } from '../../render/convert'
-import { WideLine, WideLineGeometry, WideLineMaterial } from '../../render/wide-line'
+import { TRAIL_POINT_STEP, WideLine, WideLineGeometry, WideLineMaterial } from '../../render/wide-line'
 import { computeLineDistances } from '../../render/wide-line-dashes'
 import { el } from '../../ui/dom'
 import type { SceneFrame } from '../../ui/scene-frame'
@@ -42,14 +42,6 @@ export const METHOD_COLORS: Record<Method, { line: number; css: string; body: nu
 
 /** The trails lie on a sphere a little larger than the aircraft (nose tip at 1.35), so they stay visible. */
 const TRAIL_RADIUS = 1.85
-/**
- * Trails are drawn through every other sample of the model's trails: a sample step is under a pixel on the
- * screen (0.5 px in #/axis-angle's first view at 1280×720), and the chord of two steps stays within 0.03 px of the
- * curve at the lecture's size. Each drawn segment costs software GL a quad and two overlapping round caps; this
- * halves them (frame #/axis-angle 28.6 → 26.2 ms, #/interpolation 25.6 → 21.2 ms at 1280×720, one run).
- * The readouts and plots keep every sample.
- */
-const TRAIL_POINT_STEP = 2
 /** The camera frames the trail sphere and the axes (2.3 long, labels beyond) in any aspect ratio. */
 const FIT_RADIUS = 2.7
 export const NOSE_BODY = [AIRCRAFT_POINTS.noseTip.x, AIRCRAFT_POINTS.noseTip.y, AIRCRAFT_POINTS.noseTip.z]
