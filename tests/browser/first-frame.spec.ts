@@ -67,7 +67,10 @@ test('#/euler shows the page with its first frame, not before', async ({ page })
   }))
   expect(visibility).toBe('visible')
   const firstFrameAt = await page.evaluate(() => window.animationLab!.firstFrameAt())
-  const before = samples.filter(([, firstFrame]) => firstFrame === 0)
+  // From the first sample after the app's script held the page (before it runs, the body is still empty).
+  const heldFrom = samples.findIndex(([, , held]) => held)
+  expect(heldFrom, 'the page was held').toBeGreaterThanOrEqual(0)
+  const before = samples.slice(heldFrom).filter(([, firstFrame]) => firstFrame === 0)
   expect(before.length, 'frames sampled before the first frame').toBeGreaterThan(0)
   expect(
     samples.filter(([, firstFrame, held]) => firstFrame > 0 && held),
