@@ -7,6 +7,7 @@
  */
 import { test, expect } from './fixtures'
 import { SCENE_IDS } from './scene-ids'
+import { MAX_HOLD_MS } from '../../src/app/first-paint'
 
 /** Lit + unlit + labels; moon and scale have no labels; wide lines add one program, dashed ones another. */
 const PROGRAMS: Record<string, number> = {
@@ -44,7 +45,6 @@ for (const id of SCENE_IDS) {
  * page at every animation frame from the start: no sample may show the page before the first frame (unless
  * the hold ran out, MAX_HOLD_MS), and none may keep it hidden once the first frame is drawn.
  */
-const MAX_HOLD_MS = 1000
 
 test('#/euler shows the page with its first frame, not before', async ({ page }) => {
   await page.addInitScript(() => {
