@@ -23,7 +23,7 @@ type TableLoader = () => Promise<{ default: Record<string, string> }>
 const lazyDictionaries: { strings: Partial<Strings<string>>; load: Record<Lang, TableLoader> }[] = []
 
 /**
- * What `defineStrings(…)` becomes in the built app (vite.config.ts, splitStringsByLanguage): a dictionary
+ * What `defineStrings(…)` becomes in the built app (build/split-strings-by-language.ts): a dictionary
  * whose tables arrive with `loadLanguage`. Never called from the source.
  */
 export function lazyStrings(load: Record<Lang, TableLoader>): Strings<string> {

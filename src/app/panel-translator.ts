@@ -3,7 +3,7 @@ import { translator, type Lang, type Strings, type Translate } from './i18n'
 /**
  * A translator for a scene's panel, over two dictionaries with different keys: the scene's strings.ts (the text the
  * first frame shows: view captions, bands, presets) and its panel-strings.ts (the panel's own text). In the built
- * app each is split by language (vite.config.ts, splitStringsByLanguage), and panel-strings.ts is imported by the
+ * app each is split by language (build/split-strings-by-language.ts), and panel-strings.ts is imported by the
  * panel only, so its table loads after the first frame: the scene awaits `loadLanguage(lang)` after importing the
  * panel and before building it (a language switch meanwhile remounts the scene, which loads again).
  * tests/app/i18n.test.ts checks that the two dictionaries share no key.

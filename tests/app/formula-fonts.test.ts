@@ -1,12 +1,12 @@
 /**
  * The single file keeps only KaTeX's Main, Math, Size1–4, Main-Bold and AMS fonts, cut to a set of
- * characters (vite.config.ts, subsetKatexFonts). That holds only while the app's TeX asks for nothing
+ * characters (build/katex-font-subset.ts). That holds only while the app's TeX asks for nothing
  * else: this reads every source file for the commands that would need a dropped font.
  */
 import { readFileSync, readdirSync, statSync } from 'node:fs'
 import { join } from 'node:path'
 import { describe, expect, it } from 'vitest'
-import { KATEX_KEPT_CHARACTERS, KATEX_UNUSED_STRETCHY } from '../../vite.config'
+import { KATEX_KEPT_CHARACTERS, KATEX_UNUSED_STRETCHY } from '../../build/katex-fonts'
 
 function sources(dir: string): string[] {
   return readdirSync(dir).flatMap((name) => {

@@ -1,4 +1,4 @@
-/** subset-font (build time only, vite.config.ts): HarfBuzz's hb-subset through its wasm build. */
+/** subset-font (build time only, build/katex-font-subset.ts): HarfBuzz's hb-subset through its wasm build. */
 declare module 'subset-font' {
   export default function subsetFont(
     font: Buffer,
