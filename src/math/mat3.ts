@@ -57,35 +57,22 @@ export function multiply(a: ArrayLike<number>, b: ArrayLike<number>): Mat3 {
   return multiplyInto(new Array<number>(9), a, b)
 }
 
-/** out = a·b, allocation-free; `out` may be `a` or `b`. Unchecked (NaN/±Infinity propagate). */
+/** Copies of the factors, so that `out` may be one of them (module scratch: allocation-free). */
+const _a = new Float64Array(9)
+const _b = new Float64Array(9)
+
+/**
+ * out = a·b, allocation-free; `out` may be `a` or `b`. Unchecked (NaN/±Infinity propagate). Entry (row, col) is
+ * row `row` of a times column `col` of b, summed left to right: (a_r0·b_0c + a_r1·b_1c) + a_r2·b_2c.
+ */
 export function multiplyInto<T extends Writable>(out: T, a: ArrayLike<number>, b: ArrayLike<number>): T {
-  const a00 = a[0],
-    a01 = a[1],
-    a02 = a[2],
-    a10 = a[3],
-    a11 = a[4],
-    a12 = a[5],
-    a20 = a[6],
-    a21 = a[7],
-    a22 = a[8]
-  const b00 = b[0],
-    b01 = b[1],
-    b02 = b[2],
-    b10 = b[3],
-    b11 = b[4],
-    b12 = b[5],
-    b20 = b[6],
-    b21 = b[7],
-    b22 = b[8]
-  out[0] = a00 * b00 + a01 * b10 + a02 * b20
-  out[1] = a00 * b01 + a01 * b11 + a02 * b21
-  out[2] = a00 * b02 + a01 * b12 + a02 * b22
-  out[3] = a10 * b00 + a11 * b10 + a12 * b20
-  out[4] = a10 * b01 + a11 * b11 + a12 * b21
-  out[5] = a10 * b02 + a11 * b12 + a12 * b22
-  out[6] = a20 * b00 + a21 * b10 + a22 * b20
-  out[7] = a20 * b01 + a21 * b11 + a22 * b21
-  out[8] = a20 * b02 + a21 * b12 + a22 * b22
+  for (let i = 0; i < 9; i++) {
+    _a[i] = a[i]
+    _b[i] = b[i]
+  }
+  for (let row = 0; row < 9; row += 3)
+    for (let col = 0; col < 3; col++)
+      out[row + col] = _a[row] * _b[col] + _a[row + 1] * _b[col + 3] + _a[row + 2] * _b[col + 6]
   return out
 }
 

@@ -119,36 +119,22 @@ export function multiplyMat3Into<T extends { [i: number]: number; readonly lengt
   b: ArrayLike<number>,
   round: Rounder,
 ): T {
-  const a00 = a[0],
-    a01 = a[1],
-    a02 = a[2],
-    a10 = a[3],
-    a11 = a[4],
-    a12 = a[5],
-    a20 = a[6],
-    a21 = a[7],
-    a22 = a[8]
-  const b00 = b[0],
-    b01 = b[1],
-    b02 = b[2],
-    b10 = b[3],
-    b11 = b[4],
-    b12 = b[5],
-    b20 = b[6],
-    b21 = b[7],
-    b22 = b[8]
   const r = round
-  out[0] = r(r(r(a00 * b00) + r(a01 * b10)) + r(a02 * b20))
-  out[1] = r(r(r(a00 * b01) + r(a01 * b11)) + r(a02 * b21))
-  out[2] = r(r(r(a00 * b02) + r(a01 * b12)) + r(a02 * b22))
-  out[3] = r(r(r(a10 * b00) + r(a11 * b10)) + r(a12 * b20))
-  out[4] = r(r(r(a10 * b01) + r(a11 * b11)) + r(a12 * b21))
-  out[5] = r(r(r(a10 * b02) + r(a11 * b12)) + r(a12 * b22))
-  out[6] = r(r(r(a20 * b00) + r(a21 * b10)) + r(a22 * b20))
-  out[7] = r(r(r(a20 * b01) + r(a21 * b11)) + r(a22 * b21))
-  out[8] = r(r(r(a20 * b02) + r(a21 * b12)) + r(a22 * b22))
+  for (let i = 0; i < 9; i++) {
+    _a[i] = a[i]
+    _b[i] = b[i]
+  }
+  for (let row = 0; row < 9; row += 3)
+    for (let col = 0; col < 3; col++)
+      out[row + col] = r(
+        r(r(_a[row] * _b[col]) + r(_a[row + 1] * _b[col + 3])) + r(_a[row + 2] * _b[col + 6]),
+      )
   return out
 }
+
+/** Copies of multiplyMat3Into's factors, so that `out` may be one of them (module scratch: allocation-free). */
+const _a = new Float64Array(9)
+const _b = new Float64Array(9)
 
 /** out = M v (row-major M), rounding after every operation as {@link multiplyMat3Into}. Allocation-free; `out` may be `v`. */
 export function applyMat3Into<T extends { [i: number]: number; readonly length: number }>(

@@ -83,15 +83,7 @@ const _v = new Float64Array(3)
 
 /** out = M·P, float64. */
 export function transformFloat64(out: Float64Array, m: Float64Array, points: Float64Array): void {
-  const m0 = m[0],
-    m1 = m[1],
-    m2 = m[2],
-    m3 = m[3],
-    m4 = m[4],
-    m5 = m[5],
-    m6 = m[6],
-    m7 = m[7],
-    m8 = m[8]
+  const [m0, m1, m2, m3, m4, m5, m6, m7, m8] = m
   for (let i = points.length - 1; i >= 2; i -= 3) {
     const z = points[i],
       y = points[i - 1],
@@ -105,15 +97,7 @@ export function transformFloat64(out: Float64Array, m: Float64Array, points: Flo
 /** out = M·P, float32 (Math.fround); for a matrix with the zeros of Ry, without the roundings that change nothing. */
 export function transformFloat32(out: Float64Array, m: Float64Array, points: Float64Array): void {
   const r = Math.fround
-  const m0 = m[0],
-    m1 = m[1],
-    m2 = m[2],
-    m3 = m[3],
-    m4 = m[4],
-    m5 = m[5],
-    m6 = m[6],
-    m7 = m[7],
-    m8 = m[8]
+  const [m0, m1, m2, m3, m4, m5, m6, m7, m8] = m
   if (zerosOfRotationY(m)) {
     for (let i = points.length - 1; i >= 2; i -= 3) {
       const z = points[i],
@@ -163,15 +147,7 @@ function transformBitsRotationY(
   round: (x: number) => number,
   checked: boolean,
 ): void {
-  const m0 = m[0],
-    m1 = m[1],
-    m2 = m[2],
-    m3 = m[3],
-    m4 = m[4],
-    m5 = m[5],
-    m6 = m[6],
-    m7 = m[7],
-    m8 = m[8]
+  const [m0, m1, m2, m3, m4, m5, m6, m7, m8] = m
   for (let i = points.length - 1; i >= 2; i -= 3) {
     const z = points[i],
       y = points[i - 1],
@@ -193,15 +169,7 @@ function transformBitsDense(
   round: (x: number) => number,
   checked: boolean,
 ): void {
-  const m0 = m[0],
-    m1 = m[1],
-    m2 = m[2],
-    m3 = m[3],
-    m4 = m[4],
-    m5 = m[5],
-    m6 = m[6],
-    m7 = m[7],
-    m8 = m[8]
+  const [m0, m1, m2, m3, m4, m5, m6, m7, m8] = m
   for (let i = points.length - 1; i >= 2; i -= 3) {
     const z = points[i],
       y = points[i - 1],

@@ -3,7 +3,7 @@
  * one point at a time), and R ← R·Rdy, at each precision, as kernels.ts describes. They load with advance.ts, after
  * the scene's first frame; the transforms the first frame needs stay in kernels.ts.
  */
-import { precision } from '../../math'
+import { mat3, precision } from '../../math'
 import { entriesInFastRange, inFastRange, split, transformPointRounded, zerosOfRotationY } from './kernels'
 import type { Rounding } from './rounding'
 
@@ -17,15 +17,7 @@ export function stepPointsFloat64(
   m: Float64Array,
   frames: number,
 ): void {
-  const m0 = m[0],
-    m1 = m[1],
-    m2 = m[2],
-    m3 = m[3],
-    m4 = m[4],
-    m5 = m[5],
-    m6 = m[6],
-    m7 = m[7],
-    m8 = m[8]
+  const [m0, m1, m2, m3, m4, m5, m6, m7, m8] = m
   for (let f = 0; f < frames; f++) {
     for (let k = 0; k < count; k++) {
       const i = 3 * active[k]
@@ -52,15 +44,7 @@ export function stepPointsFloat32(
     return
   }
   const r = Math.fround
-  const m0 = m[0],
-    m1 = m[1],
-    m2 = m[2],
-    m3 = m[3],
-    m4 = m[4],
-    m5 = m[5],
-    m6 = m[6],
-    m7 = m[7],
-    m8 = m[8]
+  const [m0, m1, m2, m3, m4, m5, m6, m7, m8] = m
   for (let f = 0; f < frames; f++) {
     for (let k = 0; k < count; k++) {
       const i = 3 * active[k]
@@ -84,15 +68,7 @@ export function stepPointsBits(
   C: number,
   round: (x: number) => number,
 ): void {
-  const m0 = m[0],
-    m1 = m[1],
-    m2 = m[2],
-    m3 = m[3],
-    m4 = m[4],
-    m5 = m[5],
-    m6 = m[6],
-    m7 = m[7],
-    m8 = m[8]
+  const [m0, m1, m2, m3, m4, m5, m6, m7, m8] = m
   const fast = entriesInFastRange(m)
   if (fast && zerosOfRotationY(m)) {
     stepPointsBitsRotationY(a, active, count, m, frames, C, round)
@@ -130,15 +106,7 @@ function stepPointsFloat32RotationY(
   frames: number,
 ): void {
   const r = Math.fround
-  const m0 = m[0],
-    m1 = m[1],
-    m2 = m[2],
-    m3 = m[3],
-    m4 = m[4],
-    m5 = m[5],
-    m6 = m[6],
-    m7 = m[7],
-    m8 = m[8]
+  const [m0, m1, m2, m3, m4, m5, m6, m7, m8] = m
   for (let f = 0; f < frames; f++) {
     for (let k = 0; k < count; k++) {
       const i = 3 * active[k]
@@ -162,15 +130,7 @@ function stepPointsBitsRotationY(
   C: number,
   round: (x: number) => number,
 ): void {
-  const m0 = m[0],
-    m1 = m[1],
-    m2 = m[2],
-    m3 = m[3],
-    m4 = m[4],
-    m5 = m[5],
-    m6 = m[6],
-    m7 = m[7],
-    m8 = m[8]
+  const [m0, m1, m2, m3, m4, m5, m6, m7, m8] = m
   for (let f = 0; f < frames; f++) {
     for (let k = 0; k < count; k++) {
       const i = 3 * active[k]
@@ -184,115 +144,6 @@ function stepPointsBitsRotationY(
       } else transformPointRounded(a, i, m, a, round)
     }
   }
-}
-
-// The one-frame transforms, out = M·P for every point of `points` (out may be points; points.length a multiple of 3).
-// Each loop runs backwards and reads a point's last coordinate first: V8 then keeps one bounds check a point, not six
-// (bench/moon.bench.ts: the forward loop ran at 0.8× the hand-inlined one, this one at 1.1×).
-
-export function multiplyFloat64(out: Float64Array, a: Float64Array, b: Float64Array): void {
-  const a00 = a[0],
-    a01 = a[1],
-    a02 = a[2],
-    a10 = a[3],
-    a11 = a[4],
-    a12 = a[5],
-    a20 = a[6],
-    a21 = a[7],
-    a22 = a[8]
-  const b00 = b[0],
-    b01 = b[1],
-    b02 = b[2],
-    b10 = b[3],
-    b11 = b[4],
-    b12 = b[5],
-    b20 = b[6],
-    b21 = b[7],
-    b22 = b[8]
-  out[0] = a00 * b00 + a01 * b10 + a02 * b20
-  out[1] = a00 * b01 + a01 * b11 + a02 * b21
-  out[2] = a00 * b02 + a01 * b12 + a02 * b22
-  out[3] = a10 * b00 + a11 * b10 + a12 * b20
-  out[4] = a10 * b01 + a11 * b11 + a12 * b21
-  out[5] = a10 * b02 + a11 * b12 + a12 * b22
-  out[6] = a20 * b00 + a21 * b10 + a22 * b20
-  out[7] = a20 * b01 + a21 * b11 + a22 * b21
-  out[8] = a20 * b02 + a21 * b12 + a22 * b22
-}
-
-export function multiplyFloat32(out: Float64Array, a: Float64Array, b: Float64Array): void {
-  const r = Math.fround
-  const a00 = a[0],
-    a01 = a[1],
-    a02 = a[2],
-    a10 = a[3],
-    a11 = a[4],
-    a12 = a[5],
-    a20 = a[6],
-    a21 = a[7],
-    a22 = a[8]
-  const b00 = b[0],
-    b01 = b[1],
-    b02 = b[2],
-    b10 = b[3],
-    b11 = b[4],
-    b12 = b[5],
-    b20 = b[6],
-    b21 = b[7],
-    b22 = b[8]
-  out[0] = r(r(r(a00 * b00) + r(a01 * b10)) + r(a02 * b20))
-  out[1] = r(r(r(a00 * b01) + r(a01 * b11)) + r(a02 * b21))
-  out[2] = r(r(r(a00 * b02) + r(a01 * b12)) + r(a02 * b22))
-  out[3] = r(r(r(a10 * b00) + r(a11 * b10)) + r(a12 * b20))
-  out[4] = r(r(r(a10 * b01) + r(a11 * b11)) + r(a12 * b21))
-  out[5] = r(r(r(a10 * b02) + r(a11 * b12)) + r(a12 * b22))
-  out[6] = r(r(r(a20 * b00) + r(a21 * b10)) + r(a22 * b20))
-  out[7] = r(r(r(a20 * b01) + r(a21 * b11)) + r(a22 * b21))
-  out[8] = r(r(r(a20 * b02) + r(a21 * b12)) + r(a22 * b22))
-}
-
-/**
- * k bits; entries in the fast range keep every product within [2^−116, 2^100] and so every value in the rounder's
- * fast range (the argument above, with products for coordinates). Otherwise through the math core.
- */
-export function multiplyBits(
-  out: Float64Array,
-  a: Float64Array,
-  b: Float64Array,
-  C: number,
-  round: (x: number) => number,
-): void {
-  if (!entriesInFastRange(a) || !entriesInFastRange(b)) {
-    precision.multiplyMat3Into(out, a, b, round)
-    return
-  }
-  const a00 = a[0],
-    a01 = a[1],
-    a02 = a[2],
-    a10 = a[3],
-    a11 = a[4],
-    a12 = a[5],
-    a20 = a[6],
-    a21 = a[7],
-    a22 = a[8]
-  const b00 = b[0],
-    b01 = b[1],
-    b02 = b[2],
-    b10 = b[3],
-    b11 = b[4],
-    b12 = b[5],
-    b20 = b[6],
-    b21 = b[7],
-    b22 = b[8]
-  out[0] = split(split(split(a00 * b00, C) + split(a01 * b10, C), C) + split(a02 * b20, C), C)
-  out[1] = split(split(split(a00 * b01, C) + split(a01 * b11, C), C) + split(a02 * b21, C), C)
-  out[2] = split(split(split(a00 * b02, C) + split(a01 * b12, C), C) + split(a02 * b22, C), C)
-  out[3] = split(split(split(a10 * b00, C) + split(a11 * b10, C), C) + split(a12 * b20, C), C)
-  out[4] = split(split(split(a10 * b01, C) + split(a11 * b11, C), C) + split(a12 * b21, C), C)
-  out[5] = split(split(split(a10 * b02, C) + split(a11 * b12, C), C) + split(a12 * b22, C), C)
-  out[6] = split(split(split(a20 * b00, C) + split(a21 * b10, C), C) + split(a22 * b20, C), C)
-  out[7] = split(split(split(a20 * b01, C) + split(a21 * b11, C), C) + split(a22 * b21, C), C)
-  out[8] = split(split(split(a20 * b02, C) + split(a21 * b12, C), C) + split(a22 * b22, C), C)
 }
 
 /**
@@ -309,15 +160,7 @@ export function iteratePoint(
   C: number,
   round: (x: number) => number,
 ): void {
-  const m0 = m[0],
-    m1 = m[1],
-    m2 = m[2],
-    m3 = m[3],
-    m4 = m[4],
-    m5 = m[5],
-    m6 = m[6],
-    m7 = m[7],
-    m8 = m[8]
+  const [m0, m1, m2, m3, m4, m5, m6, m7, m8] = m
   const r = Math.fround
   const fast = mode === 2 && entriesInFastRange(m)
   let x = p[0],
@@ -360,9 +203,16 @@ export function iteratePoint(
   p[2] = z
 }
 
+/** The splitting constant of the k-bit product below, so that its rounder is one function, made once. */
+let _splitter = 1
+const splitBySplitter = (v: number): number => split(v, _splitter)
+
 /**
- * out = a·b (row-major 3×3) rounded as precision.multiplyMat3Into(out, a, b, r.round), bit for bit, through the
- * kernel of r's precision (no call per rounding). Allocation-free; out may be a or b.
+ * out = a·b (row-major 3×3) rounded as precision.multiplyMat3Into(out, a, b, r.round), bit for bit: float64 is the
+ * math core's plain product, float32 rounds with Math.fround, and k bits with entries in the fast range round by
+ * Veltkamp splitting, which equals r.round there (kernels.ts): entries in the fast range keep every product within
+ * [2^−116, 2^100]. One product a frame (R ← R·Rdy), so a call a rounding costs nothing worth a copy of the loop.
+ * Allocation-free; out may be a or b.
  */
 export function multiplyRoundedInto(
   out: Float64Array,
@@ -370,8 +220,11 @@ export function multiplyRoundedInto(
   b: Float64Array,
   r: Rounding,
 ): Float64Array {
-  if (r.mode === 0) multiplyFloat64(out, a, b)
-  else if (r.mode === 1) multiplyFloat32(out, a, b)
-  else multiplyBits(out, a, b, r.splitter, r.round)
-  return out
+  if (r.mode === 0) return mat3.multiplyInto(out, a, b)
+  if (r.mode === 2 && entriesInFastRange(a) && entriesInFastRange(b)) {
+    _splitter = r.splitter
+    return precision.multiplyMat3Into(out, a, b, splitBySplitter)
+  }
+  // float32 (r.round is Math.fround), or k bits outside the fast range.
+  return precision.multiplyMat3Into(out, a, b, r.round)
 }
