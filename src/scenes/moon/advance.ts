@@ -23,7 +23,7 @@ import { errorsAgainstExact } from './measurement'
 import { CENTRE } from './mesh'
 import { orthonormalityError, orthonormalizeInPlace } from './repair'
 import { transformPointsInto } from './rounding'
-import { installAdvance, MAX_STORED_CYCLE, type MoonSimulation } from './simulation'
+import { installAdvance, MAX_STORED_CYCLE, type Advance, type MoonSimulation } from './simulation'
 import {
   iteratePoint,
   multiplyRoundedInto,
@@ -31,20 +31,6 @@ import {
   stepPointsFloat32,
   stepPointsFloat64,
 } from './step-kernels'
-
-/** What an advance of (a) keeps per point. */
-export interface PointScratch {
-  /** Indices of the points still iterated, frame-major. */
-  active: Int32Array
-  /** The frame at which a point was parked (−1: still active). */
-  parkedAt: Float64Array
-  /** A parked point's cycle length in frames (a multiple of its period), or 0 if it was lost to overflow. */
-  cycle: Float64Array
-  /** Brent's tortoise, power (0: not armed; Infinity: gave up) and lambda, per point. */
-  tortoise: Float64Array
-  brentPower: Float64Array
-  brentLambda: Float64Array
-}
 
 const _point = new Float64Array(3)
 
@@ -78,7 +64,7 @@ const CYCLE_CHECK_FRAMES = 64
  * frame; their points (and (c)'s) are computed at the frames that are looked at: the sampled frames and the last one.
  * The results are the same as running the slide's loops frame by frame (the tests check it bit for bit).
  */
-export class AdvanceJob {
+export class AdvanceJob implements Advance {
   readonly start: number
   readonly target: number
   done = false

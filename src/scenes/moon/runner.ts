@@ -6,8 +6,7 @@
  * The advancing code (advance.ts) loads after the scene's first frame: a job asked for before it is there (a seek to
  * the address's frame, play or a step at once) waits for it, showing no progress, and starts when it arrives.
  */
-import type { AdvanceJob } from './advance'
-import { canAdvance, type MoonSimulation } from './simulation'
+import { canAdvance, type Advance, type MoonSimulation } from './simulation'
 
 /**
  * Work per animation frame (60 fps frames are 16.7 ms): while playing, the views must still be drawn; during a
@@ -69,7 +68,7 @@ export interface MoonRunner {
 
 /** An advance of `sim` to `target`, started once advance.ts has loaded (it works on copies, as AdvanceJob does). */
 class Job implements JobProgress {
-  private job: AdvanceJob | null = null
+  private job: Advance | null = null
   constructor(
     private readonly sim: MoonSimulation,
     private readonly requested: number,

@@ -21,7 +21,6 @@
  */
 import { mat3 as glMat3, vec3 as glVec3 } from 'gl-matrix'
 import { DEG, mat3 } from '../../math'
-import type { AdvanceJob, PointScratch } from './advance'
 import { frameAngle, rotationYRounded } from './angles'
 import { ErrorHistory, SERIES } from './history'
 import { errorsAgainstExact, type Measurement } from './measurement'
@@ -44,10 +43,37 @@ export const MAX_STORED_CYCLE = 1 << 17
  * advancing. Loading advance.ts installs its AdvanceJob here (model.ts loads it, so whatever imports the model, as
  * the tests and the benchmark do, can advance at once); until then advance() throws.
  */
-let Job: typeof AdvanceJob | null = null
+let Job: AdvanceJobClass | null = null
+
+/** An advance in progress (advance.ts's AdvanceJob): it works on copies and commits when it finishes. */
+export interface Advance {
+  readonly start: number
+  readonly target: number
+  readonly done: boolean
+  /** How far it has got, 0…1. */
+  readonly progress: number
+  /** Does about `units` point-steps; true when finished. */
+  run(units: number): boolean
+}
+
+type AdvanceJobClass = new (sim: MoonSimulation, target: number, record: boolean) => Advance
+
+/** What an advance of (a) keeps per point. */
+export interface PointScratch {
+  /** Indices of the points still iterated, frame-major. */
+  active: Int32Array
+  /** The frame at which a point was parked (−1: still active). */
+  parkedAt: Float64Array
+  /** A parked point's cycle length in frames (a multiple of its period), or 0 if it was lost to overflow. */
+  cycle: Float64Array
+  /** Brent's tortoise, power (0: not armed; Infinity: gave up) and lambda, per point. */
+  tortoise: Float64Array
+  brentPower: Float64Array
+  brentLambda: Float64Array
+}
 
 /** @internal Called by advance.ts as it loads. */
-export function installAdvance(job: typeof AdvanceJob): void {
+export function installAdvance(job: AdvanceJobClass): void {
   Job = job
 }
 
@@ -161,7 +187,7 @@ export class MoonSimulation {
   }
 
   /** Starts advancing to `target` frames; the job works on copies, so cancelling leaves the simulation as it was. */
-  advance(target: number, options: AdvanceOptions = {}): AdvanceJob {
+  advance(target: number, options: AdvanceOptions = {}): Advance {
     if (!Job) throw new Error('MoonSimulation.advance: advance.ts is not loaded')
     return new Job(this, Math.max(this.frame, Math.floor(target)), options.record ?? true)
   }

@@ -13,13 +13,35 @@ import { mulberry32 } from '../../math/random'
 import { DEG, angles, mat3, orthonormalize, precision, quat, vec3 } from '../../math'
 import { PARALLEL_TOLERANCE } from '../../math/orthonormalize'
 import type { Mat3 } from '../../math'
-import type { State } from './state'
 
 export type By = 'rows' | 'columns'
 export type Method = 'lecture' | 'slide-literal' | 'gram-schmidt'
 export type ScaleMode = 'unit' | 'first' | 'mean'
 /** R·S: the non-uniform scale S is applied first, then the rotation R. S·R: the rotation first. */
 export type Composition = 'RS' | 'SR'
+export type Source = 'grid' | 'moon' | 'scaled'
+
+/** The simulation settings: what M is and how it is repaired (state.ts adds the view's, and the URL codec). */
+export interface RecipeSettings {
+  source: Source
+  /** A, row-major, for source 'grid'. */
+  matrix: number[]
+  /** For source 'moon': frames of R = R·Rdy, and the mantissa bits of its arithmetic. */
+  frames: number
+  bits: number
+  /** For source 'scaled': fixed x-y-z angles in degrees, the scale factors, and the order. */
+  anglesDeg: number[]
+  scale: number[]
+  composition: Composition
+  /** M = A + noise·E(seed). */
+  noise: number
+  seed: number
+  by: By
+  method: Method
+  lengthMode: ScaleMode
+  /** Steps of the recipe done: 0 (M itself) … 3 (repaired). */
+  step: number
+}
 
 /** The moon's step on the slides: 5° per frame about y (lecture, "Akumulacja błędów zaokrągleń"). */
 export const MOON_STEP_DEGREES = 5
@@ -263,7 +285,7 @@ export interface Derived {
   all: (Repair | null)[]
 }
 
-export function derive(state: State): Derived {
+export function derive(state: RecipeSettings): Derived {
   let a: Mat3
   let truth: Mat3 | null
   if (state.source === 'moon') {

@@ -7,29 +7,18 @@
 import { ParamReader, formatParamNumber, formatParamNumbers } from '../../app/params'
 import type { Decoded } from '../../app/scene'
 import { precision } from '../../math'
-import { rotationFromDegrees, type By, type Composition, type Method, type ScaleMode } from './model'
+import {
+  rotationFromDegrees,
+  type By,
+  type Composition,
+  type Method,
+  type RecipeSettings,
+  type ScaleMode,
+  type Source,
+} from './model'
 
-export type Source = 'grid' | 'moon' | 'scaled'
-
-export interface State {
-  source: Source
-  /** A, row-major, for source 'grid'. */
-  matrix: number[]
-  /** For source 'moon': frames of R = R·Rdy, and the mantissa bits of its arithmetic. */
-  frames: number
-  bits: number
-  /** For source 'scaled': fixed x-y-z angles in degrees, the scale factors, and the order. */
-  anglesDeg: number[]
-  scale: number[]
-  composition: Composition
-  /** M = A + noise·E(seed). */
-  noise: number
-  seed: number
-  by: By
-  method: Method
-  lengthMode: ScaleMode
-  /** Steps of the recipe done: 0 (M itself) … 3 (repaired). */
-  step: number
+/** The recipe's settings (model.ts) and the view's: which vectors are drawn. */
+export interface State extends RecipeSettings {
   showRows: boolean
   showColumns: boolean
   showInput: boolean
