@@ -22,9 +22,12 @@ export interface ComparisonResult {
   ratioToBaseline: number
 }
 
-/** Keeps results alive so the JIT cannot drop the work. */
+/**
+ * Keeps results alive so the JIT cannot drop the work: exported, so no engine can prove the writes unread.
+ * @public
+ */
 export let sink: unknown = 0
-export function consume(value: unknown): void {
+function consume(value: unknown): void {
   sink = value
 }
 
@@ -84,7 +87,7 @@ export function compare(
   return results
 }
 
-export function printTable(title: string, results: ComparisonResult[], unit: string): void {
+function printTable(title: string, results: ComparisonResult[], unit: string): void {
   const nameWidth = Math.max(...results.map((r) => r.name.length), 9)
   console.log(`\n${title}`)
   console.log(`  ${'candidate'.padEnd(nameWidth)}  ${(unit + '/s').padStart(14)}  ratio`)

@@ -20,7 +20,7 @@ const DEG = Math.PI / 180
  * Euler class, src's angles.toQuat (gimbal derive, Euler sideQuaternions) and the gimbal rings' mount
  * (Object3D.getWorldQuaternion). Margin 4.
  */
-export const ORIENTATION_MEASURED = 5.867e-16 // the rings' mount at 10⁷ (orient alone: 5.576e-16)
+const ORIENTATION_MEASURED = 5.867e-16 // the rings' mount at 10⁷ (orient alone: 5.576e-16)
 export const ORIENTATION_ERR = 4 * ORIENTATION_MEASURED
 
 /**
@@ -99,7 +99,7 @@ export function expectAllWithin(
  * the product (u), so θ is within 2u·|θ| ≤ 2πu of d° and each entry moves by at most that; V8's sin and cos are
  * within 1 ulp (< 2u·|value| ≤ 2u). Entry error e₀ = (2π + 2)u.
  */
-export const ELEMENTARY_ENTRY_ERR = (2 * Math.PI + 2) * U
+const ELEMENTARY_ENTRY_ERR = (2 * Math.PI + 2) * U
 /**
  * Entrywise error of a product of k such matrices (src angles.toMat3, three.js Matrix4 products): with |A|·|B| ≤ 1
  * entrywise for rotations and Σₖ|Bₖⱼ| ≤ √3, |Δ(AB)| ≤ √3(e_A + e_B) + γ₃ (Higham (3.5) for the 3-term sums).
@@ -143,7 +143,7 @@ export function oneMoreTurnErr(base: number, radians: number): number {
  * Measured (scenes.ts orient, 10⁷ inputs): as ORIENTATION_ERR, for angles up to 360° (the oracle's
  * (α + 180°, 180° − β, γ + 180°): 8.537e-16, and gimbal otherName: 6.001e-16). Margin 4.
  */
-export const ORIENTATION_360_MEASURED = 8.537e-16
+const ORIENTATION_360_MEASURED = 8.537e-16
 export const ORIENTATION_360_ERR = 4 * ORIENTATION_360_MEASURED
 
 /**

@@ -9,7 +9,7 @@
 import { mulberry32 } from '../math/random'
 import type { Lang } from './i18n'
 
-export interface AnswerField {
+interface AnswerField {
   id: string
   label: string
   /** The expected value; used by the default check. */

@@ -66,7 +66,7 @@ export function createHelpDialog(options: HelpOptions): HTMLElement {
 }
 
 /** A shortcut's label without its key repeated at the start ("o: side by side" under the key o). */
-export function withoutKey(label: string, key: string): string {
+function withoutKey(label: string, key: string): string {
   const escaped = key.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')
   return label.replace(new RegExp(`^${escaped}\\s*[:—–-]\\s*`), '')
 }

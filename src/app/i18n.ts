@@ -24,7 +24,8 @@ const lazyDictionaries: { strings: Partial<Strings<string>>; load: Record<Lang, 
 
 /**
  * What `defineStrings(…)` becomes in the built app (build/split-strings-by-language.ts): a dictionary
- * whose tables arrive with `loadLanguage`. Never called from the source.
+ * whose tables arrive with `loadLanguage`. Never called from the source: only the code that plugin writes imports it.
+ * @public
  */
 export function lazyStrings(load: Record<Lang, TableLoader>): Strings<string> {
   const strings: Partial<Strings<string>> = {}
@@ -67,7 +68,7 @@ export function translator<K extends string>(strings: Strings<K>, lang: Lang): T
 }
 
 /** A number in a sentence: as many decimals as it has (up to 6), the true minus, the language's decimal mark. */
-export function writeNumber(value: number, lang: Lang): string {
+function writeNumber(value: number, lang: Lang): string {
   if (!Number.isFinite(value)) return formatNumber(value, lang)
   if (value !== 0 && (Math.abs(value) >= 1e7 || Math.abs(value) < 1e-6)) return formatNumber(value, lang, 3)
   let text = String(Number(value.toFixed(6)))

@@ -9,7 +9,7 @@
 import type { Decoded } from './scene'
 
 /** No real parameter is this long; longer ones are hostile or broken. */
-export const MAX_PARAM_LENGTH = 200
+const MAX_PARAM_LENGTH = 200
 
 export interface NumberRange {
   min?: number

@@ -8,8 +8,6 @@ import type { SceneDefinition } from './scene'
 import type { SceneMeta } from './scene-meta'
 import { SCENE_ORDER, type SceneId } from './scene-order'
 
-export type { SceneId }
-
 // Each scene has its own State type; the shell treats it as opaque, so `any` is the honest type here.
 // eslint-disable-next-line @typescript-eslint/no-explicit-any
 type Loader = () => Promise<{ default: SceneDefinition<any> }>

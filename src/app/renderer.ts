@@ -14,7 +14,7 @@
 import { WebGLRenderer, PerspectiveCamera, type Camera, type Scene } from 'three'
 
 /** Above 2 the extra pixels cost fill rate on a lecture-hall laptop and are not seen from the back row. */
-export const MAX_PIXEL_RATIO = 2
+const MAX_PIXEL_RATIO = 2
 
 export interface View {
   /** The element whose on-screen rectangle the view fills; it receives the pointer events. */

@@ -31,7 +31,7 @@ const positiveInteger = (max: number) => (value: string) =>
  * neither acted on nor copied back into the address. (exercise and seed are checked again against the
  * scene's exercises when they load.)
  */
-export const SHELL_PARAM_RULES: Record<(typeof SHELL_PARAMS)[number], (value: string) => boolean> = {
+const SHELL_PARAM_RULES: Record<(typeof SHELL_PARAMS)[number], (value: string) => boolean> = {
   lang: (value) => value === 'pl' || value === 'en',
   embed: (value) => value === '0' || value === '1',
   lecture: (value) => value === '0' || value === '1',

@@ -14,15 +14,15 @@ import { shareStrings } from './share-strings'
 import { button, el, uniqueId } from '../ui/controls'
 import './share.css'
 
-export const SIZE_PRESETS = [
+const SIZE_PRESETS = [
   { width: 360, height: 300 },
   { width: 640, height: 400 },
   { width: 900, height: 600 },
 ] as const
 
 /** Bounds on a custom size, in CSS pixels. */
-export const MIN_SIZE = { width: 360, height: 300 }
-export const MAX_SIZE = { width: 3840, height: 2160 }
+const MIN_SIZE = { width: 360, height: 300 }
+const MAX_SIZE = { width: 3840, height: 2160 }
 
 /** Pixels per QR module, and the quiet zone in modules (the standard asks for 4). */
 const QR_MODULE = 8
@@ -76,7 +76,7 @@ export function parseSize(width: string, height: string): { width: number; heigh
 }
 
 /** Draws the QR code of `text` on a canvas, QR_MODULE pixels a module, with the quiet zone. */
-export function drawQr(canvas: HTMLCanvasElement, text: string): void {
+function drawQr(canvas: HTMLCanvasElement, text: string): void {
   const code = generate(text, { minCorrectionLevel: correction.M })
   const modules = code.size + 2 * QR_QUIET
   canvas.width = canvas.height = modules * QR_MODULE

@@ -17,7 +17,7 @@ export interface UrlWriter {
 }
 
 /** 150 ms: under 7 writes a second, well inside the browser's limit, and faster than a reload. */
-export const URL_WRITE_INTERVAL_MS = 150
+const URL_WRITE_INTERVAL_MS = 150
 
 export function createUrlWriter(
   write: () => void,

@@ -45,8 +45,8 @@ export function wrapAtan2(angle: number): number {
  * v/‖v‖ can miss unit length by 40% (fast-check found [0, 5e-324, 5e-324] → (0, 1, 1)).
  * Scaling by a power of two is exact, so normal inputs are untouched and tiny ones become normal.
  */
-export const TINY_COMPONENT = 2 ** -900
-export const TINY_RESCALE = 2 ** 900
+const TINY_COMPONENT = 2 ** -900
+const TINY_RESCALE = 2 ** 900
 
 /** The exact power-of-two factor that brings a vector whose largest |component| is `largest` out of the subnormal range. */
 export function tinyRescale(largest: number): number {

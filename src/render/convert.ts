@@ -4,7 +4,7 @@
  * Math core: Quat = [s, x, y, z]; Mat3 = 9 numbers, row-major, acting on column vectors.
  * three.js: Quaternion(x, y, z, w); Matrix3/Matrix4 store column-major (their set() takes rows).
  */
-import { Matrix4, Quaternion, Vector3 } from 'three'
+import { Quaternion, Vector3 } from 'three'
 
 /** [s, x, y, z] → three.js Quaternion (x, y, z, w). */
 export function toThreeQuaternion(q: ArrayLike<number>, target = new Quaternion()): Quaternion {
@@ -18,10 +18,4 @@ export function fromThreeQuaternion(q: Quaternion): [number, number, number, num
 
 export function toThreeVector(v: ArrayLike<number>, target = new Vector3()): Vector3 {
   return target.set(v[0], v[1], v[2])
-}
-
-/** A row-major 3×3 (the math core's Mat3) as the rotation part of a three.js Matrix4. */
-export function toThreeMatrix4(m: ArrayLike<number>, target = new Matrix4()): Matrix4 {
-  // Matrix4.set takes its arguments row by row, so the row-major layout reads straight across.
-  return target.set(m[0], m[1], m[2], 0, m[3], m[4], m[5], 0, m[6], m[7], m[8], 0, 0, 0, 0, 1)
 }

@@ -31,7 +31,7 @@ import { afterFirstFrame } from '../ui/after-first-frame'
 import { disposeObject } from './dispose'
 
 /** Light and neutral: projectors wash out dark backgrounds, and the axis colours stay saturated on it. */
-export const STAGE_BACKGROUND = 0xf3f5f9
+const STAGE_BACKGROUND = 0xf3f5f9
 
 /** Axis colours used everywhere (x red, y green, z blue), matching the CSS variables --x, --y, --z. */
 export const AXIS_COLORS = { x: 0xd62728, y: 0x1f9e3a, z: 0x1f5fbf } as const
@@ -65,7 +65,7 @@ export interface StageOptions {
  * to the target; once attached they are the real controls' (the same Vector3), and its `change`, `start`
  * and `end` events are passed on.
  */
-export interface StageControls {
+interface StageControls {
   readonly target: Vector3
   enabled: boolean
   update(): void

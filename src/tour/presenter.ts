@@ -36,7 +36,7 @@ export function createStepChannel(onStep: (n: number) => void): StepChannel {
 }
 
 /** The scene's own address for a step, embedded (for the preview). */
-export function previewAddress(step: TourStep, lang: Lang): string {
+function previewAddress(step: TourStep, lang: Lang): string {
   const params = new URLSearchParams(step.params)
   params.set('embed', '1')
   params.set('lang', lang)

@@ -6,7 +6,7 @@
  * field aria-invalid, and does NOT call onChange: the scene's state stays as it was.
  * Nothing here ever sets innerHTML; text goes in as text.
  */
-import { formatNumber, parseNumber, translator, type Lang } from '../app/i18n'
+import { parseNumber, translator, type Lang } from '../app/i18n'
 import { controlStrings } from './strings'
 import { formatValue } from './format'
 import { el } from './dom'
@@ -244,10 +244,4 @@ export function readout(
     value,
   ])
   return { element, value, set: (text) => (value.textContent = text) }
-}
-
-/** Formats a vector like (0.500, −0.250, 1.000) in the UI language. */
-export function formatVector(values: ArrayLike<number>, lang: Lang, digits = 3): string {
-  const parts = Array.from(values, (v) => formatNumber(v, lang, digits))
-  return `(${parts.join(lang === 'pl' ? '; ' : ', ')})`
 }

@@ -19,7 +19,7 @@ export { formatNumber }
  * two more digits of room and is still 10⁶ times below the smallest value the app displays on purpose
  * (its precision readouts go down to about 10⁻⁶ r).
  */
-export const NOISE_RELATIVE = 1e-12
+const NOISE_RELATIVE = 1e-12
 
 /**
  * The value, or 0 where it is floating-point noise against `scale`: the largest magnitude shown beside

@@ -25,7 +25,7 @@
 import { el } from './dom'
 import { icon } from './icons'
 
-export type FrameTab = 'controls' | 'notes' | 'exercise'
+type FrameTab = 'controls' | 'notes' | 'exercise'
 
 export interface ViewCell {
   /** The cell: the view and its caption band. */

@@ -20,9 +20,9 @@
  * ```
  */
 
-export type StateKeys<State> = readonly (keyof State)[] | 'any'
+type StateKeys<State> = readonly (keyof State)[] | 'any'
 
-export interface StateEffect<State> {
+interface StateEffect<State> {
   /** The keys this effect depends on; 'any' runs it on every change. */
   readonly keys: StateKeys<State>
   /** `changed` lists the keys that changed (all of them on `refresh()`). */

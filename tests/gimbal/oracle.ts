@@ -70,7 +70,7 @@ function signedSquaredDistances(a: ArrayLike<number>, b: ArrayLike<number>): { m
  * (which is quadratic in the difference: 1e-12 there lets the orientations differ by 3e-6 rad), it is linear in the
  * error, so a bound in ulps means what it says.
  */
-export function orientationDistance(a: ArrayLike<number>, b: ArrayLike<number>): number {
+function orientationDistance(a: ArrayLike<number>, b: ArrayLike<number>): number {
   const { minus, plus } = signedSquaredDistances(a, b)
   return Math.sqrt(Math.min(minus, plus))
 }

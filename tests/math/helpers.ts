@@ -150,7 +150,7 @@ export const MAT3_LIPSCHITZ = 4
  * beside each (|p|, or the conditioning 1/sin θ of an oracle's formula, so that the bound stays tight where the
  * problem is well-conditioned). Each entry names its measurement and line; re-measure after changing src/math.
  */
-export const MARGIN = 2
+const MARGIN = 2
 export const MEASURED = {
   // N = 10⁷ each (the seeds of scripts/measure-bounds/math.ts as committed)
   // oracles.test.ts
@@ -337,7 +337,7 @@ export const quatArb = fc
 export const RUNS = { numRuns: 3000 }
 
 /** The difference of two angles, reduced to [−π, π] (so −π and π are 0 apart). */
-export function angleDiff(a: number, b: number): number {
+function angleDiff(a: number, b: number): number {
   const d = (a - b) % (2 * Math.PI)
   return d > Math.PI ? d - 2 * Math.PI : d < -Math.PI ? d + 2 * Math.PI : d
 }

@@ -38,7 +38,9 @@ export function fromThreeMatrix3(mat: THREE.Matrix3): number[] {
 export function glMat3(m: ArrayLike<number>): number[] {
   return [m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]]
 }
-export const fromGlMat3 = glMat3
+export function fromGlMat3(m: ArrayLike<number>): number[] {
+  return glMat3(m)
+}
 
 /** Our intrinsic (Euler) angles in the written order → three's Euler (angles by axis, order upper-case). */
 export function toThreeEuler(abc: ArrayLike<number>, order: Order): THREE.Euler {

@@ -31,13 +31,13 @@ export interface AxisAnglePair {
  * Then B = A₁ × A₂ = 0 and the axis stays put (lecture: "when A₁ ∥ A₂ the axis stays put"), which is also exactly
  * slerp from the initial pose: a turn about A₂ by kθ₂. 1e-9 rad covers the rounding of (360, 0, 0) and the like.
  */
-export const IDENTITY_ANGLE = 1e-9
+const IDENTITY_ANGLE = 1e-9
 
 /**
  * The lecture's pairs (A₁, θ₁), (A₂, θ₂) of two orientations, with the axis of an identity (θ = 0) taken from the
  * other one; `borrowed` says which axis was taken over ('first': A₁ := A₂, 'second': A₂ := A₁).
  */
-export function lecturePairs(
+function lecturePairs(
   qStart: Quat,
   qEnd: Quat,
 ): { first: AxisAnglePair; second: AxisAnglePair; borrowed: 'first' | 'second' | null } {

@@ -20,7 +20,7 @@ export const LIMITS = {
   passSeconds: 4,
 } as const
 
-export const ANGLE_LIMIT_DEGREES = LIMITS.angleDegrees
+const ANGLE_LIMIT_DEGREES = LIMITS.angleDegrees
 export const K_STEP = LIMITS.kStep
 export const ORDER_CHOICES: readonly Order[] = angles.ORDERS
 

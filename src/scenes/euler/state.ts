@@ -19,7 +19,7 @@ export interface EulerState {
 export const ORDERS: readonly Order[] = angles.ORDERS
 
 /** The one table of limits: what a field, the slider, the URL and the animation accept. */
-export const LIMITS = {
+const LIMITS = {
   /** A typed angle (and one in the URL), in degrees. */
   angleDegrees: 360,
   /** The sliders' range, in degrees (a typed value may go beyond it, up to angleDegrees). */

@@ -19,11 +19,11 @@ export type { GimbalState } from './state'
  */
 export const LOCK_WARNING_DEGREES = 5
 /** The rings start to glow this far from the lock, growing to full glow at the lock. */
-export const LOCK_GLOW_DEGREES = 20
+const LOCK_GLOW_DEGREES = 20
 /** A change of an angle by more than this within one drag move is a jump to another name (reported to the user). */
 export const ANGLE_JUMP_DEGREES = 25
 
-export function toRadians(anglesDegrees: readonly number[]): [number, number, number] {
+function toRadians(anglesDegrees: readonly number[]): [number, number, number] {
   return [anglesDegrees[0] * DEG, anglesDegrees[1] * DEG, anglesDegrees[2] * DEG]
 }
 
@@ -135,9 +135,9 @@ export function lockCompensation(anglesDegrees: readonly number[], order: Order,
 /** The lock demonstration, one phase after the other. */
 export type DemoPhase = 'toLock' | 'first' | 'third' | 'both' | 'done'
 
-export const DEMO_SECONDS = { toLock: 1.2, first: 2.4, third: 2.4, both: 3.2 } as const
+const DEMO_SECONDS = { toLock: 1.2, first: 2.4, third: 2.4, both: 3.2 } as const
 /** How far the demonstration turns the outer angles: enough to see, little enough to keep the aircraft in view. */
-export const DEMO_SWING_DEGREES = 50
+const DEMO_SWING_DEGREES = 50
 
 /**
  * The angles of the lock demonstration at `time` seconds after it started from `start`:

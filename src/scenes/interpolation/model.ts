@@ -29,7 +29,7 @@ export interface MethodSample {
   toEndDegrees: number
 }
 
-export interface Trail {
+interface Trail {
   /** Points on the unit sphere, (SAMPLE_SEGMENTS + 1) × 3, in t order: the direction of the body point at each t. */
   nose: Float64Array
   wing: Float64Array

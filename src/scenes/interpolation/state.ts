@@ -12,7 +12,7 @@ export type Method = 'lerp' | 'slerp' | 'axisAngle' | 'nlerp'
 /** Always shown first: the two methods the lecture compares. */
 export const METHODS: readonly Method[] = ['lerp', 'slerp', 'axisAngle', 'nlerp']
 
-export type Layout = 'side' | 'overlay'
+type Layout = 'side' | 'overlay'
 
 export interface InterpolationState {
   /** Start orientation as fixed angles in degrees, about the axes of `order`, in the order written. */
@@ -46,8 +46,8 @@ export const LIMITS = {
   tSlider: 0.005,
 } as const
 
-export const ANGLE_LIMIT_DEGREES = LIMITS.angleDegrees
-export const SPEED_RANGE = LIMITS.speed
+const ANGLE_LIMIT_DEGREES = LIMITS.angleDegrees
+const SPEED_RANGE = LIMITS.speed
 export const T_STEP = LIMITS.tStep
 
 export const ORDER_CHOICES: readonly Order[] = angles.ORDERS

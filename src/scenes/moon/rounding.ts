@@ -7,7 +7,7 @@ import { pointsInFastRange, transformBits, transformFloat32, transformFloat64 } 
 import type { PrecisionKind } from './settings'
 
 /** How a loop rounds: 0 not at all (float64), 1 Math.fround (float32), 2 k bits by Veltkamp splitting. */
-export type RoundingMode = 0 | 1 | 2
+type RoundingMode = 0 | 1 | 2
 
 export { pointsInFastRange }
 

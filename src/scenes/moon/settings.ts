@@ -21,11 +21,3 @@ export interface SimulationSettings {
   repairEvery: number
   repairBy: RepairBy
 }
-
-export const DEFAULT_SETTINGS: Readonly<SimulationSettings> = {
-  precision: 'float64',
-  bits: 8,
-  stepDegrees: 5,
-  repairEvery: 0,
-  repairBy: 'rows',
-}

@@ -33,7 +33,7 @@ import { MATRIX_METHODS, type MatrixMethodId, type MethodId, type SimulationSett
  * Samples kept for the plot: enough for a smooth curve across a 1000 px plot; it also bounds the work a long
  * advance spends on samples (each costs O(points) for (b), (c), (d)).
  */
-export const HISTORY_CAPACITY = 512
+const HISTORY_CAPACITY = 512
 
 /** Beyond this a point's cycle is not stored (3 doubles a frame); the point is then simply iterated. */
 export const MAX_STORED_CYCLE = 1 << 17

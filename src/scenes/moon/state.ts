@@ -26,8 +26,8 @@ export interface MoonState {
   frame: number
 }
 
-export const PRECISIONS: readonly PrecisionKind[] = ['float64', 'float32', 'bits']
-export const REPAIR_BY: readonly RepairBy[] = ['rows', 'columns']
+const PRECISIONS: readonly PrecisionKind[] = ['float64', 'float32', 'bits']
+const REPAIR_BY: readonly RepairBy[] = ['rows', 'columns']
 export const MAGNIFICATIONS = [1, 10, 100, 1000, 10_000, 100_000] as const
 
 /** Limits of the fields and the URL (one table, so both agree). */

@@ -20,11 +20,11 @@ import type { MoonMesh } from './mesh'
 import { METHODS, type MethodId } from './settings'
 import type { MoonSimulation } from './simulation'
 
-export const EARTH_RADIUS = 0.3
+const EARTH_RADIUS = 0.3
 /** Beyond this distance from the origin (in r) a point is off the picture; the moon is hidden and the overlay says why. */
-export const MAX_DRAWN_DISTANCE = 50
+const MAX_DRAWN_DISTANCE = 50
 
-export interface MoonView {
+interface MoonView {
   readonly stage: Stage
   /**
    * Shows `points` (the method's); with magnify > 1 their errors against exact = Ry(θ)·initial are drawn magnify
@@ -35,7 +35,7 @@ export interface MoonView {
   dispose(): void
 }
 
-export function createMoonView(
+function createMoonView(
   renderer: SharedRenderer,
   element: HTMLElement,
   mesh: MoonMesh,

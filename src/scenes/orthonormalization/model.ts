@@ -44,7 +44,7 @@ export interface RecipeSettings {
 }
 
 /** The moon's step on the slides: 5° per frame about y (lecture, "Akumulacja błędów zaokrągleń"). */
-export const MOON_STEP_DEGREES = 5
+const MOON_STEP_DEGREES = 5
 
 // ----- seeded noise -----
 
@@ -86,7 +86,7 @@ export function rotationFromDegrees(anglesDeg: ArrayLike<number>): Mat3 {
 }
 
 /** diag(s). */
-export function scaleMatrix(s: ArrayLike<number>): Mat3 {
+function scaleMatrix(s: ArrayLike<number>): Mat3 {
   return [s[0], 0, 0, 0, s[1], 0, 0, 0, s[2]]
 }
 
@@ -114,11 +114,6 @@ function vectorsOf(m: ArrayLike<number>, by: By): number[][] {
 
 function matrixOf(v: number[][], by: By): Mat3 {
   return by === 'rows' ? mat3.fromRows(v[0], v[1], v[2]) : mat3.fromColumns(v[0], v[1], v[2])
-}
-
-/** Which vector (0, 1 or 2) each step of a method replaces. */
-export function stepTargets(method: Method): [number, number, number] {
-  return method === 'gram-schmidt' ? [0, 1, 2] : [0, 2, 1]
 }
 
 /**
@@ -189,7 +184,7 @@ export function frobeniusDistance(a: ArrayLike<number>, b: ArrayLike<number>): n
 }
 
 /** The rows' (or columns') lengths. */
-export function vectorLengths(m: ArrayLike<number>, by: By): number[] {
+function vectorLengths(m: ArrayLike<number>, by: By): number[] {
   return vectorsOf(m, by).map((u) => vec3.length(u))
 }
 
@@ -258,7 +253,7 @@ export const COMPARED: readonly { by: By; method: Method }[] = [
 ]
 
 /** A typed A counts as a rotation (and so as the "true R" for the angle column) within this orthonormality error. */
-export const ROTATION_TOLERANCE = 1e-6
+const ROTATION_TOLERANCE = 1e-6
 
 /** The last moon matrix, so that changing the noise or the method does not rerun up to 100 000 frames. */
 let moonCache: { frames: number; bits: number; matrix: Mat3 } | null = null

@@ -24,11 +24,11 @@ export interface State extends RecipeSettings {
   showInput: boolean
 }
 
-export const SOURCES: readonly Source[] = ['grid', 'moon', 'scaled']
-export const BYS: readonly By[] = ['rows', 'columns']
-export const METHODS: readonly Method[] = ['lecture', 'slide-literal', 'gram-schmidt']
-export const LENGTH_MODES: readonly ScaleMode[] = ['unit', 'first', 'mean']
-export const COMPOSITIONS: readonly Composition[] = ['RS', 'SR']
+const SOURCES: readonly Source[] = ['grid', 'moon', 'scaled']
+const BYS: readonly By[] = ['rows', 'columns']
+const METHODS: readonly Method[] = ['lecture', 'slide-literal', 'gram-schmidt']
+const LENGTH_MODES: readonly ScaleMode[] = ['unit', 'first', 'mean']
+const COMPOSITIONS: readonly Composition[] = ['RS', 'SR']
 
 /**
  * The one table of limits, for the fields and the URL alike: beyond them nothing new is learnt, and N frames stay
@@ -47,7 +47,7 @@ export const LIMITS = {
 } as const
 
 /** The slides' aircraft pose (10°, 45°, 90°) as the default rotation: generic entries, no zeros. */
-export const DEFAULT_ANGLES_DEG = [10, 45, 90]
+const DEFAULT_ANGLES_DEG = [10, 45, 90]
 
 /**
  * Rounded to 12 decimals (cos 90° = 6e-17 becomes 0, as a person would type it), then as the URL rounds, so a

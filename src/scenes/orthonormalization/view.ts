@@ -36,7 +36,7 @@ import {
 import type { Derived } from './model'
 import type { State } from './state'
 
-export const ROW_COLORS = [0x7b2fa8, 0xc2187a, 0x8a5a00] as const
+const ROW_COLORS = [0x7b2fa8, 0xc2187a, 0x8a5a00] as const
 const ROW_CSS = ['#6a1f96', '#a3135f', '#744b00'] as const
 const COLUMN_COLORS = [AXIS_COLORS.x, AXIS_COLORS.y, AXIS_COLORS.z] as const
 const COLUMN_CSS = ['#b01e1e', '#167a2c', '#1a4f9e'] as const
@@ -98,7 +98,7 @@ function transformCorners(m: ArrayLike<number>): Float64Array {
   return _corners
 }
 
-export interface MatrixView {
+interface MatrixView {
   /** Draws `shown` as the solid cube with arrows, `input` as the grey frame. */
   update(
     shown: ArrayLike<number>,
@@ -108,7 +108,7 @@ export interface MatrixView {
   dispose(): void
 }
 
-export function createMatrixView(stage: Stage, rowNames: string[], columnNames: string[]): MatrixView {
+function createMatrixView(stage: Stage, rowNames: string[], columnNames: string[]): MatrixView {
   const root = new Group()
   stage.scene.add(root)
   const axes = createAxes(1.6)

@@ -53,7 +53,7 @@ export function displayHamilton(q: ArrayLike<number>, lang: Lang): string {
 // ----- TeX (KaTeX) -----
 
 /** Between the parts of [s, v] with numbers: a semicolon in Polish (the decimal comma), a comma in English. */
-export function texSeparator(lang: Lang): string {
+function texSeparator(lang: Lang): string {
   return lang === 'pl' ? ';' : ','
 }
 
@@ -78,7 +78,7 @@ export function definitionTex(qa: ArrayLike<number>, lang: Lang): string {
 }
 
 /** s + xi + yj + zk in TeX: "2 - 2i + 3j - 4k" (zero terms left out). */
-export function texHamilton(q: ArrayLike<number>, lang: Lang): string {
+function texHamilton(q: ArrayLike<number>, lang: Lang): string {
   const vector = texVectorPart([q[1], q[2], q[3]], lang)
   const scalar = texNumber(q[0], lang)
   if (scalar === '0') return vector
@@ -142,7 +142,7 @@ function factor(value: number, lang: Lang): string {
 }
 
 /** xi + yj + zk in TeX, zero terms left out. */
-export function texVectorPart(v: ArrayLike<number>, lang: Lang): string {
+function texVectorPart(v: ArrayLike<number>, lang: Lang): string {
   const names = ['i', 'j', 'k']
   let out = ''
   for (let index = 0; index < 3; index++) {

@@ -88,7 +88,7 @@ export function formatUnitProduct(p: UnitProduct): string {
 }
 
 /** The calculator's other operations, each either a value or the reason it has none. */
-export type Maybe<T> = { ok: true; value: T } | { ok: false; reason: 'zero' }
+type Maybe<T> = { ok: true; value: T } | { ok: false; reason: 'zero' }
 
 function attempt<T>(compute: () => T): Maybe<T> {
   try {
@@ -146,7 +146,7 @@ export function operations(a: ArrayLike<number>, b: ArrayLike<number>, lambda: n
 }
 
 /** Display rounding for unit-sized results: float64 leaves ~1e-16 of noise where the exact value is 0. */
-export const DISPLAY_ZERO = 1e-12
+const DISPLAY_ZERO = 1e-12
 
 export function snap(values: ArrayLike<number>): number[] {
   return Array.from(values, (v) => (Math.abs(v) < DISPLAY_ZERO ? 0 : v))

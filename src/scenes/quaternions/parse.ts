@@ -28,7 +28,7 @@ export { MAX_COMPONENT, MIN_COMPONENT }
 /** No quaternion needs more; longer text is a paste accident or hostile. */
 export const MAX_TEXT_LENGTH = 200
 
-export type ParseError =
+type ParseError =
   | { code: 'empty' }
   | { code: 'tooLong'; max: number }
   | { code: 'badCharacter'; character: string }

@@ -27,7 +27,7 @@ export interface RotationReadout {
 }
 
 /** The full product q p q⁻¹ as quaternions (two Hamilton products), the way the slide writes it. */
-export function sandwich(q: ArrayLike<number>, p: ArrayLike<number>): Quat {
+function sandwich(q: ArrayLike<number>, p: ArrayLike<number>): Quat {
   return quat.multiply(quat.multiply(q, [0, p[0], p[1], p[2]]), quat.inverse(q))
 }
 

@@ -6,7 +6,7 @@ import { ParamReader, formatParamNumbers, formatParamNumber } from '../../app/pa
 import { MAX_COMPONENT, MIN_COMPONENT } from './components'
 
 export type Part = 'algebra' | 'rotation'
-export const PARTS: readonly Part[] = ['algebra', 'rotation']
+const PARTS: readonly Part[] = ['algebra', 'rotation']
 
 export interface State {
   part: Part

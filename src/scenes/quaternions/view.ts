@@ -204,7 +204,7 @@ export interface ViewLabels {
   otherOrder: string
 }
 
-export interface ViewInput {
+interface ViewInput {
   axis: ArrayLike<number>
   thetaRadians: number
   point: ArrayLike<number>

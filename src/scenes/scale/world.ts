@@ -34,7 +34,7 @@ import { bakeLambert, type BakedLights } from '../../render/bake-lambert'
 import { disposeObject } from '../../render/dispose'
 import { writeVertexBuffer } from './model'
 
-export const WORLD_COLORS = {
+const WORLD_COLORS = {
   grass: 0x7da95a,
   concrete: 0xc4c7cb,
   taxiway: 0xa9adb3,
@@ -65,7 +65,7 @@ export const LAYOUT = {
 } as const
 
 /** One merged mesh and its vertices relative to the airport's origin (exact float32 numbers, small). */
-export interface WorldPart {
+interface WorldPart {
   readonly mesh: Mesh
   readonly local: Float32Array
 }
