@@ -137,16 +137,19 @@ export function transformBits(
   else transformBitsDense(out, m, points, C, round, checked)
 }
 
-/** transformBits for a matrix with the zeros of Ry and entries in the fast range (one loop a function: V8 inlines
- * the splits of a small function only). */
-function transformBitsRotationY(
+/** One loop of transformBits, for a matrix with entries in the fast range. */
+type TransformBitsLoop = (
   out: Float64Array,
   m: Float64Array,
   points: Float64Array,
   C: number,
   round: (x: number) => number,
   checked: boolean,
-): void {
+) => void
+
+/** transformBits for a matrix with the zeros of Ry and entries in the fast range (one loop a function: V8 inlines
+ * the splits of a small function only). */
+const transformBitsRotationY: TransformBitsLoop = (out, m, points, C, round, checked) => {
   const [m0, m1, m2, m3, m4, m5, m6, m7, m8] = m
   for (let i = points.length - 1; i >= 2; i -= 3) {
     const z = points[i],
@@ -161,14 +164,7 @@ function transformBitsRotationY(
 }
 
 /** transformBits for a matrix with entries in the fast range. */
-function transformBitsDense(
-  out: Float64Array,
-  m: Float64Array,
-  points: Float64Array,
-  C: number,
-  round: (x: number) => number,
-  checked: boolean,
-): void {
+const transformBitsDense: TransformBitsLoop = (out, m, points, C, round, checked) => {
   const [m0, m1, m2, m3, m4, m5, m6, m7, m8] = m
   for (let i = points.length - 1; i >= 2; i -= 3) {
     const z = points[i],
@@ -199,5 +195,3 @@ export function transformPointRounded(
   out[i + 1] = _v[1]
   out[i + 2] = _v[2]
 }
-
-// out = a·b for row-major 3×3 matrices, rounding as precision.multiplyMat3Into (out may be a or b).

@@ -9,14 +9,27 @@ import type { Rounding } from './rounding'
 
 const _v = new Float64Array(3)
 
-/** The points `active[0..count)` of `a` (3 numbers a point), each advanced `frames` times by P ← M·P, float64. */
-export function stepPointsFloat64(
+/** A frame-major loop: the points `active[0..count)` of `a` (3 numbers a point), each advanced `frames` times by P ← M·P. */
+type StepPoints = (
   a: Float64Array,
   active: Int32Array,
   count: number,
   m: Float64Array,
   frames: number,
-): void {
+) => void
+/** The same with a k-bit mantissa: C = 2^(52 − k) + 1, and the math core's rounder outside the fast range. */
+type StepPointsBits = (
+  a: Float64Array,
+  active: Int32Array,
+  count: number,
+  m: Float64Array,
+  frames: number,
+  C: number,
+  round: (x: number) => number,
+) => void
+
+/** The points `active[0..count)` of `a` (3 numbers a point), each advanced `frames` times by P ← M·P, float64. */
+export const stepPointsFloat64: StepPoints = (a, active, count, m, frames) => {
   const [m0, m1, m2, m3, m4, m5, m6, m7, m8] = m
   for (let f = 0; f < frames; f++) {
     for (let k = 0; k < count; k++) {
@@ -32,13 +45,7 @@ export function stepPointsFloat64(
 }
 
 /** The same in float32. */
-export function stepPointsFloat32(
-  a: Float64Array,
-  active: Int32Array,
-  count: number,
-  m: Float64Array,
-  frames: number,
-): void {
+export const stepPointsFloat32: StepPoints = (a, active, count, m, frames) => {
   if (zerosOfRotationY(m)) {
     stepPointsFloat32RotationY(a, active, count, m, frames)
     return
@@ -59,15 +66,7 @@ export function stepPointsFloat32(
 }
 
 /** The same with a k-bit mantissa (C = 2^(52 − k) + 1); outside the safe range through the math core's rounder. */
-export function stepPointsBits(
-  a: Float64Array,
-  active: Int32Array,
-  count: number,
-  m: Float64Array,
-  frames: number,
-  C: number,
-  round: (x: number) => number,
-): void {
+export const stepPointsBits: StepPointsBits = (a, active, count, m, frames, C, round) => {
   const [m0, m1, m2, m3, m4, m5, m6, m7, m8] = m
   const fast = entriesInFastRange(m)
   if (fast && zerosOfRotationY(m)) {
@@ -84,27 +83,13 @@ export function stepPointsBits(
         a[i] = split(split(split(m0 * x, C) + split(m1 * y, C), C) + split(m2 * z, C), C)
         a[i + 1] = split(split(split(m3 * x, C) + split(m4 * y, C), C) + split(m5 * z, C), C)
         a[i + 2] = split(split(split(m6 * x, C) + split(m7 * y, C), C) + split(m8 * z, C), C)
-      } else {
-        _v[0] = x
-        _v[1] = y
-        _v[2] = z
-        precision.applyMat3Into(_v, m, _v, round)
-        a[i] = _v[0]
-        a[i + 1] = _v[1]
-        a[i + 2] = _v[2]
-      }
+      } else transformPointRounded(a, i, m, a, round)
     }
   }
 }
 
 /** stepPointsFloat32 for a matrix with the zeros of Ry (see zerosOfRotationY). */
-function stepPointsFloat32RotationY(
-  a: Float64Array,
-  active: Int32Array,
-  count: number,
-  m: Float64Array,
-  frames: number,
-): void {
+const stepPointsFloat32RotationY: StepPoints = (a, active, count, m, frames) => {
   const r = Math.fround
   const [m0, m1, m2, m3, m4, m5, m6, m7, m8] = m
   for (let f = 0; f < frames; f++) {
@@ -121,15 +106,7 @@ function stepPointsFloat32RotationY(
 }
 
 /** stepPointsBits for a matrix with the zeros of Ry and entries in the fast range. */
-function stepPointsBitsRotationY(
-  a: Float64Array,
-  active: Int32Array,
-  count: number,
-  m: Float64Array,
-  frames: number,
-  C: number,
-  round: (x: number) => number,
-): void {
+const stepPointsBitsRotationY: StepPointsBits = (a, active, count, m, frames, C, round) => {
   const [m0, m1, m2, m3, m4, m5, m6, m7, m8] = m
   for (let f = 0; f < frames; f++) {
     for (let k = 0; k < count; k++) {
