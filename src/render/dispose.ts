@@ -46,12 +46,7 @@ export class DisposeBag {
     handler: (event: Event) => void,
     options?: AddEventListenerOptions,
   ): void
-  listen(
-    target: EventTarget,
-    type: string,
-    handler: (event: Event) => void,
-    options?: AddEventListenerOptions,
-  ): void {
+  listen(target: EventTarget, type: string, handler: EventListener, options?: AddEventListenerOptions): void {
     target.addEventListener(type, handler, options)
     this.undo.push(() => target.removeEventListener(type, handler, options))
   }
