@@ -26,8 +26,8 @@ import {
   Vector3,
 } from 'three'
 import type { OrbitControls } from 'three/addons/controls/OrbitControls.js'
-import type { SharedRenderer, View } from '../app/renderer'
-import { afterFirstFrame } from '../ui/after-first-frame'
+import type { SharedRenderer, View } from './renderer'
+import { afterFirstFrame } from './after-first-frame'
 import { disposeObject } from './dispose'
 
 /** Light and neutral: projectors wash out dark backgrounds, and the axis colours stay saturated on it. */
@@ -60,7 +60,7 @@ export interface StageOptions {
 
 /**
  * The camera's orbit controls as a view sees them, from the first frame on. three.js's OrbitControls
- * (5 kB gzip) is not needed to draw the first frame, so it loads after it (src/ui/after-first-frame.ts) and
+ * (5 kB gzip) is not needed to draw the first frame, so it loads after it (src/render/after-first-frame.ts) and
  * attaches a moment later: until then `target` and `enabled` are kept here and `update()` turns the camera
  * to the target; once attached they are the real controls' (the same Vector3), and its `change`, `start`
  * and `end` events are passed on.

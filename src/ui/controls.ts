@@ -6,7 +6,7 @@
  * field aria-invalid, and does NOT call onChange: the scene's state stays as it was.
  * Nothing here ever sets innerHTML; text goes in as text.
  */
-import { formatNumber, parseNumber, translator, type Lang } from '../app/i18n'
+import { formatNumber, parseNumber, translator, type Lang } from './i18n'
 import { controlStrings } from './strings'
 import { formatValue } from './format'
 import { el } from './dom'

@@ -9,7 +9,7 @@
  *   cos(90°) = 6.123·10⁻¹⁷, not a value the lecture would write.
  * - NaN shows as "—" and infinities as "∞", so garbage never reads as a number.
  */
-import { formatNumber, type Lang } from '../app/i18n'
+import { formatNumber, type Lang } from './i18n'
 
 export { formatNumber }
 

@@ -2,7 +2,7 @@
  * Typeset formulas with KaTeX. KaTeX (and its CSS and fonts, bundled by vite) is loaded only
  * by the scenes that call this, on first use.
  */
-import { afterFirstFrame } from './after-first-frame'
+import { afterFirstFrame } from '../render/after-first-frame'
 
 type Katex = typeof import('katex').default
 

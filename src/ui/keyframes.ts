@@ -6,7 +6,7 @@
  * the field and changes nothing. An edit calls `onChange(which, angles)` with the row's three
  * angles; `set()` shows new values without calling it.
  */
-import type { Lang } from '../app/i18n'
+import type { Lang } from './i18n'
 import type { Order } from '../math'
 import { el, numberField, selectField, type FieldHandle } from './controls'
 import './keyframes.css'

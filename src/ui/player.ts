@@ -3,7 +3,7 @@
  * shared renderer's frame loop. Playing from the end starts again from 0; at 1 it wraps when
  * `loop()` is on and stops otherwise. The button shows Play or Pause, with aria-pressed.
  */
-import type { SharedRenderer } from '../app/renderer'
+import type { SharedRenderer } from '../render/renderer'
 import { button, el } from './dom'
 
 /** One frame's step: the next value, and whether playing ends there (at 1, without looping). */

@@ -1,7 +1,7 @@
 /**
  * Plots with uPlot, loaded only by the scenes that call this, on first use.
  */
-import { afterFirstFrame } from './after-first-frame'
+import { afterFirstFrame } from '../render/after-first-frame'
 
 export type UPlotModule = typeof import('uplot')
 

@@ -1,4 +1,4 @@
-import { defineStrings } from '../app/i18n'
+import { defineStrings } from './i18n'
 
 /** Strings shared by the controls of every scene. */
 export const controlStrings = defineStrings({

@@ -1,0 +1,263 @@
+/**
+ * The page's one WebGL renderer.
+ *
+ * Browsers allow about eight WebGL contexts a page, so every scene and every side-by-side
+ * view draws through this one (three.js manual, "Multiple Canvases, Multiple Scenes"): the
+ * canvas is fixed over the viewport, transparent and click-through, and each view is a DOM
+ * element whose rectangle we render into with a scissor test. Views get their pointer events
+ * themselves (OrbitControls etc. attach to view.element).
+ *
+ * It renders on demand: `requestRender()` schedules one frame; `animate(callback)` keeps a
+ * frame loop running only while some callback is registered. The canvas is resized by a
+ * ResizeObserver, with the device pixel ratio capped at MAX_PIXEL_RATIO.
+ */
+import { WebGLRenderer, PerspectiveCamera, type Camera, type Scene } from 'three'
+
+/** Above 2 the extra pixels cost fill rate on a lecture-hall laptop and are not seen from the back row. */
+export const MAX_PIXEL_RATIO = 2
+
+export interface View {
+  /** The element whose on-screen rectangle the view fills; it receives the pointer events. */
+  readonly element: HTMLElement
+  scene: Scene
+  camera: Camera
+  /** Called before the view is drawn, with its size in CSS pixels. */
+  beforeRender?(width: number, height: number): void
+  /** The camera as the person left it (orbit, zoom), to restore after a re-mount. */
+  saveCamera?(): unknown
+  restoreCamera?(saved: unknown): void
+}
+
+/** A rectangle of the canvas in its pixels, bottom-up (WebGL's viewport and scissor). */
+interface CanvasArea {
+  left: number
+  bottom: number
+  width: number
+  height: number
+}
+
+const sameArea = (a: CanvasArea, b: CanvasArea): boolean =>
+  a.left === b.left && a.bottom === b.bottom && a.width === b.width && a.height === b.height
+
+export type FrameCallback = (deltaSeconds: number, timeSeconds: number) => void
+
+export class SharedRenderer {
+  readonly three: WebGLRenderer
+  readonly canvas: HTMLCanvasElement
+  private readonly views = new Set<View>()
+  private readonly frameCallbacks = new Set<FrameCallback>()
+  private readonly lostListeners = new Set<() => void>()
+  private readonly restoredListeners = new Set<() => void>()
+  /** The rectangles the last frame drew views into (cleared when a view leaves one). */
+  private lastAreas: CanvasArea[] = []
+  private readonly nextFrameCallbacks: ((viewsDrawn: number) => void)[] = []
+  private readonly viewObserver: ResizeObserver
+  private readonly canvasObserver: ResizeObserver
+  private frameRequest = 0
+  private lastFrameTime = 0
+  private lost = false
+  /** Frames drawn so far (tests wait on it). */
+  framesRendered = 0
+  /** How many views the last frame drew (a view off-screen or of no size is skipped): the bench checks it. */
+  viewsDrawn = 0
+  /** performance.now() of the first frame that drew a view (the benchmark's "first frame"). */
+  firstFrameAt = 0
+  /** What the last frame drew, summed over its views (the bench prints it). */
+  readonly lastFrame = { calls: 0, triangles: 0, lines: 0, points: 0 }
+
+  /** Returns null where the browser cannot give a WebGL2 context. */
+  static create(): SharedRenderer | null {
+    try {
+      // The app makes the context itself and hands it to three.js: where there is none, three.js never
+      // tries (it would log a console error before the app could show its own message).
+      const canvas = document.createElement('canvas')
+      const context = canvas.getContext('webgl2', { antialias: true, alpha: true })
+      if (!context) return null
+      return new SharedRenderer(canvas, context)
+    } catch {
+      return null
+    }
+  }
+
+  private constructor(canvas: HTMLCanvasElement, context: WebGL2RenderingContext) {
+    this.canvas = canvas
+    this.canvas.className = 'shared-canvas'
+    this.canvas.setAttribute('aria-hidden', 'true')
+    document.body.appendChild(this.canvas)
+    this.three = new WebGLRenderer({ canvas: this.canvas, context, antialias: true, alpha: true })
+    this.three.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO))
+    this.three.setScissorTest(true)
+    // One frame draws several views: its counts are summed over them (renderNow resets them).
+    this.three.info.autoReset = false
+    this.canvasObserver = new ResizeObserver(() => this.resizeCanvas())
+    this.canvasObserver.observe(this.canvas)
+    this.viewObserver = new ResizeObserver(() => this.requestRender())
+    this.resizeCanvas()
+    this.canvas.addEventListener('webglcontextlost', this.handleLost)
+    this.canvas.addEventListener('webglcontextrestored', this.handleRestored)
+    window.addEventListener('scroll', this.requestRender, { passive: true, capture: true })
+    // A view that moves without resizing (a <details> opening above it) must be redrawn too.
+    document.addEventListener('toggle', this.requestRender, { capture: true })
+  }
+
+  get contextLost(): boolean {
+    return this.lost
+  }
+
+  /** Adds a view; returns the function that removes it. */
+  addView(view: View): () => void {
+    this.views.add(view)
+    this.viewObserver.observe(view.element)
+    this.requestRender()
+    return () => {
+      this.views.delete(view)
+      this.viewObserver.unobserve(view.element)
+      this.requestRender()
+    }
+  }
+
+  /**
+   * The cameras of the views, in the order the views were added: a language switch re-mounts the scene,
+   * and the person's orbit and zoom should survive it.
+   */
+  saveCameras(): unknown[] {
+    return [...this.views].map((view) => view.saveCamera?.())
+  }
+
+  /** Puts saved cameras back, view by view, where the new views are as many as the saved ones. */
+  restoreCameras(saved: readonly unknown[]): void {
+    const views = [...this.views]
+    if (views.length !== saved.length) return
+    views.forEach((view, index) => {
+      if (saved[index] !== undefined) view.restoreCamera?.(saved[index])
+    })
+    this.requestRender()
+  }
+
+  /** Calls `callback` every animation frame (then draws) until the returned function is called. */
+  animate(callback: FrameCallback): () => void {
+    this.frameCallbacks.add(callback)
+    this.requestRender()
+    return () => {
+      this.frameCallbacks.delete(callback)
+    }
+  }
+
+  readonly requestRender = (): void => {
+    if (this.frameRequest === 0) this.frameRequest = requestAnimationFrame(this.frame)
+  }
+
+  /** Calls `callback` once, after the next frame is drawn, with how many views it drew. */
+  afterNextFrame(callback: (viewsDrawn: number) => void): void {
+    this.nextFrameCallbacks.push(callback)
+    this.requestRender()
+  }
+
+  onContextLost(listener: () => void): () => void {
+    this.lostListeners.add(listener)
+    return () => this.lostListeners.delete(listener)
+  }
+
+  onContextRestored(listener: () => void): () => void {
+    this.restoredListeners.add(listener)
+    return () => this.restoredListeners.delete(listener)
+  }
+
+  /** Draws every view now (also used by tests and screenshots). */
+  renderNow(): void {
+    if (this.lost) return
+    const renderer = this.three
+    const viewportHeight = this.canvas.clientHeight
+    renderer.info.reset()
+    // Where each view goes this frame, in the canvas's pixels (bottom-up, as WebGL counts them).
+    const placed: { view: View; rect: DOMRect; area: CanvasArea }[] = []
+    for (const view of this.views) {
+      const rect = view.element.getBoundingClientRect()
+      if (rect.width <= 0 || rect.height <= 0) continue
+      if (
+        rect.bottom < 0 ||
+        rect.top > viewportHeight ||
+        rect.right < 0 ||
+        rect.left > this.canvas.clientWidth
+      )
+        continue
+      // Whole pixels that cover the element: a fractional rectangle would be rounded inwards and leave
+      // a one-pixel line of the page (the view's border) showing between views.
+      const left = Math.floor(rect.left)
+      const top = Math.floor(rect.top)
+      const width = Math.ceil(rect.right) - left
+      const height = Math.ceil(rect.bottom) - top
+      placed.push({ view, rect, area: { left, bottom: viewportHeight - top - height, width, height } })
+    }
+    // Only what the views leave is cleared, not the whole canvas: each view clears its own rectangle (three's
+    // autoClear, under the scissor) and nothing draws outside the views, so the rest of the canvas stays
+    // transparent, except where a view was in the last frame and is not now (the page scrolled, a panel
+    // opened). The browser keeps the drawing buffer between frames here, so those rectangles are cleared.
+    // With software GL the whole-canvas clear was 2–4 ms of a 22–35 ms frame (bench/browser.bench.ts).
+    renderer.setClearColor(0x000000, 0)
+    // Set every frame: a restored context starts with three's state reset, the scissor test off.
+    renderer.setScissorTest(true)
+    for (const old of this.lastAreas) {
+      if (placed.some(({ area }) => sameArea(area, old))) continue
+      renderer.setScissor(old.left, old.bottom, old.width, old.height)
+      renderer.clear()
+    }
+    this.lastAreas = placed.map(({ area }) => area)
+    let drawnViews = 0
+    for (const { view, rect, area } of placed) {
+      renderer.setViewport(area.left, area.bottom, area.width, area.height)
+      renderer.setScissor(area.left, area.bottom, area.width, area.height)
+      const camera = view.camera
+      if (camera instanceof PerspectiveCamera) {
+        const aspect = rect.width / rect.height
+        if (camera.aspect !== aspect) {
+          camera.aspect = aspect
+          camera.updateProjectionMatrix()
+        }
+      }
+      view.beforeRender?.(rect.width, rect.height)
+      renderer.render(view.scene, camera)
+      drawnViews++
+    }
+    this.viewsDrawn = drawnViews
+    const { calls, triangles, lines, points } = renderer.info.render
+    Object.assign(this.lastFrame, { calls, triangles, lines, points })
+    this.framesRendered++
+    // A frame that drew no view (every view still of no size, or off-screen) is not the first frame.
+    if (this.firstFrameAt === 0 && drawnViews > 0) this.firstFrameAt = performance.now()
+    for (const callback of this.nextFrameCallbacks.splice(0)) callback(drawnViews)
+  }
+
+  private readonly frame = (time: number): void => {
+    this.frameRequest = 0
+    const delta = this.lastFrameTime ? Math.min((time - this.lastFrameTime) / 1000, 0.1) : 1 / 60
+    this.lastFrameTime = time
+    if (this.frameCallbacks.size > 0) {
+      for (const callback of [...this.frameCallbacks]) callback(delta, time / 1000)
+    }
+    this.renderNow()
+    if (this.frameCallbacks.size > 0) this.requestRender()
+    else this.lastFrameTime = 0
+  }
+
+  private resizeCanvas(): void {
+    const width = this.canvas.clientWidth
+    const height = this.canvas.clientHeight
+    if (width === 0 || height === 0) return
+    this.three.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO))
+    this.three.setSize(width, height, false)
+    this.renderNow()
+  }
+
+  private readonly handleLost = (event: Event): void => {
+    event.preventDefault() // tells the browser we want the context back
+    this.lost = true
+    for (const listener of [...this.lostListeners]) listener()
+  }
+
+  private readonly handleRestored = (): void => {
+    this.lost = false
+    for (const listener of [...this.restoredListeners]) listener()
+    this.requestRender()
+  }
+}
