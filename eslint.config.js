@@ -13,6 +13,8 @@ export default tseslint.config(
       'dist/**',
       'dist-single/**',
       'dist-scorm/**',
+      'dist-test/**',
+      'dist-scorm-test/**',
       'node_modules/**',
       'test-results/**',
       'playwright-report/**',
@@ -90,4 +92,19 @@ export default tseslint.config(
       'no-restricted-globals': noDom('src/math'),
     },
   },
+  // Layers point one way: math ← render ← ui ← app ← scenes and tour (the tour registers through a route hook,
+  // src/app/route-hook.ts, from src/main.ts).
+  ...[
+    ['src/render/**/*.ts', ['../ui/*', '../app/*', '../scenes/*', '../tour/*'], 'src/render'],
+    ['src/ui/**/*.ts', ['../app/*', '../scenes/*', '../tour/*'], 'src/ui'],
+    ['src/app/**/*.ts', ['../tour/*'], 'src/app'],
+  ].map(([files, group, layer]) => ({
+    files: [files],
+    rules: {
+      'no-restricted-imports': [
+        'error',
+        { patterns: [{ group, message: `${layer} must not import a layer above it.` }] },
+      ],
+    },
+  })),
 )

@@ -3,8 +3,11 @@ import { CHROMIUM_ARGS, findChromium } from './tests/browser/chromium'
 
 // Overridable so that several people (or helpers) can test at once on one machine:
 // PW_PORT=4181 DIST_DIR=/tmp/dist-x npx playwright test tests/browser/x.spec.ts
+// The tests run the test build (npm run build:test: the app plus its test hook, window.animationLab), and the
+// SCORM packages built the same way (npm run build:scorm:test); users get dist/ and dist-scorm/, without it.
 const PORT = Number(process.env.PW_PORT ?? 4173)
-const DIST_DIR = process.env.DIST_DIR ?? 'dist'
+const DIST_DIR = process.env.DIST_DIR ?? 'dist-test'
+process.env.SCORM_DIR ??= 'dist-scorm-test'
 
 function chromiumOrExit(): string {
   try {

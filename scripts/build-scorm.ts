@@ -21,7 +21,9 @@ interface Config {
 }
 
 const root = fileURLToPath(new URL('..', import.meta.url))
-const outDir = join(root, 'dist-scorm')
+/** `--test`: the same packages from the test build (with its hook, src/app/test-hook.ts), for the browser tests. */
+const testBuild = process.argv.includes('--test')
+const outDir = join(root, testBuild ? 'dist-scorm-test' : 'dist-scorm')
 const appDir = join(outDir, 'app')
 
 async function listFiles(dir: string): Promise<string[]> {
@@ -43,7 +45,12 @@ async function sceneTitle(id: string): Promise<string> {
 async function main(): Promise<void> {
   const config = JSON.parse(await readFile(join(root, 'scorm.config.json'), 'utf8')) as Config
   await rm(outDir, { recursive: true, force: true })
-  await build({ root, logLevel: 'warn', build: { outDir: appDir, emptyOutDir: true } })
+  await build({
+    root,
+    logLevel: 'warn',
+    mode: testBuild ? 'test' : 'production',
+    build: { outDir: appDir, emptyOutDir: true },
+  })
   const files = await listFiles(appDir)
   const contents = new Map<string, Buffer>()
   for (const file of files) contents.set(file, await readFile(join(appDir, file)))

@@ -1,11 +1,11 @@
 /**
- * The help dialog (?): the keys this scene has, its own shortcuts and its presets. Loaded on first use, so the
+ * The help dialog (?): the keys this scene has (from the key map, src/app/key-map.ts), its own shortcuts and its presets. Loaded on first use, so the
  * shell's first chunk (read before a scene's first frame) does not carry it.
  */
 import { translator, type Lang, type Translate } from './i18n'
 import type { SceneInstance } from './scene'
 import { helpStrings } from './help-strings'
-import { shareStrings } from './share-strings'
+import { keysOfShortcut, SCENE_SLOTS, SHELL_KEYS } from './key-map'
 import type { ShellKey } from './strings'
 import { button, el } from '../ui/dom'
 
@@ -22,22 +22,21 @@ export function createHelpDialog(options: HelpOptions): HTMLElement {
   const { instance } = options
   const t = translator(helpStrings, options.lang)
   const own = instance?.shortcuts ?? []
-  // The general keys this scene really has; a key the scene gives a meaning of its own is listed once, with it.
-  const general: [string, string, boolean][] = [
-    [t('keySpace'), t('keyPlay'), Boolean(instance?.togglePlay)],
-    ['← →', t('keyStep'), Boolean(instance?.step)],
-    ['1–9', t('keyPresets'), Boolean(instance?.presets?.length)],
-    ['f', t('keyFullscreen'), true],
-    ['c', t('keyPanel'), options.mounted],
-    ['l', t('keyLanguage'), true],
-    ['s', translator(shareStrings, options.lang)('shareLabel'), options.mounted],
-    ['?', t('keyHelp'), true],
-    ['Esc', t('keyEscape'), true],
+  // The key map's rows this page has (src/app/key-map.ts). A slot the scene gives a meaning of its own is listed
+  // once, with it; a shell key is the shell's in every scene (a scene cannot declare one).
+  const ownKeys = new Set(own.flatMap((shortcut) => keysOfShortcut(shortcut.key)))
+  const slots = SCENE_SLOTS.filter(
+    (slot) => instance && slot.has(instance) && !slot.keys.some((k) => ownKeys.has(k)),
+  )
+  const shell = SHELL_KEYS.filter((binding) => options.mounted || !binding.inScene)
+  const rows: [string, string][] = [
+    ...slots.map((slot): [string, string] => [
+      slot.shown === 'keySpace' ? t('keySpace') : slot.shown,
+      t(slot.label),
+    ]),
+    ...shell.map((binding): [string, string] => [binding.keys.join(' '), t(binding.label)]),
   ]
-  const ownKeys = new Set(own.flatMap((shortcut) => shortcut.key.split(/\s+|\/|,/).filter(Boolean)))
-  const rows: [string, string][] = general
-    .filter(([key, , available]) => available && !key.split(' ').some((k) => ownKeys.has(k)))
-    .map(([key, label]) => [key, label])
+  if (!ownKeys.has('Escape')) rows.push(['Esc', t('keyEscape')])
   for (const shortcut of own) rows.push([shortcut.key, withoutKey(shortcut.label, shortcut.key)])
   const table = el(
     'dl',

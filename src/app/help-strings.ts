@@ -1,6 +1,6 @@
 import { defineStrings } from './i18n'
 
-/** The help dialog's text (src/app/help-dialog.ts): it loads with the dialog, both languages, on first use. */
+/** The help dialog's text (src/app/help-dialog.ts, with the labels of src/app/key-map.ts): it loads with the dialog, both languages, on first use. */
 export const helpStrings = defineStrings({
   pl: {
     helpTitle: 'Skróty klawiszowe',
@@ -14,6 +14,8 @@ export const helpStrings = defineStrings({
     keyEscape: 'zamknij okno',
     presetsOfScene: 'Przykłady w tej scenie',
     keyPanel: 'pokaż / ukryj panel sterowania',
+    keyShare: 'udostępnij ten widok: link, kod do osadzenia, kod QR',
+    keyNeighbour: 'poprzednia / następna scena',
   },
   en: {
     helpTitle: 'Keyboard shortcuts',
@@ -27,5 +29,9 @@ export const helpStrings = defineStrings({
     keyEscape: 'close a dialog',
     presetsOfScene: 'Presets in this scene',
     keyPanel: 'show / hide the control panel',
+    keyShare: 'share this view: link, embed code, QR code',
+    keyNeighbour: 'previous / next scene',
   },
 })
+
+export type HelpKey = keyof typeof helpStrings.pl

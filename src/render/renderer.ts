@@ -28,6 +28,9 @@ export interface View {
   restoreCamera?(saved: unknown): void
 }
 
+/** The User Timing mark of the first frame that drew a view, in every build. */
+export const FIRST_FRAME_MARK = 'first-frame'
+
 /** A rectangle of the canvas in its pixels, bottom-up (WebGL's viewport and scissor). */
 interface CanvasArea {
   left: number
@@ -60,7 +63,7 @@ export class SharedRenderer {
   framesRendered = 0
   /** How many views the last frame drew (a view off-screen or of no size is skipped): the bench checks it. */
   viewsDrawn = 0
-  /** performance.now() of the first frame that drew a view (the benchmark's "first frame"). */
+  /** performance.now() of the first frame that drew a view (the benchmark's "first frame"; also FIRST_FRAME_MARK). */
   firstFrameAt = 0
   /** What the last frame drew, summed over its views (the bench prints it). */
   readonly lastFrame = { calls: 0, triangles: 0, lines: 0, points: 0 }
@@ -223,8 +226,12 @@ export class SharedRenderer {
     const { calls, triangles, lines, points } = renderer.info.render
     Object.assign(this.lastFrame, { calls, triangles, lines, points })
     this.framesRendered++
-    // A frame that drew no view (every view still of no size, or off-screen) is not the first frame.
-    if (this.firstFrameAt === 0 && drawnViews > 0) this.firstFrameAt = performance.now()
+    // A frame that drew no view (every view still of no size, or off-screen) is not the first frame. It is marked
+    // with the standard User Timing call, which anyone can read: performance.getEntriesByName('first-frame').
+    if (this.firstFrameAt === 0 && drawnViews > 0) {
+      this.firstFrameAt = performance.now()
+      performance.mark(FIRST_FRAME_MARK, { startTime: this.firstFrameAt })
+    }
     for (const callback of this.nextFrameCallbacks.splice(0)) callback(drawnViews)
   }
 

@@ -129,7 +129,7 @@ test('URL state round-trips, and keys drive time, presets and toggles', async ({
   expect(snap.state.fromDegrees).toEqual([170, 0, 0])
   expect(snap.shortestArc.dot).toBeLessThan(0)
   expect(snap.shortestArc.slerpTravelDegrees).toBeCloseTo(340, 6) // shortest=0 from the URL: the long way
-  await page.keyboard.press('s')
+  await page.keyboard.press('h')
   snap = await inspect<Snapshot>(page)
   expect(snap.shortestArc.flipped).toBe(true)
   expect(snap.shortestArc.slerpTravelDegrees).toBeCloseTo(20, 6)

@@ -57,7 +57,7 @@ test('the share dialog offers the link, iframe code, a preview and a QR code of 
 })
 
 test('the toolbar button opens the dialog in Polish', async ({ page }) => {
-  // In the interpolation scene `s` is its own key (the shorter arc): the button is always there.
+  // The toolbar's button opens it as `s` does (in every scene: tests/browser/keys.spec.ts).
   await openScene(page, 'interpolation', { lang: 'pl' })
   await page.getByRole('button', { name: /Udostępnij/ }).click()
   await expect(page.getByRole('dialog', { name: 'Udostępnij ten widok' })).toBeVisible()

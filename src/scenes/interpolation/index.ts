@@ -247,7 +247,7 @@ const definition: SceneDefinition<InterpolationState> = {
         { key: 'o', label: t('keyOverlay') },
         { key: 'a', label: t('keyAxis') },
         { key: 'n', label: t('keyNlerp') },
-        { key: 's', label: t('keyShortest') },
+        { key: 'h', label: t('keyShortest') },
         { key: 'Home / End', label: t('keyHome') },
       ],
       onKey(event) {
@@ -262,7 +262,7 @@ const definition: SceneDefinition<InterpolationState> = {
           case 'n':
             store.set({ showNlerp: !state.showNlerp })
             return true
-          case 's':
+          case 'h':
             store.set({ shortest: !state.shortest })
             return true
           case 'Home':

@@ -24,7 +24,7 @@ export const strings = defineStrings({
     keyOverlay: 'o: obok siebie / nałożone',
     keyAxis: 'a: pokaż kąt i oś obrotu',
     keyNlerp: 'n: pokaż nlerp',
-    keyShortest: 's: krótszy łuk włącz / wyłącz',
+    keyShortest: 'h: krótszy łuk włącz / wyłącz',
     keyHome: 'Home / End: t = 0 / t = 1',
   },
   en: {
@@ -50,7 +50,7 @@ export const strings = defineStrings({
     keyOverlay: 'o: side by side / overlaid',
     keyAxis: 'a: show axis and angle',
     keyNlerp: 'n: show nlerp',
-    keyShortest: 's: shorter arc on / off',
+    keyShortest: 'h: shorter arc on / off',
     keyHome: 'Home / End: t = 0 / t = 1',
   },
 })
