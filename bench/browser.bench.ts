@@ -3,10 +3,15 @@
  * same vite in the same run (bench/hello-cube). Everything is measured side by side in this one run;
  * read the ratios, not the milliseconds (software GL varies by up to 50% between runs).
  *
+ * Load and first frame are measured on the users' build (`vite build`, as dist/), which has no test hook:
+ * it marks its first frame with `performance.mark('first-frame')`, and so does the hello cube. Frame cost
+ * needs the hook (renderNow, gl), so it is measured on the test build (`vite build --mode test`, as
+ * dist-test/: the same app plus window.animationLab). The table says which build each column comes from.
+ *
  * - Load: every JavaScript file the browser really fetched before the first frame with a view (its
- *   Resource Timing entry ends before firstFrameAt()), gzipped. Chunks that arrive later (panels,
+ *   Resource Timing entry ends before the 'first-frame' mark), gzipped. Chunks that arrive later (panels,
  *   formulas, plots, exercises) do not count; chunks that arrive earlier count whatever a manifest says.
- * - First frame: performance.now() at the first frame drawn with a view, after a fresh load.
+ * - First frame: the 'first-frame' mark's time (the first frame drawn with a view), after a fresh load.
  * - Frame cost: renderNow() + a 1-pixel readPixels (which waits for the GPU), with the scene playing
  *   where it can (space), at 1280×720 and in lecture mode at 1920×1080. A frame that drew no view is
  *   reported as such: it cannot be compared.
@@ -28,6 +33,7 @@ import { SCENE_IDS } from '../tests/browser/scene-ids'
 
 const APP_PORT = 4301
 const CUBE_PORT = 4302
+const TEST_APP_PORT = 4303
 const FIRST_FRAME_RUNS = 5
 const FRAMES = 40
 /** Where a scene's first part has no 3D view, the bench opens the part that has one. */
@@ -36,11 +42,13 @@ const GOALS = { load: 1.3, firstFrame: 1.5, frame: 2 } as const
 
 const work = mkdtempSync(join(tmpdir(), 'animation-lab-bench-'))
 const appDir = join(work, 'app')
+const testAppDir = join(work, 'app-test')
 const cubeDir = join(work, 'cube')
 const vite = (args: string[]): void => {
   execFileSync('npx', ['vite', 'build', ...args, '--logLevel', 'warn'], { stdio: 'inherit' })
 }
 vite(['--outDir', appDir, '--emptyOutDir'])
+vite(['--mode', 'test', '--outDir', testAppDir, '--emptyOutDir'])
 vite(['bench/hello-cube', '--outDir', cubeDir, '--base', './', '--emptyOutDir'])
 
 const gzipCache = new Map<string, number>()
@@ -71,7 +79,7 @@ function serve(dir: string, port: number): ChildProcess {
     { detached: true, stdio: 'ignore' },
   )
 }
-const servers = [serve(appDir, APP_PORT), serve(cubeDir, CUBE_PORT)]
+const servers = [serve(appDir, APP_PORT), serve(cubeDir, CUBE_PORT), serve(testAppDir, TEST_APP_PORT)]
 const stopServers = (): void => {
   for (const server of servers) {
     try {
@@ -97,10 +105,15 @@ async function waitForServer(port: number): Promise<void> {
 
 const median = (values: number[]): number => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)]
 
+/** Waits for the first frame with a view: the User Timing mark every build sets (src/render/renderer.ts). */
 async function drawn(page: Page): Promise<void> {
-  await page.waitForFunction(() => (window.animationLab?.firstFrameAt() ?? 0) > 0, undefined, {
-    timeout: 60_000,
-  })
+  await page.waitForFunction(
+    () => performance.getEntriesByName('first-frame', 'mark').length > 0,
+    undefined,
+    {
+      timeout: 60_000,
+    },
+  )
 }
 
 /** A fresh load: the first frame's time, and the gzipped JavaScript fetched before it. */
@@ -109,7 +122,7 @@ async function firstFrame(page: Page, url: string, dir: string): Promise<{ ms: n
   await page.goto(url)
   await drawn(page)
   const { at, scripts } = await page.evaluate(() => {
-    const at = window.animationLab!.firstFrameAt()
+    const at = performance.getEntriesByName('first-frame', 'mark')[0].startTime
     const scripts = performance
       .getEntriesByType('resource')
       .filter((entry) => entry.name.endsWith('.js') && (entry as PerformanceResourceTiming).responseEnd <= at)
@@ -165,7 +178,7 @@ async function frameCost(page: Page, url: string, play: boolean): Promise<Cost> 
 }
 
 try {
-  await Promise.all([waitForServer(APP_PORT), waitForServer(CUBE_PORT)])
+  await Promise.all([waitForServer(APP_PORT), waitForServer(CUBE_PORT), waitForServer(TEST_APP_PORT)])
   const browser = await chromium.launch({
     executablePath: findChromium(),
     args: CHROMIUM_ARGS,
@@ -174,8 +187,9 @@ try {
   const page = await browser.newPage({ viewport: { width: 1280, height: 720 } })
   const cubeUrl = `http://127.0.0.1:${CUBE_PORT}/`
   const route = (id: string): string => ROUTE[id] ?? id
-  const sceneUrl = (id: string, extra = ''): string =>
-    `http://127.0.0.1:${APP_PORT}/#/${route(id)}${route(id).includes('?') ? '&' : '?'}lang=en${extra}`
+  /** The scene in the users' build (`port` APP_PORT) or the test build (TEST_APP_PORT). */
+  const sceneUrl = (id: string, extra = '', port = APP_PORT): string =>
+    `http://127.0.0.1:${port}/#/${route(id)}${route(id).includes('?') ? '&' : '?'}lang=en${extra}`
 
   // Interleave the cube and the scenes, so drift in the machine's speed hits them alike.
   const first: Record<string, { ms: number; kb: number }[]> = { cube: [] }
@@ -187,11 +201,12 @@ try {
   const lecture: Record<string, Cost> = {}
   const cubeCosts: number[] = []
   cubeCosts.push((await frameCost(page, cubeUrl, false)).total)
-  for (const id of SCENE_IDS) cost[id] = await frameCost(page, sceneUrl(id), true)
+  for (const id of SCENE_IDS) cost[id] = await frameCost(page, sceneUrl(id, '', TEST_APP_PORT), true)
   cubeCosts.push((await frameCost(page, cubeUrl, false)).total)
   await page.setViewportSize({ width: 1920, height: 1080 })
   const cubeLecture = [(await frameCost(page, cubeUrl, false)).total]
-  for (const id of SCENE_IDS) lecture[id] = await frameCost(page, sceneUrl(id, '&lecture=1'), true)
+  for (const id of SCENE_IDS)
+    lecture[id] = await frameCost(page, sceneUrl(id, '&lecture=1', TEST_APP_PORT), true)
   cubeLecture.push((await frameCost(page, cubeUrl, false)).total)
   await browser.close()
 
@@ -201,6 +216,10 @@ try {
   const cubeFrameLecture = (cubeLecture[0] + cubeLecture[1]) / 2
   const pad = (text: string, width: number): string => text.padStart(width)
   console.log('\nLoad, first frame and frame cost against a hello-cube three.js page (same vite, same run)')
+  console.log("  JS gzip kB, 1st frame ms: the users' build (dist/, performance.mark('first-frame'))")
+  console.log(
+    '  frame ms, views, lecture ms, calls, triangles, lines, progs: the test build (dist-test/, its hook)',
+  )
   console.log(
     `  ${'page'.padEnd(22)}${pad('JS gzip kB', 11)}${pad('1st frame ms', 13)}${pad('frame ms', 10)}${pad('views', 6)}` +
       `${pad('lecture ms', 11)}${pad('views', 6)}${pad('calls', 7)}${pad('triangles', 10)}${pad('lines', 7)}${pad('progs', 6)}`,
@@ -223,14 +242,19 @@ try {
   }
 
   console.log('\nGoals (ratio to the hello cube, measured in this run)')
-  console.log(`  ${'scene'.padEnd(22)}${'measure'.padEnd(26)}${pad('goal', 8)}${pad('ratio', 8)}  result`)
+  console.log(
+    `  ${'scene'.padEnd(22)}${'measure'.padEnd(26)}${'build'.padEnd(8)}${pad('goal', 8)}${pad('ratio', 8)}  result`,
+  )
   let failures = 0
+  /** `measure`'s build: load and first frame on the users' build, frame cost on the test build (its hook). */
+  const buildOf = (measure: string): string => (measure.startsWith('frame') ? 'test' : 'users')
   const row = (id: string, measure: string, goal: number, ratio: number, valid = true): void => {
     const pass = valid && ratio <= goal
     if (!pass) failures++
     const result = valid ? (pass ? 'pass' : 'FAIL') : 'FAIL (no view drawn)'
     console.log(
-      `  ${('#/' + id).padEnd(22)}${measure.padEnd(26)}${pad(`≤ ${goal}×`, 8)}${pad(ratio.toFixed(2), 8)}  ${result}`,
+      `  ${('#/' + id).padEnd(22)}${measure.padEnd(26)}${buildOf(measure).padEnd(8)}` +
+        `${pad(`≤ ${goal}×`, 8)}${pad(ratio.toFixed(2), 8)}  ${result}`,
     )
   }
   for (const id of SCENE_IDS) {

@@ -1,7 +1,8 @@
 /**
  * The reference page for `npm run bench`: the smallest honest three.js page (one lit, spinning
  * cube, like the three.js manual's first example), built with the same vite in the same run.
- * It exposes the same hooks the app's test hook has, so both are measured the same way.
+ * It marks its first frame as the app does (performance.mark('first-frame')) and exposes the same hooks the
+ * app's test build has, so both are measured the same way.
  */
 import {
   BoxGeometry,
@@ -32,7 +33,10 @@ function renderNow(): void {
   cube.rotation.x += 0.01
   cube.rotation.y += 0.01
   renderer.render(scene, camera)
-  if (frames++ === 0) firstFrameAt = performance.now()
+  if (frames++ === 0) {
+    firstFrameAt = performance.now()
+    performance.mark('first-frame', { startTime: firstFrameAt }) // as the app marks its first frame
+  }
 }
 renderNow()
 
