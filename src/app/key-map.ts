@@ -3,8 +3,10 @@
  * dialog (src/app/help-dialog.ts) lists.
  *
  * - The shell's keys (SHELL_KEYS) are the same in every scene, and a scene cannot take one: they are handled
- *   before a scene's `onKey` sees the event, and a scene that declares a shortcut on one of them is reported
- *   (`shellKeyClashes`, checked when a scene is shown, and by tests/app/key-map.test.ts for every scene).
+ *   before a scene's `onKey` sees the event, and a scene that declares a shortcut on one of them is reported as
+ *   a console error when it is shown (`reportKeyClashes`; tests/browser/keys.spec.ts shows every scene).
+ * - The tour (src/tour) listens before the shell while a step is shown and has keys of its own (n, p, g, b, s
+ *   for its presenter view): docs in the README, "The lecture as one guided path".
  * - Three slots (SCENE_SLOTS) are filled by the scene: space plays, ← → step, 1–9 choose a preset. A scene may
  *   give them a meaning of its own through `onKey`, as it may any key the shell does not have.
  * - Esc closes the dialog that is open, or leaves a field and gives the keys back to the scene.
