@@ -4,6 +4,8 @@ import type { Lang } from './i18n'
 export interface SceneMeta {
   /** The route (#/<id>) and the folder's name. */
   readonly id: string
+  /** The scene's place in the lecture's order (1, 2, …): the home page, the navigation, the keys ] and [. */
+  readonly order: number
   /** The lecture's half: errors in computation, or representing orientation. */
   readonly part: 'errors' | 'orientation'
   readonly title: Readonly<Record<Lang, string>>

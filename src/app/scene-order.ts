@@ -1,7 +1,8 @@
 /**
- * The lecture's order of the scenes: the one list a new scene is added to (besides its own folder,
- * src/scenes/<id>/, which the registry finds by itself). Plain data, so the browser tests and the
- * bench can import it in Node.
+ * The lecture's order of the eight scenes as a plain list, for Node-side tools that cannot glob the folders (the
+ * browser tests' matrix in tests/browser/scene-ids.ts, the SCORM build). The app does not read it: its registry
+ * takes the order from each folder's meta.ts (`meta.order`), and tests/app/registry.test.ts checks that this list
+ * agrees with it. It goes once those tools read the folders themselves.
  */
 export const SCENE_ORDER = [
   'moon',
@@ -13,5 +14,3 @@ export const SCENE_ORDER = [
   'quaternions',
   'interpolation',
 ] as const
-
-export type SceneId = (typeof SCENE_ORDER)[number]

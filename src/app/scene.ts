@@ -1,15 +1,21 @@
 /**
- * The one interface every scene implements.
+ * The scene contract, version 2: a scene declares, the frame runs it (docs/scenes.md).
  *
- * A scene is a folder in src/scenes/<id>/ whose index.ts default-exports a SceneDefinition.
- * The shell (src/app/shell.ts) owns the page: it decodes the scene's state from the URL,
- * mounts the scene into an element, writes the state back to the URL when the scene reports
- * a change, and disposes the scene when it is left. On a language switch or a restored WebGL
- * context the shell disposes the scene and mounts it again from its current state, so a
- * scene never has to handle either itself.
+ * A scene is a folder in src/scenes/<id>/ whose index.ts default-exports a SceneDefinition, and whose meta.ts
+ * (titles, part, order) the registry (src/app/registry.ts) finds by itself. The frame (src/app/scene-runner.ts,
+ * called by the shell) owns the lifecycle: it decodes the state from the URL, mounts the scene, loads the scene's
+ * panel after the first frame and creates it, writes the state back to the URL when the scene reports a change,
+ * and disposes everything through one DisposeBag when the scene is left. On a language switch or a restored WebGL
+ * context the frame disposes the scene and mounts it again from its current state.
+ *
+ * The verbs, the same in every scene: `decode` / `encode` (URL ↔ state), `mount` (the first frame's views),
+ * `createPanel` (the panel module's one export), `update` (state → view or panel), `dispose` (through the bag).
  */
+import type { DisposeBag } from '../render/dispose'
+import type { ExerciseDefinition } from './exercise'
 import type { Lang } from './i18n'
 import type { SharedRenderer } from './renderer'
+import type { SceneMeta } from './scene-meta'
 import type { SceneFrame } from '../ui/scene-frame'
 
 /** What a codec returns: the decoded state, and the names of parameters that were invalid. */
@@ -35,6 +41,12 @@ export interface SceneContext<State> {
   /** prefers-reduced-motion: do not autoplay; jump instead of animating where that is natural. */
   readonly reducedMotion: boolean
   /**
+   * The one disposal mechanism: whatever the scene and its panel set up (views, listeners, players, animation
+   * frames) is added here, and the frame disposes the bag when the scene is left. `bag.disposed` tells late
+   * arrivals (a module that loaded after the scene was left) not to build anything.
+   */
+  readonly bag: DisposeBag
+  /**
    * Report the new state, as often as it changes (every frame is fine): the shell writes it to the URL
    * through one throttled writer (src/app/url-writer.ts) and flushes it when the scene is left.
    */
@@ -43,6 +55,7 @@ export interface SceneContext<State> {
   notify(message: string): void
 }
 
+/** What the frame drives in a mounted scene: its keys, the toolbar's presets, the host API and the tests. */
 export interface SceneInstance {
   /** Labels of the presets, in order; keys 1–9 call applyPreset(index). */
   readonly presets?: readonly string[]
@@ -73,23 +86,44 @@ export interface SceneInstance {
    * and the exercise checker. Exposed as window.animationLab.inspect().
    */
   inspect(): unknown
-  /**
-   * Resolves once what the scene loads after its first frame (its panel: src/ui/after-first-frame.ts) is in
-   * place. The shell marks the page ready (body[data-ready], which the browser tests wait for) only then;
-   * without it, as soon as mount() returns.
-   */
-  readonly loaded?: Promise<void>
-  /** Frees everything: three.js geometries, materials, textures, views, listeners, animation frames, observers. */
-  dispose(): void
 }
 
-export interface SceneDefinition<State> {
+/**
+ * What a scene's mount() returns: the instance, with `inspect` reading the panel that the frame holds (null until
+ * it has loaded), and whatever the scene's own panel needs of it (its store, views, actions).
+ */
+export interface MountedScene<Panel = unknown> extends Omit<SceneInstance, 'inspect'> {
+  inspect(panel: Panel | null): unknown
+}
+
+/**
+ * The module a scene's `panel` loads (its panel.ts): one creator. It fills the frame's regions, follows the
+ * scene's state by itself (`store.watch`, src/ui/scene-state.ts) and adds its cleanups to `context.bag`.
+ */
+export interface PanelModule<State, Scene, Panel> {
+  createPanel(context: SceneContext<State>, scene: Scene): Panel | Promise<Panel>
+}
+
+export interface SceneDefinition<State, Scene extends MountedScene<Panel> = MountedScene, Panel = unknown> {
   readonly id: string
+  /** The titles, part and lecture order (meta.ts, read at start without loading the scene). */
+  readonly meta: SceneMeta
   /** The scene's state as a fresh object. */
   defaults(): State
   /** Decodes the URL parameters (shell parameters like lang/embed are removed first). */
   decode(params: URLSearchParams): Decoded<State>
   /** Encodes the state; only parameters that differ from the defaults need to appear. */
   encode(state: State): URLSearchParams
-  mount(context: SceneContext<State>, state: State): SceneInstance
+  /** Builds what the first frame shows: the views, the state store, the keys. Everything goes into context.bag. */
+  mount(context: SceneContext<State>, initial: State): Scene
+  /** The panel (controls, readouts, notes): the frame imports it after the first frame and creates it. */
+  readonly panel?: () => Promise<PanelModule<State, Scene, Panel>>
+  /** The scene's seeded exercises (exercises.ts), loaded after the first frame. */
+  readonly exercises: () => Promise<{ exercises: readonly ExerciseDefinition[] }>
+  /** A sentence describing what the view shows, for screen readers (filled by the accessibility work). */
+  describe?(state: State, lang: Lang): string
 }
+
+/** Any scene, as the frame sees it: each has its own State, which the frame treats as opaque. */
+// eslint-disable-next-line @typescript-eslint/no-explicit-any
+export type AnySceneDefinition = SceneDefinition<any, MountedScene<any>, any>

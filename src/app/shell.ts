@@ -11,7 +11,8 @@ import { findScene, SCENES, type SceneEntry } from './registry'
 import type { SharedRenderer } from './renderer'
 import { releaseFirstPaint } from './first-paint'
 import { formatRoute, parseOrigin, parseRoute, type Route } from './route'
-import type { SceneDefinition, SceneInstance } from './scene'
+import type { AnySceneDefinition, SceneDefinition, SceneInstance } from './scene'
+import { runScene, type RunningScene } from './scene-runner'
 import { shellStrings, type ShellKey } from './strings'
 import { el, button } from '../ui/dom'
 import { createUrlWriter } from './url-writer'
@@ -24,8 +25,10 @@ import type { HostBridge } from './host-api'
 
 interface Mounted {
   entry: SceneEntry
-  definition: SceneDefinition<unknown>
+  definition: AnySceneDefinition
   state: unknown
+  /** The scene as the frame runs it (src/app/scene-runner.ts); null where it could not mount. */
+  running: RunningScene | null
   instance: SceneInstance | null
   root: HTMLElement
   frame: SceneFrame
@@ -266,12 +269,7 @@ export class Shell {
     }
   }
 
-  private mount(
-    entry: SceneEntry,
-    definition: SceneDefinition<unknown>,
-    state: unknown,
-    route?: Route,
-  ): void {
+  private mount(entry: SceneEntry, definition: AnySceneDefinition, state: unknown, route?: Route): void {
     const title = entry.meta.title[this.lang]
     document.title = `${title} · ${this.t('appTitle')}`
     const frame = createSceneFrame(entry.id, {
@@ -288,14 +286,15 @@ export class Shell {
     this.markCurrentNav()
     this.tour?.decorate(page, this.lang) // Tour hook 2/3: the step's band above the frame
     document.body.dataset.scene = entry.id
-    const mounted: Mounted = { entry, definition, state, instance: null, root, frame }
+    const mounted: Mounted = { entry, definition, state, running: null, instance: null, root, frame }
     this.mounted = mounted
     if (!this.renderer) {
       root.append(this.messageCard(this.t('noWebgl')))
       return
     }
     try {
-      mounted.instance = definition.mount(
+      const running = runScene(
+        definition,
         {
           root,
           frame,
@@ -312,11 +311,13 @@ export class Shell {
         },
         state,
       )
+      mounted.running = running
+      mounted.instance = running.instance
       // Ready once the scene's panel (if it loads later) and the shell's tools are in place.
       const tools = this.buildShellTools(mounted).catch((error: unknown) => {
         console.warn('toolbar failed to load', error)
       })
-      Promise.all([mounted.instance.loaded, tools]).then(
+      Promise.all([running.loaded, tools]).then(
         () => {
           if (this.mounted === mounted) document.body.dataset.ready = 'true'
         },
@@ -488,9 +489,9 @@ export class Shell {
     this.mounted = null
     delete document.body.dataset.ready
     delete document.body.dataset.scene
-    if (mounted?.instance) {
+    if (mounted?.running) {
       try {
-        mounted.instance.dispose()
+        mounted.running.dispose()
       } catch (error) {
         console.error('scene failed to dispose', error)
       }

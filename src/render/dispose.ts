@@ -26,6 +26,12 @@ export function disposeObject(root: Object3D): void {
 
 export class DisposeBag {
   private readonly undo: (() => void)[] = []
+  private done = false
+
+  /** True once dispose() has run: what arrives later (a module loaded after the scene was left) builds nothing. */
+  get disposed(): boolean {
+    return this.done
+  }
 
   /** Registers a cleanup function; returns it, for convenience. */
   add<T extends () => void>(cleanup: T): T {
@@ -63,6 +69,7 @@ export class DisposeBag {
   }
 
   dispose(): void {
+    this.done = true
     while (this.undo.length > 0) {
       try {
         this.undo.pop()!()

@@ -42,6 +42,11 @@ export interface SceneState<State> {
   set(patch: Partial<State>, options?: { report?: boolean }): ReadonlySet<keyof State>
   /** Runs every effect as if every key had changed (after mount, after a language switch of a sub-view). */
   refresh(): void
+  /**
+   * Adds an effect after the store was made (a panel that loads after the first frame), runs it once from the
+   * state as it is now, and returns what removes it again.
+   */
+  watch(effect: StateEffect<State>): () => void
 }
 
 /** Equal as state values: the same number (NaN equals NaN), string or boolean, or arrays equal item by item. */
@@ -68,9 +73,10 @@ export function createSceneState<State extends object>(
   options: SceneStateOptions<State>,
 ): SceneState<State> {
   let state: State = { ...initial }
+  const effects = [...options.effects]
   const allKeys = (): Set<keyof State> => new Set(Object.keys(state) as (keyof State)[])
   const run = (changed: ReadonlySet<keyof State>): void => {
-    for (const effect of options.effects) {
+    for (const effect of effects) {
       if (effect.keys === 'any' || effect.keys.some((key) => changed.has(key))) effect.run(state, changed)
     }
   }
@@ -91,6 +97,14 @@ export function createSceneState<State extends object>(
     },
     refresh() {
       run(allKeys())
+    },
+    watch(effect) {
+      effects.push(effect)
+      effect.run(state, allKeys())
+      return () => {
+        const index = effects.indexOf(effect)
+        if (index >= 0) effects.splice(index, 1)
+      }
     },
   }
 }

@@ -4,16 +4,24 @@ import { cardOf } from '../../src/app/home'
 import { SCENE_ORDER } from '../../src/app/scene-order'
 import type { SceneMeta } from '../../src/app/scene-meta'
 
-const meta = (id: string): { meta: SceneMeta } => ({
-  meta: { id, part: 'errors', title: { pl: id, en: id } },
+const meta = (id: string, order: number): { meta: SceneMeta } => ({
+  meta: { id, order, part: 'errors', title: { pl: id, en: id } },
 })
 const load = async () => ({ default: {} as never })
 
 describe('the registry finds the scenes in their folders', () => {
   it('lists every folder with a meta.ts, in the lecture order', () => {
-    expect(SCENES.map((scene) => scene.id)).toEqual([...SCENE_ORDER])
+    // The eight scenes of the lecture, in its order (DIGEST.md §1–7); a scene added since sorts in by its meta.order.
+    expect(SCENES.map((scene) => scene.id).filter((id) => SCENE_ORDER.some((known) => known === id))).toEqual(
+      [...SCENE_ORDER],
+    )
+    expect(SCENES.map((scene) => scene.meta.order)).toEqual(
+      [...SCENES.map((scene) => scene.meta.order)].sort((a, b) => a - b),
+    )
     // The lecture's two halves, in its order: three scenes on errors, then five on orientation.
-    expect(SCENES.map((scene) => scene.part)).toEqual([
+    expect(
+      SCENES.filter((scene) => SCENE_ORDER.some((id) => id === scene.id)).map((scene) => scene.part),
+    ).toEqual([
       'errors',
       'errors',
       'errors',
@@ -34,12 +42,15 @@ describe('the registry finds the scenes in their folders', () => {
     }
   })
 
-  it('refuses a folder missing from the order list, an id without a folder, and a wrong id', () => {
-    const metas = { '../scenes/a/meta.ts': meta('a'), '../scenes/b/meta.ts': meta('b') }
+  it('orders the folders by meta.order, and refuses a meta without index.ts, a wrong id and a shared place', () => {
+    const metas = { '../scenes/a/meta.ts': meta('a', 2), '../scenes/b/meta.ts': meta('b', 1) }
     const loaders = { '../scenes/a/index.ts': load, '../scenes/b/index.ts': load }
-    expect(buildRegistry(['b', 'a'], metas, loaders).map((s) => s.id)).toEqual(['b', 'a'])
-    expect(() => buildRegistry(['a'], metas, loaders)).toThrow(/missing from SCENE_ORDER: b/)
-    expect(() => buildRegistry(['a', 'b', 'c'], metas, loaders)).toThrow(/'c'/)
-    expect(() => buildRegistry(['a'], { '../scenes/a/meta.ts': meta('x') }, loaders)).toThrow(/says its id/)
+    expect(buildRegistry(metas, loaders).map((s) => s.id)).toEqual(['b', 'a'])
+    expect(() => buildRegistry(metas, { '../scenes/a/index.ts': load })).toThrow(
+      /b\/ has a meta.ts but no index/,
+    )
+    expect(() => buildRegistry({ '../scenes/a/meta.ts': meta('x', 1) }, loaders)).toThrow(/says its id/)
+    const shared = { ...metas, '../scenes/b/meta.ts': meta('b', 2) }
+    expect(() => buildRegistry(shared, loaders)).toThrow(/share the place 2/)
   })
 })

@@ -10,7 +10,7 @@ import {
   stepAxes,
   stepFraction,
 } from '../../src/scenes/euler/model'
-import { decodeState, defaults, encodeState } from '../../src/scenes/euler/state'
+import { decode, defaults, encode } from '../../src/scenes/euler/state'
 import {
   ALL_ORDERS,
   DEG,
@@ -164,7 +164,7 @@ describe('the steps', () => {
 describe('the URL codec', () => {
   it('round-trips and rejects broken parameters', () => {
     const state = { angles: [10, -45.5, 90] as [number, number, number], order: 'zxz' as const, step: 2 }
-    expect(decodeState(encodeState(state)).state).toEqual(state)
+    expect(decode(encode(state)).state).toEqual(state)
     for (const [query, name] of [
       ['step=4', 'step'],
       ['step=1.5', 'step'],
@@ -173,7 +173,7 @@ describe('the URL codec', () => {
       ['angles=1,2', 'angles'],
       ['angles=1,2,<b>', 'angles'],
     ]) {
-      const decoded = decodeState(new URLSearchParams(query))
+      const decoded = decode(new URLSearchParams(query))
       expect(decoded.invalid, query).toEqual([name])
       expect(decoded.state).toEqual(defaults())
     }

@@ -7,7 +7,7 @@ import { Euler, Quaternion } from 'three'
 import { describe, expect, it } from 'vitest'
 import { exercises, checkFixedAngles } from '../../src/scenes/euler/exercises'
 import { eulerExerciseStrings } from '../../src/scenes/euler/exercise-strings'
-import { PRESETS, decodeState, encodeState } from '../../src/scenes/euler/state'
+import { PRESETS, decode, encode } from '../../src/scenes/euler/state'
 import { strings } from '../../src/scenes/euler/strings'
 import { angleBetweenDegrees, sxyz } from '../gimbal/oracle'
 import { ORIENTATION_360_ERR, angleBetweenTolDegrees, lockMissDistance } from '../bounds'
@@ -61,7 +61,7 @@ describe('#/euler presets', () => {
 
   it('each preset survives the URL and has a label in both languages', () => {
     for (const preset of PRESETS) {
-      expect(decodeState(encodeState(preset.state))).toEqual({ state: preset.state, invalid: [] })
+      expect(decode(encode(preset.state))).toEqual({ state: preset.state, invalid: [] })
       expect(strings.pl[preset.label]).toBeTruthy()
       expect(strings.en[preset.label]).toBeTruthy()
     }

@@ -19,7 +19,7 @@ import {
   wrapDegrees,
   rotationBetween,
 } from '../../src/scenes/gimbal/model'
-import { PRESETS, decodeState, defaults, encodeState } from '../../src/scenes/gimbal/state'
+import { PRESETS, decode, defaults, encode } from '../../src/scenes/gimbal/state'
 import {
   ALL_ORDERS,
   DEG,
@@ -71,7 +71,7 @@ const ANGLES_BACK_ERR = anglePerturbationDistance(3 * (0.5e-9 + 1e-13) * DEG) + 
 
 describe('the URL codec', () => {
   it("reads the issue's example link", () => {
-    const { state, invalid } = decodeState(new URLSearchParams('angles=10,45,90&order=xyz&kind=fixed'))
+    const { state, invalid } = decode(new URLSearchParams('angles=10,45,90&order=xyz&kind=fixed'))
     expect(invalid).toEqual([])
     expect(state).toEqual({ angles: [10, 45, 90], order: 'xyz', kind: 'fixed' })
   })
@@ -80,7 +80,7 @@ describe('the URL codec', () => {
     for (const o of ALL_ORDERS)
       for (const k of KINDS) {
         const state = { angles: [12.5, -89.25, 170] as [number, number, number], order: o, kind: k }
-        expect(decodeState(encodeState(state)).state).toEqual(state)
+        expect(decode(encode(state)).state).toEqual(state)
       }
   })
 
@@ -95,7 +95,7 @@ describe('the URL codec', () => {
       ['angles=1e400,0,0&order=zz&kind=', ['angles', 'order', 'kind']],
     ]
     for (const [query, names] of cases) {
-      const { state, invalid } = decodeState(new URLSearchParams(query))
+      const { state, invalid } = decode(new URLSearchParams(query))
       expect(invalid.sort(), query).toEqual([...names].sort())
       for (const name of names)
         expect(state[name as keyof typeof state], query).toEqual(defaults()[name as keyof typeof state])

@@ -1,9 +1,9 @@
 import fc from 'fast-check'
 import { halfTenthDigit } from '../bounds'
 import { describe, expect, it } from 'vitest'
-import { decode, defaults, encode, type State } from '../../src/scenes/quaternions/state'
+import { decode, defaults, encode, type QuaternionsState } from '../../src/scenes/quaternions/state'
 
-const roundTrip = (state: State): State => decode(encode(state)).state
+const roundTrip = (state: QuaternionsState): QuaternionsState => decode(encode(state)).state
 
 describe('the URL codec', () => {
   it('writes nothing for the defaults (the slide’s example) and reads them back', () => {

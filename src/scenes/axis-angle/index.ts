@@ -5,33 +5,43 @@
  * 3. two rotations in a row and their single equivalent via quaternions (q₂q₁).
  *
  * Wiring only: the numbers come from model.ts (pure, unit-tested), the state from state.ts, the views from
- * view.ts, the views' band text from bands.ts, the DOM from panel.ts (loaded after the first frame, docs/scenes.md).
+ * view.ts, the views' band text from bands.ts, the DOM from panel.ts (which the frame loads after the first frame: docs/scenes.md).
  */
-import type { SceneDefinition, SceneInstance } from '../../app/scene'
-import { loadLanguage, translator } from '../../app/i18n'
+import type { SceneDefinition } from '../../app/scene'
+import { translator } from '../../app/i18n'
 import { DEG, quat } from '../../math'
 import { createParameterPlayer } from '../../ui/player'
 import { createSceneState } from '../../ui/scene-state'
 import { strings } from './strings'
 import { EulerTurn, compose, compositionAt, sphericalZUp, type Composition } from './model'
-import { K_STEP, LIMITS, PRESETS, decode, defaults, encode, type AxisAngleState } from './state'
+import {
+  COMPOSITION_KEYS,
+  KEYFRAME_KEYS,
+  K_STEP,
+  LIMITS,
+  PRESETS,
+  decode,
+  defaults,
+  encode,
+  type AxisAngleState,
+} from './state'
 import { createAxisAngleViews } from './view'
-import type { AxisAnglePanel, PanelActions } from './panel'
+import type { AxisAngleScene } from './panel'
 import { bandTexts, type AtK } from './bands'
-import { afterFirstFrame } from '../../ui/after-first-frame'
+import { meta } from './meta'
 import './axis-angle.css'
-
-const KEYFRAME_KEYS = ['fromDegrees', 'toDegrees', 'order'] as const
-const COMPOSITION_KEYS = ['firstAxis', 'firstAngleDegrees', 'secondAxis', 'secondAngleDegrees'] as const
 
 const composeOf = (state: AxisAngleState): Composition =>
   compose(state.firstAxis, state.firstAngleDegrees * DEG, state.secondAxis, state.secondAngleDegrees * DEG)
 
-const definition: SceneDefinition<AxisAngleState> = {
+const definition: SceneDefinition<AxisAngleState, AxisAngleScene> = {
   id: 'axis-angle',
+  meta,
   defaults,
   decode,
   encode,
+  panel: () => import('./panel'),
+  exercises: () => import('./exercises'),
   mount(context, initial) {
     const { lang, frame } = context
     const t = translator(strings, lang)
@@ -40,17 +50,7 @@ const definition: SceneDefinition<AxisAngleState> = {
     let maxDeviation = turn.maxLectureDeviation()
 
     const views = createAxisAngleViews({ renderer: context.renderer, frame, t })
-    const actions: PanelActions = {
-      set: (patch) => store.set(patch),
-      togglePlay: () => player.toggle(),
-      scrub(k) {
-        player.setPlaying(false)
-        store.set({ k })
-      },
-    }
-    /** The panel, once it has loaded (after the first frame); until then the effects skip it. */
-    let panel: AxisAnglePanel | null = null
-    let disposed = false
+    context.bag.add(() => views.dispose())
 
     const atK = (k: number): AtK => {
       const lecture = turn.lectureAt(k)
@@ -66,7 +66,6 @@ const definition: SceneDefinition<AxisAngleState> = {
             turn = new EulerTurn(state.fromDegrees, state.toDegrees, state.order)
             maxDeviation = turn.maxLectureDeviation()
             views.setKeyframes(turn)
-            panel?.setKeyframes(turn, maxDeviation)
           },
         },
         {
@@ -74,12 +73,7 @@ const definition: SceneDefinition<AxisAngleState> = {
           run(state) {
             composition = composeOf(state)
             views.setComposition(state.firstAxis, state.secondAxis, composition)
-            panel?.setComposition(composition)
           },
-        },
-        {
-          keys: [...KEYFRAME_KEYS, ...COMPOSITION_KEYS, 'loop'],
-          run: (state) => panel?.sync(state),
         },
         {
           keys: 'any',
@@ -102,7 +96,6 @@ const definition: SceneDefinition<AxisAngleState> = {
               single: stepped.single,
             })
             views.setBands(...bandTexts(turn, composition, at, t, lang))
-            panel?.update(turn, at)
           },
         },
       ],
@@ -118,6 +111,7 @@ const definition: SceneDefinition<AxisAngleState> = {
       loop: () => store.value.loop,
       onStop: () => undefined,
     })
+    context.bag.add(() => player.dispose())
 
     const applyPreset = (index: number): void => {
       const preset = PRESETS[index]
@@ -133,24 +127,21 @@ const definition: SceneDefinition<AxisAngleState> = {
 
     store.refresh()
 
-    // The panel is built from the state as it is when its module arrives.
-    const loaded = afterFirstFrame()
-      .then(() => import('./panel'))
-      .then(async ({ createAxisAnglePanel }) => {
-        // The panel's own text (panel-strings.ts) arrives with it: its table in this language first.
-        await loadLanguage(lang)
-        if (disposed) return
-        const state = store.value
-        const shown = createAxisAnglePanel(frame, state, lang, actions)
-        panel = shown
-        player.setButton(shown.playButton)
-        shown.setKeyframes(turn, maxDeviation)
-        shown.setComposition(composition)
-        shown.sync(state)
-        shown.update(turn, atK(state.k))
-      })
-
-    const instance: SceneInstance = {
+    return {
+      store,
+      player,
+      actions: {
+        set: (patch) => store.set(patch),
+        togglePlay: () => player.toggle(),
+        scrub(k) {
+          player.setPlaying(false)
+          store.set({ k })
+        },
+      },
+      turn: () => turn,
+      maxDeviation: () => maxDeviation,
+      composition: () => composition,
+      atK,
       presets: PRESETS.map((p) => t(`preset.${p.id}`)),
       applyPreset,
       togglePlay: () => player.toggle(),
@@ -208,14 +199,7 @@ const definition: SceneDefinition<AxisAngleState> = {
           labelOverlaps: views.labelOverlaps(),
         }
       },
-      loaded,
-      dispose() {
-        disposed = true
-        player.dispose()
-        views.dispose()
-      },
     }
-    return instance
   },
 }
 

@@ -3,6 +3,8 @@ import type { SceneMeta } from '../../app/scene-meta'
 
 export const meta: SceneMeta = {
   id: 'axis-angle',
+  /** Its place in the lecture (the home page, the navigation, the keys ] and [). */
+  order: 6,
   part: 'orientation',
   title: {
     pl: 'Kąt i oś obrotu',

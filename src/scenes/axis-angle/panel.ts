@@ -4,6 +4,9 @@
  * the two rotations to compose) and the notes (the slide's erratum, the frame, composition).
  */
 import type { Lang } from '../../app/i18n'
+import type { MountedScene, SceneContext } from '../../app/scene'
+import type { SceneState } from '../../ui/scene-state'
+import type { ParameterPlayer } from '../../ui/player'
 import { checkbox, el, numberField, readout, textField, type FieldHandle } from '../../ui/controls'
 import { formatDegrees, formatQuaternion, formatTuple, formatValue } from '../../ui/format'
 import { renderFormula } from '../../ui/formula'
@@ -13,12 +16,39 @@ import type { SceneFrame } from '../../ui/scene-frame'
 import { DEG, quat, type Quat } from '../../math'
 import type { AxisAnglePair, Composition, EulerTurn } from './model'
 import { parseAxis } from './panel-model'
-import { LIMITS, ORDER_CHOICES, type AxisAngleState } from './state'
+import { COMPOSITION_KEYS, KEYFRAME_KEYS, LIMITS, ORDER_CHOICES, type AxisAngleState } from './state'
 import { panelTranslate } from './panel-strings'
 import { COLORS } from './view'
 import type { AtK } from './bands'
 
-export interface AxisAnglePanel {
+/** What the panel needs of the mounted scene (index.ts). */
+export interface AxisAngleScene extends MountedScene {
+  readonly store: SceneState<AxisAngleState>
+  readonly actions: PanelActions
+  readonly player: ParameterPlayer
+  /** The keyframes' turn, its largest deviation from slerp, and the composition, as the state gives them now. */
+  turn(): EulerTurn
+  maxDeviation(): number
+  composition(): Composition
+  atK(k: number): AtK
+}
+
+/** The panel follows the scene's state: the keyframes, the composition, the controls and the readouts at k. */
+export function createPanel(context: SceneContext<AxisAngleState>, scene: AxisAngleScene): void {
+  const { store } = scene
+  const panel = buildPanel(context.frame, store.value, context.lang, scene.actions)
+  scene.player.setButton(panel.playButton)
+  const watch = (
+    keys: readonly (keyof AxisAngleState)[] | 'any',
+    run: (state: AxisAngleState) => void,
+  ): void => void context.bag.add(store.watch({ keys, run }))
+  watch(KEYFRAME_KEYS, () => panel.setKeyframes(scene.turn(), scene.maxDeviation()))
+  watch(COMPOSITION_KEYS, () => panel.setComposition(scene.composition()))
+  watch([...KEYFRAME_KEYS, ...COMPOSITION_KEYS, 'loop'], (state) => panel.sync(state))
+  watch('any', (state) => panel.update(scene.turn(), scene.atK(state.k)))
+}
+
+interface AxisAnglePanel {
   readonly playButton: HTMLButtonElement
   sync(state: AxisAngleState): void
   setKeyframes(turn: EulerTurn, maxDeviation: number): void
@@ -33,7 +63,7 @@ export interface PanelActions {
   scrub(k: number): void
 }
 
-export function createAxisAnglePanel(
+function buildPanel(
   frame: SceneFrame,
   initial: AxisAngleState,
   lang: Lang,

@@ -112,3 +112,13 @@ export function encode(state: AxisAngleState): URLSearchParams {
   if (state.loop !== base.loop) params.set('loop', state.loop ? '1' : '0')
   return params
 }
+
+/** The keys that change the two keyframes (and so the turn and the lecture's interpolation). */
+export const KEYFRAME_KEYS = ['fromDegrees', 'toDegrees', 'order'] as const
+/** The keys that change the two rotations in a row. */
+export const COMPOSITION_KEYS = [
+  'firstAxis',
+  'firstAngleDegrees',
+  'secondAxis',
+  'secondAngleDegrees',
+] as const

@@ -4,36 +4,32 @@
  * Left: the three rotations about the aircraft's LOCAL axes (Euler order 1-2-3). Right: the same angles as fixed
  * angles in the reverse order 3-2-1, about the GLOBAL axes. Both end in the same orientation; the notes show the
  * lecture's derivation with the current step highlighted. This file wires the parts together: the state and its
- * codec (state.ts), the pure logic (model.ts), the 3D views (view.ts) and the DOM (panel.ts, loaded after the
- * first frame and built from the state as it is then: docs/scenes.md).
+ * codec (state.ts), the pure logic (model.ts), the 3D views (view.ts) and the DOM (panel.ts, which the frame
+ * loads after the first frame: docs/scenes.md).
  */
 import type { SceneDefinition } from '../../app/scene'
 import { translator } from '../../app/i18n'
 import { angles as anglesCore, DEG } from '../../math'
 import { createSceneState } from '../../ui/scene-state'
+import { createSignal } from '../../ui/signal'
 import { reversedOrder, sideQuaternions } from './model'
-import { afterFirstFrame } from '../../ui/after-first-frame'
-import {
-  PRESETS,
-  STEP_COUNT,
-  STEP_SECONDS,
-  decodeState,
-  defaults,
-  encodeState,
-  type EulerState,
-} from './state'
+import type { EulerPanel, EulerScene } from './panel'
+import { meta } from './meta'
+import { PRESETS, STEP_COUNT, STEP_SECONDS, decode, defaults, encode, type EulerState } from './state'
 import { strings } from './strings'
 import { createEulerViews } from './view'
 import './euler.css'
 
-const definition: SceneDefinition<EulerState> = {
+const definition: SceneDefinition<EulerState, EulerScene, EulerPanel> = {
   id: 'euler',
+  meta,
   defaults,
-  decode: decodeState,
-  encode: encodeState,
+  decode,
+  encode,
+  panel: () => import('./panel'),
+  exercises: () => import('./exercises'),
   mount(context, initial) {
     const t = translator(strings, context.lang)
-    const lang = context.lang
     const frame = context.frame
     /** The animation's progress, 0…3 (continuous while a step animates); the state keeps whole steps. */
     let progress = initial.step
@@ -44,21 +40,16 @@ const definition: SceneDefinition<EulerState> = {
     const global = frame.addView({ label: t('globalView'), className: 'euler-view' })
     local.band.classList.add('euler-band')
     global.band.classList.add('euler-band')
-    /** The panel's parts, once panel.ts has loaded (after the first frame); until then render() skips them. */
-    let panel: ReturnType<typeof buildPanel> | null = null
-    let disposed = false
     const views = createEulerViews(context.renderer, local.view, global.view)
+    context.bag.add(() => views.dispose())
+    context.bag.add(() => stopAnimation())
+    const rendered = createSignal()
 
     // ----- state → screen -----
     const render = (): void => {
       const state = store.value
       views.update(state.angles, state.order, progress)
-      if (!panel) return
-      panel.captions.update(state, progress)
-      panel.notes.update(state.order, progress)
-      panel.controls.update(state)
-      panel.readouts.update(state, progress)
-      panel.buttons.update(progress, animation !== null, Boolean(animation?.playing))
+      rendered.emit()
     }
     const store = createSceneState<EulerState>(
       { angles: [...initial.angles], order: initial.order, step: initial.step },
@@ -125,44 +116,29 @@ const definition: SceneDefinition<EulerState> = {
 
     store.refresh()
 
-    const buildPanel = (panelModule: typeof import('./panel')) => {
-      const captions = panelModule.createCaptions(t, lang, local.band, global.band)
-      const buttons = panelModule.createStepButtons(t, {
+    return {
+      store,
+      t,
+      bands: { local: local.band, global: global.band },
+      progress: () => progress,
+      animation: () => ({ running: animation !== null, playing: Boolean(animation?.playing) }),
+      rendered,
+      actions: {
         reset: () => goTo(0, false),
-        previous: () => step(-1),
-        togglePlay: () => togglePlay(),
-        next: () => step(1),
-      })
-      frame.toolbar.append(...buttons.elements)
-      const readouts = panelModule.createReadouts(t, lang)
-      frame.readouts.append(...readouts.elements)
-      const controls = panelModule.createControls(t, lang, store.value, {
-        order: (order) => {
+        step,
+        togglePlay,
+        setOrder(order) {
           stopAnimation()
           // A new order starts from the last whole step, so the view and the URL agree.
           progress = Math.floor(progress + 1e-9)
           store.set({ order, step: progress })
         },
-        angle: (index, value) => {
+        setAngle(index, value) {
           const next: [number, number, number] = [...store.value.angles]
           next[index] = value
           store.set({ angles: next })
         },
-      })
-      frame.controls.append(...controls.elements)
-      const notes = panelModule.createNotes(t)
-      frame.notes.append(...notes.elements)
-      return { captions, buttons, readouts, controls, notes }
-    }
-    const loaded = afterFirstFrame()
-      .then(() => import('./panel'))
-      .then((panelModule) => {
-        if (disposed) return
-        panel = buildPanel(panelModule)
-        render()
-      })
-
-    return {
+      },
       presets: PRESETS.map((preset) => t(preset.label)),
       applyPreset(index) {
         const preset = PRESETS[index]
@@ -182,7 +158,7 @@ const definition: SceneDefinition<EulerState> = {
         }
         return false
       },
-      inspect() {
+      inspect(panel) {
         const state = store.value
         const now = sideQuaternions(state.angles, state.order, progress)
         const final = sideQuaternions(state.angles, state.order, STEP_COUNT)
@@ -205,14 +181,8 @@ const definition: SceneDefinition<EulerState> = {
           matrix: anglesCore.toMat3(radians, state.order, 'euler'),
           lock: { distanceDegrees: lock.distance / DEG, locked: lock.locked },
           aircraftQuaternions: views.aircraftQuaternions(),
-          currentRow: panel?.notes.currentRow() ?? null,
+          currentRow: panel?.currentRow() ?? null,
         }
-      },
-      loaded,
-      dispose() {
-        disposed = true
-        stopAnimation()
-        views.dispose()
       },
     }
   },

@@ -4,6 +4,9 @@
  * with the current step highlighted, the names of the angles). Each part returns its elements and an update.
  */
 import type { Lang, Translate } from '../../app/i18n'
+import type { MountedScene, SceneContext } from '../../app/scene'
+import type { SceneState } from '../../ui/scene-state'
+import type { Signal } from '../../ui/signal'
 import { angles as anglesCore, DEG, quat, type Order, type Quat } from '../../math'
 import { button, el, numberField, readout, selectField, type FieldHandle } from '../../ui/controls'
 import { formatDegrees, formatQuaternion, formatValue } from '../../ui/format'
@@ -269,4 +272,61 @@ export function createNotes(t: EulerTranslate) {
     /** The highlighted row, 1…3, or 0. */
     currentRow: (): number => rows.findIndex((row) => row.classList.contains('current')) + 1,
   }
+}
+
+/** What the panel needs of the mounted scene (index.ts). */
+export interface EulerScene extends MountedScene<EulerPanel> {
+  readonly store: SceneState<EulerState>
+  readonly t: EulerTranslate
+  readonly bands: { local: HTMLElement; global: HTMLElement }
+  /** The animation's progress (0…3) and whether a step animates or plays. */
+  progress(): number
+  animation(): { running: boolean; playing: boolean }
+  /** Emitted after every redraw of the views (a change of the state or of the progress). */
+  readonly rendered: Signal<[]>
+  readonly actions: {
+    reset(): void
+    step(direction: 1 | -1): void
+    togglePlay(): void
+    setOrder(order: Order): void
+    setAngle(index: number, value: number): void
+  }
+}
+
+export interface EulerPanel {
+  /** The derivation's row of the current step. */
+  currentRow(): number
+}
+
+/** The captions, the step buttons, the readouts, the controls and the notes, following every redraw. */
+export function createPanel(context: SceneContext<EulerState>, scene: EulerScene): EulerPanel {
+  const { frame, lang } = context
+  const { t, actions, store } = scene
+  const captions = createCaptions(t, lang, scene.bands.local, scene.bands.global)
+  const buttons = createStepButtons(t, {
+    reset: () => actions.reset(),
+    previous: () => actions.step(-1),
+    togglePlay: () => actions.togglePlay(),
+    next: () => actions.step(1),
+  })
+  frame.toolbar.append(...buttons.elements)
+  const readouts = createReadouts(t, lang)
+  frame.readouts.append(...readouts.elements)
+  const controls = createControls(t, lang, store.value, { order: actions.setOrder, angle: actions.setAngle })
+  frame.controls.append(...controls.elements)
+  const notes = createNotes(t)
+  frame.notes.append(...notes.elements)
+  const update = (): void => {
+    const state = store.value
+    const progress = scene.progress()
+    const animation = scene.animation()
+    captions.update(state, progress)
+    notes.update(state.order, progress)
+    controls.update(state)
+    readouts.update(state, progress)
+    buttons.update(progress, animation.running, animation.playing)
+  }
+  context.bag.add(scene.rendered.listen(update))
+  update()
+  return { currentRow: () => notes.currentRow() }
 }

@@ -53,7 +53,7 @@ export const PRESETS: readonly { label: 'presetSlide' | 'presetLock' | 'presetOr
     { label: 'presetOrder', state: { angles: [90, 45, 10], order: 'zyx', step: 3 } },
   ]
 
-export function decodeState(params: URLSearchParams): Decoded<EulerState> {
+export function decode(params: URLSearchParams): Decoded<EulerState> {
   const read = new ParamReader(params)
   const fallback = defaults()
   const values = read.numbers('angles', fallback.angles, {
@@ -67,7 +67,7 @@ export function decodeState(params: URLSearchParams): Decoded<EulerState> {
   })
 }
 
-export function encodeState(state: EulerState): URLSearchParams {
+export function encode(state: EulerState): URLSearchParams {
   const params = new URLSearchParams()
   params.set('angles', formatParamNumbers(state.angles))
   params.set('order', state.order)

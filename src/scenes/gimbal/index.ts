@@ -4,16 +4,24 @@
  * An aircraft in a physical gimbal (src/render/gimbal-rings.ts) for any of the 12 orders, fixed or Euler angles.
  * The state (angles in degrees, order, kind; ./state.ts) is set by the fields, the presets, the keyboard, the lock
  * demonstration and by dragging the aircraft (./drag.ts). The pure logic is in ./model.ts, the 3D view in
- * ./view.ts, the DOM in ./panel.ts (loaded after the first frame, built from the state as it is then:
- * docs/scenes.md); this file wires them.
+ * ./view.ts, the DOM in ./panel.ts (which the frame loads after the first frame: docs/scenes.md); this file
+ * wires them.
  */
 import type { SceneDefinition } from '../../app/scene'
 import { translator } from '../../app/i18n'
 import { createSceneState } from '../../ui/scene-state'
-import { ANGLE_JUMP_DEGREES, demoAngles, derive, largestAngleChange, type DemoPhase } from './model'
-import { LIMITS, PRESETS, decodeState, defaults, encodeState, type GimbalState } from './state'
-import type { GimbalPanel, PanelHandlers } from './panel'
-import { afterFirstFrame } from '../../ui/after-first-frame'
+import { createSignal } from '../../ui/signal'
+import {
+  ANGLE_JUMP_DEGREES,
+  demoAngles,
+  derive,
+  largestAngleChange,
+  type DemoPhase,
+  type Derived,
+} from './model'
+import { LIMITS, PRESETS, decode, defaults, encode, type GimbalState } from './state'
+import type { GimbalPanel, GimbalScene, PanelHandlers } from './panel'
+import { meta } from './meta'
 import { createGimbalView } from './view'
 import { attachAircraftDrag } from './drag'
 import { createSlidePair, SLIDE_POSE } from './slide-pair'
@@ -24,11 +32,14 @@ import './gimbal.css'
 /** How long the tour's turn from one step's angles to the next takes. */
 const TURN_SECONDS = 0.7
 
-const definition: SceneDefinition<GimbalState> = {
+const definition: SceneDefinition<GimbalState, GimbalScene, GimbalPanel> = {
   id: 'gimbal',
+  meta,
   defaults,
-  decode: decodeState,
-  encode: encodeState,
+  decode,
+  encode,
+  panel: () => import('./panel'),
+  exercises: () => import('./exercises'),
   mount(context, initial) {
     const t = translator(strings, context.lang)
     const frame = context.frame
@@ -43,12 +54,16 @@ const definition: SceneDefinition<GimbalState> = {
       role: 'application',
     })
     const view = createGimbalView(context.renderer, viewElement, initial)
+    context.bag.add(() => view.dispose())
+    const rendered = createSignal<[GimbalState, Derived]>()
+    const selected = createSignal<[number]>()
+    const demoSignal = createSignal<[running: boolean, phase: DemoPhase | null]>()
 
     const render = (state: Readonly<GimbalState>): void => {
       const derived = derive(state)
       view.update(state, derived)
-      panel?.update(state, derived, { selectedAngle, jumped, nesting: view.rings.nesting })
       viewElement.classList.toggle('locked', derived.lock.warning)
+      rendered.emit(state, derived)
     }
     const store = createSceneState<GimbalState>(
       { angles: [...initial.angles], order: initial.order, kind: initial.kind },
@@ -76,13 +91,10 @@ const definition: SceneDefinition<GimbalState> = {
       setKind: (kind) => change({ kind }),
       select(index) {
         selectedAngle = index
-        panel?.showSelection(index)
+        selected.emit(index)
       },
       toggleDemo: () => toggleDemo(),
     }
-    /** The panel, once it has loaded (after the first frame); until then render() skips it. */
-    let panel: GimbalPanel | null = null
-    let disposed = false
 
     // The slide's two aircraft side by side, on request (in the notes: the main view's layout stays as it is).
     const tuple = (values: readonly number[]): string =>
@@ -95,6 +107,7 @@ const definition: SceneDefinition<GimbalState> = {
       pose: t('pairPose', { pose: tuple(SLIDE_POSE) }),
     })
     frame.notes.prepend(pair.element)
+    context.bag.add(() => pair.dispose())
 
     // ----- presets, keyboard, demo -----
     const applyPreset = (index: number): void => {
@@ -111,28 +124,13 @@ const definition: SceneDefinition<GimbalState> = {
       change({ angles: withAngle(selectedAngle, limited) })
     }
 
-    const captionFor = (phase: DemoPhase): string => {
-      const [first, , third] = SYMBOLS
-      switch (phase) {
-        case 'toLock':
-          return t('demoToLock')
-        case 'first':
-          return t('demoFirst', { first })
-        case 'third':
-          return t('demoThird', { third })
-        case 'both':
-          return t('demoBoth')
-        case 'done':
-          return t('demoDone')
-      }
-    }
-
-    function stopDemo(caption: string | null = null): void {
+    function stopDemo(finished: DemoPhase | null = null): void {
       if (!demo) return
       demo.stop()
       demo = null
-      panel?.showDemo(false, caption)
+      demoSignal.emit(false, finished)
     }
+    context.bag.add(() => stopDemo())
 
     function toggleDemo(): void {
       if (demo) {
@@ -143,14 +141,14 @@ const definition: SceneDefinition<GimbalState> = {
       let time = 0
       const running = { phase: 'toLock' as DemoPhase, stop: () => {} }
       demo = running
-      panel?.showDemo(true, captionFor('toLock'))
+      demoSignal.emit(true, 'toLock')
       running.stop = context.renderer.animate((delta) => {
         time += delta
         const step = demoAngles([...start], order, kind, time)
         running.phase = step.phase
-        panel?.showDemo(true, captionFor(step.phase))
+        demoSignal.emit(true, step.phase)
         change({ angles: step.angles, order, kind })
-        if (step.phase === 'done') stopDemo(t('demoDone'))
+        if (step.phase === 'done') stopDemo('done')
       })
     }
 
@@ -165,19 +163,9 @@ const definition: SceneDefinition<GimbalState> = {
         change({ angles }, { keepJump: true })
       },
     })
+    context.bag.add(() => drag.dispose())
 
     store.refresh()
-
-    const loaded = afterFirstFrame()
-      .then(() => import('./panel'))
-      .then(({ createGimbalPanel }) => {
-        if (disposed) return
-        const state = store.value
-        panel = createGimbalPanel(frame, band, t, context.lang, handlers, state)
-        render(state)
-        panel.showSelection(selectedAngle)
-        if (demo) panel.showDemo(true, captionFor(demo.phase))
-      })
 
     // The tour's next step of this scene (src/tour): the angles turn to their new values, or jump.
     let stopTurn: (() => void) | null = null
@@ -201,8 +189,20 @@ const definition: SceneDefinition<GimbalState> = {
         }
       })
     }
+    context.bag.add(() => stopTurn?.())
 
     return {
+      store,
+      t,
+      band,
+      handlers,
+      nesting: () => view.rings.nesting,
+      selectedAngle: () => selectedAngle,
+      jumped: () => jumped,
+      demoPhase: () => demo?.phase ?? null,
+      rendered,
+      selected,
+      demo: demoSignal,
       presets: PRESETS.map((preset) => t(preset.label)),
       applyPreset,
       setState: (next: GimbalState, options: { animate: boolean }) => turnTo(next, options.animate),
@@ -221,7 +221,7 @@ const definition: SceneDefinition<GimbalState> = {
           case 'ArrowUp':
           case 'ArrowDown':
             selectedAngle = (selectedAngle + (event.key === 'ArrowUp' ? 2 : 1)) % 3
-            panel?.showSelection(selectedAngle)
+            selected.emit(selectedAngle)
             return true
           case 'ArrowLeft':
           case 'ArrowRight':
@@ -240,7 +240,7 @@ const definition: SceneDefinition<GimbalState> = {
             return false
         }
       },
-      inspect() {
+      inspect(panel) {
         const state = store.value
         const derived = derive(state)
         return {
@@ -261,15 +261,6 @@ const definition: SceneDefinition<GimbalState> = {
           probe: view.probe(),
           slidePair: pair.shown,
         }
-      },
-      loaded,
-      dispose() {
-        disposed = true
-        stopDemo()
-        stopTurn?.()
-        drag.dispose()
-        pair.dispose()
-        view.dispose()
       },
     }
   },

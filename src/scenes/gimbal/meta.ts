@@ -3,6 +3,8 @@ import type { SceneMeta } from '../../app/scene-meta'
 
 export const meta: SceneMeta = {
   id: 'gimbal',
+  /** Its place in the lecture (the home page, the navigation, the keys ] and [). */
+  order: 4,
   part: 'orientation',
   title: {
     pl: 'Ustalone osie i blokada przegubu',

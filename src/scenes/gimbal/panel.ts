@@ -5,13 +5,24 @@
  * interpolating angles in the notes.
  */
 import type { Lang, Translate } from '../../app/i18n'
+import type { MountedScene, SceneContext } from '../../app/scene'
+import type { SceneState } from '../../ui/scene-state'
+import type { Signal } from '../../ui/signal'
 import type { GimbalNesting } from '../../render/gimbal-rings'
 import type { SceneFrame } from '../../ui/scene-frame'
 import { button, el, numberField, readout, selectField, type FieldHandle } from '../../ui/controls'
 import { formatNumber, formatTuple, tupleSeparator } from '../../ui/format'
 import { renderFormula } from '../../ui/formula'
 import { angles as anglesCore, type AngleKind, type Order } from '../../math'
-import { displayNumber, formulaTex, lockCompensation, otherName, type Derived } from './model'
+import {
+  derive,
+  displayNumber,
+  formulaTex,
+  lockCompensation,
+  otherName,
+  type DemoPhase,
+  type Derived,
+} from './model'
 import { KINDS, LIMITS, ORDERS, PRESETS, type GimbalState } from './state'
 import { SYMBOLS, type strings } from './strings'
 
@@ -44,7 +55,53 @@ export interface GimbalPanel {
   readonly formula: string
 }
 
-export function createGimbalPanel(
+/** What the panel needs of the mounted scene (index.ts). */
+export interface GimbalScene extends MountedScene<GimbalPanel> {
+  readonly store: SceneState<GimbalState>
+  readonly t: T
+  readonly band: HTMLElement
+  readonly handlers: PanelHandlers
+  readonly nesting: () => GimbalNesting
+  /** The angle the keys change, whether a drag made the angles jump, and the demo's phase (null: none runs). */
+  selectedAngle(): number
+  jumped(): boolean
+  demoPhase(): DemoPhase | null
+  /** Emitted after every redraw of the view. */
+  readonly rendered: Signal<[GimbalState, Derived]>
+  readonly selected: Signal<[number]>
+  /** The demo ran on (its phase), or stopped (its last phase where it ended by itself, else null). */
+  readonly demo: Signal<[running: boolean, phase: DemoPhase | null]>
+}
+
+/** The band's angles and warnings, the controls and the formula, following the scene's redraws and its demo. */
+export function createPanel(context: SceneContext<GimbalState>, scene: GimbalScene): GimbalPanel {
+  const { t, bag } = { t: scene.t, bag: context.bag }
+  const panel = buildPanel(context.frame, scene.band, t, context.lang, scene.handlers, scene.store.value)
+  const [first, , third] = SYMBOLS
+  const captions: Record<DemoPhase, string> = {
+    toLock: t('demoToLock'),
+    first: t('demoFirst', { first }),
+    third: t('demoThird', { third }),
+    both: t('demoBoth'),
+    done: t('demoDone'),
+  }
+  const update = (state: GimbalState, derived: Derived): void =>
+    panel.update(state, derived, {
+      selectedAngle: scene.selectedAngle(),
+      jumped: scene.jumped(),
+      nesting: scene.nesting(),
+    })
+  bag.add(scene.rendered.listen(update))
+  bag.add(scene.selected.listen((index) => panel.showSelection(index)))
+  bag.add(scene.demo.listen((running, phase) => panel.showDemo(running, phase && captions[phase])))
+  update(scene.store.value, derive(scene.store.value))
+  panel.showSelection(scene.selectedAngle())
+  const phase = scene.demoPhase()
+  if (phase) panel.showDemo(true, captions[phase])
+  return panel
+}
+
+function buildPanel(
   frame: SceneFrame,
   band: HTMLElement,
   t: T,

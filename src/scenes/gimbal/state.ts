@@ -25,7 +25,7 @@ export function defaults(): GimbalState {
   return { angles: [10, 45, 90], order: 'xyz', kind: 'fixed' }
 }
 
-export function decodeState(params: URLSearchParams): Decoded<GimbalState> {
+export function decode(params: URLSearchParams): Decoded<GimbalState> {
   const read = new ParamReader(params)
   const fallback = defaults()
   const values = read.numbers('angles', fallback.angles, LIMITS.angle)
@@ -37,7 +37,7 @@ export function decodeState(params: URLSearchParams): Decoded<GimbalState> {
 }
 
 /** Always writes all three parameters: a copied link names its convention explicitly. */
-export function encodeState(state: GimbalState): URLSearchParams {
+export function encode(state: GimbalState): URLSearchParams {
   const params = new URLSearchParams()
   params.set('angles', formatParamNumbers(state.angles))
   params.set('order', state.order)

@@ -4,16 +4,18 @@
  * interpolation and by nlerp. Side by side (one view per method, cameras in step) or overlaid as ghosts.
  *
  * Wiring only: the numbers come from model.ts (pure, unit-tested), the state from state.ts, the views from
- * view.ts, the plots from plots.ts, the DOM from panel.ts (both loaded after the first frame, docs/scenes.md).
+ * view.ts, the plots from plots.ts, the DOM from panel.ts (which the frame loads after the first frame: docs/scenes.md).
  */
-import type { SceneDefinition, SceneInstance } from '../../app/scene'
-import { loadLanguage, translator } from '../../app/i18n'
+import type { SceneDefinition } from '../../app/scene'
+import { translator } from '../../app/i18n'
 import { DEG } from '../../math'
 import { createParameterPlayer } from '../../ui/player'
 import { createSceneState } from '../../ui/scene-state'
+import { createSignal } from '../../ui/signal'
 import { strings } from './strings'
 import { Interpolation, maxTrailSeparation, summarizeSpeed, type MethodCurves } from './model'
 import {
+  KEYFRAME_KEYS,
   METHODS,
   PRESETS,
   SLIDE_FROM,
@@ -22,26 +24,24 @@ import {
   decode,
   defaults,
   encode,
+  VIEW_KEYS,
   shownMethods,
   type InterpolationState,
   type Method,
 } from './state'
 import { NOSE_BODY, WING_BODY, createInterpolationViews, type DragTarget } from './view'
-import type { InterpolationPlots } from './plots'
-import type { InterpolationPanel, PanelActions } from './panel'
-import { afterFirstFrame } from '../../ui/after-first-frame'
+import type { InterpolationScene } from './panel'
+import { meta } from './meta'
 import './interpolation.css'
 
-/** The keys that change the two keyframes (and so every curve). */
-const KEYFRAME_KEYS = ['fromDegrees', 'toDegrees', 'order', 'shortest'] as const
-/** The keys that change which views there are. */
-const VIEW_KEYS = ['showAxisAngle', 'showNlerp', 'layout'] as const
-
-const definition: SceneDefinition<InterpolationState> = {
+const definition: SceneDefinition<InterpolationState, InterpolationScene> = {
   id: 'interpolation',
+  meta,
   defaults,
   decode,
   encode,
+  panel: () => import('./panel'),
+  exercises: () => import('./exercises'),
   mount(context, initial) {
     const { lang, frame } = context
     const t = translator(strings, lang)
@@ -50,6 +50,7 @@ const definition: SceneDefinition<InterpolationState> = {
     let randomSeed = 1
     let dragTarget: DragTarget = 'camera'
     let dragging = false
+    const dragEnded = createSignal()
 
     const views = createInterpolationViews({
       renderer: context.renderer,
@@ -67,28 +68,12 @@ const definition: SceneDefinition<InterpolationState> = {
           store.set(which === 'from' ? { fromDegrees: degrees } : { toDegrees: degrees }),
         end() {
           dragging = false
-          plots?.build(shownMethods(store.value), curves)
+          dragEnded.emit()
         },
         order: () => store.value.order,
       },
     })
-    /** The plots, with the panel (after the first frame). */
-    let plots: InterpolationPlots | null = null
-    const actions: PanelActions = {
-      set: (patch) => store.set(patch),
-      togglePlay: () => player.toggle(),
-      scrub(value) {
-        player.setPlaying(false)
-        store.set({ t: value })
-      },
-      setDragTarget(target) {
-        dragTarget = target
-        views.setDragTarget(target)
-      },
-    }
-    /** The panel, once it has loaded (after the first frame); until then the effects skip it. */
-    let panel: InterpolationPanel | null = null
-    let disposed = false
+    context.bag.add(() => views.dispose())
 
     const samplesAt = (state: InterpolationState): Map<Method, ReturnType<Interpolation['sample']>> =>
       new Map(shownMethods(state).map((m) => [m, model.sample(m, state.t)]))
@@ -101,7 +86,6 @@ const definition: SceneDefinition<InterpolationState> = {
             model = new Interpolation(state.fromDegrees, state.toDegrees, state.order, state.shortest)
             // Curves for all four methods are cheap (4 × 121 samples) and keep inspect() complete.
             curves = new Map(METHODS.map((m) => [m, model.curves(m, NOSE_BODY, WING_BODY)]))
-            panel?.updateKeyframes(state, model)
           },
         },
         {
@@ -109,22 +93,9 @@ const definition: SceneDefinition<InterpolationState> = {
           run(state, changed) {
             if (VIEW_KEYS.some((key) => changed.has(key))) views.rebuild(state, curves)
             else views.rebuildTrails(curves)
-            if (!dragging) plots?.build(shownMethods(state), curves)
           },
         },
-        {
-          keys: [...KEYFRAME_KEYS, ...VIEW_KEYS, 'trails', 'speed', 'loop'],
-          run: (state) => panel?.sync(state),
-        },
-        {
-          keys: 'any',
-          run(state) {
-            const samples = samplesAt(state)
-            views.update(state, model, samples)
-            panel?.updateTime(state, samples)
-            plots?.redraw()
-          },
-        },
+        { keys: 'any', run: (state) => views.update(state, model, samplesAt(state)) },
       ],
       report: context.stateChanged,
     })
@@ -138,6 +109,7 @@ const definition: SceneDefinition<InterpolationState> = {
       loop: () => store.value.loop,
       onStop: () => undefined,
     })
+    context.bag.add(() => player.dispose())
 
     const applyPreset = (index: number): void => {
       const preset = PRESETS[index]
@@ -158,7 +130,7 @@ const definition: SceneDefinition<InterpolationState> = {
       // The random pair's generator loads the first time it is asked for; pairs asked for in a row come in order.
       const seed = randomSeed++
       void import('./random-pair').then(({ randomPair }) => {
-        if (!disposed) apply(randomPair(seed))
+        if (!context.bag.disposed) apply(randomPair(seed))
       })
     }
     const setTime = (value: number): void => {
@@ -167,26 +139,6 @@ const definition: SceneDefinition<InterpolationState> = {
     }
 
     store.refresh()
-
-    // The panel is built from the state as it is when its module arrives.
-    const loaded = afterFirstFrame()
-      .then(() => Promise.all([import('./panel'), import('./plots'), import('./keyframe-drag')]))
-      .then(async ([{ createInterpolationPanel }, { createInterpolationPlots }, { attachKeyframeDrag }]) => {
-        // Their own text (panel-strings.ts) arrives with them: its table in this language first.
-        await loadLanguage(lang)
-        if (disposed) return
-        // Before the panel, where a keyframe is chosen to drag.
-        views.enableKeyframeDrag(attachKeyframeDrag)
-        const state = store.value
-        plots = createInterpolationPlots({ lang, time: () => store.value.t })
-        const shown = createInterpolationPanel(frame, state, lang, actions, plots.element)
-        plots.build(shownMethods(state), curves)
-        panel = shown
-        player.setButton(shown.playButton)
-        shown.updateKeyframes(state, model)
-        shown.sync(state)
-        shown.updateTime(state, samplesAt(state))
-      })
 
     const inspect = (): unknown => {
       const state = store.value
@@ -229,7 +181,24 @@ const definition: SceneDefinition<InterpolationState> = {
       }
     }
 
-    const instance: SceneInstance = {
+    return {
+      store,
+      player,
+      views,
+      actions: {
+        set: (patch) => store.set(patch),
+        togglePlay: () => player.toggle(),
+        scrub: setTime,
+        setDragTarget(target) {
+          dragTarget = target
+          views.setDragTarget(target)
+        },
+      },
+      model: () => model,
+      curves: () => curves,
+      samplesAt,
+      dragging: () => dragging,
+      dragEnded,
       presets: PRESETS.map((p) => t(`preset.${p.id}`)),
       applyPreset,
       togglePlay: () => player.toggle(),
@@ -275,15 +244,7 @@ const definition: SceneDefinition<InterpolationState> = {
         return false
       },
       inspect,
-      loaded,
-      dispose() {
-        disposed = true
-        player.dispose()
-        plots?.dispose()
-        views.dispose()
-      },
     }
-    return instance
   },
 }
 

@@ -3,6 +3,10 @@
  * controls (keyframes, what to show, time), and the notes (the slide's erratum, the shorter arc, the plots).
  */
 import type { Lang } from '../../app/i18n'
+import type { MountedScene, SceneContext } from '../../app/scene'
+import type { ParameterPlayer } from '../../ui/player'
+import type { SceneState } from '../../ui/scene-state'
+import type { Signal } from '../../ui/signal'
 import { checkbox, el, numberField, selectField } from '../../ui/controls'
 import { formatQuaternion, formatTuple, formatValue } from '../../ui/format'
 import { renderFormula } from '../../ui/formula'
@@ -10,13 +14,64 @@ import { createKeyframeRows, type Keyframe } from '../../ui/keyframes'
 import { createTimeBar } from '../../ui/player'
 import type { SceneFrame } from '../../ui/scene-frame'
 import { DEG } from '../../math'
-import type { Interpolation, MethodSample } from './model'
+import type { Interpolation, MethodCurves, MethodSample } from './model'
+import { createInterpolationPlots } from './plots'
+import { attachKeyframeDrag } from './keyframe-drag'
 import { countForm, nearGimbalLock, slideMidpoint } from './panel-model'
-import { LIMITS, ORDER_CHOICES, shownMethods, type InterpolationState, type Method } from './state'
+import {
+  KEYFRAME_KEYS,
+  LIMITS,
+  ORDER_CHOICES,
+  VIEW_KEYS,
+  shownMethods,
+  type InterpolationState,
+  type Method,
+} from './state'
 import { FLIP_TEX, OMEGA_TEX, SLERP_TEX, panelTranslate } from './panel-strings'
-import { METHOD_COLORS, degrees, type DragTarget } from './view'
+import { METHOD_COLORS, degrees, type DragTarget, type InterpolationViews } from './view'
 
-export interface InterpolationPanel {
+/** What the panel needs of the mounted scene (index.ts). */
+export interface InterpolationScene extends MountedScene {
+  readonly store: SceneState<InterpolationState>
+  readonly player: ParameterPlayer
+  readonly views: InterpolationViews
+  readonly actions: PanelActions
+  model(): Interpolation
+  curves(): Map<Method, MethodCurves>
+  samplesAt(state: InterpolationState): Map<Method, MethodSample>
+  /** True while a keyframe is dragged (the plots wait for its end). */
+  dragging(): boolean
+  readonly dragEnded: Signal<[]>
+}
+
+/** The controls, the readouts and the plots, following the scene's state; the keyframes become draggable. */
+export function createPanel(context: SceneContext<InterpolationState>, scene: InterpolationScene): void {
+  const { lang, bag } = context
+  const { store } = scene
+  // Before the panel, where a keyframe is chosen to drag.
+  scene.views.enableKeyframeDrag(attachKeyframeDrag)
+  const plots = createInterpolationPlots({ lang, time: () => store.value.t })
+  bag.add(() => plots.dispose())
+  const panel = buildPanel(context.frame, store.value, lang, scene.actions, plots.element)
+  scene.player.setButton(panel.playButton)
+  const build = (): void => plots.build(shownMethods(store.value), scene.curves())
+  const watch = (
+    keys: readonly (keyof InterpolationState)[] | 'any',
+    run: (state: InterpolationState) => void,
+  ) => void bag.add(store.watch({ keys, run }))
+  bag.add(scene.dragEnded.listen(build))
+  watch(KEYFRAME_KEYS, (state) => panel.updateKeyframes(state, scene.model()))
+  watch([...KEYFRAME_KEYS, ...VIEW_KEYS], () => {
+    if (!scene.dragging()) build()
+  })
+  watch([...KEYFRAME_KEYS, ...VIEW_KEYS, 'trails', 'speed', 'loop'], (state) => panel.sync(state))
+  watch('any', (state) => {
+    panel.updateTime(state, scene.samplesAt(state))
+    plots.redraw()
+  })
+}
+
+interface InterpolationPanel {
   readonly playButton: HTMLButtonElement
   /** Shows the state in the controls (after a preset, a key, a drag). */
   sync(state: InterpolationState): void
@@ -36,7 +91,7 @@ export interface PanelActions {
 
 const orderName = (order: string): string => order.split('').join('-')
 
-export function createInterpolationPanel(
+function buildPanel(
   frame: SceneFrame,
   initial: InterpolationState,
   lang: Lang,

@@ -143,3 +143,8 @@ export const PRESETS: readonly Preset[] = [
   { id: 'wrap', fromDegrees: [170, 0, 0], toDegrees: [-170, 0, 0] },
   { id: 'random', fromDegrees: [0, 0, 0], toDegrees: [0, 0, 0] },
 ]
+
+/** The keys that change the two keyframes (and so every curve). */
+export const KEYFRAME_KEYS = ['fromDegrees', 'toDegrees', 'order', 'shortest'] as const
+/** The keys that change which views there are. */
+export const VIEW_KEYS = ['showAxisAngle', 'showNlerp', 'layout'] as const

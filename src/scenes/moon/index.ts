@@ -4,25 +4,23 @@
  *
  * Wiring only: the simulation (model.ts, pure and tested in node), the four linked views (view.ts), the time
  * controls (runner.ts), the toolbar, bands, readouts and controls (panel.ts), and the plot and pseudocode
- * (notes.ts), all driven through one state store. The panel and the notes load after the first frame
- * (docs/scenes.md): until they are there, what they would show is skipped, and they start from the state as it
- * is when they arrive.
+ * (notes.ts), all driven through one state store. The frame loads the panel and the notes after the first
+ * frame (docs/scenes.md); the scene tells them what is not state through signals (MoonScene's events).
  */
 import { translator } from '../../app/i18n'
 import type { SceneDefinition } from '../../app/scene'
-import { DisposeBag } from '../../render/dispose'
 import { createSceneState } from '../../ui/scene-state'
+import { createSignal } from '../../ui/signal'
 // Not './model': it loads advance.ts, which waits for the first frame (runner.ts).
 import { frameAngle } from './angles'
 import type { Measurement } from './measurement'
 import { createMoonMesh } from './mesh'
 import { METHODS, type MethodId } from './settings'
 import { MoonSimulation } from './simulation'
-import type { MoonNotes } from './notes'
-import type { MoonPanel, PanelActions } from './panel'
-import { afterFirstFrame } from '../../ui/after-first-frame'
+import type { MoonScene, PanelActions } from './panel'
 import { METHOD_COLORS } from './colors'
-import { createMoonRunner } from './runner'
+import { meta } from './meta'
+import { createMoonRunner, type JobKind, type JobProgress } from './runner'
 import {
   decode,
   defaults,
@@ -32,6 +30,7 @@ import {
   PRESET_IDS,
   PRESETS,
   sameSimulation,
+  SIMULATION_KEYS,
   simulationSettings,
   type MoonState,
 } from './state'
@@ -39,18 +38,27 @@ import { strings } from './strings'
 import { createMoonViews } from './view'
 import './moon.css'
 
-/** The settings that need a new simulation (sameSimulation says whether they really changed it). */
-const SIMULATION_KEYS = ['precision', 'bits', 'step', 'repair', 'by'] as const
-const FIELD_KEYS = [...SIMULATION_KEYS, 'speed', 'magnify'] as const
-
-const definition: SceneDefinition<MoonState> = {
+const definition: SceneDefinition<MoonState, MoonScene> = {
   id: 'moon',
+  meta,
   defaults,
   decode,
   encode,
+  panel: () => import('./panel'),
+  exercises: () => import('./exercises'),
   mount(context, initial) {
     const t = translator(strings, context.lang)
-    const bag = new DisposeBag()
+    const { bag } = context
+    const events = {
+      shown: createSignal(),
+      progress: createSignal<[job: JobProgress | null, kind: JobKind | null]>(),
+      playing: createSignal<[boolean]>(),
+      cancelled: createSignal(),
+      stepped: createSignal(),
+      rebuilt: createSignal<[MoonState]>(),
+      presetApplied: createSignal(),
+      jumpAsked: createSignal(),
+    }
     const mesh = createMoonMesh()
     let simState: MoonState = { ...initial }
     let sim = new MoonSimulation(simulationSettings(simState), mesh)
@@ -71,23 +79,14 @@ const definition: SceneDefinition<MoonState> = {
     }
     const views = createMoonViews(context.renderer, elements, mesh, METHOD_COLORS)
     bag.add(() => views.dispose())
-    /** The panel and the notes, once they have loaded (after the first frame). */
-    let panel: MoonPanel | null = null
-    let notes: MoonNotes | null = null
-    let disposed = false
-    bag.add(() => {
-      disposed = true
-      notes?.dispose()
-    })
-    let drawn: Parameters<MoonPanel['show']>[3] | null = null
+    let drawn: Readonly<Record<MethodId, boolean>> | null = null
 
     // ----- showing the simulation -----
     const show = (): void => {
       const state = store.value
       measurement = sim.measure()
       drawn = views.show(sim, frameAngle(sim.frame, state.step), state.magnify)
-      panel?.show(sim, state, measurement, drawn)
-      notes?.updatePlot(sim.history, runner.playing)
+      events.shown.emit()
     }
     /** The frame moved: show it and report it (the shell throttles the URL). */
     const showFrame = (): void => {
@@ -100,14 +99,11 @@ const definition: SceneDefinition<MoonState> = {
       speed: () => store.value.speed,
       maxFrame: LIMITS.frame.max,
       show: showFrame,
-      progress: (job, kind) => panel?.progress(job, kind),
+      progress: (job, kind) => events.progress.emit(job, kind),
       loadAdvance: () => import('./advance'),
-      playing: (playing) => {
-        notes?.stopHighlight()
-        panel?.playing(playing)
-      },
-      cancelled: () => panel?.cancelled(),
-      stepped: () => notes?.animateLines(store.value),
+      playing: (playing) => events.playing.emit(playing),
+      cancelled: () => events.cancelled.emit(),
+      stepped: () => events.stepped.emit(),
     })
     bag.add(() => runner.dispose())
 
@@ -115,7 +111,7 @@ const definition: SceneDefinition<MoonState> = {
     const rebuild = (state: Readonly<MoonState>): void => {
       simState = { ...state }
       sim = new MoonSimulation(simulationSettings(state), mesh)
-      notes?.renderCode(state)
+      events.rebuilt.emit(simState)
     }
 
     const store = createSceneState<MoonState>(initial, {
@@ -130,7 +126,6 @@ const definition: SceneDefinition<MoonState> = {
           },
         },
         { keys: ['magnify'], run: () => show() },
-        { keys: FIELD_KEYS, run: (state) => panel?.sync(state) },
       ],
       report: context.stateChanged,
     })
@@ -152,7 +147,7 @@ const definition: SceneDefinition<MoonState> = {
       const id = PRESET_IDS[index]
       if (!id) return
       const { state: next, play } = preset(id)
-      notes?.stopHighlight()
+      events.presetApplied.emit()
       runner.restart(false)
       rebuild(next)
       store.set({ ...next, frame: 0 }, { report: next.frame === 0 })
@@ -165,21 +160,17 @@ const definition: SceneDefinition<MoonState> = {
     show()
     if (initial.frame > 0) runner.seek(initial.frame)
 
-    const loaded = afterFirstFrame()
-      .then(() => Promise.all([import('./panel'), import('./notes'), import('./advance')]))
-      .then(([{ createMoonPanel }, { createMoonNotes }]) => {
-        if (disposed) return
-        const state = store.value
-        panel = createMoonPanel(context.frame, bands, t, context.lang, actions, context.embed)
-        panel.sync(state)
-        panel.playing(runner.playing)
-        if (drawn) panel.show(sim, state, measurement, drawn)
-        notes = createMoonNotes(context.frame.notes, t, context.lang, context)
-        notes.renderCode(simState)
-        notes.updatePlot(sim.history, runner.playing)
-      })
-
     return {
+      store,
+      t,
+      bands,
+      actions,
+      runner,
+      sim: () => sim,
+      simState: () => simState,
+      measurement: () => measurement,
+      drawn: () => drawn,
+      events,
       presets: PRESETS.map((p) => t(p.label)),
       applyPreset,
       togglePlay: () => runner.togglePlay(),
@@ -195,9 +186,8 @@ const definition: SceneDefinition<MoonState> = {
       ],
       onKey(event) {
         if (event.key === 'r') runner.reset()
-        else if (event.key === 'j') {
-          if (panel) runner.jump(panel.jumpFrames())
-        } else if (event.key !== 'Escape' || !runner.cancel()) return false
+        else if (event.key === 'j') events.jumpAsked.emit()
+        else if (event.key !== 'Escape' || !runner.cancel()) return false
         return true
       },
       inspect: () => ({
@@ -218,8 +208,6 @@ const definition: SceneDefinition<MoonState> = {
         history: { length: sim.history.length, stride: sim.history.stride },
         pointCount: mesh.pointCount,
       }),
-      loaded,
-      dispose: () => bag.dispose(),
     }
   },
 }

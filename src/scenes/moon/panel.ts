@@ -3,11 +3,15 @@
  * of errors, periodicity and overflow) and the controls (speed, jump, the simulation's settings). No three.js.
  */
 import { formatNumber, type Lang, type Translate } from '../../app/i18n'
+import type { MountedScene, SceneContext } from '../../app/scene'
 import type { SceneFrame } from '../../ui/scene-frame'
+import type { SceneState } from '../../ui/scene-state'
+import type { Signal } from '../../ui/signal'
 import { button, el, numberField, readout, selectField } from '../../ui/controls'
 import { METHODS, type Measurement, type MethodId, type MoonSimulation } from './model'
-import type { JobKind, JobProgress } from './runner'
-import { LIMITS, MAGNIFICATIONS, type MoonState } from './state'
+import { createMoonNotes } from './notes'
+import type { JobKind, JobProgress, MoonRunner } from './runner'
+import { FIELD_KEYS, LIMITS, MAGNIFICATIONS, type MoonState } from './state'
 import { statusLines } from './status'
 import type { MoonKey } from './strings'
 
@@ -21,7 +25,70 @@ export interface PanelActions {
   change(patch: Partial<MoonState>): void
 }
 
-export interface MoonPanel {
+/** What the panel needs of the mounted scene (index.ts). */
+export interface MoonScene extends MountedScene {
+  readonly store: SceneState<MoonState>
+  readonly t: Translate<MoonKey>
+  readonly bands: Readonly<Record<MethodId, HTMLElement>>
+  readonly actions: PanelActions
+  readonly runner: MoonRunner
+  /** The simulation, its settings, its last measurement and which views drew (null before the first frame). */
+  sim(): MoonSimulation
+  simState(): Readonly<MoonState>
+  measurement(): Measurement
+  drawn(): Readonly<Record<MethodId, boolean>> | null
+  /** What the scene tells its panel besides the state. */
+  readonly events: {
+    /** A frame of the simulation is on screen. */
+    readonly shown: Signal<[]>
+    readonly progress: Signal<[job: JobProgress | null, kind: JobKind | null]>
+    readonly playing: Signal<[boolean]>
+    readonly cancelled: Signal<[]>
+    /** One frame stepped: the pseudocode's lines run. */
+    readonly stepped: Signal<[]>
+    /** A new simulation for these settings. */
+    readonly rebuilt: Signal<[MoonState]>
+    readonly presetApplied: Signal<[]>
+    /** The key j: a jump by the field's frames. */
+    readonly jumpAsked: Signal<[]>
+  }
+}
+
+/** The panel (the toolbar, bands, readouts and controls) and the notes (the plot and the pseudocode). */
+export async function createPanel(context: SceneContext<MoonState>, scene: MoonScene): Promise<void> {
+  // The runner's long jumps (advance.ts) load with the panel, so a jump does not wait for them.
+  await import('./advance')
+  if (context.bag.disposed) return
+  const { bag, frame, lang } = context
+  const { t, events, runner } = scene
+  const panel = createMoonPanel(frame, scene.bands, t, lang, scene.actions, context.embed)
+  const notes = createMoonNotes(frame.notes, t, lang, context)
+  bag.add(() => notes.dispose())
+  const showFrame = (): void => {
+    const drawn = scene.drawn()
+    if (drawn) panel.show(scene.sim(), scene.store.value, scene.measurement(), drawn)
+    notes.updatePlot(scene.sim().history, runner.playing)
+  }
+  bag.add(scene.store.watch({ keys: FIELD_KEYS, run: (state) => panel.sync(state) }))
+  panel.playing(runner.playing)
+  notes.renderCode(scene.simState())
+  showFrame()
+  bag.add(events.shown.listen(showFrame))
+  bag.add(events.progress.listen((job, kind) => panel.progress(job, kind)))
+  bag.add(
+    events.playing.listen((playing) => {
+      notes.stopHighlight()
+      panel.playing(playing)
+    }),
+  )
+  bag.add(events.cancelled.listen(() => panel.cancelled()))
+  bag.add(events.stepped.listen(() => notes.animateLines(scene.store.value)))
+  bag.add(events.rebuilt.listen((state) => notes.renderCode(state)))
+  bag.add(events.presetApplied.listen(() => notes.stopHighlight()))
+  bag.add(events.jumpAsked.listen(() => runner.jump(panel.jumpFrames())))
+}
+
+interface MoonPanel {
   /** Shows the state in the fields. */
   sync(state: Readonly<MoonState>): void
   /** The clock, the bands, the table and the status at the simulation's frame. */
@@ -54,7 +121,7 @@ function setToolLabel(b: HTMLButtonElement, glyph: string, label: string): void 
   b.title = label
 }
 
-export function createMoonPanel(
+function createMoonPanel(
   frame: SceneFrame,
   bands: Readonly<Record<MethodId, HTMLElement>>,
   t: Translate<MoonKey>,

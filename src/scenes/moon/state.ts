@@ -136,3 +136,8 @@ export function preset(id: PresetId): { state: MoonState; play: boolean } {
   const entry = PRESETS.find((p) => p.id === id)!
   return { state: { ...defaults(), ...entry.state }, play: entry.play }
 }
+
+/** The settings that need a new simulation (sameSimulation says whether they really changed it). */
+export const SIMULATION_KEYS = ['precision', 'bits', 'step', 'repair', 'by'] as const
+/** The settings the panel's fields show. */
+export const FIELD_KEYS = [...SIMULATION_KEYS, 'speed', 'magnify'] as const

@@ -8,157 +8,147 @@
  * erratum (row1 × row3 gives det −1).
  *
  * The state and presets are in ./state.ts, the logic in ./model.ts, the 3D view in ./view.ts, the controls in
- * ./panel.ts, the readouts and the recipe in ./readouts.ts; this file wires them. The controls and the readouts
- * load after the first frame and start from the state as it is then (docs/scenes.md).
+ * ./panel.ts, the readouts and the recipe in ./readouts.ts; this file wires them. The frame loads the controls and
+ * the readouts after the first frame (docs/scenes.md).
  */
 import type { SceneDefinition } from '../../app/scene'
+import { createSignal } from '../../ui/signal'
 import { translator } from '../../app/i18n'
 import { mat3 } from '../../math'
 import { createSceneState } from '../../ui/scene-state'
 import { frobeniusDistance, orthonormalityErrorScaled, derive, COMPARED, type Repair } from './model'
-import { LIMITS, PRESETS, decode, defaults, encode, presetState, type State } from './state'
-import type { OrthoControls, PanelActions } from './panel'
-import type { OrthoReadouts } from './readouts'
-import { afterFirstFrame } from '../../ui/after-first-frame'
+import { LIMITS, PRESETS, decode, defaults, encode, presetState, type OrthonormalizationState } from './state'
+import type { OrthonormalizationPanel, OrthonormalizationScene, PanelActions } from './panel'
+import { meta } from './meta'
 import { strings } from './strings'
 import { createOrthoView } from './view'
 import './orthonormalization.css'
 
 const SUBSCRIPTS = ['₁', '₂', '₃']
 
-const definition: SceneDefinition<State> = {
-  id: 'orthonormalization',
-  defaults,
-  decode,
-  encode,
-  mount(context, initial) {
-    const t = translator(strings, context.lang)
-    const frame = context.frame
-    let derived = derive(initial)
+const definition: SceneDefinition<OrthonormalizationState, OrthonormalizationScene, OrthonormalizationPanel> =
+  {
+    id: 'orthonormalization',
+    meta,
+    defaults,
+    decode,
+    encode,
+    panel: () => import('./panel'),
+    exercises: () => import('./exercises'),
+    mount(context, initial) {
+      const t = translator(strings, context.lang)
+      const frame = context.frame
+      let derived = derive(initial)
 
-    const { view: viewElement, band } = frame.addView({ label: t('view') })
-    const view = createOrthoView(
-      context.renderer,
-      viewElement,
-      SUBSCRIPTS.map((s) => t('rowSymbol') + s),
-      SUBSCRIPTS.map((s) => t('columnSymbol') + s),
-    )
-    /** The readouts and the controls, once they have loaded (after the first frame). */
-    let readouts: OrthoReadouts | null = null
-    let controls: OrthoControls | null = null
-    let disposed = false
+      const { view: viewElement, band } = frame.addView({ label: t('view') })
+      const view = createOrthoView(
+        context.renderer,
+        viewElement,
+        SUBSCRIPTS.map((s) => t('rowSymbol') + s),
+        SUBSCRIPTS.map((s) => t('columnSymbol') + s),
+      )
+      context.bag.add(() => view.dispose())
+      const presetApplied = createSignal<[OrthonormalizationState]>()
 
-    const store = createSceneState<State>(structuredClone(initial), {
-      effects: [
-        {
-          keys: 'any',
-          run: (state) => {
-            derived = derive(state)
-            view.update(state, derived)
-            readouts?.update(state, derived)
-            controls?.update(state, derived.a, derived.steps !== null)
+      const store = createSceneState<OrthonormalizationState>(structuredClone(initial), {
+        effects: [
+          {
+            keys: 'any',
+            run: (state) => {
+              derived = derive(state)
+              view.update(state, derived)
+            },
           },
-        },
-      ],
-      report: context.stateChanged,
-    })
-    const setStep = (step: number): void => {
-      store.set({ step: Math.max(LIMITS.step.min, Math.min(LIMITS.step.max, step)) })
-    }
-    const newSeed = (): void => {
-      store.set({ seed: (store.value.seed + 1) % (LIMITS.seed.max + 1) })
-    }
-    const actions: PanelActions = {
-      set: (patch) => store.set(patch),
-      setCell(index, value) {
-        const matrix = [...derived.a]
-        matrix[index] = value
-        store.set({ source: 'grid', matrix })
-      },
-      setSource: (source) =>
-        store.set({ source, matrix: source === 'grid' ? [...derived.a] : store.value.matrix }),
-      setStep,
-      newSeed,
-      state: () => store.value,
-    }
-
-    const applyPreset = (index: number): void => {
-      const next = presetState(index)
-      controls?.sync(next)
-      store.set(next)
-    }
-
-    store.refresh()
-
-    const loaded = afterFirstFrame()
-      .then(() => Promise.all([import('./readouts'), import('./panel')]))
-      .then(([{ createOrthoReadouts }, { createOrthoControls }]) => {
-        if (disposed) return
-        const state = store.value
-        readouts = createOrthoReadouts(frame, band, t, context.lang)
-        controls = createOrthoControls(frame, t, context.lang, state, actions)
-        readouts.update(state, derived)
-        controls.update(state, derived.a, derived.steps !== null)
+        ],
+        report: context.stateChanged,
       })
-
-    const summary = (r: Repair | null): unknown =>
-      r && {
-        matrix: r.matrix,
-        orthonormalityError: r.orthonormalityError,
-        determinant: r.determinant,
-        angleToTrue: r.angleToTrue,
+      const setStep = (step: number): void => {
+        store.set({ step: Math.max(LIMITS.step.min, Math.min(LIMITS.step.max, step)) })
       }
-    return {
-      presets: PRESETS.map((p) => t(p.label)),
-      applyPreset,
-      step: (direction) => setStep(store.value.step + direction),
-      shortcuts: [
-        { key: t('keySpaceName'), label: t('keyNextStep') },
-        { key: 'n', label: t('keyNewSeed') },
-      ],
-      onKey(event) {
-        if (event.key === ' ') {
-          // Space steps through the recipe, 0 → 1 → 2 → 3 → 0; on a button it presses the button.
-          if ((event.target as HTMLElement | null)?.closest?.('button, a, summary')) return false
-          const { min, max } = LIMITS.step
-          setStep(store.value.step >= max ? min : store.value.step + 1)
-          return true
+      const newSeed = (): void => {
+        store.set({ seed: (store.value.seed + 1) % (LIMITS.seed.max + 1) })
+      }
+      const actions: PanelActions = {
+        set: (patch) => store.set(patch),
+        setCell(index, value) {
+          const matrix = [...derived.a]
+          matrix[index] = value
+          store.set({ source: 'grid', matrix })
+        },
+        setSource: (source) =>
+          store.set({ source, matrix: source === 'grid' ? [...derived.a] : store.value.matrix }),
+        setStep,
+        newSeed,
+        state: () => store.value,
+      }
+
+      const applyPreset = (index: number): void => {
+        const next = presetState(index)
+        presetApplied.emit(next)
+        store.set(next)
+      }
+
+      store.refresh()
+
+      const summary = (r: Repair | null): unknown =>
+        r && {
+          matrix: r.matrix,
+          orthonormalityError: r.orthonormalityError,
+          determinant: r.determinant,
+          angleToTrue: r.angleToTrue,
         }
-        if (event.key !== 'n') return false
-        newSeed()
-        return true
-      },
-      inspect: () => ({
-        state: store.value,
-        source: derived.a,
-        input: {
-          matrix: derived.m,
-          orthonormalityError: mat3.orthonormalityError(derived.m),
-          determinant: mat3.determinant(derived.m),
+      return {
+        store,
+        band,
+        t,
+        actions,
+        derived: () => derived,
+        presetApplied,
+        presets: PRESETS.map((p) => t(p.label)),
+        applyPreset,
+        step: (direction) => setStep(store.value.step + direction),
+        shortcuts: [
+          { key: t('keySpaceName'), label: t('keyNextStep') },
+          { key: 'n', label: t('keyNewSeed') },
+        ],
+        onKey(event) {
+          if (event.key === ' ') {
+            // Space steps through the recipe, 0 → 1 → 2 → 3 → 0; on a button it presses the button.
+            if ((event.target as HTMLElement | null)?.closest?.('button, a, summary')) return false
+            const { min, max } = LIMITS.step
+            setStep(store.value.step >= max ? min : store.value.step + 1)
+            return true
+          }
+          if (event.key !== 'n') return false
+          newSeed()
+          return true
         },
-        shown: derived.steps && {
-          step: store.value.step,
-          matrix: derived.shown,
-          orthonormalityError: orthonormalityErrorScaled(derived.shown, derived.length),
-          determinant: mat3.determinant(derived.shown),
-        },
-        rows: summary(derived.rows),
-        columns: summary(derived.columns),
-        rowsMinusColumns:
-          derived.rows && derived.columns
-            ? frobeniusDistance(derived.rows.matrix, derived.columns.matrix)
-            : null,
-        repairs: derived.all.map((r, i) => ({ ...COMPARED[i], ...(summary(r) as object) })),
-        mirror: readouts?.mirror ?? null,
-        readouts: readouts?.texts ?? null,
-      }),
-      loaded,
-      dispose() {
-        disposed = true
-        view.dispose()
-      },
-    }
-  },
-}
+        inspect: (panel) => ({
+          state: store.value,
+          source: derived.a,
+          input: {
+            matrix: derived.m,
+            orthonormalityError: mat3.orthonormalityError(derived.m),
+            determinant: mat3.determinant(derived.m),
+          },
+          shown: derived.steps && {
+            step: store.value.step,
+            matrix: derived.shown,
+            orthonormalityError: orthonormalityErrorScaled(derived.shown, derived.length),
+            determinant: mat3.determinant(derived.shown),
+          },
+          rows: summary(derived.rows),
+          columns: summary(derived.columns),
+          rowsMinusColumns:
+            derived.rows && derived.columns
+              ? frobeniusDistance(derived.rows.matrix, derived.columns.matrix)
+              : null,
+          repairs: derived.all.map((r, i) => ({ ...COMPARED[i], ...(summary(r) as object) })),
+          mirror: panel?.mirror ?? null,
+          readouts: panel?.texts ?? null,
+        }),
+      }
+    },
+  }
 
 export default definition

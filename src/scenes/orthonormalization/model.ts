@@ -13,7 +13,7 @@ import { mulberry32 } from '../../math/random'
 import { DEG, angles, mat3, orthonormalize, precision, quat, vec3 } from '../../math'
 import { PARALLEL_TOLERANCE } from '../../math/orthonormalize'
 import type { Mat3 } from '../../math'
-import type { State } from './state'
+import type { OrthonormalizationState } from './state'
 
 export type By = 'rows' | 'columns'
 export type Method = 'lecture' | 'slide-literal' | 'gram-schmidt'
@@ -263,7 +263,7 @@ export interface Derived {
   all: (Repair | null)[]
 }
 
-export function derive(state: State): Derived {
+export function derive(state: OrthonormalizationState): Derived {
   let a: Mat3
   let truth: Mat3 | null
   if (state.source === 'moon') {

@@ -4,38 +4,80 @@
  * buttons in the toolbar.
  */
 import type { Lang, Translate } from '../../app/i18n'
+import type { MountedScene, SceneContext } from '../../app/scene'
 import type { SceneFrame } from '../../ui/scene-frame'
+import type { SceneState } from '../../ui/scene-state'
+import type { Signal } from '../../ui/signal'
 import { button, checkbox, el, numberField, parseNumberField, selectField } from '../../ui/controls'
 import { formatNumber } from '../../ui/format'
 import type { Mat3 } from '../../math'
-import { LIMITS, type State } from './state'
+import type { Derived } from './model'
+import { createOrthoReadouts, type OrthoReadouts } from './readouts'
+import { LIMITS, type OrthonormalizationState } from './state'
 import type { strings } from './strings'
 
 type T = Translate<keyof (typeof strings)['en']>
 
 export interface OrthoControls {
   /** Sets every control from the state (after a preset). */
-  sync(state: State): void
+  sync(state: OrthonormalizationState): void
   /** What follows the state on every change: the grid's cells, the groups of the chosen source, the step. */
-  update(state: State, a: Mat3, canRepair: boolean): void
+  update(state: OrthonormalizationState, a: Mat3, canRepair: boolean): void
 }
 
 export interface PanelActions {
-  set(patch: Partial<State>): void
+  set(patch: Partial<OrthonormalizationState>): void
   /** A cell of the grid was typed: the new A (the source becomes 'grid'). */
   setCell(index: number, value: number): void
   /** Switching to the grid starts it from the matrix shown. */
-  setSource(source: State['source']): void
+  setSource(source: OrthonormalizationState['source']): void
   setStep(step: number): void
   newSeed(): void
-  state(): State
+  state(): OrthonormalizationState
 }
 
-export function createOrthoControls(
+/** What the panel needs of the mounted scene (index.ts). */
+export interface OrthonormalizationScene extends MountedScene<OrthonormalizationPanel> {
+  readonly store: SceneState<OrthonormalizationState>
+  readonly band: HTMLElement
+  readonly t: T
+  readonly actions: PanelActions
+  /** The numbers derived from the current state. */
+  derived(): Derived
+  /** A preset is about to be applied: every control shows its state. */
+  readonly presetApplied: Signal<[OrthonormalizationState]>
+}
+
+/** What the scene's inspect() reads of the panel. */
+export type OrthonormalizationPanel = Pick<OrthoReadouts, 'mirror' | 'texts'>
+
+/** The readouts (readouts.ts) and the controls, following the scene's state. */
+export function createPanel(
+  context: SceneContext<OrthonormalizationState>,
+  scene: OrthonormalizationScene,
+): OrthonormalizationPanel {
+  const { frame, lang, bag } = context
+  const readouts = createOrthoReadouts(frame, scene.band, scene.t, lang)
+  const controls = createOrthoControls(frame, scene.t, lang, scene.store.value, scene.actions)
+  bag.add(scene.presetApplied.listen((next) => controls.sync(next)))
+  bag.add(
+    scene.store.watch({
+      keys: 'any',
+      run: (state) => {
+        const derived = scene.derived()
+        readouts.update(state, derived)
+        controls.update(state, derived.a, derived.steps !== null)
+      },
+    }),
+  )
+  return readouts
+}
+
+function createOrthoControls(
   frame: SceneFrame,
   t: T,
   lang: Lang,
-  initial: State,
+  initial: OrthonormalizationState,
   handlers: PanelActions,
 ): OrthoControls {
   const { set } = handlers

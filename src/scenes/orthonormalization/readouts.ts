@@ -9,13 +9,13 @@ import { el } from '../../ui/controls'
 import { formatNumber } from '../../ui/format'
 import { DEG, mat3 } from '../../math'
 import { COMPARED, frobeniusDistance, orthonormalityErrorScaled, type Derived, type Repair } from './model'
-import type { State } from './state'
+import type { OrthonormalizationState } from './state'
 import type { strings } from './strings'
 
 type T = Translate<keyof (typeof strings)['en']>
 
 export interface OrthoReadouts {
-  update(state: State, derived: Derived): void
+  update(state: OrthonormalizationState, derived: Derived): void
   readonly mirror: boolean
   readonly texts: { before: string | null; after: string | null; det: string | null }
 }
@@ -124,7 +124,7 @@ export function createOrthoReadouts(frame: SceneFrame, band: HTMLElement, t: T, 
   const showMatrix = (target: { cells: HTMLElement[] }, m: ArrayLike<number> | null): void => {
     target.cells.forEach((cell, i) => (cell.textContent = m ? entry(m[i]) : '—'))
   }
-  const updatePseudocode = (state: State): void => {
+  const updatePseudocode = (state: OrthonormalizationState): void => {
     const v = state.by === 'rows' ? rowSymbol : columnSymbol
     const lengthLine =
       state.lengthMode === 'unit'

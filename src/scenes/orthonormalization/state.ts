@@ -11,7 +11,7 @@ import { rotationFromDegrees, type By, type Composition, type Method, type Scale
 
 export type Source = 'grid' | 'moon' | 'scaled'
 
-export interface State {
+export interface OrthonormalizationState {
   source: Source
   /** A, row-major, for source 'grid'. */
   matrix: number[]
@@ -68,7 +68,7 @@ function urlRounded(values: number[]): number[] {
   return values.map((v) => Number(formatParamNumber(Number(v.toFixed(12)) + 0)))
 }
 
-export function defaults(): State {
+export function defaults(): OrthonormalizationState {
   return {
     source: 'grid',
     matrix: urlRounded(rotationFromDegrees(DEFAULT_ANGLES_DEG)),
@@ -89,10 +89,10 @@ export function defaults(): State {
   }
 }
 
-export function decode(params: URLSearchParams): Decoded<State> {
+export function decode(params: URLSearchParams): Decoded<OrthonormalizationState> {
   const d = defaults()
   const read = new ParamReader(params)
-  return read.result<State>({
+  return read.result<OrthonormalizationState>({
     source: read.choice('source', SOURCES, d.source),
     matrix: read.numbers('m', d.matrix, LIMITS.entry),
     frames: read.number('frames', d.frames, { ...LIMITS.frames, integer: true }),
@@ -113,7 +113,7 @@ export function decode(params: URLSearchParams): Decoded<State> {
   })
 }
 
-export function encode(state: State): URLSearchParams {
+export function encode(state: OrthonormalizationState): URLSearchParams {
   const d = defaults()
   const params = new URLSearchParams()
   const put = (name: string, value: string, fallback: string): void => {
@@ -150,7 +150,7 @@ export type PresetKey =
   | 'presetUniform'
 
 /** The presets (keys 1–9): the slides' claims, each as a state. */
-export const PRESETS: readonly { label: PresetKey; state: Partial<State> }[] = [
+export const PRESETS: readonly { label: PresetKey; state: Partial<OrthonormalizationState> }[] = [
   { label: 'presetNoisy', state: {} },
   { label: 'presetErratum', state: { method: 'slide-literal' } },
   { label: 'presetSteps', state: { step: 0 } },
@@ -178,6 +178,6 @@ export const PRESETS: readonly { label: PresetKey; state: Partial<State> }[] = [
   },
 ]
 
-export function presetState(index: number): State {
+export function presetState(index: number): OrthonormalizationState {
   return { ...defaults(), ...PRESETS[index].state }
 }

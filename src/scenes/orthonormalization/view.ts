@@ -34,7 +34,7 @@ import {
   type Stage,
 } from '../../render/stage'
 import type { Derived } from './model'
-import type { State } from './state'
+import type { OrthonormalizationState } from './state'
 
 export const ROW_COLORS = [0x7b2fa8, 0xc2187a, 0x8a5a00] as const
 const ROW_CSS = ['#6a1f96', '#a3135f', '#744b00'] as const
@@ -254,7 +254,7 @@ const FIT_RADIUS = 1.75
 
 export interface OrthoView {
   /** Draws the matrix of the current step, and M as the grey frame. */
-  update(state: State, derived: Derived): void
+  update(state: OrthonormalizationState, derived: Derived): void
   dispose(): void
 }
 

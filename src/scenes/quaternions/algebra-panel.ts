@@ -29,7 +29,7 @@ import {
   type UnitName,
 } from './model'
 import { formatHamilton, parseQuaternion, parseScalar } from './parse'
-import { LAMBDA_LIMIT, type State } from './state'
+import { LAMBDA_LIMIT, type QuaternionsState } from './state'
 
 export interface AlgebraPanel {
   /** The figures: products, operations, the i, j, k table (for frame.views). */
@@ -39,9 +39,9 @@ export interface AlgebraPanel {
   /** The note on i, j, k and the history (for frame.notes). */
   readonly notes: HTMLElement[]
   /** Shows the state's quaternions in the fields (those not being typed in). */
-  sync(state: State): void
+  sync(state: QuaternionsState): void
   /** Recomputes the results; the formulas are typeset only while the part is shown. */
-  update(state: State): void
+  update(state: QuaternionsState): void
   /** What inspect() reports of this part. */
   snapshot(): Record<string, unknown>
 }

@@ -7,7 +7,7 @@ import { el, type FieldHandle } from '../../ui/controls'
 import type { SceneState } from '../../ui/scene-state'
 import { displayNumber } from './format'
 import { exactNumberText, type Parsed } from './parse'
-import type { State } from './state'
+import type { QuaternionsState } from './state'
 import type { panelStrings } from './panel-strings'
 import type { SceneKey } from './strings'
 
@@ -17,7 +17,7 @@ export type Key = SceneKey | keyof (typeof panelStrings)['en']
 export interface Lab {
   readonly t: Translate<Key>
   readonly lang: Lang
-  readonly store: SceneState<State>
+  readonly store: SceneState<QuaternionsState>
   /** Names a field (data-field, for tests) and lists it for inspect()'s errors. */
   register<T>(name: string, field: FieldHandle<T>): FieldHandle<T>
 }

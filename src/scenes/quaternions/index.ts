@@ -6,22 +6,18 @@
  * q p q⁻¹ in 3D (axis, angle, point, the lecture's matrix, the double cover and composition: ./rotation-panel.ts
  * and ./view.ts). Pure logic lives in parse.ts (text ↔ quaternion), model.ts (the derived numbers), format.ts
  * (numbers and TeX) and state.ts (the URL codec, the presets, the limits). This file wires them together. The
- * two panels load after the first frame (docs/scenes.md) and are built from the state as it is then; the view, its
- * caption band (./band.ts) and the numbers it shows (model.ts, rotationLab) are there from the start.
+ * frame loads the two panels (./panel.ts) after the first frame (docs/scenes.md); the view, its caption band
+ * (./band.ts) and the numbers it shows (model.ts, rotationLab) are there from the start.
  */
-import type { SceneDefinition, SceneInstance } from '../../app/scene'
-import { loadLanguage, translator } from '../../app/i18n'
-import { DisposeBag } from '../../render/dispose'
+import type { SceneDefinition } from '../../app/scene'
+import { translator } from '../../app/i18n'
 import { button, el } from '../../ui/dom'
-import type { FieldHandle } from '../../ui/controls'
 import { createParameterPlayer } from '../../ui/player'
 import { createSceneState } from '../../ui/scene-state'
-import type { AlgebraPanel } from './algebra-panel'
-import { afterFirstFrame } from '../../ui/after-first-frame'
-import type { Lab } from './fields'
-import type { RotationPanel } from './rotation-panel'
+import type { QuaternionsPanel, QuaternionsScene } from './panel'
 import { createRotationBand } from './band'
-import { rotationLab } from './rotation-model'
+import { meta } from './meta'
+import { rotationLab, type RotationLab } from './rotation-model'
 import { DEG } from '../../math/units'
 import {
   ANGLE_LIMIT_DEGREES,
@@ -30,34 +26,33 @@ import {
   encode,
   LIMITS,
   PRESETS,
+  ROTATION_KEYS,
   type Part,
-  type State,
+  type QuaternionsState,
 } from './state'
 import { strings, type SceneKey } from './strings'
 import { createRotationView } from './view'
 import './quaternions.css'
 
-const ROTATION_KEYS = ['axis', 'thetaDegrees', 'point', 'axis2', 'theta2Degrees', 'showComposition'] as const
-
-const definition: SceneDefinition<State> = {
+const definition: SceneDefinition<QuaternionsState, QuaternionsScene, QuaternionsPanel> = {
   id: 'quaternions',
+  meta,
   defaults,
   decode,
   encode,
+  panel: () => import('./panel'),
+  exercises: () => import('./exercises'),
   mount(context, initial) {
     const lang = context.lang
     const t = translator(strings, lang)
     const frame = context.frame
-    const bag = new DisposeBag()
+    const { bag } = context
     // Every region of the lab is scoped by this class (its CSS, and the tests' view of "the lab").
     context.root.classList.add('quat-lab')
-    const fields = new Map<string, FieldHandle<unknown>>()
-    const store = createSceneState<State>(structuredClone(initial), {
+    bag.add(() => context.root.classList.remove('quat-lab'))
+    const store = createSceneState<QuaternionsState>(structuredClone(initial), {
       effects: [
         { keys: ['part'], run: (s) => showPart(s.part) },
-        { keys: ['qa', 'qb', 'lambda'], run: (s) => algebra?.sync(s) },
-        { keys: ['qa', 'qb', 'lambda', 'part'], run: (s) => computeAlgebra(s) },
-        { keys: ROTATION_KEYS, run: (s) => rotation?.sync(s) },
         { keys: ROTATION_KEYS, run: (s) => computeRotation(s) },
         { keys: 'any', run: () => context.renderer.requestRender() },
       ],
@@ -80,14 +75,9 @@ const definition: SceneDefinition<State> = {
       ]),
       playButton,
     )
-    /** The panels, once they have loaded (after the first frame); until then what they would show is skipped. */
-    let algebra: AlgebraPanel | null = null
-    let rotation: RotationPanel | null = null
-    let disposed = false
     const rotationCell = frame.addView({ label: t('view'), className: 'quat-view' })
     rotationCell.band.classList.add('quat-band')
     const band = createRotationBand(t, rotationCell.band)
-    bag.add(() => rotation?.dispose())
 
     const view = createRotationView(
       context.renderer,
@@ -100,6 +90,7 @@ const definition: SceneDefinition<State> = {
 
     // ----- state → screen -----
     let snapshot: Record<string, unknown> = {}
+    let numbers: RotationLab | null = null
     const compute = (run: () => void): void => {
       try {
         run()
@@ -108,17 +99,15 @@ const definition: SceneDefinition<State> = {
         console.warn('quaternions: could not compute', error)
       }
     }
-    const computeAlgebra = (s: State): void => compute(() => algebra?.update(s))
-    const computeRotation = (s: State): void =>
+    const computeRotation = (s: QuaternionsState): void =>
       compute(() => {
-        const numbers = rotationLab({
+        numbers = rotationLab({
           ...s,
           thetaRadians: s.thetaDegrees * DEG,
           theta2Radians: s.theta2Degrees * DEG,
         })
         const { rotation: r, composition: c, orderMatters } = numbers
         band.showComposition(s.showComposition)
-        rotation?.update(s, numbers)
         view.update({
           axis: r.axis,
           thetaRadians: r.thetaRadians,
@@ -133,17 +122,10 @@ const definition: SceneDefinition<State> = {
     function showPart(part: Part): void {
       for (const name of ['algebra', 'rotation'] as const)
         partButtons[name].setAttribute('aria-pressed', String(part === name))
-      if (algebra) algebra.controls.hidden = part !== 'algebra'
-      if (rotation) {
-        rotation.controls.hidden = part !== 'rotation'
-        rotation.readouts.hidden = part !== 'rotation'
-      }
-      // The part not shown leaves the views: a hidden .view would be an invisible canvas for anyone looking for
-      // the scene's view (the renderer skips detached views), and the grid fits the cells that are there.
-      const [shown, gone] =
-        part === 'algebra' ? [algebra?.cell, rotationCell.cell] : [rotationCell.cell, algebra?.cell]
-      gone?.remove()
-      if (shown && !shown.isConnected) frame.views.append(shown)
+      // The part not shown leaves the views (the panel places the algebra's cell): a hidden .view would be an
+      // invisible canvas for anyone looking for the scene's view (the renderer skips detached views).
+      if (part === 'algebra') rotationCell.cell.remove()
+      else if (!rotationCell.cell.isConnected) frame.views.append(rotationCell.cell)
     }
 
     const setPart = (part: Part): void => {
@@ -170,46 +152,11 @@ const definition: SceneDefinition<State> = {
       player.toggle()
     }
 
-    const loaded = afterFirstFrame()
-      .then(() =>
-        Promise.all([import('./algebra-panel'), import('./rotation-panel'), import('./panel-strings')]),
-      )
-      .then(async ([{ createAlgebraPanel }, { createRotationPanel }, { panelTranslate }]) => {
-        // The panels' own text (panel-strings.ts) arrives with them: its table in this language first.
-        await loadLanguage(lang)
-        if (disposed) return
-        const lab: Lab = {
-          t: panelTranslate(lang),
-          lang,
-          store,
-          register(name, field) {
-            fields.set(name, field as FieldHandle<unknown>)
-            field.element.dataset.field = name
-            return field
-          },
-        }
-        const turning = createRotationPanel(lab)
-        rotation = turning
-        frame.readouts.append(turning.readouts)
-        frame.controls.append(turning.controls)
-        frame.notes.append(turning.notes)
-        const shown = createAlgebraPanel(lab)
-        algebra = shown
-        turning.controls.before(shown.controls)
-        // The notes: the definition and the properties (algebra), the rotation matrix and q p q⁻¹ in 4×4 form,
-        // history.
-        const [definitionNote, propertiesNote, ...otherNotes] = shown.notes
-        turning.notes.before(definitionNote, propertiesNote)
-        turning.notes.after(...otherNotes)
-        const state = store.value
-        showPart(state.part)
-        shown.sync(state)
-        computeAlgebra(state)
-        turning.sync(state)
-        computeRotation(state)
-      })
-
-    const instance: SceneInstance = {
+    store.refresh()
+    return {
+      store,
+      rotationNumbers: () => numbers!,
+      computeSafely: compute,
       presets: PRESETS.map((p) =>
         t(p.label as SceneKey)
           .replace(/q_a/g, 'qa')
@@ -240,13 +187,13 @@ const definition: SceneDefinition<State> = {
         }
         return false
       },
-      inspect() {
+      inspect(panel) {
         const errors: Record<string, string> = {}
-        for (const [name, field] of fields) {
+        for (const [name, field] of panel?.fields ?? []) {
           const message = field.element.querySelector('.field-error')?.textContent
           if (message) errors[name] = message
         }
-        const { selectedCell, ...algebraSnapshot } = algebra?.snapshot() ?? { selectedCell: null }
+        const { selectedCell, ...algebraSnapshot } = panel?.snapshot() ?? { selectedCell: null }
         return JSON.parse(
           JSON.stringify({
             state: store.value,
@@ -259,15 +206,7 @@ const definition: SceneDefinition<State> = {
           }),
         )
       },
-      loaded,
-      dispose() {
-        disposed = true
-        bag.dispose()
-        context.root.classList.remove('quat-lab')
-      },
     }
-    store.refresh()
-    return instance
   },
 }
 

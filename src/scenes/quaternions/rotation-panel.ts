@@ -20,7 +20,7 @@ import {
   type RotationLab,
 } from './model'
 import { MAX_COMPONENT, parseScalar } from './parse'
-import { ANGLE_LIMIT_DEGREES, normalized, POINT_LIMIT, type State } from './state'
+import { ANGLE_LIMIT_DEGREES, normalized, POINT_LIMIT, type QuaternionsState } from './state'
 
 export interface RotationPanel {
   /** The readouts (for frame.readouts). */
@@ -32,9 +32,9 @@ export interface RotationPanel {
   /** Stops a pending typeset. */
   dispose(): void
   /** Shows the state's vectors and angles in the fields and sliders (those not being typed in). */
-  sync(state: State): void
+  sync(state: QuaternionsState): void
   /** Shows the rotation's numbers (computed by index.ts from the state: model.ts, rotationLab). */
-  update(state: State, numbers: RotationLab): void
+  update(state: QuaternionsState, numbers: RotationLab): void
 }
 
 type VectorName = 'axis' | 'point' | 'axis2'

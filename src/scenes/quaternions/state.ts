@@ -8,7 +8,7 @@ import { MAX_COMPONENT, MIN_COMPONENT } from './components'
 export type Part = 'algebra' | 'rotation'
 export const PARTS: readonly Part[] = ['algebra', 'rotation']
 
-export interface State {
+export interface QuaternionsState {
   part: Part
   /** The calculator's two quaternions [s, x, y, z] (never zero: both are inverted and normalized on screen). */
   qa: number[]
@@ -48,7 +48,7 @@ export const LAMBDA_LIMIT = LIMITS.lambda
 
 const SQRT1_3 = 1 / Math.sqrt(3)
 
-export function defaults(): State {
+export function defaults(): QuaternionsState {
   return {
     part: 'algebra',
     // The slide's example: qa = [2, −2i + 3j − 4k], qb = [1, −2i + 5j − 6k].
@@ -74,7 +74,7 @@ export function normalized(v: readonly number[]): number[] {
 }
 
 /** The presets (keys 1–7), as data: a label key of strings.ts and the part of the state it sets. */
-export const PRESETS: readonly { label: string; patch: Partial<State> }[] = [
+export const PRESETS: readonly { label: string; patch: Partial<QuaternionsState> }[] = [
   { label: 'presetSlide', patch: { part: 'algebra', qa: [2, -2, 3, -4], qb: [1, -2, 5, -6] } },
   { label: 'presetUnits', patch: { part: 'algebra', qa: [0, 1, 0, 0], qb: [0, 0, 1, 0] } },
   {
@@ -107,7 +107,7 @@ export const PRESETS: readonly { label: string; patch: Partial<State> }[] = [
   },
 ]
 
-export function decode(params: URLSearchParams): { state: State; invalid: string[] } {
+export function decode(params: URLSearchParams): { state: QuaternionsState; invalid: string[] } {
   const read = new ParamReader(params)
   const d = defaults()
   const quaternion = (name: string, fallback: number[]): number[] => {
@@ -145,7 +145,7 @@ const sameNumbers = (a: readonly number[], b: readonly number[]): boolean =>
   a.length === b.length && a.every((v, i) => formatParamNumber(v) === formatParamNumber(b[i]))
 
 /** Only what differs from the defaults. Axes are written with 10 digits, enough to read back within 1e-9. */
-export function encode(state: State): URLSearchParams {
+export function encode(state: QuaternionsState): URLSearchParams {
   const d = defaults()
   const params = new URLSearchParams()
   if (state.part !== d.part) params.set('part', state.part)
@@ -161,3 +161,13 @@ export function encode(state: State): URLSearchParams {
   if (state.showComposition !== d.showComposition) params.set('compose', state.showComposition ? '1' : '0')
   return params
 }
+
+/** The keys of the rotation part (its numbers, its view and its fields). */
+export const ROTATION_KEYS = [
+  'axis',
+  'thetaDegrees',
+  'point',
+  'axis2',
+  'theta2Degrees',
+  'showComposition',
+] as const

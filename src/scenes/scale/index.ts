@@ -6,31 +6,30 @@
  * remedy, a local data set with its own origin, makes it exact again (view.ts says how).
  *
  * This file is wiring only: the state (state.ts) through one store, the view (view.ts), the panel (panel.ts,
- * loaded after the first frame and built from the state as it is then: docs/scenes.md).
+ * which the frame loads after the first frame: docs/scenes.md).
  */
 import type { SceneDefinition } from '../../app/scene'
 import { translator } from '../../app/i18n'
-import { DisposeBag } from '../../render/dispose'
 import { createSceneState } from '../../ui/scene-state'
 import { float32Spacing, sliderFromDistance } from './model'
-import type { ScalePanel, ScalePanelActions } from './panel'
-import { afterFirstFrame } from '../../ui/after-first-frame'
-import { LIMITS, PRESETS, decode, defaults, encode, type State } from './state'
+import type { ScalePanel, ScaleScene } from './panel'
+import { LIMITS, PRESETS, decode, defaults, encode, type ScaleState } from './state'
+import { meta } from './meta'
 import { strings } from './strings'
 import { createScaleView } from './view'
 import './scale.css'
 
-/** Readouts follow the drift at most this often (ms): numbers that change 60 times a second cannot be read. */
-const READOUT_INTERVAL_MS = 150
-
-const definition: SceneDefinition<State> = {
+const definition: SceneDefinition<ScaleState, ScaleScene, ScalePanel> = {
   id: 'scale',
+  meta,
   defaults,
   decode,
   encode,
+  panel: () => import('./panel'),
+  exercises: () => import('./exercises'),
   mount(context, initial) {
     const t = translator(strings, context.lang)
-    const bag = new DisposeBag()
+    const { bag } = context
     const { view: viewElement, band } = context.frame.addView({ label: t('view'), className: 'scale-view' })
     const view = createScaleView(context.renderer, viewElement)
     bag.add(() => view.dispose())
@@ -40,16 +39,6 @@ const definition: SceneDefinition<State> = {
     }
     const toggleRemedy = (): void => void store.set({ localOrigin: !store.value.localOrigin })
     const togglePlay = (): void => void store.set({ drift: !store.value.drift })
-    const actions: ScalePanelActions = {
-      setDistance,
-      toggleRemedy,
-      togglePlay,
-      resetCamera: () => view.resetCamera(),
-    }
-    /** The panel, once it has loaded (after the first frame); until then the effects skip it. */
-    let panel: ScalePanel | null = null
-    let disposed = false
-    bag.add(() => (disposed = true))
 
     // ----- animation: the camera drift -----
     let stopAnimation: (() => void) | null = null
@@ -62,47 +51,25 @@ const definition: SceneDefinition<State> = {
     }
     bag.add(() => stopAnimation?.())
 
-    // The error is measured on the matrices of each draw; while drifting the readout follows at a readable pace.
-    let lastReadout = 0
-    // The measurement runs only for a readout that is shown (it walks the person's vertex buffer).
-    view.onBeforeRender(() => {
-      if (!panel) return
-      const now = performance.now()
-      if (now - lastReadout > READOUT_INTERVAL_MS || !stopAnimation) {
-        lastReadout = now
-        panel.showError(view.measure())
-      }
-    })
-
-    const store = createSceneState<State>(
+    const store = createSceneState<ScaleState>(
       { ...initial, drift: initial.drift && !context.reducedMotion },
       {
         effects: [
           { keys: ['distance', 'localOrigin'], run: (s) => view.update(s) },
           { keys: ['drift'], run: (s) => syncAnimation(s.drift) },
-          {
-            keys: 'any',
-            run: (s) => {
-              panel?.show(s, view.largestBufferCoordinate())
-              panel?.showError(view.measure())
-            },
-          },
         ],
         report: context.stateChanged,
       },
     )
     store.refresh()
 
-    const loaded = afterFirstFrame()
-      .then(() => import('./panel'))
-      .then(({ createScalePanel }) => {
-        if (disposed) return
-        panel = createScalePanel(context.frame, band, t, context.lang, actions)
-        panel.show(store.value, view.largestBufferCoordinate())
-        panel.showError(view.measure())
-      })
-
     return {
+      store,
+      view,
+      band,
+      t,
+      actions: { setDistance, toggleRemedy, togglePlay, resetCamera: () => view.resetCamera() },
+      animating: () => stopAnimation !== null,
       presets: PRESETS.map((p) => t(p.label)),
       applyPreset: (index) => void store.set(PRESETS[index].state),
       togglePlay,
@@ -120,7 +87,7 @@ const definition: SceneDefinition<State> = {
         toggleRemedy()
         return true
       },
-      inspect: () => ({
+      inspect: (panel) => ({
         state: store.value,
         spacing: float32Spacing(store.value.distance),
         vertexError: view.measure(),
@@ -128,8 +95,6 @@ const definition: SceneDefinition<State> = {
         cameraDistanceToMarker: view.cameraDistanceToMarker(),
         readouts: panel?.readouts() ?? null,
       }),
-      loaded,
-      dispose: () => bag.dispose(),
     }
   },
 }

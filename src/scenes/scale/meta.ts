@@ -3,6 +3,8 @@ import type { SceneMeta } from '../../app/scene-meta'
 
 export const meta: SceneMeta = {
   id: 'scale',
+  /** Its place in the lecture (the home page, the navigation, the keys ] and [). */
+  order: 3,
   part: 'errors',
   title: {
     pl: 'Problemy skalowania',

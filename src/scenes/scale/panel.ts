@@ -2,15 +2,20 @@
  * The scale scene's DOM: the caption band, the big readouts, the distance controls and the remedy switch, the
  * toolbar's drift and camera buttons, and the notes. No three.js here.
  */
-import type { Lang, Translate } from '../../app/i18n'
-import type { SceneFrame } from '../../ui/scene-frame'
+import type { Translate } from '../../app/i18n'
+import type { MountedScene, SceneContext } from '../../app/scene'
+import type { SceneState } from '../../ui/scene-state'
 import { button, el, numberField, readout } from '../../ui/controls'
 import { MAX_DISTANCE, distanceFromSlider, float32Spacing, formatLength, sliderFromDistance } from './model'
-import { LIMITS, type State } from './state'
+import { LIMITS, type ScaleState } from './state'
+import type { ScaleView } from './view'
 import type { ScaleKey } from './strings'
 
 /** An error above this (metres) is shown in the error colour: the person visibly deforms. */
 const VISIBLE_ERROR = 0.005
+
+/** Readouts follow the drift at most this often (ms): numbers that change 60 times a second cannot be read. */
+const READOUT_INTERVAL_MS = 150
 
 export interface ScalePanelActions {
   setDistance(distance: number): void
@@ -19,20 +24,24 @@ export interface ScalePanelActions {
   resetCamera(): void
 }
 
+/** What the panel (panel.ts) needs of the mounted scene. */
+export interface ScaleScene extends MountedScene<ScalePanel> {
+  readonly store: SceneState<ScaleState>
+  readonly view: ScaleView
+  readonly band: HTMLElement
+  readonly t: Translate<ScaleKey>
+  readonly actions: ScalePanelActions
+  /** True while the camera drifts (the readouts then follow at a readable pace). */
+  animating(): boolean
+}
+
 export interface ScalePanel {
-  /** Shows the state (the error too: call showError after). */
-  show(state: Readonly<State>, largestBufferCoordinate: number): void
-  showError(error: number): void
   readouts(): { distance: string; spacing: string; error: string; largest: string }
 }
 
-export function createScalePanel(
-  frame: SceneFrame,
-  band: HTMLElement,
-  t: Translate<ScaleKey>,
-  lang: Lang,
-  actions: ScalePanelActions,
-): ScalePanel {
+export function createPanel(context: SceneContext<ScaleState>, scene: ScaleScene): ScalePanel {
+  const { frame, lang } = context
+  const { band, t, actions, view } = scene
   const length = (metres: number, significant = 3): string => formatLength(metres, lang, significant)
 
   // ----- readouts -----
@@ -112,31 +121,50 @@ export function createScalePanel(
     el('p', { className: 'scale-hint', text: t('errorHint') }),
   )
 
+  const update = (state: Readonly<ScaleState>, largest: number): void => {
+    const distanceText = length(state.distance)
+    band.textContent = t(state.localOrigin ? 'captionLocal' : 'captionWorld', { distance: distanceText })
+    slider.value = String(sliderFromDistance(state.distance))
+    kmField.set(state.distance / 1000)
+    readDistance.set(distanceText)
+    readSpacing.set(length(float32Spacing(state.distance)))
+    readLargest.set(length(largest, 4))
+    remedyButton.textContent = state.localOrigin ? t('remedyOn') : t('remedyOff')
+    remedyButton.setAttribute('aria-pressed', String(state.localOrigin))
+    // "▶ Camera drift": the glyph, and the words (which a small embed hides; the name stays whole).
+    const label = state.drift ? t('pause') : t('play')
+    const space = label.indexOf(' ')
+    playButton.replaceChildren(
+      el('span', { className: 'tool-glyph', text: label.slice(0, space) }),
+      el('span', { className: 'tool-text', text: label.slice(space) }),
+    )
+    playButton.setAttribute('aria-label', label)
+    playButton.setAttribute('aria-pressed', String(state.drift))
+  }
+  const updateError = (error: number): void => {
+    readError.set(length(error, 2))
+    readError.value.classList.toggle('scale-error-visible', error > VISIBLE_ERROR)
+  }
+  context.bag.add(
+    scene.store.watch({
+      keys: 'any',
+      run: (state) => {
+        update(state, view.largestBufferCoordinate())
+        updateError(view.measure())
+      },
+    }),
+  )
+  // The error is measured on the matrices of each draw; while drifting the readout follows at a readable pace.
+  let lastReadout = 0
+  view.onBeforeRender(() => {
+    const now = performance.now()
+    if (now - lastReadout > READOUT_INTERVAL_MS || !scene.animating()) {
+      lastReadout = now
+      updateError(view.measure())
+    }
+  })
+
   return {
-    show(state, largest) {
-      const distanceText = length(state.distance)
-      band.textContent = t(state.localOrigin ? 'captionLocal' : 'captionWorld', { distance: distanceText })
-      slider.value = String(sliderFromDistance(state.distance))
-      kmField.set(state.distance / 1000)
-      readDistance.set(distanceText)
-      readSpacing.set(length(float32Spacing(state.distance)))
-      readLargest.set(length(largest, 4))
-      remedyButton.textContent = state.localOrigin ? t('remedyOn') : t('remedyOff')
-      remedyButton.setAttribute('aria-pressed', String(state.localOrigin))
-      // "▶ Camera drift": the glyph, and the words (which a small embed hides; the name stays whole).
-      const label = state.drift ? t('pause') : t('play')
-      const space = label.indexOf(' ')
-      playButton.replaceChildren(
-        el('span', { className: 'tool-glyph', text: label.slice(0, space) }),
-        el('span', { className: 'tool-text', text: label.slice(space) }),
-      )
-      playButton.setAttribute('aria-label', label)
-      playButton.setAttribute('aria-pressed', String(state.drift))
-    },
-    showError(error) {
-      readError.set(length(error, 2))
-      readError.value.classList.toggle('scale-error-visible', error > VISIBLE_ERROR)
-    },
     readouts: () => ({
       distance: readDistance.value.textContent ?? '',
       spacing: readSpacing.value.textContent ?? '',

@@ -6,7 +6,7 @@ import { ParamReader, formatParamNumber } from '../../app/params'
 import type { Decoded } from '../../app/scene'
 import { MAX_DISTANCE, MIN_DISTANCE } from './model'
 
-export interface State {
+export interface ScaleState {
   /** The airport's distance from the world origin, metres. */
   distance: number
   /** The remedy: a local data set with its own origin. */
@@ -20,21 +20,21 @@ export const LIMITS = {
   distance: { min: MIN_DISTANCE, max: MAX_DISTANCE },
 } as const
 
-export function defaults(): State {
+export function defaults(): ScaleState {
   return { distance: 1e6, localOrigin: false, drift: true }
 }
 
-export function decode(params: URLSearchParams): Decoded<State> {
+export function decode(params: URLSearchParams): Decoded<ScaleState> {
   const d = defaults()
   const read = new ParamReader(params)
-  return read.result<State>({
+  return read.result<ScaleState>({
     distance: read.number('d', d.distance, LIMITS.distance),
     localOrigin: read.boolean('local', d.localOrigin),
     drift: read.boolean('drift', d.drift),
   })
 }
 
-export function encode(state: State): URLSearchParams {
+export function encode(state: ScaleState): URLSearchParams {
   const d = defaults()
   const params = new URLSearchParams()
   if (state.distance !== d.distance) params.set('d', formatParamNumber(state.distance))
@@ -45,7 +45,7 @@ export function encode(state: State): URLSearchParams {
 
 export type PresetKey = 'presetNear' | 'preset1000' | 'preset10000' | 'presetRemedy'
 
-export const PRESETS: readonly { label: PresetKey; state: Omit<State, 'drift'> }[] = [
+export const PRESETS: readonly { label: PresetKey; state: Omit<ScaleState, 'drift'> }[] = [
   { label: 'presetNear', state: { distance: 1, localOrigin: false } },
   { label: 'preset1000', state: { distance: 1e6, localOrigin: false } },
   { label: 'preset10000', state: { distance: 1e7, localOrigin: false } },

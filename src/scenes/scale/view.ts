@@ -13,7 +13,7 @@ import type { SharedRenderer } from '../../app/renderer'
 import { lightsOf } from '../../render/bake-lambert'
 import { createStage } from '../../render/stage'
 import { largestCoordinate, vertexError } from './model'
-import type { State } from './state'
+import type { ScaleState } from './state'
 import { LAYOUT, createAirport } from './world'
 
 const SKY = 0xbcd7ef
@@ -25,7 +25,7 @@ const _modelView = new Matrix4()
 
 export interface ScaleView {
   /** Rewrites the vertex buffers for the state's D and mode; the camera keeps its place relative to the airport. */
-  update(state: Readonly<State>): void
+  update(state: Readonly<ScaleState>): void
   /** Moves the camera along its drift by `delta` seconds. */
   drift(delta: number): void
   /** The camera back where it starts. */

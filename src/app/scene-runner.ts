@@ -1,0 +1,57 @@
+/**
+ * The frame's side of the scene contract (src/app/scene.ts), written once for every scene: mount the scene with a
+ * DisposeBag of the frame's, load its panel after the first frame and create it from the state as it is then,
+ * hand the panel to the scene's inspect(), and dispose all of it, the panel first, when the scene is left.
+ */
+import { DisposeBag } from '../render/dispose'
+import { afterFirstFrame } from '../ui/after-first-frame'
+import { loadLanguage } from './i18n'
+import type { AnySceneDefinition, SceneContext, SceneInstance } from './scene'
+
+export interface RunningScene {
+  /** What the shell's keys, toolbar, host bridge and test hook drive. */
+  readonly instance: SceneInstance
+  /** Resolves once the panel is in place (at once for a scene without one); rejects if it failed to load. */
+  readonly loaded: Promise<void>
+  /** Disposes the panel and the scene (everything in the bag). */
+  dispose(): void
+}
+
+export function runScene(
+  definition: AnySceneDefinition,
+  context: Omit<SceneContext<unknown>, 'bag'>,
+  initial: unknown,
+): RunningScene {
+  const bag = new DisposeBag()
+  const full: SceneContext<unknown> = { ...context, bag }
+  let scene
+  try {
+    scene = definition.mount(full, initial)
+  } catch (error) {
+    bag.dispose()
+    throw error
+  }
+  let panel: unknown = null
+  const loadPanel = definition.panel
+  const loaded = loadPanel
+    ? afterFirstFrame()
+        .then(() => loadPanel())
+        .then(async (module) => {
+          // The panel's own text (panel-strings.ts) arrives with its module: its table in this language first.
+          await loadLanguage(context.lang)
+          if (bag.disposed) return // left before the panel arrived
+          const created: unknown = await module.createPanel(full, scene)
+          if (!bag.disposed) panel = created
+        })
+    : Promise.resolve()
+  // The scene's own getters (playing) and methods stay its own: the instance only replaces inspect, which reads
+  // the panel the frame holds.
+  const instance = Object.create(scene, {
+    inspect: { value: () => scene.inspect(panel) },
+  }) as SceneInstance
+  return {
+    instance,
+    loaded,
+    dispose: () => bag.dispose(),
+  }
+}
