@@ -6,7 +6,7 @@
 import { DisposeBag } from '../render/dispose'
 import { afterFirstFrame } from '../ui/after-first-frame'
 import { loadLanguage } from './i18n'
-import type { AnySceneDefinition, SceneContext, SceneInstance } from './scene'
+import type { AnySceneDefinition, SceneContext, SceneInstance, SceneKey } from './scene'
 
 export interface RunningScene {
   /** What the shell's keys, toolbar, host bridge and test hook drive. */
@@ -44,10 +44,20 @@ export function runScene(
           if (!bag.disposed) panel = created
         })
     : Promise.resolve()
-  // The scene's own getters (playing) and methods stay its own: the instance only replaces inspect, which reads
-  // the panel the frame holds.
+  // The scene's own getters (playing) and methods stay its own: the instance adds inspect, which reads the panel
+  // the frame holds, and the help's lines and the key handler made from the scene's one list of keys.
+  const keys: readonly SceneKey[] = scene.keys ?? []
   const instance = Object.create(scene, {
     inspect: { value: () => scene.inspect(panel) },
+    shortcuts: {
+      value: keys.flatMap(({ keys, shown, label }) => (label ? [{ key: shown ?? keys[0], label }] : [])),
+    },
+    onKey: {
+      value: (event: KeyboardEvent): boolean => {
+        const entry = keys.find((candidate) => candidate.keys.includes(event.key))
+        return entry ? entry.run(event) !== false : false
+      },
+    },
   }) as SceneInstance
   return {
     instance,

@@ -88,11 +88,28 @@ export interface SceneInstance {
   inspect(): unknown
 }
 
+/** One of a scene's own keys: the frame lists it in the help (when it has a label) and calls it. */
+export interface SceneKey {
+  /** The KeyboardEvent.key values it answers. */
+  readonly keys: readonly string[]
+  /** How the help writes it; the first key by default. */
+  readonly shown?: string
+  /** The help's line; without one the key works but is not listed (another entry names it). */
+  readonly label?: string
+  /** Handles the key; returning false leaves it to the frame. */
+  run(event: KeyboardEvent): boolean | void
+}
+
 /**
  * What a scene's mount() returns: the instance, with `inspect` reading the panel that the frame holds (null until
- * it has loaded), and whatever the scene's own panel needs of it (its store, views, actions).
+ * it has loaded), its own keys as one list (from which the frame makes `shortcuts` and `onKey`), and whatever the
+ * scene's own panel needs of it (its store, views, actions).
  */
-export interface MountedScene<Panel = unknown> extends Omit<SceneInstance, 'inspect'> {
+export interface MountedScene<Panel = unknown> extends Omit<
+  SceneInstance,
+  'inspect' | 'shortcuts' | 'onKey'
+> {
+  readonly keys?: readonly SceneKey[]
   inspect(panel: Panel | null): unknown
 }
 

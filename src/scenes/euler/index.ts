@@ -150,14 +150,7 @@ const definition: SceneDefinition<EulerState, EulerScene, EulerPanel> = {
       },
       togglePlay,
       step,
-      shortcuts: [{ key: 'r', label: t('keyReset') }],
-      onKey(event) {
-        if (event.key === 'r') {
-          goTo(0, false)
-          return true
-        }
-        return false
-      },
+      keys: [{ keys: ['r'], label: t('keyReset'), run: () => goTo(0, false) }],
       inspect(panel) {
         const state = store.value
         const now = sideQuaternions(state.angles, state.order, progress)

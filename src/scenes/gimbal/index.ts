@@ -117,6 +117,12 @@ const definition: SceneDefinition<GimbalState, GimbalScene, GimbalPanel> = {
       change({ ...preset.state, angles: [...preset.state.angles] })
     }
 
+    /** ↑ and ↓: the angle the keys change, the one before or after. */
+    const select = (by: number): void => {
+      selectedAngle = (selectedAngle + by) % 3
+      selected.emit(selectedAngle)
+    }
+
     const nudge = (amount: number): void => {
       stopDemo()
       const value = store.value.angles[selectedAngle] + amount
@@ -208,38 +214,19 @@ const definition: SceneDefinition<GimbalState, GimbalScene, GimbalPanel> = {
       setState: (next: GimbalState, options: { animate: boolean }) => turnTo(next, options.animate),
       togglePlay: () => toggleDemo(),
       step: (direction) => nudge(direction),
-      shortcuts: [
-        { key: '↑', label: t('keyAngleUp') },
-        { key: '↓', label: t('keyAngleDown') },
-        { key: '← →', label: t('keyNudge') },
-        { key: 'g', label: t('keyDemo') },
-        { key: 'r', label: t('keyReset') },
-        { key: 'p', label: t('keyPair') },
+      keys: [
+        { keys: ['ArrowUp'], shown: '↑', label: t('keyAngleUp'), run: () => select(2) },
+        { keys: ['ArrowDown'], shown: '↓', label: t('keyAngleDown'), run: () => select(1) },
+        {
+          keys: ['ArrowLeft', 'ArrowRight'],
+          shown: '← →',
+          label: t('keyNudge'),
+          run: (event) => nudge((event.key === 'ArrowLeft' ? -1 : 1) * (event.shiftKey ? 10 : 1)),
+        },
+        { keys: ['g'], label: t('keyDemo'), run: toggleDemo },
+        { keys: ['r'], label: t('keyReset'), run: () => applyPreset(0) },
+        { keys: ['p'], label: t('keyPair'), run: () => pair.toggle() },
       ],
-      onKey(event) {
-        switch (event.key) {
-          case 'ArrowUp':
-          case 'ArrowDown':
-            selectedAngle = (selectedAngle + (event.key === 'ArrowUp' ? 2 : 1)) % 3
-            selected.emit(selectedAngle)
-            return true
-          case 'ArrowLeft':
-          case 'ArrowRight':
-            nudge((event.key === 'ArrowLeft' ? -1 : 1) * (event.shiftKey ? 10 : 1))
-            return true
-          case 'g':
-            toggleDemo()
-            return true
-          case 'r':
-            applyPreset(0)
-            return true
-          case 'p':
-            pair.toggle()
-            return true
-          default:
-            return false
-        }
-      },
       inspect(panel) {
         const state = store.value
         const derived = derive(state)

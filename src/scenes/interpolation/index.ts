@@ -212,37 +212,34 @@ const definition: SceneDefinition<InterpolationState, InterpolationScene> = {
         )
         setTime(Number(next.toFixed(6)))
       },
-      shortcuts: [
-        { key: 'o', label: t('keyOverlay') },
-        { key: 'a', label: t('keyAxis') },
-        { key: 'n', label: t('keyNlerp') },
-        { key: 's', label: t('keyShortest') },
-        { key: 'Home / End', label: t('keyHome') },
+      keys: [
+        {
+          keys: ['o'],
+          label: t('keyOverlay'),
+          run: () => void store.set({ layout: store.value.layout === 'side' ? 'overlay' : 'side' }),
+        },
+        {
+          keys: ['a'],
+          label: t('keyAxis'),
+          run: () => void store.set({ showAxisAngle: !store.value.showAxisAngle }),
+        },
+        {
+          keys: ['n'],
+          label: t('keyNlerp'),
+          run: () => void store.set({ showNlerp: !store.value.showNlerp }),
+        },
+        {
+          keys: ['s'],
+          label: t('keyShortest'),
+          run: () => void store.set({ shortest: !store.value.shortest }),
+        },
+        {
+          keys: ['Home', 'End'],
+          shown: 'Home / End',
+          label: t('keyHome'),
+          run: (event) => setTime(event.key === 'Home' ? 0 : 1),
+        },
       ],
-      onKey(event) {
-        const state = store.value
-        switch (event.key) {
-          case 'o':
-            store.set({ layout: state.layout === 'side' ? 'overlay' : 'side' })
-            return true
-          case 'a':
-            store.set({ showAxisAngle: !state.showAxisAngle })
-            return true
-          case 'n':
-            store.set({ showNlerp: !state.showNlerp })
-            return true
-          case 's':
-            store.set({ shortest: !state.shortest })
-            return true
-          case 'Home':
-            setTime(0)
-            return true
-          case 'End':
-            setTime(1)
-            return true
-        }
-        return false
-      },
       inspect,
     }
   },

@@ -178,18 +178,12 @@ const definition: SceneDefinition<MoonState, MoonScene> = {
         return runner.playing
       },
       step: (direction) => runner.step(direction),
-      shortcuts: [
-        { key: 'r', label: t('keyReset') },
-        { key: 'j', label: t('keyJump') },
-        { key: 'Esc', label: t('keyCancel') },
-        { key: '←', label: t('keyBack') },
+      keys: [
+        { keys: ['r'], label: t('keyReset'), run: () => runner.reset() },
+        { keys: ['j'], label: t('keyJump'), run: () => events.jumpAsked.emit() },
+        { keys: ['Escape'], shown: 'Esc', label: t('keyCancel'), run: () => runner.cancel() },
+        { keys: [], shown: '←', label: t('keyBack'), run: () => false },
       ],
-      onKey(event) {
-        if (event.key === 'r') runner.reset()
-        else if (event.key === 'j') events.jumpAsked.emit()
-        else if (event.key !== 'Escape' || !runner.cancel()) return false
-        return true
-      },
       inspect: () => ({
         state: { ...store.value, frame: sim.frame },
         frame: sim.frame,

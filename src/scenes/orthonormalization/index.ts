@@ -107,22 +107,20 @@ const definition: SceneDefinition<OrthonormalizationState, OrthonormalizationSce
         presets: PRESETS.map((p) => t(p.label)),
         applyPreset,
         step: (direction) => setStep(store.value.step + direction),
-        shortcuts: [
-          { key: t('keySpaceName'), label: t('keyNextStep') },
-          { key: 'n', label: t('keyNewSeed') },
+        keys: [
+          {
+            keys: [' '],
+            shown: t('keySpaceName'),
+            label: t('keyNextStep'),
+            run(event) {
+              // Space steps through the recipe, 0 → 1 → 2 → 3 → 0; on a button it presses the button.
+              if ((event.target as HTMLElement | null)?.closest?.('button, a, summary')) return false
+              const { min, max } = LIMITS.step
+              setStep(store.value.step >= max ? min : store.value.step + 1)
+            },
+          },
+          { keys: ['n'], label: t('keyNewSeed'), run: newSeed },
         ],
-        onKey(event) {
-          if (event.key === ' ') {
-            // Space steps through the recipe, 0 → 1 → 2 → 3 → 0; on a button it presses the button.
-            if ((event.target as HTMLElement | null)?.closest?.('button, a, summary')) return false
-            const { min, max } = LIMITS.step
-            setStep(store.value.step >= max ? min : store.value.step + 1)
-            return true
-          }
-          if (event.key !== 'n') return false
-          newSeed()
-          return true
-        },
         inspect: (panel) => ({
           state: store.value,
           source: derived.a,

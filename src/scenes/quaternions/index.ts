@@ -175,18 +175,11 @@ const definition: SceneDefinition<QuaternionsState, QuaternionsScene, Quaternion
         const theta = store.value.thetaDegrees + LIMITS.stepDegrees * direction
         store.set({ thetaDegrees: Math.max(-ANGLE_LIMIT_DEGREES, Math.min(ANGLE_LIMIT_DEGREES, theta)) })
       },
-      shortcuts: [
-        { key: 'a', label: t('shortcutAlgebra') },
-        { key: 'r', label: t('shortcutRotation') },
-        { key: '← →', label: t('shortcutAngle') },
+      keys: [
+        { keys: ['a'], label: t('shortcutAlgebra'), run: () => setPart('algebra') },
+        { keys: ['r'], label: t('shortcutRotation'), run: () => setPart('rotation') },
+        { keys: [], shown: '← →', label: t('shortcutAngle'), run: () => false },
       ],
-      onKey(event) {
-        if (event.key === 'a' || event.key === 'r') {
-          setPart(event.key === 'a' ? 'algebra' : 'rotation')
-          return true
-        }
-        return false
-      },
       inspect(panel) {
         const errors: Record<string, string> = {}
         for (const [name, field] of panel?.fields ?? []) {

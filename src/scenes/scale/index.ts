@@ -78,15 +78,10 @@ const definition: SceneDefinition<ScaleState, ScaleScene, ScalePanel> = {
       },
       step: (direction) =>
         setDistance(10 ** (Math.round(sliderFromDistance(store.value.distance)) + direction)),
-      shortcuts: [
-        { key: 'o', label: t('keyRemedy') },
-        { key: '← →', label: t('keyDistance') },
+      keys: [
+        { keys: ['o'], label: t('keyRemedy'), run: toggleRemedy },
+        { keys: [], shown: '← →', label: t('keyDistance'), run: () => false },
       ],
-      onKey(event) {
-        if (event.key !== 'o') return false
-        toggleRemedy()
-        return true
-      },
       inspect: (panel) => ({
         state: store.value,
         spacing: float32Spacing(store.value.distance),
