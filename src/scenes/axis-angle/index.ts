@@ -13,7 +13,7 @@ import { DEG, quat } from '../../math'
 import { createParameterPlayer } from '../../ui/player'
 import { createSceneState } from '../../ui/scene-state'
 import { strings } from './strings'
-import { EulerTurn, compose, compositionAt, sphericalZUp, type Composition } from './model'
+import { EulerTurn, compose, compositionAt, type Composition } from './model'
 import {
   COMPOSITION_KEYS,
   KEYFRAME_KEYS,
@@ -28,6 +28,7 @@ import {
 import { createAxisAngleViews } from './view'
 import type { AxisAngleScene } from './panel'
 import { bandTexts, type AtK } from './bands'
+import { snapshot } from './inspect'
 import { meta } from './meta'
 import './axis-angle.css'
 
@@ -154,51 +155,16 @@ const definition: SceneDefinition<AxisAngleState, AxisAngleScene> = {
         const next = Math.min(1, Math.max(0, Math.round((k + direction * K_STEP) / K_STEP) * K_STEP))
         store.set({ k: Number(next.toFixed(6)) })
       },
-      inspect() {
-        const state = store.value
-        const { lecture, slerp, deviation } = atK(state.k)
-        const spherical = sphericalZUp(turn.turn.axis)
-        return {
-          state,
+      inspect: () =>
+        snapshot({
+          state: store.value,
           playing: player.playing,
-          turn: {
-            axis: turn.turn.axis,
-            angleDegrees: turn.turn.angle / DEG,
-            longitudeDegrees: spherical.longitude / DEG,
-            latitudeDegrees: spherical.latitude / DEG,
-            quaternionAtK: turn.turnedAt(state.k),
-            endErrorDegrees: quat.angleBetween(turn.turnedAt(1), turn.qTo) / DEG,
-          },
-          lecture: {
-            a1: turn.first.axis,
-            theta1Degrees: turn.first.angle / DEG,
-            a2: turn.second.axis,
-            theta2Degrees: turn.second.angle / DEG,
-            b: turn.lectureB,
-            phiDegrees: turn.lecturePhi / DEG,
-            axisAtK: lecture.axis,
-            thetaAtKDegrees: lecture.angle / DEG,
-            quaternionAtK: lecture.quaternion,
-            slerpAtK: slerp,
-            deviationFromSlerpDegrees: deviation / DEG,
-            maxDeviationFromSlerpDegrees: maxDeviation / DEG,
-          },
-          composition: {
-            q1: composition.q1,
-            q2: composition.q2,
-            product: composition.product,
-            equivalentAxis: composition.equivalent.axis,
-            equivalentAngleDegrees: composition.equivalent.angle / DEG,
-            otherOrderAngleDegrees: composition.otherOrder.angle / DEG,
-            otherOrderAxis: composition.otherOrder.axis,
-            naiveAngleDegrees: composition.naive.angle / DEG,
-            naiveErrorDegrees: composition.naiveErrorRadians / DEG,
-          },
-          views: views.count,
-          axisArrowDirection: views.axisArrowDirection(),
-          labelOverlaps: views.labelOverlaps(),
-        }
-      },
+          turn,
+          composition,
+          maxDeviation,
+          atK,
+          views,
+        }),
     }
   },
 }

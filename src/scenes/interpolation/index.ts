@@ -8,18 +8,15 @@
  */
 import type { SceneDefinition } from '../../app/scene'
 import { translator } from '../../app/i18n'
-import { DEG } from '../../math'
 import { createParameterPlayer } from '../../ui/player'
 import { createSceneState } from '../../ui/scene-state'
 import { createSignal } from '../../ui/signal'
 import { strings } from './strings'
-import { Interpolation, maxTrailSeparation, summarizeSpeed, type MethodCurves } from './model'
+import { Interpolation, type MethodCurves } from './model'
 import {
   KEYFRAME_KEYS,
   METHODS,
   PRESETS,
-  SLIDE_FROM,
-  SLIDE_TO,
   T_STEP,
   decode,
   defaults,
@@ -31,6 +28,7 @@ import {
 } from './state'
 import { NOSE_BODY, WING_BODY, createInterpolationViews, type DragTarget } from './view'
 import type { InterpolationScene } from './panel'
+import { snapshot } from './inspect'
 import { meta } from './meta'
 import './interpolation.css'
 
@@ -140,47 +138,6 @@ const definition: SceneDefinition<InterpolationState, InterpolationScene> = {
 
     store.refresh()
 
-    const inspect = (): unknown => {
-      const state = store.value
-      const methods = shownMethods(state)
-      const slerp = curves.get('slerp')!
-      const perMethod: Record<string, unknown> = {}
-      for (const m of METHODS) {
-        const sample = model.sample(m, state.t)
-        const curve = curves.get(m)!
-        perMethod[m] = {
-          shown: methods.includes(m),
-          anglesDegrees: sample.anglesDegrees,
-          quaternion: sample.quaternion,
-          fromStartDegrees: sample.fromStartDegrees,
-          toEndDegrees: sample.toEndDegrees,
-          speed: summarizeSpeed(curve.speedDegrees),
-          travelDegrees: curve.travelDegrees,
-          trail: {
-            noseLengthDegrees: curve.trail.noseLengthDegrees,
-            wingLengthDegrees: curve.trail.wingLengthDegrees,
-            noseMaxSeparationFromSlerpDegrees: maxTrailSeparation(curve.trail.nose, slerp.trail.nose),
-            wingMaxSeparationFromSlerpDegrees: maxTrailSeparation(curve.trail.wing, slerp.trail.wing),
-            noseEnd: Array.from(curve.trail.nose.slice(-3)),
-          },
-        }
-      }
-      return {
-        state,
-        shownMethods: methods,
-        views: views.count,
-        playing: player.playing,
-        separationDegrees: model.separation / DEG,
-        shortestArc: { dot: model.dot, flipped: model.flipped, slerpTravelDegrees: model.slerpTravel / DEG },
-        slerpSpeedMaxDeviation: summarizeSpeed(slerp.speedDegrees).maxDeviation,
-        methods: perMethod,
-        isSlideExample:
-          state.order === 'xyz' &&
-          SLIDE_FROM.every((v, i) => v === state.fromDegrees[i]) &&
-          SLIDE_TO.every((v, i) => v === state.toDegrees[i]),
-      }
-    }
-
     return {
       store,
       player,
@@ -240,7 +197,8 @@ const definition: SceneDefinition<InterpolationState, InterpolationScene> = {
           run: (event) => setTime(event.key === 'Home' ? 0 : 1),
         },
       ],
-      inspect,
+      inspect: () =>
+        snapshot({ state: store.value, model, curves, views: views.count, playing: player.playing }),
     }
   },
 }
