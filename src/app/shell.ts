@@ -16,7 +16,8 @@ import { safeStorage } from './language'
 import type { SceneEntry } from './registry'
 import type { SharedRenderer } from './renderer'
 import { parseOrigin, parseRoute, type Route } from './route'
-import type { SceneDefinition, SceneInstance } from './scene'
+import type { AnySceneDefinition, SceneInstance } from './scene'
+import { runScene, type RunningScene } from './scene-runner'
 import { addExercises, addShellTools } from './scene-additions'
 import { createShellParts, type ShellCore, type ShellParts } from './shell-parts'
 import { shellStrings, type ShellKey } from './strings'
@@ -25,8 +26,10 @@ import { createSceneFrame, type SceneFrame } from '../ui/scene-frame'
 
 interface Mounted {
   entry: SceneEntry
-  definition: SceneDefinition<unknown>
+  definition: AnySceneDefinition
   state: unknown
+  /** The scene as the frame runs it (src/app/scene-runner.ts); null where it could not mount. */
+  running: RunningScene | null
   instance: SceneInstance | null
   root: HTMLElement
   frame: SceneFrame
@@ -102,12 +105,7 @@ export class Shell implements ShellCore {
 
   // ----- the scene's lifecycle -----
 
-  private mount(
-    entry: SceneEntry,
-    definition: SceneDefinition<unknown>,
-    state: unknown,
-    route?: Route,
-  ): void {
+  private mount(entry: SceneEntry, definition: AnySceneDefinition, state: unknown, route?: Route): void {
     const title = entry.meta.title[this.lang]
     document.title = `${title} · ${this.t('appTitle')}`
     const frame = createSceneFrame(entry.id, {
@@ -124,14 +122,15 @@ export class Shell implements ShellCore {
     this.markCurrentNav()
     this.tour?.decorate(page, this.lang) // Tour hook 2/3: the step's band above the frame
     document.body.dataset.scene = entry.id
-    const mounted: Mounted = { entry, definition, state, instance: null, root, frame }
+    const mounted: Mounted = { entry, definition, state, running: null, instance: null, root, frame }
     this.mounted = mounted
     if (!this.renderer) {
       root.append(this.messageCard(this.t('noWebgl')))
       return
     }
     try {
-      mounted.instance = definition.mount(
+      const running = runScene(
+        definition,
         {
           root,
           frame,
@@ -148,11 +147,13 @@ export class Shell implements ShellCore {
         },
         state,
       )
+      mounted.running = running
+      mounted.instance = running.instance
       // Ready once the scene's panel (if it loads later) and the shell's tools are in place.
       const tools = this.buildShellTools(mounted).catch((error: unknown) => {
         console.warn('toolbar failed to load', error)
       })
-      Promise.all([mounted.instance.loaded, tools]).then(
+      Promise.all([running.loaded, tools]).then(
         () => {
           if (this.mounted === mounted) document.body.dataset.ready = 'true'
         },
@@ -196,9 +197,9 @@ export class Shell implements ShellCore {
     this.mounted = null
     delete document.body.dataset.ready
     delete document.body.dataset.scene
-    if (mounted?.instance) {
+    if (mounted?.running) {
       try {
-        mounted.instance.dispose()
+        mounted.running.dispose()
       } catch (error) {
         console.error('scene failed to dispose', error)
       }

@@ -73,7 +73,6 @@ function greedyScene() {
     presets: ['a', 'b', 'c'],
     applyPreset: (index) => void taken.push(`preset ${index}`),
     inspect: () => null,
-    dispose: () => {},
   }
   return { instance, taken }
 }
@@ -163,7 +162,7 @@ describe('a scene’s declared shortcuts', () => {
     expect(error).toHaveBeenCalledTimes(1)
     expect(String(error.mock.calls[0][0])).toMatch(/demo.*f, c, l, s, \[, \], \?/)
     error.mockClear()
-    reportKeyClashes('demo', { inspect: () => null, dispose: () => {}, shortcuts: [{ key: 'h', label: '' }] })
+    reportKeyClashes('demo', { inspect: () => null, shortcuts: [{ key: 'h', label: '' }] })
     expect(error).not.toHaveBeenCalled()
   })
 })

@@ -4,44 +4,42 @@
  * interpolation and by nlerp. Side by side (one view per method, cameras in step) or overlaid as ghosts.
  *
  * Wiring only: the numbers come from model.ts (pure, unit-tested), the state from state.ts, the views from
- * view.ts, the plots from plots.ts, the DOM from panel.ts (both loaded after the first frame, docs/scenes.md).
+ * view.ts, the plots from plots.ts, the DOM from panel.ts (which the frame loads after the first frame: docs/scenes.md).
  */
-import type { SceneDefinition, SceneInstance } from '../../app/scene'
-import { loadLanguage, translator } from '../../app/i18n'
-import { DEG } from '../../math'
+import type { SceneDefinition } from '../../app/scene'
+import { translator } from '../../app/i18n'
 import { createParameterPlayer } from '../../ui/player'
 import { createSceneState } from '../../ui/scene-state'
+import { createSignal } from '../../ui/signal'
 import { strings } from './strings'
-import { Interpolation, maxTrailSeparation, summarizeSpeed, type MethodCurves } from './model'
+import { Interpolation, type MethodCurves } from './model'
 import {
+  KEYFRAME_KEYS,
   METHODS,
   PRESETS,
-  SLIDE_FROM,
-  SLIDE_TO,
   T_STEP,
   decode,
   defaults,
   encode,
+  VIEW_KEYS,
   shownMethods,
   type InterpolationState,
   type Method,
 } from './state'
 import { NOSE_BODY, WING_BODY, createInterpolationViews, type DragTarget } from './view'
-import type { InterpolationPlots } from './plots'
-import type { InterpolationPanel, PanelActions } from './panel'
-import { afterFirstFrame } from '../../ui/after-first-frame'
+import type { InterpolationScene } from './panel'
+import { snapshot } from './inspect'
+import { meta } from './meta'
 import './interpolation.css'
 
-/** The keys that change the two keyframes (and so every curve). */
-const KEYFRAME_KEYS = ['fromDegrees', 'toDegrees', 'order', 'shortest'] as const
-/** The keys that change which views there are. */
-const VIEW_KEYS = ['showAxisAngle', 'showNlerp', 'layout'] as const
-
-const definition: SceneDefinition<InterpolationState> = {
+const definition: SceneDefinition<InterpolationState, InterpolationScene> = {
   id: 'interpolation',
+  meta,
   defaults,
   decode,
   encode,
+  panel: () => import('./panel'),
+  exercises: () => import('./exercises'),
   mount(context, initial) {
     const { lang, frame } = context
     const t = translator(strings, lang)
@@ -50,6 +48,7 @@ const definition: SceneDefinition<InterpolationState> = {
     let randomSeed = 1
     let dragTarget: DragTarget = 'camera'
     let dragging = false
+    const dragEnded = createSignal()
 
     const views = createInterpolationViews({
       renderer: context.renderer,
@@ -67,28 +66,12 @@ const definition: SceneDefinition<InterpolationState> = {
           store.set(which === 'from' ? { fromDegrees: degrees } : { toDegrees: degrees }),
         end() {
           dragging = false
-          plots?.build(shownMethods(store.value), curves)
+          dragEnded.emit()
         },
         order: () => store.value.order,
       },
     })
-    /** The plots, with the panel (after the first frame). */
-    let plots: InterpolationPlots | null = null
-    const actions: PanelActions = {
-      set: (patch) => store.set(patch),
-      togglePlay: () => player.toggle(),
-      scrub(value) {
-        player.setPlaying(false)
-        store.set({ t: value })
-      },
-      setDragTarget(target) {
-        dragTarget = target
-        views.setDragTarget(target)
-      },
-    }
-    /** The panel, once it has loaded (after the first frame); until then the effects skip it. */
-    let panel: InterpolationPanel | null = null
-    let disposed = false
+    context.bag.add(() => views.dispose())
 
     const samplesAt = (state: InterpolationState): Map<Method, ReturnType<Interpolation['sample']>> =>
       new Map(shownMethods(state).map((m) => [m, model.sample(m, state.t)]))
@@ -101,7 +84,6 @@ const definition: SceneDefinition<InterpolationState> = {
             model = new Interpolation(state.fromDegrees, state.toDegrees, state.order, state.shortest)
             // Curves for all four methods are cheap (4 × 121 samples) and keep inspect() complete.
             curves = new Map(METHODS.map((m) => [m, model.curves(m, NOSE_BODY, WING_BODY)]))
-            panel?.updateKeyframes(state, model)
           },
         },
         {
@@ -109,22 +91,9 @@ const definition: SceneDefinition<InterpolationState> = {
           run(state, changed) {
             if (VIEW_KEYS.some((key) => changed.has(key))) views.rebuild(state, curves)
             else views.rebuildTrails(curves)
-            if (!dragging) plots?.build(shownMethods(state), curves)
           },
         },
-        {
-          keys: [...KEYFRAME_KEYS, ...VIEW_KEYS, 'trails', 'speed', 'loop'],
-          run: (state) => panel?.sync(state),
-        },
-        {
-          keys: 'any',
-          run(state) {
-            const samples = samplesAt(state)
-            views.update(state, model, samples)
-            panel?.updateTime(state, samples)
-            plots?.redraw()
-          },
-        },
+        { keys: 'any', run: (state) => views.update(state, model, samplesAt(state)) },
       ],
       report: context.stateChanged,
     })
@@ -138,6 +107,7 @@ const definition: SceneDefinition<InterpolationState> = {
       loop: () => store.value.loop,
       onStop: () => undefined,
     })
+    context.bag.add(() => player.dispose())
 
     const applyPreset = (index: number): void => {
       const preset = PRESETS[index]
@@ -158,7 +128,7 @@ const definition: SceneDefinition<InterpolationState> = {
       // The random pair's generator loads the first time it is asked for; pairs asked for in a row come in order.
       const seed = randomSeed++
       void import('./random-pair').then(({ randomPair }) => {
-        if (!disposed) apply(randomPair(seed))
+        if (!context.bag.disposed) apply(randomPair(seed))
       })
     }
     const setTime = (value: number): void => {
@@ -168,68 +138,24 @@ const definition: SceneDefinition<InterpolationState> = {
 
     store.refresh()
 
-    // The panel is built from the state as it is when its module arrives.
-    const loaded = afterFirstFrame()
-      .then(() => Promise.all([import('./panel'), import('./plots'), import('./keyframe-drag')]))
-      .then(async ([{ createInterpolationPanel }, { createInterpolationPlots }, { attachKeyframeDrag }]) => {
-        // Their own text (panel-strings.ts) arrives with them: its table in this language first.
-        await loadLanguage(lang)
-        if (disposed) return
-        // Before the panel, where a keyframe is chosen to drag.
-        views.enableKeyframeDrag(attachKeyframeDrag)
-        const state = store.value
-        plots = createInterpolationPlots({ lang, time: () => store.value.t })
-        const shown = createInterpolationPanel(frame, state, lang, actions, plots.element)
-        plots.build(shownMethods(state), curves)
-        panel = shown
-        player.setButton(shown.playButton)
-        shown.updateKeyframes(state, model)
-        shown.sync(state)
-        shown.updateTime(state, samplesAt(state))
-      })
-
-    const inspect = (): unknown => {
-      const state = store.value
-      const methods = shownMethods(state)
-      const slerp = curves.get('slerp')!
-      const perMethod: Record<string, unknown> = {}
-      for (const m of METHODS) {
-        const sample = model.sample(m, state.t)
-        const curve = curves.get(m)!
-        perMethod[m] = {
-          shown: methods.includes(m),
-          anglesDegrees: sample.anglesDegrees,
-          quaternion: sample.quaternion,
-          fromStartDegrees: sample.fromStartDegrees,
-          toEndDegrees: sample.toEndDegrees,
-          speed: summarizeSpeed(curve.speedDegrees),
-          travelDegrees: curve.travelDegrees,
-          trail: {
-            noseLengthDegrees: curve.trail.noseLengthDegrees,
-            wingLengthDegrees: curve.trail.wingLengthDegrees,
-            noseMaxSeparationFromSlerpDegrees: maxTrailSeparation(curve.trail.nose, slerp.trail.nose),
-            wingMaxSeparationFromSlerpDegrees: maxTrailSeparation(curve.trail.wing, slerp.trail.wing),
-            noseEnd: Array.from(curve.trail.nose.slice(-3)),
-          },
-        }
-      }
-      return {
-        state,
-        shownMethods: methods,
-        views: views.count,
-        playing: player.playing,
-        separationDegrees: model.separation / DEG,
-        shortestArc: { dot: model.dot, flipped: model.flipped, slerpTravelDegrees: model.slerpTravel / DEG },
-        slerpSpeedMaxDeviation: summarizeSpeed(slerp.speedDegrees).maxDeviation,
-        methods: perMethod,
-        isSlideExample:
-          state.order === 'xyz' &&
-          SLIDE_FROM.every((v, i) => v === state.fromDegrees[i]) &&
-          SLIDE_TO.every((v, i) => v === state.toDegrees[i]),
-      }
-    }
-
-    const instance: SceneInstance = {
+    return {
+      store,
+      player,
+      views,
+      actions: {
+        set: (patch) => store.set(patch),
+        togglePlay: () => player.toggle(),
+        scrub: setTime,
+        setDragTarget(target) {
+          dragTarget = target
+          views.setDragTarget(target)
+        },
+      },
+      model: () => model,
+      curves: () => curves,
+      samplesAt,
+      dragging: () => dragging,
+      dragEnded,
       presets: PRESETS.map((p) => t(`preset.${p.id}`)),
       applyPreset,
       togglePlay: () => player.toggle(),
@@ -243,47 +169,37 @@ const definition: SceneDefinition<InterpolationState> = {
         )
         setTime(Number(next.toFixed(6)))
       },
-      shortcuts: [
-        { key: 'o', label: t('keyOverlay') },
-        { key: 'a', label: t('keyAxis') },
-        { key: 'n', label: t('keyNlerp') },
-        { key: 'h', label: t('keyShortest') },
-        { key: 'Home / End', label: t('keyHome') },
+      keys: [
+        {
+          keys: ['o'],
+          label: t('keyOverlay'),
+          run: () => void store.set({ layout: store.value.layout === 'side' ? 'overlay' : 'side' }),
+        },
+        {
+          keys: ['a'],
+          label: t('keyAxis'),
+          run: () => void store.set({ showAxisAngle: !store.value.showAxisAngle }),
+        },
+        {
+          keys: ['n'],
+          label: t('keyNlerp'),
+          run: () => void store.set({ showNlerp: !store.value.showNlerp }),
+        },
+        {
+          keys: ['h'],
+          label: t('keyShortest'),
+          run: () => void store.set({ shortest: !store.value.shortest }),
+        },
+        {
+          keys: ['Home', 'End'],
+          shown: 'Home / End',
+          label: t('keyHome'),
+          run: (event) => setTime(event.key === 'Home' ? 0 : 1),
+        },
       ],
-      onKey(event) {
-        const state = store.value
-        switch (event.key) {
-          case 'o':
-            store.set({ layout: state.layout === 'side' ? 'overlay' : 'side' })
-            return true
-          case 'a':
-            store.set({ showAxisAngle: !state.showAxisAngle })
-            return true
-          case 'n':
-            store.set({ showNlerp: !state.showNlerp })
-            return true
-          case 'h':
-            store.set({ shortest: !state.shortest })
-            return true
-          case 'Home':
-            setTime(0)
-            return true
-          case 'End':
-            setTime(1)
-            return true
-        }
-        return false
-      },
-      inspect,
-      loaded,
-      dispose() {
-        disposed = true
-        player.dispose()
-        plots?.dispose()
-        views.dispose()
-      },
+      inspect: () =>
+        snapshot({ state: store.value, model, curves, views: views.count, playing: player.playing }),
     }
-    return instance
   },
 }
 

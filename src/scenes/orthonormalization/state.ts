@@ -18,7 +18,7 @@ import {
 } from './model'
 
 /** The recipe's settings (model.ts) and the view's: which vectors are drawn. */
-export interface State extends RecipeSettings {
+export interface OrthonormalizationState extends RecipeSettings {
   showRows: boolean
   showColumns: boolean
   showInput: boolean
@@ -57,7 +57,7 @@ function urlRounded(values: number[]): number[] {
   return values.map((v) => Number(formatParamNumber(Number(v.toFixed(12)) + 0)))
 }
 
-export function defaults(): State {
+export function defaults(): OrthonormalizationState {
   return {
     source: 'grid',
     matrix: urlRounded(rotationFromDegrees(DEFAULT_ANGLES_DEG)),
@@ -78,10 +78,10 @@ export function defaults(): State {
   }
 }
 
-export function decode(params: URLSearchParams): Decoded<State> {
+export function decode(params: URLSearchParams): Decoded<OrthonormalizationState> {
   const d = defaults()
   const read = new ParamReader(params)
-  return read.result<State>({
+  return read.result<OrthonormalizationState>({
     source: read.choice('source', SOURCES, d.source),
     matrix: read.numbers('m', d.matrix, LIMITS.entry),
     frames: read.number('frames', d.frames, { ...LIMITS.frames, integer: true }),
@@ -102,7 +102,7 @@ export function decode(params: URLSearchParams): Decoded<State> {
   })
 }
 
-export function encode(state: State): URLSearchParams {
+export function encode(state: OrthonormalizationState): URLSearchParams {
   const d = defaults()
   const params = new URLSearchParams()
   const put = (name: string, value: string, fallback: string): void => {
@@ -139,7 +139,7 @@ export type PresetKey =
   | 'presetUniform'
 
 /** The presets (keys 1–9): the slides' claims, each as a state. */
-export const PRESETS: readonly { label: PresetKey; state: Partial<State> }[] = [
+export const PRESETS: readonly { label: PresetKey; state: Partial<OrthonormalizationState> }[] = [
   { label: 'presetNoisy', state: {} },
   { label: 'presetErratum', state: { method: 'slide-literal' } },
   { label: 'presetSteps', state: { step: 0 } },
@@ -167,6 +167,6 @@ export const PRESETS: readonly { label: PresetKey; state: Partial<State> }[] = [
   },
 ]
 
-export function presetState(index: number): State {
+export function presetState(index: number): OrthonormalizationState {
   return { ...defaults(), ...PRESETS[index].state }
 }
