@@ -17,8 +17,12 @@ export default {
   vitest: { configFile: 'tests/math/vitest.config.ts', related: true },
   // Each mutant runs only the tests that reached its code in the first (unmutated) run.
   coverageAnalysis: 'perTest',
-  // The machine's two cores are shared: one test process at a time.
-  concurrency: 1,
+  // Two test processes: the machine has two cores (and shares them; 1 on a busy day: --concurrency 1).
+  concurrency: 2,
+  // A static mutant (a module-level constant, the orders' table of angles.ts) runs every test of tests/math, since
+  // no test can be told apart by what it covers: 11% of the mutants but two thirds of the time. Left out here;
+  // docs/mutation.md says how many there are and how to test them (--ignoreStatic false).
+  ignoreStatic: true,
   // A rerun tests only the mutants whose code or covering tests changed since the last one.
   incremental: true,
   incrementalFile: 'reports/stryker-incremental.json',
@@ -38,6 +42,9 @@ export default {
     'playwright-report',
     'reports',
     'docs',
+    'bench',
+    'scripts',
+    '.stryker-tmp',
   ],
   // A loaded machine slows the tests a few times over; a mutant that loops forever still ends at this bound.
   timeoutMS: 20_000,
