@@ -1,11 +1,14 @@
 /**
  * The unit-test configuration of vite.config.ts, narrowed to the math core's tests: what mutation testing
  * (stryker.config.mjs) runs for each mutant of src/math, so that no mutant waits for the scenes' tests.
+ * The test files share one module graph (no isolation): each mutant's run imports three.js, gl-matrix and the core
+ * once, not once per test file. The tests keep no state between files (fast-check's global seed is set once, in
+ * tests/setup.ts), and Stryker switches mutants at run time through a global, so sharing changes no result.
  */
 import { defineConfig } from 'vitest/config'
 import projectConfig from '../../vite.config'
 
 export default defineConfig((env) => {
   const config = projectConfig(env)
-  return { ...config, test: { ...config.test, include: ['tests/math/**/*.test.ts'] } }
+  return { ...config, test: { ...config.test, include: ['tests/math/**/*.test.ts'], isolate: false } }
 })
