@@ -1,0 +1,87 @@
+/**
+ * The math core's documented choices, each at the one input where another choice would show: the sign of a 180°
+ * quaternion, no sign flip for orthogonal slerp inputs, every row and column index, the Gram matrix's off-diagonal
+ * entries. Expected values are worked by hand from the definitions (integers and halves, exact in float64).
+ */
+import { describe, expect, it } from 'vitest'
+import { mat3, quat } from '../../src/math'
+import { U, fromMat3Bound } from './helpers'
+
+describe('quat.fromMat3 at exactly 180°: s = 0, and the largest component of the vector part is positive', () => {
+  it('about x, y and z', () => {
+    // Rotation by π about a coordinate axis: +1 on that axis' diagonal entry, −1 on the other two.
+    expect(quat.fromMat3([1, 0, 0, 0, -1, 0, 0, 0, -1])).toEqual([0, 1, 0, 0])
+    expect(quat.fromMat3([-1, 0, 0, 0, 1, 0, 0, 0, -1])).toEqual([0, 0, 1, 0])
+    expect(quat.fromMat3([-1, 0, 0, 0, -1, 0, 0, 0, 1])).toEqual([0, 0, 0, 1])
+  })
+  it('about (2, −1, 2)/3, whose largest component is x and z alike, and (−1, 2, 2)/3', () => {
+    // R = 2nnᵀ − I: for n = (2, −1, 2)/3, 2nnᵀ = (2/9)[4 −2 4; −2 1 −2; 4 −2 4]. The trace is −1, so Shepperd takes
+    // the largest diagonal entry, m00 = m22 = 8/9 − 1 = −1/9 (a tie between x and z: x is taken first).
+    const R1 = [8 / 9 - 1, -4 / 9, 8 / 9, -4 / 9, 2 / 9 - 1, -4 / 9, 8 / 9, -4 / 9, 8 / 9 - 1]
+    const q1 = quat.fromMat3(R1)
+    // q = ±[0, n]; x chosen, so x > 0: [0, 2/3, −1/3, 2/3]. Each entry is a ninth rounded once (u/2), less 1 on the
+    // diagonal (exact, Sterbenz): entries within u of R, hence fromMat3Bound(u); the reference thirds round by u/2.
+    const tol = fromMat3Bound(U) + U / 2
+    expect(q1[0]).toBe(0)
+    expect(q1[1]).toBeGreaterThan(0)
+    for (const [i, v] of [0, 2 / 3, -1 / 3, 2 / 3].entries())
+      expect(Math.abs(q1[i] - v)).toBeLessThanOrEqual(tol)
+    const R2 = [2 / 9 - 1, -4 / 9, -4 / 9, -4 / 9, 8 / 9 - 1, 8 / 9, -4 / 9, 8 / 9, 8 / 9 - 1]
+    const q2 = quat.fromMat3(R2)
+    expect(q2[0]).toBe(0)
+    expect(q2[2]).toBeGreaterThan(0)
+    for (const [i, v] of [0, -1 / 3, 2 / 3, 2 / 3].entries())
+      expect(Math.abs(q2[i] - v)).toBeLessThanOrEqual(tol)
+  })
+})
+
+describe('quat.slerp of orthogonal quaternions (a·b = 0 exactly)', () => {
+  it('does not flip b: the sign flip is for a·b < 0 only', () => {
+    // a = 1, b = i: the path is [cos(πt/2), sin(πt/2), 0, 0]; flipping b would give −sin.
+    const mid = quat.slerp([1, 0, 0, 0], [0, 1, 0, 0], 0.5)
+    expect(mid[1]).toBeGreaterThan(0)
+    // θ = acos(0) is within an ulp (2u) of π/2, so tθ within u of π/4; cos and sin add an ulp each (u
+    // below 1), and the products with the exact 1 and 0 entries add nothing: 2u, and √½'s own rounding u/2.
+    expect(Math.abs(mid[0] - Math.SQRT1_2)).toBeLessThanOrEqual(2.5 * U)
+    expect(Math.abs(mid[1] - Math.SQRT1_2)).toBeLessThanOrEqual(2.5 * U)
+    expect(quat.slerp([0, 0, 1, 0], [0, 0, 0, 1], 1)[3]).toBeGreaterThan(0) // b itself, not −b
+  })
+})
+
+describe('mat3 parts', () => {
+  const m = [1, 2, 3, 4, 5, 6, 7, 8, 9]
+  it('every row and every column', () => {
+    expect([0, 1, 2].map((i) => mat3.row(m, i))).toEqual([
+      [1, 2, 3],
+      [4, 5, 6],
+      [7, 8, 9],
+    ])
+    expect([0, 1, 2].map((j) => mat3.column(m, j))).toEqual([
+      [1, 4, 7],
+      [2, 5, 8],
+      [3, 6, 9],
+    ])
+    expect(() => mat3.column(m, 3)).toThrow(RangeError)
+  })
+  it('clone is a plain copy, also of a Float32Array', () => {
+    const c = mat3.clone(new Float32Array(m))
+    expect(Array.isArray(c)).toBe(true)
+    expect(c).toEqual(m)
+    expect(mat3.multiplyScalar(m, -0.5)).toEqual(m.map((x) => -x / 2))
+    expect(mat3.transpose(m)).toEqual([1, 4, 7, 2, 5, 8, 3, 6, 9])
+  })
+  it('determinant by cofactors, each of its six products', () => {
+    // det [2 −3 1; 2 0 −1; 1 4 5] = 2(0 + 4) + 3(10 + 1) + 1(8 − 0) = 49
+    expect(mat3.determinant([2, -3, 1, 2, 0, -1, 1, 4, 5])).toBe(49)
+    // a permutation matrix of each sign
+    expect(mat3.determinant([0, 1, 0, 0, 0, 1, 1, 0, 0])).toBe(1)
+    expect(mat3.determinant([0, 1, 0, 1, 0, 0, 0, 0, 1])).toBe(-1)
+    expect(mat3.determinant([0, 0, 1, 0, 1, 0, 1, 0, 0])).toBe(-1)
+  })
+  it('orthonormalityError counts the off-diagonal entries of MᵀM − I', () => {
+    // Columns (1, 0, 0), (1, 1, 0), (0, 0, 1): MᵀM − I = [0 1 0; 1 1 0; 0 0 0], Frobenius norm √3.
+    expect(mat3.orthonormalityError([1, 1, 0, 0, 1, 0, 0, 0, 1])).toBe(Math.sqrt(3))
+    // Columns (0, 0, 2), (0, 1, 0), (1, 0, 0): MᵀM − I = diag(3, 0, 0): 3.
+    expect(mat3.orthonormalityError([0, 0, 1, 0, 1, 0, 2, 0, 0])).toBe(3)
+  })
+})
