@@ -85,3 +85,42 @@ describe('mat3 parts', () => {
     expect(mat3.orthonormalityError([0, 0, 1, 0, 1, 0, 2, 0, 0])).toBe(3)
   })
 })
+
+describe('quat: the paths that only unusual inputs take', () => {
+  it('nlerp flips b when a·b < 0 (the shorter arc, as slerp), unless shortest is false', () => {
+    // b = −(rotation by 0.5 about z): the same orientation as +that rotation, so the default path is the short one.
+    const a = [1, 0, 0, 0]
+    const b = [-Math.cos(0.25), 0, 0, -Math.sin(0.25)]
+    const short = quat.nlerp(a, b, 0.5)
+    // normalize((a + (−b))/2) = [cos 0.125, 0, 0, sin 0.125]: a few roundings of values ≤ 1 (sum, halving, the norm)
+    expect(Math.abs(short[0] - Math.cos(0.125))).toBeLessThanOrEqual(8 * U)
+    expect(Math.abs(short[3] - Math.sin(0.125))).toBeLessThanOrEqual(8 * U)
+    const long = quat.nlerp(a, b, 0.5, { shortest: false })
+    // normalize(a + b) = [1 − cos 0.25, 0, 0, −sin 0.25]/|…|: s and z of opposite signs, the long way
+    expect(long[0]).toBeGreaterThan(0)
+    expect(long[3]).toBeLessThan(0)
+  })
+  it('normalize keeps huge and subnormal quaternions exact to rounding (the power-of-two rescale)', () => {
+    // 3e200 and 4e200 are decimals rounded once (u/2 relative each); normalizing adds NORMALIZE_ERR (3u): 4u.
+    const huge = quat.normalize([3e200, 0, 4e200, 0])
+    for (const [i, v] of [0.6, 0, 0.8, 0].entries()) expect(Math.abs(huge[i] - v)).toBeLessThanOrEqual(4 * U)
+    // Two equal subnormals: rescaled exactly by 2⁹⁰⁰, then normalized (NORMALIZE_ERR, 3u relative to √½).
+    const tiny = quat.normalize([5e-324, 5e-324, 0, 0])
+    for (const i of [0, 1]) expect(Math.abs(tiny[i] - Math.SQRT1_2)).toBeLessThanOrEqual(3 * U)
+  })
+  it('fromAxisAngleInto normalizes the axis', () => {
+    const q = quat.fromAxisAngleInto([0, 0, 0, 0], [0, 0, 2], 1)
+    // sin(½)/2·2 = sin(½) to 2 roundings (u each)
+    expect(Math.abs(q[3] - Math.sin(0.5))).toBeLessThanOrEqual(2 * U)
+    expect(q[0]).toBe(Math.cos(0.5))
+  })
+  it('|q|² that underflows is named so, whichever component is the non-zero one', () => {
+    for (let i = 0; i < 4; i++) {
+      const q = [0, 0, 0, 0]
+      q[i] = 1e-200
+      expect(() => quat.inverse(q)).toThrow(
+        new RangeError('quat.inverse: |q|² underflows float64 (components must be above ~1e-154)'),
+      )
+    }
+  })
+})
