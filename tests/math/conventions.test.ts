@@ -124,3 +124,25 @@ describe('quat: the paths that only unusual inputs take', () => {
     }
   })
 })
+
+describe('slerp and nlerp take any non-zero inputs', () => {
+  it('slerp uses the directions of non-unit inputs', () => {
+    // 2 and 3k are 1 and k scaled: halfway is [√½, 0, 0, √½]; acos(0), cos and sin as in the orthogonal case (2.5u),
+    // plus the normalizations of a and b (3u each: NORMALIZE_ERR)
+    const mid = quat.slerp([2, 0, 0, 0], [0, 0, 0, 3], 0.5)
+    for (const [i, v] of [Math.SQRT1_2, 0, 0, Math.SQRT1_2].entries())
+      expect(Math.abs(mid[i] - v)).toBeLessThanOrEqual(5.5 * U)
+    expect(Math.abs(quat.slerp([0, 0, 0.5, 0], [1, 0, 0, 0], 0)[2] - 1)).toBeLessThanOrEqual(3 * U)
+  })
+  it('nlerp gives b and −b the same path (one orientation), by flipping whichever is on the far side', () => {
+    const a = quat.fromAxisAngle([1, 2, 3], 0.3)
+    for (const [axis, angle] of [
+      [[3, -1, 2], 0.9],
+      [[0, 1, -1], 2.8],
+      [[-2, 0.5, 1], 4],
+    ] as const) {
+      const b = quat.fromAxisAngle(axis, angle)
+      for (const t of [0.25, 0.5, 0.75]) expect(quat.nlerp(a, quat.negate(b), t)).toEqual(quat.nlerp(a, b, t))
+    }
+  })
+})
