@@ -21,6 +21,9 @@ export const exercisePanelStrings = defineStrings({
     exerciseShare: 'Link do tego wariantu: {link}',
     exerciseClose: 'Zamknij ćwiczenie',
     exercisePrivacy: 'Postęp zapisuje się tylko w tej przeglądarce.',
+    exerciseNotStored:
+      'Ta przeglądarka nie pozwala zapisać pracy (pamięć pełna lub zablokowana). Odpowiedzi są tylko na tej stronie do jej zamknięcia: pobierz je, żeby ich nie stracić.',
+    exerciseDownload: 'Pobierz odpowiedzi (JSON)',
   },
   en: {
     exercises: 'Exercises',
@@ -41,5 +44,8 @@ export const exercisePanelStrings = defineStrings({
     exerciseShare: 'Link to this variant: {link}',
     exerciseClose: 'Close the exercise',
     exercisePrivacy: 'Progress is kept in this browser only.',
+    exerciseNotStored:
+      'This browser does not let the work be saved (storage full or blocked). The answers stay on this page until it is closed: download them so as not to lose them.',
+    exerciseDownload: 'Download the answers (JSON)',
   },
 })

@@ -1,14 +1,26 @@
 /**
  * The exercise panel under a scene: the list of the scene's exercises, the chosen variant
  * (from `exercise` and `seed` in the URL), answer fields, checking, hints one at a time, the
- * worked solution, and progress kept in localStorage (nothing leaves the browser).
+ * worked solution, and progress kept in localStorage (nothing leaves the browser; in an LMS,
+ * src/scorm/ writes it through to the course as well).
+ *
+ * When the store cannot keep the work beyond this page (full or blocked storage), a `role="alert"`
+ * notice says so and offers the answers as a JSON file. In graded mode (an assignment) the worked
+ * solution and "Another variant" are not offered.
  */
 import { checkAnswers, MAX_SEED, type Exercise, type ExerciseDefinition } from './exercise'
 import { parseNumber, translator, type Lang } from './i18n'
 import { exercisePanelStrings } from './exercise-panel-strings'
 import { button, el, uniqueId } from '../ui/controls'
 import { renderFormula } from '../ui/formula'
-import { emitExerciseCheck, emptyWork, exerciseStore } from './exercise-storage'
+import {
+  emitExerciseCheck,
+  emptyWork,
+  exerciseStore,
+  exportWork,
+  isGraded,
+  type ExerciseStore,
+} from './exercise-storage'
 
 const PROGRESS_KEY = 'animation-lab:exercises'
 
@@ -48,6 +60,24 @@ export interface ExercisePanelOptions {
   onSelect(selection: ExerciseSelection): void
 }
 
+/** The file offered when the work cannot be stored: every record the store holds, as JSON. */
+function downloadLink(store: ExerciseStore, label: string): HTMLAnchorElement {
+  const link = el('a', {
+    className: 'exercise-download',
+    text: label,
+    attrs: { href: '#', download: 'animation-lab-answers.json' },
+  })
+  link.addEventListener('click', () => {
+    const text = JSON.stringify({
+      app: 'animation-lab',
+      savedAt: new Date().toISOString(),
+      work: exportWork(store),
+    })
+    link.href = `data:application/json;charset=utf-8,${encodeURIComponent(text)}`
+  })
+  return link
+}
+
 export interface ExercisePanel {
   readonly element: HTMLElement
   /** What the panel shows, for tests: the open exercise's expected answers and the last check. */
@@ -59,7 +89,24 @@ export function createExercisePanel(options: ExercisePanelOptions): ExercisePane
   const element = el('section', { className: 'exercises', attrs: { 'aria-labelledby': 'exercises-title' } })
   const list = el('div', { className: 'exercise-list row' })
   const body = el('div', { className: 'exercise-body' })
-  element.append(el('h2', { text: t('exercises'), attrs: { id: 'exercises-title' } }), list, body)
+  const storageNotice = el('div', { className: 'exercise-storage-notice', attrs: { role: 'alert' } })
+  storageNotice.hidden = true
+  element.append(
+    el('h2', { text: t('exercises'), attrs: { id: 'exercises-title' } }),
+    storageNotice,
+    list,
+    body,
+  )
+  /** Keeps the work; says so out loud, once, when it is kept in this page only. */
+  const keep = (store: ExerciseStore, key: string, work: ReturnType<typeof emptyWork>): void => {
+    work.at = Date.now()
+    if (store.save(key, work) || !storageNotice.hidden) return
+    storageNotice.replaceChildren(
+      el('p', { text: t('exerciseNotStored') }),
+      downloadLink(store, t('exerciseDownload')),
+    )
+    storageNotice.hidden = false
+  }
   let selection = { ...options.selection }
   let current: Exercise | null = null
   let lastCheck: Record<string, boolean> | null = null
@@ -103,13 +150,16 @@ export function createExercisePanel(options: ExercisePanelOptions): ExercisePane
     }
     current = exercise
     const heading = el('h3', { text: `${t('exerciseN', { n })}: ${exercise.title}` })
+    const graded = isGraded()
     const variant = el('p', { className: 'exercise-variant' }, [
       el('span', { text: t('exerciseVariant', { seed: selection.seed }) }),
       ' ',
-      button(t('exerciseNewVariant'), () =>
-        select({ exercise: n, seed: 1 + ((selection.seed * 7919 + 17) % MAX_SEED) }),
-      ),
-      ' ',
+      graded
+        ? null
+        : button(t('exerciseNewVariant'), () =>
+            select({ exercise: n, seed: 1 + ((selection.seed * 7919 + 17) % MAX_SEED) }),
+          ),
+      graded ? null : ' ',
       button(t('exerciseClose'), () => select({ exercise: null, seed: selection.seed })),
     ])
     const prompt = el(
@@ -149,7 +199,7 @@ export function createExercisePanel(options: ExercisePanelOptions): ExercisePane
       input.value = work.answers[id] ?? ''
       input.addEventListener('input', () => {
         work.answers[id] = input.value.slice(0, 40)
-        store.save(workKey, work)
+        keep(store, workKey, work)
       })
     }
     /** Checks the answers; with `restored`, shows a check made before the reload instead. */
@@ -187,7 +237,7 @@ export function createExercisePanel(options: ExercisePanelOptions): ExercisePane
       work.fields = { ...lastCheck }
       work.best = Math.max(work.best, score)
       work.correct ||= all
-      store.save(workKey, work)
+      keep(store, workKey, work)
       emitExerciseCheck({
         scene: options.sceneId,
         exercise: n,
@@ -219,7 +269,7 @@ export function createExercisePanel(options: ExercisePanelOptions): ExercisePane
     const hintButton = button(t('exerciseHint'), () => {
       showHint()
       work.hints = shown
-      store.save(workKey, work)
+      keep(store, workKey, work)
     })
     while (shown < Math.min(work.hints, exercise.hints.length)) showHint()
     if (work.fields) check(work.fields)
@@ -240,7 +290,7 @@ export function createExercisePanel(options: ExercisePanelOptions): ExercisePane
       feedback,
       el('div', { className: 'row' }, [hintButton]),
       hints,
-      solution,
+      ...(graded ? [] : [solution]),
       el('p', { className: 'exercise-share', text: t('exerciseShare', { link }) }),
       el('p', { className: 'exercise-privacy', text: t('exercisePrivacy') }),
     )

@@ -1,28 +1,36 @@
 /**
  * An assignment page and, inside an LMS, the SCORM 1.2 run-time.
  *
- * Before the shell starts: find the LMS's API (api.ts), LMSInitialize, read the student id and
- * the progress (`cmi.suspend_data`), put an exercise store over that progress in place
- * (exercise-storage.ts), and open the first exercise not yet done with the student's own seed.
- * After each check of one of the assignment's exercises: score, lesson status, suspend_data,
- * LMSCommit. LMSFinish when the page goes.
+ * Before the shell starts: find the LMS's API (api.ts) and open a checked session (lms.ts), read the
+ * student id, the language and the progress, merge the LMS's records with this browser's copy
+ * (mergeRecords: the newer wins field by field, nothing is dropped), put a store over the merged
+ * records in place (exercise-storage.ts), and open the first exercise not yet done with the
+ * student's own seed.
  *
- * Outside an LMS (no API, or one that throws or answers 'false') the same page works on its
- * own: progress in localStorage, and a quiet notice where an LMS failed.
+ * Every answer, hint and check is written at once to localStorage (keyed by package, student and
+ * variant) and, when the LMS takes it, to the LMS: at each check at once, answers and hints within
+ * WRITE_DELAY_MS, and at pagehide with LMSFinish. Whatever is not being saved is said in a
+ * `role="alert"` notice in the student's language, and the bar shows "saved to the course" or
+ * "not saved: …" beside the score.
  */
 import {
   exerciseStore,
-  jsonStore,
   localExerciseStore,
+  mergeRecords,
+  mergeWork,
   onExerciseCheck,
+  parseRecords,
   setExerciseStore,
+  setGraded,
   type ExerciseStore,
+  type WorkRecords,
 } from '../app/exercise-storage'
-import { translator, type Lang } from '../app/i18n'
+import { chooseLang, translator, type Lang, type Translate } from '../app/i18n'
 import { SCENES } from '../app/registry'
 import { formatRoute, parseRoute } from '../app/route'
 import { button, el } from '../ui/dom'
-import { call, findApi, type Scorm12Api } from './api'
+import packageFile from '../../scorm.config.json'
+import { findApi } from './api'
 import {
   formatAssignment,
   parseAssignment,
@@ -30,84 +38,87 @@ import {
   summarize,
   workKey,
   type AssignmentItem,
-  type Summary,
 } from './assignment'
 import type { PackageConfig } from './detect'
+import { openLms, type LmsSession, type Problem } from './lms'
 import { assignmentStrings } from './strings'
 import './assignment.css'
 
-/** SCORM 1.2 allows 4096 characters of suspend_data. */
-export const SUSPEND_LIMIT = 4096
+export { SUSPEND_LIMIT, suspendText } from './lms'
 
-interface Lms {
-  studentId: string
-  /** The progress text as the LMS will get it. */
-  suspend: { text: string }
-  report(summary: Summary): boolean
-  finish(): void
+/** Answers and hints reach the LMS this long after the last change (a check goes at once). */
+const WRITE_DELAY_MS = 1500
+const LOCAL_PREFIX = 'animation-lab:scorm'
+const BROWSER_ID_KEY = 'animation-lab:browser-id'
+
+type AssignmentKey = keyof (typeof assignmentStrings)['en']
+
+/** `pl`, `pl-PL`, `Polish`, `polski` → pl; `en-GB`, `English` → en; anything else null. */
+export function langOf(value: string | null | undefined): Lang | null {
+  if (!value) return null
+  if (/^(pl\b|pol)/i.test(value.trim())) return 'pl'
+  if (/^(en\b|eng)/i.test(value.trim())) return 'en'
+  return null
 }
 
-/** The progress as suspend_data: the answers go first when it would not fit. */
-export function suspendText(text: string): string {
-  if (text.length <= SUSPEND_LIMIT) return text
+/** The language the package was built with: its assignment's in scorm.config.json, or the file's. */
+function packageLang(assignment: string): Lang | null {
+  const file = packageFile as { lang?: string; assignments?: { items: string; lang?: string }[] }
+  const own = file.assignments?.find((a) => a.items === assignment)?.lang
+  return langOf(own) ?? langOf(file.lang)
+}
+
+function storage(): Storage | null {
   try {
-    const records = JSON.parse(text) as Record<string, { answers?: unknown }>
-    for (const record of Object.values(records)) record.answers = {}
-    const compact = JSON.stringify(records)
-    return compact.length <= SUSPEND_LIMIT ? compact : '{}'
+    return window.localStorage
   } catch {
-    return '{}'
+    return null
   }
 }
 
-function connect(api: Scorm12Api): Lms | null {
-  if (call(() => api.LMSInitialize('')) === null) return null
-  const studentId = String(call(() => api.LMSGetValue('cmi.core.student_id')) ?? '').slice(0, 255)
-  const suspend = { text: String(call(() => api.LMSGetValue('cmi.suspend_data')) ?? '') }
-  const status = String(call(() => api.LMSGetValue('cmi.core.lesson_status')) ?? '')
-  if (status === '' || status === 'not attempted')
-    call(() => api.LMSSetValue('cmi.core.lesson_status', 'incomplete'))
-  let finished = false
-  const set = (element: string, value: string): boolean =>
-    call(() => api.LMSSetValue(element, value)) !== null
-  return {
-    studentId,
-    suspend,
-    report(summary) {
-      if (finished) return false
-      const ok = [
-        set('cmi.core.score.min', '0'),
-        set('cmi.core.score.max', '100'),
-        set('cmi.core.score.raw', String(summary.raw)),
-        set('cmi.core.lesson_status', summary.status),
-        set('cmi.suspend_data', suspendText(suspend.text)),
-        // Suspend, not a new attempt: the next launch continues from suspend_data.
-        set('cmi.core.exit', 'suspend'),
-      ].every(Boolean)
-      return call(() => api.LMSCommit('')) !== null && ok
-    },
-    finish() {
-      if (finished) return
-      set('cmi.suspend_data', suspendText(suspend.text))
-      set('cmi.core.exit', 'suspend')
-      call(() => api.LMSCommit(''))
-      finished = true
-      call(() => api.LMSFinish(''))
-    },
+/** This browser's own random id (for a student whose id cannot be read), kept in localStorage. */
+function browserId(): string {
+  const store = storage()
+  try {
+    const kept = store?.getItem(BROWSER_ID_KEY)
+    if (kept && /^[0-9a-f]{16}$/.test(kept)) return kept
+  } catch {
+    // Blocked: an id for this visit.
   }
+  const bytes = crypto.getRandomValues(new Uint8Array(8))
+  const id = [...bytes].map((b) => b.toString(16).padStart(2, '0')).join('')
+  try {
+    store?.setItem(BROWSER_ID_KEY, id)
+  } catch {
+    // Not kept: the next visit draws another.
+  }
+  return id
 }
 
-/** The assignment's exercises in suspend_data, the rest (other variants) in localStorage. */
-function lmsStore(lms: Lms, keys: ReadonlySet<string>): ExerciseStore {
-  const local = localExerciseStore()
-  const progress = jsonStore(
-    () => lms.suspend.text,
-    (text) => (lms.suspend.text = text),
-  )
-  return {
-    load: (key) => (keys.has(key) ? progress.load(key) : local.load(key)),
-    save: (key, work) => (keys.has(key) ? progress.save(key, work) : local.save(key, work)),
-    keys: () => [...progress.keys(), ...local.keys()],
+function errorText(t: Translate<AssignmentKey>, code: string): string {
+  if (code === 'threw') return t('errorThrew')
+  if (code === 'false') return t('errorFalse')
+  if (code === 'init') return t('reasonNoApi')
+  return t('errorCode', { code: code.replace(/[^\w-]/g, '').slice(0, 10) })
+}
+
+function noticeText(t: Translate<AssignmentKey>, problem: Problem): string {
+  switch (problem.kind) {
+    case 'read-failed':
+      return t('noticeReadFailed', { error: errorText(t, problem.detail) })
+    case 'write-refused':
+      return t('noticeWriteRefused', { error: errorText(t, problem.detail) })
+    case 'student-id':
+      return t('noticeStudentId', {
+        error:
+          problem.detail === 'empty'
+            ? '—'
+            : problem.detail === 'init'
+              ? t('reasonNoApi')
+              : errorText(t, problem.detail),
+      })
+    case 'suspend-garbage':
+      return t('noticeGarbage', { length: Number(problem.detail) })
   }
 }
 
@@ -118,28 +129,112 @@ export function boot(config: PackageConfig, startShell: () => void): void {
     startShell()
     return
   }
-  let lms: Lms | null = null
-  let lmsFailed = false
-  if (config.scorm) {
-    const api = findApi(window)
-    if (api) {
-      lms = connect(api)
-      lmsFailed = lms === null
-    }
-  }
-  const student = lms?.studentId ?? ''
+  setGraded(true)
+  const api = config.scorm ? findApi(window) : null
+  const noApi = config.scorm && api === null
+  let aside: string | null = null
+  let lmsRecords: WorkRecords | null = null
+  let later: ((records: WorkRecords) => void) | null = null
+  let render = (): void => {}
+  let lms: LmsSession | null = null
+  if (api)
+    lms = openLms(api, {
+      later: (ms, run) => window.setTimeout(run, ms),
+      changed: () => render(),
+      received: (records) => (later ? later(records) : (lmsRecords = records)),
+      keepAside: (text) => (aside = text),
+    })
+
+  const student = config.scorm ? (lms?.studentId ?? `browser-${browserId()}`) : ''
   const seeds = items.map((item) => seedFor(student, item))
-  const keys = new Set(items.map((item, i) => workKey(item, seeds[i])))
-  if (lms) setExerciseStore(lmsStore(lms, keys))
+  const keys = items.map((item, i) => workKey(item, seeds[i]))
+  const keySet = new Set(keys)
+
+  if (config.scorm) {
+    // This browser's copy, merged with the LMS's; both are written from here on.
+    const localKey = `${LOCAL_PREFIX}:${config.assignment}:${student}`
+    let memory: WorkRecords = {}
+    try {
+      memory = parseRecords(storage()?.getItem(localKey) ?? null) ?? {}
+    } catch {
+      memory = {}
+    }
+    if (lmsRecords) memory = mergeRecords(memory, lmsRecords)
+    const persist = (): boolean => {
+      try {
+        const store = storage()
+        if (!store) return false
+        store.setItem(localKey, JSON.stringify(memory))
+        return true
+      } catch {
+        return false
+      }
+    }
+    if (aside !== null)
+      try {
+        storage()?.setItem(`${LOCAL_PREFIX}-aside:${config.assignment}:${student}`, aside)
+      } catch {
+        // Too big or blocked: it stays in the LMS, untouched.
+      }
+    persist()
+    const assignmentRecords = (): WorkRecords =>
+      Object.fromEntries(keys.filter((key) => memory[key]).map((key) => [key, memory[key]]))
+    const summary = () =>
+      summarize(
+        keys.map((key) => memory[key] ?? null),
+        config.mastery,
+      )
+    let timer = 0
+    const writeSoon = (): void => {
+      if (!lms) return
+      window.clearTimeout(timer)
+      timer = window.setTimeout(() => lms?.write(summary(), assignmentRecords()), WRITE_DELAY_MS)
+    }
+    later = (records) => {
+      memory = mergeRecords(memory, records)
+      persist()
+      render()
+    }
+    const local = localExerciseStore()
+    const store: ExerciseStore = {
+      load: (key) => (keySet.has(key) ? (memory[key] ?? null) : local.load(key)),
+      save(key, work) {
+        if (!keySet.has(key)) return local.save(key, work)
+        // Merged, not replaced: a record that came from the LMS after the panel read its own is kept.
+        memory[key] = mergeWork(memory[key] ?? null, { ...work, answers: { ...work.answers } })!
+        writeSoon()
+        return persist()
+      },
+      keys: () => [...new Set([...Object.keys(memory), ...local.keys()])],
+    }
+    setExerciseStore(store)
+    onExerciseCheck((report) => {
+      if (!keySet.has(`${report.scene}:${report.exercise}:${report.seed}`)) return // practice
+      window.clearTimeout(timer)
+      lms?.write(summary(), assignmentRecords())
+      render()
+    })
+    window.addEventListener('pagehide', () => {
+      window.clearTimeout(timer)
+      lms?.finish(summary(), assignmentRecords())
+    })
+  } else {
+    onExerciseCheck(() => render())
+  }
+
   const store = exerciseStore()
-  const works = (): ReturnType<ExerciseStore['load']>[] =>
-    items.map((item, i) => store.load(workKey(item, seeds[i])))
+  const works = () => keys.map((key) => store.load(key))
   const fromAddress = !config.scorm
+  // The language: the LMS's preference, then the student's own choice, then the package's, then the browser's.
+  const startLang: Lang | null = config.scorm
+    ? (langOf(lms?.language) ??
+      chooseLang(new URLSearchParams(), storage(), packageLang(config.assignment) ?? navigator.language))
+    : null
 
   const hashOf = (index: number): string => {
     const current = parseRoute(location.hash, location.search)
     const shell = new URLSearchParams()
-    const lang = current.shellParams.get('lang')
+    const lang = current.shellParams.get('lang') ?? startLang
     if (lang) shell.set('lang', lang)
     shell.set('exercise', String(items[index].exercise))
     shell.set('seed', String(seeds[index]))
@@ -164,7 +259,39 @@ export function boot(config: PackageConfig, startShell: () => void): void {
   startShell()
 
   const bar = el('nav', { className: 'assignment-bar' })
-  const render = (): void => {
+  const notices = el('div', { className: 'assignment-notices' })
+  let shownNotices = ''
+  const renderNotices = (t: Translate<AssignmentKey>, lang: Lang): void => {
+    const texts = [
+      ...(noApi ? [t('noticeNoApi')] : []),
+      ...(lms?.problems() ?? []).map((p) => noticeText(t, p)),
+    ]
+    // Rebuilt only when they change, so that a screen reader hears each alert once.
+    const signature = `${lang}|${texts.join('|')}`
+    if (signature === shownNotices) return
+    shownNotices = signature
+    notices.replaceChildren(
+      ...texts.map((text) => el('p', { className: 'assignment-notice', text, attrs: { role: 'alert' } })),
+    )
+  }
+  const connectionText = (t: Translate<AssignmentKey>): string | null => {
+    if (!config.scorm) return null
+    if (!lms) return t('notSaved', { reason: t('reasonNoApi') })
+    const state = lms.connection()
+    if (state.saved) {
+      if (lms.problems().some((p) => p.kind === 'suspend-garbage'))
+        return t('notSaved', { reason: t('reasonNotOurs') })
+      return t('saved')
+    }
+    const error = errorText(t, state.detail)
+    return t('notSaved', {
+      reason:
+        state.reason === 'read-failed'
+          ? t('reasonReadFailed', { error })
+          : t('reasonWriteRefused', { error }),
+    })
+  }
+  render = (): void => {
     const lang: Lang = document.documentElement.lang === 'pl' ? 'pl' : 'en'
     const t = translator(assignmentStrings, lang)
     const all = works()
@@ -196,6 +323,8 @@ export function boot(config: PackageConfig, startShell: () => void): void {
         : summary.status === 'failed'
           ? t('failed', { mastery: config.mastery })
           : ''
+    const connection = connectionText(t)
+    const saved = lms?.connection().saved === true && connection === t('saved')
     const parts: (Node | null)[] = [
       el('strong', { className: 'assignment-title', text: t('assignment') }),
       list,
@@ -203,32 +332,26 @@ export function boot(config: PackageConfig, startShell: () => void): void {
         className: 'assignment-score',
         text: `${t('score', { score: summary.raw, solved: summary.solved, count: items.length })} ${status}`.trim(),
       }),
+      connection
+        ? el('span', {
+            className: `assignment-connection ${saved ? 'saved' : 'not-saved'}`,
+            text: connection,
+            attrs: { role: 'status' },
+          })
+        : null,
       here >= 0 && all[here]?.correct && next >= 0
         ? button(t('next'), () => {
             location.hash = hashOf(next)
           })
         : null,
-      lmsFailed
-        ? el('span', { className: 'assignment-notice', text: t('lmsFailed'), attrs: { role: 'status' } })
-        : null,
     ]
     bar.replaceChildren(...parts.filter((part): part is Node => part !== null))
+    renderNotices(t, lang)
   }
-  document.querySelector('main')?.before(bar)
+  document.querySelector('main')?.before(bar, notices)
   render()
   window.addEventListener('hashchange', render)
   new MutationObserver(render).observe(document.documentElement, { attributeFilter: ['lang'] })
-
-  onExerciseCheck((report) => {
-    const index = items.findIndex(
-      (item, i) =>
-        item.scene === report.scene && item.exercise === report.exercise && seeds[i] === report.seed,
-    )
-    if (index < 0) return // another variant: practice, not the assignment
-    if (lms && !lms.report(summarize(works(), config.mastery))) lmsFailed = true
-    render()
-  })
-  window.addEventListener('pagehide', () => lms?.finish())
 }
 
 export type { AssignmentItem }
