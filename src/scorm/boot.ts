@@ -177,8 +177,15 @@ export function boot(config: PackageConfig, startShell: () => void): void {
         // Too big or blocked: it stays in the LMS, untouched.
       }
     persist()
+    // What goes to suspend_data: the assignment's variants and every one the LMS held (none is dropped,
+    // even when this visit's seeds differ: an unreadable student id).
+    const lmsKeys = new Set(Object.keys(lmsRecords ?? {}))
     const assignmentRecords = (): WorkRecords =>
-      Object.fromEntries(keys.filter((key) => memory[key]).map((key) => [key, memory[key]]))
+      Object.fromEntries(
+        Object.keys(memory)
+          .filter((key) => keySet.has(key) || lmsKeys.has(key))
+          .map((key) => [key, memory[key]]),
+      )
     const summary = () =>
       summarize(
         keys.map((key) => memory[key] ?? null),
@@ -191,6 +198,7 @@ export function boot(config: PackageConfig, startShell: () => void): void {
       timer = window.setTimeout(() => lms?.write(summary(), assignmentRecords()), WRITE_DELAY_MS)
     }
     later = (records) => {
+      for (const key of Object.keys(records)) lmsKeys.add(key)
       memory = mergeRecords(memory, records)
       persist()
       render()
@@ -208,6 +216,9 @@ export function boot(config: PackageConfig, startShell: () => void): void {
       keys: () => [...new Set([...Object.keys(memory), ...local.keys()])],
     }
     setExerciseStore(store)
+    // This browser knew more than the LMS (a save the LMS refused last time): send it now.
+    if (lms && lmsRecords && JSON.stringify(assignmentRecords()) !== JSON.stringify(lmsRecords))
+      lms.write(summary(), assignmentRecords())
     onExerciseCheck((report) => {
       if (!keySet.has(`${report.scene}:${report.exercise}:${report.seed}`)) return // practice
       window.clearTimeout(timer)

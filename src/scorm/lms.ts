@@ -115,8 +115,8 @@ export function openLms(api: Scorm12Api, options: LmsOptions): LmsSession {
     return true
   }
 
-  if (!initialized) problem('student-id', 'init')
-  else {
+  // An LMS that will not initialize is one failed read (its notice says the work stays here), not two notices.
+  if (initialized) {
     const id = get('cmi.core.student_id')
     studentId = id.ok && id.value.trim() !== '' ? id.value.trim().slice(0, 255) : null
     if (studentId === null) problem('student-id', id.ok ? 'empty' : id.error)
