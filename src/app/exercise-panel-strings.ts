@@ -21,6 +21,7 @@ export const exercisePanelStrings = defineStrings({
     exerciseShare: 'Link do tego wariantu: {link}',
     exerciseClose: 'Zamknij ćwiczenie',
     exercisePrivacy: 'Postęp zapisuje się tylko w tej przeglądarce.',
+    exercisePrivacyCourse: 'Postęp zapisuje się w tej przeglądarce i w kursie.',
     exerciseNotStored:
       'Ta przeglądarka nie pozwala zapisać pracy (pamięć pełna lub zablokowana). Odpowiedzi są tylko na tej stronie do jej zamknięcia: pobierz je, żeby ich nie stracić.',
     exerciseDownload: 'Pobierz odpowiedzi (JSON)',
@@ -44,6 +45,7 @@ export const exercisePanelStrings = defineStrings({
     exerciseShare: 'Link to this variant: {link}',
     exerciseClose: 'Close the exercise',
     exercisePrivacy: 'Progress is kept in this browser only.',
+    exercisePrivacyCourse: 'Progress is kept in this browser and in the course.',
     exerciseNotStored:
       'This browser does not let the work be saved (storage full or blocked). The answers stay on this page until it is closed: download them so as not to lose them.',
     exerciseDownload: 'Download the answers (JSON)',

@@ -19,6 +19,7 @@ import {
   exerciseStore,
   exportWork,
   isGraded,
+  keptInCourse,
   type ExerciseStore,
 } from './exercise-storage'
 
@@ -292,7 +293,10 @@ export function createExercisePanel(options: ExercisePanelOptions): ExercisePane
       hints,
       ...(graded ? [] : [solution]),
       el('p', { className: 'exercise-share', text: t('exerciseShare', { link }) }),
-      el('p', { className: 'exercise-privacy', text: t('exercisePrivacy') }),
+      el('p', {
+        className: 'exercise-privacy',
+        text: t(keptInCourse() ? 'exercisePrivacyCourse' : 'exercisePrivacy'),
+      }),
     )
   }
 

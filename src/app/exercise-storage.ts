@@ -175,14 +175,23 @@ export function localExerciseStore(): ExerciseStore {
 
 let store: ExerciseStore | null = null
 let graded = false
+let toCourse = false
 
-/** Graded (an assignment): the panel offers neither the worked solution nor another variant. */
-export function setGraded(on: boolean): void {
+/**
+ * Graded (an assignment): the panel offers neither the worked solution nor another variant.
+ * `course`: the work goes to an LMS as well as this browser (the panel says where it is kept).
+ */
+export function setGraded(on: boolean, course = false): void {
   graded = on
+  toCourse = course
 }
 
 export function isGraded(): boolean {
   return graded
+}
+
+export function keptInCourse(): boolean {
+  return toCourse
 }
 
 /** Every record in a store, for the download offered when storage fails. */

@@ -4,15 +4,21 @@
  *
  * App → host, to `window.parent`: `{ source: 'animation-lab', version: 1, type, … }` with type
  * `ready` (scene, state), `state` (state), `resize` (height), `exercise` (scene, exercise, seed,
- * correct, attempts, score) and `error` (request, invalid).
+ * correct, attempts, score) and `error`: kind `invalid` (request, invalid) or kind `rate-limited`
+ * (dropped: how many messages of the last second were not acted on).
  *
  * Host → app: `{ target: 'animation-lab', version: 1, type, … }` with type `set` (state), `play`,
  * `pause`, `preset` (index) and `lang` (lang).
  *
  * What comes in is untrusted. Only messages whose source is `window.parent` are read; with
  * `origin=…` in the address only that origin's, and the app posts only to it. Each message is
- * checked against its schema without walking it (no recursion, bounded sizes), and a malformed,
- * unknown or excess one is dropped without a word: no console output, no state change.
+ * checked against its schema without walking it (no recursion, bounded sizes), and a malformed or
+ * unknown one is dropped without a word: no console output, no state change.
+ *
+ * Floods: `set`s coalesce (each is checked, and the scene is mounted again at most once per
+ * SET_APPLY_INTERVAL_MS, always with the last one), `lang` is debounced (LANG_DEBOUNCE_MS after the
+ * last), and beyond LIMITS.perSecond the other messages are dropped and counted: the host hears one
+ * `error` of kind `rate-limited` at the end of that second, naming how many.
  */
 import type { Lang } from './i18n'
 import { SHELL_PARAMS } from './route'
@@ -37,9 +43,14 @@ export const LIMITS = {
   valueLength: 1000,
   /** Presets a scene could have. */
   presetIndex: 99,
-  /** Messages read in one second; the rest of a flood is dropped. */
+  /** Messages acted on in one second; beyond it, all but `set` and `lang` (which coalesce) are dropped. */
   perSecond: 200,
 } as const
+
+/** A burst of `set`s mounts the scene again at most this often (a mount costs a frame or more). */
+export const SET_APPLY_INTERVAL_MS = 100
+/** A run of `lang` messages switches once, this long after the last (a switch mounts everything again). */
+export const LANG_DEBOUNCE_MS = 150
 
 /** A parameter name as the scenes spell them; `__proto__`, `constructor[x]` and HTML are not. */
 const PARAM_NAME = /^[A-Za-z][A-Za-z0-9_-]{0,31}$/
@@ -185,8 +196,11 @@ export function createHostBridge(options: BridgeOptions): HostBridge {
   let lastHeight = -1
   let windowStart = -Infinity
   let windowCount = 0
-  /** `set`s checked but not yet applied: they are applied together on the next task. */
+  /** `set`s checked but not yet applied: the last of a burst wins. */
   let pending: StateParams | null = null
+  let lastApply = -Infinity
+  let langTimer: ReturnType<typeof setTimeout> | undefined
+  let dropped = 0
 
   const post = (type: string, fields: Record<string, unknown>): void => {
     if (!framed) return
@@ -215,7 +229,14 @@ export function createHostBridge(options: BridgeOptions): HostBridge {
   const applyPending = (): void => {
     const state = pending
     pending = null
+    lastApply = now()
     if (state) options.port.apply(state)
+  }
+
+  const reportDropped = (): void => {
+    const count = dropped
+    dropped = 0
+    if (count > 0) post('error', { kind: 'rate-limited', dropped: count })
   }
 
   const handle = (message: HostMessage): void => {
@@ -231,10 +252,10 @@ export function createHostBridge(options: BridgeOptions): HostBridge {
         )
         const invalid = options.port.check(merged)
         if (invalid.length > 0) {
-          post('error', { request: 'set', invalid: invalid.slice(0, 10).map(shortName) })
+          post('error', { kind: 'invalid', request: 'set', invalid: invalid.slice(0, 10).map(shortName) })
           return
         }
-        if (pending === null) setTimeout(applyPending, 0)
+        if (pending === null) setTimeout(applyPending, Math.max(0, lastApply + SET_APPLY_INTERVAL_MS - now()))
         pending = merged
         return
       }
@@ -245,9 +266,12 @@ export function createHostBridge(options: BridgeOptions): HostBridge {
       case 'preset':
         options.port.preset(message.index)
         return
-      case 'lang':
-        options.port.lang(message.lang)
+      case 'lang': {
+        clearTimeout(langTimer)
+        const lang = message.lang
+        langTimer = setTimeout(() => options.port.lang(lang), LANG_DEBOUNCE_MS)
         return
+      }
     }
   }
 
@@ -259,7 +283,6 @@ export function createHostBridge(options: BridgeOptions): HostBridge {
       windowStart = time
       windowCount = 0
     }
-    if (++windowCount > LIMITS.perSecond) return
     let parsed: Parsed
     try {
       parsed = parseHostMessage(event.data)
@@ -267,8 +290,14 @@ export function createHostBridge(options: BridgeOptions): HostBridge {
       return // a getter on a hostile object cannot cross postMessage, but be sure
     }
     if (parsed === null) return
+    const coalesces = parsed.ok && (parsed.message.type === 'set' || parsed.message.type === 'lang')
+    if (++windowCount > LIMITS.perSecond && !coalesces) {
+      // Counted, and told once, when this second is over.
+      if (dropped++ === 0) setTimeout(reportDropped, Math.max(0, windowStart + 1000 - time))
+      return
+    }
     if (!parsed.ok) {
-      post('error', { request: 'set', invalid: parsed.invalid.slice(0, 10) })
+      post('error', { kind: 'invalid', request: 'set', invalid: parsed.invalid.slice(0, 10) })
       return
     }
     try {
@@ -312,6 +341,7 @@ export function createHostBridge(options: BridgeOptions): HostBridge {
       post('exercise', { ...report })
     },
     dispose() {
+      clearTimeout(langTimer)
       win.removeEventListener('message', onMessage)
       observer?.disconnect()
     },

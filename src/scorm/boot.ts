@@ -129,8 +129,8 @@ export function boot(config: PackageConfig, startShell: () => void): void {
     startShell()
     return
   }
-  setGraded(true)
   const api = config.scorm ? findApi(window) : null
+  setGraded(true, api !== null)
   const noApi = config.scorm && api === null
   let aside: string | null = null
   let lmsRecords: WorkRecords | null = null

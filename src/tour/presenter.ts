@@ -21,17 +21,41 @@ export interface StepChannel {
   close(): void
 }
 
+/**
+ * A run of step messages is taken as its newest one, this long after the last: a remote held down, or a
+ * flood (5000 messages took 62 s to settle when each one was a scene change).
+ */
+export const STEP_SETTLE_MS = 80
+/** …but never later than this after the first of the run, so that an endless flood still moves. */
+export const STEP_MAX_WAIT_MS = 500
+
 /** One channel per window; `onStep` is called when another window moved. Without BroadcastChannel, a no-op. */
 export function createStepChannel(onStep: (n: number) => void): StepChannel {
   if (typeof BroadcastChannel === 'undefined') return { announce() {}, close() {} }
   const channel = new BroadcastChannel(CHANNEL_NAME)
+  let newest: number | null = null
+  let timer: ReturnType<typeof setTimeout> | undefined
+  let runStart = 0
+  const settle = (): void => {
+    const n = newest
+    newest = null
+    if (n !== null) onStep(n)
+  }
   channel.onmessage = (event: MessageEvent<unknown>) => {
     const data = event.data as { type?: unknown; n?: unknown } | null
-    if (data?.type === 'step' && typeof data.n === 'number' && Number.isInteger(data.n)) onStep(data.n)
+    if (data?.type !== 'step' || typeof data.n !== 'number' || !Number.isInteger(data.n)) return
+    const time = performance.now()
+    if (newest === null) runStart = time
+    newest = data.n
+    clearTimeout(timer)
+    timer = setTimeout(settle, Math.min(STEP_SETTLE_MS, Math.max(0, runStart + STEP_MAX_WAIT_MS - time)))
   }
   return {
     announce: (n) => channel.postMessage({ type: 'step', n }),
-    close: () => channel.close(),
+    close: () => {
+      clearTimeout(timer)
+      channel.close()
+    },
   }
 }
 

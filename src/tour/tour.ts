@@ -342,15 +342,20 @@ export function createTour(): Tour {
       }
       const n = clampStep(asked)
       enter(n, route)
-      // A step out of range shows the nearest one, and the address says which.
+      // A step out of range or malformed shows the nearest one (the first for a malformed one), the
+      // address says which, and the shell's notice names the address, as for a scene's bad parameters.
+      // An over-long address gets the shell's "too long" notice instead.
       if (n !== asked) history.replaceState(history.state, '', hashFor(n))
       if (presenter) return null
       return {
         path: STEPS[n - 1].scene,
         sceneParams: new URLSearchParams(STEPS[n - 1].params),
         shellParams: route.shellParams,
-        tooLong: false,
-        invalidShell: [],
+        tooLong: route.tooLong,
+        invalidShell: [
+          ...route.invalidShell,
+          ...(n !== asked && !route.tooLong ? [route.path.slice(0, 30)] : []),
+        ],
       }
     },
 
