@@ -1,4 +1,10 @@
-/** The imsmanifest.xml of a SCORM 1.2 package: one organization, one SCO (index.html), its files. */
+/**
+ * The imsmanifest.xml of a SCORM 1.2 package: one organization, one SCO (index.html), its files.
+ *
+ * No xsi:schemaLocation: it would name XSD files (imscp_rootv1p1p2.xsd, adlcp_rootv1p2.xsd …) that
+ * the package does not ship, and a manifest names only what its zip holds. The namespaces alone are
+ * what LMSs (Moodle, SCORM Cloud) read; the schema files are optional in SCORM 1.2 CAM.
+ */
 
 export interface ManifestOptions {
   /** Letters, digits and dashes: the package's identifier. */
@@ -26,9 +32,7 @@ export function scormManifest(options: ManifestOptions): string {
   return `<?xml version="1.0" encoding="UTF-8"?>
 <manifest identifier="animation-lab-${options.id}" version="1.0"
   xmlns="http://www.imsproject.org/xsd/imscp_rootv1p1p2"
-  xmlns:adlcp="http://www.adlnet.org/xsd/adlcp_rootv1p2"
-  xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
-  xsi:schemaLocation="http://www.imsproject.org/xsd/imscp_rootv1p1p2 imscp_rootv1p1p2.xsd http://www.imsglobal.org/xsd/imsmd_rootv1p2p1 imsmd_rootv1p2p1.xsd http://www.adlnet.org/xsd/adlcp_rootv1p2 adlcp_rootv1p2.xsd">
+  xmlns:adlcp="http://www.adlnet.org/xsd/adlcp_rootv1p2">
   <metadata>
     <schema>ADL SCORM</schema>
     <schemaversion>1.2</schemaversion>

@@ -173,6 +173,10 @@ describe('packages', () => {
     expect(xml).toContain('<title>Moon &amp; &lt;stars&gt;</title>')
     expect(xml.match(/identifierref="([^"]+)"/)?.[1]).toBe(xml.match(/<resource identifier="([^"]+)"/)?.[1])
     expect(() => scormManifest({ id: 'a b', title: '', mastery: 0, files: [] })).toThrow()
+    // Every schema file the manifest names is one the package ships (issue 26): here, none is named.
+    const named = [...xml.matchAll(/[\w.-]+\.xsd\b/g)].map((m) => m[0])
+    for (const file of named) expect(['index.html', 'assets/a.js']).toContain(file)
+    expect(xml).not.toContain('schemaLocation')
   })
 
   it('puts the assignment in a meta tag of index.html', () => {

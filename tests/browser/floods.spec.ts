@@ -1,0 +1,189 @@
+/**
+ * Issue 28, floods and bad tour addresses: a course page that floods the host API, a window that floods
+ * the presenter channel, and tour addresses out of range, malformed or too long.
+ */
+import type { Frame, Page } from '@playwright/test'
+import { STEPS } from '../../src/tour/steps'
+import { test, expect } from './fixtures'
+import { startStaticServer, type StaticServer } from './static-server'
+
+/** The course page: embeds the address after its `#`, records the frame's messages, and can flood it. */
+const HOST_PAGE = `<!doctype html><title>host</title>
+<iframe id="lab" width="640" height="400"></iframe>
+<script>
+  window.received = []
+  const lab = document.getElementById('lab')
+  lab.src = decodeURIComponent(location.hash.slice(1))
+  window.addEventListener('message', (e) => {
+    if (e.source === lab.contentWindow && e.data && e.data.source === 'animation-lab') window.received.push(e.data)
+  })
+  /** Sends make(i) for i < count, perTick every 10 ms (perTick = 50: 5000 a second); resolves when all are sent. */
+  window.flood = (kind, count, perTick) => new Promise((done) => {
+    let i = 0
+    const make = (i) => kind === 'set'
+      ? { target: 'animation-lab', version: 1, type: 'set', state: { t: String((i + 1) / count) } }
+      : kind === 'lang'
+        ? { target: 'animation-lab', version: 1, type: 'lang', lang: i % 2 === 0 ? 'en' : 'pl' }
+        : { target: 'animation-lab', version: 1, type: i % 2 === 0 ? 'play' : 'pause' }
+    const timer = setInterval(() => {
+      for (let k = 0; k < perTick && i < count; k++, i++) lab.contentWindow.postMessage(make(i), '*')
+      if (i >= count) { clearInterval(timer); done() }
+    }, 10)
+  })
+</script>`
+
+let host: StaticServer
+test.beforeAll(async () => {
+  host = await startStaticServer(null, { '/host.html': HOST_PAGE })
+})
+test.afterAll(async () => host.close())
+
+interface Received {
+  type: string
+  [field: string]: unknown
+}
+
+const received = (page: Page): Promise<Received[]> =>
+  page.evaluate(() => (window as unknown as { received: Received[] }).received)
+
+async function openHost(page: Page, baseURL: string, route: string): Promise<Frame> {
+  const src = new URL(`./#/${route}`, baseURL).href
+  await page.goto(`${host.origin}/host.html#${encodeURIComponent(src)}`)
+  await expect.poll(async () => (await received(page)).some((m) => m.type === 'ready')).toBe(true)
+  return page.frames().find((f) => f !== page.mainFrame())!
+}
+
+/** Starts recording the longest gap between animation frames in `frame`; the returned function reads it. */
+async function watchFrames(frame: Frame): Promise<() => Promise<number>> {
+  await frame.evaluate(() => {
+    const w = window as unknown as { maxGap: number }
+    w.maxGap = 0
+    let last = performance.now()
+    const tick = (time: number): void => {
+      w.maxGap = Math.max(w.maxGap, time - last)
+      last = time
+      requestAnimationFrame(tick)
+    }
+    requestAnimationFrame(tick)
+  })
+  return () => frame.evaluate(() => (window as unknown as { maxGap: number }).maxGap)
+}
+
+/** The longest frame gap allowed under a flood (issue 28). */
+const MAX_FRAME_GAP_MS = 250
+
+test('5000 set messages a second: the scene ends on the last one, and frames keep coming', async ({
+  page,
+  baseURL,
+}) => {
+  const frame = await openHost(page, baseURL!, 'interpolation?t=0&embed=1&lang=en')
+  const maxGap = await watchFrames(frame)
+  await page.evaluate(() =>
+    (window as unknown as { flood: (...a: unknown[]) => Promise<void> }).flood('set', 5000, 50),
+  )
+  await expect
+    .poll(
+      async () =>
+        ((await frame.evaluate(() => window.animationLab?.inspect())) as { state: { t: number } }).state.t,
+    )
+    .toBe(1)
+  const gap = await maxGap()
+  console.log(`set flood: longest frame gap ${gap.toFixed(0)} ms`)
+  expect(gap).toBeLessThan(MAX_FRAME_GAP_MS)
+  expect((await received(page)).filter((m) => m.type === 'error')).toEqual([])
+})
+
+test('1000 alternating lang messages switch once, to the last, without freezing', async ({
+  page,
+  baseURL,
+}) => {
+  const frame = await openHost(page, baseURL!, 'interpolation?embed=1&lang=en')
+  const maxGap = await watchFrames(frame)
+  await page.evaluate(() =>
+    (window as unknown as { flood: (...a: unknown[]) => Promise<void> }).flood('lang', 1000, 50),
+  )
+  const sentAt = Date.now()
+  await expect(frame.locator('html')).toHaveAttribute('lang', 'pl')
+  await frame.waitForFunction(() => document.body.dataset.ready === 'true')
+  console.log(`lang flood: settled ${Date.now() - sentAt} ms after the last message`)
+  const gap = await maxGap()
+  console.log(`lang flood: longest frame gap ${gap.toFixed(0)} ms`)
+  expect(gap).toBeLessThan(MAX_FRAME_GAP_MS * 4) // one language switch remounts the scene once
+})
+
+test('beyond the rate, dropped messages are answered with one rate-limited error naming how many', async ({
+  page,
+  baseURL,
+}) => {
+  await openHost(page, baseURL!, 'interpolation?embed=1&lang=en')
+  await page.evaluate(() =>
+    (window as unknown as { flood: (...a: unknown[]) => Promise<void> }).flood('play', 1000, 1000),
+  )
+  await expect.poll(async () => (await received(page)).filter((m) => m.type === 'error')).toHaveLength(1)
+  const [error] = (await received(page)).filter((m) => m.type === 'error')
+  expect(error.kind).toBe('rate-limited')
+  // 200 a second are acted on; of 1000 sent in one burst, 800 are dropped (fewer if the burst spans a second).
+  expect(error.dropped).toBeGreaterThan(0)
+  expect(error.dropped).toBeLessThanOrEqual(800)
+})
+
+test('5000 presenter-channel steps: the window settles on the newest, without walking through the others', async ({
+  page,
+  context,
+}) => {
+  await page.addInitScript(() => {
+    const w = window as unknown as { hashChanges: number }
+    w.hashChanges = 0
+    window.addEventListener('hashchange', () => w.hashChanges++)
+  })
+  await page.goto('./#/tour/3?lang=en')
+  await page.waitForFunction(() => document.querySelector<HTMLElement>('.tour-band')?.dataset.step === '3')
+  const other = await context.newPage()
+  await other.goto('./#/')
+  const target = 12
+  await other.evaluate((last) => {
+    const channel = new BroadcastChannel('animation-lab:tour')
+    for (let i = 0; i < 5000; i++) channel.postMessage({ type: 'step', n: i === 4999 ? last : 1 + (i % 50) })
+    channel.close()
+  }, target)
+  const sentAt = Date.now()
+  await page.waitForFunction(
+    ({ n, scene }) =>
+      document.querySelector<HTMLElement>('.tour-band')?.dataset.step === String(n) &&
+      document.body.dataset.scene === scene &&
+      document.body.dataset.ready === 'true',
+    { n: target, scene: STEPS[target - 1].scene },
+  )
+  const changes = await page.evaluate(() => (window as unknown as { hashChanges: number }).hashChanges)
+  console.log(
+    `presenter flood: settled ${Date.now() - sentAt} ms after the last message, ${changes} step changes`,
+  )
+  // One step change per STEP_MAX_WAIT_MS of the flood at most, not one per message.
+  expect(changes).toBeLessThanOrEqual(5)
+  await other.close()
+})
+
+for (const [address, shown] of [
+  ['0', 1],
+  ['1e9', 1],
+  ['abc', 1],
+  [String(STEPS.length + 1), STEPS.length],
+] as const)
+  test(`#/tour/${address} shows step ${shown} with the invalid-address notice`, async ({ page }) => {
+    await page.goto(`./#/tour/${address}?lang=en`)
+    await page.waitForFunction(
+      (n) => document.querySelector<HTMLElement>('.tour-band')?.dataset.step === String(n),
+      shown,
+    )
+    await expect(page.locator('.notices')).toContainText(
+      `Invalid parameters in the address (tour/${address})`,
+    )
+    expect(new URL(page.url()).hash).toMatch(new RegExp(`^#/tour/${shown}(\\?|$)`))
+  })
+
+test('a tour address of 5000 digits gets the too-long notice', async ({ page }) => {
+  await page.goto(`./#/tour/${'9'.repeat(5000)}?lang=en`)
+  await page.waitForFunction(() => document.querySelector('.tour-band'))
+  await expect(page.locator('.notices')).toContainText('The address is too long')
+  await expect(page.locator('.notices')).not.toContainText('Invalid parameters')
+})
