@@ -150,7 +150,8 @@ export function jsonStore(read: () => string | null, write: (text: string) => vo
       for (const old of keys.slice(0, Math.max(0, keys.length - MAX_VARIANTS))) delete records[old]
       try {
         write(JSON.stringify(records))
-        return memory === null
+        memory = null // written in full: storage has everything again
+        return true
       } catch {
         memory = records
         return false

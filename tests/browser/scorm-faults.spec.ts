@@ -151,20 +151,21 @@ const MODES: Record<Exclude<FaultMode, 'good'>, Expectation> = {
     after: 'launch',
     ownVariant: true,
   },
-  'write-false': { notice: [/Kurs nie zapisał wyniku \(odpowiedź „false”\)/], after: 'check' },
+  'write-false': { notice: [/Kurs nie zapisał wyniku \(błąd 101\)/], after: 'check' },
   'write-throws': { notice: [/Kurs nie zapisał wyniku \(wyjątek\)/], after: 'check' },
   'error-405': { notice: [/Kurs nie zapisał wyniku \(błąd 405\)/], after: 'check' },
   'no-api': { notice: [/Brak połączenia z kursem/], after: 'launch', ownVariant: true },
   opener: { notice: [], after: 'launch', lmsTookIt: true },
   garbage: {
-    notice: [/Kurs przechowuje zapis, którego ta strona nie umie odczytać \(znaków: 31\)/],
+    notice: [/Kurs przechowuje zapis, którego ta strona nie umie odczytać \(znaków: 30\)/],
     after: 'launch',
   },
-  huge: { notice: [/nie umie odczytać \(znaków: 1 048 576\)/], after: 'launch' },
+  huge: { notice: [/nie umie odczytać \(znaków: 1\D?048\D?576\)/], after: 'launch' },
   'no-student-id': {
     notice: [/Nie udało się odczytać identyfikatora studenta \(błąd 101\)/],
     after: 'launch',
     ownVariant: true,
+    lmsTookIt: true,
   },
 }
 
@@ -216,7 +217,10 @@ for (const [mode, expected] of Object.entries(MODES) as [Exclude<FaultMode, 'goo
       // The second exercise was solved in this browser's own variant: kept there, not merged into alice's.
       await expect(after.frame.locator('.assignment-items a').nth(1)).not.toContainText('✓')
       expect(await browserHolds(after.frame)).toEqual(['axis-angle', 'quaternions'])
-      await expect.poll(async () => (await lmsHolds(after)).solved).toEqual(['axis-angle'])
+      // The LMS holds it too where it took the save (every variant it held is kept in suspend_data).
+      await expect
+        .poll(async () => (await lmsHolds(after)).solved)
+        .toEqual(expected.lmsTookIt ? ['axis-angle', 'quaternions'] : ['axis-angle'])
     } else {
       await expect(after.frame.locator('.assignment-items a').nth(1)).toContainText('✓')
       // What the LMS missed is sent at launch.

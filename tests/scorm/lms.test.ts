@@ -6,6 +6,7 @@ import { describe, expect, it } from 'vitest'
 import fc from 'fast-check'
 import {
   emptyWork,
+  jsonStore,
   mergeRecords,
   mergeWork,
   parseRecords,
@@ -336,5 +337,27 @@ describe('an LMS session in each fault mode', () => {
 
   it('no API: nothing is installed', () => {
     expect(lmsWindow(memoryStorage(), { mode: 'no-api', student }).api).toBeNull()
+  })
+})
+
+describe('a store over full storage', () => {
+  it('keeps the work in memory, says so, and writes it all once storage takes it again', () => {
+    let text: string | null = null
+    let full = true
+    const store = jsonStore(
+      () => text,
+      (next) => {
+        if (full) throw new DOMException('full', 'QuotaExceededError')
+        text = next
+      },
+    )
+    const a = work({ answers: { a: '1,5' }, attempts: 1 })
+    expect(store.save('moon:1:1', a)).toBe(false)
+    expect(store.load('moon:1:1')).toEqual(a)
+    expect(store.save('moon:2:1', work({ hints: 1 }))).toBe(false)
+    expect(store.keys()).toEqual(['moon:1:1', 'moon:2:1'])
+    full = false
+    expect(store.save('moon:3:1', work({}))).toBe(true)
+    expect(Object.keys(parseRecords(text)!)).toEqual(['moon:1:1', 'moon:2:1', 'moon:3:1'])
   })
 })
