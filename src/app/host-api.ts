@@ -15,8 +15,9 @@
  * checked against its schema without walking it (no recursion, bounded sizes), and a malformed or
  * unknown one is dropped without a word: no console output, no state change.
  *
- * Floods: `set`s coalesce (each is checked, and the scene is mounted again at most once per
- * SET_APPLY_INTERVAL_MS, always with the last one), `lang` is debounced (LANG_DEBOUNCE_MS after the
+ * Floods: `set`s coalesce (the scene is mounted again at most once per SET_APPLY_INTERVAL_MS after
+ * the last mount ended, always with the last one; beyond LIMITS.perSecond they are merged and checked
+ * once, when applied, so that a flood costs a few property writes a message), `lang` is debounced (LANG_DEBOUNCE_MS after the
  * last), and beyond LIMITS.perSecond the other messages are dropped and counted: the host hears one
  * `error` of kind `rate-limited` at the end of that second, naming how many.
  */
@@ -226,11 +227,36 @@ export function createHostBridge(options: BridgeOptions): HostBridge {
     )
   }
 
+  let scheduled = false
+  /** `set`s that came beyond the rate: merged without a check, checked once when applied. */
+  let unchecked: StateParams | null = null
+  const schedule = (): void => {
+    if (scheduled) return
+    scheduled = true
+    setTimeout(applyPending, Math.max(0, lastApply + SET_APPLY_INTERVAL_MS - now()))
+  }
+
+  /** Mounts the last state of a burst. A flood's invalid names keep their value, and the host hears them. */
   const applyPending = (): void => {
-    const state = pending
+    scheduled = false
+    let state = pending
+    if (unchecked) {
+      const before = pending ?? options.port.current()?.state ?? null
+      const merged = Object.assign(Object.create(null) as StateParams, before, unchecked)
+      unchecked = null
+      const invalid = options.port.check(merged)
+      for (const name of invalid) {
+        if (before && name in before) merged[name] = before[name]
+        else delete merged[name]
+      }
+      if (invalid.length > 0)
+        post('error', { kind: 'invalid', request: 'set', invalid: invalid.slice(0, 10).map(shortName) })
+      state = invalid.length === 0 || options.port.check(merged).length === 0 ? merged : pending
+    }
     pending = null
-    lastApply = now()
     if (state) options.port.apply(state)
+    // From the end of the mount: the frames between two mounts get at least the interval.
+    lastApply = now()
   }
 
   const reportDropped = (): void => {
@@ -239,9 +265,14 @@ export function createHostBridge(options: BridgeOptions): HostBridge {
     if (count > 0) post('error', { kind: 'rate-limited', dropped: count })
   }
 
-  const handle = (message: HostMessage): void => {
+  const handle = (message: HostMessage, flooding: boolean): void => {
     switch (message.type) {
       case 'set': {
+        if (flooding) {
+          unchecked = Object.assign(unchecked ?? (Object.create(null) as StateParams), message.state)
+          schedule()
+          return
+        }
         const current = options.port.current()
         if (!current) return
         const merged: StateParams = Object.assign(
@@ -255,8 +286,8 @@ export function createHostBridge(options: BridgeOptions): HostBridge {
           post('error', { kind: 'invalid', request: 'set', invalid: invalid.slice(0, 10).map(shortName) })
           return
         }
-        if (pending === null) setTimeout(applyPending, Math.max(0, lastApply + SET_APPLY_INTERVAL_MS - now()))
         pending = merged
+        schedule()
         return
       }
       case 'play':
@@ -291,7 +322,8 @@ export function createHostBridge(options: BridgeOptions): HostBridge {
     }
     if (parsed === null) return
     const coalesces = parsed.ok && (parsed.message.type === 'set' || parsed.message.type === 'lang')
-    if (++windowCount > LIMITS.perSecond && !coalesces) {
+    const flooding = ++windowCount > LIMITS.perSecond
+    if (flooding && !coalesces) {
       // Counted, and told once, when this second is over.
       if (dropped++ === 0) setTimeout(reportDropped, Math.max(0, windowStart + 1000 - time))
       return
@@ -301,7 +333,7 @@ export function createHostBridge(options: BridgeOptions): HostBridge {
       return
     }
     try {
-      handle(parsed.message)
+      handle(parsed.message, flooding)
     } catch (error) {
       console.warn('host message failed', error)
     }

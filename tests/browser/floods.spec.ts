@@ -53,34 +53,59 @@ async function openHost(page: Page, baseURL: string, route: string): Promise<Fra
   return page.frames().find((f) => f !== page.mainFrame())!
 }
 
-/** Starts recording the longest gap between animation frames in `frame`; the returned function reads it. */
+/**
+ * Starts recording the longest gap between animation frames in `frame` (one loop per window); the
+ * returned function reads it, counting the time since the last frame too, so frames that stop count.
+ */
 async function watchFrames(frame: Frame): Promise<() => Promise<number>> {
   await frame.evaluate(() => {
-    const w = window as unknown as { maxGap: number }
-    w.maxGap = 0
-    let last = performance.now()
+    const w = window as unknown as { frameWatch?: { maxGap: number; last: number; frames: number } }
+    const first = !w.frameWatch
+    w.frameWatch = { maxGap: 0, last: performance.now(), frames: 0 }
+    if (!first) return
     const tick = (time: number): void => {
-      w.maxGap = Math.max(w.maxGap, time - last)
-      last = time
+      const watch = w.frameWatch!
+      watch.maxGap = Math.max(watch.maxGap, time - watch.last)
+      watch.last = time
+      watch.frames++
       requestAnimationFrame(tick)
     }
     requestAnimationFrame(tick)
   })
-  return () => frame.evaluate(() => (window as unknown as { maxGap: number }).maxGap)
+  return async () => {
+    const { gap, frames } = await frame.evaluate(() => {
+      const watch = (window as unknown as { frameWatch: { maxGap: number; last: number; frames: number } })
+        .frameWatch
+      return { gap: Math.max(watch.maxGap, performance.now() - watch.last), frames: watch.frames }
+    })
+    expect(frames, 'frames drawn while watched').toBeGreaterThan(2)
+    return gap
+  }
 }
 
-/** The longest frame gap allowed under a flood (issue 28). */
+/** The longest frame gap a flood may add to the machine's own (issue 28). */
 const MAX_FRAME_GAP_MS = 250
 
-test('5000 set messages a second: the scene ends on the last one, and frames keep coming', async ({
+/** The longest frame gap in `frame` over `ms` of quiet: the machine's own, measured first. */
+async function quietGap(frame: Frame, ms: number): Promise<number> {
+  const read = await watchFrames(frame)
+  await frame.evaluate((wait) => new Promise((done) => setTimeout(done, wait)), ms)
+  return read()
+}
+
+test('5000 set messages a second: the scene ends on the last one, mounts a few times, and frames keep coming', async ({
   page,
   baseURL,
 }) => {
   const frame = await openHost(page, baseURL!, 'interpolation?t=0&embed=1&lang=en')
+  const quiet = await quietGap(frame, 1000)
   const maxGap = await watchFrames(frame)
+  const before = (await received(page)).length
+  const started = Date.now()
   await page.evaluate(() =>
     (window as unknown as { flood: (...a: unknown[]) => Promise<void> }).flood('set', 5000, 50),
   )
+  const sentIn = Date.now() - started
   await expect
     .poll(
       async () =>
@@ -88,8 +113,13 @@ test('5000 set messages a second: the scene ends on the last one, and frames kee
     )
     .toBe(1)
   const gap = await maxGap()
-  console.log(`set flood: longest frame gap ${gap.toFixed(0)} ms`)
-  expect(gap).toBeLessThan(MAX_FRAME_GAP_MS)
+  const states = (await received(page)).slice(before).filter((m) => m.type === 'state').length
+  console.log(
+    `set flood: 5000 sent in ${sentIn} ms, ${states} state reports, longest frame gap ${gap.toFixed(0)} ms (quiet: ${quiet.toFixed(0)} ms)`,
+  )
+  // One mount per SET_APPLY_INTERVAL_MS (100 ms) at most while the flood lasts, and the last.
+  expect(states).toBeLessThanOrEqual(Math.ceil((Date.now() - started) / 100) + 2)
+  expect(gap).toBeLessThan(quiet + MAX_FRAME_GAP_MS)
   expect((await received(page)).filter((m) => m.type === 'error')).toEqual([])
 })
 
@@ -98,6 +128,7 @@ test('1000 alternating lang messages switch once, to the last, without freezing'
   baseURL,
 }) => {
   const frame = await openHost(page, baseURL!, 'interpolation?embed=1&lang=en')
+  const quiet = await quietGap(frame, 1000)
   const maxGap = await watchFrames(frame)
   await page.evaluate(() =>
     (window as unknown as { flood: (...a: unknown[]) => Promise<void> }).flood('lang', 1000, 50),
@@ -107,8 +138,9 @@ test('1000 alternating lang messages switch once, to the last, without freezing'
   await frame.waitForFunction(() => document.body.dataset.ready === 'true')
   console.log(`lang flood: settled ${Date.now() - sentAt} ms after the last message`)
   const gap = await maxGap()
-  console.log(`lang flood: longest frame gap ${gap.toFixed(0)} ms`)
-  expect(gap).toBeLessThan(MAX_FRAME_GAP_MS * 4) // one language switch remounts the scene once
+  console.log(`lang flood: longest frame gap ${gap.toFixed(0)} ms (quiet: ${quiet.toFixed(0)} ms)`)
+  // One switch to the last language: the scene is mounted again once, not 1000 times (7.5 s frozen before).
+  expect(gap).toBeLessThan(quiet + MAX_FRAME_GAP_MS * 4)
 })
 
 test('beyond the rate, dropped messages are answered with one rate-limited error naming how many', async ({
