@@ -107,6 +107,7 @@ export function createExercisePanel(options: ExercisePanelOptions): ExercisePane
       downloadLink(store, t('exerciseDownload')),
     )
     storageNotice.hidden = false
+    storageNotice.classList.add('notice') // the shell's notice look (only once shown: it sets display)
   }
   let selection = { ...options.selection }
   let current: Exercise | null = null

@@ -16,10 +16,10 @@
  * unknown one is dropped without a word: no console output, no state change.
  *
  * Floods: `set`s coalesce (the scene is mounted again at most once per SET_APPLY_INTERVAL_MS after
- * the last mount ended, always with the last one; beyond LIMITS.perSecond they are merged and checked
- * once, when applied, so that a flood costs a few property writes a message), `lang` is debounced (LANG_DEBOUNCE_MS after the
- * last), and beyond LIMITS.perSecond the other messages are dropped and counted: the host hears one
- * `error` of kind `rate-limited` at the end of that second, naming how many.
+ * the last mount ended, always with the newest), `lang` is debounced (LANG_DEBOUNCE_MS after the
+ * last), and beyond LIMITS.perSecond messages are dropped unread, all but the last of that second,
+ * which is read when the second ends (so the last `set` of a burst wins); the host then hears one
+ * `error` of kind `rate-limited` naming how many were dropped.
  */
 import type { Lang } from './i18n'
 import { SHELL_PARAMS } from './route'
@@ -44,7 +44,7 @@ export const LIMITS = {
   valueLength: 1000,
   /** Presets a scene could have. */
   presetIndex: 99,
-  /** Messages acted on in one second; beyond it, all but `set` and `lang` (which coalesce) are dropped. */
+  /** Messages read in one second; beyond it they are dropped unread, but for the second's last. */
   perSecond: 200,
 } as const
 
@@ -202,6 +202,8 @@ export function createHostBridge(options: BridgeOptions): HostBridge {
   let lastApply = -Infinity
   let langTimer: ReturnType<typeof setTimeout> | undefined
   let dropped = 0
+  let lastDropped: MessageEvent | null = null
+  let windowTimer: ReturnType<typeof setTimeout> | undefined
 
   const post = (type: string, fields: Record<string, unknown>): void => {
     if (!framed) return
@@ -228,51 +230,25 @@ export function createHostBridge(options: BridgeOptions): HostBridge {
   }
 
   let scheduled = false
-  /** `set`s that came beyond the rate: merged without a check, checked once when applied. */
-  let unchecked: StateParams | null = null
   const schedule = (): void => {
     if (scheduled) return
     scheduled = true
     setTimeout(applyPending, Math.max(0, lastApply + SET_APPLY_INTERVAL_MS - now()))
   }
 
-  /** Mounts the last state of a burst. A flood's invalid names keep their value, and the host hears them. */
+  /** Mounts the last state of a burst. */
   const applyPending = (): void => {
     scheduled = false
-    let state = pending
-    if (unchecked) {
-      const before = pending ?? options.port.current()?.state ?? null
-      const merged = Object.assign(Object.create(null) as StateParams, before, unchecked)
-      unchecked = null
-      const invalid = options.port.check(merged)
-      for (const name of invalid) {
-        if (before && name in before) merged[name] = before[name]
-        else delete merged[name]
-      }
-      if (invalid.length > 0)
-        post('error', { kind: 'invalid', request: 'set', invalid: invalid.slice(0, 10).map(shortName) })
-      state = invalid.length === 0 || options.port.check(merged).length === 0 ? merged : pending
-    }
+    const state = pending
     pending = null
     if (state) options.port.apply(state)
     // From the end of the mount: the frames between two mounts get at least the interval.
     lastApply = now()
   }
 
-  const reportDropped = (): void => {
-    const count = dropped
-    dropped = 0
-    if (count > 0) post('error', { kind: 'rate-limited', dropped: count })
-  }
-
-  const handle = (message: HostMessage, flooding: boolean): void => {
+  const handle = (message: HostMessage): void => {
     switch (message.type) {
       case 'set': {
-        if (flooding) {
-          unchecked = Object.assign(unchecked ?? (Object.create(null) as StateParams), message.state)
-          schedule()
-          return
-        }
         const current = options.port.current()
         if (!current) return
         const merged: StateParams = Object.assign(
@@ -306,37 +282,59 @@ export function createHostBridge(options: BridgeOptions): HostBridge {
     }
   }
 
-  const onMessage = (event: MessageEvent): void => {
-    if (!framed || event.source !== parent) return
-    if (options.origin.origin !== null && event.origin !== options.origin.origin) return
-    const time = now()
-    if (time - windowStart >= 1000) {
-      windowStart = time
-      windowCount = 0
-    }
+  /** Reads and acts on one message (within the rate). */
+  const read = (data: unknown): void => {
     let parsed: Parsed
     try {
-      parsed = parseHostMessage(event.data)
+      parsed = parseHostMessage(data)
     } catch {
       return // a getter on a hostile object cannot cross postMessage, but be sure
     }
     if (parsed === null) return
-    const coalesces = parsed.ok && (parsed.message.type === 'set' || parsed.message.type === 'lang')
-    const flooding = ++windowCount > LIMITS.perSecond
-    if (flooding && !coalesces) {
-      // Counted, and told once, when this second is over.
-      if (dropped++ === 0) setTimeout(reportDropped, Math.max(0, windowStart + 1000 - time))
-      return
-    }
     if (!parsed.ok) {
       post('error', { kind: 'invalid', request: 'set', invalid: parsed.invalid.slice(0, 10) })
       return
     }
     try {
-      handle(parsed.message, flooding)
+      handle(parsed.message)
     } catch (error) {
       console.warn('host message failed', error)
     }
+  }
+
+  /**
+   * The end of a second with drops: its last message is read (so the last `set` of a burst wins), and
+   * the host hears how many were not. A dropped message is never read otherwise: its data is not even
+   * deserialized, so a flood of megabyte messages costs nothing.
+   */
+  const endWindow = (): void => {
+    clearTimeout(windowTimer)
+    windowTimer = undefined
+    const last = lastDropped
+    lastDropped = null
+    if (!last) return
+    const count = dropped - 1
+    dropped = 0
+    read(last.data)
+    if (count > 0) post('error', { kind: 'rate-limited', dropped: count })
+  }
+
+  const onMessage = (event: MessageEvent): void => {
+    if (!framed || event.source !== parent) return
+    if (options.origin.origin !== null && event.origin !== options.origin.origin) return
+    const time = now()
+    if (time - windowStart >= 1000) {
+      endWindow() // the last second's drops first: they came before this message
+      windowStart = time
+      windowCount = 0
+    }
+    if (++windowCount > LIMITS.perSecond) {
+      dropped++
+      lastDropped = event
+      windowTimer ??= setTimeout(endWindow, Math.max(0, windowStart + 1000 - time))
+      return
+    }
+    read(event.data)
   }
 
   let observer: ResizeObserver | null = null
@@ -374,6 +372,7 @@ export function createHostBridge(options: BridgeOptions): HostBridge {
     },
     dispose() {
       clearTimeout(langTimer)
+      clearTimeout(windowTimer)
       win.removeEventListener('message', onMessage)
       observer?.disconnect()
     },

@@ -72,23 +72,37 @@ describe('host message floods', () => {
       host.send(msg({ type: 'set', state: { t: String(i / count) } }))
       vi.advanceTimersByTime(0.2) // 5000 a second
     }
-    vi.advanceTimersByTime(SET_APPLY_INTERVAL_MS)
+    vi.advanceTimersByTime(1000 + SET_APPLY_INTERVAL_MS)
     expect(host.applied.at(-1)).toEqual({ t: '1' })
-    // One mount at the start of each interval, and the last: 1000 ms / interval + 1.
-    expect(host.applied.length).toBeLessThanOrEqual(1000 / SET_APPLY_INTERVAL_MS + 1)
-    // A set is never dropped, so nothing is reported as dropped.
-    expect(host.posted.filter((m) => m.type === 'error')).toEqual([])
+    // The 200 read came in the first 40 ms: one mount for them at most per interval, then the last.
+    expect(host.applied.length).toBeLessThanOrEqual(3)
+    // Beyond 200 a second, dropped unread but for the second's last (t = 1): the host hears 4799.
+    expect(host.posted.filter((m) => m.type === 'error')).toEqual([
+      {
+        source: 'animation-lab',
+        version: 1,
+        type: 'error',
+        kind: 'rate-limited',
+        dropped: count - LIMITS.perSecond - 1,
+      },
+    ])
   })
 
-  it('1000 alternating lang messages switch once, to the last', () => {
+  it('1000 alternating lang messages switch at most twice, ending on the last', () => {
     const host = rig()
-    for (let i = 0; i < 1000; i++) {
-      host.send(msg({ type: 'lang', lang: i % 2 === 0 ? 'pl' : 'en' }))
+    // 100 within the rate, 1 ms apart: one switch, LANG_DEBOUNCE_MS after the last.
+    for (let i = 0; i < 100; i++) {
+      host.send(msg({ type: 'lang', lang: i % 2 === 0 ? 'en' : 'pl' }))
       vi.advanceTimersByTime(1)
     }
     expect(host.langs).toEqual([])
     vi.advanceTimersByTime(LANG_DEBOUNCE_MS)
-    expect(host.langs).toEqual(['en'])
+    expect(host.langs).toEqual(['pl'])
+    // 900 more within the same second: 100 read (one debounced switch), the rest dropped but for the last.
+    for (let i = 100; i < 1000; i++) host.send(msg({ type: 'lang', lang: i % 2 === 0 ? 'en' : 'pl' }))
+    vi.advanceTimersByTime(1000 + LANG_DEBOUNCE_MS)
+    expect(host.langs.length).toBeLessThanOrEqual(3)
+    expect(host.langs.at(-1)).toBe('pl')
   })
 
   it('beyond the rate the rest is dropped and counted, and the host hears the count once', () => {
@@ -97,18 +111,21 @@ describe('host message floods', () => {
     for (let i = 0; i < sent; i++) host.send(msg({ type: i % 2 === 0 ? 'play' : 'pause' }))
     expect(host.playing).toHaveLength(LIMITS.perSecond)
     vi.advanceTimersByTime(1000)
+    // The second's last message (a pause) is read when it ends; the rest is counted.
+    expect(host.playing).toHaveLength(LIMITS.perSecond + 1)
+    expect(host.playing.at(-1)).toBe(false)
     expect(host.posted.filter((m) => m.type === 'error')).toEqual([
       {
         source: 'animation-lab',
         version: 1,
         type: 'error',
         kind: 'rate-limited',
-        dropped: sent - LIMITS.perSecond,
+        dropped: sent - LIMITS.perSecond - 1,
       },
     ])
     // The next second starts afresh.
     host.send(msg({ type: 'play' }))
-    expect(host.playing).toHaveLength(LIMITS.perSecond + 1)
+    expect(host.playing).toHaveLength(LIMITS.perSecond + 2)
   })
 
   it('an invalid set is still answered, with kind invalid', () => {

@@ -54,31 +54,32 @@ async function openHost(page: Page, baseURL: string, route: string): Promise<Fra
 }
 
 /**
- * Starts recording the longest gap between animation frames in `frame` (one loop per window); the
- * returned function reads it, counting the time since the last frame too, so frames that stop count.
+ * Starts recording the longest gap between ticks of a 16 ms timer in `frame`: the main thread's longest
+ * task, which is what holds a frame back (requestAnimationFrame does not run in a cross-origin frame
+ * nobody has interacted with). The returned function reads it, counting the time since the last tick
+ * too, so a thread that stops counts.
  */
 async function watchFrames(frame: Frame): Promise<() => Promise<number>> {
   await frame.evaluate(() => {
-    const w = window as unknown as { frameWatch?: { maxGap: number; last: number; frames: number } }
+    const w = window as unknown as { frameWatch?: { maxGap: number; last: number; ticks: number } }
     const first = !w.frameWatch
-    w.frameWatch = { maxGap: 0, last: performance.now(), frames: 0 }
+    w.frameWatch = { maxGap: 0, last: performance.now(), ticks: 0 }
     if (!first) return
-    const tick = (time: number): void => {
+    setInterval(() => {
       const watch = w.frameWatch!
+      const time = performance.now()
       watch.maxGap = Math.max(watch.maxGap, time - watch.last)
       watch.last = time
-      watch.frames++
-      requestAnimationFrame(tick)
-    }
-    requestAnimationFrame(tick)
+      watch.ticks++
+    }, 16)
   })
   return async () => {
-    const { gap, frames } = await frame.evaluate(() => {
-      const watch = (window as unknown as { frameWatch: { maxGap: number; last: number; frames: number } })
+    const { gap, ticks } = await frame.evaluate(() => {
+      const watch = (window as unknown as { frameWatch: { maxGap: number; last: number; ticks: number } })
         .frameWatch
-      return { gap: Math.max(watch.maxGap, performance.now() - watch.last), frames: watch.frames }
+      return { gap: Math.max(watch.maxGap, performance.now() - watch.last), ticks: watch.ticks }
     })
-    expect(frames, 'frames drawn while watched').toBeGreaterThan(2)
+    expect(ticks, 'timer ticks while watched').toBeGreaterThan(2)
     return gap
   }
 }
@@ -120,7 +121,13 @@ test('5000 set messages a second: the scene ends on the last one, mounts a few t
   // One mount per SET_APPLY_INTERVAL_MS (100 ms) at most while the flood lasts, and the last.
   expect(states).toBeLessThanOrEqual(Math.ceil((Date.now() - started) / 100) + 2)
   expect(gap).toBeLessThan(quiet + MAX_FRAME_GAP_MS)
-  expect((await received(page)).filter((m) => m.type === 'error')).toEqual([])
+  // Beyond 200 a second the sets are dropped unread, but for each second's last: the host is told how many.
+  const errors = (await received(page)).filter((m) => m.type === 'error')
+  expect(errors.length).toBeGreaterThan(0)
+  for (const error of errors) expect(error.kind).toBe('rate-limited')
+  const droppedTotal = errors.reduce((sum, error) => sum + Number(error.dropped), 0)
+  console.log(`set flood: ${droppedTotal} of 5000 dropped and reported`)
+  expect(droppedTotal).toBeLessThan(5000)
 })
 
 test('1000 alternating lang messages switch once, to the last, without freezing', async ({
@@ -154,9 +161,9 @@ test('beyond the rate, dropped messages are answered with one rate-limited error
   await expect.poll(async () => (await received(page)).filter((m) => m.type === 'error')).toHaveLength(1)
   const [error] = (await received(page)).filter((m) => m.type === 'error')
   expect(error.kind).toBe('rate-limited')
-  // 200 a second are acted on; of 1000 sent in one burst, 800 are dropped (fewer if the burst spans a second).
+  // 200 a second are read, and the second's last; of 1000 in one burst 799 are dropped (fewer if it spans two seconds).
   expect(error.dropped).toBeGreaterThan(0)
-  expect(error.dropped).toBeLessThanOrEqual(800)
+  expect(error.dropped).toBeLessThanOrEqual(799)
 })
 
 test('5000 presenter-channel steps: the window settles on the newest, without walking through the others', async ({

@@ -246,12 +246,14 @@ test('in an assignment neither the worked solution nor another variant is offere
 })
 
 test('the SCORM notices, in Polish and in English', async ({ page }) => {
-  for (const [language, lang] of [
-    ['', 'pl'],
-    ['&language=en', 'en'],
+  for (const [language, lang, text] of [
+    ['', 'pl', 'Kurs przechowuje zapis'],
+    ['&language=en', 'en', 'The course holds a saved record'],
   ]) {
-    const { frame } = await launch(page, 'read-throws-always', language)
-    await expect(alerts(frame)).toHaveCount(2)
+    const { frame } = await launch(page, 'garbage', language)
+    await expect(alerts(frame)).toHaveCount(1)
+    await expect(alerts(frame)).toContainText(text)
+    await expect(connection(frame)).toHaveText(lang === 'pl' ? /^nie zapisano: / : /^not saved: /)
     await frame.evaluate(() => window.scrollTo(0, 0))
     await page.setViewportSize({ width: 1240, height: 900 })
     await page.screenshot({ path: `test-results/scorm-notices-${lang}.png` })
