@@ -4,15 +4,22 @@
  *
  * App → host, to `window.parent`: `{ source: 'animation-lab', version: 1, type, … }` with type
  * `ready` (scene, state), `state` (state), `resize` (height), `exercise` (scene, exercise, seed,
- * correct, attempts, score) and `error` (request, invalid).
+ * correct, attempts, score) and `error`: kind `invalid` (request, invalid) or kind `rate-limited`
+ * (dropped: how many messages of the last second were not acted on).
  *
  * Host → app: `{ target: 'animation-lab', version: 1, type, … }` with type `set` (state), `play`,
  * `pause`, `preset` (index) and `lang` (lang).
  *
  * What comes in is untrusted. Only messages whose source is `window.parent` are read; with
  * `origin=…` in the address only that origin's, and the app posts only to it. Each message is
- * checked against its schema without walking it (no recursion, bounded sizes), and a malformed,
- * unknown or excess one is dropped without a word: no console output, no state change.
+ * checked against its schema without walking it (no recursion, bounded sizes), and a malformed or
+ * unknown one is dropped without a word: no console output, no state change.
+ *
+ * Floods: `set`s coalesce (the scene is mounted again at most once per SET_APPLY_INTERVAL_MS after
+ * the last mount ended, always with the newest), `lang` is debounced (LANG_DEBOUNCE_MS after the
+ * last), and beyond LIMITS.perSecond messages are dropped unread, all but the last of that second,
+ * which is read when the second ends (so the last `set` of a burst wins); the host then hears one
+ * `error` of kind `rate-limited` naming how many were dropped.
  */
 import type { Lang } from './i18n'
 import { SHELL_PARAMS } from './route'
@@ -37,9 +44,14 @@ export const LIMITS = {
   valueLength: 1000,
   /** Presets a scene could have. */
   presetIndex: 99,
-  /** Messages read in one second; the rest of a flood is dropped. */
+  /** Messages read in one second; beyond it they are dropped unread, but for the second's last. */
   perSecond: 200,
 } as const
+
+/** A burst of `set`s mounts the scene again at most this often (a mount costs a frame or more). */
+export const SET_APPLY_INTERVAL_MS = 100
+/** A run of `lang` messages switches once, this long after the last (a switch mounts everything again). */
+export const LANG_DEBOUNCE_MS = 150
 
 /** A parameter name as the scenes spell them; `__proto__`, `constructor[x]` and HTML are not. */
 const PARAM_NAME = /^[A-Za-z][A-Za-z0-9_-]{0,31}$/
@@ -185,8 +197,13 @@ export function createHostBridge(options: BridgeOptions): HostBridge {
   let lastHeight = -1
   let windowStart = -Infinity
   let windowCount = 0
-  /** `set`s checked but not yet applied: they are applied together on the next task. */
+  /** `set`s checked but not yet applied: the last of a burst wins. */
   let pending: StateParams | null = null
+  let lastApply = -Infinity
+  let langTimer: ReturnType<typeof setTimeout> | undefined
+  let dropped = 0
+  let lastDropped: MessageEvent | null = null
+  let windowTimer: ReturnType<typeof setTimeout> | undefined
 
   const post = (type: string, fields: Record<string, unknown>): void => {
     if (!framed) return
@@ -212,10 +229,21 @@ export function createHostBridge(options: BridgeOptions): HostBridge {
     )
   }
 
+  let scheduled = false
+  const schedule = (): void => {
+    if (scheduled) return
+    scheduled = true
+    setTimeout(applyPending, Math.max(0, lastApply + SET_APPLY_INTERVAL_MS - now()))
+  }
+
+  /** Mounts the last state of a burst. */
   const applyPending = (): void => {
+    scheduled = false
     const state = pending
     pending = null
     if (state) options.port.apply(state)
+    // From the end of the mount: the frames between two mounts get at least the interval.
+    lastApply = now()
   }
 
   const handle = (message: HostMessage): void => {
@@ -231,11 +259,11 @@ export function createHostBridge(options: BridgeOptions): HostBridge {
         )
         const invalid = options.port.check(merged)
         if (invalid.length > 0) {
-          post('error', { request: 'set', invalid: invalid.slice(0, 10).map(shortName) })
+          post('error', { kind: 'invalid', request: 'set', invalid: invalid.slice(0, 10).map(shortName) })
           return
         }
-        if (pending === null) setTimeout(applyPending, 0)
         pending = merged
+        schedule()
         return
       }
       case 'play':
@@ -245,30 +273,26 @@ export function createHostBridge(options: BridgeOptions): HostBridge {
       case 'preset':
         options.port.preset(message.index)
         return
-      case 'lang':
-        options.port.lang(message.lang)
+      case 'lang': {
+        clearTimeout(langTimer)
+        const lang = message.lang
+        langTimer = setTimeout(() => options.port.lang(lang), LANG_DEBOUNCE_MS)
         return
+      }
     }
   }
 
-  const onMessage = (event: MessageEvent): void => {
-    if (!framed || event.source !== parent) return
-    if (options.origin.origin !== null && event.origin !== options.origin.origin) return
-    const time = now()
-    if (time - windowStart >= 1000) {
-      windowStart = time
-      windowCount = 0
-    }
-    if (++windowCount > LIMITS.perSecond) return
+  /** Reads and acts on one message (within the rate). */
+  const read = (data: unknown): void => {
     let parsed: Parsed
     try {
-      parsed = parseHostMessage(event.data)
+      parsed = parseHostMessage(data)
     } catch {
       return // a getter on a hostile object cannot cross postMessage, but be sure
     }
     if (parsed === null) return
     if (!parsed.ok) {
-      post('error', { request: 'set', invalid: parsed.invalid.slice(0, 10) })
+      post('error', { kind: 'invalid', request: 'set', invalid: parsed.invalid.slice(0, 10) })
       return
     }
     try {
@@ -276,6 +300,41 @@ export function createHostBridge(options: BridgeOptions): HostBridge {
     } catch (error) {
       console.warn('host message failed', error)
     }
+  }
+
+  /**
+   * The end of a second with drops: its last message is read (so the last `set` of a burst wins), and
+   * the host hears how many were not. A dropped message is never read otherwise: its data is not even
+   * deserialized, so a flood of megabyte messages costs nothing.
+   */
+  const endWindow = (): void => {
+    clearTimeout(windowTimer)
+    windowTimer = undefined
+    const last = lastDropped
+    lastDropped = null
+    if (!last) return
+    const count = dropped - 1
+    dropped = 0
+    read(last.data)
+    if (count > 0) post('error', { kind: 'rate-limited', dropped: count })
+  }
+
+  const onMessage = (event: MessageEvent): void => {
+    if (!framed || event.source !== parent) return
+    if (options.origin.origin !== null && event.origin !== options.origin.origin) return
+    const time = now()
+    if (time - windowStart >= 1000) {
+      endWindow() // the last second's drops first: they came before this message
+      windowStart = time
+      windowCount = 0
+    }
+    if (++windowCount > LIMITS.perSecond) {
+      dropped++
+      lastDropped = event
+      windowTimer ??= setTimeout(endWindow, Math.max(0, windowStart + 1000 - time))
+      return
+    }
+    read(event.data)
   }
 
   let observer: ResizeObserver | null = null
@@ -312,6 +371,8 @@ export function createHostBridge(options: BridgeOptions): HostBridge {
       post('exercise', { ...report })
     },
     dispose() {
+      clearTimeout(langTimer)
+      clearTimeout(windowTimer)
       win.removeEventListener('message', onMessage)
       observer?.disconnect()
     },
