@@ -9,14 +9,21 @@ export function short(value: number, lang: Lang, digits = 3): string {
   return formatValue(value, lang, { digits, style: 'trim' })
 }
 
-/** [s, x, y, z] as the lecture writes it: [2, −2i + 3j − 4k]. */
+/**
+ * [s, x, y, z] as the lecture writes it: [2, −2i + 3j − 4k] (Polish: [2; −2i + 3j − 4k]). Zero terms are left
+ * out and a coefficient of 1 is not written ("−6i − j", never "−6i − 1j" or "0i + 0j"); a zero vector part is "0".
+ */
 export function formatQuat(q: ArrayLike<number>, lang: Lang, digits = 3): string {
-  const part = (value: number, unit: string, first: boolean): string => {
+  let vector = ''
+  for (const [index, unit] of (['i', 'j', 'k'] as const).entries()) {
+    const value = q[index + 1]
     const magnitude = short(Math.abs(value), lang, digits)
-    const sign = value < 0 ? '−' : first ? '' : '+'
-    return first ? `${sign}${magnitude}${unit}` : ` ${sign} ${magnitude}${unit}`
+    if (magnitude === '0') continue
+    const term = `${magnitude === '1' ? '' : magnitude}${unit}`
+    const negative = value < 0
+    vector += vector === '' ? `${negative ? '−' : ''}${term}` : ` ${negative ? '−' : '+'} ${term}`
   }
-  return `[${short(q[0], lang, digits)}${tupleSeparator(lang)}${part(q[1], 'i', true)}${part(q[2], 'j', false)}${part(q[3], 'k', false)}]`
+  return `[${short(q[0], lang, digits)}${tupleSeparator(lang)}${vector || '0'}]`
 }
 
 /** (x, y, z). */

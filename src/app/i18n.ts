@@ -72,8 +72,22 @@ export function writeNumber(value: number, lang: Lang): string {
   if (value !== 0 && (Math.abs(value) >= 1e7 || Math.abs(value) < 1e-6)) return formatNumber(value, lang, 3)
   let text = String(Number(value.toFixed(6)))
   if (text === '-0') text = '0'
-  text = text.replace(/^-/, '\u2212')
+  text = groupDigits(text).replace(/^-/, '\u2212')
   return lang === 'pl' ? text.replace('.', ',') : text
+}
+
+/** The space between groups of three digits: narrow and non-breaking, so "10 000" never splits across lines. */
+export const DIGIT_GROUP_SEPARATOR = '\u202f'
+
+/**
+ * Groups the integer digits of a plain decimal ("-720000.5") in threes from five digits on: "720 000,5", "10 000",
+ * but "1000" and "9999" stay whole (Polish style, PN-EN ISO 80000-1 and the SI brochure alike; the English text of
+ * the app writes the same, "1000 km", "10 000 km").
+ */
+export function groupDigits(text: string): string {
+  const match = /^(-?)(\d+)(.*)$/.exec(text)
+  if (!match || match[2].length < 5) return text
+  return match[1] + match[2].replace(/\B(?=(\d{3})+$)/g, DIGIT_GROUP_SEPARATOR) + match[3]
 }
 
 export function isLang(value: unknown): value is Lang {
@@ -138,6 +152,7 @@ export function formatNumber(value: number, lang: Lang, digits = 3): string {
   } else {
     text = value.toFixed(digits)
     if (Number(text) === 0) text = (0).toFixed(digits) // no "-0.000"
+    text = groupDigits(text)
   }
   text = text.replace(/^-/, '−')
   return lang === 'pl' ? text.replace('.', ',') : text
@@ -147,6 +162,7 @@ export function formatNumber(value: number, lang: Lang, digits = 3): string {
 export function parseNumber(text: string): number {
   const cleaned = text
     .trim()
+    .replace(/(?<=\d)[ \u00a0\u202f](?=\d{3}(?!\d))/g, '') // digit groups as the app writes them: "10 000"
     .replace(/\u2212/g, '-')
     .replace(',', '.')
   if (!/^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$/.test(cleaned)) return NaN

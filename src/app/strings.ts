@@ -7,10 +7,10 @@ import { defineStrings } from './i18n'
 export const shellStrings = defineStrings({
   pl: {
     appTitle: 'Animation Lab',
-    appSubtitle: 'Programowanie animacji: błędy w obliczeniach i reprezentacja orientacji',
+    appSubtitle: 'Programowanie animacji: błędy w obliczeniach i reprezentowanie położeń kątowych',
     home: 'Strona główna',
     partErrors: 'Błędy w obliczeniach',
-    partOrientation: 'Reprezentacja orientacji',
+    partOrientation: 'Reprezentowanie położeń kątowych',
     language: 'Język',
     switchLanguage: 'English',
     switchLanguageShort: 'EN',

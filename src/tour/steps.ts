@@ -50,7 +50,7 @@ export const SECTIONS = {
   slerp: {
     digest: '7. Quaternions (Kwaterniony)',
     title: {
-      pl: 'Interpolacja: kąty ustalone a kwaterniony',
+      pl: 'Interpolacja: ustalone osie a kwaterniony',
       en: 'Interpolation: fixed angles vs quaternions',
     },
   },
@@ -363,8 +363,8 @@ export const STEPS: readonly TourStep[] = [
       ],
     },
     notes: {
-      pl: 'Przełącz „długość” na „jednostkowa”, żeby pokazać, że zwykła normalizacja gubi skalę.',
-      en: 'Switch “length” to “unit” to show that plain normalizing loses the scale.',
+      pl: 'Przełącz „Długość wektorów” na „1 (normowanie)”, żeby pokazać, że zwykła normalizacja gubi skalę.',
+      en: 'Switch “Vector length” to “1 (normalize)” to show that plain normalizing loses the scale.',
     },
   },
   {
@@ -502,7 +502,7 @@ export const STEPS: readonly TourStep[] = [
       ],
     },
     notes: {
-      pl: 'Samolot: x do przodu (nos), y lewe skrzydło, z w górę; prawe skrzydło ma zielone światło.',
+      pl: 'Samolot: x do przodu (dziób), y lewe skrzydło, z w górę; prawe skrzydło ma zielone światło.',
       en: 'The aircraft: x forward (the nose), y the left wing, z up; the right wing has the green light.',
     },
   },
@@ -573,7 +573,7 @@ export const STEPS: readonly TourStep[] = [
     title: { pl: 'Drugie położenie: (90; 45; 90)', en: 'The second orientation: (90, 45, 90)' },
     text: {
       pl: [
-        'Drugie otrzymujemy z pierwszego obrotem o 45° wokół osi x (globalnej): R_koniec = Rx(45°)·R_start.',
+        'Drugie otrzymujemy z pierwszego obrotem o 45° wokół osi x (globalnej): R_koniec = Rx(45°)·R_początek.',
         'Oba położenia dzieli 45°.',
       ],
       en: [
@@ -594,7 +594,7 @@ export const STEPS: readonly TourStep[] = [
     text: {
       pl: [
         'Interpolacja kątów w połowie drogi daje (45; 67,5; 45).',
-        'To położenie jest 22,5° od początku, ale 32,96° od końca i 17,1° od prawdziwego środka.',
+        'To położenie jest odległe o 22,5° od początku, ale o 32,96° od końca i o 17,1° od prawdziwego środka.',
       ],
       en: [
         'Interpolating the angles gives (45, 67.5, 45) at the midpoint.',
@@ -613,7 +613,7 @@ export const STEPS: readonly TourStep[] = [
     title: { pl: 'Erratum: czego byśmy się spodziewali', en: 'Erratum: what we would expect' },
     text: {
       pl: [
-        'Slajd: „spodziewalibyśmy się (90; 22,5; 90)”. To położenie jest 67,5° od początku, nie 22,5°.',
+        'Slajd: „spodziewalibyśmy się (90; 22,5; 90)”. To położenie jest odległe o 67,5° od początku, nie o 22,5°.',
         'Poprawnie: prawdziwy środek (22,5° wokół x od początku; to daje slerp) to (90; 67,5; 90), a na prawdziwej drodze kąty wynoszą (90; 90 − 45t; 90).',
       ],
       en: [
@@ -682,7 +682,7 @@ export const STEPS: readonly TourStep[] = [
       en: ['First a rotation about the x axis by α = 10°; the local axes turn with the aircraft.'],
     },
     notes: {
-      pl: 'Po prawej (kąty ustalone z-y-x) pierwszy jest obrót wokół z o γ: na razie obie strony się różnią.',
+      pl: 'Po prawej (ustalone osie z-y-x) pierwszy jest obrót wokół z o γ: na razie obie strony się różnią.',
       en: 'On the right (fixed angles z-y-x) the first rotation is about z by γ: for now the two sides differ.',
     },
   },
@@ -711,7 +711,7 @@ export const STEPS: readonly TourStep[] = [
     text: {
       pl: [
         'R″z(γ)·R′y(β)·Rx(α) = Rx(α)·Ry(β)·Rz(γ).',
-        'Kąty Eulera x-y-z są równoważne kątom ustalonym w odwrotnej kolejności z-y-x: obie strony się zgadzają.',
+        'Kąty Eulera x-y-z są równoważne reprezentacji z ustalonymi osiami w odwrotnej kolejności z-y-x: obie strony się zgadzają.',
       ],
       en: [
         'R″z(γ)·R′y(β)·Rx(α) = Rx(α)·Ry(β)·Rz(γ).',
@@ -730,7 +730,7 @@ export const STEPS: readonly TourStep[] = [
     title: { pl: 'Te same wady: blokada przegubu', en: 'The same flaws: gimbal lock' },
     text: {
       pl: [
-        'Skoro kąty Eulera to kąty ustalone w odwrotnej kolejności, mają te same zalety i wady.',
+        'Skoro kąty Eulera to ustalone osie w odwrotnej kolejności, mają te same wady i zalety.',
         'Przy β = 90° także tu dwie osie się nakładają.',
       ],
       en: [
@@ -739,7 +739,7 @@ export const STEPS: readonly TourStep[] = [
       ],
     },
     notes: {
-      pl: 'Scena przegubu w trybie kątów Eulera (kind=euler), te same kąty co przy blokadzie dla kątów ustalonych.',
+      pl: 'Scena przegubu w trybie kątów Eulera (kind=euler), te same kąty co przy blokadzie dla ustalonych osi.',
       en: 'The gimbal scene with Euler angles (kind=euler), the same angles as the fixed-angle lock.',
     },
   },
@@ -796,7 +796,7 @@ export const STEPS: readonly TourStep[] = [
     title: { pl: 'Interpolacja osi i kąta', en: 'Interpolating axis and angle' },
     text: {
       pl: [
-        'Z (A₁, θ₁) do (A₂, θ₂): B = A₁ × A₂, φ = arccos(A₁·A₂ / (‖A₁‖‖A₂‖)), A_k = R_B(kφ)·A₁, θ_k = (1 − k)·θ₁ + k·θ₂.',
+        'Z (A₁; θ₁) do (A₂; θ₂): B = A₁ × A₂, φ = arccos(A₁·A₂ / (‖A₁‖‖A₂‖)), A_k = R_B(kφ)·A₁, θ_k = (1 − k)·θ₁ + k·θ₂.',
         'Gdy A₁ ∥ A₂, B = 0 i oś zostaje na miejscu.',
       ],
       en: [
@@ -805,7 +805,7 @@ export const STEPS: readonly TourStep[] = [
       ],
     },
     notes: {
-      pl: 'Ten sam przykład (0; 90; 0) → (90; 45; 90): interpolację osi i kąta można porównać ze slerpem.',
+      pl: 'Ten sam przykład (0; 90; 0) → (90; 45; 90): interpolację osi i kąta można porównać z interpolacją slerp.',
       en: 'The same example (0, 90, 0) → (90, 45, 90): the axis–angle interpolation can be compared with slerp.',
     },
   },
@@ -847,7 +847,7 @@ export const STEPS: readonly TourStep[] = [
       ],
     },
     notes: {
-      pl: 'Tabliczka mnożenia 1, i, j, k jest klikalna. Zapis q = [s, v] albo [s, xi + yj + zk].',
+      pl: 'Tabliczka mnożenia 1, i, j, k jest klikalna. Zapis q = [s; v] albo [s; xi + yj + zk].',
       en: 'The multiplication table of 1, i, j, k is clickable. Notation q = [s, v] or [s, xi + yj + zk].',
     },
   },
@@ -858,7 +858,7 @@ export const STEPS: readonly TourStep[] = [
     title: { pl: 'Iloczyn qa·qb', en: 'The product qa·qb' },
     text: {
       pl: [
-        '[sa, a][sb, b] = [sa·sb − a·b, sa·b + sb·a + a × b].',
+        '[sa; a][sb; b] = [sa·sb − a·b; sa·b + sb·a + a × b].',
         'qa = [2; −2i + 3j − 4k], qb = [1; −2i + 5j − 6k]: qa·qb = [−41; −4i + 9j − 20k].',
       ],
       en: [
@@ -898,7 +898,7 @@ export const STEPS: readonly TourStep[] = [
     title: { pl: 'Sprzężenie, norma, kwaternion odwrotny', en: 'Conjugate, norm, inverse' },
     text: {
       pl: [
-        'q* = [s, −v]; |q| = √(s² + ‖v‖²), qq* = |q|²; q⁻¹ = q*/|q|².',
+        'q* = [s; −v]; |q| = √(s² + ‖v‖²), qq* = |q|²; q⁻¹ = q*/|q|².',
         '(qa·qb)* = qb*·qa*, (qa·qb)⁻¹ = qb⁻¹·qa⁻¹; kwaternion zerowy nie ma odwrotności.',
       ],
       en: [
@@ -919,7 +919,7 @@ export const STEPS: readonly TourStep[] = [
     text: {
       pl: [
         'Slajd nazywa [0; v̂] z ‖v̂‖ = 1 kwaternionem jednostkowym.',
-        'Ogólniej jednostkowy jest każdy q o |q| = 1, np. [cos θ/2, sin θ/2·v̂]; [0; v̂] to jednostkowy czysty kwaternion.',
+        'Ogólniej jednostkowy jest każdy q o |q| = 1, np. [cos θ/2; sin θ/2·v̂]; [0; v̂] to jednostkowy czysty kwaternion.',
       ],
       en: [
         'The slide calls [0, v̂] with ‖v̂‖ = 1 a unit quaternion.',
@@ -945,7 +945,7 @@ export const STEPS: readonly TourStep[] = [
     title: { pl: 'Obrót: q p q⁻¹', en: 'Rotation: q p q⁻¹' },
     text: {
       pl: [
-        'q = [cos θ/2, sin θ/2·v̂], p = [0; p]: q p q⁻¹ to czysty kwaternion z wektorem p obróconym o θ wokół v̂.',
+        'q = [cos θ/2; sin θ/2·v̂], p = [0; p]: q p q⁻¹ to czysty kwaternion z wektorem p obróconym o θ wokół v̂.',
         'Tu θ = 120° wokół (1; 1; 1)/√3: x przechodzi w y. q⁻¹ p q obraca o −θ.',
       ],
       en: [
@@ -965,8 +965,8 @@ export const STEPS: readonly TourStep[] = [
     title: { pl: 'Macierz obrotu z kwaternionu', en: 'The rotation matrix of a quaternion' },
     text: {
       pl: [
-        'Dla |q| = 1, q = [s, x, y, z]: pierwszy wiersz macierzy to (1 − 2(y² + z²); 2(xy − sz); 2(xz + sy)), dalsze analogicznie.',
-        'Tu 90° wokół z: q = [cos 45°, 0, 0, sin 45°].',
+        'Dla |q| = 1, q = [s; x; y; z]: pierwszy wiersz macierzy to (1 − 2(y² + z²); 2(xy − sz); 2(xz + sy)), dalsze analogicznie.',
+        'Tu 90° wokół z: q = [cos 45°; 0; 0; sin 45°].',
       ],
       en: [
         'For |q| = 1, q = [s, x, y, z]: the first row of the matrix is (1 − 2(y² + z²), 2(xy − sz), 2(xz + sy)), the others likewise.',
@@ -999,13 +999,13 @@ export const STEPS: readonly TourStep[] = [
     },
   },
 
-  // ----- interpolacja: kąty ustalone a kwaterniony (po slajdach) -----
+  // ----- interpolacja: ustalone osie a kwaterniony (po slajdach) -----
   {
     scene: 'interpolation',
     params: 'from=0,90,0&to=90,45,90&t=0.5',
     section: 'slerp',
     also: ['fixed'],
-    title: { pl: 'Kąty ustalone a slerp', en: 'Fixed angles vs slerp' },
+    title: { pl: 'Ustalone osie a slerp', en: 'Fixed angles vs slerp' },
     text: {
       pl: [
         'Slajdy kończą się na kwaternionach; obok siebie: interpolacja kątów i sferyczna interpolacja liniowa kwaternionów (slerp, Shoemake 1985).',
@@ -1017,7 +1017,7 @@ export const STEPS: readonly TourStep[] = [
       ],
     },
     notes: {
-      pl: 'Spacja odtwarza w pętli; ślady pokazują drogę nosa i skrzydła.',
+      pl: 'Spacja odtwarza w pętli; ślady pokazują drogę dzioba i skrzydła.',
       en: 'Space plays in a loop; the trails show the path of the nose and of a wing.',
     },
   },
@@ -1038,7 +1038,7 @@ export const STEPS: readonly TourStep[] = [
       ],
     },
     notes: {
-      pl: 'Wykresy prędkości w notatkach sceny pokazują różnicę między slerp a nlerp.',
+      pl: 'Wykresy prędkości w notatkach sceny pokazują różnicę między metodami slerp i nlerp.',
       en: "The speed plots in the scene's notes show how slerp and nlerp differ.",
     },
   },
@@ -1099,7 +1099,7 @@ export const STEPS: readonly TourStep[] = [
       ],
     },
     notes: {
-      pl: 'Podsumowanie: do interpolacji położeń kątowych używamy kwaternionów i slerpa.',
+      pl: 'Podsumowanie: do interpolacji położeń kątowych używamy kwaternionów i interpolacji slerp.',
       en: 'The summary: interpolate orientations with quaternions and slerp.',
     },
   },

@@ -1,5 +1,12 @@
 import { describe, expect, it } from 'vitest'
-import { chooseLang, defineStrings, formatNumber, parseNumber, type Strings } from '../../src/app/i18n'
+import {
+  chooseLang,
+  defineStrings,
+  formatNumber,
+  parseNumber,
+  writeNumber,
+  type Strings,
+} from '../../src/app/i18n'
 import { panelTranslator } from '../../src/app/panel-translator'
 
 // Every dictionary in the app: the shell's, the controls', each scene's strings.ts and panel-strings.ts.
@@ -114,6 +121,18 @@ describe('numbers on screen', () => {
   it('switches to powers of ten for tiny and huge magnitudes', () => {
     expect(formatNumber(6.25e-5, 'en', 3)).toBe('6.25·10⁻⁵')
     expect(formatNumber(1.5e9, 'pl', 2)).toBe('1,5·10⁹')
+  })
+  it('groups digits in threes only from five digits on (Polish style), and reads the groups back', () => {
+    expect(formatNumber(720000, 'pl', 0)).toBe('720\u202f000')
+    expect(formatNumber(1000, 'pl', 0)).toBe('1000')
+    expect(formatNumber(9999.5, 'pl', 1)).toBe('9999,5')
+    expect(formatNumber(-12345.25, 'en', 2)).toBe('−12\u202f345.25')
+    expect(writeNumber(10000, 'pl')).toBe('10\u202f000')
+    expect(writeNumber(1000, 'en')).toBe('1000')
+    expect(parseNumber('10 000')).toBe(10000)
+    expect(parseNumber('720\u202f000,5')).toBe(720000.5)
+    expect(parseNumber(formatNumber(-1234567.5, 'pl', 1))).toBe(-1234567.5)
+    for (const bad of ['1 00', '10 0000', '1 000 00']) expect(parseNumber(bad)).toBeNaN()
   })
   it('parses what people type, and nothing else', () => {
     expect(parseNumber('2,5')).toBe(2.5)

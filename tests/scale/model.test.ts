@@ -45,7 +45,7 @@ describe('formatLength', () => {
     expect(formatLength(0.0625, 'en')).toBe('6.25 cm')
     expect(formatLength(0.0625, 'pl')).toBe('6,25 cm')
     expect(formatLength(1, 'en')).toBe('1 m')
-    expect(formatLength(1e6, 'en')).toBe('1\u202f000 km')
+    expect(formatLength(1e6, 'en')).toBe('1000 km') // grouped only from five digits
     expect(formatLength(1e7, 'pl')).toBe('10\u202f000 km')
     expect(formatLength(2.5e-7, 'en')).toBe('250 nm')
     expect(formatLength(0, 'en')).toBe('0 m')

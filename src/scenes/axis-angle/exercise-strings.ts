@@ -10,7 +10,7 @@ export const axisAngleExerciseStrings = defineStrings({
     traceStep2: 'cos θ = (ślad − 1)/2 = {cos}, więc θ = {angle}°.',
     interpTitle: 'Interpolacja osi i kąta z wykładu',
     interpPrompt:
-      'Interpolujemy (A₁, θ₁) = ({a1}; {t1}°) do (A₂, θ₂) = ({a2}; {t2}°) dla k = {k}. Podaj φ (kąt między osiami) oraz θₖ, w stopniach.',
+      'Interpolujemy od (A₁; θ₁) = ({a1}; {t1}°) do (A₂; θ₂) = ({a2}; {t2}°) dla k = {k}. Podaj φ (kąt między osiami) oraz θₖ, w stopniach.',
     interpHint1: 'φ = arccos(A₁·A₂ / (‖A₁‖‖A₂‖)).',
     interpHint2: 'θₖ = (1 − k)θ₁ + kθ₂; oś Aₖ to A₁ obrócona wokół B = A₁ × A₂ o kφ (wzory powyżej).',
     interpStep1: 'A₁·A₂ = {dot}, ‖A₁‖‖A₂‖ = {norms}, więc φ = {phi}°.',
@@ -19,7 +19,7 @@ export const axisAngleExerciseStrings = defineStrings({
     composePrompt:
       'Najpierw obrót o {angle1}° wokół {axis1}, potem o {angle2}° wokół {axis2} (osie globalne). Złożenie to jeden obrót wokół pewnej osi. O jaki kąt (w stopniach, 0–180)?',
     composeHint1: 'Złóż kwaterniony: q = q₂q₁ (najpierw q₁).',
-    composeHint2: 'Kąt obrotu kwaternionu jednostkowego q = [s, v] to 2·arccos(|s|).',
+    composeHint2: 'Kąt obrotu kwaternionu jednostkowego q = [s; v] to 2·arccos(|s|).',
     composeStep1: 'q₁ = {q1}, q₂ = {q2}.',
     composeStep2: 'q₂q₁ = {q}.',
     composeStep3: 'θ = 2·arccos(|s|) = {angle}°, oś {axis}.',

@@ -22,8 +22,8 @@ export const panelStrings = defineStrings({
     check: 'sprawdzenie: obrót o θ przeprowadza początek w koniec, błąd {error}°',
     turnedBy: 'obrót o kθ = {angle}°',
     lectureTitle: 'Interpolacja osi i kąta (wykład)',
-    pairA: '(A₁, θ₁) początku',
-    pairB: '(A₂, θ₂) końca',
+    pairA: '(A₁; θ₁) początku',
+    pairB: '(A₂; θ₂) końca',
     // TeX, typeset by KaTeX in the readout labels (the same in both languages).
     texCrossB: 'B = A_1 \\times A_2',
     texPhi:
@@ -33,15 +33,15 @@ export const panelStrings = defineStrings({
     maxDeviation: 'największa różnica po drodze',
     fromStart: 'od początku',
     toEnd: 'do końca',
-    lectureMethod: 'wykład (Aₖ, θₖ)',
+    lectureMethod: 'wykład (Aₖ; θₖ)',
     slerpMethod: 'slerp',
     colMethod: 'metoda',
     parallelAxes: 'Osie równoległe (B = 0): oś zostaje na miejscu, zmienia się tylko kąt.',
     oppositeAxes: 'Osie przeciwne (B = 0, φ = 180°): wzór nie wyznacza B; oś obraca się o pół okręgu.',
     identityStart:
-      'Początek to położenie wyjściowe (θ₁ = 0): każda oś je opisuje, więc przyjmujemy A₁ := A₂. Wtedy B = 0 i oś zostaje na miejscu, a metoda z wykładu pokrywa się ze slerp (obrót wokół A₂ o kθ₂).',
+      'Początek to położenie wyjściowe (θ₁ = 0): każda oś je opisuje, więc przyjmujemy A₁ := A₂. Wtedy B = 0 i oś zostaje na miejscu, a metoda z wykładu pokrywa się z interpolacją slerp (obrót wokół A₂ o kθ₂).',
     identityEnd:
-      'Koniec to położenie wyjściowe (θ₂ = 0): każda oś je opisuje, więc przyjmujemy A₂ := A₁. Wtedy B = 0 i oś zostaje na miejscu, a metoda z wykładu pokrywa się ze slerp (obrót wokół A₁ o (1 − k)θ₁).',
+      'Koniec to położenie wyjściowe (θ₂ = 0): każda oś je opisuje, więc przyjmujemy A₂ := A₁. Wtedy B = 0 i oś zostaje na miejscu, a metoda z wykładu pokrywa się z interpolacją slerp (obrót wokół A₁ o (1 − k)θ₁).',
     composeTitle: 'Złożenie obrotów',
     composeExplain:
       'W tej reprezentacji ciągu obrotów nie da się łatwo złożyć. Kwaterniony składają się iloczynem: najpierw q₁, potem q₂ daje q₂q₁.',

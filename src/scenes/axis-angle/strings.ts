@@ -7,7 +7,7 @@ export const strings = defineStrings({
       'Widok 3D: samolot obraca się z położenia początkowego do końcowego wokół jednej osi. Przeciągnij, aby obrócić kamerę.',
     viewLecture: 'Interpolacja osi i kąta (wykład) a slerp',
     viewLectureLabel:
-      'Widok 3D: interpolacja osi i kąta z wykładu obok slerp. Przeciągnij, aby obrócić kamerę.',
+      'Widok 3D: interpolacja osi i kąta z wykładu obok interpolacji slerp. Przeciągnij, aby obrócić kamerę.',
     viewCompose: 'Złożenie dwóch obrotów',
     viewTurnShort: 'Jeden obrót',
     viewLectureShort: 'Wykład a slerp',

@@ -8,10 +8,10 @@ export const eulerExerciseStrings = defineStrings({
     reverseHint1: 'Kąty Eulera x-y-z to ustalone osie z-y-x: R″z(γ) R′y(β) Rx(α) = Rx(α) Ry(β) Rz(γ).',
     reverseHint2: 'Kolejność osi się odwraca, a wraz z nią kolejność kątów.',
     reverseStep1:
-      'Eulera {order}: R = R{a1}({v1})·R{a2}({v2})·R{a3}({v3}) (osie lokalne, mnożenie w kolejności obrotów).',
+      'Kąty Eulera {order}: R = R{a1}({v1})·R{a2}({v2})·R{a3}({v3}) (osie lokalne, mnożenie w kolejności obrotów).',
     reverseStep2:
       'Ten sam iloczyn czytany od prawej to obroty wokół osi globalnych: najpierw {a3} o {v3}°, potem {a2} o {v2}°, na końcu {a1} o {v1}°.',
-    reverseStep3: 'Ustalone {reversed}: ({answer})°.',
+    reverseStep3: 'Zatem kąty dla ustalonych osi {reversed} to ({answer})°.',
     noseTitle: 'Dziób po trzech obrotach lokalnych',
     nosePrompt:
       'Samolot (dziób wzdłuż x) obrócono kątami Eulera x-y-z (α; β; γ) = ({abc})°: najpierw wokół x, potem wokół nowej osi y′, potem wokół z″. Podaj kierunek dzioba z dokładnością 0,01.',

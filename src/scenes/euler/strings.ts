@@ -38,7 +38,7 @@ export const strings = defineStrings({
     notEqualYet: 'W trakcie kroków położenia kątowe się różnią; po trzecim kroku są równe.',
     matrix: 'Macierz obrotu R (po trzech krokach)',
     lockNote:
-      'Blokada przegubu: kąt środkowy jest {distance}° od blokady. Kąty Eulera mają ją tak samo jak ustalone osie.',
+      'Blokada przegubu: kąt środkowy jest odległy o {distance}° od blokady. Kąty Eulera mają ją tak samo jak ustalone osie.',
     localAxesNote:
       'Osie lokalne z primami (x′, y′, z′ …) obracają się z samolotem; osie globalne są bladsze.',
     keyReset: 'od początku',

@@ -25,7 +25,8 @@ export const gimbalExerciseStrings = defineStrings({
       'W blokadzie (β = 90°) kąty ({a}; 90; {c}) dla ustalonych osi x-y-z opisują to samo położenie kątowe co (0; 90; γ′). Podaj γ′ w stopniach.',
     renameHint1: 'Przy β = 90°: Rz(γ)·Ry(90°)·Rx(α) = Rz(γ − α)·Ry(90°).',
     renameHint2: 'Kąty różniące się o 360° to ten sam obrót.',
-    renameStep1: 'Przy β = 90° obrót Rx(α) po Ry(90°) działa jak obrót wokół z o −α.',
+    renameStep1:
+      'Przy β = 90° obrót Rx(α), wykonany przed Ry(90°), działa tak samo jak obrót Rz(−α) wykonany po nim: Ry(90°)·Rx(α) = Rz(−α)·Ry(90°).',
     renameStep2: 'Zatem γ′ = γ − α = {c} − {a} = {result}° (z dokładnością do wielokrotności 360°).',
     alpha: 'α (pierwszy kąt)',
     beta: 'β (środkowy kąt)',

@@ -62,7 +62,7 @@ export const strings = defineStrings({
     jumpNote:
       'Kąty skoczyły: blisko blokady przegubu mała zmiana położenia kątowego zmienia kąty zewnętrzne o dziesiątki stopni, a w samej blokadzie tylko ich suma lub różnica jest określona. Samolot obrócił się płynnie; zmieniła się tylko nazwa jego orientacji.',
     interpNote:
-      'Położenie (0; 90; 0) to blokada przegubu. Położenie (90; 45; 90) powstaje z niego przez obrót o 45° wokół globalnej osi x. Interpolacja kątów daje w połowie (45; 67,5; 45), a prawdziwy środek drogi to (90; 67,5; 90) — nie (90; 22,5; 90), jak piszą slajdy (ta orientacja jest 67,5° od początku).',
+      'Położenie (0; 90; 0) to blokada przegubu. Położenie (90; 45; 90) powstaje z niego przez obrót o 45° wokół globalnej osi x. Interpolacja kątów daje w połowie (45; 67,5; 45), a prawdziwy środek drogi to (90; 67,5; 90) — nie (90; 22,5; 90), jak piszą slajdy (to położenie jest odległe o 67,5° od początku).',
     noteLabel: 'Uwaga:',
     keyAngleUp: 'poprzedni kąt',
     keyAngleDown: 'następny kąt',

@@ -4,7 +4,7 @@ import thumbnail from './thumbnail.svg'
 
 export const card: SceneCard = {
   summary: {
-    pl: 'Ten sam początek i koniec: interpolacja ustalonych kątów obok slerp.',
+    pl: 'Ten sam początek i koniec: interpolacja kątów (ustalone osie) obok interpolacji slerp.',
     en: 'The same start and end: interpolating fixed angles beside slerp.',
   },
   thumbnail,

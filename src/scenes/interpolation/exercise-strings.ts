@@ -9,7 +9,7 @@ export const interpolationExerciseStrings = defineStrings({
     midpointStep1: 'α = (1 − {t})·{a1} + {t}·{a2} = {a}.',
     midpointStep2: 'Podobnie β = {b}, γ = {c}.',
     midpointStep3:
-      'Sprawdź w scenie, czy to położenie kątowe leży w ułamku t = {t} drogi (kąta obrotu od początku do końca): zwykle nie (w przykładzie z wykładu przy t = 0,5 jest 22,5° od początku, ale 32,96° od końca).',
+      'Sprawdź w scenie, czy to położenie kątowe leży w ułamku t = {t} drogi (kąta obrotu od początku do końca): zwykle nie (w przykładzie z wykładu przy t = 0,5 jest odległe o 22,5° od początku, ale o 32,96° od końca).',
     detourTitle: 'Jak daleko od startu jest środek kątów?',
     detourPrompt:
       'Dla interpolacji od ({from})° do ({to})° (ustalone x-y-z) zmierz w scenie kąt obrotu między początkowym położeniem kątowym a położeniem z interpolacji kątów przy t = 0,5. Podaj go w stopniach (±0,5°).',

@@ -58,7 +58,7 @@ export const panelStrings = defineStrings({
     arcOmega: 'Ω',
     arcFlip: 'slerp używa −q₂',
     arcNoFlip: 'bez zamiany znaku',
-    arcTravel: 'obrót po drodze slerp',
+    arcTravel: 'obrót po drodze interpolacji slerp',
     yes: 'tak',
     no: 'nie',
     separation: 'Kąt między położeniami',
@@ -69,7 +69,7 @@ export const panelStrings = defineStrings({
     noteWhy:
       'Dlaczego: początek (0; 90; 0) sam jest w blokadzie przegubu. Przy β = 90° Rz(γ)·Ry(90°)·Rx(α) = Rz(γ − α)·Ry(90°), więc (0; 90; 0) i (90; 90; 90) to to samo położenie. Interpolacja kątów zależy od nazwy, a nie od położenia: spróbuj przykładu 2.',
     noteJump:
-      'Odczyt kątów slerp skacze z (0; 90; 0) przy t = 0 do (90; 90 − 45t; 90) tuż potem, choć samolot obraca się płynnie. Początek jest w blokadzie przegubu, a tam jedno położenie kątowe ma wiele nazw: wszystkie (α; 90; α) to to samo położenie. Przy t = 0 odczyt wybiera nazwę z α = 0; tuż po starcie nazwa jest już jednoznaczna i dla t → 0 dąży do (90; 90; 90), czyli do tego samego położenia.',
+      'Odczyt kątów interpolacji slerp skacze z (0; 90; 0) przy t = 0 do (90; 90 − 45t; 90) tuż potem, choć samolot obraca się płynnie. Początek jest w blokadzie przegubu, a tam jedno położenie kątowe ma wiele nazw: wszystkie (α; 90; α) to to samo położenie. Przy t = 0 odczyt wybiera nazwę z α = 0; tuż po starcie nazwa jest już jednoznaczna i dla t → 0 dąży do (90; 90; 90), czyli do tego samego położenia.',
     slerpTitle: 'Slerp: sferyczna interpolacja liniowa',
     slerpIntro:
       'Slerp (ang. spherical linear interpolation; Shoemake 1985) prowadzi kwaternion jednostkowy po łuku wielkiego koła od q₁ do q₂ ze stałą prędkością:',

@@ -17,7 +17,8 @@ export const moonExerciseStrings = defineStrings({
     driftHint2: 'Błąd względny zaokrąglenia to ok. 2^−{bits}; narasta z każdą klatką, aż wzór się powtórzy.',
     driftStep1:
       'Symulacja R = R·Rdy z zaokrąglaniem do {bits} bitów daje pierwszy błąd promienia ≥ 1% w klatce {frames}.',
-    driftStep2: 'Przy 23 bitach (float32) ten próg nie zostaje osiągnięty: błąd zatrzymuje się ok. 2·10⁻⁴ r.',
+    driftStep2:
+      'Przy 23 bitach (float32) ten próg nie zostaje osiągnięty: błąd zatrzymuje się na ok. 2·10⁻⁴ r.',
     framesPerOrbit: 'klatek na okrążenie',
     angle: 'kąt',
     frames: 'klatki',

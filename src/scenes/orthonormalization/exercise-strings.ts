@@ -2,14 +2,14 @@ import { defineStrings } from '../../app/i18n'
 
 export const orthonormalizationExerciseStrings = defineStrings({
   pl: {
-    rowsTitle: 'Ortonormalizacja wierszami',
+    rowsTitle: 'Ortonormalizacja wierszy',
     rowsPrompt:
       'Macierz zepsuta zaokrągleniami ma wiersze {rows}. Zortonormalizuj ją przepisem z wykładu (wiersze) i podaj trzeci wiersz (dokładność 0,01).',
     rowsHint1: '1. pierwszy wiersz := norm(w₁); 2. trzeci wiersz := norm(w₁ × w₂).',
     rowsHint2: 'Trzeci wiersz zależy tylko od w₁ i w₂, więc wystarczy jeden iloczyn wektorowy.',
     rowsStep1: 'w₁ po normalizacji: {r1}.',
     rowsStep2: 'w₁ × w₂ = {cross}; po normalizacji: {r3}.',
-    columnsTitle: 'Ortonormalizacja kolumnami',
+    columnsTitle: 'Ortonormalizacja kolumn',
     columnsPrompt:
       'Ta sama metoda na kolumnach macierzy o wierszach {rows}. Podaj trzecią kolumnę wyniku (dokładność 0,01). Porównaj z wynikiem na wierszach: zwykle to inna macierz.',
     columnsHint1: 'Kolumny k₁, k₂, k₃: k₁ := norm(k₁); k₃ := norm(k₁ × k₂); k₂ := norm(k₃ × k₁).',

@@ -11,13 +11,13 @@ export const panelStrings = defineStrings({
   pl: {
     calculator: 'Kalkulator kwaternionów',
     inputHelp:
-      'Wpisz np. 2 − 2i + 3j − 4k, [2; −2; 3; −4] albo [2, −2i + 3j − 4k]. Przecinek dziesiętny: 2,5 − i albo ze średnikami [2,5; −2; 3; −4].',
+      'Wpisz np. 2 − 2i + 3j − 4k, [2; −2; 3; −4] albo [2; −2i + 3j − 4k]. Przecinek dziesiętny: 2,5 − i albo ze średnikami [2,5; −2; 3; −4].',
     component: 'składowa {name} kwaternionu {q}',
     productHeading: 'Iloczyn {product}',
-    stepByStep: 'Krok po kroku: [s_a, a][s_b, b] = [s_as_b − a·b, s_ab + s_b a + a × b]',
+    stepByStep: 'Krok po kroku: [s_a; a][s_b; b] = [s_as_b − a·b; s_ab + s_b a + a × b]',
     matrixForm: 'Postać macierzowa',
     notCommutative:
-      'Mnożenie kwaternionów nie jest przemienne: q_aq_b − q_bq_a = [0, 2 a × b] = {difference}.',
+      'Mnożenie kwaternionów nie jest przemienne: q_aq_b − q_bq_a = [0; 2 a × b] = {difference}.',
     operations: 'Inne działania',
     operation: 'Działanie',
     result: 'Wynik',
@@ -33,7 +33,7 @@ export const panelStrings = defineStrings({
     normProperty: '|q_aq_b| = |q_a||q_b|',
     noInverse: 'brak: kwaternion zerowy nie ma odwrotności',
     unitNote:
-      'Slajd nazywa [0, v̂] z ‖v̂‖ = 1 kwaternionem jednostkowym. Ogólniej jednostkowy jest każdy kwaternion o normie |q| = 1, np. q = [cos θ/2, sin θ/2 · v̂]; [0, v̂] to jednostkowy czysty kwaternion.',
+      'Slajd nazywa [0; v̂] z ‖v̂‖ = 1 kwaternionem jednostkowym. Ogólniej jednostkowy jest każdy kwaternion o normie |q| = 1, np. q = [cos θ/2; sin θ/2 · v̂]; [0; v̂] to jednostkowy czysty kwaternion.',
     noteLabel: 'Uwaga:',
     table: 'Tabliczka mnożenia 1, i, j, k',
     tableCaption: 'wiersz · kolumna (kliknij pole)',
@@ -54,8 +54,8 @@ export const panelStrings = defineStrings({
     angleSlider: 'kąt θ (suwak)',
     point: 'Punkt p',
     pointComponent: 'współrzędna {name} punktu p',
-    rotationQuaternion: 'q = [cos θ/2, sin θ/2 · v̂]',
-    pureQuaternion: 'p = [0, p]',
+    rotationQuaternion: 'q = [cos θ/2; sin θ/2 · v̂]',
+    pureQuaternion: 'p = [0; p]',
     rotated: 'q p q⁻¹',
     rotatedInverse: 'q⁻¹ p q',
     matrix: 'Macierz obrotu (wzór z wykładu, |q| = 1)',
@@ -79,7 +79,7 @@ export const panelStrings = defineStrings({
     cost: 'Koszt złożenia: q₂q₁ jako kwaterniony to {quaternion} mnożeń, R₂R₁ jako macierze 3×3 to {matrix}. Najlepiej składać kwaterniony i raz zamienić wynik na macierz.',
     showComposition: 'Pokaż złożenie w 3D',
     zeroQuaternion:
-      'Kwaternion zerowy [0; 0; 0; 0] nie ma odwrotności i nie da się go znormalizować, a kalkulator pokazuje oba. Zostaje poprzedni kwaternion.',
+      'Kalkulator pokazuje odwrotność i postać znormalizowaną, a kwaternion zerowy [0; 0; 0; 0] nie ma ani jednej, ani drugiej. Zostaje poprzedni kwaternion.',
     zeroAxis: 'Oś obrotu nie może być wektorem zerowym: nie ma kierunku. Zostaje poprzednia oś.',
     keep: 'Zostaje poprzednia wartość.',
     'error.empty': 'Pole jest puste.',
@@ -93,17 +93,17 @@ export const panelStrings = defineStrings({
     'error.tooLarge': 'Liczba za duża: najwyżej {max} co do wartości bezwzględnej.',
     'error.tooSmall':
       'Liczba za mała: niezerowe składowe mają co najmniej {min} co do wartości bezwzględnej.',
-    'error.wrongCount': 'Potrzebne są {expected} liczby [s; x; y; z] (jest {found}).',
+    'error.wrongCount': 'Potrzebne są {expected} liczby [s; x; y; z] (podano {found}).',
     'error.duplicateUnit': 'Składnik {unit} występuje dwa razy.',
     'error.missingOperator': 'Brak + lub − przed składnikiem nr {term}.',
     'error.badTerm': 'Nie rozumiem składnika nr {term}.',
     'error.badPairs':
-      'Postać [s, v]: najpierw liczba s, potem część wektorowa z i, j, k, oddzielone jednym przecinkiem lub średnikiem.',
+      'Postać [s; v]: najpierw liczba s, potem część wektorowa z i, j, k, oddzielone jednym przecinkiem lub średnikiem.',
     'error.outOfRange': 'Dozwolone wartości: od {min} do {max}.',
     decimalCommaHint: 'Przecinek dziesiętny? Oddziel liczby średnikami: [2,5; −2; 3; −4].',
     definitionTitle: 'Definicja',
     definitionText:
-      'Hamilton zdefiniował kwaternion jako liczbę q = s + ia + jb + kc. Zbiór kwaternionów oznaczamy przez ℍ. Równoważnie q = [s, v]: liczba s i wektor v, zapisany też jako xi + yj + zk.',
+      'Hamilton zdefiniował kwaternion jako liczbę q = s + ia + jb + kc. Zbiór kwaternionów oznaczamy przez ℍ. Równoważnie q = [s; v]: liczba s i wektor v, zapisany też jako xi + yj + zk.',
     propertiesTitle: 'Własności sprzężenia, normy i odwrotności, sprawdzone na bieżących q_a i q_b',
     propertyColumn: 'Własność',
     sidesColumn: 'Obie strony',
@@ -112,7 +112,7 @@ export const panelStrings = defineStrings({
     propertyFails: '✗ nie zachodzi',
     rotationMatrixTitle: 'Macierz obrotu i q p q⁻¹ w postaci macierzowej',
     rotationMatrixText:
-      'Dla |q| = 1 macierz R ze slajdu reprezentuje obrót, a q p q⁻¹ to macierz 4×4 razy p = [0, p]. Niżej ze wzorem bieżące liczby z części „Obrót”:',
+      'Dla |q| = 1 macierz R ze slajdu reprezentuje obrót, a q p q⁻¹ to macierz 4×4 razy p = [0; p]. Niżej ze wzorem bieżące liczby z części „Obrót”:',
   },
   en: {
     calculator: 'Quaternion calculator',

@@ -24,7 +24,7 @@ export const strings = defineStrings({
     presetUnits: 'i · j = k, ale j · i = −k',
     presetCyclic: 'Obrót o 120° wokół (1; 1; 1): x → y → z',
     presetQuarter: 'Obrót o 90° wokół osi z',
-    presetHalf: 'Obrót o 180° wokół osi x: q = [0, i], czysty kwaternion',
+    presetHalf: 'Obrót o 180° wokół osi x: q = [0; i], czysty kwaternion',
     presetCompose: 'Złożenie: 90° wokół x, potem 90° wokół y',
     presetFullTurn: 'θ = 360°: q = [−1; 0], ten sam obrót co q = 1',
     shortcutAlgebra: 'algebra kwaternionów',

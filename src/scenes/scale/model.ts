@@ -2,7 +2,7 @@
  * The scale scene's logic (lecture, "Problemy skalowania"), without three.js or DOM.
  *
  * A flight-simulator database stores world coordinates in float32 vertex buffers. Far from the world origin the
- * float32 grid is coarse — 6.25 cm at 1 000 km, 1 m at 10 000 km (DIGEST.md §3) — and every vertex snaps to it.
+ * float32 grid is coarse — 6.25 cm at 1000 km, 1 m at 10 000 km (DIGEST.md §3) — and every vertex snaps to it.
  * The remedy is a local data set with its own origin: vertices relative to the airport's origin (small numbers,
  * fine grid), the origin offset applied in float64 on the CPU (three.js computes model-view matrices in float64).
  *
@@ -10,6 +10,7 @@
  * product and sum rounded to float32 (GLSL highp), against the exact eye-space position computed in float64.
  */
 import { precision } from '../../math'
+import { groupDigits } from '../../app/i18n'
 
 /** The slider's range: 1 m … 10 000 km (lecture: "an area measured in thousands of kilometres"). */
 export const MIN_DISTANCE = 1
@@ -110,16 +111,10 @@ const UNITS: readonly { unit: string; metres: number }[] = [
   { unit: 'nm', metres: 1e-9 },
 ]
 
-/** Groups the integer digits in threes with a thin space ("10 000"), as both Polish and English print them. */
-function groupDigits(text: string): string {
-  const [whole, fraction] = text.split('.')
-  const grouped = whole.length >= 4 ? whole.replace(/\B(?=(\d{3})+(?!\d))/g, '\u202f') : whole
-  return fraction === undefined ? grouped : `${grouped}.${fraction}`
-}
-
 /**
  * A length for people: the largest unit (km, m, cm, mm, µm, nm) in which it is at least 1, with up to `significant`
- * significant digits and no trailing zeros; a decimal comma in Polish. "1 000 km", "6.25 cm", "1 m", "0 m".
+ * significant digits and no trailing zeros; a decimal comma in Polish; digits grouped from five on (groupDigits):
+ * "1000 km", "10 000 km", "6.25 cm", "1 m", "0 m".
  */
 export function formatLength(metres: number, lang: 'pl' | 'en', significant = 3): string {
   if (Number.isNaN(metres)) return '—'
