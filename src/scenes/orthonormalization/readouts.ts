@@ -83,11 +83,14 @@ export function createOrthoReadouts(frame: SceneFrame, band: HTMLElement, t: T, 
   const th = (text: string): HTMLElement => el('th', { text, attrs: { scope: 'col' } })
   const rowHeader = (text: string): HTMLElement =>
     el('th', { className: 'ortho-row-header', text, attrs: { scope: 'row' } })
+  // The error rows name what they measure: ‖RᵀR − I‖ for the unit repairs, ‖(R/L)ᵀ(R/L) − I‖ once rows get length L.
+  const errorHeader = rowHeader(t('rowError'))
+  const allErrorHeader = th(t('rowError'))
   const compareTable = el('table', { className: 'data ortho-compare' }, [
     el('thead', {}, [el('tr', {}, [el('td'), th(t('colInput')), th(t('colRows')), th(t('colColumns'))])]),
     el('tbody', {}, [
       el('tr', {}, [el('td'), ...sideBySide.map((s) => el('td', {}, [s.element]))]),
-      el('tr', {}, [rowHeader(t('rowError')), ...errorCells]),
+      el('tr', {}, [errorHeader, ...errorCells]),
       el('tr', {}, [rowHeader(t('rowDet')), ...detCells]),
       el('tr', {}, [rowHeader(t('rowAngle')), ...angleCells]),
       el('tr', {}, [rowHeader(t('rowsMinusColumns')), differenceCell]),
@@ -96,9 +99,7 @@ export function createOrthoReadouts(frame: SceneFrame, band: HTMLElement, t: T, 
   const allLabels = [t('lectureRows'), t('lectureColumns'), t('gsRows'), t('gsColumns')]
   const allCells = COMPARED.map(() => numberCells())
   const allTable = el('table', { className: 'data ortho-all' }, [
-    el('thead', {}, [
-      el('tr', {}, [th(t('colMethod')), th(t('rowError')), th(t('rowDet')), th(t('rowAngle'))]),
-    ]),
+    el('thead', {}, [el('tr', {}, [th(t('colMethod')), allErrorHeader, th(t('rowDet')), th(t('rowAngle'))])]),
     el(
       'tbody',
       {},
@@ -171,9 +172,16 @@ export function createOrthoReadouts(frame: SceneFrame, band: HTMLElement, t: T, 
       const detShown = mat3.determinant(d.shown)
       mirrorBanner.hidden = failed || !(detShown < 0)
       caption.textContent = failed ? shownReason! : t('caption', { step: state.step })
-      bigBefore.value.textContent = num(mat3.orthonormalityError(d.m), 3)
-      bigAfter.label.textContent = t('bigAfter', { step: state.step })
+      // Like with like (issue 26, defect 9): before and after measure the same quantity, ‖MᵀM − I‖ when the repair
+      // normalizes, and ‖(M/L)ᵀ(M/L) − I‖ with the same L when it gives the vectors the length L.
+      const scaled = state.lengthMode !== 'unit'
+      bigBefore.label.textContent = scaled
+        ? t('bigBeforeScaled', { length: num(d.length, 3) })
+        : t('bigBefore')
+      bigBefore.value.textContent = num(orthonormalityErrorScaled(d.m, d.length), 3)
+      bigAfter.label.textContent = t(scaled ? 'bigAfterScaled' : 'bigAfter', { step: state.step })
       fill(bigAfter.value, failed ? null : num(orthonormalityErrorScaled(d.shown, d.length), 3), shownReason)
+      errorHeader.textContent = allErrorHeader.textContent = t(scaled ? 'rowErrorScaled' : 'rowError')
       fill(bigDet.value, failed ? null : detText(detShown), shownReason)
       bigDet.value.classList.toggle('negative', !failed && detShown < 0)
       bigReason.textContent = shownReason ?? ''
@@ -182,7 +190,7 @@ export function createOrthoReadouts(frame: SceneFrame, band: HTMLElement, t: T, 
       showMatrix(sideBySide[1], d.rows?.matrix ?? null)
       showMatrix(sideBySide[2], d.columns?.matrix ?? null)
       const inputRow = {
-        orthonormalityError: mat3.orthonormalityError(d.m),
+        orthonormalityError: orthonormalityErrorScaled(d.m, d.length),
         determinant: mat3.determinant(d.m),
       }
       const cellsFor: (Pick<Repair, 'orthonormalityError' | 'determinant'> | null)[] = [
