@@ -51,6 +51,11 @@ describe('formatLength', () => {
     expect(formatLength(0, 'en')).toBe('0 m')
     expect(formatLength(NaN, 'en')).toBe('—')
   })
+  it('keeps the digits of a measured value that moves: 0.0699… and 0.066 m both read with two digits', () => {
+    expect(formatLength(0.06996, 'en', 2, 'keep')).toBe('7.0 cm')
+    expect(formatLength(0.066, 'pl', 2, 'keep')).toBe('6,6 cm')
+    expect(formatLength(0.06996, 'en', 2)).toBe('7 cm') // exact lengths ("1 m") keep their short form
+  })
 })
 
 // A person-sized box of vertices (local, metres) and a camera a few metres away, built with three.js.

@@ -116,7 +116,14 @@ const UNITS: readonly { unit: string; metres: number }[] = [
  * significant digits and no trailing zeros; a decimal comma in Polish; digits grouped from five on (groupDigits):
  * "1000 km", "10 000 km", "6.25 cm", "1 m", "0 m".
  */
-export function formatLength(metres: number, lang: 'pl' | 'en', significant = 3): string {
+export function formatLength(
+  metres: number,
+  lang: 'pl' | 'en',
+  significant = 3,
+  /** 'trim' drops trailing zeros (exact lengths: "1 m", "6.25 cm"); 'keep' shows every significant digit, so that
+   * a measured value that moves (the drifting camera's error) always reads with the same digits: "7.0 cm", "6.6 cm". */
+  zeros: 'trim' | 'keep' = 'trim',
+): string {
   if (Number.isNaN(metres)) return '—'
   if (!Number.isFinite(metres)) return '∞'
   if (metres === 0) return '0 m'
@@ -126,7 +133,7 @@ export function formatLength(metres: number, lang: 'pl' | 'en', significant = 3)
   const value = metres / size
   const digits = Math.max(0, significant - 1 - Math.floor(Math.log10(Math.abs(value))))
   let text = value.toFixed(digits)
-  if (text.includes('.')) text = text.replace(/0+$/, '').replace(/\.$/, '')
+  if (zeros === 'trim' && text.includes('.')) text = text.replace(/0+$/, '').replace(/\.$/, '')
   text = groupDigits(text.replace('-', ''))
   if (value < 0) text = `−${text}`
   if (lang === 'pl') text = text.replace('.', ',')

@@ -33,7 +33,8 @@ export function createScalePanel(
   lang: Lang,
   actions: ScalePanelActions,
 ): ScalePanel {
-  const length = (metres: number, significant = 3): string => formatLength(metres, lang, significant)
+  const length = (metres: number, significant = 3, zeros: 'trim' | 'keep' = 'trim'): string =>
+    formatLength(metres, lang, significant, zeros)
 
   // ----- readouts -----
   const readDistance = readout(t('readDistance'), 'scale-distance', { large: true })
@@ -134,7 +135,8 @@ export function createScalePanel(
       playButton.setAttribute('aria-pressed', String(state.drift))
     },
     showError(error) {
-      readError.set(length(error, 2))
+      // Two significant digits, zeros kept: the same quantity reads with the same digits in the scene and the tour.
+      readError.set(length(error, 2, 'keep'))
       readError.value.classList.toggle('scale-error-visible', error > VISIBLE_ERROR)
     },
     readouts: () => ({
