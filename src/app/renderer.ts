@@ -10,6 +10,12 @@
  * It renders on demand: `requestRender()` schedules one frame; `animate(callback)` keeps a
  * frame loop running only while some callback is registered. The canvas is resized by a
  * ResizeObserver, with the device pixel ratio capped at MAX_PIXEL_RATIO.
+ *
+ * A view that moves without changing size (the tour's band above it grows, a panel loads and pushes the views
+ * down) must be redrawn too, or the canvas shows it in its old rectangle (issue 26, defect 4). A ResizeObserver
+ * tells only of size. So the views' rectangles are looked at again on the next animation frame after anything
+ * that can move them: a frame drawn, a change in the page's DOM (MutationObserver), a view's ancestor resized
+ * (fonts, the window). Looking costs a getBoundingClientRect a view; only a view that moved is drawn again.
  */
 import { WebGLRenderer, PerspectiveCamera, type Camera, type Scene } from 'three'
 
@@ -52,6 +58,12 @@ export class SharedRenderer {
   private lastAreas: CanvasArea[] = []
   private readonly nextFrameCallbacks: ((viewsDrawn: number) => void)[] = []
   private readonly viewObserver: ResizeObserver
+  /** How many views watch each ancestor element (the views' ancestors are observed for layout changes). */
+  private readonly watchedAncestors = new Map<Element, number>()
+  /** The rectangles (CSS pixels) the last frame drew, by view, for the check one frame later. */
+  private readonly drawnRects = new Map<View, DOMRect>()
+  private settleRequest = 0
+  private readonly layoutObserver: MutationObserver
   private readonly canvasObserver: ResizeObserver
   private frameRequest = 0
   private lastFrameTime = 0
@@ -91,7 +103,17 @@ export class SharedRenderer {
     this.three.info.autoReset = false
     this.canvasObserver = new ResizeObserver(() => this.resizeCanvas())
     this.canvasObserver.observe(this.canvas)
-    this.viewObserver = new ResizeObserver(() => this.requestRender())
+    this.viewObserver = new ResizeObserver((entries) => {
+      if (entries.some((entry) => this.isView(entry.target))) this.requestRender()
+      else this.scheduleCheck()
+    })
+    this.layoutObserver = new MutationObserver(() => this.scheduleCheck())
+    this.layoutObserver.observe(document.body, {
+      childList: true,
+      subtree: true,
+      attributes: true,
+      characterData: true,
+    })
     this.resizeCanvas()
     this.canvas.addEventListener('webglcontextlost', this.handleLost)
     this.canvas.addEventListener('webglcontextrestored', this.handleRestored)
@@ -108,10 +130,25 @@ export class SharedRenderer {
   addView(view: View): () => void {
     this.views.add(view)
     this.viewObserver.observe(view.element)
+    const ancestors = this.ancestorsOf(view.element)
+    for (const ancestor of ancestors) {
+      const count = this.watchedAncestors.get(ancestor) ?? 0
+      if (count === 0) this.viewObserver.observe(ancestor)
+      this.watchedAncestors.set(ancestor, count + 1)
+    }
     this.requestRender()
     return () => {
       this.views.delete(view)
+      this.drawnRects.delete(view)
       this.viewObserver.unobserve(view.element)
+      for (const ancestor of ancestors) {
+        const count = (this.watchedAncestors.get(ancestor) ?? 1) - 1
+        if (count > 0) this.watchedAncestors.set(ancestor, count)
+        else {
+          this.watchedAncestors.delete(ancestor)
+          this.viewObserver.unobserve(ancestor)
+        }
+      }
       this.requestRender()
     }
   }
@@ -143,6 +180,52 @@ export class SharedRenderer {
     }
   }
 
+  /** The element's ancestors up to <body> (the canvas is fixed: <html> and above never move a view). */
+  private ancestorsOf(element: HTMLElement): Element[] {
+    const ancestors: Element[] = []
+    for (
+      let node = element.parentElement;
+      node && node !== document.documentElement;
+      node = node.parentElement
+    )
+      ancestors.push(node)
+    return ancestors
+  }
+
+  private isView(element: Element): boolean {
+    for (const view of this.views) if (view.element === element) return true
+    return false
+  }
+
+  /** Looks at the views' rectangles on the next animation frame (after the layout has settled for it). */
+  private scheduleCheck(): void {
+    if (this.settleRequest === 0 && this.views.size > 0)
+      this.settleRequest = requestAnimationFrame(this.checkSettled)
+  }
+
+  /** Draws again if a view's rectangle is not where the last frame drew it. */
+  private readonly checkSettled = (): void => {
+    this.settleRequest = 0
+    if (this.frameRequest !== 0 || this.lost) return // a frame is coming anyway
+    for (const view of this.views) {
+      const drawn = this.drawnRects.get(view)
+      const now = view.element.getBoundingClientRect()
+      if (!drawn) {
+        this.requestRender()
+        return
+      }
+      if (
+        now.left !== drawn.left ||
+        now.top !== drawn.top ||
+        now.width !== drawn.width ||
+        now.height !== drawn.height
+      ) {
+        this.requestRender()
+        return
+      }
+    }
+  }
+
   readonly requestRender = (): void => {
     if (this.frameRequest === 0) this.frameRequest = requestAnimationFrame(this.frame)
   }
@@ -171,8 +254,10 @@ export class SharedRenderer {
     renderer.info.reset()
     // Where each view goes this frame, in the canvas's pixels (bottom-up, as WebGL counts them).
     const placed: { view: View; rect: DOMRect; area: CanvasArea }[] = []
+    this.drawnRects.clear()
     for (const view of this.views) {
       const rect = view.element.getBoundingClientRect()
+      this.drawnRects.set(view, rect) // where it was looked at, drawn or not (off-screen, no size)
       if (rect.width <= 0 || rect.height <= 0) continue
       if (
         rect.bottom < 0 ||
@@ -203,6 +288,7 @@ export class SharedRenderer {
       renderer.clear()
     }
     this.lastAreas = placed.map(({ area }) => area)
+    this.scheduleCheck()
     let drawnViews = 0
     for (const { view, rect, area } of placed) {
       renderer.setViewport(area.left, area.bottom, area.width, area.height)
