@@ -23,6 +23,7 @@ import type { MoonPanel, PanelActions } from './panel'
 import { afterFirstFrame } from '../../ui/after-first-frame'
 import { METHOD_COLORS } from './colors'
 import { createMoonRunner } from './runner'
+import { createProgressOverlay } from './progress-overlay'
 import {
   decode,
   defaults,
@@ -95,12 +96,17 @@ const definition: SceneDefinition<MoonState> = {
       store.set({ frame: sim.frame })
     }
 
+    const overlay = createProgressOverlay(Object.values(elements), t, context.lang, () => runner.cancel())
+    bag.add(() => overlay.dispose())
     const runner = createMoonRunner({
       simulation: () => sim,
       speed: () => store.value.speed,
       maxFrame: LIMITS.frame.max,
       show: showFrame,
-      progress: (job, kind) => panel?.progress(job, kind),
+      progress: (job, kind) => {
+        overlay.update(job, kind)
+        panel?.progress(job, kind)
+      },
       loadAdvance: () => import('./advance'),
       playing: (playing) => {
         notes?.stopHighlight()

@@ -1,0 +1,185 @@
+/**
+ * The tour as the lecturer meets it (issue 26): a moon step never shows a stale frame 0 as if it were the answer,
+ * views are redrawn where they are after a layout change, step 14's readouts compare like with like and its note
+ * names a real option, and the scale's error reads with the same digits in the scene and in the tour.
+ */
+import type { Page } from '@playwright/test'
+import { STEPS } from '../../src/tour/steps'
+import { test, expect, openScene } from './fixtures'
+
+async function atStep(page: Page, n: number): Promise<void> {
+  await page.waitForFunction(
+    ({ n, scene }) =>
+      document.querySelector<HTMLElement>('.tour-band')?.dataset.step === String(n) &&
+      document.body.dataset.scene === scene &&
+      document.body.dataset.ready === 'true',
+    { n, scene: STEPS[n - 1].scene },
+  )
+}
+
+interface MoonSnapshot {
+  frame: number
+  busy: { kind: string; progress: number; target: number } | null
+}
+
+/** From the page's first script on, each animation frame notes whether views were drawn, the frame and the veil. */
+async function recordFrames(page: Page): Promise<void> {
+  await page.addInitScript(() => {
+    const samples: { drawn: number; frame: number | null; veil: boolean }[] = []
+    ;(window as unknown as { samples: typeof samples }).samples = samples
+    const look = (): void => {
+      const lab = window.animationLab
+      const veil = [...document.querySelectorAll<HTMLElement>('.moon-busy')].some(
+        (element) => !element.hidden && element.getBoundingClientRect().height > 0,
+      )
+      const state = lab?.inspect() as { frame?: number } | null | undefined
+      samples.push({ drawn: lab?.framesRendered() ?? 0, frame: state?.frame ?? null, veil })
+      requestAnimationFrame(look)
+    }
+    requestAnimationFrame(look)
+  })
+}
+
+for (const n of [6, 7]) {
+  test(`moon step ${n} opened directly: from its first drawn frame, a veil with progress over the views or the final frame`, async ({
+    page,
+  }) => {
+    test.setTimeout(180_000)
+    await page.setViewportSize({ width: 1024, height: 768 })
+    await recordFrames(page)
+    const target = Number(new URLSearchParams(STEPS[n - 1].params).get('frame'))
+    await page.goto(`./#/tour/${n}?lang=pl`)
+    await atStep(page, n)
+    // The veil lies over the views: inside a view's rectangle, on screen, with the frame it is computing.
+    const veil = page.locator('.moon-card-a .moon-busy')
+    if ((await page.evaluate(() => (window.animationLab?.inspect() as { busy: unknown }).busy)) !== null) {
+      await expect(veil).toBeVisible()
+      const veilBox = (await veil.boundingBox())!
+      const viewBox = (await page.locator('.moon-card-a .view').boundingBox())!
+      expect(veilBox.y).toBeGreaterThanOrEqual(viewBox.y - 1)
+      expect(veilBox.y + veilBox.height).toBeLessThanOrEqual(Math.min(viewBox.y + viewBox.height, 768) + 1)
+      await expect(veil).toContainText(target.toLocaleString('pl-PL').replace(/\s/g, '\u202f'))
+    }
+    if (n === 6) {
+      await page.waitForFunction(
+        (target) => (window.animationLab?.inspect() as { frame: number }).frame === target,
+        target,
+        { timeout: 150_000 },
+      )
+      await expect(veil).toBeHidden()
+    } else {
+      // 720 000 frames take longer than a test should wait on a shared machine: look while the run moves on.
+      await page.waitForFunction(
+        () =>
+          ((window.animationLab?.inspect() as { busy: { progress: number } | null }).busy?.progress ?? 0) >
+          0.02,
+        undefined,
+        { timeout: 60_000 },
+      )
+      await expect(veil).toContainText(/\d+%/)
+    }
+    const samples = await page.evaluate(
+      () =>
+        (window as unknown as { samples: { drawn: number; frame: number | null; veil: boolean }[] }).samples,
+    )
+    const stale = samples.filter((s) => s.drawn > 0 && s.frame !== null && s.frame !== target && !s.veil)
+    expect(samples.filter((s) => s.drawn > 0).length).toBeGreaterThan(0)
+    expect(stale, 'frames drawn that showed a stale frame without the veil').toEqual([])
+  })
+}
+
+test('PageDown during a moon run moves on at once and cancels the run', async ({ page }) => {
+  await page.setViewportSize({ width: 1024, height: 768 })
+  await page.goto('./#/tour/7?lang=en')
+  await atStep(page, 7)
+  const busy = await page.evaluate(() => (window.animationLab?.inspect() as unknown as MoonSnapshot).busy)
+  expect(busy, 'step 7 is still computing when it is ready').not.toBeNull()
+  await page.keyboard.press('PageDown')
+  await atStep(page, 8)
+  // The new step is a fresh moon from frame 0, not the old run carried on.
+  const after = (await page.evaluate(() => window.animationLab?.inspect())) as MoonSnapshot
+  expect(after.frame).toBe(0)
+  expect(after.busy).toBeNull()
+  await expect(page.locator('.moon-busy:visible')).toHaveCount(0)
+})
+
+test('a layout change that moves the views without resizing them draws them again where they are', async ({
+  page,
+}) => {
+  await page.setViewportSize({ width: 1024, height: 768 })
+  await openScene(page, 'gimbal')
+  for (const height of [120, 0]) {
+    const before = await page.evaluate(() => window.animationLab!.framesRendered())
+    const sizeBefore = await page.locator('.view').first().boundingBox()
+    // A box above the frame grows (as the tour's band does when a step's text wraps): the views move, same size.
+    await page.evaluate((height) => {
+      let spacer = document.getElementById('test-spacer')
+      if (!spacer) {
+        spacer = document.createElement('div')
+        spacer.id = 'test-spacer'
+        document.querySelector('.scene-frame')!.before(spacer)
+      }
+      spacer.style.height = `${height}px`
+    }, height)
+    const sizeAfter = await page.locator('.view').first().boundingBox()
+    expect(sizeAfter!.width).toBe(sizeBefore!.width)
+    expect(sizeAfter!.height).toBe(sizeBefore!.height)
+    expect(sizeAfter!.y).not.toBe(sizeBefore!.y)
+    await page.waitForFunction((before) => window.animationLab!.framesRendered() > before, before, {
+      timeout: 5_000,
+    })
+  }
+})
+
+test('step 14: before and after are the same quantity, labelled; the note names options that exist', async ({
+  page,
+}) => {
+  await page.setViewportSize({ width: 1024, height: 768 })
+  await page.goto('./#/tour/14?lang=pl')
+  await atStep(page, 14)
+  const labels = page.locator('.ortho-big-label')
+  await expect(labels.nth(0)).toContainText('‖(M/L)ᵀ(M/L) − I‖')
+  await expect(labels.nth(1)).toContainText('‖(M/L)ᵀ(M/L) − I‖')
+  const { matrix } = (
+    (await page.evaluate(() => window.animationLab?.inspect())) as { input: { matrix: number[] } }
+  ).input
+  // Independently: L is the rows' mean length (length=mean), and ‖(M/L)ᵀ(M/L) − I‖_F.
+  const rows = [0, 1, 2].map((i) => matrix.slice(3 * i, 3 * i + 3))
+  const L = rows.reduce((sum, row) => sum + Math.hypot(...row), 0) / 3
+  const scaled = matrix.map((v) => v / L)
+  let sum = 0
+  for (let i = 0; i < 3; i++)
+    for (let j = 0; j < 3; j++) {
+      let dot = 0
+      for (let k = 0; k < 3; k++) dot += scaled[3 * k + i] * scaled[3 * k + j]
+      sum += (dot - (i === j ? 1 : 0)) ** 2
+    }
+  const expected = Math.sqrt(sum)
+  const shown = Number((await page.locator('.ortho-big output').nth(0).textContent())!.replace(',', '.'))
+  // Shown with 3 decimals: within half a unit of the last digit.
+  expect(Math.abs(shown - expected)).toBeLessThanOrEqual(0.0005 + 1e-12)
+  // The note's quoted names are the panel's own label and option.
+  const quoted = [...STEPS[13].notes.pl.matchAll(/„([^”]+)”/g)].map((m) => m[1])
+  expect(quoted.length).toBeGreaterThan(0)
+  const panelText = await page
+    .locator('.frame-side')
+    .evaluate((side) => [...side.querySelectorAll('label, option, legend')].map((e) => e.textContent?.trim()))
+  for (const name of quoted) expect(panelText, name).toContain(name)
+})
+
+test('scale: the vertex error reads with two significant digits in the scene and in the tour', async ({
+  page,
+}) => {
+  const digits = (text: string): number => text.replace(/[^\d]/g, '').replace(/^0+/, '').length
+  await openScene(page, 'scale?drift=0')
+  const inScene = (
+    (await page.evaluate(() => window.animationLab?.inspect())) as { readouts: { error: string } }
+  ).readouts.error
+  await page.goto('./#/tour/18?lang=pl')
+  await atStep(page, 18)
+  const inTour = (
+    (await page.evaluate(() => window.animationLab?.inspect())) as { readouts: { error: string } }
+  ).readouts.error
+  expect(digits(inScene), inScene).toBe(2)
+  expect(digits(inTour), inTour).toBe(2)
+})
