@@ -10,7 +10,7 @@ export const strings = defineStrings({
     overview: 'Spis kroków (g)',
     overviewTitle: 'Wykład: wszystkie kroki',
     overviewKeys:
-      'PageDown / n: dalej · PageUp / p: wstecz · Home / End: pierwszy / ostatni · g: spis · b: wygaszenie ekranu · s: widok prowadzącego · Esc: zamknij',
+      'Strzałki: wybór kroku, Enter: przejdź · PageDown / n: dalej · PageUp / p: wstecz · Home / End: pierwszy / ostatni · g: spis · b: wygaszenie ekranu · s: widok prowadzącego · Esc: zamknij',
     close: 'Zamknij',
     presenter: 'Widok prowadzącego (s)',
     presenterButton: 'Prowadzący',
@@ -36,7 +36,7 @@ export const strings = defineStrings({
     overview: 'All steps (g)',
     overviewTitle: 'The lecture: all steps',
     overviewKeys:
-      'PageDown / n: next · PageUp / p: back · Home / End: first / last · g: this list · b: blank the screen · s: presenter view · Esc: close',
+      'Arrows: choose a step, Enter: go · PageDown / n: next · PageUp / p: back · Home / End: first / last · g: this list · b: blank the screen · s: presenter view · Esc: close',
     close: 'Close',
     presenter: 'Presenter view (s)',
     presenterButton: 'Presenter',

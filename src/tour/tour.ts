@@ -6,7 +6,9 @@
  * Keys (a presenter's remote sends PageDown / PageUp, some `b` or `.`):
  * PageDown or n: next · PageUp or p: previous · Home / End: first / last · g: the overview, grouped by the
  * lecture's sections (Esc closes it) · b or .: blank the screen, any key brings it back · s: the presenter
- * view in a second window (src/tour/presenter.ts). → and ← keep the scene's own meaning.
+ * view in a second window (src/tour/presenter.ts). With nothing focused (a remote that sends arrows or space),
+ * → ↓ and space go on, ← ↑ go back; a focused view or control keeps its own meaning for them. In the overview the
+ * arrows move through the steps, Home / End to the first / last, Enter opens one.
  *
  * The hash follows the step, so a reload or a shared link returns to it.
  *
@@ -235,6 +237,26 @@ export function createTour(): Tour {
     here.focus()
   }
 
+  /** Arrows move through the overview's steps in reading order; Home / End go to the first / last. */
+  function moveInOverview(key: string): boolean {
+    if (!overview) return false
+    const steps = [...overview.querySelectorAll<HTMLElement>('.tour-overview-step')]
+    const at = steps.indexOf(document.activeElement as HTMLElement)
+    const to =
+      key === 'ArrowDown' || key === 'ArrowRight'
+        ? Math.min(at + 1, steps.length - 1)
+        : key === 'ArrowUp' || key === 'ArrowLeft'
+          ? Math.max(at - 1, 0)
+          : key === 'Home'
+            ? 0
+            : key === 'End'
+              ? steps.length - 1
+              : null
+    if (to === null) return false
+    steps[to]?.focus()
+    return true
+  }
+
   function closeOverview(): void {
     if (!overview) return
     overview.remove()
@@ -287,11 +309,14 @@ export function createTour(): Tour {
       if (event.key === 'Escape' || event.key === 'g') {
         closeOverview()
         consume()
-      }
+      } else if (moveInOverview(event.key)) consume()
       return
     }
     const target = event.target as HTMLElement | null
     if (target?.closest?.('input, textarea, select, [contenteditable="true"]')) return
+    // A remote that sends arrows or space (issue 26, defect 5) moves the tour when nothing on the page has the
+    // focus; a focused view or control keeps them (a scene's ← → and space, a button's space).
+    const nothingFocused = !target || target === document.body || target === document.documentElement
     switch (event.key) {
       case 'PageDown':
       case 'n':
@@ -299,6 +324,17 @@ export function createTour(): Tour {
         break
       case 'PageUp':
       case 'p':
+        go(current - 1)
+        break
+      case 'ArrowRight':
+      case 'ArrowDown':
+      case ' ':
+        if (!nothingFocused) return
+        go(current + 1)
+        break
+      case 'ArrowLeft':
+      case 'ArrowUp':
+        if (!nothingFocused) return
         go(current - 1)
         break
       case 'Home':

@@ -183,3 +183,58 @@ test('scale: the vertex error reads with two significant digits in the scene and
   expect(digits(inScene), inScene).toBe(2)
   expect(digits(inTour), inTour).toBe(2)
 })
+
+test('the overview shows every step at 1280×720, and the arrows move through it', async ({ page }) => {
+  await page.goto('./#/tour/3?lang=pl')
+  await atStep(page, 3)
+  await page.keyboard.press('g')
+  const steps = page.locator('.tour-overview-step')
+  await expect(steps).toHaveCount(STEPS.length)
+  const box = (await page.locator('.tour-overview-groups').boundingBox())!
+  // Every step's button lies wholly inside the list's visible box (no scrolling needed at this size).
+  const outside = await steps.evaluateAll(
+    (buttons, box) =>
+      buttons
+        .map((b) => [b.textContent, b.getBoundingClientRect()] as const)
+        .filter(
+          ([, r]) =>
+            r.top < box.y - 1 || r.bottom > box.y + box.height + 1 || r.right > box.x + box.width + 1,
+        )
+        .map(([text]) => text),
+    box,
+  )
+  expect(outside).toEqual([])
+  await expect(page.locator('.tour-overview-step[aria-current="step"]')).toBeFocused()
+  await page.keyboard.press('ArrowDown')
+  await expect(page.locator('.tour-overview-step[data-step="4"]')).toBeFocused()
+  await page.keyboard.press('ArrowUp')
+  await page.keyboard.press('ArrowUp')
+  await expect(page.locator('.tour-overview-step[data-step="2"]')).toBeFocused()
+  await page.keyboard.press('End')
+  await expect(page.locator(`.tour-overview-step[data-step="${STEPS.length}"]`)).toBeFocused()
+  await page.keyboard.press('Home')
+  await page.keyboard.press('Enter')
+  await atStep(page, 1)
+  // Inside the tour the chrome offers no "Lecture mode" toggle: the tour is always in it.
+  await expect(page.locator('.chrome .lecture-toggle')).toBeHidden()
+})
+
+test('a remote’s arrows and space move the tour when nothing has the focus, not when a view has it', async ({
+  page,
+}) => {
+  await page.goto('./#/tour/20?lang=en')
+  await atStep(page, 20)
+  await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur())
+  await page.keyboard.press('ArrowRight')
+  await atStep(page, 21)
+  await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur())
+  await page.keyboard.press(' ')
+  await atStep(page, 22)
+  await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur())
+  await page.keyboard.press('ArrowLeft')
+  await atStep(page, 21)
+  // A focused view keeps its keys: the step stays.
+  await page.locator('.view').first().focus()
+  await page.keyboard.press('ArrowRight')
+  await expect(page.locator('.tour-band')).toHaveAttribute('data-step', '21')
+})
