@@ -279,6 +279,25 @@ export function createHostBridge(options: BridgeOptions): HostBridge {
   }
 
   let observer: ResizeObserver | null = null
+  let readyObserver: MutationObserver | null = null
+  /**
+   * Auto-height (issue 26, defect 6): the host hears the settled height, never a passing one. While the shell
+   * swaps one page for another (body[data-ready] is gone from unmount until the new scene, its panel and its tools
+   * are in place) the body's height means nothing (a route change measured 9279 px in between); once the page is
+   * ready, the height is posted in the same frame as the layout that made it (a ResizeObserver callback runs after
+   * layout, before paint), and once more when the page becomes ready.
+   */
+  const settled = (): boolean => win.document?.body?.dataset.ready !== undefined
+  const measureIfSettled = (): void => {
+    if (settled()) measure()
+  }
+  let readyDue = false
+  const announceReady = (): void => {
+    readyDue = false
+    readySent = true
+    postState(true)
+    measure()
+  }
   const measure = (): void => {
     // The body's own height, not the document's scrollHeight, which never drops below the frame's height.
     const body = win.document.body
@@ -294,16 +313,27 @@ export function createHostBridge(options: BridgeOptions): HostBridge {
     for (const event of options.early ?? []) onMessage(event)
     win.addEventListener('message', onMessage)
     if (typeof ResizeObserver !== 'undefined') {
-      observer = new ResizeObserver(measure)
+      observer = new ResizeObserver(measureIfSettled)
       observer.observe(win.document.body)
+    }
+    // The page became ready: its layout for this frame is done by the next animation frame.
+    if (typeof MutationObserver !== 'undefined') {
+      readyObserver = new MutationObserver(() => {
+        if (!settled()) return
+        win.requestAnimationFrame(() => {
+          if (readyDue && settled()) announceReady()
+          else measureIfSettled()
+        })
+      })
+      readyObserver.observe(win.document.body, { attributes: true, attributeFilter: ['data-ready'] })
     }
   }
 
   return {
     ready() {
-      readySent = true
-      postState(true)
-      measure()
+      // `ready` goes with the settled height: at once if the page is ready, else when it becomes so.
+      if (settled()) announceReady()
+      else readyDue = true
     },
     stateChanged() {
       if (readySent) postState(false)
@@ -314,6 +344,7 @@ export function createHostBridge(options: BridgeOptions): HostBridge {
     dispose() {
       win.removeEventListener('message', onMessage)
       observer?.disconnect()
+      readyObserver?.disconnect()
     },
   }
 }
