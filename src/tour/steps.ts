@@ -75,6 +75,11 @@ export interface TourStep {
   readonly notes: Bilingual
   /** Where the slide is wrong: its value, and the correct one (shown side by side). */
   readonly erratum?: { readonly slide: Bilingual; readonly correct: Bilingual }
+  /**
+   * The part of the scene's panel whose numbers the text cites (a CSS selector inside the scene page): the tour
+   * scrolls it into view once the panel is there, so that at 1024×768 the text and its numbers are on screen together.
+   */
+  readonly show?: string
 }
 
 export const STEPS: readonly TourStep[] = [
@@ -165,6 +170,7 @@ export const STEPS: readonly TourStep[] = [
   {
     scene: 'moon',
     params: 'precision=float64&step=5&repair=0&frame=72000',
+    show: '.moon-table-box',
     section: 'rounding',
     title: { pl: 'float64: dryf rzędu 10⁻¹⁴', en: 'float64: drift of order 10⁻¹⁴' },
     text: {
@@ -185,6 +191,7 @@ export const STEPS: readonly TourStep[] = [
   {
     scene: 'moon',
     params: 'precision=float32&step=5&repair=0&frame=72000&magnify=1000',
+    show: '.moon-table-box',
     section: 'rounding',
     title: { pl: 'float32: to, co przechowuje GPU', en: 'float32: what a GPU stores' },
     text: {
@@ -205,6 +212,7 @@ export const STEPS: readonly TourStep[] = [
   {
     scene: 'moon',
     params: 'precision=float32&step=5&repair=0&frame=720000&magnify=1000&speed=100',
+    show: '.moon-table-box',
     section: 'rounding',
     title: { pl: 'Co dokładnie przestaje rosnąć', en: 'What exactly stops growing' },
     text: {
@@ -894,6 +902,7 @@ export const STEPS: readonly TourStep[] = [
   {
     scene: 'quaternions',
     params: 'part=algebra&lambda=2',
+    show: '.quat-ops',
     section: 'quaternions',
     title: { pl: 'Sprzężenie, norma, kwaternion odwrotny', en: 'Conjugate, norm, inverse' },
     text: {

@@ -192,6 +192,25 @@ export function createTour(): Tour {
     )
   }
 
+  /**
+   * Scrolls the part of the panel a step's text cites into view once the scene is ready (its panel loads after the
+   * first frame): only its own scroll box moves (block 'nearest' inside the panel), never the page.
+   */
+  function revealWhenReady(page: HTMLElement, selector: string, n: number): void {
+    const reveal = (): boolean => {
+      if (current !== n || !page.isConnected) return true
+      if (document.body.dataset.ready !== 'true') return false
+      page.querySelector(selector)?.scrollIntoView({ block: 'start', inline: 'nearest' })
+      window.scrollTo(0, 0) // the page itself stays put: only the panel's scroll box moves
+      return true
+    }
+    if (reveal()) return
+    const observer = new MutationObserver(() => {
+      if (reveal()) observer.disconnect()
+    })
+    observer.observe(document.body, { attributes: true, attributeFilter: ['data-ready'] })
+  }
+
   // ----- the overview (g) -----
 
   function openOverview(): void {
@@ -413,6 +432,7 @@ export function createTour(): Tour {
       page.querySelector('.tour-band')?.remove()
       page.insertBefore(band(current), page.querySelector('.scene-root'))
       document.title = `${current} / ${STEPS.length} · ${step.title[lang]}`
+      if (step.show) revealWhenReady(page, step.show, current)
     },
   }
 }

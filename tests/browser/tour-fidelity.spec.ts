@@ -238,3 +238,17 @@ test('a remote’s arrows and space move the tour when nothing has the focus, no
   await page.keyboard.press('ArrowRight')
   await expect(page.locator('.tour-band')).toHaveAttribute('data-step', '21')
 })
+
+for (const n of STEPS.flatMap((step, index) => (step.show ? [index + 1] : [])))
+  test(`step ${n} at 1024×768 shows the part of the panel its text cites`, async ({ page }) => {
+    await page.setViewportSize({ width: 1024, height: 768 })
+    await page.goto(`./#/tour/${n}?lang=pl`)
+    await atStep(page, n)
+    const part = page.locator(STEPS[n - 1].show!).first()
+    await expect
+      .poll(async () => {
+        const box = await part.boundingBox()
+        return box !== null && box.y >= 0 && box.y + Math.min(box.height, 60) <= 768
+      })
+      .toBe(true)
+  })
