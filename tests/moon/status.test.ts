@@ -60,7 +60,9 @@ describe('the moon’s status lines (issue 14 §2, §4)', () => {
     expect(lines[0]).toMatch(/^\(a\): do klatki 720\u202f000 nie wszystkie punkty/)
     expect(lines[0]).toContain('błąd kształtu (a) może dalej rosnąć')
     expect(lines[1]).toBe('(b): R powtarza się co 72 klatki (1,0 okrążenia), więc błąd (b) przestał rosnąć.')
-    expect(lines[2]).toMatch(/^\(d\): R nie powtórzyła się do klatki 720\u202f000; błąd \(d\) może dalej rosnąć/)
+    expect(lines[2]).toMatch(
+      /^\(d\): R nie powtórzyła się do klatki 720\u202f000; błąd \(d\) może dalej rosnąć/,
+    )
   }, 60_000)
 
   it('the note says which quantity stops growing, and that (a) and (d) do not', () => {
