@@ -6,7 +6,9 @@
  * Keys (a presenter's remote sends PageDown / PageUp, some `b` or `.`):
  * PageDown or n: next · PageUp or p: previous · Home / End: first / last · g: the overview, grouped by the
  * lecture's sections (Esc closes it) · b or .: blank the screen, any key brings it back · s: the presenter
- * view in a second window (src/tour/presenter.ts). → and ← keep the scene's own meaning.
+ * view in a second window (src/tour/presenter.ts). With nothing focused (a remote that sends arrows or space),
+ * → ↓ and space go on, ← ↑ go back; a focused view or control keeps its own meaning for them. In the overview the
+ * arrows move through the steps, Home / End to the first / last, Enter opens one.
  *
  * The hash follows the step, so a reload or a shared link returns to it.
  *
@@ -190,6 +192,25 @@ export function createTour(): Tour {
     )
   }
 
+  /**
+   * Scrolls the part of the panel a step's text cites into view once the scene is ready (its panel loads after the
+   * first frame): only its own scroll box moves (block 'nearest' inside the panel), never the page.
+   */
+  function revealWhenReady(page: HTMLElement, selector: string, n: number): void {
+    const reveal = (): boolean => {
+      if (current !== n || !page.isConnected) return true
+      if (document.body.dataset.ready !== 'true') return false
+      page.querySelector(selector)?.scrollIntoView({ block: 'start', inline: 'nearest' })
+      window.scrollTo(0, 0) // the page itself stays put: only the panel's scroll box moves
+      return true
+    }
+    if (reveal()) return
+    const observer = new MutationObserver(() => {
+      if (reveal()) observer.disconnect()
+    })
+    observer.observe(document.body, { attributes: true, attributeFilter: ['data-ready'] })
+  }
+
   // ----- the overview (g) -----
 
   function openOverview(): void {
@@ -233,6 +254,26 @@ export function createTour(): Tour {
     document.body.append(overview)
     const here = overview.querySelector<HTMLElement>('[aria-current="step"]') ?? closeButton
     here.focus()
+  }
+
+  /** Arrows move through the overview's steps in reading order; Home / End go to the first / last. */
+  function moveInOverview(key: string): boolean {
+    if (!overview) return false
+    const steps = [...overview.querySelectorAll<HTMLElement>('.tour-overview-step')]
+    const at = steps.indexOf(document.activeElement as HTMLElement)
+    const to =
+      key === 'ArrowDown' || key === 'ArrowRight'
+        ? Math.min(at + 1, steps.length - 1)
+        : key === 'ArrowUp' || key === 'ArrowLeft'
+          ? Math.max(at - 1, 0)
+          : key === 'Home'
+            ? 0
+            : key === 'End'
+              ? steps.length - 1
+              : null
+    if (to === null) return false
+    steps[to]?.focus()
+    return true
   }
 
   function closeOverview(): void {
@@ -287,11 +328,14 @@ export function createTour(): Tour {
       if (event.key === 'Escape' || event.key === 'g') {
         closeOverview()
         consume()
-      }
+      } else if (moveInOverview(event.key)) consume()
       return
     }
     const target = event.target as HTMLElement | null
     if (target?.closest?.('input, textarea, select, [contenteditable="true"]')) return
+    // A remote that sends arrows or space (issue 26, defect 5) moves the tour when nothing on the page has the
+    // focus; a focused view or control keeps them (a scene's ← → and space, a button's space).
+    const nothingFocused = !target || target === document.body || target === document.documentElement
     switch (event.key) {
       case 'PageDown':
       case 'n':
@@ -299,6 +343,17 @@ export function createTour(): Tour {
         break
       case 'PageUp':
       case 'p':
+        go(current - 1)
+        break
+      case 'ArrowRight':
+      case 'ArrowDown':
+      case ' ':
+        if (!nothingFocused) return
+        go(current + 1)
+        break
+      case 'ArrowLeft':
+      case 'ArrowUp':
+        if (!nothingFocused) return
         go(current - 1)
         break
       case 'Home':
@@ -382,6 +437,7 @@ export function createTour(): Tour {
       page.querySelector('.tour-band')?.remove()
       page.insertBefore(band(current), page.querySelector('.scene-root'))
       document.title = `${current} / ${STEPS.length} · ${step.title[lang]}`
+      if (step.show) revealWhenReady(page, step.show, current)
     },
   }
 }

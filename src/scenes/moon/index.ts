@@ -21,6 +21,7 @@ import type { MoonScene, PanelActions } from './panel'
 import { METHOD_COLORS } from './colors'
 import { meta } from './meta'
 import { createMoonRunner, type JobKind, type JobProgress } from './runner'
+import { createProgressOverlay } from './progress-overlay'
 import {
   decode,
   defaults,
@@ -94,12 +95,17 @@ const definition: SceneDefinition<MoonState, MoonScene> = {
       store.set({ frame: sim.frame })
     }
 
+    const overlay = createProgressOverlay(Object.values(elements), t, context.lang, () => runner.cancel())
+    bag.add(() => overlay.dispose())
     const runner = createMoonRunner({
       simulation: () => sim,
       speed: () => store.value.speed,
       maxFrame: LIMITS.frame.max,
       show: showFrame,
-      progress: (job, kind) => events.progress.emit(job, kind),
+      progress: (job, kind) => {
+        overlay.update(job, kind)
+        events.progress.emit(job, kind)
+      },
       loadAdvance: () => import('./advance'),
       playing: (playing) => events.playing.emit(playing),
       cancelled: () => events.cancelled.emit(),

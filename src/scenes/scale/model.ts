@@ -2,7 +2,7 @@
  * The scale scene's logic (lecture, "Problemy skalowania"), without three.js or DOM.
  *
  * A flight-simulator database stores world coordinates in float32 vertex buffers. Far from the world origin the
- * float32 grid is coarse — 6.25 cm at 1 000 km, 1 m at 10 000 km (DIGEST.md §3) — and every vertex snaps to it.
+ * float32 grid is coarse — 6.25 cm at 1000 km, 1 m at 10 000 km (DIGEST.md §3) — and every vertex snaps to it.
  * The remedy is a local data set with its own origin: vertices relative to the airport's origin (small numbers,
  * fine grid), the origin offset applied in float64 on the CPU (three.js computes model-view matrices in float64).
  *
@@ -10,6 +10,7 @@
  * product and sum rounded to float32 (GLSL highp), against the exact eye-space position computed in float64.
  */
 import { precision } from '../../math'
+import { groupDigits } from '../../app/i18n'
 
 /** The slider's range: 1 m … 10 000 km (lecture: "an area measured in thousands of kilometres"). */
 export const MIN_DISTANCE = 1
@@ -110,18 +111,19 @@ const UNITS: readonly { unit: string; metres: number }[] = [
   { unit: 'nm', metres: 1e-9 },
 ]
 
-/** Groups the integer digits in threes with a thin space ("10 000"), as both Polish and English print them. */
-function groupDigits(text: string): string {
-  const [whole, fraction] = text.split('.')
-  const grouped = whole.length >= 4 ? whole.replace(/\B(?=(\d{3})+(?!\d))/g, '\u202f') : whole
-  return fraction === undefined ? grouped : `${grouped}.${fraction}`
-}
-
 /**
  * A length for people: the largest unit (km, m, cm, mm, µm, nm) in which it is at least 1, with up to `significant`
- * significant digits and no trailing zeros; a decimal comma in Polish. "1 000 km", "6.25 cm", "1 m", "0 m".
+ * significant digits and no trailing zeros; a decimal comma in Polish; digits grouped from five on (groupDigits):
+ * "1000 km", "10 000 km", "6.25 cm", "1 m", "0 m".
  */
-export function formatLength(metres: number, lang: 'pl' | 'en', significant = 3): string {
+export function formatLength(
+  metres: number,
+  lang: 'pl' | 'en',
+  significant = 3,
+  /** 'trim' drops trailing zeros (exact lengths: "1 m", "6.25 cm"); 'keep' shows every significant digit, so that
+   * a measured value that moves (the drifting camera's error) always reads with the same digits: "7.0 cm", "6.6 cm". */
+  zeros: 'trim' | 'keep' = 'trim',
+): string {
   if (Number.isNaN(metres)) return '—'
   if (!Number.isFinite(metres)) return '∞'
   if (metres === 0) return '0 m'
@@ -131,7 +133,7 @@ export function formatLength(metres: number, lang: 'pl' | 'en', significant = 3)
   const value = metres / size
   const digits = Math.max(0, significant - 1 - Math.floor(Math.log10(Math.abs(value))))
   let text = value.toFixed(digits)
-  if (text.includes('.')) text = text.replace(/0+$/, '').replace(/\.$/, '')
+  if (zeros === 'trim' && text.includes('.')) text = text.replace(/0+$/, '').replace(/\.$/, '')
   text = groupDigits(text.replace('-', ''))
   if (value < 0) text = `−${text}`
   if (lang === 'pl') text = text.replace('.', ',')

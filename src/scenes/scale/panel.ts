@@ -42,7 +42,8 @@ export interface ScalePanel {
 export function createPanel(context: SceneContext<ScaleState>, scene: ScaleScene): ScalePanel {
   const { frame, lang } = context
   const { band, t, actions, view } = scene
-  const length = (metres: number, significant = 3): string => formatLength(metres, lang, significant)
+  const length = (metres: number, significant = 3, zeros: 'trim' | 'keep' = 'trim'): string =>
+    formatLength(metres, lang, significant, zeros)
 
   // ----- readouts -----
   const readDistance = readout(t('readDistance'), 'scale-distance', { large: true })
@@ -142,7 +143,8 @@ export function createPanel(context: SceneContext<ScaleState>, scene: ScaleScene
     playButton.setAttribute('aria-pressed', String(state.drift))
   }
   const updateError = (error: number): void => {
-    readError.set(length(error, 2))
+    // Two significant digits, zeros kept: the same quantity reads with the same digits in the scene and the tour.
+    readError.set(length(error, 2, 'keep'))
     readError.value.classList.toggle('scale-error-visible', error > VISIBLE_ERROR)
   }
   context.bag.add(
