@@ -97,11 +97,6 @@ export function keysOfShortcut(written: string): string[] {
 
 const SHELL_KEY = new Map(SHELL_KEYS.flatMap((binding) => binding.keys.map((key) => [key, binding] as const)))
 
-/** The shell's binding of a key, if it has one. */
-export function shellBinding(key: string): ShellKeyBinding | undefined {
-  return SHELL_KEY.get(key)
-}
-
 /** The shortcuts a scene declares on a shell key (none may be): the keys as written. */
 export function shellKeyClashes(shortcuts: readonly { key: string }[] | undefined): string[] {
   return (shortcuts ?? [])

@@ -117,7 +117,7 @@ export interface MountedScene<Panel = unknown> extends Omit<
  * The module a scene's `panel` loads (its panel.ts): one creator. It fills the frame's regions, follows the
  * scene's state by itself (`store.watch`, src/ui/scene-state.ts) and adds its cleanups to `context.bag`.
  */
-export interface PanelModule<State, Scene, Panel> {
+interface PanelModule<State, Scene, Panel> {
   createPanel(context: SceneContext<State>, scene: Scene): Panel | Promise<Panel>
 }
 

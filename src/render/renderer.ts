@@ -35,7 +35,7 @@ export interface View {
 }
 
 /** The User Timing mark of the first frame that drew a view, in every build. */
-export const FIRST_FRAME_MARK = 'first-frame'
+const FIRST_FRAME_MARK = 'first-frame'
 
 /** A rectangle of the canvas in its pixels, bottom-up (WebGL's viewport and scissor). */
 interface CanvasArea {

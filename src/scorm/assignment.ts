@@ -13,7 +13,7 @@ export interface AssignmentItem {
 }
 
 /** More would not fit SCORM 1.2's 4096 characters of suspend_data with the answers. */
-export const MAX_ITEMS = 20
+const MAX_ITEMS = 20
 
 /** `moon:1,gimbal:2` → items; null when any part is malformed (the shell then shows its notice). */
 export function parseAssignment(text: string | null): AssignmentItem[] | null {

@@ -31,14 +31,7 @@ import { formatRoute, parseRoute } from '../app/route'
 import { button, el } from '../ui/dom'
 import packageFile from '../../scorm.config.json'
 import { findApi } from './api'
-import {
-  formatAssignment,
-  parseAssignment,
-  seedFor,
-  summarize,
-  workKey,
-  type AssignmentItem,
-} from './assignment'
+import { formatAssignment, parseAssignment, seedFor, summarize, workKey } from './assignment'
 import type { PackageConfig } from './detect'
 import { openLms, type LmsSession, type Problem } from './lms'
 import { assignmentStrings } from './strings'
@@ -54,7 +47,7 @@ const BROWSER_ID_KEY = 'animation-lab:browser-id'
 type AssignmentKey = keyof (typeof assignmentStrings)['en']
 
 /** `pl`, `pl-PL`, `Polish`, `polski` → pl; `en-GB`, `English` → en; anything else null. */
-export function langOf(value: string | null | undefined): Lang | null {
+function langOf(value: string | null | undefined): Lang | null {
   if (!value) return null
   if (/^(pl\b|pol)/i.test(value.trim())) return 'pl'
   if (/^(en\b|eng)/i.test(value.trim())) return 'en'
@@ -364,5 +357,3 @@ export function boot(config: PackageConfig, startShell: () => void): void {
   window.addEventListener('hashchange', render)
   new MutationObserver(render).observe(document.documentElement, { attributeFilter: ['lang'] })
 }
-
-export type { AssignmentItem }

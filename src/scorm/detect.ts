@@ -3,7 +3,7 @@
  * index.html (scripts/build-scorm.ts), an address with `assignment=`. Tiny and synchronous, so
  * that the normal app loads nothing more.
  */
-export const PACKAGE_META = 'animation-lab-package'
+const PACKAGE_META = 'animation-lab-package'
 
 export interface PackageConfig {
   /** `moon:1,gimbal:2` */

@@ -18,7 +18,7 @@ export const SUSPEND_LIMIT = 4096
 /** Backoff after a failed write: three more tries, then the next check or pagehide. */
 export const RETRY_DELAYS_MS = [500, 1000, 2000] as const
 
-export type ProblemKind = 'read-failed' | 'write-refused' | 'student-id' | 'suspend-garbage'
+type ProblemKind = 'read-failed' | 'write-refused' | 'student-id' | 'suspend-garbage'
 export interface Problem {
   kind: ProblemKind
   /** The LMS's error code ('405'), 'threw' or 'false'; for suspend-garbage, its length. */
@@ -26,8 +26,7 @@ export interface Problem {
 }
 
 /** The connection as the bar shows it beside the score. */
-export type Connection =
-  { saved: true } | { saved: false; reason: 'read-failed' | 'write-refused'; detail: string }
+type Connection = { saved: true } | { saved: false; reason: 'read-failed' | 'write-refused'; detail: string }
 
 /** The progress as suspend_data: the answers go first when it would not fit. */
 export function suspendText(text: string): string {

@@ -25,9 +25,9 @@ export interface StepChannel {
  * A run of step messages is taken as its newest one, this long after the last: a remote held down, or a
  * flood (5000 messages took 62 s to settle when each one was a scene change).
  */
-export const STEP_SETTLE_MS = 80
+const STEP_SETTLE_MS = 80
 /** …but never later than this after the first of the run, so that an endless flood still moves. */
-export const STEP_MAX_WAIT_MS = 500
+const STEP_MAX_WAIT_MS = 500
 
 /** One channel per window; `onStep` is called when another window moved. Without BroadcastChannel, a no-op. */
 export function createStepChannel(onStep: (n: number) => void): StepChannel {

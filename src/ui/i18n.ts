@@ -78,7 +78,7 @@ export function writeNumber(value: number, lang: Lang): string {
 }
 
 /** The space between groups of three digits: narrow and non-breaking, so "10 000" never splits across lines. */
-export const DIGIT_GROUP_SEPARATOR = '\u202f'
+const DIGIT_GROUP_SEPARATOR = '\u202f'
 
 /**
  * Groups the integer digits of a plain decimal ("-720000.5") in threes from five digits on: "720 000,5", "10 000",
