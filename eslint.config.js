@@ -90,4 +90,20 @@ export default tseslint.config(
       'no-restricted-globals': noDom('src/math'),
     },
   },
+  {
+    // Tests wait for a condition (the state, the first frame, a pixel, a message), never for a time (issue 23).
+    // (A rule's options replace the earlier block's for these files: the innerHTML ones are repeated.)
+    files: ['tests/**/*.ts'],
+    rules: {
+      'no-restricted-properties': [
+        'error',
+        { property: 'innerHTML', message: 'Use textContent or el(); nothing may be injected as HTML.' },
+        { property: 'outerHTML', message: 'Use textContent or el(); nothing may be injected as HTML.' },
+        {
+          property: 'waitForTimeout',
+          message: 'Wait for a condition (waitForFunction, expect.poll, nextFrames), not for a time.',
+        },
+      ],
+    },
+  },
 )

@@ -1,5 +1,5 @@
 import type { Page } from '@playwright/test'
-import { test, expect, openScene, inspect, pixelSpread, settle } from './fixtures'
+import { test, expect, openScene, inspect, pixelSpread, settle, contextLost } from './fixtures'
 
 interface Snapshot {
   state: Record<string, unknown> & { k: number; fromDegrees: number[]; firstAxis: number[] }
@@ -141,7 +141,7 @@ test('URL state round-trips; Polish; lost context; memory freed on leaving; embe
   await expect(page.locator('.turn-angle .readout-value')).toHaveText('45°')
   await expect(page.locator('.euler-note')).toContainText('XVIII')
   expect(await page.evaluate(() => window.animationLab!.loseContext())).toBe(true)
-  await page.waitForTimeout(100)
+  await contextLost(page)
   expect(await page.evaluate(() => window.animationLab!.restoreContext())).toBe(true)
   await page.waitForFunction(() => document.body.dataset.ready === 'true')
   expect(await centerSpread(page, '.view >> nth=0')).toBeGreaterThan(5)

@@ -1,5 +1,15 @@
 import { Euler, Quaternion } from 'three'
-import { test, expect, openScene, inspect, pixelSpread, settle, sameOrientation } from './fixtures'
+import {
+  test,
+  expect,
+  openScene,
+  inspect,
+  pixelSpread,
+  settle,
+  sameOrientation,
+  contextLost,
+  screenshot,
+} from './fixtures'
 
 interface EulerSnapshot {
   angles: number[]
@@ -71,7 +81,7 @@ test('played step by step, Euler x-y-z (local) and fixed z-y-x (global) end equa
   await expect(page.locator('.euler-equality')).toHaveClass(/done/)
   await expect(page.locator('.euler-derivation tr.current .katex').first()).toBeVisible()
   await settle(page)
-  await page.screenshot({ path: 'screenshots/euler-en.png' })
+  await screenshot(page, 'euler-en.png')
 })
 
 test('any order, in Polish: z-x-z steps back and forth, keys ← →, and both sides end equal', async ({
@@ -112,7 +122,7 @@ test('any order, in Polish: z-x-z steps back and forth, keys ← →, and both s
     .poll(() => page.evaluate(() => decodeURIComponent(location.hash)))
     .toContain('angles=30,60,-45&order=zxz&step=1')
   await settle(page)
-  await page.screenshot({ path: 'screenshots/euler-pl.png' })
+  await screenshot(page, 'euler-pl.png')
 })
 
 test('embedded at 360×300 both views draw; after a lost context the state survives; leaving frees the GPU memory', async ({
@@ -121,10 +131,10 @@ test('embedded at 360×300 both views draw; after a lost context the state survi
   await page.setViewportSize({ width: 360, height: 300 })
   await openScene(page, 'euler?angles=10,45,90&order=yzx&step=2', { embed: true })
   expect(await pixelSpread(page)).toBeGreaterThan(5)
-  await page.screenshot({ path: 'screenshots/euler-embed.png' })
+  await screenshot(page, 'euler-embed.png')
   await page.setViewportSize({ width: 1280, height: 720 })
   expect(await page.evaluate(() => window.animationLab!.loseContext())).toBe(true)
-  await page.waitForTimeout(100)
+  await contextLost(page)
   await page.evaluate(() => window.animationLab!.restoreContext())
   await page.waitForFunction(() => document.body.dataset.ready === 'true' && !!window.animationLab?.inspect())
   const snapshot = await inspect<EulerSnapshot>(page)

@@ -2,7 +2,7 @@
  * The shared browser-test fixture: every test fails on a console error, an uncaught page
  * error, or a request that leaves 127.0.0.1 (the app must make no network request at run time).
  */
-import { test as base, expect, type Page } from '@playwright/test'
+import { test as base, expect, type Frame, type Page } from '@playwright/test'
 
 export interface PageWatch {
   consoleErrors: string[]
@@ -67,6 +67,18 @@ export async function openScene(
   )
 }
 
+/**
+ * Saves a screenshot under screenshots/ to look at, only when SCREENSHOTS=1 (a failing test gets one anyway:
+ * playwright.config.ts, screenshot: 'only-on-failure').
+ */
+export async function screenshot(
+  page: Page,
+  name: string,
+  options: { fullPage?: boolean } = {},
+): Promise<void> {
+  if (process.env.SCREENSHOTS === '1') await page.screenshot({ path: `screenshots/${name}`, ...options })
+}
+
 /** Draws every view now and waits for the next frame, so a screenshot shows the current state. */
 export async function settle(page: Page): Promise<void> {
   await page.evaluate(
@@ -76,6 +88,22 @@ export async function settle(page: Page): Promise<void> {
         requestAnimationFrame(() => requestAnimationFrame(() => resolve()))
       }),
   )
+}
+
+/**
+ * Waits until the page (or frame) has drawn `count` more frames: what an event did before them (a scroll, a
+ * state change from a key) is in place by then. A wait for a condition, not for a time.
+ */
+export async function nextFrames(target: Page | Frame, count = 2): Promise<void> {
+  await target.evaluate(async (n) => {
+    for (let i = 0; i < n; i++) await new Promise((resolve) => requestAnimationFrame(resolve))
+  }, count)
+}
+
+/** Waits until a lost WebGL context has put the scene away: the notice shows and the ready mark is gone. */
+export async function contextLost(page: Page): Promise<void> {
+  await expect(page.locator('.context-lost')).toBeVisible()
+  await page.waitForFunction(() => document.body.dataset.ready === undefined)
 }
 
 /** The inspect() snapshot of the mounted scene. */

@@ -1,5 +1,16 @@
 import { Euler, Quaternion } from 'three'
-import { test, expect, openScene, inspect, pixelSpread, settle, sameOrientation } from './fixtures'
+import {
+  test,
+  expect,
+  openScene,
+  inspect,
+  pixelSpread,
+  settle,
+  sameOrientation,
+  contextLost,
+  screenshot,
+  nextFrames,
+} from './fixtures'
 
 interface GimbalSnapshot {
   angles: number[]
@@ -39,7 +50,7 @@ test("the slide's (10, 45, 90) pose matches three.js's Euler 'ZYX' (= fixed x-y-
   // Another name of the same pose: (α + 180°, 180° − β, γ + 180°).
   await expect(page.locator('.gimbal-other-name')).toContainText('(−170.0, 135.0, −90.0)')
   expect(await pixelSpread(page)).toBeGreaterThan(5)
-  await page.screenshot({ path: 'screenshots/gimbal-en.png' })
+  await screenshot(page, 'gimbal-en.png')
 })
 
 test('the lock warning appears exactly near the lock: at 89.5°, not at 80°; bad input keeps the state', async ({
@@ -56,7 +67,7 @@ test('the lock warning appears exactly near the lock: at 89.5°, not at 80°; ba
   expect(snapshot.angles).toEqual([10, 89.5, 90])
   expect(snapshot.lock.distanceDegrees).toBeCloseTo(0.5, 9)
   await expect(page.locator('.gimbal-lock-distance')).toContainText('0,50°')
-  await page.screenshot({ path: 'screenshots/gimbal-lock-pl.png' })
+  await screenshot(page, 'gimbal-lock-pl.png')
   await beta.fill('80')
   await beta.press('Enter')
   await expect(page.locator('.gimbal-lock-warning')).toBeHidden()
@@ -140,7 +151,7 @@ test('dragging the aircraft turns it and the angles follow; the lock demonstrati
   expect(demo.angles[1]).toBeCloseTo(90, 9)
   await expect(page.locator('.gimbal-lock-warning')).toBeVisible()
   await settle(page)
-  await page.screenshot({ path: 'screenshots/gimbal-demo-en.png' })
+  await screenshot(page, 'gimbal-demo-en.png')
   await page.locator('.gimbal-demo').click()
   expect((await inspect<GimbalSnapshot>(page)).demo).toBeNull()
 })
@@ -151,10 +162,10 @@ test('embedded in a small iframe-sized page, and after a lost context, it still 
   await page.setViewportSize({ width: 360, height: 300 })
   await openScene(page, 'gimbal?angles=30,90,60&order=xyz&kind=fixed', { embed: true })
   expect(await pixelSpread(page)).toBeGreaterThan(5)
-  await page.screenshot({ path: 'screenshots/gimbal-embed.png' })
+  await screenshot(page, 'gimbal-embed.png')
   await page.setViewportSize({ width: 1280, height: 720 })
   expect(await page.evaluate(() => window.animationLab!.loseContext())).toBe(true)
-  await page.waitForTimeout(100)
+  await contextLost(page)
   await page.evaluate(() => window.animationLab!.restoreContext())
   await page.waitForFunction(() => document.body.dataset.ready === 'true' && !!window.animationLab?.inspect())
   const snapshot = await inspect<GimbalSnapshot>(page)
@@ -284,7 +295,9 @@ test('issue 14: in an iframe, a press on the aircraft or a ring, then space or a
       await page.evaluate(() => window.scrollTo(0, 0))
       await page.mouse.click(x, y)
       await page.keyboard.press(key)
-      await page.waitForTimeout(200)
+      // A key's scroll, if any, is applied before the next frames of the page and of the frame are drawn.
+      await nextFrames(inner)
+      await nextFrames(page)
       expect(await page.evaluate(() => window.scrollY), `${what}, ${JSON.stringify(key)}`).toBe(0)
       expect(await inner.evaluate(() => document.activeElement?.classList.contains('view'))).toBe(true)
       if (key === ' ') await page.keyboard.press(' ') // the demonstration started; stop it

@@ -4,7 +4,7 @@
  */
 import { readFile } from 'node:fs/promises'
 import type { Frame, Page } from '@playwright/test'
-import { test, expect } from './fixtures'
+import { test, expect, nextFrames } from './fixtures'
 import { startStaticServer, type StaticServer } from './static-server'
 
 /** The course page: embeds the address after its `#` and records every message from the frame. */
@@ -65,6 +65,37 @@ async function send(page: Page, message: unknown, origin?: string): Promise<void
   )
 }
 
+/**
+ * A `set` that names a parameter of the shell (`embed`): answered with an error naming it, and nothing else
+ * in these tests is. The frame reads messages in order, so once its answer is back, everything sent before it
+ * has been read. Within a flood's second the bridge drops messages (LIMITS.perSecond): it is sent again until
+ * it is answered.
+ */
+async function drained(page: Page): Promise<void> {
+  const answered = (): Promise<number> =>
+    page.evaluate(
+      () =>
+        (window as unknown as { received: Received[] }).received.filter(
+          (m) => m.type === 'error' && JSON.stringify(m.invalid) === '["embed"]',
+        ).length,
+    )
+  const before = await answered()
+  await expect
+    .poll(async () => {
+      await send(page, { target: 'animation-lab', version: 1, type: 'set', state: { embed: '1' } })
+      return answered()
+    })
+    .toBeGreaterThan(before)
+}
+
+/** Whether anything reached Object.prototype inside the frame (a polluting merge puts `t` there). */
+async function prototypePolluted(frame: Frame): Promise<boolean> {
+  return frame.evaluate(() => {
+    const probe = {} as Record<string, unknown>
+    return 't' in probe || Object.getOwnPropertyNames(Object.prototype).some((name) => name === 't')
+  })
+}
+
 async function inspectFrame(frame: Frame): Promise<Record<string, unknown>> {
   return (await frame.evaluate(() => window.animationLab?.inspect())) as Record<string, unknown>
 }
@@ -97,7 +128,7 @@ test('set, play, pause, preset and lang drive the scene; state follows', async (
   await send(page, { target: 'animation-lab', version: 1, type: 'play' })
   await expect.poll(async () => (await inspectFrame(frame)).playing).toBe(true)
   await send(page, { target: 'animation-lab', version: 1, type: 'play' }) // already playing: stays so
-  await page.waitForTimeout(100)
+  await drained(page)
   expect((await inspectFrame(frame)).playing).toBe(true)
   await send(page, { target: 'animation-lab', version: 1, type: 'pause' })
   await expect.poll(async () => (await inspectFrame(frame)).playing).toBe(false)
@@ -130,9 +161,12 @@ test('a set with one invalid parameter changes nothing and is answered with an e
   )
   await expect.poll(async () => (await received(page)).filter((m) => m.type === 'error').length).toBe(2)
   expect(await stateOf(frame)).toEqual(before)
+  expect(await prototypePolluted(frame), 'Object.prototype in the frame').toBe(false)
 })
 
 test('a flood of hostile messages changes nothing and logs nothing', async ({ page, baseURL }) => {
+  // The frame reads 10 000 messages (770 of them a million characters) on the host page's thread: slow when loaded.
+  test.setTimeout(180_000)
   const frame = await openHost(page, baseURL!, 'interpolation?t=0.25&embed=1&lang=en')
   const before = await stateOf(frame)
   const count = await page.evaluate(() => {
@@ -159,12 +193,14 @@ test('a flood of hostile messages changes nothing and logs nothing', async ({ pa
     return 10_000
   })
   expect(count).toBe(10_000)
-  await page.waitForTimeout(1500)
+  // Read to the end (and past the bridge's one-second window), a set's change applied on the next task.
+  await drained(page)
+  await frame.evaluate(() => new Promise((resolve) => setTimeout(resolve, 0)))
   expect(await stateOf(frame)).toEqual(before)
   expect(await frame.evaluate(() => document.querySelectorAll('img[src="x"]').length)).toBe(0)
-  expect(await frame.evaluate(() => ({}) as Record<string, unknown>).then((o) => o.t)).toBeUndefined()
+  // The flood held an own `__proto__` key (JSON.parse makes one): nothing reached Object.prototype in the frame.
+  expect(await prototypePolluted(frame), 'Object.prototype in the frame').toBe(false)
   // Still listening after the flood.
-  await page.waitForTimeout(1000)
   await send(page, { target: 'animation-lab', version: 1, type: 'set', state: { t: '0.5' } })
   await expect.poll(async () => (await stateOf(frame)).t).toBe(0.5)
 })
@@ -196,10 +232,23 @@ test('an origin other than the parent’s hears nothing, and the app does not po
   await frame.waitForFunction(
     () => location.search.includes('origin=') && document.body.dataset.ready === 'true',
   )
-  await page.waitForTimeout(500)
   const frameNow = page.frames().find((f) => f !== page.mainFrame())!
+  // The bridge is loaded (its chunks fetched, then the frame has drawn twice) and the ready it sent went elsewhere.
+  await frameNow.waitForFunction(() =>
+    ['host-api', 'shell-port', 'exercise-storage'].every((chunk) =>
+      performance.getEntriesByType('resource').some((entry) => entry.name.includes(`/${chunk}-`)),
+    ),
+  )
+  await nextFrames(frameNow)
+  // A listener of the test's own, added after the app's, sees the message once the app has read it.
+  await frameNow.evaluate(() => {
+    const counter = window as unknown as { seenByTest: number }
+    counter.seenByTest = 0
+    window.addEventListener('message', () => counter.seenByTest++)
+  })
   await send(page, { target: 'animation-lab', version: 1, type: 'set', state: { t: '0.5' } })
-  await page.waitForTimeout(500)
+  await frameNow.waitForFunction(() => (window as unknown as { seenByTest: number }).seenByTest > 0)
+  await nextFrames(frameNow) // a set is applied on the next task, and its state posted with the frame
   expect((await stateOf(frameNow)).t).toBe(0.25)
   expect(await received(page)).toEqual([])
 })
@@ -243,17 +292,31 @@ test('the auto-height snippet of docs/embedding.md settles on the content height
     await page.goto(`${server.origin}/auto.html`)
     const height = () => page.locator('#lab').evaluate((frame: HTMLIFrameElement) => frame.clientHeight)
     await expect.poll(height).not.toBe(600)
-    // It follows the content as notes and plots load, then stays: no growth loop.
-    const samples: number[] = []
-    for (let i = 0; i < 16; i++) {
-      samples.push(await height())
-      await page.waitForTimeout(500)
-    }
-    const first = samples.at(-1)!
-    expect(samples.slice(-6).every((h) => h === first)).toBe(true)
+    // It follows the content as notes and plots load: once the scene, its panel and fonts are in, the frame's
+    // height meets the content's.
+    const inner = page.frames()[1]
+    await inner.waitForFunction(() => document.body.dataset.ready === 'true')
+    await inner.evaluate(() => document.fonts.ready.then(() => undefined))
+    const content = (): Promise<number> => inner.evaluate(() => document.body.getBoundingClientRect().height)
+    await expect.poll(async () => Math.abs((await height()) - (await content()))).toBeLessThanOrEqual(2)
+    // Then it stays: no growth loop (each resize would post a new height, and the host would set it, frame
+    // after frame). Sampled at every frame of the host page for 60 frames.
+    const samples = await page.evaluate(async () => {
+      const frame = document.getElementById('lab') as HTMLIFrameElement
+      const seen: number[] = []
+      for (let i = 0; i < 60; i++) {
+        await new Promise((resolve) => requestAnimationFrame(resolve))
+        seen.push(frame.clientHeight)
+      }
+      return seen
+    })
+    const first = samples[0]
+    expect(
+      samples.every((h) => h === first),
+      samples.join(' '),
+    ).toBe(true)
     expect(first).toBeLessThan(5000)
-    const content = await page.frames()[1].evaluate(() => document.body.getBoundingClientRect().height)
-    expect(Math.abs(first - content)).toBeLessThanOrEqual(2)
+    expect(Math.abs(first - (await content()))).toBeLessThanOrEqual(2)
   } finally {
     await server.close()
   }

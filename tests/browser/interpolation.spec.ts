@@ -1,5 +1,5 @@
 import type { Page } from '@playwright/test'
-import { test, expect, openScene, inspect, pixelSpread, settle } from './fixtures'
+import { test, expect, openScene, inspect, pixelSpread, settle, contextLost } from './fixtures'
 
 interface MethodInfo {
   anglesDegrees: number[]
@@ -177,7 +177,8 @@ test('Polish, embedded at 360×300, after a lost context, and after leaving: num
   await expect(page.locator('.slide-note')).toContainText('Uwaga:')
 
   expect(await page.evaluate(() => window.animationLab!.loseContext())).toBe(true)
-  await page.waitForTimeout(100)
+
+  await contextLost(page)
   expect(await page.evaluate(() => window.animationLab!.restoreContext())).toBe(true)
   await page.waitForFunction(() => document.body.dataset.ready === 'true')
   await expect(page.locator('tr[data-method="slerp"] .angles')).toHaveText('(90; 67,5; 90)')

@@ -12,7 +12,7 @@
  */
 import type { Page } from '@playwright/test'
 import { SCENE_IDS } from './scene-ids'
-import { test, expect, openScene, settle } from './fixtures'
+import { test, expect, openScene, screenshot, settle } from './fixtures'
 
 /** The state each scene is measured in: its first 3D part (the quaternion lab opens on its algebra). */
 const ROUTE: Record<string, string> = { quaternions: 'quaternions?part=rotation' }
@@ -237,16 +237,24 @@ function report(label: string, m: Measure): void {
   )
 }
 
+/** The route in the lecture presentation. */
+const lectureRoute = (id: string): string => `${routeOf(id)}${routeOf(id).includes('?') ? '&' : '?'}lecture=1`
+
+// One page per scene and presentation, in each language, resized to each size (issue 23: a page load per size
+// and language was most of this file's time).
 for (const id of SCENE_IDS) {
   test.describe(`#/${id} layout`, () => {
-    for (const [width, height] of LECTURE_SIZES) {
-      test(`lecture ${width}×${height}`, async ({ page }) => {
-        await page.setViewportSize({ width, height })
-        for (const lang of ['pl', 'en'] as const) {
-          await openScene(page, `${routeOf(id)}${routeOf(id).includes('?') ? '&' : '?'}lecture=1`, { lang })
+    test(`lecture ${LECTURE_SIZES.map(([w, h]) => `${w}×${h}`).join(', ')}`, async ({ page }) => {
+      test.setTimeout(180_000) // what was four tests (three for embed), each with its own 60 s
+      for (const lang of ['pl', 'en'] as const) {
+        await page.setViewportSize({ width: LECTURE_SIZES[0][0], height: LECTURE_SIZES[0][1] })
+        await openScene(page, lectureRoute(id), { lang })
+        for (const [width, height] of LECTURE_SIZES) {
+          await page.setViewportSize({ width, height })
           const m = await measure(page)
           const label = `${id} lecture ${width}×${height} ${lang}`
           report(label, m)
+          expect(m.innerWidth, `${label}: resized`).toBe(width)
           expect(m.scrollHeight, `${label}: page scrolls`).toBeLessThanOrEqual(m.innerHeight + 1)
           expectInside(m, label)
           expect(share(m), `${label}: views' share of the viewport`).toBeGreaterThanOrEqual(0.5)
@@ -257,28 +265,30 @@ for (const id of SCENE_IDS) {
           // At every size, 1024×768 too, where the side panel is 264–352 px.
           expect(await cramped(page, PANEL, true), `${label}: wider than its box`).toEqual([])
           if (width === 1920 || width === 1024)
-            await page.screenshot({ path: `screenshots/layout-${id}-lecture-${width}-${lang}.png` })
+            await screenshot(page, `layout-${id}-lecture-${width}-${lang}.png`)
+          // c collapses the side panel and the views take its room; c again brings it back.
+          await page.locator('.frame-views .view').first().focus()
+          await page.keyboard.press('c')
+          const collapsed = await measure(page)
+          expect(share(collapsed), `${label}: collapsed`).toBeGreaterThan(share(m))
+          expectInside(collapsed, `${label} collapsed`)
+          await page.keyboard.press('c')
+          await expect(page.locator('.frame-panel')).toBeVisible()
         }
-        // c collapses the side panel and the views take its room; c again brings it back.
-        const before = share(await measure(page))
-        await page.locator('.frame-views .view').first().focus()
-        await page.keyboard.press('c')
-        const collapsed = await measure(page)
-        expect(share(collapsed)).toBeGreaterThan(before)
-        expectInside(collapsed, `${id} lecture collapsed`)
-        await page.keyboard.press('c')
-        await expect(page.locator('.frame-panel')).toBeVisible()
-      })
-    }
+      }
+    })
 
-    for (const [width, height] of EMBED_SIZES) {
-      test(`embed ${width}×${height}`, async ({ page }) => {
-        await page.setViewportSize({ width, height })
-        for (const lang of ['pl', 'en'] as const) {
-          await openScene(page, routeOf(id), { lang, embed: true })
+    test(`embed ${EMBED_SIZES.map(([w, h]) => `${w}×${h}`).join(', ')}`, async ({ page }) => {
+      test.setTimeout(180_000) // what was four tests (three for embed), each with its own 60 s
+      for (const lang of ['pl', 'en'] as const) {
+        await page.setViewportSize({ width: EMBED_SIZES[0][0], height: EMBED_SIZES[0][1] })
+        await openScene(page, routeOf(id), { lang, embed: true })
+        for (const [width, height] of EMBED_SIZES) {
+          await page.setViewportSize({ width, height })
           const m = await measure(page)
           const label = `${id} embed ${width}×${height} ${lang}`
           report(label, m)
+          expect(m.innerWidth, `${label}: resized`).toBe(width)
           expect(m.scrollHeight, `${label}: the frame scrolls`).toBeLessThanOrEqual(m.innerHeight + 1)
           expectInside(m, label)
           expect(m.covered, `${label}: something over a view`).toEqual([])
@@ -292,20 +302,28 @@ for (const id of SCENE_IDS) {
           expect(await link.getAttribute('href')).not.toContain('embed=1')
           // No exercise was asked for: no exercise panel.
           await expect(page.locator('.exercises')).toHaveCount(0)
-          await page.screenshot({ path: `screenshots/layout-${id}-embed-${width}-${lang}.png` })
+          await screenshot(page, `layout-${id}-embed-${width}-${lang}.png`)
           // The drawer and the toolbar: nothing wider than its box.
+          // The drawer and the toolbar: nothing wider than its box. The drawer is closed again for the next size.
           if (width !== 900) {
-            if (!(await page.locator('.frame-panel').isVisible())) await page.locator('.tool-panel').click()
-            await expect(page.locator('.frame-panel')).toBeVisible()
+            const drawer = page.locator('.frame-panel')
+            const wasOpen = await drawer.isVisible()
+            if (!wasOpen) await page.locator('.tool-panel').click()
+            await expect(drawer).toBeVisible()
             expect(await cramped(page, PANEL), `${label}: wider than its box`).toEqual([])
+            if (!wasOpen) await page.locator('.tool-panel').click()
+            if (!wasOpen) await expect(drawer).toBeHidden()
           }
         }
-      })
-    }
+      }
+    })
 
-    test('phone 390×844', async ({ page }) => {
-      await page.setViewportSize({ width: PHONE[0], height: PHONE[1] })
+    // The page presentation: on a phone, and at 1280×720 (the quaternion lab's algebra there: its step-by-step
+    // formulas sit in two cells).
+    test('page: phone 390×844, and 1280×720 with nothing wider than its box', async ({ page }) => {
+      const pageRoute = id === 'quaternions' ? 'quaternions?part=algebra' : id
       for (const lang of ['pl', 'en'] as const) {
+        await page.setViewportSize({ width: PHONE[0], height: PHONE[1] })
         await openScene(page, routeOf(id), { lang })
         const m = await measure(page)
         const label = `${id} phone ${lang}`
@@ -319,14 +337,10 @@ for (const id of SCENE_IDS) {
         expect(bottom - top, `${label}: views' height`).toBeLessThanOrEqual(0.6 * PHONE[1] + 1)
         expect(m.covered, `${label}: something over a view`).toEqual([])
         expect(await cramped(page, FRAME), `${label}: wider than its box`).toEqual([])
-        await page.screenshot({ path: `screenshots/layout-${id}-phone-${lang}.png` })
-      }
-    })
+        await screenshot(page, `layout-${id}-phone-${lang}.png`)
 
-    // The page presentation (the quaternion lab's algebra: its step-by-step formulas sit in two cells).
-    test('page 1280×720: nothing wider than its box', async ({ page }) => {
-      for (const lang of ['pl', 'en'] as const) {
-        await openScene(page, id === 'quaternions' ? 'quaternions?part=algebra' : id, { lang })
+        await page.setViewportSize({ width: 1280, height: 720 })
+        if (pageRoute !== routeOf(id)) await openScene(page, pageRoute, { lang })
         expect(await cramped(page, FRAME), `${id} page ${lang}: wider than its box`).toEqual([])
       }
     })

@@ -2,7 +2,7 @@
  * #/moon in the browser: it draws, the readouts move the way the lecture says (DIGEST §1), repair works, bad input
  * is refused beside the field, long jumps run in slices and can be cancelled, and it survives a lost context.
  */
-import { test, expect, openScene, inspect, pixelSpread, settle } from './fixtures'
+import { test, expect, openScene, inspect, pixelSpread, settle, contextLost, screenshot } from './fixtures'
 import type { Page } from '@playwright/test'
 
 type Method = 'a' | 'b' | 'c' | 'd'
@@ -115,8 +115,10 @@ test('keyboard: → steps one frame, space plays and pauses; a long jump shows p
   await page.waitForFunction(() => ((window.animationLab?.inspect() as Snapshot).busy?.progress ?? 0) > 0.001)
   // Not frozen: the page answers and the work moves on between two looks.
   const first = (await inspect<Snapshot>(page)).busy!.progress
-  await page.waitForTimeout(400)
-  expect((await inspect<Snapshot>(page)).busy!.progress).toBeGreaterThan(first)
+  await page.waitForFunction(
+    (before) => ((window.animationLab?.inspect() as Snapshot).busy?.progress ?? 0) > before,
+    first,
+  )
   await page.locator('.moon-cancel').click()
   const after = await inspect<Snapshot>(page)
   expect(after.busy).toBeNull()
@@ -134,7 +136,7 @@ test('the URL keeps the state, and a lost WebGL context re-mounts it; leaving fr
   await page.keyboard.press('3') // preset: 8-bit mantissa
   await expect(page).toHaveURL(/precision=bits&bits=8/)
   expect(await page.evaluate(() => window.animationLab!.loseContext())).toBe(true)
-  await page.waitForTimeout(200)
+  await contextLost(page)
   expect(await page.evaluate(() => window.animationLab!.restoreContext())).toBe(true)
   await page.waitForFunction(() => document.body.dataset.ready === 'true')
   await idle(page)
@@ -155,7 +157,7 @@ test('embedded at 360×300 in Polish it still draws and reads', async ({ page })
   await idle(page)
   expect(await pixelSpread(page)).toBeGreaterThan(5)
   await expect(page.locator('.moon-clock')).toContainText('Klatka')
-  await page.screenshot({ path: 'screenshots/moon-embed-pl.png' })
+  await screenshot(page, 'moon-embed-pl.png')
 })
 
 test('screenshots in both languages', async ({ page }) => {
@@ -163,9 +165,8 @@ test('screenshots in both languages', async ({ page }) => {
   for (const lang of ['en', 'pl'] as const) {
     await openScene(page, 'moon?precision=bits&bits=8&step=5&repair=0&frame=300', { lang })
     await idle(page)
-    await page.waitForTimeout(300)
     await settle(page)
-    await page.screenshot({ path: `screenshots/moon-${lang}.png`, fullPage: true })
+    await screenshot(page, `moon-${lang}.png`, { fullPage: true })
   }
 })
 
@@ -187,5 +188,5 @@ test('issue 14: the slide’s full titles on screen; periodicity per method, mea
   await expect(status).toContainText('(d): R nie powtórzyła się')
   await expect(status).not.toContainText('klatek (')
   await page.locator('.moon-card').first().scrollIntoViewIfNeeded()
-  await page.screenshot({ path: 'screenshots/moon-titles-periodicity-pl.png', fullPage: true })
+  await screenshot(page, 'moon-titles-periodicity-pl.png', { fullPage: true })
 })

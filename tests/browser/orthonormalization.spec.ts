@@ -1,4 +1,4 @@
-import { test, expect, openScene, inspect, pixelSpread, settle } from './fixtures'
+import { test, expect, openScene, inspect, pixelSpread, settle, contextLost, screenshot } from './fixtures'
 
 interface Snapshot {
   input: { orthonormalityError: number; determinant: number }
@@ -26,7 +26,7 @@ test('orthonormalizing a noisy matrix brings ‖RᵀR − I‖ down to rounding 
   expect(s.rowsMinusColumns).toBeGreaterThan(1e-3)
   // The big readout shows the rounding-level number in the page, not only in inspect().
   await expect(page.locator('.ortho-big output').nth(1)).toContainText('10⁻')
-  await page.screenshot({ path: 'screenshots/orthonormalization-en.png' })
+  await screenshot(page, 'orthonormalization-en.png')
 })
 
 test('the erratum as a step: the slide’s row1 × row3 gives det −1 (a mirror), row3 × row1 gives +1', async ({
@@ -46,7 +46,7 @@ test('the erratum as a step: the slide’s row1 × row3 gives det −1 (a mirror
   await expect(page.locator('.note.ortho-erratum')).toContainText('Uwaga')
   await page.evaluate(() => window.scrollTo(0, 0))
   await settle(page)
-  await page.screenshot({ path: 'screenshots/orthonormalization-erratum-pl.png' })
+  await screenshot(page, 'orthonormalization-erratum-pl.png')
   await page.locator('select').filter({ hasText: 'dosłownie ze slajdu' }).selectOption('lecture')
   s = await inspect<Snapshot>(page)
   expect(s.shown.determinant).toBeCloseTo(1, 12)
@@ -101,7 +101,7 @@ test('embed mode at 360×300, Polish, cleanup on leave, and a lost WebGL context
   await page.setViewportSize({ width: 360, height: 300 })
   await openScene(page, 'orthonormalization', { lang: 'pl', embed: true })
   expect(await pixelSpread(page)).toBeGreaterThan(5)
-  await page.screenshot({ path: 'screenshots/orthonormalization-embed-pl.png' })
+  await screenshot(page, 'orthonormalization-embed-pl.png')
   await page.setViewportSize({ width: 1280, height: 720 })
   const baseline = await page.evaluate(() => window.animationLab!.memory())
   await page.evaluate(() => (location.hash = '#/?lang=en'))
@@ -116,7 +116,7 @@ test('embed mode at 360×300, Polish, cleanup on leave, and a lost WebGL context
   // A lost WebGL context: the shell re-mounts the scene from its state.
   await openScene(page, 'orthonormalization?step=1')
   expect(await page.evaluate(() => window.animationLab!.loseContext())).toBe(true)
-  await page.waitForTimeout(100)
+  await contextLost(page)
   await page.evaluate(() => window.animationLab!.restoreContext())
   await page.waitForFunction(() => document.body.dataset.ready === 'true')
   expect((await inspect<Snapshot>(page)).state.step).toBe(1)

@@ -4,7 +4,17 @@
  */
 import type { Page } from '@playwright/test'
 import AxeBuilder from '@axe-core/playwright'
-import { test, expect, openScene, inspect, pixelSpread, settle } from './fixtures'
+import {
+  test,
+  expect,
+  openScene,
+  inspect,
+  pixelSpread,
+  settle,
+  contextLost,
+  screenshot,
+  nextFrames,
+} from './fixtures'
 
 interface Snapshot {
   state: Record<string, unknown> & { axis: number[]; thetaDegrees: number; qa: number[]; qb: number[] }
@@ -231,7 +241,7 @@ test('rotation: q p q⁻¹ and q⁻¹ p q in the readouts and in 3D; dragging th
   await expect(page.locator('.quat-readout.rotated .quat-readout-value')).toHaveText('[0, 0, 1, 0]')
   await expect(page.locator('.quat-readout.inverse .quat-readout-value')).toHaveText('[0, 0, 0, 1]')
   expect(await pixelSpread(page, '.quat-view')).toBeGreaterThan(5)
-  await page.screenshot({ path: 'screenshots/quaternions-rotation-en.png' })
+  await screenshot(page, 'quaternions-rotation-en.png')
   const axe = await new AxeBuilder({ page }).include('.quat-lab').analyze()
   const serious = axe.violations
     .filter((v) => v.impact === 'serious' || v.impact === 'critical')
@@ -300,7 +310,8 @@ test('presets and keys: 90° about z, the arrow keys, composition in both orders
   })
   await page.locator('body').press(' ')
   const stopped = (await inspect<Snapshot>(page)).state.thetaDegrees
-  await page.waitForTimeout(200)
+  // Playing, θ moves at every frame: ten frames later it has not.
+  await nextFrames(page, 10)
   expect((await inspect<Snapshot>(page)).state.thetaDegrees).toBe(stopped)
   expect(decodeURIComponent(page.url())).toContain(`thetaDeg=${stopped}`)
 
@@ -333,7 +344,7 @@ test('embedded at 360×300, then left and re-mounted after a lost context: nothi
   expect(await pixelSpread(page, '.quat-view')).toBeGreaterThan(5)
   const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth)
   expect(overflow).toBeLessThanOrEqual(0)
-  await page.screenshot({ path: 'screenshots/quaternions-embed-pl.png' })
+  await screenshot(page, 'quaternions-embed-pl.png')
   await page.locator('body').press('a')
   await expect(page.locator('[data-product="ab"]')).toHaveText('[−41; −4; 9; −20]')
   expect(
@@ -347,7 +358,7 @@ test('embedded at 360×300, then left and re-mounted after a lost context: nothi
   await openScene(page, 'quaternions?part=rotation', { lang: 'en' })
   await settle(page)
   await page.evaluate(() => window.animationLab!.loseContext())
-  await page.waitForTimeout(100)
+  await contextLost(page)
   await page.evaluate(() => window.animationLab!.restoreContext())
   await page.waitForFunction(
     () => document.body.dataset.ready === 'true' && !!document.querySelector('.quat-view'),
@@ -421,8 +432,8 @@ test('issue 14, in Polish: the definition, the properties checked with both side
   await expect(page.locator('.quat-sandwich-matrix annotation')).toContainText('[0;\\ i]')
   await expect(page.locator('.quat-sandwich-matrix annotation')).not.toContainText('10^{')
   await page.locator('.quat-rotation-matrix-note').scrollIntoViewIfNeeded()
-  await page.screenshot({ path: 'screenshots/i14-quaternions-rotation-notes-pl.png', fullPage: true })
+  await screenshot(page, 'i14-quaternions-rotation-notes-pl.png', { fullPage: true })
   await openScene(page, 'quaternions', { lang: 'pl' })
   await page.locator('.quat-properties').scrollIntoViewIfNeeded()
-  await page.screenshot({ path: 'screenshots/i14-quaternions-notes-pl.png', fullPage: true })
+  await screenshot(page, 'i14-quaternions-notes-pl.png', { fullPage: true })
 })

@@ -1,4 +1,4 @@
-import { test, expect, openScene, inspect, pixelSpread, settle } from './fixtures'
+import { test, expect, openScene, inspect, pixelSpread, settle, contextLost, screenshot } from './fixtures'
 import type { Page } from '@playwright/test'
 
 interface Snapshot {
@@ -56,14 +56,14 @@ test('at 10 000 km: 1 m float32 spacing, a large vertex error without the remedy
   expect(s.readouts.distance).toBe('10\u202f000 km')
   expect(s.largestBufferCoordinate).toBeGreaterThan(9.99e6)
   expect(s.vertexError).toBeGreaterThan(0.1)
-  await page.screenshot({ path: 'screenshots/scale-10000km-en.png' })
+  await screenshot(page, 'scale-10000km-en.png')
   await page.getByRole('button', { name: 'Local origin: off' }).click()
   s = await inspect<Snapshot>(page)
   expect(s.state.localOrigin).toBe(true)
   expect(s.largestBufferCoordinate).toBeLessThan(10)
   expect(s.vertexError).toBeLessThan(1e-4)
   await expect(page.locator('.scale-readouts output').nth(2)).toHaveText(/^\d+ (nm|µm)$/)
-  await page.screenshot({ path: 'screenshots/scale-10000km-local-en.png' })
+  await screenshot(page, 'scale-10000km-local-en.png')
 })
 
 test('at 1 000 km the spacing is 6.25 cm and the person is off by centimetres', async ({ page }) => {
@@ -73,7 +73,7 @@ test('at 1 000 km the spacing is 6.25 cm and the person is off by centimetres', 
   expect(s.readouts.spacing).toBe('6,25 cm')
   expect(s.vertexError).toBeGreaterThan(0.005)
   expect(s.vertexError).toBeLessThan(0.25)
-  await page.screenshot({ path: 'screenshots/scale-1000km-pl.png' })
+  await screenshot(page, 'scale-1000km-pl.png')
 })
 
 test('the fault shows in the picture: 10 000 km differs from 1 m; with a local origin it is the same picture', async ({
@@ -81,7 +81,7 @@ test('the fault shows in the picture: 10 000 km differs from 1 m; with a local o
 }) => {
   await openScene(page, 'scale?d=1&drift=0')
   const near = await viewPixels(page)
-  await page.screenshot({ path: 'screenshots/scale-1m-en.png' })
+  await screenshot(page, 'scale-1m-en.png')
   await page.keyboard.press('3') // preset: 10 000 km, no remedy
   expect((await inspect<Snapshot>(page)).state.distance).toBe(1e7)
   const far = await viewPixels(page)
@@ -135,10 +135,10 @@ test('embed at 360×300 in Polish, context loss, and cleanup on leave', async ({
   await page.setViewportSize({ width: 360, height: 300 })
   await openScene(page, 'scale?drift=0', { lang: 'pl', embed: true })
   expect(await pixelSpread(page)).toBeGreaterThan(5)
-  await page.screenshot({ path: 'screenshots/scale-embed-pl.png' })
+  await screenshot(page, 'scale-embed-pl.png')
   await page.setViewportSize({ width: 1280, height: 720 })
   expect(await page.evaluate(() => window.animationLab!.loseContext())).toBe(true)
-  await page.waitForTimeout(100)
+  await contextLost(page)
   await page.evaluate(() => window.animationLab!.restoreContext())
   await page.waitForFunction(() => document.body.dataset.ready === 'true')
   expect(await pixelSpread(page)).toBeGreaterThan(5)
