@@ -5,6 +5,8 @@ import { CHROMIUM_ARGS, findChromium } from './tests/browser/chromium'
 // PW_PORT=4181 DIST_DIR=/tmp/dist-x npx playwright test tests/browser/x.spec.ts
 const PORT = Number(process.env.PW_PORT ?? 4173)
 const DIST_DIR = process.env.DIST_DIR ?? 'dist'
+/** Specs that read the first frame's timing and programs: run alone, after the others. */
+const FRAME_TIMING = ['**/first-frame.spec.ts']
 
 function chromiumOrExit(): string {
   try {
@@ -17,9 +19,15 @@ function chromiumOrExit(): string {
 
 export default defineConfig({
   testDir: 'tests/browser',
-  testMatch: '**/*.spec.ts',
-  // Software WebGL on two cores: one worker keeps frame timing and screenshots stable.
-  workers: 1,
+  // Both cores (issue 23): the spec files run in two workers, one file to a worker at a time. What measures the
+  // first frame is the project `alone`, which npm run test:browser runs after the others, so that software WebGL
+  // has the machine to itself.
+  // PW_WORKERS=1 (or --workers=1) runs everything in one worker, as on a machine shared with others.
+  workers: Number(process.env.PW_WORKERS ?? 2),
+  projects: [
+    { name: 'parallel', testMatch: '**/*.spec.ts', testIgnore: FRAME_TIMING },
+    { name: 'alone', testMatch: FRAME_TIMING, workers: 1 },
+  ],
   timeout: 60_000,
   expect: { timeout: 15_000 },
   retries: process.env.CI ? 1 : 0,
@@ -29,6 +37,8 @@ export default defineConfig({
     viewport: { width: 1280, height: 720 },
     launchOptions: { executablePath: chromiumOrExit(), args: CHROMIUM_ARGS },
     serviceWorkers: 'block',
+    // Screenshots to look at are taken with SCREENSHOTS=1 (tests/browser/fixtures.ts screenshot); a failure gets one.
+    screenshot: 'only-on-failure',
   },
   // Playwright starts the preview server in its own process group and kills the group afterwards.
   webServer: {

@@ -3,12 +3,14 @@
  * package to Moodle").
  *
  * One package per scene with exercises (all its exercises, as one assignment) and one per
- * assignment in scorm.config.json. Each holds the whole app (vite build) with imsmanifest.xml
+ * assignment in scorm.config.json. Each holds the whole app (the build in dist/, made by `npm run build`
+ * when it is not there; APP_DIR names another) with imsmanifest.xml
  * at the root and the assignment in a meta tag of index.html (src/scorm/detect.ts), so the
  * same files run as the normal app outside an LMS.
  */
 import { mkdir, readdir, readFile, rm, writeFile } from 'node:fs/promises'
-import { join, relative, sep } from 'node:path'
+import { existsSync } from 'node:fs'
+import { join, relative, resolve, sep } from 'node:path'
 import { fileURLToPath } from 'node:url'
 import { build } from 'vite'
 import { SCENE_ORDER } from '../src/app/scene-order'
@@ -22,7 +24,8 @@ interface Config {
 
 const root = fileURLToPath(new URL('..', import.meta.url))
 const outDir = join(root, 'dist-scorm')
-const appDir = join(outDir, 'app')
+/** The app's build, packaged as it is: `npm run build` made it (npm test builds it once for all three uses). */
+const appDir = resolve(root, process.env.APP_DIR ?? 'dist')
 
 async function listFiles(dir: string): Promise<string[]> {
   const found: string[] = []
@@ -43,7 +46,8 @@ async function sceneTitle(id: string): Promise<string> {
 async function main(): Promise<void> {
   const config = JSON.parse(await readFile(join(root, 'scorm.config.json'), 'utf8')) as Config
   await rm(outDir, { recursive: true, force: true })
-  await build({ root, logLevel: 'warn', build: { outDir: appDir, emptyOutDir: true } })
+  if (!existsSync(join(appDir, 'index.html')))
+    await build({ root, logLevel: 'warn', build: { outDir: appDir, emptyOutDir: true } })
   const files = await listFiles(appDir)
   const contents = new Map<string, Buffer>()
   for (const file of files) contents.set(file, await readFile(join(appDir, file)))
@@ -82,7 +86,6 @@ async function main(): Promise<void> {
     await writeFile(path, zip)
     console.log(`${relative(root, path)}  ${(zip.length / 1024).toFixed(0)} KiB  ${pkg.items}`)
   }
-  await rm(appDir, { recursive: true, force: true })
 }
 
 await main()

@@ -42,11 +42,32 @@ for (const id of SCENE_IDS) {
 
 /**
  * The page is painted once, whole, with its first frame (src/app/first-paint.ts). An init script samples the
- * page at every animation frame from the start: no sample may show the page before the first frame (unless
- * the hold ran out, MAX_HOLD_MS), and none may keep it hidden once the first frame is drawn.
+ * page at every animation frame from the start: no sample may show the page before the first frame, and none
+ * may keep it hidden once the first frame is drawn.
+ *
+ * The hold's time limit (MAX_HOLD_MS) is for a machine too slow to draw in time. These tests hold that timer
+ * back (holdTimeLimit), so they assert the same thing however loaded the machine is; the limit itself is
+ * checked on its own, by letting it fire at once.
  */
 
+/** An init script: the first timer of MAX_HOLD_MS the page sets is kept, not started; `fire` starts it at once. */
+function holdTimeLimit(limit: number): void {
+  const original = window.setTimeout.bind(window)
+  let held = false
+  const fire = (window as unknown as { fireHoldTimeLimit?: () => void }).fireHoldTimeLimit
+  window.setTimeout = ((handler: TimerHandler, delay?: number, ...rest: unknown[]) => {
+    if (!held && delay === limit && typeof handler === 'function') {
+      held = true
+      ;(window as unknown as { fireHoldTimeLimit: () => void }).fireHoldTimeLimit = () => original(handler, 0)
+      if (fire) original(handler, 0)
+      return 0
+    }
+    return original(handler, delay, ...rest)
+  }) as typeof window.setTimeout
+}
+
 test('#/euler shows the page with its first frame, not before', async ({ page }) => {
+  await page.addInitScript(holdTimeLimit, MAX_HOLD_MS)
   await page.addInitScript(() => {
     const samples: [number, number, boolean][] = []
     ;(window as unknown as { firstPaintSamples: typeof samples }).firstPaintSamples = samples
@@ -66,7 +87,6 @@ test('#/euler shows the page with its first frame, not before', async ({ page })
     visibility: getComputedStyle(document.body).visibility,
   }))
   expect(visibility).toBe('visible')
-  const firstFrameAt = await page.evaluate(() => window.animationLab!.firstFrameAt())
   // From the first sample after the app's script held the page (before it runs, the body is still empty).
   const heldFrom = samples.findIndex(([, , held]) => held)
   expect(heldFrom, 'the page was held').toBeGreaterThanOrEqual(0)
@@ -76,22 +96,32 @@ test('#/euler shows the page with its first frame, not before', async ({ page })
     samples.filter(([, firstFrame, held]) => firstFrame > 0 && held),
     'hidden after the first frame',
   ).toEqual([])
-  if (reason === 'timeout') {
-    // Only a machine too loaded to draw within the time limit sees the page before its first frame.
-    expect(firstFrameAt).toBeGreaterThan(MAX_HOLD_MS)
-  } else {
-    expect(reason).toBe('frame')
-    expect(
-      before.filter(([, , held]) => !held),
-      'shown before the first frame',
-    ).toEqual([])
-  }
+  expect(reason).toBe('frame')
+  expect(
+    before.filter(([, , held]) => !held),
+    'shown before the first frame',
+  ).toEqual([])
+})
+
+test('the time limit shows the page before its first frame', async ({ page }) => {
+  // The limit fires at once, as on a machine that cannot draw within MAX_HOLD_MS.
+  await page.addInitScript(() => {
+    ;(window as unknown as { fireHoldTimeLimit: () => void }).fireHoldTimeLimit = () => undefined
+  })
+  await page.addInitScript(holdTimeLimit, MAX_HOLD_MS)
+  await page.goto('./#/euler?lang=en')
+  await page.waitForFunction(() => document.documentElement.dataset.firstPaint !== undefined)
+  // The first reason given is kept: 'timeout' means the page was shown before the first frame was drawn.
+  expect(await page.evaluate(() => document.documentElement.dataset.firstPaint)).toBe('timeout')
+  await page.waitForFunction(() => (window.animationLab?.firstFrameAt() ?? 0) > 0)
+  await expect(page.locator('body')).toBeVisible()
 })
 
 for (const route of ['', 'quaternions']) {
   test(`#/${route} has no 3D view at first and is shown once it is in place, without waiting for a frame`, async ({
     page,
   }) => {
+    await page.addInitScript(holdTimeLimit, MAX_HOLD_MS)
     // When the route's scene (or the home page) was put in place, and when the page was shown.
     await page.addInitScript(() => {
       const marks: { sceneAt?: number; shownAt?: number } = {}
@@ -111,10 +141,9 @@ for (const route of ['', 'quaternions']) {
       firstFrameAt: window.animationLab!.firstFrameAt(),
     }))
     expect(firstFrameAt, 'no view drawn').toBe(0)
-    if (reason === 'timeout') {
-      // Only a machine so loaded that the route was not even in place within the time limit.
-      expect(marks.sceneAt ?? Infinity).toBeGreaterThan(marks.shownAt!)
-    } else expect(reason).toBe('no-view')
+    expect(reason).toBe('no-view')
+    // Shown once in place, not before.
+    expect(marks.shownAt!).toBeGreaterThanOrEqual(marks.sceneAt!)
   })
 }
 
