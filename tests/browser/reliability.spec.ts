@@ -110,7 +110,10 @@ test('leaving each scene returns GPU memory and the live objects to their baseli
   for (const id of SCENE_IDS) {
     await goHash(page, `#/${id}?lang=en`)
     await settle(page)
-    footprints.push(minus(await countObjects(cdp), baseline))
+    const shown = minus(await countObjects(cdp), baseline)
+    // Left and kept, a scene's DOM would be detached nodes: as many as it has elements now.
+    shown.detachedNodes = await page.evaluate(() => document.querySelectorAll('.main *').length)
+    footprints.push(shown)
     await goHash(page, HOME)
     await settle(page)
     const left = await page.evaluate(() => window.animationLab!.memory())
