@@ -64,8 +64,9 @@ describe('formulas', () => {
     fc.assert(
       fc.property(q, q, fc.constantFrom('pl' as const, 'en' as const), (a, b, lang) => {
         const steps = productSteps(a, b)
+        // strict 'error': a character KaTeX has no metrics for (the digit groups' U+202F) fails, not warns.
         const render = (tex: string): string =>
-          katex.renderToString(tex, { throwOnError: true, displayMode: true })
+          katex.renderToString(tex, { throwOnError: true, displayMode: true, strict: 'error' })
         expect(() => render(productTex(steps, ['a', 'b'], lang))).not.toThrow()
         expect(() => render(productMatrixTex(quat.productMatrix(a), b, steps.product, lang))).not.toThrow()
       }),

@@ -108,7 +108,8 @@ export function formulaTex(state: GimbalState, lang: Lang): string {
 
 function texNumber(value: number, lang: Lang): string {
   const text = formatNumber(value, lang, Number.isInteger(value) ? 0 : 1).replace('−', '-')
-  return lang === 'pl' ? text.replace(',', '{,}') : text
+  // The digit groups' narrow space as TeX writes it, after the decimal comma became {,}.
+  return (lang === 'pl' ? text.replace(',', '{,}') : text).replace(/\u202f/g, '\\,')
 }
 
 /** The world axes of the outer ring (e_I) and the inner ring (R_I(A)·R_J(B)·e_K), as in src/render/gimbal-rings.ts. */

@@ -125,14 +125,14 @@ export function sandwichMatrixTex(
   ].join('\n')
 }
 
-/** A number in TeX: "-2", "0{,}5" in Polish, "1.2\cdot 10^{-5}". */
+/** A number in TeX: "-2", "0{,}5" in Polish, "1.2\cdot 10^{-5}", "12\,345{,}5" (TeX's thin space between groups). */
 export function texNumber(value: number, lang: Lang): string {
   const text = displayNumber(value, lang).replace(/\u2212/g, '-')
   const scientific = /^(-?[\d.,]+)·10(.*)$/.exec(text)
   const fromSuperscript = (s: string): string =>
     s.replace(/[⁻⁰¹²³⁴⁵⁶⁷⁸⁹]/g, (ch) => String('⁻⁰¹²³⁴⁵⁶⁷⁸⁹'.indexOf(ch) - 1).replace('-1', '-'))
   const body = scientific ? `${scientific[1]}\\cdot 10^{${fromSuperscript(scientific[2])}}` : text
-  return body.replace(/,/g, '{,}')
+  return body.replace(/,/g, '{,}').replace(/\u202f/g, '\\,')
 }
 
 /** A factor in a product: negative numbers in parentheses, as the slide writes them. */
