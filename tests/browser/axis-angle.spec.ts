@@ -163,7 +163,8 @@ test('issue 14, in Polish: start and end, q₂q₁, KaTeX for R_B and arccos, A�
   await openScene(page, SLIDE, { lang: 'pl' })
   await expect(page.locator('.keyframe-from .keyframe-name')).toHaveText('Początek')
   await expect(page.locator('.keyframe-to .keyframe-name')).toHaveText('Koniec')
-  await expect(page.locator('.lecture-pair-a .readout-label')).toHaveText('(A₁, θ₁) początku')
+  // A pair takes the semicolon in Polish (issue 26).
+  await expect(page.locator('.lecture-pair-a .readout-label')).toHaveText('(A₁; θ₁) początku')
   await expect(page.locator('.method-table th').nth(1)).toHaveText('od początku')
   // B is only the lecture's B = A₁ × A₂: no orientation is called A or B anywhere on the page.
   const text = await page.locator('body').innerText()
