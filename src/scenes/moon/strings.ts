@@ -11,9 +11,9 @@ export const strings = defineStrings({
     methodB: '(b) Obracanie przez przyrostowe uaktualnianie macierzy przekształcenia',
     methodC: '(c) Obracanie przy użyciu macierzy przekształcenia utworzonej osobno dla każdej klatki',
     methodD: '(d) = (b) w gl-matrix na Float32Array (jak w kodzie WebGL)',
-    shortA: '(a) przyrostowy obrót punktów',
+    shortA: '(a) obrót punktów',
     shortB: '(b) przyrostowa macierz R',
-    shortC: '(c) macierz dla każdej klatki',
+    shortC: '(c) macierz na klatkę',
     shortD: '(d) gl-matrix, float32',
     view: 'Widok 3D: {method}. Przeciągnij, aby obrócić kamerę (wszystkie widoki razem).',
     notToScale:
@@ -98,9 +98,9 @@ export const strings = defineStrings({
     methodB: '(b) Rotating by incrementally updating the transformation matrix',
     methodC: '(c) Rotating with a transformation matrix built afresh for each frame',
     methodD: '(d) = (b) with gl-matrix on Float32Array (as WebGL code does)',
-    shortA: '(a) incremental point rotation',
+    shortA: '(a) rotating points',
     shortB: '(b) incremental matrix R',
-    shortC: '(c) matrix for each frame',
+    shortC: '(c) matrix per frame',
     shortD: '(d) gl-matrix, float32',
     view: '3D view: {method}. Drag to turn the camera (all views together).',
     notToScale:
