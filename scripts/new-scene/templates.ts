@@ -245,7 +245,7 @@ export const exercises: readonly ExerciseDefinition[] = [radians]
  * Wiring only: the state (state.ts) through one store, the view (view.ts), and the panel (panel.ts), which the
  * frame loads after the first frame.
  */
-import type { SceneDefinition } from '../../app/scene'
+import { defineScene } from '../../app/scene'
 import { translator } from '../../app/i18n'
 import { createSceneState } from '../../ui/scene-state'
 import { meta } from './meta'
@@ -257,15 +257,10 @@ import { create${Name}View } from './view'
 /** The angle a press of ← or → turns the cube by, degrees. */
 const STEP_DEGREES = 15
 
-const definition: SceneDefinition<${Name}State, ${Name}Scene, ${Name}Panel> = {
-  id: '${id}',
+export default defineScene<${Name}State, ${Name}Scene, ${Name}Panel>(
   meta,
-  defaults,
-  decode,
-  encode,
-  panel: () => import('./panel'),
-  exercises: () => import('./exercises'),
-  mount(context, initial) {
+  { defaults, decode, encode },
+  (context, initial) => {
     const t = translator(strings, context.lang)
     const { view: element } = context.frame.addView({ label: t('view') })
     const view = create${Name}View(context.renderer, element)
@@ -284,9 +279,7 @@ const definition: SceneDefinition<${Name}State, ${Name}Scene, ${Name}Panel> = {
       inspect: (panel) => ({ state: store.value, readout: panel?.readout ?? null }),
     }
   },
-}
-
-export default definition
+)
 `,
     [`tests/${id}/state.test.ts`]: `import { describe, expect, it } from 'vitest'
 import { decode, defaults, encode } from '../../src/scenes/${id}/state'

@@ -6,7 +6,13 @@
 import { DisposeBag } from '../render/dispose'
 import { afterFirstFrame } from '../ui/after-first-frame'
 import { loadLanguage } from './i18n'
-import type { AnySceneDefinition, SceneContext, SceneInstance, SceneKey } from './scene'
+import type { AnySceneDefinition, PanelModule, SceneContext, SceneInstance, SceneKey } from './scene'
+
+/**
+ * Each scene's panel (src/scenes/<id>/panel.ts), found in its folder: a chunk of its own per scene, imported only
+ * after the scene's first frame. A scene without a panel.ts has none.
+ */
+const panelModules = import.meta.glob<PanelModule<unknown, unknown, unknown>>('../scenes/*/panel.ts')
 
 export interface RunningScene {
   /** What the shell's keys, toolbar, host bridge and test hook drive. */
@@ -32,7 +38,7 @@ export function runScene(
     throw error
   }
   let panel: unknown = null
-  const loadPanel = definition.panel
+  const loadPanel = panelModules[`../scenes/${definition.meta.id}/panel.ts`]
   const loaded = loadPanel
     ? afterFirstFrame()
         .then(() => loadPanel())

@@ -12,7 +12,6 @@
  * `createPanel` (the panel module's one export), `update` (state → view or panel), `dispose` (through the bag).
  */
 import type { DisposeBag } from '../render/dispose'
-import type { ExerciseDefinition } from './exercise'
 import type { Lang } from './i18n'
 import type { SharedRenderer } from './renderer'
 import type { SceneMeta } from './scene-meta'
@@ -114,16 +113,17 @@ export interface MountedScene<Panel = unknown> extends Omit<
 }
 
 /**
- * The module a scene's `panel` loads (its panel.ts): one creator. It fills the frame's regions, follows the
- * scene's state by itself (`store.watch`, src/ui/scene-state.ts) and adds its cleanups to `context.bag`.
+ * A scene's panel.ts: one creator. The frame finds it in the scene's folder (src/app/scene-runner.ts) and imports it
+ * after the first frame, as the exercise panel finds exercises.ts (src/app/exercise-mount.ts). It fills the frame's
+ * regions, follows the scene's state by itself (`store.watch`, src/ui/scene-state.ts) and adds its cleanups to
+ * `context.bag`.
  */
-interface PanelModule<State, Scene, Panel> {
+export interface PanelModule<State, Scene, Panel> {
   createPanel(context: SceneContext<State>, scene: Scene): Panel | Promise<Panel>
 }
 
 export interface SceneDefinition<State, Scene extends MountedScene<Panel> = MountedScene, Panel = unknown> {
-  readonly id: string
-  /** The titles, part and lecture order (meta.ts, read at start without loading the scene). */
+  /** The titles, part and lecture order (meta.ts, read at start without loading the scene); its `id` is the route. */
   readonly meta: SceneMeta
   /** The scene's state as a fresh object. */
   defaults(): State
@@ -133,10 +133,6 @@ export interface SceneDefinition<State, Scene extends MountedScene<Panel> = Moun
   encode(state: State): URLSearchParams
   /** Builds what the first frame shows: the views, the state store, the keys. Everything goes into context.bag. */
   mount(context: SceneContext<State>, initial: State): Scene
-  /** The panel (controls, readouts, notes): the frame imports it after the first frame and creates it. */
-  readonly panel?: () => Promise<PanelModule<State, Scene, Panel>>
-  /** The scene's seeded exercises (exercises.ts), loaded after the first frame. */
-  readonly exercises: () => Promise<{ exercises: readonly ExerciseDefinition[] }>
   /** A sentence describing what the view shows, for screen readers (filled by the accessibility work). */
   describe?(state: State, lang: Lang): string
 }
@@ -144,3 +140,18 @@ export interface SceneDefinition<State, Scene extends MountedScene<Panel> = Moun
 /** Any scene, as the frame sees it: each has its own State, which the frame treats as opaque. */
 // eslint-disable-next-line @typescript-eslint/no-explicit-any
 export type AnySceneDefinition = SceneDefinition<any, MountedScene<any>, any>
+
+/** What state.ts gives a scene's definition: the fresh state and the URL codec. */
+export type SceneCodec<State> = Pick<SceneDefinition<State>, 'defaults' | 'decode' | 'encode'>
+
+/**
+ * A scene's definition from its three parts: the meta (meta.ts), the codec (state.ts) and the mount. The panel and
+ * the exercises are found in the folder by the frame, so a scene writes only what is its own.
+ */
+export function defineScene<State, Scene extends MountedScene<Panel>, Panel = unknown>(
+  meta: SceneMeta,
+  codec: SceneCodec<State>,
+  mount: SceneDefinition<State, Scene, Panel>['mount'],
+): SceneDefinition<State, Scene, Panel> {
+  return { meta, ...codec, mount }
+}

@@ -82,7 +82,6 @@ describe('npm run new-scene -- <id>', () => {
   it('declares the whole contract: one URL parameter, a panel, an exercise', async () => {
     await written
     const { default: scene } = await import(join(root, 'src/scenes/my-demo/index.ts'))
-    expect(scene.id).toBe('my-demo')
     expect(scene.meta).toMatchObject({ id: 'my-demo', order: 9 })
     expect(scene.decode(new URLSearchParams('angle=45'))).toEqual({
       state: { angleDegrees: 45 },
@@ -91,8 +90,10 @@ describe('npm run new-scene -- <id>', () => {
     expect(scene.decode(new URLSearchParams('angle=x')).invalid).toEqual(['angle'])
     expect(scene.encode({ angleDegrees: 45 }).toString()).toBe('angle=45')
     expect(scene.encode(scene.defaults()).toString()).toBe('')
-    expect(typeof (await scene.panel()).createPanel).toBe('function')
-    const { exercises } = await scene.exercises()
+    // The frame finds the panel and the exercises in the folder (src/app/scene-runner.ts, exercise-mount.ts).
+    const panel = await import(join(root, 'src/scenes/my-demo/panel.ts'))
+    expect(typeof panel.createPanel).toBe('function')
+    const { exercises } = await import(join(root, 'src/scenes/my-demo/exercises.ts'))
     // 90° is π/2 rad: the exercise's first variant, from the closed form.
     expect(exercises[0].create(1, 'pl').answers[0].expected).toBeCloseTo(Math.PI / 2, 12)
     const { strings } = await import(join(root, 'src/scenes/my-demo/strings.ts'))

@@ -7,7 +7,7 @@
  * Wiring only: the numbers come from model.ts (pure, unit-tested), the state from state.ts, the views from
  * view.ts, the views' band text from bands.ts, the DOM from panel.ts (which the frame loads after the first frame: docs/scenes.md).
  */
-import type { SceneDefinition } from '../../app/scene'
+import { defineScene } from '../../app/scene'
 import { translator } from '../../app/i18n'
 import { DEG, quat } from '../../math'
 import { createParameterPlayer } from '../../ui/player'
@@ -35,15 +35,10 @@ import './axis-angle.css'
 const composeOf = (state: AxisAngleState): Composition =>
   compose(state.firstAxis, state.firstAngleDegrees * DEG, state.secondAxis, state.secondAngleDegrees * DEG)
 
-const definition: SceneDefinition<AxisAngleState, AxisAngleScene> = {
-  id: 'axis-angle',
+export default defineScene<AxisAngleState, AxisAngleScene>(
   meta,
-  defaults,
-  decode,
-  encode,
-  panel: () => import('./panel'),
-  exercises: () => import('./exercises'),
-  mount(context, initial) {
+  { defaults, decode, encode },
+  (context, initial) => {
     const { lang, frame } = context
     const t = translator(strings, lang)
     let turn = new EulerTurn(initial.fromDegrees, initial.toDegrees, initial.order)
@@ -167,6 +162,4 @@ const definition: SceneDefinition<AxisAngleState, AxisAngleScene> = {
         }),
     }
   },
-}
-
-export default definition
+)

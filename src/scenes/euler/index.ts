@@ -7,7 +7,7 @@
  * codec (state.ts), the pure logic (model.ts), the 3D views (view.ts) and the DOM (panel.ts, which the frame
  * loads after the first frame: docs/scenes.md).
  */
-import type { SceneDefinition } from '../../app/scene'
+import { defineScene } from '../../app/scene'
 import { translator } from '../../app/i18n'
 import { angles as anglesCore, DEG } from '../../math'
 import { createSceneState } from '../../ui/scene-state'
@@ -20,15 +20,10 @@ import { strings } from './strings'
 import { createEulerViews } from './view'
 import './euler.css'
 
-const definition: SceneDefinition<EulerState, EulerScene, EulerPanel> = {
-  id: 'euler',
+export default defineScene<EulerState, EulerScene, EulerPanel>(
   meta,
-  defaults,
-  decode,
-  encode,
-  panel: () => import('./panel'),
-  exercises: () => import('./exercises'),
-  mount(context, initial) {
+  { defaults, decode, encode },
+  (context, initial) => {
     const t = translator(strings, context.lang)
     const frame = context.frame
     /** The animation's progress, 0…3 (continuous while a step animates); the state keeps whole steps. */
@@ -179,6 +174,4 @@ const definition: SceneDefinition<EulerState, EulerScene, EulerPanel> = {
       },
     }
   },
-}
-
-export default definition
+)

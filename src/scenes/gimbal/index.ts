@@ -7,7 +7,7 @@
  * ./view.ts, the DOM in ./panel.ts (which the frame loads after the first frame: docs/scenes.md); this file
  * wires them.
  */
-import type { SceneDefinition } from '../../app/scene'
+import { defineScene } from '../../app/scene'
 import { translator } from '../../app/i18n'
 import { createSceneState } from '../../ui/scene-state'
 import { createSignal } from '../../ui/signal'
@@ -32,15 +32,10 @@ import './gimbal.css'
 /** How long the tour's turn from one step's angles to the next takes. */
 const TURN_SECONDS = 0.7
 
-const definition: SceneDefinition<GimbalState, GimbalScene, GimbalPanel> = {
-  id: 'gimbal',
+export default defineScene<GimbalState, GimbalScene, GimbalPanel>(
   meta,
-  defaults,
-  decode,
-  encode,
-  panel: () => import('./panel'),
-  exercises: () => import('./exercises'),
-  mount(context, initial) {
+  { defaults, decode, encode },
+  (context, initial) => {
     const t = translator(strings, context.lang)
     const frame = context.frame
     let selectedAngle = 0
@@ -251,6 +246,4 @@ const definition: SceneDefinition<GimbalState, GimbalScene, GimbalPanel> = {
       },
     }
   },
-}
-
-export default definition
+)

@@ -6,7 +6,7 @@
  * Wiring only: the numbers come from model.ts (pure, unit-tested), the state from state.ts, the views from
  * view.ts, the plots from plots.ts, the DOM from panel.ts (which the frame loads after the first frame: docs/scenes.md).
  */
-import type { SceneDefinition } from '../../app/scene'
+import { defineScene } from '../../app/scene'
 import { translator } from '../../app/i18n'
 import { createParameterPlayer } from '../../ui/player'
 import { createSceneState } from '../../ui/scene-state'
@@ -32,15 +32,10 @@ import { snapshot } from './inspect'
 import { meta } from './meta'
 import './interpolation.css'
 
-const definition: SceneDefinition<InterpolationState, InterpolationScene> = {
-  id: 'interpolation',
+export default defineScene<InterpolationState, InterpolationScene>(
   meta,
-  defaults,
-  decode,
-  encode,
-  panel: () => import('./panel'),
-  exercises: () => import('./exercises'),
-  mount(context, initial) {
+  { defaults, decode, encode },
+  (context, initial) => {
     const { lang, frame } = context
     const t = translator(strings, lang)
     let model = new Interpolation(initial.fromDegrees, initial.toDegrees, initial.order, initial.shortest)
@@ -201,6 +196,4 @@ const definition: SceneDefinition<InterpolationState, InterpolationScene> = {
         snapshot({ state: store.value, model, curves, views: views.count, playing: player.playing }),
     }
   },
-}
-
-export default definition
+)

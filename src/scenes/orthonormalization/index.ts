@@ -11,7 +11,7 @@
  * ./panel.ts, the readouts and the recipe in ./readouts.ts; this file wires them. The frame loads the controls and
  * the readouts after the first frame (docs/scenes.md).
  */
-import type { SceneDefinition } from '../../app/scene'
+import { defineScene } from '../../app/scene'
 import { createSignal } from '../../ui/signal'
 import { translator } from '../../app/i18n'
 import { mat3 } from '../../math'
@@ -26,127 +26,119 @@ import './orthonormalization.css'
 
 const SUBSCRIPTS = ['₁', '₂', '₃']
 
-const definition: SceneDefinition<OrthonormalizationState, OrthonormalizationScene, OrthonormalizationPanel> =
-  {
-    id: 'orthonormalization',
-    meta,
-    defaults,
-    decode,
-    encode,
-    panel: () => import('./panel'),
-    exercises: () => import('./exercises'),
-    mount(context, initial) {
-      const t = translator(strings, context.lang)
-      const frame = context.frame
-      let derived = derive(initial)
+export default defineScene<OrthonormalizationState, OrthonormalizationScene, OrthonormalizationPanel>(
+  meta,
+  { defaults, decode, encode },
+  (context, initial) => {
+    const t = translator(strings, context.lang)
+    const frame = context.frame
+    let derived = derive(initial)
 
-      const { view: viewElement, band } = frame.addView({ label: t('view') })
-      const view = createOrthoView(
-        context.renderer,
-        viewElement,
-        SUBSCRIPTS.map((s) => t('rowSymbol') + s),
-        SUBSCRIPTS.map((s) => t('columnSymbol') + s),
-      )
-      context.bag.add(() => view.dispose())
-      const presetApplied = createSignal<[OrthonormalizationState]>()
+    const { view: viewElement, band } = frame.addView({ label: t('view') })
+    const view = createOrthoView(
+      context.renderer,
+      viewElement,
+      SUBSCRIPTS.map((s) => t('rowSymbol') + s),
+      SUBSCRIPTS.map((s) => t('columnSymbol') + s),
+    )
+    context.bag.add(() => view.dispose())
+    const presetApplied = createSignal<[OrthonormalizationState]>()
 
-      const store = createSceneState<OrthonormalizationState>(structuredClone(initial), {
-        effects: [
-          {
-            keys: 'any',
-            run: (state) => {
-              derived = derive(state)
-              view.update(state, derived)
-            },
+    const store = createSceneState<OrthonormalizationState>(structuredClone(initial), {
+      effects: [
+        {
+          keys: 'any',
+          run: (state) => {
+            derived = derive(state)
+            view.update(state, derived)
           },
-        ],
-        report: context.stateChanged,
-      })
-      const setStep = (step: number): void => {
-        store.set({ step: Math.max(LIMITS.step.min, Math.min(LIMITS.step.max, step)) })
-      }
-      const newSeed = (): void => {
-        store.set({ seed: (store.value.seed + 1) % (LIMITS.seed.max + 1) })
-      }
-      const actions: PanelActions = {
-        set: (patch) => store.set(patch),
-        setCell(index, value) {
-          const matrix = [...derived.a]
-          matrix[index] = value
-          store.set({ source: 'grid', matrix })
         },
-        setSource: (source) =>
-          store.set({ source, matrix: source === 'grid' ? [...derived.a] : store.value.matrix }),
-        setStep,
-        newSeed,
-        state: () => store.value,
+      ],
+      report: context.stateChanged,
+    })
+    const setStep = (step: number): void => {
+      store.set({ step: Math.max(LIMITS.step.min, Math.min(LIMITS.step.max, step)) })
+    }
+    const newSeed = (): void => {
+      store.set({ seed: (store.value.seed + 1) % (LIMITS.seed.max + 1) })
+    }
+    const actions: PanelActions = {
+      set: (patch) => store.set(patch),
+      setCell(index, value) {
+        const matrix = [...derived.a]
+        matrix[index] = value
+        store.set({ source: 'grid', matrix })
+      },
+      setSource: (source) =>
+        store.set({ source, matrix: source === 'grid' ? [...derived.a] : store.value.matrix }),
+      setStep,
+      newSeed,
+      state: () => store.value,
+    }
+
+    const applyPreset = (index: number): void => {
+      const next = presetState(index)
+      presetApplied.emit(next)
+      store.set(next)
+    }
+
+    store.refresh()
+
+    const summary = (r: Repair | null): unknown =>
+      r && {
+        matrix: r.matrix,
+        orthonormalityError: r.orthonormalityError,
+        determinant: r.determinant,
+        angleToTrue: r.angleToTrue,
       }
-
-      const applyPreset = (index: number): void => {
-        const next = presetState(index)
-        presetApplied.emit(next)
-        store.set(next)
-      }
-
-      store.refresh()
-
-      const summary = (r: Repair | null): unknown =>
-        r && {
-          matrix: r.matrix,
-          orthonormalityError: r.orthonormalityError,
-          determinant: r.determinant,
-          angleToTrue: r.angleToTrue,
-        }
-      return {
-        store,
-        band,
-        t,
-        actions,
-        derived: () => derived,
-        presetApplied,
-        presets: PRESETS.map((p) => t(p.label)),
-        applyPreset,
-        step: (direction) => setStep(store.value.step + direction),
-        keys: [
-          {
-            keys: [' '],
-            shown: t('keySpaceName'),
-            label: t('keyNextStep'),
-            run(event) {
-              // Space steps through the recipe, 0 → 1 → 2 → 3 → 0; on a button it presses the button.
-              if ((event.target as HTMLElement | null)?.closest?.('button, a, summary')) return false
-              const { min, max } = LIMITS.step
-              setStep(store.value.step >= max ? min : store.value.step + 1)
-            },
+    return {
+      store,
+      band,
+      t,
+      actions,
+      derived: () => derived,
+      presetApplied,
+      presets: PRESETS.map((p) => t(p.label)),
+      applyPreset,
+      step: (direction) => setStep(store.value.step + direction),
+      keys: [
+        {
+          keys: [' '],
+          shown: t('keySpaceName'),
+          label: t('keyNextStep'),
+          run(event) {
+            // Space steps through the recipe, 0 → 1 → 2 → 3 → 0; on a button it presses the button.
+            if ((event.target as HTMLElement | null)?.closest?.('button, a, summary')) return false
+            const { min, max } = LIMITS.step
+            setStep(store.value.step >= max ? min : store.value.step + 1)
           },
-          { keys: ['n'], label: t('keyNewSeed'), run: newSeed },
-        ],
-        inspect: (panel) => ({
-          state: store.value,
-          source: derived.a,
-          input: {
-            matrix: derived.m,
-            orthonormalityError: mat3.orthonormalityError(derived.m),
-            determinant: mat3.determinant(derived.m),
-          },
-          shown: derived.steps && {
-            step: store.value.step,
-            matrix: derived.shown,
-            orthonormalityError: orthonormalityErrorScaled(derived.shown, derived.length),
-            determinant: mat3.determinant(derived.shown),
-          },
-          rows: summary(derived.rows),
-          columns: summary(derived.columns),
-          rowsMinusColumns:
-            derived.rows && derived.columns
-              ? frobeniusDistance(derived.rows.matrix, derived.columns.matrix)
-              : null,
-          repairs: derived.all.map((r, i) => ({ ...COMPARED[i], ...(summary(r) as object) })),
-          mirror: panel?.mirror ?? null,
-          readouts: panel?.texts ?? null,
-        }),
-      }
-    },
-  }
-
-export default definition
+        },
+        { keys: ['n'], label: t('keyNewSeed'), run: newSeed },
+      ],
+      inspect: (panel) => ({
+        state: store.value,
+        source: derived.a,
+        input: {
+          matrix: derived.m,
+          orthonormalityError: mat3.orthonormalityError(derived.m),
+          determinant: mat3.determinant(derived.m),
+        },
+        shown: derived.steps && {
+          step: store.value.step,
+          matrix: derived.shown,
+          orthonormalityError: orthonormalityErrorScaled(derived.shown, derived.length),
+          determinant: mat3.determinant(derived.shown),
+        },
+        rows: summary(derived.rows),
+        columns: summary(derived.columns),
+        rowsMinusColumns:
+          derived.rows && derived.columns
+            ? frobeniusDistance(derived.rows.matrix, derived.columns.matrix)
+            : null,
+        repairs: derived.all.map((r, i) => ({ ...COMPARED[i], ...(summary(r) as object) })),
+        mirror: panel?.mirror ?? null,
+        readouts: panel?.texts ?? null,
+      }),
+    }
+  },
+)

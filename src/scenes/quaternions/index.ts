@@ -9,7 +9,7 @@
  * frame loads the two panels (./panel.ts) after the first frame (docs/scenes.md); the view, its caption band
  * (./band.ts) and the numbers it shows (model.ts, rotationLab) are there from the start.
  */
-import type { SceneDefinition } from '../../app/scene'
+import { defineScene } from '../../app/scene'
 import { translator } from '../../app/i18n'
 import { button, el } from '../../ui/dom'
 import { createParameterPlayer } from '../../ui/player'
@@ -34,15 +34,10 @@ import { strings, type SceneKey } from './strings'
 import { createRotationView } from './view'
 import './quaternions.css'
 
-const definition: SceneDefinition<QuaternionsState, QuaternionsScene, QuaternionsPanel> = {
-  id: 'quaternions',
+export default defineScene<QuaternionsState, QuaternionsScene, QuaternionsPanel>(
   meta,
-  defaults,
-  decode,
-  encode,
-  panel: () => import('./panel'),
-  exercises: () => import('./exercises'),
-  mount(context, initial) {
+  { defaults, decode, encode },
+  (context, initial) => {
     const lang = context.lang
     const t = translator(strings, lang)
     const frame = context.frame
@@ -201,6 +196,4 @@ const definition: SceneDefinition<QuaternionsState, QuaternionsScene, Quaternion
       },
     }
   },
-}
-
-export default definition
+)

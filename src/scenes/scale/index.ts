@@ -8,7 +8,7 @@
  * This file is wiring only: the state (state.ts) through one store, the view (view.ts), the panel (panel.ts,
  * which the frame loads after the first frame: docs/scenes.md).
  */
-import type { SceneDefinition } from '../../app/scene'
+import { defineScene } from '../../app/scene'
 import { translator } from '../../app/i18n'
 import { createSceneState } from '../../ui/scene-state'
 import { float32Spacing, sliderFromDistance } from './model'
@@ -19,15 +19,10 @@ import { strings } from './strings'
 import { createScaleView } from './view'
 import './scale.css'
 
-const definition: SceneDefinition<ScaleState, ScaleScene, ScalePanel> = {
-  id: 'scale',
+export default defineScene<ScaleState, ScaleScene, ScalePanel>(
   meta,
-  defaults,
-  decode,
-  encode,
-  panel: () => import('./panel'),
-  exercises: () => import('./exercises'),
-  mount(context, initial) {
+  { defaults, decode, encode },
+  (context, initial) => {
     const t = translator(strings, context.lang)
     const { bag } = context
     const { view: viewElement, band } = context.frame.addView({ label: t('view'), className: 'scale-view' })
@@ -92,6 +87,4 @@ const definition: SceneDefinition<ScaleState, ScaleScene, ScalePanel> = {
       }),
     }
   },
-}
-
-export default definition
+)
