@@ -3,18 +3,22 @@
  * x-y-z angles (lecture, "Reprezentacja z ustalonymi osiami"). Two small views in the notes, each with its own
  * stage; built when shown and freed when hidden, so the scene's main view and layout stay as they are.
  */
+import { translator } from '../../app/i18n'
 import type { SharedRenderer } from '../../app/renderer'
+import type { SceneContext } from '../../app/scene'
 import { angles as anglesCore, toRadians } from '../../math'
 import { createAircraft } from '../../render/aircraft'
 import { toThreeQuaternion } from '../../render/convert'
 import { createAxes, createStage, type Stage } from '../../render/stage'
 import { button, el } from '../../ui/dom'
+import { formatTuple } from '../../ui/format'
 import { createViewCell } from '../../ui/scene-frame'
+import { strings } from './strings'
 
 /** The slide's second pose, fixed x-y-z angles in degrees. */
-export const SLIDE_POSE: readonly [number, number, number] = [10, 45, 90]
+const SLIDE_POSE: readonly [number, number, number] = [10, 45, 90]
 
-export interface SlidePairTexts {
+interface SlidePairTexts {
   show: string
   hide: string
   title: string
@@ -29,7 +33,7 @@ export interface SlidePair {
   dispose(): void
 }
 
-export function createSlidePair(renderer: SharedRenderer, texts: SlidePairTexts): SlidePair {
+function createSlidePair(renderer: SharedRenderer, texts: SlidePairTexts): SlidePair {
   const cells = [texts.initial, texts.pose].map((label) => {
     const cell = createViewCell({ label, className: 'gimbal-pair-view' })
     cell.band.textContent = label
@@ -92,4 +96,21 @@ export function createSlidePair(renderer: SharedRenderer, texts: SlidePairTexts)
     toggle,
     dispose: free,
   }
+}
+
+/** The pair in the scene's notes, first, with its texts in the scene's language; freed through the scene's bag. */
+export function mountSlidePair(context: SceneContext<unknown>): SlidePair {
+  const t = translator(strings, context.lang)
+  const tuple = (values: readonly number[]): string =>
+    formatTuple(values, context.lang, { digits: 0, unit: '°' })
+  const pair = createSlidePair(context.renderer, {
+    show: t('pairShow'),
+    hide: t('pairHide'),
+    title: t('pairTitle', { pose: tuple(SLIDE_POSE) }),
+    initial: t('pairInitial', { pose: tuple([0, 0, 0]) }),
+    pose: t('pairPose', { pose: tuple(SLIDE_POSE) }),
+  })
+  context.frame.notes.prepend(pair.element)
+  context.bag.add(() => pair.dispose())
+  return pair
 }
