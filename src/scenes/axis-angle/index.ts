@@ -9,11 +9,10 @@
  */
 import { defineScene } from '../../app/scene'
 import { translator } from '../../app/i18n'
-import { DEG, quat } from '../../math'
 import { createParameterPlayer } from '../../ui/player'
 import { createSceneState } from '../../ui/scene-state'
 import { strings } from './strings'
-import { EulerTurn, compose, compositionAt, type Composition } from './model'
+import { createDerived } from './derived'
 import {
   COMPOSITION_KEYS,
   KEYFRAME_KEYS,
@@ -27,13 +26,10 @@ import {
 } from './state'
 import { createAxisAngleViews } from './view'
 import type { AxisAngleScene } from './panel'
-import { bandTexts, type AtK } from './bands'
+import { bandTexts } from './bands'
 import { snapshot } from './inspect'
 import { meta } from './meta'
 import './axis-angle.css'
-
-const composeOf = (state: AxisAngleState): Composition =>
-  compose(state.firstAxis, state.firstAngleDegrees * DEG, state.secondAxis, state.secondAngleDegrees * DEG)
 
 export default defineScene<AxisAngleState, AxisAngleScene>(
   meta,
@@ -41,57 +37,37 @@ export default defineScene<AxisAngleState, AxisAngleScene>(
   (context, initial) => {
     const { lang, frame } = context
     const t = translator(strings, lang)
-    let turn = new EulerTurn(initial.fromDegrees, initial.toDegrees, initial.order)
-    let composition = composeOf(initial)
-    let maxDeviation = turn.maxLectureDeviation()
+    const derived = createDerived(initial)
+    const { atK, turn, composition, maxDeviation } = derived
 
     const views = createAxisAngleViews({ renderer: context.renderer, frame, t })
     context.bag.add(() => views.dispose())
-
-    const atK = (k: number): AtK => {
-      const lecture = turn.lectureAt(k)
-      const slerp = turn.slerpAt(k)
-      return { k, lecture, slerp, deviation: quat.angleBetween(lecture.quaternion, slerp) }
-    }
 
     const store = createSceneState<AxisAngleState>(initial, {
       effects: [
         {
           keys: KEYFRAME_KEYS,
-          run(state) {
-            turn = new EulerTurn(state.fromDegrees, state.toDegrees, state.order)
-            maxDeviation = turn.maxLectureDeviation()
-            views.setKeyframes(turn)
-          },
+          run: (state) => views.setKeyframes(derived.setKeyframes(state)),
         },
         {
           keys: COMPOSITION_KEYS,
-          run(state) {
-            composition = composeOf(state)
-            views.setComposition(state.firstAxis, state.secondAxis, composition)
-          },
+          run: (state) =>
+            views.setComposition(state.firstAxis, state.secondAxis, derived.setComposition(state)),
         },
         {
           keys: 'any',
           run(state) {
             const at = atK(state.k)
-            const stepped = compositionAt(
-              composition,
-              state.firstAxis,
-              state.firstAngleDegrees * DEG,
-              state.secondAxis,
-              state.secondAngleDegrees * DEG,
-              state.k,
-            )
+            const stepped = derived.compositionAt(state)
             views.update({
               k: state.k,
-              turning: turn.turnedAt(state.k),
+              turning: turn().turnedAt(state.k),
               lecture: at.lecture,
               slerp: at.slerp,
               stepwise: stepped.stepwise,
               single: stepped.single,
             })
-            views.setBands(...bandTexts(turn, composition, at, t, lang))
+            views.setBands(...bandTexts(turn(), composition(), at, t, lang))
           },
         },
       ],
@@ -134,9 +110,9 @@ export default defineScene<AxisAngleState, AxisAngleScene>(
           store.set({ k })
         },
       },
-      turn: () => turn,
-      maxDeviation: () => maxDeviation,
-      composition: () => composition,
+      turn,
+      maxDeviation,
+      composition,
       atK,
       presets: PRESETS.map((p) => t(`preset.${p.id}`)),
       applyPreset,
@@ -154,9 +130,9 @@ export default defineScene<AxisAngleState, AxisAngleScene>(
         snapshot({
           state: store.value,
           playing: player.playing,
-          turn,
-          composition,
-          maxDeviation,
+          turn: turn(),
+          composition: composition(),
+          maxDeviation: maxDeviation(),
           atK,
           views,
         }),
