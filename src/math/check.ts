@@ -63,3 +63,17 @@ export function unitVector(x: number, y: number, z: number, message: string): [n
   if (n === 0) throw new RangeError(message)
   return [xs / n, ys / n, zs / n]
 }
+
+/**
+ * The checked arguments of a rotation by θ about `axis` (quat.fromAxisAngle, mat3.rotationAxis): the unit axis.
+ * RangeError from `fn` for NaN or ±Infinity in either, and for the zero axis.
+ */
+export function unitRotationAxis(
+  axis: ArrayLike<number>,
+  theta: number,
+  fn: string,
+): [number, number, number] {
+  assertFinite(axis, 3, fn, 'axis')
+  assertFiniteNumber(theta, fn, 'theta')
+  return unitVector(axis[0], axis[1], axis[2], `${fn}: the zero vector is not a rotation axis`)
+}

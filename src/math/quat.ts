@@ -10,7 +10,7 @@
  * are allocation-free and safe when `out` is one of the inputs. Where they divide by |q|² they check it, so a zero or
  * non-finite quaternion is a RangeError there too; otherwise they do not check, and NaN/±Infinity propagate to `out`.
  */
-import { assertFinite, assertFiniteNumber, tinyRescale, unitVector } from './check'
+import { assertFinite, assertFiniteNumber, tinyRescale, unitRotationAxis } from './check'
 import type { Mat3, Quat, Vec3, Writable } from './types'
 
 /**
@@ -185,14 +185,7 @@ export function inverse(q: ArrayLike<number>): Quat {
  * RangeError for the zero axis, NaN and ±Infinity.
  */
 export function fromAxisAngle(axis: ArrayLike<number>, theta: number): Quat {
-  assertFinite(axis, 3, 'quat.fromAxisAngle', 'axis')
-  assertFiniteNumber(theta, 'quat.fromAxisAngle', 'theta')
-  const [x, y, z] = unitVector(
-    axis[0],
-    axis[1],
-    axis[2],
-    'quat.fromAxisAngle: the zero vector is not a rotation axis',
-  )
+  const [x, y, z] = unitRotationAxis(axis, theta, 'quat.fromAxisAngle')
   const s = Math.sin(theta / 2)
   return [Math.cos(theta / 2), s * x, s * y, s * z]
 }

@@ -3,7 +3,7 @@
  * functions. A module of its own so that axisAngle.ts (its `toMat3`) does not carry the rest of mat3.ts into the
  * scenes that use axis–angle pairs but no matrices.
  */
-import { assertFinite, assertFiniteNumber, unitVector } from './check'
+import { unitRotationAxis } from './check'
 import type { Mat3, Writable } from './types'
 
 /**
@@ -12,14 +12,7 @@ import type { Mat3, Writable } from './types'
  * RangeError for the zero axis, NaN or ±Infinity.
  */
 export function rotationAxis(axis: ArrayLike<number>, theta: number): Mat3 {
-  assertFinite(axis, 3, 'mat3.rotationAxis', 'axis')
-  assertFiniteNumber(theta, 'mat3.rotationAxis', 'theta')
-  const [x, y, z] = unitVector(
-    axis[0],
-    axis[1],
-    axis[2],
-    'mat3.rotationAxis: the zero vector is not a rotation axis',
-  )
+  const [x, y, z] = unitRotationAxis(axis, theta, 'mat3.rotationAxis')
   return rotationUnitAxisInto(new Array<number>(9), x, y, z, theta)
 }
 
