@@ -15,36 +15,20 @@ import type { SceneId } from '../app/registry'
 
 export type Bilingual<T = string> = Readonly<Record<Lang, T>>
 
+/** A section of the digest: its heading there is "n. English (Polish)", and its title is the two names. */
+function section(n: number, pl: string, en: string): { digest: string; title: Bilingual } {
+  return { digest: `${n}. ${en} (${pl})`, title: { pl, en } }
+}
+
 /** The lecture's sections, in its order; `digest` is the DIGEST.md heading the section stands for. */
 export const SECTIONS = {
-  rounding: {
-    digest: '1. Accumulation of rounding errors (Akumulacja błędów zaokrągleń)',
-    title: { pl: 'Akumulacja błędów zaokrągleń', en: 'Accumulation of rounding errors' },
-  },
-  orthonormalization: {
-    digest: '2. Orthonormalization (Ortonormalizacja)',
-    title: { pl: 'Ortonormalizacja', en: 'Orthonormalization' },
-  },
-  scale: {
-    digest: '3. Scale problems (Problemy skalowania)',
-    title: { pl: 'Problemy skalowania', en: 'Scale problems' },
-  },
-  fixed: {
-    digest: '4. Fixed angles (Reprezentacja z ustalonymi osiami)',
-    title: { pl: 'Reprezentacja z ustalonymi osiami', en: 'Fixed angles' },
-  },
-  euler: {
-    digest: '5. Euler angles (Kąty Eulera)',
-    title: { pl: 'Kąty Eulera', en: 'Euler angles' },
-  },
-  axisAngle: {
-    digest: '6. Axis and angle (Kąt i oś obrotu)',
-    title: { pl: 'Kąt i oś obrotu', en: 'Axis and angle' },
-  },
-  quaternions: {
-    digest: '7. Quaternions (Kwaterniony)',
-    title: { pl: 'Kwaterniony', en: 'Quaternions' },
-  },
+  rounding: section(1, 'Akumulacja błędów zaokrągleń', 'Accumulation of rounding errors'),
+  orthonormalization: section(2, 'Ortonormalizacja', 'Orthonormalization'),
+  scale: section(3, 'Problemy skalowania', 'Scale problems'),
+  fixed: section(4, 'Reprezentacja z ustalonymi osiami', 'Fixed angles'),
+  euler: section(5, 'Kąty Eulera', 'Euler angles'),
+  axisAngle: section(6, 'Kąt i oś obrotu', 'Axis and angle'),
+  quaternions: section(7, 'Kwaterniony', 'Quaternions'),
   // The digest's closing paragraph (under its §7): where the slides stop, the design compares
   // fixed-angle interpolation with slerp (Shoemake 1985).
   slerp: {
@@ -54,7 +38,7 @@ export const SECTIONS = {
       en: 'Interpolation: fixed angles vs quaternions',
     },
   },
-} as const satisfies Record<string, { digest: string; title: Bilingual }>
+} satisfies Record<string, { digest: string; title: Bilingual }>
 
 export type SectionId = keyof typeof SECTIONS
 
