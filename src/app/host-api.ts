@@ -15,8 +15,8 @@
  * checked against its schema without walking it (no recursion, bounded sizes), and a malformed or
  * unknown one is dropped without a word: no console output, no state change.
  *
- * Floods: `set`s coalesce (the scene is mounted again at most once per SET_APPLY_INTERVAL_MS after
- * the last mount ended, always with the newest), `lang` is debounced (LANG_DEBOUNCE_MS after the
+ * Floods: `set`s coalesce (a state is applied, in place where the scene can take it, at most once per
+ * SET_APPLY_INTERVAL_MS after the last one ended, always the newest), `lang` is debounced (LANG_DEBOUNCE_MS after the
  * last), and beyond LIMITS.perSecond messages are dropped unread, all but the last of that second,
  * which is read when the second ends (so the last `set` of a burst wins); the host then hears one
  * `error` of kind `rate-limited` naming how many were dropped.
@@ -54,7 +54,7 @@ export interface ShellPort {
   current(): { scene: string; state: StateParams } | null
   /** Decodes these parameters (a full set) for the mounted scene: the names it finds invalid. */
   check(state: StateParams): string[]
-  /** Mounts the mounted scene again from these parameters (already checked). */
+  /** Puts these parameters (already checked) in place in the mounted scene, or mounts it again from them. */
   apply(state: StateParams): void
   setPlaying(on: boolean): void
   preset(index: number): void
@@ -142,13 +142,13 @@ export function createHostBridge(options: BridgeOptions): HostBridge {
     setTimeout(applyPending, Math.max(0, lastApply + SET_APPLY_INTERVAL_MS - now()))
   }
 
-  /** Mounts the last state of a burst. */
+  /** Applies the last state of a burst. */
   const applyPending = (): void => {
     scheduled = false
     const state = pending
     pending = null
     if (state) options.port.apply(state)
-    // From the end of the mount: the frames between two mounts get at least the interval.
+    // From the end of the last apply: the frames between two get at least the interval.
     lastApply = now()
   }
 

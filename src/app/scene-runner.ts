@@ -19,6 +19,11 @@ export interface RunningScene {
   readonly instance: SceneInstance
   /** Resolves once the panel is in place (at once for a scene without one); rejects if it failed to load. */
   readonly loaded: Promise<void>
+  /**
+   * Puts a whole new state in place, as a fresh mount of it would show it, without mounting again: through the
+   * scene's setState (not animated), else its store. False when the scene has neither (then mount it again).
+   */
+  replaceState(state: unknown): boolean
   /** Disposes the panel and the scene (everything in the bag). */
   dispose(): void
 }
@@ -68,6 +73,12 @@ export function runScene(
   return {
     instance,
     loaded,
+    replaceState: (state) => {
+      if (scene.setState) scene.setState(state, { animate: false })
+      else if (scene.store) scene.store.set(state as object)
+      else return false
+      return true
+    },
     dispose: () => bag.dispose(),
   }
 }

@@ -109,6 +109,13 @@ export interface MountedScene<Panel = unknown> extends Omit<
   'inspect' | 'shortcuts' | 'onKey'
 > {
   readonly keys?: readonly SceneKey[]
+  /**
+   * The scene's one state (src/ui/scene-state.ts). Through it the frame puts a new state in place, without a
+   * new mount (a host's `set`, src/app/host-api.ts), where the scene has no `setState` of its own: every view,
+   * readout and panel field follows the store, so the result is what a fresh mount of that state shows
+   * (tests/browser/in-place.spec.ts compares the two in every scene).
+   */
+  readonly store?: { set(patch: object): unknown }
   inspect(panel: Panel | null): unknown
 }
 

@@ -7,6 +7,7 @@ import type { Lang, Translate } from './i18n'
 import type { SceneEntry } from './registry'
 import type { SharedRenderer } from './renderer'
 import type { SceneDefinition, SceneInstance } from './scene'
+import type { RunningScene } from './scene-runner'
 import type { ShellKey } from './strings'
 import type { SceneFrame } from '../ui/scene-frame'
 
@@ -16,6 +17,8 @@ export interface ShownScene {
   definition: SceneDefinition<unknown>
   state: unknown
   instance: SceneInstance | null
+  /** The frame's hold on the mounted scene (src/app/scene-runner.ts); null where it could not mount. */
+  readonly running?: Pick<RunningScene, 'replaceState'> | null
   root: HTMLElement
   frame: SceneFrame
 }

@@ -88,9 +88,11 @@ export function createShellParts(shell: ShellCore, lifecycle: SceneLifecycle): S
   const host = new HostLink({
     shown: () => shell.mounted,
     remountWith: (state) => {
-      if (!shell.mounted) return
-      shell.mounted.state = state
-      shell.remount()
+      const mounted = shell.mounted
+      if (!mounted) return
+      mounted.state = state
+      // In place where the scene can take it (no frame lost to a new mount under a flood of `set`s).
+      if (!mounted.running?.replaceState(state)) shell.remount()
       router.urlWriter.schedule()
     },
     switchLanguage: (lang) => presentation.switchLanguage(lang),

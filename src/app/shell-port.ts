@@ -17,7 +17,7 @@ export interface ShownScene {
 /** What the port reads and does in the shell. */
 export interface ShellAccess {
   shown(): ShownScene | null
-  /** Mounts the shown scene again in this state, and writes the address. */
+  /** Shows this state in the shown scene (in place where it can take it, else by a new mount); writes the address. */
   remountWith(state: unknown): void
   switchLanguage(lang: Lang): void
 }

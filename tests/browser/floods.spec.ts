@@ -4,6 +4,14 @@
  */
 import type { Frame, Page } from '@playwright/test'
 import { STEPS } from '../../src/tour/steps'
+import * as axisAngle from '../../src/scenes/axis-angle/state'
+import * as euler from '../../src/scenes/euler/state'
+import * as gimbal from '../../src/scenes/gimbal/state'
+import * as interpolation from '../../src/scenes/interpolation/state'
+import * as moon from '../../src/scenes/moon/state'
+import * as orthonormalization from '../../src/scenes/orthonormalization/state'
+import * as quaternions from '../../src/scenes/quaternions/state'
+import * as scale from '../../src/scenes/scale/state'
 import { test, expect } from './fixtures'
 import { startStaticServer, type StaticServer } from './static-server'
 
@@ -94,7 +102,7 @@ async function quietGap(frame: Frame, ms: number): Promise<number> {
   return read()
 }
 
-test('5000 set messages a second: the scene ends on the last one, mounts a few times, and frames keep coming', async ({
+test('5000 set messages a second: the scene ends on the last one, applies a few, and frames keep coming', async ({
   page,
   baseURL,
 }) => {
@@ -118,11 +126,11 @@ test('5000 set messages a second: the scene ends on the last one, mounts a few t
   console.log(
     `set flood: 5000 sent in ${sentIn} ms, ${states} state reports, longest frame gap ${gap.toFixed(0)} ms (quiet: ${quiet.toFixed(0)} ms)`,
   )
-  // One mount per SET_APPLY_INTERVAL_MS (100 ms) at most while the flood lasts, and the last.
+  // One state applied per SET_APPLY_INTERVAL_MS (100 ms) at most while the flood lasts, and the last.
   expect(states).toBeLessThanOrEqual(Math.ceil((Date.now() - started) / 100) + 2)
-  // The longest gap is one mount of the scene (a `set` mounts it again, shell-port.ts), which under a
-  // loaded machine alone exceeds 250 ms: the figure is logged, and the bound is the mounts' count above.
-  expect(gap).toBeLessThan(quiet + MAX_FRAME_GAP_MS * 10)
+  // A `set` is taken in place (src/app/scene-runner.ts, replaceState), not by a new mount: the flood adds at
+  // most the goal's 250 ms to the longest gap the machine has of its own.
+  expect(gap).toBeLessThan(quiet + MAX_FRAME_GAP_MS)
   // Beyond 200 a second the sets are dropped unread, but for each second's last: the host is told how many.
   const errors = (await received(page)).filter((m) => m.type === 'error')
   expect(errors.length).toBeGreaterThan(0)
@@ -131,6 +139,87 @@ test('5000 set messages a second: the scene ends on the last one, mounts a few t
   console.log(`set flood: ${droppedTotal} of 5000 dropped and reported`)
   expect(droppedTotal).toBeLessThan(5000)
 })
+
+/**
+ * A second state for each scene, several fields away from its defaults (values from the lecture's examples),
+ * written by the scene's own encoder: what a host's `set` carries.
+ */
+const OTHER_STATES: Record<string, URLSearchParams> = {
+  'axis-angle': axisAngle.encode({
+    ...axisAngle.defaults(),
+    fromDegrees: [10, 45, 90],
+    toDegrees: [-30, 20, 60],
+    k: 0.25,
+  }),
+  euler: euler.encode({ ...euler.defaults(), angles: [30, 90, 60], step: 1 }),
+  gimbal: gimbal.encode({ ...gimbal.defaults(), angles: [10, 90, 90], kind: 'euler' }),
+  interpolation: interpolation.encode({
+    ...interpolation.defaults(),
+    t: 0.74,
+    shortest: false,
+    showNlerp: true,
+  }),
+  moon: moon.encode({ ...moon.defaults(), precision: 'float32', frame: 1000 }),
+  orthonormalization: orthonormalization.encode({
+    ...orthonormalization.defaults(),
+    method: 'slide-literal',
+    step: 2,
+  }),
+  quaternions: quaternions.encode({
+    ...quaternions.defaults(),
+    part: 'algebra',
+    qa: [0, 1, 0, 0],
+    qb: [0, 0, 1, 0],
+  }),
+  scale: scale.encode({ ...scale.defaults(), distance: 1000, localOrigin: true, drift: false }),
+}
+
+for (const [id, other] of Object.entries(OTHER_STATES)) {
+  test(`${id}: a host's set is taken in place and shows what a fresh mount of that state shows`, async ({
+    page,
+    baseURL,
+  }) => {
+    const frame = await openHost(page, baseURL!, `${id}?embed=1&lang=en`)
+    // The scene's frame element: a new mount would make a new one.
+    await frame.evaluate(() => {
+      ;(window as unknown as { firstView: Element | null }).firstView = document.querySelector('.scene-frame')
+    })
+    const wanted = Object.fromEntries(other)
+    expect(Object.keys(wanted).length, 'the other state differs from the defaults').toBeGreaterThan(1)
+    await page.evaluate((state) => {
+      const lab = document.getElementById('lab') as HTMLIFrameElement
+      lab.contentWindow!.postMessage({ target: 'animation-lab', version: 1, type: 'set', state }, '*')
+    }, wanted)
+    // The state the frame reports carries every parameter sent.
+    await expect
+      .poll(async () => {
+        const states = (await received(page)).filter((m) => m.type === 'state')
+        const last = states.at(-1)?.state as Record<string, string> | undefined
+        return Object.entries(wanted).every(([name, value]) => last?.[name] === value)
+      })
+      .toBe(true)
+    const samePage = await frame.evaluate(
+      () => (window as unknown as { firstView: Element | null }).firstView?.isConnected === true,
+    )
+    expect(samePage, 'the scene was not mounted again').toBe(true)
+    // Whatever the scene loads after its first frame (its panel) is in place in both before comparing.
+    const settledInspect = async (target: Frame): Promise<unknown> => {
+      let previous = ''
+      await expect
+        .poll(async () => {
+          const now = JSON.stringify(await target.evaluate(() => window.animationLab?.inspect()))
+          const same = now === previous
+          previous = now
+          return same
+        })
+        .toBe(true)
+      return JSON.parse(previous) as unknown
+    }
+    const inPlace = await settledInspect(frame)
+    const fresh = await settledInspect(await openHost(page, baseURL!, `${id}?${other}&embed=1&lang=en`))
+    expect(inPlace).toEqual(fresh)
+  })
+}
 
 test('1000 alternating lang messages switch once, to the last, without freezing', async ({
   page,
