@@ -64,7 +64,8 @@ export class Router {
     window.addEventListener('pagehide', () => this.urlWriter.flush())
   }
 
-  async showRoute(): Promise<void> {
+  /** `fresh`: mount the scene anew even where the route hook's step could go in place (Reset). */
+  async showRoute(options: { fresh?: boolean } = {}): Promise<void> {
     const { shell } = this
     this.shownAddress = location.href
     shell.routeChanged()
@@ -87,7 +88,7 @@ export class Router {
         return
       }
       route = next
-      if (this.applyInPlace(route)) return
+      if (!options.fresh && this.applyInPlace(route)) return
     }
     shell.applyShellParams(route)
     shell.unmount()
@@ -224,6 +225,27 @@ export class Router {
   appAddress(): string {
     this.urlWriter.flush()
     return this.addressWith('embed', null)
+  }
+
+  /**
+   * Reset (PhET's "reset all"): the shown scene at its defaults, with its cameras and playing as a fresh mount
+   * has them. A scene's address becomes the scene's bare address, a new history entry that Back undoes; a tour
+   * step, or an address that is already the bare one, is shown afresh.
+   */
+  resetScene(): void {
+    const mounted = this.shell.view.mounted
+    if (!mounted) return
+    this.urlWriter.flush()
+    const route = parseRoute(location.hash, location.search)
+    if (route.path === mounted.entry.id) {
+      const hash = formatRoute(route.path, new URLSearchParams(), route.shellParams)
+      if (hash !== location.hash) {
+        location.hash = hash
+        return
+      }
+    }
+    this.shownAddress = ''
+    void this.showRoute({ fresh: true })
   }
 
   /** `]` and `[`: the next / previous scene in the lecture's order (not inside the tour: its path is no scene). */

@@ -15,6 +15,8 @@ export interface AdditionsShell {
   toggleShare(): void
   toggleFullscreen(): void
   togglePanel(open?: boolean): void
+  /** Back to the shown scene's defaults (src/app/router.ts, resetScene). */
+  resetScene(): void
   /** The full app at the scene's current state. */
   appAddress(): string
   notify(message: string): void
@@ -38,6 +40,7 @@ export async function addShellTools(shell: AdditionsShell, mounted: ShownScene):
     toggleShare: () => shell.toggleShare(),
     toggleFullscreen: () => shell.toggleFullscreen(),
     togglePanel: () => shell.togglePanel(),
+    reset: () => shell.resetScene(),
     appAddress: () => shell.appAddress(),
   })
   mounted.frame.shellTools.replaceChildren(...tools)

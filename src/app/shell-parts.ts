@@ -111,6 +111,7 @@ export function createShellParts(shell: ShellCore, lifecycle: SceneLifecycle): S
     toggleShare: () => dialogs.toggleShare(),
     toggleFullscreen: () => presentation.toggleFullscreen(),
     togglePanel: (open) => presentation.togglePanel(open),
+    resetScene: () => router.resetScene(),
     appAddress: () => router.appAddress(),
     notify: (message) => chrome.notify(message),
     replaceAddress: (url) => router.replaceAddress(url),

@@ -21,6 +21,8 @@ export interface ShellToolsOptions {
   toggleShare(): void
   toggleFullscreen(): void
   togglePanel(): void
+  /** Back to the scene's defaults: state, cameras, playing (a new history entry, which Back undoes). */
+  reset(): void
   /** The full app at the scene's current state. */
   appAddress(): string
 }
@@ -46,6 +48,11 @@ export function buildShellTools(options: ShellToolsOptions): HTMLElement[] {
     })
     tools.push(select)
   }
+  // PhET's "reset all": one button, its visible word in its name (WCAG 2.5.3).
+  const resetButton = button('', options.reset, { class: 'tool-reset', title: t('resetTitle') })
+  resetButton.append(icon('reset'), el('span', { className: 'tool-label', text: t('resetButton') }))
+  resetButton.setAttribute('aria-label', t('resetButton'))
+  tools.push(resetButton)
   const share = translator(shareStrings, options.lang)
   // An icon, and a label that lecture and embed leave out (the toolbar must stay one row there).
   const shareButton = button('', options.toggleShare, {

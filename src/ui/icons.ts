@@ -10,6 +10,8 @@ const PATHS = {
   /** Three joined dots: share. */
   share:
     'M18 5.5a2.5 2.5 0 1 1-.01 0M6 12a2.5 2.5 0 1 1-.01 0M18 18.5a2.5 2.5 0 1 1-.01 0M8.3 10.8l7.4-4.1M8.3 13.2l7.4 4.1',
+  /** A circling arrow: reset. */
+  reset: 'M4 12a8 8 0 1 0 2.3-5.7M4 4v4h4',
   /** Three sliders: the controls tab. */
   controls: 'M4 6h16M4 12h16M4 18h16M9 3.5v5M15 9.5v5M7 15.5v5',
   /** A page with lines: the notes tab. */

@@ -52,3 +52,50 @@ test('the help overlay opens with ? and closes with Escape', async ({ page }) =>
   await page.keyboard.press('Escape')
   await expect(page.getByRole('dialog')).toHaveCount(0)
 })
+
+test('Reset shows the scene as it starts (state, cameras, playing), and Back undoes it', async ({ page }) => {
+  // Null while the scene is mounted anew.
+  const inspect = async () =>
+    (await page.evaluate(() => window.animationLab?.inspect() ?? null)) as {
+      state: Record<string, unknown>
+      playing: boolean
+    } | null
+  const cameras = () => page.evaluate(() => window.animationLab?.cameras())
+  // The scene as a fresh mount of its defaults shows it: the expected state and cameras.
+  await openScene(page, 'interpolation')
+  const start = (await inspect())!
+  const startCameras = await cameras()
+  await openScene(page, 'interpolation?t=0.74&shortest=0&show=nlerp')
+  expect((await inspect())?.state.t).toBe(0.74)
+  // The camera orbited by a drag across the first view's empty corner.
+  const box = (await page.locator('.view').first().boundingBox())!
+  await page.mouse.move(box.x + box.width * 0.1, box.y + box.height * 0.9)
+  await page.mouse.down()
+  await page.mouse.move(box.x + box.width * 0.4, box.y + box.height * 0.7, { steps: 8 })
+  await page.mouse.up()
+  expect(await cameras()).not.toEqual(startCameras)
+  await page.keyboard.press(' ') // playing
+  await expect.poll(async () => (await inspect())?.playing).toBe(true)
+  await page.getByRole('button', { name: 'Reset', exact: true }).click()
+  await expect.poll(async () => (await inspect())?.state).toEqual(start.state)
+  await page.waitForFunction(() => document.body.dataset.ready === 'true')
+  expect((await inspect())?.playing).toBe(start.playing)
+  // Each view's camera is back where a fresh mount puts it. The orbit controls carry it position → spherical →
+  // position (atan2, acos, sin, cos: each within 1 ulp in V8, so about 4 ulps a round), and two mounts run a
+  // different count of rounds: 8 ulps of each coordinate's magnitude, two rounds, bound the difference.
+  const after = (await cameras())!
+  expect(after.length).toBe(startCameras!.length)
+  after.forEach((position, view) =>
+    position.forEach((value, axis) => {
+      const expected = startCameras![view][axis]
+      expect(Math.abs(value - expected)).toBeLessThanOrEqual(8 * Number.EPSILON * Math.abs(expected))
+    }),
+  )
+  expect(new URL(page.url()).hash).not.toContain('t=0.74')
+  // Back: the state as it was when Reset was pressed (the address had followed the playing t).
+  await page.goBack()
+  const backT = Number(new URLSearchParams(new URL(page.url()).hash.split('?')[1]).get('t'))
+  expect(backT).not.toBe(start.state.t)
+  await expect.poll(async () => (await inspect())?.state.t).toBe(backT)
+  expect((await inspect())?.state.shortest).toBe(false)
+})
