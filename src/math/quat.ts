@@ -29,9 +29,22 @@ export const SLERP_PARALLEL_EPSILON = 2 ** -48
  */
 export const UNIT_TOLERANCE = 4 * Number.EPSILON
 
+/**
+ * The smallest |q|² the functions that divide by it accept: the smallest normal float64, 2⁻¹⁰²². Below it |q|² is
+ * subnormal: it has fewer than 53 significant bits (3e-160² = 9e-320 keeps 4), and 1/|q|² overflows to Infinity
+ * (toMat3Into([3e-160, 0, 0, 0]) was NaN). From it up, each square that underflows adds at most 2⁻¹⁰⁷⁵ to |q|²,
+ * under half an ulp of |q|² per component, so the division keeps its error bound.
+ */
+export const MIN_NORM_SQUARED = 2 ** -1022
+
+/** Whether |q|² = n is in the range the dividing functions take: [2⁻¹⁰²², Infinity). False for NaN. */
+function inRange(n: number): boolean {
+  return n >= MIN_NORM_SQUARED && n < Infinity
+}
+
 function normSquaredOrThrow(q: ArrayLike<number>, fn: string): number {
   const n = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]
-  if (n > 0 && n < Infinity) return n
+  if (inRange(n)) return n
   if (n === 0 && q[0] === 0 && q[1] === 0 && q[2] === 0 && q[3] === 0) {
     throw new RangeError(`${fn}: the zero quaternion [0, 0, 0, 0] has no inverse and no direction`)
   }
@@ -251,7 +264,7 @@ function rotateSigned<T extends Writable>(
     y = q[2],
     z = q[3]
   const n = s * s + x * x + y * y + z * z
-  if (!(n > 0 && n < Infinity)) normSquaredOrThrow(q, fn)
+  if (!inRange(n)) normSquaredOrThrow(q, fn)
   // f = 2/|q|², always divided: skipping it for |q|² within UNIT_TOLERANCE of 1 would let 4 ulps of |q|² − 1 through
   // (about 8ε·|p|), while one division keeps the result within ~28u·|p| worst case (tests/math/accuracy.test.ts).
   const f = 2 / n
@@ -298,7 +311,7 @@ export function toMat3Into<T extends Writable>(out: T, q: ArrayLike<number>): T 
     fy = y + y,
     fz = z + z
   if (!(Math.abs(n - 1) <= UNIT_TOLERANCE)) {
-    if (!(n > 0 && n < Infinity)) normSquaredOrThrow(q, 'quat.toMat3Into')
+    if (!inRange(n)) normSquaredOrThrow(q, 'quat.toMat3Into')
     const f = 1 / n
     fx *= f
     fy *= f
@@ -430,8 +443,8 @@ export function slerpInto<T extends Writable>(
     bz = b[3]
   const na2 = as * as + ax * ax + ay * ay + az * az
   const nb2 = bs * bs + bx * bx + by * by + bz * bz
-  if (!(na2 > 0 && na2 < Infinity)) normSquaredOrThrow(a, 'quat.slerp')
-  if (!(nb2 > 0 && nb2 < Infinity)) normSquaredOrThrow(b, 'quat.slerp')
+  if (!inRange(na2)) normSquaredOrThrow(a, 'quat.slerp')
+  if (!inRange(nb2)) normSquaredOrThrow(b, 'quat.slerp')
   // Normalize only inputs that are not unit to rounding (|q|² within UNIT_TOLERANCE of 1): hot loops pass unit
   // quaternions, and this keeps them bit-for-bit and saves two square roots.
   if (Math.abs(na2 - 1) > UNIT_TOLERANCE) {

@@ -230,6 +230,40 @@ describe('the zero quaternion', () => {
     expect(() => quat.inverse([1e200, 0, 0, 0])).toThrow(/overflows/)
     expect(quat.normalize([1e-200, 0, 0, 0])).toEqual([1, 0, 0, 0]) // hypot: no underflow here
   })
+  it('a subnormal |q|² (components around 1e-160) is a RangeError, not NaN, in every function that divides by it', () => {
+    // 3e-160² = 9e-320 is subnormal: 1/|q|² overflows, and toMat3Into returned NaN before the range check.
+    const q = [3e-160, 0, 0, 0]
+    const p = [1, 2, 3]
+    const calls: [string, () => unknown][] = [
+      ['toMat3Into', () => quat.toMat3Into(new Array(9).fill(0), q)],
+      ['normalizeInto', () => quat.normalizeInto([0, 0, 0, 0], q)],
+      ['inverse', () => quat.inverse(q)],
+      ['rotateInto', () => quat.rotateInto([0, 0, 0], q, p)],
+      ['rotateInverseInto', () => quat.rotateInverseInto([0, 0, 0], q, p)],
+      ['slerpInto a', () => quat.slerpInto([0, 0, 0, 0], q, [1, 0, 0, 0], 0.5)],
+      ['slerpInto b', () => quat.slerpInto([0, 0, 0, 0], [1, 0, 0, 0], q, 0.5)],
+    ]
+    for (const [name, call] of calls) expect(call, name).toThrow(/underflows/)
+  })
+  it('from |q|² = 2⁻¹⁰²² up the same functions are exact under scaling by a power of two', () => {
+    // Scaling q by 2^−k scales every intermediate by a power of two (x by 2^−k, |q|² by 2^−2k, 2/|q|² by 2^2k), which
+    // is exact while no square is subnormal: the results are the same bits as for the unscaled q. The smallest
+    // component, 0.125 = 2^−3, squares to a normal number up to k = 508 (2^−1022 exactly); from k = 512 on |q|²
+    // itself (0.89·2^−2k) is below 2⁻¹⁰²², and the functions refuse it.
+    const q = [0.5, -0.25, 0.75, 0.125]
+    const tiny = (k: number) => q.map((x) => x * 2 ** -k)
+    expect(quat.MIN_NORM_SQUARED).toBe(2 ** -1022)
+    for (const k of [500, 505, 508]) {
+      const scaled = tiny(k)
+      const n = scaled.reduce((sum, x) => sum + x * x, 0)
+      expect(n).toBeGreaterThanOrEqual(quat.MIN_NORM_SQUARED)
+      expect(quat.toMat3Into(new Array(9).fill(0), scaled)).toEqual(quat.toMat3Into(new Array(9).fill(0), q))
+      expect(quat.rotateInto([0, 0, 0], scaled, [1, 2, 3])).toEqual(quat.rotateInto([0, 0, 0], q, [1, 2, 3]))
+      // normalizeInto divides by √|q|², which is scaled by 2^−k exactly too.
+      expect(quat.normalizeInto([0, 0, 0, 0], scaled)).toEqual(quat.normalizeInto([0, 0, 0, 0], q))
+    }
+    expect(() => quat.toMat3Into(new Array(9).fill(0), tiny(512))).toThrow(/underflows/)
+  })
 })
 
 describe('NaN and Infinity inputs', () => {
