@@ -84,8 +84,8 @@ export const STEPS: readonly TourStep[] = [
       ],
     },
     notes: {
-      pl: 'Każdy punkt obiektu mnożymy przez macierz przekształcenia z układu obiektu do układu świata. Cztery widoki: (a), (b), (c) oraz (d) = (b) w gl-matrix na Float32Array. Spacja uruchamia animację, pseudokod podświetla wykonywany wiersz.',
-      en: 'Every point of the object is multiplied by the object-to-world matrix. Four views: (a), (b), (c) and (d) = (b) in gl-matrix on a Float32Array. Space plays; the pseudocode highlights the line being executed.',
+      pl: 'Każdy punkt obiektu mnożymy przez macierz przekształcenia z układu obiektu do układu świata. Cztery widoki: (a), (b), (c) oraz (d) = (b) w gl-matrix na Float32Array. Przycisk „Odtwarzaj” (albo spacja, gdy widok ma fokus) uruchamia animację, pseudokod podświetla wykonywany wiersz.',
+      en: 'Every point of the object is multiplied by the object-to-world matrix. Four views: (a), (b), (c) and (d) = (b) in gl-matrix on a Float32Array. The Play button (or space, with a view focused) plays; the pseudocode highlights the line being executed.',
     },
   },
   {
@@ -231,8 +231,8 @@ export const STEPS: readonly TourStep[] = [
       ],
     },
     notes: {
-      pl: 'Spacja uruchamia animację. Przejście do następnej części: jak dokładnie wygląda ta naprawa.',
-      en: 'Space plays. On to the next part: what the repair is, exactly.',
+      pl: 'Przycisk „Odtwarzaj” uruchamia animację. Przejście do następnej części: jak dokładnie wygląda ta naprawa.',
+      en: 'The Play button plays. On to the next part: what the repair is, exactly.',
     },
   },
 
@@ -594,8 +594,8 @@ export const STEPS: readonly TourStep[] = [
       ],
     },
     notes: {
-      pl: 'Lewy widok: interpolacja kątów; prawy: slerp. ← → przesuwają t o 0,05; spacja odtwarza.',
-      en: 'Left: the angles interpolated; right: slerp. ← → move t by 0.05; space plays.',
+      pl: 'Lewy widok: interpolacja kątów; prawy: slerp. Gdy widok ma fokus, ← → przesuwają t o 0,05, a spacja odtwarza.',
+      en: 'Left: the angles interpolated; right: slerp. With a view focused, ← → move t by 0.05 and space plays.',
     },
   },
   {
@@ -1010,8 +1010,8 @@ export const STEPS: readonly TourStep[] = [
       ],
     },
     notes: {
-      pl: 'Spacja odtwarza w pętli; ślady pokazują drogę dzioba i skrzydła.',
-      en: 'Space plays in a loop; the trails show the path of the nose and of a wing.',
+      pl: 'Przycisk „Odtwarzaj” odtwarza w pętli; ślady pokazują drogę dzioba i skrzydła.',
+      en: 'The Play button plays in a loop; the trails show the path of the nose and of a wing.',
     },
   },
   {

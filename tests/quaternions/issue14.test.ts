@@ -45,7 +45,11 @@ describe('the definition', () => {
     const tex = definitionTex(QA, 'pl')
     expect(tex).toContain('q = s + ia + jb + kc')
     expect(tex).toContain('\\mathbb{H}')
-    expect(tex).toContain('q = [s, \\mathbf{v}]')
+    // The parts of [s, v] take the semicolon in Polish, with letters as with numbers; English keeps the comma.
+    expect(tex).toContain('q = [s; \\mathbf{v}]')
+    expect(tex).toContain('q = [s; xi + yj + zk]')
+    expect(tex).not.toMatch(/\[s,/)
+    expect(definitionTex(QA, 'en')).toContain('q = [s, \\mathbf{v}]')
     expect(tex).toContain('q_a = 2 - 2i + 3j - 4k = [2;\\ -2i + 3j - 4k]')
     valid(tex)
     expect(panelStrings.pl.definitionText).toContain('ℍ')
@@ -108,6 +112,8 @@ describe('the rotation matrix and q p q⁻¹ in 4×4 form', () => {
     const r = rotationReadout([1, 1, 1], (2 * Math.PI) / 3, [1, 0, 0])
     const tex = sandwichMatrixTex(r.q, r.matrix, [1, 0, 0], r.rotated, 'pl')
     expect(tex).toContain('[0{,}5;\\ 0{,}5i + 0{,}5j + 0{,}5k]')
+    expect(tex).toContain('q = [s; xi + yj + zk]')
+    expect(tex).toContain('p = [0; x_p i + y_p j + z_p k]')
     // The slide's 4×4 form, symbolically: first row and column 1, 0, 0, 0.
     expect(tex).toContain('qpq^{-1} = \\begin{bmatrix}1 & 0 & 0 & 0\\\\ 0 & 1 - 2(y^2 + z^2)')
     // With the numbers: R = [[0, 0, 1], [1, 0, 0], [0, 1, 0]] by hand (s = x = y = z = 1/2), and R p = (0, 1, 0).

@@ -185,7 +185,8 @@ export function createAlgebraPanel(lab: Lab): AlgebraPanel {
       operationRow('sum', t('sum'), rich('q_a + q_b')),
       operationRow('difference', t('difference'), rich('q_a − q_b')),
       operationRow('scaled', t('scalarMultiple'), [lambdaField.element, ...rich(' λ q_a')]),
-      operationRow('conjugateA', t('conjugate'), rich('q_a* = [s, −v]')),
+      // [s; −v] in Polish, where the decimal comma takes the comma (as in every tuple of numbers).
+      operationRow('conjugateA', t('conjugate'), rich(lang === 'pl' ? 'q_a* = [s; −v]' : 'q_a* = [s, −v]')),
       operationRow('conjugateB', t('conjugate'), rich('q_b*')),
       operationRow('normA', t('norm'), rich('|q_a| = √(s² + ‖v‖²)')),
       operationRow('normB', t('norm'), rich('|q_b|')),

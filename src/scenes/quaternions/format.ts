@@ -52,7 +52,10 @@ export function displayHamilton(q: ArrayLike<number>, lang: Lang): string {
 
 // ----- TeX (KaTeX) -----
 
-/** Between the parts of [s, v] with numbers: a semicolon in Polish (the decimal comma), a comma in English. */
+/**
+ * Between the parts of [s, v]: a semicolon in Polish (the decimal comma takes the comma), a comma in English. The
+ * symbolic forms take it too, so that [s; v] reads the same with letters and with numbers.
+ */
 function texSeparator(lang: Lang): string {
   return lang === 'pl' ? ';' : ','
 }
@@ -68,10 +71,11 @@ export function texQuaternion(q: ArrayLike<number>, lang: Lang): string {
  */
 export function definitionTex(qa: ArrayLike<number>, lang: Lang): string {
   const sum = texHamilton(qa, lang)
+  const sep = texSeparator(lang)
   return [
     '\\begin{aligned}',
     '&q = s + ia + jb + kc,\\quad s, a, b, c \\in \\mathbb{R},\\quad i^2 = j^2 = k^2 = ijk = -1,\\quad q \\in \\mathbb{H}\\\\',
-    '&q = [s, \\mathbf{v}],\\quad s \\in \\mathbb{R},\\ \\mathbf{v} \\in \\mathbb{R}^3;\\qquad q = [s, xi + yj + zk],\\quad s, x, y, z \\in \\mathbb{R}\\\\[4pt]',
+    `&q = [s${sep} \\mathbf{v}],\\quad s \\in \\mathbb{R},\\ \\mathbf{v} \\in \\mathbb{R}^3;\\qquad q = [s${sep} xi + yj + zk],\\quad s, x, y, z \\in \\mathbb{R}\\\\[4pt]`,
     `&q_a = ${sum} = ${texQuaternion(qa, lang)}`,
     '\\end{aligned}',
   ].join('\n')
@@ -118,7 +122,7 @@ export function sandwichMatrixTex(
   const column = (values: string[]): string => `\\begin{bmatrix}${values.join('\\\\ ')}\\end{bmatrix}`
   return [
     '\\begin{aligned}',
-    `&q = [s, xi + yj + zk] = ${texQuaternion(unitQ, lang)},\\quad p = [0, x_p i + y_p j + z_p k] = ${texQuaternion([0, point[0], point[1], point[2]], lang)}\\\\[4pt]`,
+    `&q = [s${texSeparator(lang)} xi + yj + zk] = ${texQuaternion(unitQ, lang)},\\quad p = [0${texSeparator(lang)} x_p i + y_p j + z_p k] = ${texQuaternion([0, point[0], point[1], point[2]], lang)}\\\\[4pt]`,
     `&qpq^{-1} = \\begin{bmatrix}${symbolic}\\end{bmatrix}${column(['0', 'x_p', 'y_p', 'z_p'])}\\\\[4pt]`,
     `&\\phantom{qpq^{-1}} = \\begin{bmatrix}${numeric}\\end{bmatrix}${column(['0', ...Array.from(point, (v) => n(v))])} = ${column(['0', ...Array.from(rotated, (v) => n(v, size))])}`,
     '\\end{aligned}',
