@@ -46,7 +46,7 @@ export default defineConfig(({ mode }) => {
           viteSingleFile({ removeViteModuleLoader: true }),
           subsetKatexFonts(),
         ]
-      : [splitStringsByLanguage(), preload.plugin],
+      : [keepOnlyWoff2(), splitStringsByLanguage(), preload.plugin],
     server: { host: '127.0.0.1' },
     preview: {
       host: '127.0.0.1',

@@ -20,25 +20,31 @@
  * programs: software GL's cost grows with pixels × MSAA samples, vertices and draw calls (an instanced draw
  * counts as one call here but costs SwiftShader a draw per instance: see src/render/wide-line.ts).
  *
+ * - Tour steps: each of the tour's steps opened directly in the users' build, the time from the navigation to its
+ *   final content (the page marked ready, and no progress veil left over a view), against 2 s.
+ * - SCORM zips: the packages made from the users' build (scripts/build-scorm.ts), against 0.8 MB each.
+ *
  * At the end one table gives, per scene and measure, the goal, the ratio and pass or fail.
  */
 import { spawn, execFileSync, type ChildProcess } from 'node:child_process'
-import { existsSync, mkdtempSync, readFileSync } from 'node:fs'
+import { existsSync, mkdtempSync, readFileSync, readdirSync, statSync } from 'node:fs'
 import { tmpdir } from 'node:os'
 import { join } from 'node:path'
 import { gzipSync } from 'node:zlib'
 import { chromium, type Page } from '@playwright/test'
 import { CHROMIUM_ARGS, findChromium } from '../tests/browser/chromium'
 import { SCENE_IDS } from '../tests/browser/scene-ids'
+import { STEPS } from '../src/tour/steps'
 
-const APP_PORT = 4301
-const CUBE_PORT = 4302
-const TEST_APP_PORT = 4303
+const APP_PORT = 4391
+const CUBE_PORT = 4392
+const TEST_APP_PORT = 4393
 const FIRST_FRAME_RUNS = 5
 const FRAMES = 40
 /** Where a scene's first part has no 3D view, the bench opens the part that has one. */
 const ROUTE: Record<string, string> = { quaternions: 'quaternions?part=rotation' }
-const GOALS = { load: 1.3, firstFrame: 1.5, frame: 2 } as const
+/** Issue 27's goals: ratios to the hello cube, a tour step's final content in ms, a SCORM zip in bytes (0.8 MB). */
+const GOALS = { load: 1.2, firstFrame: 1.5, frame: 2, tourStepMs: 2000, zipBytes: 800_000 } as const
 
 const work = mkdtempSync(join(tmpdir(), 'animation-lab-bench-'))
 const appDir = join(work, 'app')
@@ -50,6 +56,15 @@ const vite = (args: string[]): void => {
 vite(['--outDir', appDir, '--emptyOutDir'])
 vite(['--mode', 'test', '--outDir', testAppDir, '--emptyOutDir'])
 vite(['bench/hello-cube', '--outDir', cubeDir, '--base', './', '--emptyOutDir'])
+// The SCORM packages of this same users' build, as an LMS gets them.
+const scormDir = join(work, 'scorm')
+execFileSync('npx', ['tsx', 'scripts/build-scorm.ts'], {
+  stdio: 'ignore',
+  env: { ...process.env, APP_DIR: appDir, SCORM_OUT_DIR: scormDir },
+})
+const zips = readdirSync(scormDir)
+  .filter((name) => name.endsWith('.zip'))
+  .map((name) => ({ name, bytes: statSync(join(scormDir, name)).size }))
 
 const gzipCache = new Map<string, number>()
 /** The gzipped size of a built file, by the path of its URL. */
@@ -135,6 +150,20 @@ async function firstFrame(page: Page, url: string, dir: string): Promise<{ ms: n
   return { ms: at, kb }
 }
 
+/** A tour step opened directly: ms from the navigation to its final content (ready, no progress veil shown). */
+async function tourStep(page: Page, url: string): Promise<number> {
+  await page.goto('about:blank')
+  await page.goto(url)
+  await page.waitForFunction(
+    () =>
+      document.body.dataset.ready === 'true' &&
+      ![...document.querySelectorAll<HTMLElement>('.moon-busy')].some((veil) => !veil.hidden),
+    undefined,
+    { timeout: 120_000, polling: 'raf' },
+  )
+  return page.evaluate(() => performance.now())
+}
+
 interface Cost {
   total: number
   views: number
@@ -208,6 +237,10 @@ try {
   for (const id of SCENE_IDS)
     lecture[id] = await frameCost(page, sceneUrl(id, '&lecture=1', TEST_APP_PORT), true)
   cubeLecture.push((await frameCost(page, cubeUrl, false)).total)
+  await page.setViewportSize({ width: 1280, height: 720 })
+  const tourMs: number[] = []
+  for (let n = 1; n <= STEPS.length; n++)
+    tourMs.push(await tourStep(page, `http://127.0.0.1:${APP_PORT}/#/tour/${n}?lang=en`))
   await browser.close()
 
   const cubeKb = median(first.cube.map((f) => f.kb))
@@ -267,6 +300,25 @@ try {
       GOALS.frame,
       lecture[id].total / cubeFrameLecture,
       lecture[id].views > 0,
+    )
+  }
+  // The tour's steps: the slowest, and every step over its goal.
+  const slowest = tourMs.indexOf(Math.max(...tourMs))
+  const late = tourMs.flatMap((ms, index) => (ms > GOALS.tourStepMs ? [index + 1] : []))
+  failures += late.length
+  console.log(
+    `  ${'tour, 50 steps'.padEnd(22)}${'final content, opened'.padEnd(26)}${'users'.padEnd(8)}` +
+      `${pad(`≤ ${GOALS.tourStepMs} ms`, 10)}  slowest step ${slowest + 1}: ${tourMs[slowest].toFixed(0)} ms; ` +
+      (late.length
+        ? `FAIL at ${late.map((n) => `${n} (${tourMs[n - 1].toFixed(0)} ms)`).join(', ')}`
+        : 'pass'),
+  )
+  for (const zip of zips) {
+    const pass = zip.bytes <= GOALS.zipBytes
+    if (!pass) failures++
+    console.log(
+      `  ${zip.name.replace('animation-lab-', '').padEnd(22)}${'SCORM zip'.padEnd(26)}${'users'.padEnd(8)}` +
+        `${pad('≤ 0.8 MB', 10)}  ${(zip.bytes / 1e6).toFixed(2)} MB  ${pass ? 'pass' : 'FAIL'}`,
     )
   }
   console.log(`  ${failures === 0 ? 'every goal met' : `${failures} goals not met`}`)

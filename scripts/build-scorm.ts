@@ -25,7 +25,8 @@ interface Config {
 const root = fileURLToPath(new URL('..', import.meta.url))
 /** `--test`: the same packages from the test build (with its hook, src/app/test-hook.ts), for the browser tests. */
 const testBuild = process.argv.includes('--test')
-const outDir = join(root, testBuild ? 'dist-scorm-test' : 'dist-scorm')
+/** SCORM_OUT_DIR names another folder for the zips (the bench packages its own build). */
+const outDir = resolve(root, process.env.SCORM_OUT_DIR ?? (testBuild ? 'dist-scorm-test' : 'dist-scorm'))
 /** The app's build, packaged as it is: `npm run build` (or build:test) made it; npm test builds each once. */
 const appDir = resolve(root, process.env.APP_DIR ?? (testBuild ? 'dist-test' : 'dist'))
 
