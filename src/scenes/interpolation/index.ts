@@ -17,7 +17,6 @@ import {
   KEYFRAME_KEYS,
   METHODS,
   PRESETS,
-  T_STEP,
   decode,
   defaults,
   encode,
@@ -29,6 +28,8 @@ import {
 import { NOSE_BODY, WING_BODY, createInterpolationViews, type DragTarget } from './view'
 import type { InterpolationScene } from './panel'
 import { snapshot } from './inspect'
+import { interpolationKeys, steppedTime } from './keys'
+import { createPresetApplier } from './presets'
 import { meta } from './meta'
 import './interpolation.css'
 
@@ -40,7 +41,6 @@ export default defineScene<InterpolationState, InterpolationScene>(
     const t = translator(strings, lang)
     let model = new Interpolation(initial.fromDegrees, initial.toDegrees, initial.order, initial.shortest)
     let curves = new Map<Method, MethodCurves>()
-    let randomSeed = 1
     let dragTarget: DragTarget = 'camera'
     let dragging = false
     const dragEnded = createSignal()
@@ -104,28 +104,11 @@ export default defineScene<InterpolationState, InterpolationScene>(
     })
     context.bag.add(() => player.dispose())
 
-    const applyPreset = (index: number): void => {
-      const preset = PRESETS[index]
-      if (!preset) return
-      player.setPlaying(false)
-      const apply = (pair: { fromDegrees: readonly number[]; toDegrees: readonly number[] }): void => {
-        store.set({
-          fromDegrees: [...pair.fromDegrees],
-          toDegrees: [...pair.toDegrees],
-          order: 'xyz',
-          t: 0.5,
-        })
-      }
-      if (preset.id !== 'random') {
-        apply(preset)
-        return
-      }
-      // The random pair's generator loads the first time it is asked for; pairs asked for in a row come in order.
-      const seed = randomSeed++
-      void import('./random-pair').then(({ randomPair }) => {
-        if (!context.bag.disposed) apply(randomPair(seed))
-      })
-    }
+    const applyPreset = createPresetApplier({
+      store,
+      stop: () => player.setPlaying(false),
+      left: () => context.bag.disposed,
+    })
     const setTime = (value: number): void => {
       player.setPlaying(false)
       store.set({ t: value })
@@ -157,41 +140,8 @@ export default defineScene<InterpolationState, InterpolationScene>(
       get playing() {
         return player.playing
       },
-      step(direction) {
-        const next = Math.min(
-          1,
-          Math.max(0, Math.round((store.value.t + direction * T_STEP) / T_STEP) * T_STEP),
-        )
-        setTime(Number(next.toFixed(6)))
-      },
-      keys: [
-        {
-          keys: ['o'],
-          label: t('keyOverlay'),
-          run: () => void store.set({ layout: store.value.layout === 'side' ? 'overlay' : 'side' }),
-        },
-        {
-          keys: ['a'],
-          label: t('keyAxis'),
-          run: () => void store.set({ showAxisAngle: !store.value.showAxisAngle }),
-        },
-        {
-          keys: ['n'],
-          label: t('keyNlerp'),
-          run: () => void store.set({ showNlerp: !store.value.showNlerp }),
-        },
-        {
-          keys: ['h'],
-          label: t('keyShortest'),
-          run: () => void store.set({ shortest: !store.value.shortest }),
-        },
-        {
-          keys: ['Home', 'End'],
-          shown: 'Home / End',
-          label: t('keyHome'),
-          run: (event) => setTime(event.key === 'Home' ? 0 : 1),
-        },
-      ],
+      step: (direction) => setTime(steppedTime(store.value.t, direction)),
+      keys: interpolationKeys(t, store, setTime),
       inspect: () =>
         snapshot({ state: store.value, model, curves, views: views.count, playing: player.playing }),
     }

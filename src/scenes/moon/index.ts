@@ -10,17 +10,16 @@
 import { translator } from '../../app/i18n'
 import { defineScene } from '../../app/scene'
 import { createSceneState } from '../../ui/scene-state'
-import { createSignal } from '../../ui/signal'
 // Not './model': it loads advance.ts, which waits for the first frame (runner.ts).
 import { frameAngle } from './angles'
 import type { Measurement } from './measurement'
 import { createMoonMesh } from './mesh'
-import { METHODS, type MethodId } from './settings'
+import type { MethodId } from './settings'
 import { MoonSimulation } from './simulation'
-import type { MoonScene, PanelActions } from './panel'
-import { METHOD_COLORS } from './colors'
+import type { MoonScene } from './panel'
+import { createPanelActions, moonKeys } from './actions'
 import { meta } from './meta'
-import { createMoonRunner, type JobKind, type JobProgress } from './runner'
+import { createMoonRunner } from './runner'
 import { createProgressOverlay } from './progress-overlay'
 import {
   decode,
@@ -36,42 +35,22 @@ import {
   type MoonState,
 } from './state'
 import { strings } from './strings'
-import { createMoonViews } from './view'
+import { mountMoonViews } from './cards'
+import { createMoonEvents } from './events'
+import { snapshot } from './inspect'
 import './moon.css'
 
 export default defineScene<MoonState, MoonScene>(meta, { defaults, decode, encode }, (context, initial) => {
   const t = translator(strings, context.lang)
   const { bag } = context
-  const events = {
-    shown: createSignal(),
-    progress: createSignal<[job: JobProgress | null, kind: JobKind | null]>(),
-    playing: createSignal<[boolean]>(),
-    cancelled: createSignal(),
-    stepped: createSignal(),
-    rebuilt: createSignal<[MoonState]>(),
-    presetApplied: createSignal(),
-    jumpAsked: createSignal(),
-  }
+  const events = createMoonEvents()
   const mesh = createMoonMesh()
   let simState: MoonState = { ...initial }
   let sim = new MoonSimulation(simulationSettings(simState), mesh)
   let measurement: Measurement = sim.measure()
 
-  // ----- the regions -----
-  context.frame.views.classList.add('moon-views')
-  context.frame.views.setAttribute('aria-label', t('views'))
-  const elements = {} as Record<MethodId, HTMLElement>
-  const bands = {} as Record<MethodId, HTMLElement>
-  for (const method of METHODS) {
-    const cell = context.frame.addView({
-      label: t('view', { method: t(`method${method.toUpperCase()}` as 'methodA') }),
-    })
-    cell.cell.classList.add('moon-card', `moon-card-${method}`)
-    elements[method] = cell.view
-    bands[method] = cell.band
-  }
-  const views = createMoonViews(context.renderer, elements, mesh, METHOD_COLORS)
-  bag.add(() => views.dispose())
+  // ----- the regions: a card per method, its view and its caption band -----
+  const { elements, bands, views } = mountMoonViews(context, t, mesh)
   let drawn: Readonly<Record<MethodId, boolean>> | null = null
 
   // ----- showing the simulation -----
@@ -128,18 +107,7 @@ export default defineScene<MoonState, MoonScene>(meta, { defaults, decode, encod
     report: context.stateChanged,
   })
 
-  const actions: PanelActions = {
-    togglePlay: () => runner.togglePlay(),
-    step: (direction) => runner.step(direction),
-    reset: () => runner.reset(),
-    jump: (frames) => runner.jump(frames),
-    cancel: () => runner.cancel(),
-    change(patch) {
-      const next = { ...store.value, ...patch }
-      // A new simulation starts at frame 0; a view setting keeps the frame.
-      store.set(sameSimulation(simState, next) ? patch : { ...patch, frame: 0 })
-    },
-  }
+  const actions = createPanelActions(runner, store, () => simState)
 
   const applyPreset = (index: number): void => {
     const id = PRESET_IDS[index]
@@ -176,29 +144,7 @@ export default defineScene<MoonState, MoonScene>(meta, { defaults, decode, encod
       return runner.playing
     },
     step: (direction) => runner.step(direction),
-    keys: [
-      { keys: ['r'], label: t('keyReset'), run: () => runner.reset() },
-      { keys: ['j'], label: t('keyJump'), run: () => events.jumpAsked.emit() },
-      { keys: ['Escape'], shown: 'Esc', label: t('keyCancel'), run: () => runner.cancel() },
-      { keys: [], shown: '←', label: t('keyBack'), run: () => false },
-    ],
-    inspect: () => ({
-      state: { ...store.value, frame: sim.frame },
-      frame: sim.frame,
-      angleDegrees: (((sim.frame * store.value.step) % 360) + 360) % 360,
-      playing: runner.playing,
-      busy: runner.busy,
-      roundingUnit: sim.rounding.unit,
-      errors: {
-        radius: measurement.radius,
-        shape: measurement.shape,
-        orthonormality: measurement.orthonormality,
-        determinant: measurement.determinant,
-      },
-      overflow: { ...sim.overflow },
-      periodicity: { ...sim.periodicity },
-      history: { length: sim.history.length, stride: sim.history.stride },
-      pointCount: mesh.pointCount,
-    }),
+    keys: moonKeys(t, runner, events),
+    inspect: () => snapshot(store.value, sim, measurement, runner, mesh.pointCount),
   }
 })

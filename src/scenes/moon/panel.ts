@@ -6,9 +6,9 @@ import { formatNumber, type Lang, type Translate } from '../../app/i18n'
 import type { MountedScene, SceneContext } from '../../app/scene'
 import type { SceneFrame } from '../../ui/scene-frame'
 import type { SceneState } from '../../ui/scene-state'
-import type { Signal } from '../../ui/signal'
 import { button, el, numberField, readout, selectField } from '../../ui/controls'
 import { METHODS, type Measurement, type MethodId, type MoonSimulation } from './model'
+import type { MoonEvents } from './events'
 import { createMoonNotes } from './notes'
 import type { JobKind, JobProgress, MoonRunner } from './runner'
 import { FIELD_KEYS, LIMITS, MAGNIFICATIONS, type MoonState } from './state'
@@ -38,20 +38,7 @@ export interface MoonScene extends MountedScene {
   measurement(): Measurement
   drawn(): Readonly<Record<MethodId, boolean>> | null
   /** What the scene tells its panel besides the state. */
-  readonly events: {
-    /** A frame of the simulation is on screen. */
-    readonly shown: Signal<[]>
-    readonly progress: Signal<[job: JobProgress | null, kind: JobKind | null]>
-    readonly playing: Signal<[boolean]>
-    readonly cancelled: Signal<[]>
-    /** One frame stepped: the pseudocode's lines run. */
-    readonly stepped: Signal<[]>
-    /** A new simulation for these settings. */
-    readonly rebuilt: Signal<[MoonState]>
-    readonly presetApplied: Signal<[]>
-    /** The key j: a jump by the field's frames. */
-    readonly jumpAsked: Signal<[]>
-  }
+  readonly events: MoonEvents
 }
 
 /** The panel (the toolbar, bands, readouts and controls) and the notes (the plot and the pseudocode). */

@@ -11,14 +11,12 @@
  */
 import { defineScene } from '../../app/scene'
 import { translator } from '../../app/i18n'
-import { button, el } from '../../ui/dom'
 import { createParameterPlayer } from '../../ui/player'
 import { createSceneState } from '../../ui/scene-state'
 import type { QuaternionsPanel, QuaternionsScene } from './panel'
 import { createRotationBand } from './band'
 import { meta } from './meta'
-import { rotationLab, type RotationLab } from './rotation-model'
-import { DEG } from '../../math/units'
+import { computeSafely, createRotationDisplay } from './rotation-display'
 import {
   ANGLE_LIMIT_DEGREES,
   decode,
@@ -32,6 +30,8 @@ import {
 } from './state'
 import { strings, type SceneKey } from './strings'
 import { createRotationView } from './view'
+import { snapshot } from './inspect'
+import { createPartSwitch } from './toolbar'
 import './quaternions.css'
 
 export default defineScene<QuaternionsState, QuaternionsScene, QuaternionsPanel>(
@@ -48,28 +48,17 @@ export default defineScene<QuaternionsState, QuaternionsScene, QuaternionsPanel>
     const store = createSceneState<QuaternionsState>(structuredClone(initial), {
       effects: [
         { keys: ['part'], run: (s) => showPart(s.part) },
-        { keys: ROTATION_KEYS, run: (s) => computeRotation(s) },
+        { keys: ROTATION_KEYS, run: (s) => display.show(s) },
         { keys: 'any', run: () => context.renderer.requestRender() },
       ],
       report: (s) => context.stateChanged(structuredClone(s)),
     })
 
     // ----- the regions: each part has its cell in the views and its share of the side panel -----
-    // The toolbar's part switch: short names (the whole one is the title).
-    const partButton = (part: Part, label: string, title: string): HTMLButtonElement =>
-      button(label, () => setPart(part), { 'aria-pressed': 'false', class: 'quat-tab', title })
-    const partButtons: Record<Part, HTMLButtonElement> = {
-      algebra: partButton('algebra', t('tabAlgebra'), t('partAlgebra')),
-      rotation: partButton('rotation', t('tabRotation'), t('partRotation')),
-    }
-    const playButton = button(t('play'), () => togglePlay(), { 'aria-pressed': 'false', class: 'quat-play' })
-    frame.toolbar.append(
-      el('div', { className: 'quat-tabs', attrs: { role: 'group', 'aria-label': t('parts') } }, [
-        partButtons.algebra,
-        partButtons.rotation,
-      ]),
-      playButton,
-    )
+    const partSwitch = createPartSwitch(t, frame, {
+      setPart: (part) => setPart(part),
+      togglePlay: () => togglePlay(),
+    })
     const rotationCell = frame.addView({ label: t('view'), className: 'quat-view' })
     rotationCell.band.classList.add('quat-band')
     const band = createRotationBand(t, rotationCell.band)
@@ -84,39 +73,10 @@ export default defineScene<QuaternionsState, QuaternionsScene, QuaternionsPanel>
     )
 
     // ----- state → screen -----
-    let snapshot: Record<string, unknown> = {}
-    let numbers: RotationLab | null = null
-    const compute = (run: () => void): void => {
-      try {
-        run()
-      } catch (error) {
-        // Every input is validated before it reaches the state, so this is a bug: keep the last good screen.
-        console.warn('quaternions: could not compute', error)
-      }
-    }
-    const computeRotation = (s: QuaternionsState): void =>
-      compute(() => {
-        numbers = rotationLab({
-          ...s,
-          thetaRadians: s.thetaDegrees * DEG,
-          theta2Radians: s.theta2Degrees * DEG,
-        })
-        const { rotation: r, composition: c, orderMatters } = numbers
-        band.showComposition(s.showComposition)
-        view.update({
-          axis: r.axis,
-          thetaRadians: r.thetaRadians,
-          point: s.point,
-          rotated: r.rotated,
-          rotatedInverse: r.rotatedInverse,
-          composition: { show: s.showComposition, inOneGo: c.inOneGo, otherOrder: c.otherOrder },
-        })
-        snapshot = { rotation: r, composition: c, orderMatters }
-      })
+    const display = createRotationDisplay(band, view)
 
     function showPart(part: Part): void {
-      for (const name of ['algebra', 'rotation'] as const)
-        partButtons[name].setAttribute('aria-pressed', String(part === name))
+      partSwitch.show(part)
       // The part not shown leaves the views (the panel places the algebra's cell): a hidden .view would be an
       // invisible canvas for anyone looking for the scene's view (the renderer skips detached views).
       if (part === 'algebra') rotationCell.cell.remove()
@@ -126,13 +86,13 @@ export default defineScene<QuaternionsState, QuaternionsScene, QuaternionsPanel>
     const setPart = (part: Part): void => {
       if (part === 'algebra') player.setPlaying(false)
       store.set({ part })
-      partButtons[part].focus()
+      partSwitch.focus(part)
     }
 
     // ----- play: θ turns on its own (space), for the lecture; the one player, θ as a fraction of a turn -----
     const player = createParameterPlayer({
       renderer: context.renderer,
-      button: playButton,
+      button: partSwitch.playButton,
       labels: { play: t('play'), pause: t('pause') },
       get: () => store.value.thetaDegrees / ANGLE_LIMIT_DEGREES,
       // 360° is the identity rotation again: the turn wraps there. θ shows to a tenth of a degree.
@@ -150,8 +110,8 @@ export default defineScene<QuaternionsState, QuaternionsScene, QuaternionsPanel>
     store.refresh()
     return {
       store,
-      rotationNumbers: () => numbers!,
-      computeSafely: compute,
+      rotationNumbers: () => display.numbers!,
+      computeSafely,
       presets: PRESETS.map((p) =>
         t(p.label as SceneKey)
           .replace(/q_a/g, 'qa')
@@ -175,25 +135,14 @@ export default defineScene<QuaternionsState, QuaternionsScene, QuaternionsPanel>
         { keys: ['r'], label: t('shortcutRotation'), run: () => setPart('rotation') },
         { keys: [], shown: '← →', label: t('shortcutAngle'), run: () => false },
       ],
-      inspect(panel) {
-        const errors: Record<string, string> = {}
-        for (const [name, field] of panel?.fields ?? []) {
-          const message = field.element.querySelector('.field-error')?.textContent
-          if (message) errors[name] = message
-        }
-        const { selectedCell, ...algebraSnapshot } = panel?.snapshot() ?? { selectedCell: null }
-        return JSON.parse(
-          JSON.stringify({
-            state: store.value,
-            ...algebraSnapshot,
-            ...snapshot,
-            errors,
-            selectedCell,
-            dragging: view.dragging,
-            knob: view.knobClientPosition(),
-          }),
-        )
-      },
+      inspect: (panel) =>
+        snapshot({
+          state: store.value,
+          panel,
+          rotation: display.figures,
+          dragging: view.dragging,
+          knob: view.knobClientPosition(),
+        }),
     }
   },
 )
