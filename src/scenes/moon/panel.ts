@@ -127,7 +127,7 @@ function createMoonPanel(
     playButton,
     toolButton('←', t('stepBack'), () => actions.step(-1), 'moon-back'),
     toolButton('→', t('stepForward'), () => actions.step(1), 'moon-forward'),
-    toolButton('↺', t('reset'), () => actions.reset(), 'moon-reset'),
+    toolButton('⇤', t('reset'), () => actions.reset(), 'moon-reset'),
   )
 
   // ----- the bands under the views: the method, its colour, its errors, what went wrong -----
