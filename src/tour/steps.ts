@@ -46,6 +46,11 @@ export type SectionId = keyof typeof SECTIONS
 export const SECTION_ORDER = Object.keys(SECTIONS) as SectionId[]
 
 export interface TourStep {
+  /**
+   * The step's stable name, a short slug (`moon-float32`): an own path (src/tour/path.ts) and its links name steps by
+   * it, so it never changes once given, even when the steps are reordered. docs/tour.md lists every id.
+   */
+  readonly id: string
   readonly scene: SceneId
   /** The scene's own URL parameters, e.g. 'angles=10,45,90&order=xyz&kind=fixed'. */
   readonly params: string
@@ -69,6 +74,7 @@ export interface TourStep {
 export const STEPS: readonly TourStep[] = [
   // ----- 1. Akumulacja błędów zaokrągleń -----
   {
+    id: 'moon-three-methods',
     scene: 'moon',
     params: 'precision=float64&step=5&repair=0',
     section: 'rounding',
@@ -89,6 +95,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'moon-a-incremental-points',
     scene: 'moon',
     params: 'precision=bits&bits=8&step=5&repair=0&frame=360',
     section: 'rounding',
@@ -109,6 +116,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'moon-b-incremental-matrix',
     scene: 'moon',
     params: 'precision=bits&bits=8&step=5&repair=0&frame=720',
     section: 'rounding',
@@ -129,6 +137,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'moon-c-fresh-matrix',
     scene: 'moon',
     params: 'precision=bits&bits=8&step=5&repair=0&frame=1440',
     section: 'rounding',
@@ -152,6 +161,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'moon-float64',
     scene: 'moon',
     params: 'precision=float64&step=5&repair=0&frame=72000',
     show: '.moon-table-box',
@@ -173,6 +183,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'moon-float32',
     scene: 'moon',
     params: 'precision=float32&step=5&repair=0&frame=72000&magnify=1000',
     show: '.moon-table-box',
@@ -194,6 +205,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'moon-float32-stops-growing',
     scene: 'moon',
     params: 'precision=float32&step=5&repair=0&frame=720000&magnify=1000&speed=100',
     show: '.moon-table-box',
@@ -215,6 +227,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'moon-repair-every-10',
     scene: 'moon',
     params: 'precision=bits&bits=8&step=5&repair=10',
     section: 'rounding',
@@ -238,6 +251,7 @@ export const STEPS: readonly TourStep[] = [
 
   // ----- 2. Ortonormalizacja -----
   {
+    id: 'ortho-rounded-matrix',
     scene: 'orthonormalization',
     params: 'step=0',
     section: 'orthonormalization',
@@ -258,6 +272,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'ortho-steps-1-2',
     scene: 'orthonormalization',
     params: 'step=2',
     section: 'orthonormalization',
@@ -278,6 +293,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'ortho-step-3',
     scene: 'orthonormalization',
     params: 'step=3',
     section: 'orthonormalization',
@@ -298,6 +314,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'ortho-erratum-step-3',
     scene: 'orthonormalization',
     params: 'method=slide-literal',
     section: 'orthonormalization',
@@ -320,6 +337,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'ortho-rows-or-columns',
     scene: 'orthonormalization',
     params: 'noise=0.3&noiseseed=4',
     section: 'orthonormalization',
@@ -340,6 +358,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'ortho-uniform-scale',
     scene: 'orthonormalization',
     params: 'source=scaled&scale=2,2,2&noise=0.05&length=mean',
     section: 'orthonormalization',
@@ -360,6 +379,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'ortho-gram-schmidt',
     scene: 'orthonormalization',
     params: 'source=scaled&order=RS&noise=0&by=columns&method=gram-schmidt',
     section: 'orthonormalization',
@@ -380,6 +400,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'ortho-moon-repaired',
     scene: 'orthonormalization',
     params: 'source=moon&frames=1000&bits=8&noise=0',
     section: 'orthonormalization',
@@ -403,6 +424,7 @@ export const STEPS: readonly TourStep[] = [
 
   // ----- 3. Problemy skalowania -----
   {
+    id: 'scale-near-origin',
     scene: 'scale',
     params: 'd=1&local=0',
     section: 'scale',
@@ -423,6 +445,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'scale-1000-km',
     scene: 'scale',
     params: 'd=1000000&local=0',
     section: 'scale',
@@ -443,6 +466,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'scale-10000-km',
     scene: 'scale',
     params: 'd=10000000&local=0',
     section: 'scale',
@@ -457,6 +481,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'scale-local-data',
     scene: 'scale',
     params: 'd=10000000&local=1',
     section: 'scale',
@@ -479,6 +504,7 @@ export const STEPS: readonly TourStep[] = [
 
   // ----- 4. Reprezentacja z ustalonymi osiami -----
   {
+    id: 'fixed-initial-pose',
     scene: 'gimbal',
     params: 'angles=0,0,0&order=xyz&kind=fixed',
     section: 'fixed',
@@ -499,6 +525,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'fixed-10-45-90',
     scene: 'gimbal',
     params: 'angles=10,45,90&order=xyz&kind=fixed',
     section: 'fixed',
@@ -519,6 +546,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'fixed-gimbal-lock',
     scene: 'gimbal',
     params: 'angles=30,90,60&order=xyz&kind=fixed',
     section: 'fixed',
@@ -539,6 +567,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'fixed-0-90-0',
     scene: 'gimbal',
     params: 'angles=0,90,0&order=xyz&kind=fixed',
     section: 'fixed',
@@ -559,6 +588,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'fixed-90-45-90',
     scene: 'gimbal',
     params: 'angles=90,45,90&order=xyz&kind=fixed',
     section: 'fixed',
@@ -579,6 +609,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'fixed-interpolating-angles',
     scene: 'interpolation',
     params: 'from=0,90,0&to=90,45,90&t=0.5',
     section: 'fixed',
@@ -599,6 +630,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'fixed-erratum-expected',
     scene: 'interpolation',
     params: 'from=0,90,0&to=90,45,90&t=0.5&trails=1',
     section: 'fixed',
@@ -623,6 +655,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'fixed-many-names',
     scene: 'interpolation',
     params: 'from=90,90,90&to=90,45,90&t=0.5',
     section: 'fixed',
@@ -645,6 +678,7 @@ export const STEPS: readonly TourStep[] = [
 
   // ----- 5. Kąty Eulera -----
   {
+    id: 'euler-local-axes',
     scene: 'euler',
     params: 'angles=10,45,90&order=xyz&step=0',
     section: 'euler',
@@ -665,6 +699,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'euler-rx-alpha',
     scene: 'euler',
     params: 'angles=10,45,90&order=xyz&step=1',
     section: 'euler',
@@ -679,6 +714,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'euler-ry-beta',
     scene: 'euler',
     params: 'angles=10,45,90&order=xyz&step=2',
     section: 'euler',
@@ -696,6 +732,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'euler-rz-gamma',
     scene: 'euler',
     params: 'angles=10,45,90&order=xyz&step=3',
     section: 'euler',
@@ -716,6 +753,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'euler-gimbal-lock',
     scene: 'gimbal',
     params: 'angles=30,90,60&order=xyz&kind=euler',
     section: 'euler',
@@ -738,6 +776,7 @@ export const STEPS: readonly TourStep[] = [
 
   // ----- 6. Kąt i oś obrotu -----
   {
+    id: 'axis-euler-theorem',
     scene: 'axis-angle',
     params: 'from=0,0,0&to=10,45,90&k=1&loop=0',
     section: 'axisAngle',
@@ -758,6 +797,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'axis-erratum-euler-dates',
     scene: 'axis-angle',
     params: 'from=0,0,0&to=10,45,90&k=0.5&loop=0',
     section: 'axisAngle',
@@ -782,6 +822,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'axis-interpolation',
     scene: 'axis-angle',
     params: 'from=0,90,0&to=90,45,90&k=0.5&loop=0',
     section: 'axisAngle',
@@ -802,6 +843,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'axis-composing',
     scene: 'axis-angle',
     params: 'from=0,90,0&to=90,45,90&k=1&axis1=1,0,0&angle1=90&axis2=0,1,0&angle2=90&loop=0',
     section: 'axisAngle',
@@ -824,6 +866,7 @@ export const STEPS: readonly TourStep[] = [
 
   // ----- 7. Kwaterniony -----
   {
+    id: 'quat-hamilton-1843',
     scene: 'quaternions',
     params: 'part=algebra',
     section: 'quaternions',
@@ -844,6 +887,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'quat-product-qa-qb',
     scene: 'quaternions',
     params: 'part=algebra&qa=2,-2,3,-4&qb=1,-2,5,-6',
     section: 'quaternions',
@@ -864,6 +908,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'quat-product-qb-qa',
     scene: 'quaternions',
     params: 'part=algebra&qa=1,-2,5,-6&qb=2,-2,3,-4',
     section: 'quaternions',
@@ -884,6 +929,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'quat-conjugate-norm-inverse',
     scene: 'quaternions',
     params: 'part=algebra&lambda=2',
     show: '.quat-ops',
@@ -905,6 +951,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'quat-unit-note',
     scene: 'quaternions',
     params: 'part=algebra&qa=0,0.6,0,0.8&qb=0.6,0.8,0,0',
     section: 'quaternions',
@@ -932,6 +979,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'quat-rotation-qpq',
     scene: 'quaternions',
     params: 'part=rotation',
     section: 'quaternions',
@@ -952,6 +1000,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'quat-rotation-matrix',
     scene: 'quaternions',
     params: 'part=rotation&axis=0,0,1&thetaDeg=90',
     section: 'quaternions',
@@ -972,6 +1021,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'quat-composing',
     scene: 'quaternions',
     params: 'part=rotation&compose=1',
     section: 'quaternions',
@@ -994,6 +1044,7 @@ export const STEPS: readonly TourStep[] = [
 
   // ----- interpolacja: ustalone osie a kwaterniony (po slajdach) -----
   {
+    id: 'slerp-vs-fixed',
     scene: 'interpolation',
     params: 'from=0,90,0&to=90,45,90&t=0.5',
     section: 'slerp',
@@ -1015,6 +1066,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'slerp-four-ways',
     scene: 'interpolation',
     params: 'from=0,90,0&to=90,45,90&t=0.5&show=axisAngle,nlerp',
     section: 'slerp',
@@ -1036,6 +1088,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'slerp-angle-wraps',
     scene: 'interpolation',
     params: 'from=170,0,0&to=-170,0,0&t=0.5',
     section: 'slerp',
@@ -1056,6 +1109,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'slerp-shorter-arc',
     scene: 'interpolation',
     params: 'from=170,0,0&to=-170,0,0&t=0.5&shortest=0',
     section: 'slerp',
@@ -1076,6 +1130,7 @@ export const STEPS: readonly TourStep[] = [
     },
   },
   {
+    id: 'slerp-near-gimbal-lock',
     scene: 'interpolation',
     params: 'from=-90,80,90&to=90,80,-90&t=0.5',
     section: 'slerp',
