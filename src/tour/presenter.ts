@@ -1,7 +1,9 @@
 /**
  * The presenter's side of the tour: `#/tour/N?presenter=1`, usually in a second window (key `s` or the
  * band's button). It shows the step's speaker notes, the next step's title, a small live preview of the
- * current step (the step's scene in an iframe with embed=1), the clock and the time elapsed.
+ * current step (the step's scene in an iframe with embed=1), the clock and the time elapsed. On an own path
+ * (src/tour/path.ts) it follows the path's order and shows the lecturer's own note above the built-in notes,
+ * whether the note is for the screen too or for this window only.
  *
  * The windows keep in step over one BroadcastChannel, both ways: a window that moves on its own (a key,
  * a button, the overview) tells the others, and a window that is told moves without telling again, so
@@ -10,7 +12,8 @@
 import type { Lang } from '../app/i18n'
 import { translator } from '../app/i18n'
 import { button, el } from '../ui/dom'
-import { STEPS, type TourStep } from './steps'
+import type { PlayedStep } from './path'
+import type { TourStep } from './steps'
 import { strings } from './strings'
 
 const CHANNEL_NAME = 'animation-lab:tour'
@@ -73,8 +76,8 @@ export interface PresenterActions {
 
 export interface PresenterView {
   readonly element: HTMLElement
-  /** Shows step n (1-based) in place: the preview navigates inside its frame instead of reloading. */
-  show(n: number, lang: Lang): void
+  /** Shows step n (1-based) of the steps played, in place: the preview navigates inside its frame instead of reloading. */
+  show(n: number, lang: Lang, played: readonly PlayedStep[]): void
   dispose(): void
 }
 
@@ -100,6 +103,8 @@ export function createPresenterView(actions: PresenterActions): PresenterView {
   const title = el('h2', { className: 'tour-presenter-title' })
   const sentences = el('p', { className: 'tour-presenter-sentences' })
   const erratum = el('p', { className: 'tour-erratum' })
+  const ownNoteHeading = el('h3', {})
+  const ownNote = el('p', { className: 'tour-presenter-own-note' })
   const notesHeading = el('h3', {})
   const notes = el('p', { className: 'tour-presenter-notes-text' })
   const nextHeading = el('h3', {})
@@ -118,7 +123,15 @@ export function createPresenterView(actions: PresenterActions): PresenterView {
         resetButton,
       ]),
     ]),
-    el('section', { className: 'tour-presenter-main' }, [title, sentences, erratum, notesHeading, notes]),
+    el('section', { className: 'tour-presenter-main' }, [
+      title,
+      sentences,
+      erratum,
+      ownNoteHeading,
+      ownNote,
+      notesHeading,
+      notes,
+    ]),
     el('aside', { className: 'tour-presenter-side' }, [frame, nextHeading, nextTitle]),
   ])
 
@@ -133,18 +146,19 @@ export function createPresenterView(actions: PresenterActions): PresenterView {
 
   return {
     element,
-    show(n, nextLang) {
+    show(n, nextLang, played) {
       lang = nextLang
       current = n
       const t = translator(strings, lang)
-      const step = STEPS[n - 1]
-      const following = STEPS[n] as TourStep | undefined
-      counter.textContent = `${n} / ${STEPS.length}`
-      counter.setAttribute('aria-label', t('counter', { n, total: STEPS.length }))
+      const { step, note } = played[n - 1]
+      const following = played[n] as PlayedStep | undefined
+      const total = played.length
+      counter.textContent = `${n} / ${total}`
+      counter.setAttribute('aria-label', t('counter', { n, total }))
       previousButton.setAttribute('aria-label', t('previous'))
       previousButton.disabled = n <= 1
       nextButton.setAttribute('aria-label', t('next'))
-      nextButton.disabled = n >= STEPS.length
+      nextButton.disabled = n >= total
       clockLabel.textContent = t('clock')
       elapsedLabel.textContent = t('elapsed')
       resetButton.textContent = t('resetTimer')
@@ -152,10 +166,13 @@ export function createPresenterView(actions: PresenterActions): PresenterView {
       sentences.textContent = step.text[lang].join(' ')
       erratum.hidden = !step.erratum
       if (step.erratum) erratum.replaceChildren(...erratumParts(step, lang))
+      ownNoteHeading.hidden = ownNote.hidden = !note
+      ownNoteHeading.textContent = t('ownNoteHeading')
+      ownNote.textContent = note?.text ?? ''
       notesHeading.textContent = t('notes')
       notes.textContent = step.notes[lang]
       nextHeading.textContent = t('nextStep')
-      nextTitle.textContent = following ? `${n + 1}. ${following.title[lang]}` : t('lastStep')
+      nextTitle.textContent = following ? `${n + 1}. ${following.step.title[lang]}` : t('lastStep')
       frame.setAttribute('title', t('preview'))
       const address = previewAddress(step, lang)
       // A new hash in the same document: the preview's shell changes scene without reloading the page.

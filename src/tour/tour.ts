@@ -12,6 +12,11 @@
  *
  * The hash follows the step, so a reload or a shared link returns to it.
  *
+ * An own path (issue 25, src/tour/path.ts): `#/tour/N?path=<id>,<id>,…&note=…` plays the named steps in that
+ * order, N being the position in the path, with the lecturer's own notes; every address of the walk keeps the
+ * path. The overview's "Own path…" edits one (src/tour/path-editor.ts). An unknown id is dropped and named in
+ * the shell's notice for bad addresses; a path with no known step plays the built-in tour, with the notice.
+ *
  * How it plugs into the shell (src/app/shell.ts, three small hooks):
  * - `route(route, lang)` for every route once the tour is loaded: a tour route becomes the step's scene
  *   route (the scene's own parameters), null for the presenter page (then `renderPage(main, lang)`);
@@ -23,6 +28,8 @@
  */
 import { translator, type Lang, type Translate } from '../app/i18n'
 import { formatRoute, parseRoute, type Route } from '../app/route'
+import { decodePathParams, encodePathParams, playedSteps, type OwnPath, type PlayedStep } from './path'
+import { createPathEditor, stepCount } from './path-editor'
 import { button, el } from '../ui/dom'
 import {
   createPresenterView,
@@ -52,9 +59,9 @@ export function tourStepNumber(path: string): number | null {
   return /^\d{1,4}$/.test(text) ? Number(text) : Number.NaN
 }
 
-export function clampStep(n: number): number {
+export function clampStep(n: number, total = STEPS.length): number {
   if (!Number.isFinite(n)) return 1
-  return Math.min(STEPS.length, Math.max(1, Math.round(n)))
+  return Math.min(total, Math.max(1, Math.round(n)))
 }
 
 const PRESENTER_WINDOW = 'animation-lab-presenter'
@@ -71,23 +78,37 @@ export function createTour(): Tour {
   let blank: HTMLElement | null = null
   let presenterView: PresenterView | null = null
   let returnFocus: HTMLElement | null = null
+  /** The own path playing (null: the built-in tour), and the steps it plays. */
+  let path: OwnPath | null = null
+  let played: readonly PlayedStep[] = playedSteps(null)
+  /** The path last edited in the overview, kept while the tour is open. */
+  let draft: OwnPath | null = null
+  let editing = false
 
   const t: Translate<TourKey> = (key, vars) => translator(strings, lang)(key, vars)
 
-  /** The address of step n in this window (the presenter window keeps presenter=1). */
-  function hashFor(n: number): string {
+  /** The address of step n of a path in this window (the presenter window keeps presenter=1). */
+  function hashFor(n: number, of: OwnPath | null = path, asPresenter = presenter): string {
     const shellParams = parseRoute(location.hash, location.search).shellParams
     shellParams.delete('exercise')
     shellParams.delete('seed')
     const own = new URLSearchParams()
-    if (presenter) own.set('presenter', '1')
+    if (asPresenter) own.set('presenter', '1')
+    if (of) encodePathParams(of, own)
     return formatRoute(`tour/${n}`, own, shellParams)
+  }
+
+  /** Plays a path from its first step (null: the built-in tour). */
+  function play(next: OwnPath | null): void {
+    closeOverview()
+    const hash = hashFor(1, next && next.length > 0 ? next : null)
+    if (location.hash !== hash) location.hash = hash
   }
 
   /** Moves this window to step n; `tell` the other windows when the move is this window's own. */
   function go(n: number, tell = true): void {
     if (current === null) return
-    const target = clampStep(n)
+    const target = clampStep(n, played.length)
     closeOverview()
     if (tell) channel?.announce(target)
     if (target === current) return
@@ -132,9 +153,10 @@ export function createTour(): Tour {
   // ----- the band over the scene -----
 
   function band(n: number): HTMLElement {
-    const step = STEPS[n - 1]
+    const { step, note } = played[n - 1]
+    const total = played.length
     const bar = el('div', { className: 'tour-progress-bar' })
-    bar.style.width = `${(100 * n) / STEPS.length}%`
+    bar.style.width = `${(100 * n) / total}%`
     const progress = el(
       'div',
       {
@@ -142,9 +164,9 @@ export function createTour(): Tour {
         attrs: {
           role: 'progressbar',
           'aria-valuemin': '1',
-          'aria-valuemax': String(STEPS.length),
+          'aria-valuemax': String(total),
           'aria-valuenow': String(n),
-          'aria-label': t('counter', { n, total: STEPS.length }),
+          'aria-label': t('counter', { n, total: total }),
         },
       },
       [bar],
@@ -154,6 +176,13 @@ export function createTour(): Tour {
       el('p', { className: 'tour-sentences', text: step.text[lang].join(' ') }),
     ])
     if (step.erratum) text.append(el('p', { className: 'tour-erratum' }, erratumParts(step, lang)))
+    if (note?.place === 'screen')
+      text.append(
+        el('p', { className: 'tour-own-note' }, [
+          el('span', { className: 'tour-own-note-label', text: `${t('ownNote')}: ` }),
+          el('span', { className: 'tour-own-note-text', text: note.text }),
+        ]),
+      )
     const previous = button('‹', () => go((current ?? 1) - 1), {
       class: 'tour-previous',
       'aria-label': t('previous'),
@@ -165,13 +194,13 @@ export function createTour(): Tour {
       'aria-label': t('next'),
       title: t('next'),
     })
-    next.disabled = n >= STEPS.length
+    next.disabled = n >= total
     const nav = el('div', { className: 'tour-nav' }, [
       previous,
       el('span', {
         className: 'tour-counter',
-        text: `${n} / ${STEPS.length}`,
-        attrs: { 'aria-label': t('counter', { n, total: STEPS.length }) },
+        text: `${n} / ${total}`,
+        attrs: { 'aria-label': t('counter', { n, total: total }) },
       }),
       next,
       button('☰', () => openOverview(), {
@@ -216,26 +245,11 @@ export function createTour(): Tour {
   function openOverview(): void {
     if (current === null || overview) return
     returnFocus = document.activeElement as HTMLElement | null
-    const groups = SECTION_ORDER.map((section) => {
-      const items = STEPS.flatMap((step, index) =>
-        step.section === section
-          ? [
-              el('li', {}, [
-                button(`${index + 1}. ${step.title[lang]}`, () => go(index + 1), {
-                  class: 'tour-overview-step',
-                  'data-step': String(index + 1),
-                  ...(index + 1 === current ? { 'aria-current': 'step' } : {}),
-                }),
-              ]),
-            ]
-          : [],
-      )
-      return el('section', { className: 'tour-overview-section' }, [
-        el('h3', { text: SECTIONS[section].title[lang] }),
-        el('ol', {}, items),
-      ])
-    })
     const closeButton = button(t('close'), () => closeOverview(), { class: 'tour-overview-close' })
+    const editButton = button(t('pathEdit'), () => setEditing(!editing), {
+      class: 'tour-path-toggle',
+      'aria-pressed': String(editing),
+    })
     overview = el(
       'div',
       {
@@ -245,15 +259,71 @@ export function createTour(): Tour {
       [
         el('div', { className: 'tour-overview-head' }, [
           el('h2', { text: t('overviewTitle'), attrs: { id: 'tour-overview-title' } }),
-          closeButton,
+          el('div', { className: 'tour-overview-head-buttons' }, [editButton, closeButton]),
         ]),
-        el('div', { className: 'tour-overview-groups' }, groups),
+        el('div', { className: 'tour-overview-body' }),
         el('p', { className: 'tour-overview-keys', text: t('overviewKeys') }),
       ],
     )
     document.body.append(overview)
-    const here = overview.querySelector<HTMLElement>('[aria-current="step"]') ?? closeButton
+    fillOverview()
+    const here = overview.querySelector<HTMLElement>('[aria-current="step"], .tour-path-pick') ?? closeButton
     here.focus()
+  }
+
+  /** The overview's body: the steps to jump to, or (editing) the steps to pick beside the path being edited. */
+  function fillOverview(): void {
+    const body = overview?.querySelector('.tour-overview-body')
+    if (!overview || !body) return
+    overview.classList.toggle('tour-overview-editing', editing)
+    overview.querySelector('.tour-path-toggle')?.setAttribute('aria-pressed', String(editing))
+    if (editing) {
+      const editor = createPathEditor({
+        lang,
+        initial: draft ?? path ?? [],
+        hashFor: (of) => hashFor(1, of.length > 0 ? of : null, false),
+        play,
+        changed: (of) => (draft = of),
+      })
+      body.replaceChildren(editor.picker, editor.panel)
+      return
+    }
+    const entry = (index: number, at: number): HTMLElement =>
+      el('li', {}, [
+        button(`${at}. ${STEPS[index].title[lang]}`, () => go(at), {
+          class: 'tour-overview-step',
+          'data-step': String(at),
+          ...(at === current ? { 'aria-current': 'step' } : {}),
+        }),
+      ])
+    const groups = path
+      ? [
+          el('section', { className: 'tour-overview-section' }, [
+            el('h3', { text: `${t('pathTitle')} · ${stepCount(played.length, lang)}` }),
+            el(
+              'ol',
+              {},
+              played.map(({ step }, at) => entry(STEPS.indexOf(step), at + 1)),
+            ),
+          ]),
+        ]
+      : SECTION_ORDER.map((section) =>
+          el('section', { className: 'tour-overview-section' }, [
+            el('h3', { text: SECTIONS[section].title[lang] }),
+            el(
+              'ol',
+              {},
+              STEPS.flatMap((step, index) => (step.section === section ? [entry(index, index + 1)] : [])),
+            ),
+          ]),
+        )
+    body.replaceChildren(el('div', { className: 'tour-overview-groups' }, groups))
+  }
+
+  function setEditing(on: boolean): void {
+    editing = on
+    fillOverview()
+    overview?.querySelector<HTMLElement>(on ? '.tour-path-pick' : '.tour-path-toggle')?.focus()
   }
 
   /** Arrows move through the overview's steps in reading order; Home / End go to the first / last. */
@@ -261,6 +331,7 @@ export function createTour(): Tour {
     if (!overview) return false
     const steps = [...overview.querySelectorAll<HTMLElement>('.tour-overview-step')]
     const at = steps.indexOf(document.activeElement as HTMLElement)
+    if (at < 0 && document.activeElement?.closest('.tour-overview-body')) return false
     const to =
       key === 'ArrowDown' || key === 'ArrowRight'
         ? Math.min(at + 1, steps.length - 1)
@@ -280,6 +351,7 @@ export function createTour(): Tour {
     if (!overview) return
     overview.remove()
     overview = null
+    editing = false // the next overview opens as the list to jump in; the draft stays
     if (returnFocus?.isConnected) returnFocus.focus()
     returnFocus = null
   }
@@ -304,7 +376,7 @@ export function createTour(): Tour {
 
   function openPresenter(): void {
     if (current === null || presenter) return
-    const own = new URLSearchParams({ presenter: '1' })
+    const own = encodePathParams(path ?? [], new URLSearchParams({ presenter: '1' }))
     const shellParams = parseRoute(location.hash, location.search).shellParams
     shellParams.set('lang', lang)
     const address = `${location.pathname}${location.search}${formatRoute(`tour/${current}`, own, shellParams)}`
@@ -325,6 +397,9 @@ export function createTour(): Tour {
       return
     }
     if (overview) {
+      // Inside the path editor's fields, the keys are the field's (a note may hold a "g"); Esc still closes.
+      const inField = (event.target as HTMLElement | null)?.closest?.('input, textarea, select')
+      if (inField && event.key !== 'Escape') return
       if (event.key === 'Escape' || event.key === 'g') {
         closeOverview()
         consume()
@@ -360,7 +435,7 @@ export function createTour(): Tour {
         go(1)
         break
       case 'End':
-        go(STEPS.length)
+        go(played.length)
         break
       case 'g':
         openOverview()
@@ -378,7 +453,11 @@ export function createTour(): Tour {
         if (!presenter) return
         const route = parseRoute(location.hash, location.search)
         route.shellParams.set('lang', lang === 'pl' ? 'en' : 'pl')
-        location.hash = formatRoute(`tour/${current}`, route.sceneParams, route.shellParams)
+        location.hash = formatRoute(
+          `tour/${current}`,
+          encodePathParams(path ?? [], route.sceneParams),
+          route.shellParams,
+        )
         break
       }
       default:
@@ -395,21 +474,27 @@ export function createTour(): Tour {
         leave()
         return route
       }
-      const n = clampStep(asked)
+      // An own path: unknown ids are dropped, and a path with none known is none (the built-in tour).
+      const decoded = decodePathParams(route.sceneParams)
+      path = decoded.path
+      played = playedSteps(path)
+      const n = clampStep(asked, played.length)
       enter(n, route)
       // A step out of range or malformed shows the nearest one (the first for a malformed one), the
-      // address says which, and the shell's notice names the address, as for a scene's bad parameters.
-      // An over-long address gets the shell's "too long" notice instead.
-      if (n !== asked) history.replaceState(history.state, '', hashFor(n))
+      // address says which, and the shell's notice names the address, as for a scene's bad parameters;
+      // the same notice names a path's bad ids. An over-long address gets the shell's "too long" notice instead.
+      if (n !== asked || decoded.invalid.length > 0) history.replaceState(history.state, '', hashFor(n))
       if (presenter) return null
+      const { step } = played[n - 1]
       return {
-        path: STEPS[n - 1].scene,
-        sceneParams: new URLSearchParams(STEPS[n - 1].params),
+        path: step.scene,
+        sceneParams: new URLSearchParams(step.params),
         shellParams: route.shellParams,
         tooLong: route.tooLong,
         invalidShell: [
           ...route.invalidShell,
           ...(n !== asked && !route.tooLong ? [route.path.slice(0, 30)] : []),
+          ...decoded.invalid,
         ],
       }
     },
@@ -422,8 +507,8 @@ export function createTour(): Tour {
         presenterView = createPresenterView({ go: (n) => go(n) })
         main.replaceChildren(presenterView.element)
       }
-      presenterView.show(current, lang)
-      document.title = `${t('presenterTitle')} · ${current} / ${STEPS.length}`
+      presenterView.show(current, lang, played)
+      document.title = `${t('presenterTitle')} · ${current} / ${played.length}`
       document.querySelector('.chrome-scene-title')?.replaceChildren(t('presenterTitle'))
       document.body.dataset.scene = 'tour-presenter'
       document.body.dataset.ready = 'true'
@@ -433,10 +518,10 @@ export function createTour(): Tour {
       lang = nextLang
       if (current === null || presenter) return
       closeOverview()
-      const step = STEPS[current - 1]
+      const { step } = played[current - 1]
       page.querySelector('.tour-band')?.remove()
       page.insertBefore(band(current), page.querySelector('.scene-root'))
-      document.title = `${current} / ${STEPS.length} · ${step.title[lang]}`
+      document.title = `${current} / ${played.length} · ${step.title[lang]}`
       if (step.show) revealWhenReady(page, step.show, current)
     },
   }
