@@ -51,6 +51,13 @@ export function stepCount(count: number, lang: Lang): string {
     : formatCount(count, lang, { one: 'step', other: 'steps' })
 }
 
+/** "4002 znaki", "4213 znaków", "4,213 characters". */
+function characterCount(count: number, lang: Lang): string {
+  return lang === 'pl'
+    ? formatCount(count, lang, { one: 'znak', few: 'znaki', many: 'znaków', other: 'znaku' })
+    : formatCount(count, lang, { one: 'character', other: 'characters' })
+}
+
 function titleOf(id: string, lang: Lang): string {
   return STEPS[stepIndex(id) ?? 0].title[lang]
 }
@@ -291,7 +298,13 @@ export function createPathEditor(options: PathEditorOptions): PathEditor {
     playButton.disabled = path.length === 0 || tooLong
     link.setAttribute('aria-invalid', String(tooLong))
     if (tooLong) {
-      say(t('pathTooLong', { length: hash.length, max: MAX_HASH_LENGTH }), true)
+      say(
+        t('pathTooLong', {
+          length: characterCount(hash.length, lang),
+          max: characterCount(MAX_HASH_LENGTH, lang),
+        }),
+        true,
+      )
       message.dataset.kind = 'tooLong'
     } else if (message.dataset.kind === 'tooLong') say('', false)
   }

@@ -11,6 +11,7 @@
  */
 import type { Lang } from '../app/i18n'
 import { translator } from '../app/i18n'
+import { MAX_HASH_LENGTH } from '../app/route'
 import { button, el } from '../ui/dom'
 import type { PlayedStep } from './path'
 import type { TourStep } from './steps'
@@ -19,8 +20,11 @@ import { strings } from './strings'
 const CHANNEL_NAME = 'animation-lab:tour'
 
 export interface StepChannel {
-  /** Tells the other windows that this one moved to step n (1-based). */
-  announce(n: number): void
+  /**
+   * Tells the other windows that this one moved to step n (1-based) of a path: `path` is the path's own
+   * parameters (src/tour/path.ts, '' for the built-in tour), so that a window on another path changes path too.
+   */
+  announce(n: number, path: string): void
   close(): void
 }
 
@@ -32,29 +36,36 @@ const STEP_SETTLE_MS = 80
 /** …but never later than this after the first of the run, so that an endless flood still moves. */
 const STEP_MAX_WAIT_MS = 500
 
-/** One channel per window; `onStep` is called when another window moved. Without BroadcastChannel, a no-op. */
-export function createStepChannel(onStep: (n: number) => void): StepChannel {
+/**
+ * One channel per window; `onStep` is called when another window moved (`path` undefined when the message does
+ * not say). Without BroadcastChannel, a no-op.
+ */
+export function createStepChannel(onStep: (n: number, path: string | undefined) => void): StepChannel {
   if (typeof BroadcastChannel === 'undefined') return { announce() {}, close() {} }
   const channel = new BroadcastChannel(CHANNEL_NAME)
   let newest: number | null = null
+  let newestPath: string | undefined
   let timer: ReturnType<typeof setTimeout> | undefined
   let runStart = 0
   const settle = (): void => {
     const n = newest
     newest = null
-    if (n !== null) onStep(n)
+    if (n !== null) onStep(n, newestPath)
   }
   channel.onmessage = (event: MessageEvent<unknown>) => {
-    const data = event.data as { type?: unknown; n?: unknown } | null
+    const data = event.data as { type?: unknown; n?: unknown; path?: unknown } | null
     if (data?.type !== 'step' || typeof data.n !== 'number' || !Number.isInteger(data.n)) return
+    if (data.path !== undefined && (typeof data.path !== 'string' || data.path.length > MAX_HASH_LENGTH))
+      return
     const time = performance.now()
     if (newest === null) runStart = time
     newest = data.n
+    newestPath = data.path
     clearTimeout(timer)
     timer = setTimeout(settle, Math.min(STEP_SETTLE_MS, Math.max(0, runStart + STEP_MAX_WAIT_MS - time)))
   }
   return {
-    announce: (n) => channel.postMessage({ type: 'step', n }),
+    announce: (n, path) => channel.postMessage({ type: 'step', n, path }),
     close: () => {
       clearTimeout(timer)
       channel.close()

@@ -66,7 +66,7 @@ export const strings = defineStrings({
     pathTooBig: 'Plik jest zbyt duży (ponad {max} kB), by być ścieżką. Bieżąca ścieżka została bez zmian.',
     pathReadFailed: 'Nie udało się odczytać pliku. Bieżąca ścieżka została bez zmian.',
     pathTooLong:
-      'Link byłby za długi ({length} znaków; adres mieści najwyżej {max}). Skróć notatki albo zapisz ścieżkę jako plik JSON.',
+      'Link byłby za długi ({length}; adres mieści najwyżej {max}). Skróć notatki albo zapisz ścieżkę jako plik JSON.',
   },
   en: {
     tour: 'The lecture, step by step',
@@ -131,7 +131,7 @@ export const strings = defineStrings({
     pathTooBig: 'The file is too large (over {max} kB) to be a path. The current path is kept.',
     pathReadFailed: 'The file could not be read. The current path is kept.',
     pathTooLong:
-      'The link would be too long ({length} characters; an address holds at most {max}). Shorten the notes, or save the path as a JSON file.',
+      'The link would be too long ({length}; an address holds at most {max}). Shorten the notes, or save the path as a JSON file.',
   },
 })
 

@@ -59,6 +59,11 @@ export function tourStepNumber(path: string): number | null {
   return /^\d{1,4}$/.test(text) ? Number(text) : Number.NaN
 }
 
+/** A path's own parameters as one string ('' for the built-in tour): what the windows compare. */
+function pathKey(path: OwnPath | null): string {
+  return path ? encodePathParams(path, new URLSearchParams()).toString() : ''
+}
+
 export function clampStep(n: number, total = STEPS.length): number {
   if (!Number.isFinite(n)) return 1
   return Math.min(total, Math.max(1, Math.round(n)))
@@ -98,11 +103,25 @@ export function createTour(): Tour {
     return formatRoute(`tour/${n}`, own, shellParams)
   }
 
-  /** Plays a path from its first step (null: the built-in tour). */
+  /** Plays a path from its first step (null: the built-in tour), and tells the other windows. */
   function play(next: OwnPath | null): void {
     closeOverview()
-    const hash = hashFor(1, next && next.length > 0 ? next : null)
+    const chosen = next && next.length > 0 ? next : null
+    channel?.announce(1, pathKey(chosen))
+    const hash = hashFor(1, chosen)
     if (location.hash !== hash) location.hash = hash
+  }
+
+  /** Another window moved to step n of its path: the same path moves here, another one is taken up first. */
+  function follow(n: number, otherPath: string | undefined): void {
+    if (otherPath === undefined || otherPath === pathKey(path)) {
+      go(n, false)
+      return
+    }
+    if (current === null) return
+    closeOverview()
+    const { path: taken } = decodePathParams(new URLSearchParams(otherPath))
+    location.hash = hashFor(n, taken)
   }
 
   /** Moves this window to step n; `tell` the other windows when the move is this window's own. */
@@ -110,7 +129,7 @@ export function createTour(): Tour {
     if (current === null) return
     const target = clampStep(n, played.length)
     closeOverview()
-    if (tell) channel?.announce(target)
+    if (tell) channel?.announce(target, pathKey(path))
     if (target === current) return
     location.hash = hashFor(target)
   }
@@ -130,7 +149,7 @@ export function createTour(): Tour {
       addedLecture = true
     }
     if (first) {
-      channel = createStepChannel((other) => go(other, false))
+      channel = createStepChannel((other, otherPath) => follow(other, otherPath))
       window.addEventListener('keydown', onKey, { capture: true })
     }
   }

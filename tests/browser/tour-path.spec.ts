@@ -147,6 +147,16 @@ test('own notes: on screen in the band, presenter-only ones in the presenter vie
   await expect(presenter.locator('.tour-presenter-own-note')).toHaveText('Zapytać, ile bitów ma float32.')
   await atPosition(page, 1, 'moon-float32')
   await screenshot(presenter, 'tour-path-presenter-pl.png')
+  await screenshot(page, 'tour-path-band-pl.png')
+  // The main window takes another path (here the whole lecture): the presenter window takes it up too.
+  await page.keyboard.press('g')
+  await page.getByRole('button', { name: 'Własna ścieżka…' }).click()
+  await page.getByRole('button', { name: 'Cały wykład' }).click()
+  await atPosition(page, 1, STEPS[0].id)
+  await expect(page.locator('.tour-counter')).toHaveText(`1 / ${TOTAL}`)
+  await expect(presenter.locator('.tour-presenter-counter')).toHaveText(`1 / ${TOTAL}`)
+  await expect(presenter.locator('.tour-presenter-own-note')).toBeHidden()
+  expect(new URL(presenter.url()).hash).not.toContain('path=')
   await presenter.close()
 })
 
