@@ -338,3 +338,25 @@ for (const [width, height] of [
       expect(editor.x + editor.width).toBeLessThanOrEqual(dialog.x + dialog.width + 1)
       await screenshot(page, `tour-path-editor-${lang}-${width}x${height}.png`)
     })
+
+test('on a phone the path goes under the list, nothing wider than the dialog', async ({ page }) => {
+  await page.setViewportSize({ width: 390, height: 844 })
+  await page.goto('./#/tour/1?path=moon-float32,fixed-gimbal-lock&note=moon-float32,p,Notatka&lang=pl')
+  await atPosition(page, 1, 'moon-float32')
+  await openEditor(page, 'Własna ścieżka…')
+  const picker = (await page.locator('.tour-path-picker').boundingBox())!
+  const editor = (await page.locator('.tour-path-editor').boundingBox())!
+  expect(editor.y).toBeGreaterThanOrEqual(picker.y + picker.height - 1)
+  const overflowing = await page
+    .locator('.tour-overview-head, .tour-overview-body, .tour-path-editor, .tour-path-stop')
+    .evaluateAll((items) =>
+      items.filter((item) => item.scrollWidth > item.clientWidth + 1).map((item) => item.className),
+    )
+  expect(overflowing).toEqual([])
+  const play = page.getByRole('button', { name: 'Odtwórz ścieżkę' })
+  await play.scrollIntoViewIfNeeded()
+  await expect(play).toBeInViewport()
+  await screenshot(page, 'tour-path-editor-pl-390x844.png')
+  await play.click()
+  await atPosition(page, 1, 'moon-float32')
+})
