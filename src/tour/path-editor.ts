@@ -238,9 +238,11 @@ export function createPathEditor(options: PathEditorOptions): PathEditor {
         title: t('pathRemove', { title }),
       },
     )
-    const item = el('li', { className: 'tour-path-stop', attrs: { 'data-id': stop.id, draggable: 'true' } }, [
+    // Only the handle starts a drag, so that the mouse still selects text in the note.
+    const handle = el('span', { className: 'tour-path-handle', text: '⠿', attrs: { 'aria-hidden': 'true' } })
+    const item = el('li', { className: 'tour-path-stop', attrs: { 'data-id': stop.id } }, [
       el('div', { className: 'tour-path-stop-head' }, [
-        el('span', { className: 'tour-path-handle', text: '⠿', attrs: { 'aria-hidden': 'true' } }),
+        handle,
         el('span', { className: 'tour-path-position', text: `${index + 1}.` }),
         el('span', { className: 'tour-path-step-title', text: title }),
         up,
@@ -268,7 +270,12 @@ export function createPathEditor(options: PathEditorOptions): PathEditor {
       if (event.dataTransfer) event.dataTransfer.effectAllowed = 'move'
       item.classList.add('tour-path-dragging')
     })
-    item.addEventListener('dragend', () => item.classList.remove('tour-path-dragging'))
+    handle.addEventListener('pointerdown', () => (item.draggable = true))
+    item.addEventListener('pointerup', () => (item.draggable = false))
+    item.addEventListener('dragend', () => {
+      item.draggable = false
+      item.classList.remove('tour-path-dragging')
+    })
     item.addEventListener('dragover', (event) => {
       event.preventDefault()
       if (event.dataTransfer) event.dataTransfer.dropEffect = 'move'

@@ -6,6 +6,7 @@
  */
 import { readFileSync } from 'node:fs'
 import type { Page } from '@playwright/test'
+import AxeBuilder from '@axe-core/playwright'
 import { STEPS } from '../../src/tour/steps'
 import { test, expect, screenshot } from './fixtures'
 
@@ -199,8 +200,8 @@ test('the editor picks steps, reorders them by keyboard, buttons and drag, and p
   // The button by its accessible name.
   await page.getByRole('button', { name: `Move down: ${byId('moon-float64').title.en}` }).click()
   await expect.poll(order).toEqual(['euler-rx-alpha', 'moon-float64', 'scale-1000-km'])
-  // Drag the last row onto the first.
-  await rows.nth(2).dragTo(rows.nth(0))
+  // Drag the last row by its handle onto the first.
+  await rows.nth(2).locator('.tour-path-handle').dragTo(rows.nth(0))
   await expect.poll(order).toEqual(['scale-1000-km', 'euler-rx-alpha', 'moon-float64'])
   await page
     .getByRole('combobox', { name: `Where the note shows: ${byId('euler-rx-alpha').title.en}` })
@@ -360,3 +361,14 @@ test('on a phone the path goes under the list, nothing wider than the dialog', a
   await play.click()
   await atPosition(page, 1, 'moon-float32')
 })
+
+for (const lang of ['pl', 'en'] as const)
+  test(`the path editor has no axe violations (${lang})`, async ({ page }) => {
+    await page.goto(`./#/tour/1?path=moon-float32,fixed-gimbal-lock&note=moon-float32,p,Notatka&lang=${lang}`)
+    await atPosition(page, 1, 'moon-float32')
+    await openEditor(page, lang === 'pl' ? 'Własna ścieżka…' : 'Own path…')
+    const results = await new AxeBuilder({ page }).include('.tour-overview').analyze()
+    expect(
+      results.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`),
+    ).toEqual([])
+  })
