@@ -317,7 +317,7 @@ try {
     const pass = zip.bytes <= GOALS.zipBytes
     if (!pass) failures++
     console.log(
-      `  ${zip.name.replace('animation-lab-', '').padEnd(22)}${'SCORM zip'.padEnd(26)}${'users'.padEnd(8)}` +
+      `  ${zip.name.replace('animation-lab-', '').padEnd(23)} ${'SCORM zip'.padEnd(26)}${'users'.padEnd(8)}` +
         `${pad('≤ 0.8 MB', 10)}  ${(zip.bytes / 1e6).toFixed(2)} MB  ${pass ? 'pass' : 'FAIL'}`,
     )
   }
