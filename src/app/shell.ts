@@ -149,11 +149,12 @@ export class Shell implements ShellCore {
       )
       mounted.running = running
       mounted.instance = running.instance
-      // Ready once the scene's panel (if it loads later) and the shell's tools are in place.
-      const tools = this.buildShellTools(mounted).catch((error: unknown) => {
-        console.warn('toolbar failed to load', error)
-      })
-      Promise.all([running.loaded, tools]).then(
+      // Ready once the scene's panel (if it loads later), the shell's tools and the exercises are in place (else a
+      // course page's auto-height heard the page 114 px short first).
+      const warn = (what: string) => (error: unknown) => console.warn(`${what} failed to load`, error)
+      const tools = this.buildShellTools(mounted).catch(warn('toolbar'))
+      const exercises = this.mountExercises(mounted, route?.invalidShell ?? []).catch(warn('exercises'))
+      Promise.all([running.loaded, tools, exercises]).then(
         () => {
           if (this.mounted === mounted) document.body.dataset.ready = 'true'
         },
@@ -171,7 +172,6 @@ export class Shell implements ShellCore {
     // One write at mount: the address shows the state as decoded (defaults filled in, bad values gone).
     this.urlWriter.cancel()
     if (route) this.writeUrl()
-    void this.mountExercises(mounted, route?.invalidShell ?? [])
     // The host hears `ready` once the first frame is on screen (two frames later).
     if (route && mounted.instance)
       requestAnimationFrame(() => requestAnimationFrame(() => this.hostReady(mounted)))

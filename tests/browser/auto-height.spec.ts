@@ -2,30 +2,12 @@
  * Auto-height (issue 26, defect 6): a course page that sizes its iframe from the `resize` messages hears the
  * settled height of each page, never one measured while the shell swaps pages (a route change posted 9279 px).
  */
-import type { Frame, Page } from '@playwright/test'
+import type { Frame } from '@playwright/test'
 import { test, expect } from './fixtures'
-import { startStaticServer, type StaticServer } from './static-server'
+import { useCoursePage } from './course-page'
 
-const HOST_PAGE = `<!doctype html><title>host</title>
-<iframe id="lab" width="800" height="600"></iframe>
-<script>
-  window.received = []
-  const lab = document.getElementById('lab')
-  lab.src = decodeURIComponent(location.hash.slice(1))
-  window.addEventListener('message', (e) => {
-    if (e.source === lab.contentWindow && e.data && e.data.source === 'animation-lab') window.received.push(e.data)
-  })
-</script>`
-
-let host: StaticServer
-test.beforeAll(async () => {
-  host = await startStaticServer(null, { '/host.html': HOST_PAGE })
-})
-test.afterAll(async () => host.close())
-
-type Received = { type: string; height?: number }
-const received = (page: Page): Promise<Received[]> =>
-  page.evaluate(() => (window as unknown as { received: Received[] }).received)
+const course = useCoursePage({ width: 800, height: 600 })
+const received = course.received
 
 /** The frame's page height as the app measures it, once the page is ready and two frames have passed. */
 async function settledHeight(frame: Frame, scene: string): Promise<number> {
@@ -54,10 +36,7 @@ async function settledHeight(frame: Frame, scene: string): Promise<number> {
 }
 
 test('each route’s resize messages carry its settled height only', async ({ page, baseURL }) => {
-  const src = new URL('./#/gimbal?lang=en', baseURL).href
-  await page.goto(`${host.origin}/host.html#${encodeURIComponent(src)}`)
-  await expect.poll(async () => (await received(page)).some((m) => m.type === 'ready')).toBe(true)
-  const frame = page.frames().find((f) => f !== page.mainFrame())!
+  const frame = await course.open(page, baseURL!, 'gimbal?lang=en')
   const first = await settledHeight(frame, 'gimbal')
   await expect
     .poll(async () => (await received(page)).filter((m) => m.type === 'resize').at(-1)?.height)

@@ -13,18 +13,11 @@ import * as orthonormalization from '../../src/scenes/orthonormalization/state'
 import * as quaternions from '../../src/scenes/quaternions/state'
 import * as scale from '../../src/scenes/scale/state'
 import { test, expect } from './fixtures'
-import { startStaticServer, type StaticServer } from './static-server'
+import { useCoursePage } from './course-page'
 
-/** The course page: embeds the address after its `#`, records the frame's messages, and can flood it. */
-const HOST_PAGE = `<!doctype html><title>host</title>
-<iframe id="lab" width="640" height="400"></iframe>
-<script>
-  window.received = []
-  const lab = document.getElementById('lab')
-  lab.src = decodeURIComponent(location.hash.slice(1))
-  window.addEventListener('message', (e) => {
-    if (e.source === lab.contentWindow && e.data && e.data.source === 'animation-lab') window.received.push(e.data)
-  })
+/** The course page (./course-page.ts), which can also flood the frame. */
+const course = useCoursePage({
+  script: `
   /** Sends make(i) for i < count, perTick every 10 ms (perTick = 50: 5000 a second); resolves when all are sent. */
   window.flood = (kind, count, perTick) => new Promise((done) => {
     let i = 0
@@ -37,29 +30,11 @@ const HOST_PAGE = `<!doctype html><title>host</title>
       for (let k = 0; k < perTick && i < count; k++, i++) lab.contentWindow.postMessage(make(i), '*')
       if (i >= count) { clearInterval(timer); done() }
     }, 10)
-  })
-</script>`
-
-let host: StaticServer
-test.beforeAll(async () => {
-  host = await startStaticServer(null, { '/host.html': HOST_PAGE })
+  })`,
 })
-test.afterAll(async () => host.close())
-
-interface Received {
-  type: string
-  [field: string]: unknown
-}
-
-const received = (page: Page): Promise<Received[]> =>
-  page.evaluate(() => (window as unknown as { received: Received[] }).received)
-
-async function openHost(page: Page, baseURL: string, route: string): Promise<Frame> {
-  const src = new URL(`./#/${route}`, baseURL).href
-  await page.goto(`${host.origin}/host.html#${encodeURIComponent(src)}`)
-  await expect.poll(async () => (await received(page)).some((m) => m.type === 'ready')).toBe(true)
-  return page.frames().find((f) => f !== page.mainFrame())!
-}
+const received = course.received
+const openHost = (page: Page, baseURL: string, route: string): Promise<Frame> =>
+  course.open(page, baseURL, route)
 
 /**
  * Starts recording the longest gap between ticks of a 16 ms timer in `frame`: the main thread's longest

@@ -5,65 +5,13 @@
 import { readFile } from 'node:fs/promises'
 import type { Frame, Page } from '@playwright/test'
 import { test, expect, nextFrames } from './fixtures'
-import { startStaticServer, type StaticServer } from './static-server'
+import { useCoursePage, type Received } from './course-page'
+import { startStaticServer } from './static-server'
 
-/** The course page: embeds the address after its `#` and records every message from the frame. */
-const HOST_PAGE = `<!doctype html><title>host</title>
-<iframe id="lab" width="640" height="400"></iframe>
-<script>
-  window.received = []
-  const lab = document.getElementById('lab')
-  lab.src = decodeURIComponent(location.hash.slice(1))
-  window.addEventListener('message', (e) => {
-    if (e.source === lab.contentWindow && e.data && e.data.source === 'animation-lab') window.received.push(e.data)
-  })
-  window.send = (m, origin) => lab.contentWindow.postMessage(m, origin || '*')
-</script>`
-
-let host: StaticServer
-test.beforeAll(async () => {
-  host = await startStaticServer(null, { '/host.html': HOST_PAGE })
-})
-test.afterAll(async () => host.close())
-
-interface Received {
-  source: string
-  version: number
-  type: string
-  [field: string]: unknown
-}
-
-/** Opens the host page embedding `route` (on the app's own origin, so cross-origin to the host). */
-async function openHost(page: Page, baseURL: string, route: string): Promise<Frame> {
-  const src = new URL(`./#/${route}`, baseURL).href
-  await page.goto(`${host.origin}/host.html#${encodeURIComponent(src)}`)
-  await waitFor(page, (m) => m.type === 'ready')
-  const frame = page.frames().find((f) => f !== page.mainFrame())
-  if (!frame) throw new Error('no frame')
-  return frame
-}
-
-async function received(page: Page): Promise<Received[]> {
-  return page.evaluate(() => (window as unknown as { received: Received[] }).received)
-}
-
-async function waitFor(page: Page, match: (m: Received) => boolean): Promise<Received> {
-  let found: Received | undefined
-  await expect
-    .poll(async () => {
-      found = (await received(page)).find(match)
-      return Boolean(found)
-    })
-    .toBe(true)
-  return found!
-}
-
-async function send(page: Page, message: unknown, origin?: string): Promise<void> {
-  await page.evaluate(
-    ([m, o]) => (window as unknown as { send: (m: unknown, o?: string) => void }).send(m, o),
-    [message, origin] as const,
-  )
-}
+const course = useCoursePage()
+const { received, waitFor, send } = course
+const openHost = (page: Page, baseURL: string, route: string): Promise<Frame> =>
+  course.open(page, baseURL, route)
 
 /**
  * A `set` that names a parameter of the shell (`embed`): answered with an error naming it, and nothing else
@@ -209,7 +157,7 @@ test('with origin=… naming the host, the host hears the app and is heard', asy
   const frame = await openHost(
     page,
     baseURL!,
-    `interpolation?t=0.25&embed=1&lang=en&origin=${encodeURIComponent(host.origin)}`,
+    `interpolation?t=0.25&embed=1&lang=en&origin=${encodeURIComponent(course.origin)}`,
   )
   await send(page, { target: 'animation-lab', version: 1, type: 'set', state: { t: '0.5' } })
   await expect.poll(async () => (await stateOf(frame)).t).toBe(0.5)
