@@ -7,6 +7,8 @@ import { DisposeBag } from '../render/dispose'
 import { afterFirstFrame } from '../ui/after-first-frame'
 import { loadLanguage } from './i18n'
 import type { AnySceneDefinition, PanelModule, SceneContext, SceneInstance, SceneKey } from './scene'
+import { createViewDescriber } from './view-descriptions'
+import './accessibility.css'
 
 /**
  * Each scene's panel (src/scenes/<id>/panel.ts), found in its folder: a chunk of its own per scene, imported only
@@ -29,7 +31,19 @@ export function runScene(
   initial: unknown,
 ): RunningScene {
   const bag = new DisposeBag()
-  const full: SceneContext<unknown> = { ...context, bag }
+  // What the views show, for screen readers (src/app/view-descriptions.ts): told of every change the scene reports.
+  const describer = createViewDescriber({
+    ...context,
+    describe: definition.describe,
+    sceneId: definition.meta.id,
+    initial,
+  })
+  bag.add(() => describer.dispose())
+  const stateChanged = (state: unknown): void => {
+    context.stateChanged(state)
+    describer.changed(state)
+  }
+  const full: SceneContext<unknown> = { ...context, stateChanged, bag }
   let scene
   try {
     scene = definition.mount(full, initial)
@@ -37,6 +51,8 @@ export function runScene(
     bag.dispose()
     throw error
   }
+  const mountedScene = scene
+  describer.mounted(() => mountedScene.playing === true)
   let panel: unknown = null
   const loadPanel = panelModules[`../scenes/${definition.meta.id}/panel.ts`]
   const loaded = loadPanel

@@ -133,16 +133,31 @@ export interface SceneDefinition<State, Scene extends MountedScene<Panel> = Moun
   encode(state: State): URLSearchParams
   /** Builds what the first frame shows: the views, the state store, the keys. Everything goes into context.bag. */
   mount(context: SceneContext<State>, initial: State): Scene
-  /** A sentence describing what the view shows, for screen readers (filled by the accessibility work). */
-  describe?(state: State, lang: Lang): string
+  /** What the views show now, for screen readers (src/app/view-descriptions.ts writes it; the scene's describe.ts). */
+  describe?(state: State, lang: Lang): SceneDescription
+}
+
+/** A scene's words for screen readers, from its state: the frame writes them (src/app/view-descriptions.ts). */
+export interface SceneDescription {
+  /** One text per 3D view, in the frame's order: what the view shows now, with numbers and units. */
+  readonly views: readonly string[]
+  /** The screen summary: what the scene shows, what one can do, and the state now, in one or two sentences. */
+  readonly summary: string
+  /**
+   * What the live region says once a change the person made has settled (not while the scene plays): a short
+   * sentence of the state now. Default: the first view's text.
+   */
+  readonly announce?: string
+  /** A stage reached (gimbal lock, a step done) that is said when it changes, even while the scene plays. */
+  readonly milestone?: string
 }
 
 /** Any scene, as the frame sees it: each has its own State, which the frame treats as opaque. */
 // eslint-disable-next-line @typescript-eslint/no-explicit-any
 export type AnySceneDefinition = SceneDefinition<any, MountedScene<any>, any>
 
-/** What state.ts gives a scene's definition: the fresh state and the URL codec. */
-export type SceneCodec<State> = Pick<SceneDefinition<State>, 'defaults' | 'decode' | 'encode'>
+/** What state.ts gives a scene's definition: the fresh state and the URL codec (and describe.ts, its words). */
+export type SceneCodec<State> = Pick<SceneDefinition<State>, 'defaults' | 'decode' | 'encode' | 'describe'>
 
 /**
  * A scene's definition from its three parts: the meta (meta.ts), the codec (state.ts) and the mount. The panel and

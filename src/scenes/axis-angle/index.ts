@@ -28,12 +28,13 @@ import { createAxisAngleViews } from './view'
 import type { AxisAngleScene } from './panel'
 import { bandTexts } from './bands'
 import { snapshot } from './inspect'
+import { describe } from './describe'
 import { meta } from './meta'
 import './axis-angle.css'
 
 export default defineScene<AxisAngleState, AxisAngleScene>(
   meta,
-  { defaults, decode, encode },
+  { defaults, decode, encode, describe },
   (context, initial) => {
     const { lang, frame } = context
     const t = translator(strings, lang)

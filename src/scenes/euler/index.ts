@@ -12,6 +12,7 @@ import { translator } from '../../app/i18n'
 import { createSceneState } from '../../ui/scene-state'
 import { createSignal } from '../../ui/signal'
 import type { EulerPanel, EulerScene } from './panel'
+import { describe } from './describe'
 import { meta } from './meta'
 import { PRESETS, STEP_COUNT, decode, defaults, encode, type EulerState } from './state'
 import { strings } from './strings'
@@ -22,7 +23,7 @@ import './euler.css'
 
 export default defineScene<EulerState, EulerScene, EulerPanel>(
   meta,
-  { defaults, decode, encode },
+  { defaults, decode, encode, describe },
   (context, initial) => {
     const t = translator(strings, context.lang)
     const frame = context.frame

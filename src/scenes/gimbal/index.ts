@@ -22,23 +22,20 @@ import { strings } from './strings'
 import { createLockDemo, createTurn } from './animation'
 import { snapshot } from './inspect'
 import { gimbalKeys } from './keys'
+import { describe } from './describe'
 import { createAngleSelection } from './selection'
 import './gimbal.css'
 
 export default defineScene<GimbalState, GimbalScene, GimbalPanel>(
   meta,
-  { defaults, decode, encode },
+  { defaults, decode, encode, describe },
   (context, initial) => {
     const t = translator(strings, context.lang)
     const frame = context.frame
     let jumped = false
 
-    // An application: the view takes pointer drags and keys itself.
-    const { view: viewElement, band } = frame.addView({
-      label: t('view'),
-      className: 'gimbal-view',
-      role: 'application',
-    })
+    // An image described from the state (./describe.ts); it takes pointer drags, and the scene's keys.
+    const { view: viewElement, band } = frame.addView({ label: t('view'), className: 'gimbal-view' })
     const view = createGimbalView(context.renderer, viewElement, initial)
     context.bag.add(() => view.dispose())
     const rendered = createSignal<[GimbalState, Derived]>()

@@ -29,12 +29,13 @@ import {
 import { NOSE_BODY, WING_BODY, createInterpolationViews, type DragTarget } from './view'
 import type { InterpolationScene } from './panel'
 import { snapshot } from './inspect'
+import { describe } from './describe'
 import { meta } from './meta'
 import './interpolation.css'
 
 export default defineScene<InterpolationState, InterpolationScene>(
   meta,
-  { defaults, decode, encode },
+  { defaults, decode, encode, describe },
   (context, initial) => {
     const { lang, frame } = context
     const t = translator(strings, lang)

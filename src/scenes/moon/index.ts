@@ -19,6 +19,7 @@ import { METHODS, type MethodId } from './settings'
 import { MoonSimulation } from './simulation'
 import type { MoonScene, PanelActions } from './panel'
 import { METHOD_COLORS } from './colors'
+import { describe } from './describe'
 import { meta } from './meta'
 import { createMoonRunner, type JobKind, type JobProgress } from './runner'
 import { createProgressOverlay } from './progress-overlay'
@@ -39,7 +40,9 @@ import { strings } from './strings'
 import { createMoonViews } from './view'
 import './moon.css'
 
-export default defineScene<MoonState, MoonScene>(meta, { defaults, decode, encode }, (context, initial) => {
+const codec = { defaults, decode, encode, describe }
+
+export default defineScene<MoonState, MoonScene>(meta, codec, (context, initial) => {
   const t = translator(strings, context.lang)
   const { bag } = context
   const events = {

@@ -19,6 +19,7 @@ import { createSceneState } from '../../ui/scene-state'
 import { frobeniusDistance, orthonormalityErrorScaled, derive, COMPARED, type Repair } from './model'
 import { LIMITS, PRESETS, decode, defaults, encode, presetState, type OrthonormalizationState } from './state'
 import type { OrthonormalizationPanel, OrthonormalizationScene, PanelActions } from './panel'
+import { describe } from './describe'
 import { meta } from './meta'
 import { strings } from './strings'
 import { createOrthoView } from './view'
@@ -28,7 +29,7 @@ const SUBSCRIPTS = ['₁', '₂', '₃']
 
 export default defineScene<OrthonormalizationState, OrthonormalizationScene, OrthonormalizationPanel>(
   meta,
-  { defaults, decode, encode },
+  { defaults, decode, encode, describe },
   (context, initial) => {
     const t = translator(strings, context.lang)
     const frame = context.frame

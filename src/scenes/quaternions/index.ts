@@ -16,6 +16,7 @@ import { createParameterPlayer } from '../../ui/player'
 import { createSceneState } from '../../ui/scene-state'
 import type { QuaternionsPanel, QuaternionsScene } from './panel'
 import { createRotationBand } from './band'
+import { describe } from './describe'
 import { meta } from './meta'
 import { rotationLab, type RotationLab } from './rotation-model'
 import { DEG } from '../../math/units'
@@ -36,7 +37,7 @@ import './quaternions.css'
 
 export default defineScene<QuaternionsState, QuaternionsScene, QuaternionsPanel>(
   meta,
-  { defaults, decode, encode },
+  { defaults, decode, encode, describe },
   (context, initial) => {
     const lang = context.lang
     const t = translator(strings, lang)

@@ -14,6 +14,7 @@ import { createSceneState } from '../../ui/scene-state'
 import { float32Spacing, sliderFromDistance } from './model'
 import type { ScalePanel, ScaleScene } from './panel'
 import { LIMITS, PRESETS, decode, defaults, encode, type ScaleState } from './state'
+import { describe } from './describe'
 import { meta } from './meta'
 import { strings } from './strings'
 import { createScaleView } from './view'
@@ -21,7 +22,7 @@ import './scale.css'
 
 export default defineScene<ScaleState, ScaleScene, ScalePanel>(
   meta,
-  { defaults, decode, encode },
+  { defaults, decode, encode, describe },
   (context, initial) => {
     const t = translator(strings, context.lang)
     const { bag } = context
