@@ -28,14 +28,16 @@ export class Chrome {
   render(): void {
     const { lang, t, mounted } = this.view
     document.documentElement.lang = lang
+    // The name begins with the word shown (WCAG 2.5.3, label in name), in the page's language; the word itself is
+    // the other language's, and says so.
+    const other = lang === 'pl' ? 'en' : 'pl'
     const languageButton = button('', () => this.actions.switchLanguage(), {
       'aria-label': t('switchLanguageLabel'),
       class: 'language-switch',
-      lang: lang === 'pl' ? 'en' : 'pl',
     })
     languageButton.append(
-      el('span', { className: 'label-long', text: t('switchLanguage') }),
-      el('span', { className: 'label-short', text: t('switchLanguageShort') }),
+      el('span', { className: 'label-long', text: t('switchLanguage'), attrs: { lang: other } }),
+      el('span', { className: 'label-short', text: t('switchLanguageShort'), attrs: { lang: other } }),
     )
     const lectureButton = button(t('lectureMode'), () => this.actions.toggleLectureMode(), {
       'aria-label': t('lectureModeLabel'),

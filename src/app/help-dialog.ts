@@ -5,7 +5,7 @@
 import { translator, type Lang, type Translate } from './i18n'
 import type { SceneInstance } from './scene'
 import { helpStrings } from './help-strings'
-import { keysOfShortcut, SCENE_SLOTS, SHELL_KEYS } from './key-map'
+import { CAMERA_KEYS, keysOfShortcut, SCENE_SLOTS, SHELL_KEYS } from './key-map'
 import type { ShellKey } from './strings'
 import { button, el } from '../ui/dom'
 
@@ -53,6 +53,19 @@ export function createHelpDialog(options: HelpOptions): HTMLElement {
         ),
       ]
     : []
+  const camera = options.mounted
+    ? [
+        el('h3', { text: t('cameraTitle') }),
+        el(
+          'dl',
+          { className: 'shortcut-list' },
+          CAMERA_KEYS.flatMap(({ shown, label }) => [
+            el('dt', {}, [el('kbd', { text: shown })]),
+            el('dd', { text: t(label) }),
+          ]),
+        ),
+      ]
+    : []
   const closeButton = button(options.t('close'), options.close)
   return el(
     'div',
@@ -60,7 +73,13 @@ export function createHelpDialog(options: HelpOptions): HTMLElement {
       className: 'help-dialog',
       attrs: { role: 'dialog', 'aria-modal': 'true', 'aria-labelledby': 'help-title' },
     },
-    [el('h2', { text: t('helpTitle'), attrs: { id: 'help-title' } }), table, ...presets, closeButton],
+    [
+      el('h2', { text: t('helpTitle'), attrs: { id: 'help-title' } }),
+      table,
+      ...camera,
+      ...presets,
+      closeButton,
+    ],
   )
 }
 

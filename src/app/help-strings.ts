@@ -16,6 +16,10 @@ export const helpStrings = defineStrings({
     keyPanel: 'pokaż / ukryj panel sterowania',
     keyShare: 'udostępnij ten widok: link, kod do osadzenia, kod QR',
     keyNeighbour: 'poprzednia / następna scena',
+    cameraTitle: 'Kamera: widok 3D z fokusem (Tab)',
+    keyOrbit: 'obróć kamerę (strzałki, których scena nie zajmuje; Shift + strzałka zawsze)',
+    keyZoom: 'przybliż / oddal',
+    keyCameraHome: 'kamera jak na początku',
   },
   en: {
     helpTitle: 'Keyboard shortcuts',
@@ -31,6 +35,10 @@ export const helpStrings = defineStrings({
     keyPanel: 'show / hide the control panel',
     keyShare: 'share this view: link, embed code, QR code',
     keyNeighbour: 'previous / next scene',
+    cameraTitle: 'Camera: a 3D view focused (Tab)',
+    keyOrbit: 'orbit the camera (the arrows the scene does not take; Shift + arrow always)',
+    keyZoom: 'zoom in / out',
+    keyCameraHome: 'the camera as it started',
   },
 })
 

@@ -76,6 +76,16 @@ export const SCENE_SLOTS: readonly SceneSlot[] = [
   },
 ]
 
+/**
+ * The camera's keys on a focused 3D view (src/render/keyboard-orbit.ts): heard after the shell and the scene, so an
+ * arrow the scene takes (← → step) stays the scene's, and Shift + ← → is left to the camera.
+ */
+export const CAMERA_KEYS: readonly { readonly shown: string; readonly label: HelpKey }[] = [
+  { shown: '← → ↑ ↓', label: 'keyOrbit' },
+  { shown: '+ −', label: 'keyZoom' },
+  { shown: 'Home / 0', label: 'keyCameraHome' },
+]
+
 /** How the keys are written in a shortcut's `key` (SceneInstance.shortcuts), as KeyboardEvent.key values. */
 const WRITTEN_KEYS: Record<string, string> = {
   '←': 'ArrowLeft',
@@ -149,7 +159,8 @@ export function handleKey(event: KeyboardEvent, context: KeyContext): boolean {
     return true
   }
   if (event.key === 'ArrowLeft' || event.key === 'ArrowRight') {
-    if (!instance.step) return false
+    // Shift + ← → turns the camera of a focused view (CAMERA_KEYS).
+    if (!instance.step || event.shiftKey) return false
     instance.step(event.key === 'ArrowLeft' ? -1 : 1)
     return true
   }

@@ -29,6 +29,7 @@ import type { OrbitControls } from 'three/addons/controls/OrbitControls.js'
 import type { SharedRenderer, View } from './renderer'
 import { afterFirstFrame } from './after-first-frame'
 import { disposeObject } from './dispose'
+import { orbitCamera, orbitMoveOf } from './keyboard-orbit'
 
 /** Light and neutral: projectors wash out dark backgrounds, and the axis colours stay saturated on it. */
 const STAGE_BACKGROUND = 0xf3f5f9
@@ -90,6 +91,8 @@ function createControls(
   element: HTMLElement,
   target: Vector3,
   onChange: () => void,
+  /** Home: `capture` before the person's first move (a key, a drag), `restore` puts the camera back there. */
+  home: { capture(): void; restore(): void },
 ): StageControls & { dispose(): void } {
   const events = new EventDispatcher<Record<ControlsEvent, object>>()
   let real: OrbitControls | null = null
@@ -98,6 +101,20 @@ function createControls(
   const forward = (type: ControlsEvent) => () => events.dispatchEvent({ type })
   const forwards = { change: forward('change'), start: forward('start'), end: forward('end') }
   events.addEventListener('change', onChange)
+  // The keyboard's path (./keyboard-orbit.ts): heard on the window after the shell's handler, so a key the shell or
+  // the scene took (its default prevented) stays theirs.
+  const onKey = (event: KeyboardEvent): void => {
+    if (event.target !== element || event.defaultPrevented || !(real?.enabled ?? enabled)) return
+    const move = orbitMoveOf(event)
+    if (!move) return
+    event.preventDefault()
+    home.capture()
+    if (move === 'home') home.restore()
+    else orbitCamera(camera, target, move)
+    real?.update()
+    events.dispatchEvent({ type: 'change' })
+  }
+  window.addEventListener('keydown', onKey)
   const attached = loadOrbitControls().then(({ OrbitControls }) => {
     if (disposed) return
     const controls = new OrbitControls(camera, element)
@@ -106,6 +123,7 @@ function createControls(
     controls.enableDamping = false
     controls.enabled = enabled
     controls.update()
+    controls.addEventListener('start', home.capture)
     for (const type of ['change', 'start', 'end'] as const) controls.addEventListener(type, forwards[type])
     real = controls
   })
@@ -128,6 +146,7 @@ function createControls(
     attached: attached.catch(() => undefined),
     dispose() {
       disposed = true
+      window.removeEventListener('keydown', onKey)
       events.removeEventListener('change', onChange)
       real?.dispose()
       real = null
@@ -166,8 +185,23 @@ export function createStage(
   fill.position.set(-4, -2, -3)
   scene.add(fill)
 
+  /** The camera's offset from its target before the person first moved it (the scene had placed it by then). */
+  let startOffset: Vector3 | null = null
   const controls =
-    options.controls === false ? null : createControls(camera, element, target, renderer.requestRender)
+    options.controls === false
+      ? null
+      : createControls(camera, element, target, renderer.requestRender, {
+          capture: () => void (startOffset ??= camera.position.clone().sub(target)),
+          restore: () => {
+            if (!startOffset) return
+            // The direction and distance it started at, about the target as the scene has it now (the scale
+            // scene's follows the airport); at the distance the fit chose for this aspect (a zoom is forgotten).
+            const offset = startOffset.clone()
+            if (fitted.distance > 0) offset.setLength(fitted.distance)
+            camera.position.copy(target).add(offset)
+            camera.lookAt(target)
+          },
+        })
   if (options.blendOpaque) blendOpaqueMaterials(scene)
   shareUnlitProgram(scene)
   const view: View = { element, scene, camera }

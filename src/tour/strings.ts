@@ -12,7 +12,7 @@ export const strings = defineStrings({
     overviewKeys:
       'Strzałki: wybór kroku, Enter: przejdź · PageDown / n: dalej · PageUp / p: wstecz · Home / End: pierwszy / ostatni · g: spis · b: wygaszenie ekranu · s: widok prowadzącego · Esc: zamknij',
     close: 'Zamknij',
-    presenter: 'Widok prowadzącego (s)',
+    presenter: 'Prowadzący. Widok prowadzącego (s)',
     presenterButton: 'Prowadzący',
     presenterTitle: 'Widok prowadzącego',
     erratumSlide: 'Slajd',

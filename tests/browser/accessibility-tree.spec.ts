@@ -15,6 +15,8 @@ const CHANGE: Record<string, { route?: string; key: string }> = {
   euler: { key: 'ArrowLeft' }, // the default shows all three steps: one back
   orthonormalization: { key: 'ArrowLeft' }, // likewise, the repaired matrix: one step back
   quaternions: { route: 'quaternions?part=rotation', key: 'ArrowRight' },
+  // t = 1: the end, whose numbers sit on no rounding boundary (t = 0.55 puts lerp at 24.75° from the start).
+  interpolation: { key: 'End' },
 }
 
 async function loadDescribe(id: string): Promise<Describe> {
@@ -34,7 +36,9 @@ async function axViews(page: Page): Promise<{ role: string; name: string; descri
     const { nodes } = (await session.send('Accessibility.getPartialAXTree', {
       objectId: handle.result.objectId,
       fetchRelatives: false,
-    })) as { nodes: { role?: { value: string }; name?: { value: string }; description?: { value: string } }[] }
+    })) as {
+      nodes: { role?: { value: string }; name?: { value: string }; description?: { value: string } }[]
+    }
     const node = nodes[0]
     results.push({
       role: node?.role?.value ?? '',

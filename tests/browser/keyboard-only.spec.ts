@@ -1,0 +1,164 @@
+/**
+ * Every scene's main task with the keyboard alone (issue 24, WCAG 2.1.1): Tab reaches the first 3D view (it shows a
+ * focus ring), the camera orbits, zooms and comes back with keys, and the scene's own task is done by keys, each step
+ * waiting for the state it should reach. No mouse anywhere in this file.
+ */
+import type { Page } from '@playwright/test'
+import { expect, inspect, openScene, test } from './fixtures'
+import { SCENE_IDS } from './scene-ids'
+
+/** Tab until the first view of the frame has the focus; at most `limit` presses (no keyboard trap before it). */
+async function tabToView(page: Page, limit = 80): Promise<number> {
+  for (let presses = 1; presses <= limit; presses++) {
+    await page.keyboard.press('Tab')
+    const onView = await page.evaluate(
+      () => document.activeElement === document.querySelector('.frame-views .view'),
+    )
+    if (onView) return presses
+  }
+  throw new Error(`Tab did not reach the first view in ${limit} presses`)
+}
+
+const camera = async (page: Page): Promise<number[]> =>
+  ((await page.evaluate(() => window.animationLab?.cameras())) as number[][])[0]
+
+type State = Record<string, unknown>
+const state = async (page: Page): Promise<State> => (await inspect<{ state: State }>(page)).state
+
+/** The scene's main task, keys only. */
+const TASKS: Record<string, { route?: string; run(page: Page): Promise<void> }> = {
+  gimbal: {
+    // Reach gimbal lock: choose β (↓) and turn it from 45° to 90° (Shift + → is 10°, → is 1°).
+    async run(page) {
+      await page.keyboard.press('ArrowDown')
+      for (let i = 0; i < 4; i++) await page.keyboard.press('Shift+ArrowRight')
+      for (let i = 0; i < 5; i++) await page.keyboard.press('ArrowRight')
+      await expect.poll(async () => (await state(page)).angles).toEqual([10, 90, 90])
+      await expect(page.locator('.frame-views .view').first()).toHaveAccessibleDescription(/Gimbal lock/)
+    },
+  },
+  euler: {
+    // Build the rotation step by step: back to the start (r), then → three times, each step reached in turn.
+    async run(page) {
+      await page.keyboard.press('r')
+      await expect.poll(async () => (await state(page)).step).toBe(0)
+      for (const step of [1, 2, 3]) {
+        await page.keyboard.press('ArrowRight')
+        await expect.poll(async () => (await state(page)).step).toBe(step)
+      }
+      await expect(page.locator('.frame-views .view').first()).toHaveAccessibleDescription(
+        /3 turns of 3 done/,
+      )
+    },
+  },
+  scale: {
+    // Go far out (→ to 10 000 km), then turn on the remedy (o).
+    async run(page) {
+      await page.keyboard.press('ArrowRight')
+      await expect.poll(async () => (await state(page)).distance).toBe(1e7)
+      await page.keyboard.press('o')
+      await expect.poll(async () => (await state(page)).localOrigin).toBe(true)
+      await expect(page.locator('.frame-views .view').first()).toHaveAccessibleDescription(/Remedy on/)
+    },
+  },
+  moon: {
+    // Step the simulation frame by frame.
+    async run(page) {
+      for (const frame of [1, 2, 3]) {
+        await page.keyboard.press('ArrowRight')
+        await expect.poll(async () => (await state(page)).frame).toBe(frame)
+      }
+      await expect(page.locator('.frame-views .view').first()).toHaveAccessibleDescription(/frame 3/)
+    },
+  },
+  orthonormalization: {
+    // Repair the matrix: back to M (three ←), then the recipe's three steps (→).
+    async run(page) {
+      for (const step of [2, 1, 0]) {
+        await page.keyboard.press('ArrowLeft')
+        await expect.poll(async () => (await state(page)).step).toBe(step)
+      }
+      for (const step of [1, 2, 3]) {
+        await page.keyboard.press('ArrowRight')
+        await expect.poll(async () => (await state(page)).step).toBe(step)
+      }
+      await expect(page.locator('.frame-views .view').first()).toHaveAccessibleDescription(
+        /after step 3 of 3/,
+      )
+    },
+  },
+  'axis-angle': {
+    // Scrub k with the arrows.
+    async run(page) {
+      const k0 = (await state(page)).k as number
+      await page.keyboard.press('ArrowRight')
+      await expect.poll(async () => (await state(page)).k).toBeGreaterThan(k0)
+      await page.keyboard.press('ArrowLeft')
+      await page.keyboard.press('ArrowLeft')
+      await expect.poll(async () => (await state(page)).k).toBeLessThan(k0)
+    },
+  },
+  interpolation: {
+    // Scrub t: to the start (Home), forward (→), to the end (End).
+    async run(page) {
+      await page.keyboard.press('Home')
+      await expect.poll(async () => (await state(page)).t).toBe(0)
+      await page.keyboard.press('ArrowRight')
+      await expect.poll(async () => (await state(page)).t).toBeGreaterThan(0)
+      await page.keyboard.press('End')
+      await expect.poll(async () => (await state(page)).t).toBe(1)
+      await expect(page.locator('.frame-views .view').first()).toHaveAccessibleDescription(/t = 1;/)
+    },
+  },
+  quaternions: {
+    route: 'quaternions?part=rotation',
+    // Turn the angle θ with the arrows (the axis knob's keyboard path).
+    async run(page) {
+      const theta = (await state(page)).thetaDegrees as number
+      await page.keyboard.press('ArrowRight')
+      await expect.poll(async () => (await state(page)).thetaDegrees).toBeGreaterThan(theta)
+    },
+  },
+}
+
+for (const id of SCENE_IDS) {
+  test(`#/${id}: Tab reaches the view, the camera and the scene's main task by keys alone`, async ({
+    page,
+  }) => {
+    const task = TASKS[id]
+    expect(task, `a keyboard task for #/${id}`).toBeDefined()
+    await openScene(page, task.route ?? id)
+    await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur())
+    const presses = await tabToView(page)
+    expect(presses).toBeGreaterThan(0)
+    const view = page.locator('.frame-views .view').first()
+    await expect(view).toBeFocused()
+    // The ring is drawn (3 px) while the view has the keyboard focus.
+    expect(await view.evaluate((element) => getComputedStyle(element).outlineWidth)).toBe('3px')
+
+    // A scene that moves its camera by itself (the scale scene's drift) is paused first, with space.
+    if ((await inspect<{ state: State }>(page)).state.drift === true) {
+      await page.keyboard.press(' ')
+      await expect.poll(async () => (await state(page)).drift).toBe(false)
+    }
+    // The camera: Shift + → orbits in every scene but the gimbal's (whose arrows turn the aircraft); + zooms; Home
+    // (or 0 where the scene takes Home) puts it back.
+    const start = await camera(page)
+    if (id !== 'gimbal') {
+      await page.keyboard.press('Shift+ArrowRight')
+      await expect.poll(() => camera(page)).not.toEqual(start)
+    }
+    await page.keyboard.press('+')
+    await expect.poll(async () => Math.hypot(...(await camera(page)))).toBeLessThan(Math.hypot(...start))
+    await page.keyboard.press('0')
+    await expect
+      .poll(async () => (await camera(page)).map((v) => Number(v.toFixed(9))))
+      .toEqual(start.map((v) => Number(v.toFixed(9))))
+
+    await task.run(page)
+    // The focus is still where the person left it: no key moved it away or trapped it.
+    await expect(view).toBeFocused()
+    await page.keyboard.press('Tab')
+    await expect(view).not.toBeFocused()
+  })
+}
