@@ -58,7 +58,7 @@ export function createHelpDialog(options: HelpOptions): HTMLElement {
         el('h3', { text: t('cameraTitle') }),
         el(
           'dl',
-          { className: 'shortcut-list' },
+          { className: 'camera-keys' },
           CAMERA_KEYS.flatMap(({ shown, label }) => [
             el('dt', {}, [el('kbd', { text: shown })]),
             el('dd', { text: t(label) }),

@@ -1,0 +1,54 @@
+/**
+ * axe with the WCAG 2.0 and 2.1 A and AA rules (issue 24) on every scene, in both languages and in every
+ * presentation: the page, the lecture (?lecture=1) and the embed (?embed=1). One browser page per scene and language;
+ * the presentations are reached by navigating it, so each test loads the app once.
+ */
+import AxeBuilder from '@axe-core/playwright'
+import { expect, openScene, test } from './fixtures'
+import { SCENE_IDS } from './scene-ids'
+
+const WCAG_21_AA = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa']
+const PRESENTATIONS = [
+  { name: 'page', params: '' },
+  { name: 'embed', params: 'embed=1' },
+  { name: 'lecture', params: 'lecture=1' },
+] as const
+
+for (const id of SCENE_IDS) {
+  for (const lang of ['pl', 'en'] as const) {
+    test(`#/${id} (${lang}): no WCAG 2.1 A/AA violation in the page, lecture and embed presentations`, async ({
+      page,
+    }) => {
+      const found: string[] = []
+      for (const presentation of PRESENTATIONS) {
+        await openScene(page, presentation.params ? `${id}?${presentation.params}` : id, { lang })
+        // The lecture presentation is read when the app starts: the same address, loaded again.
+        if (presentation.name === 'lecture') {
+          await page.reload()
+          await page.waitForFunction(
+            (scene) => document.body.dataset.scene === scene && document.body.dataset.ready === 'true',
+            id,
+          )
+        }
+        // The shared canvas is the renderer's drawing surface (aria-hidden); the views over it are the images.
+        if (presentation.name !== 'page')
+          await expect(page.locator('html')).toHaveClass(new RegExp(`\\b${presentation.name}\\b`))
+        // label-content-name-mismatch (2.5.3, label in name) is one of axe's experimental rules: asked for by name.
+        const results = await new AxeBuilder({ page })
+          .options({
+            runOnly: { type: 'tag', values: WCAG_21_AA },
+            rules: { 'label-content-name-mismatch': { enabled: true } },
+          })
+          .exclude('.shared-canvas')
+          .analyze()
+        for (const violation of results.violations)
+          found.push(
+            `${presentation.name}: ${violation.id} (${violation.impact}): ${violation.help} — ${violation.nodes
+              .map((node) => node.target.join(' '))
+              .join(', ')}`,
+          )
+      }
+      expect(found).toEqual([])
+    })
+  }
+}
