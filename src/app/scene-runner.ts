@@ -51,9 +51,14 @@ export function runScene(
     bag.dispose()
     throw error
   }
-  const mountedScene = scene
-  describer.mounted(() => mountedScene.playing === true)
   let panel: unknown = null
+  const mountedScene = scene
+  // Playing: the scene's own getter, or (as the host API asks, src/app/shell-port.ts) its inspect().playing.
+  describer.mounted(() =>
+    typeof mountedScene.playing === 'boolean'
+      ? mountedScene.playing
+      : (mountedScene.inspect(panel) as { playing?: unknown } | null)?.playing === true,
+  )
   const loadPanel = panelModules[`../scenes/${definition.meta.id}/panel.ts`]
   const loaded = loadPanel
     ? afterFirstFrame()

@@ -102,7 +102,7 @@ export function createViewDescriber(options: {
       if (view.getAttribute('aria-describedby') !== id) view.setAttribute('aria-describedby', id)
     })
     const milestone = description.milestone
-    if (ready && milestone && milestone !== lastMilestone && isPlaying()) say(milestone)
+    if (ready && milestone && milestone !== lastMilestone && playing()) say(milestone)
     lastMilestone = milestone
   }
 
@@ -111,6 +111,15 @@ export function createViewDescriber(options: {
     const wait = Math.max(0, DESCRIBE_INTERVAL_MS - (performance.now() - lastWrite))
     if (wait === 0) write()
     else writeTimer = setTimeout(write, wait)
+  }
+
+  /** Whether the scene plays; a scene that cannot tell (its inspect threw) counts as still. */
+  const playing = (): boolean => {
+    try {
+      return isPlaying()
+    } catch {
+      return false
+    }
   }
 
   const say = (text: string): void => {
@@ -123,7 +132,7 @@ export function createViewDescriber(options: {
   const settle = (): void => {
     settleTimer = undefined
     if (disposed || !unsaid) return
-    if (isPlaying()) {
+    if (playing()) {
       watchPlaying()
       return
     }
@@ -138,7 +147,7 @@ export function createViewDescriber(options: {
   const watchPlaying = (): void => {
     if (playPoll !== undefined) return
     playPoll = setInterval(() => {
-      if (isPlaying()) return
+      if (playing()) return
       clearInterval(playPoll)
       playPoll = undefined
       settle()
@@ -160,7 +169,7 @@ export function createViewDescriber(options: {
       write()
       ready = true
       // Started playing by itself (not under prefers-reduced-motion): said when it stops.
-      if (isPlaying()) {
+      if (playing()) {
         unsaid = true
         watchPlaying()
       }
