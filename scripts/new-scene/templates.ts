@@ -248,6 +248,7 @@ export const exercises: readonly ExerciseDefinition[] = [radians]
 import { defineScene } from '../../app/scene'
 import { translator } from '../../app/i18n'
 import { createSceneState } from '../../ui/scene-state'
+import { describe } from './describe'
 import { meta } from './meta'
 import type { ${Name}Panel, ${Name}Scene } from './panel'
 import { PRESETS, decode, defaults, encode, type ${Name}State } from './state'
@@ -259,7 +260,7 @@ const STEP_DEGREES = 15
 
 export default defineScene<${Name}State, ${Name}Scene, ${Name}Panel>(
   meta,
-  { defaults, decode, encode },
+  { defaults, decode, encode, describe },
   (context, initial) => {
     const t = translator(strings, context.lang)
     const { view: element } = context.frame.addView({ label: t('view') })
@@ -280,6 +281,28 @@ export default defineScene<${Name}State, ${Name}Scene, ${Name}Panel>(
     }
   },
 )
+`,
+    [`${dir}/describe.ts`]: `/** #/${id}'s words for screen readers (src/app/view-descriptions.ts writes them): what the view shows now. */
+import type { Lang } from '../../app/i18n'
+import type { SceneDescription } from '../../app/scene'
+import { formatDegrees } from '../../ui/format'
+import type { ${Name}State } from './state'
+
+const WORDS = {
+  pl: {
+    cube: 'Sześcian obrócony wokół osi pionowej o',
+    summary: 'Sześcian obracany o kąt. Pole i suwak zmieniają kąt.',
+  },
+  en: {
+    cube: 'A cube turned about the vertical axis by',
+    summary: 'A cube turned by an angle. The field and the slider change it.',
+  },
+} as const
+
+export function describe(state: ${Name}State, lang: Lang): SceneDescription {
+  const view = \`\${WORDS[lang].cube} \${formatDegrees(state.angleDegrees, lang, { style: 'trim' })}.\`
+  return { views: [view], summary: \`\${WORDS[lang].summary} \${view}\` }
+}
 `,
     [`tests/${id}/state.test.ts`]: `import { describe, expect, it } from 'vitest'
 import { decode, defaults, encode } from '../../src/scenes/${id}/state'
