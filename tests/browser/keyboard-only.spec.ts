@@ -160,5 +160,11 @@ for (const id of SCENE_IDS) {
     await expect(view).toBeFocused()
     await page.keyboard.press('Tab')
     await expect(view).not.toBeFocused()
+    // The help lists the camera's keys, and Esc closes it.
+    await page.keyboard.press('?')
+    const help = page.getByRole('dialog')
+    await expect(help.locator('.camera-keys dt')).toHaveText(['← → ↑ ↓', '+ −', 'Home / 0'])
+    await page.keyboard.press('Escape')
+    await expect(help).toHaveCount(0)
   })
 }
