@@ -7,6 +7,8 @@ import { DisposeBag } from '../render/dispose'
 import { afterFirstFrame } from '../ui/after-first-frame'
 import { loadLanguage } from './i18n'
 import type { AnySceneDefinition, PanelModule, SceneContext, SceneInstance, SceneKey } from './scene'
+import { createViewDescriber } from './view-descriptions'
+import './accessibility.css'
 
 /**
  * Each scene's panel (src/scenes/<id>/panel.ts), found in its folder: a chunk of its own per scene, imported only
@@ -34,7 +36,19 @@ export function runScene(
   initial: unknown,
 ): RunningScene {
   const bag = new DisposeBag()
-  const full: SceneContext<unknown> = { ...context, bag }
+  // What the views show, for screen readers (src/app/view-descriptions.ts): told of every change the scene reports.
+  const describer = createViewDescriber({
+    ...context,
+    describe: definition.describe,
+    sceneId: definition.meta.id,
+    initial,
+  })
+  bag.add(() => describer.dispose())
+  const stateChanged = (state: unknown): void => {
+    context.stateChanged(state)
+    describer.changed(state)
+  }
+  const full: SceneContext<unknown> = { ...context, stateChanged, bag }
   let scene
   try {
     scene = definition.mount(full, initial)
@@ -43,6 +57,13 @@ export function runScene(
     throw error
   }
   let panel: unknown = null
+  const mountedScene = scene
+  // Playing: the scene's own getter, or (as the host API asks, src/app/shell-port.ts) its inspect().playing.
+  describer.mounted(() =>
+    typeof mountedScene.playing === 'boolean'
+      ? mountedScene.playing
+      : (mountedScene.inspect(panel) as { playing?: unknown } | null)?.playing === true,
+  )
   const loadPanel = panelModules[`../scenes/${definition.meta.id}/panel.ts`]
   const loaded = loadPanel
     ? afterFirstFrame()

@@ -30,12 +30,13 @@ import type { InterpolationScene } from './panel'
 import { snapshot } from './inspect'
 import { interpolationKeys, steppedTime } from './keys'
 import { createPresetApplier } from './presets'
+import { describe } from './describe'
 import { meta } from './meta'
 import './interpolation.css'
 
 export default defineScene<InterpolationState, InterpolationScene>(
   meta,
-  { defaults, decode, encode },
+  { defaults, decode, encode, describe },
   (context, initial) => {
     const { lang, frame } = context
     const t = translator(strings, lang)

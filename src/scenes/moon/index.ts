@@ -1,11 +1,8 @@
 /**
- * #/moon — Akumulacja błędów zaokrągleń (DIGEST §1): the moon orbiting the earth 5° a frame, computed by the
- * lecture's three methods and by (b) as WebGL code writes it, side by side, at float64, float32 or k mantissa bits.
- *
- * Wiring only: the simulation (model.ts, pure and tested in node), the four linked views (view.ts), the time
- * controls (runner.ts), the toolbar, bands, readouts and controls (panel.ts), and the plot and pseudocode
- * (notes.ts), all driven through one state store. The frame loads the panel and the notes after the first
- * frame (docs/scenes.md); the scene tells them what is not state through signals (MoonScene's events).
+ * #/moon — Akumulacja błędów zaokrągleń (DIGEST §1): the moon orbiting the earth 5° a frame, by the lecture's three
+ * methods and by (b) as WebGL code writes it, side by side, at float64, float32 or k mantissa bits. Wiring only: the
+ * simulation (model.ts, pure), the four linked views (cards.ts, view.ts), the time controls (runner.ts), the panel
+ * and the notes (panel.ts, notes.ts, loaded after the first frame), one state store, and signals (events.ts).
  */
 import { translator } from '../../app/i18n'
 import { defineScene } from '../../app/scene'
@@ -18,6 +15,7 @@ import type { MethodId } from './settings'
 import { MoonSimulation } from './simulation'
 import type { MoonScene } from './panel'
 import { createPanelActions, moonKeys } from './actions'
+import { describe } from './describe'
 import { meta } from './meta'
 import { createMoonRunner } from './runner'
 import { createProgressOverlay } from './progress-overlay'
@@ -40,7 +38,8 @@ import { createMoonEvents } from './events'
 import { snapshot } from './inspect'
 import './moon.css'
 
-export default defineScene<MoonState, MoonScene>(meta, { defaults, decode, encode }, (context, initial) => {
+const codec = { defaults, decode, encode, describe }
+export default defineScene<MoonState, MoonScene>(meta, codec, (context, initial) => {
   const t = translator(strings, context.lang)
   const { bag } = context
   const events = createMoonEvents()
