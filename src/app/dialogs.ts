@@ -1,5 +1,6 @@
 /**
- * The shell's two dialogs: help (?, src/app/help-dialog.ts) and share (s, src/app/share-dialog.ts). Each
+ * The shell's dialogs: help (?, src/app/help-dialog.ts), share (s, src/app/share-dialog.ts) and export (e,
+ * src/app/export/export-dialog.ts). Each
  * loads on first use, so the shell's first chunk (read before a scene's first frame) carries neither.
  */
 import type { ShellView } from './shell-context'
@@ -79,5 +80,20 @@ export class Dialogs {
         }),
       )
       .catch((error: unknown) => console.warn('share dialog failed to load', error))
+  }
+
+  toggleExport(): void {
+    const scene = this.view.mounted
+    if (!scene) return
+    import('./export/export-dialog')
+      .then(({ toggleExportDialog }) =>
+        toggleExportDialog({
+          lang: this.view.lang,
+          scene,
+          renderer: this.view.renderer,
+          shown: () => this.view.mounted,
+        }),
+      )
+      .catch((error: unknown) => console.warn('export dialog failed to load', error))
   }
 }

@@ -16,6 +16,7 @@ export const helpStrings = defineStrings({
     keyPanel: 'pokaż / ukryj panel sterowania',
     keyShare: 'udostępnij ten widok: link, kod do osadzenia, kod QR',
     keyNeighbour: 'poprzednia / następna scena',
+    keyExport: 'eksport: obraz PNG, film WebM, liczby CSV',
   },
   en: {
     helpTitle: 'Keyboard shortcuts',
@@ -31,6 +32,7 @@ export const helpStrings = defineStrings({
     keyPanel: 'show / hide the control panel',
     keyShare: 'share this view: link, embed code, QR code',
     keyNeighbour: 'previous / next scene',
+    keyExport: 'export: PNG image, WebM clip, CSV numbers',
   },
 })
 

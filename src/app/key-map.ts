@@ -22,6 +22,8 @@ export interface ShellActions {
   panel(): void
   language(): void
   share(): void
+  /** The export dialog (src/app/export). */
+  exportDialog(): void
   help(): void
   /** False where there is no neighbour to go to (the key is then left to the browser). */
   neighbour(direction: 1 | -1): boolean
@@ -44,6 +46,7 @@ export const SHELL_KEYS: readonly ShellKeyBinding[] = [
   { keys: ['c'], action: 'panel', label: 'keyPanel', inScene: true },
   { keys: ['l'], action: 'language', label: 'keyLanguage', inScene: false },
   { keys: ['s'], action: 'share', label: 'keyShare', inScene: true },
+  { keys: ['e'], action: 'exportDialog', label: 'keyExport', inScene: true },
   { keys: ['[', ']'], action: 'neighbour', label: 'keyNeighbour', inScene: false },
   { keys: ['?'], action: 'help', label: 'keyHelp', inScene: false },
 ]

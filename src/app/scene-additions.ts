@@ -13,6 +13,7 @@ export interface AdditionsShell {
   readonly view: ShellView
   panelOpen(): boolean
   toggleShare(): void
+  toggleExport(): void
   toggleFullscreen(): void
   togglePanel(open?: boolean): void
   /** The full app at the scene's current state. */
@@ -36,6 +37,7 @@ export async function addShellTools(shell: AdditionsShell, mounted: ShownScene):
     embed,
     panelOpen: () => shell.panelOpen(),
     toggleShare: () => shell.toggleShare(),
+    toggleExport: () => shell.toggleExport(),
     toggleFullscreen: () => shell.toggleFullscreen(),
     togglePanel: () => shell.togglePanel(),
     appAddress: () => shell.appAddress(),

@@ -1,5 +1,5 @@
 /**
- * The shell's part of a scene's toolbar: the presets menu, share, fullscreen, the side panel and (embedded)
+ * The shell's part of a scene's toolbar: the presets menu, share, export, fullscreen, the side panel and (embedded)
  * the link out to the full app. It loads after the scene's first frame (src/ui/after-first-frame.ts), like
  * the scene's own panel; the page is marked ready only once it is in place.
  */
@@ -8,6 +8,7 @@ import { translator } from './i18n'
 import type { SceneInstance } from './scene'
 import type { ShellKey } from './strings'
 import { shareStrings } from './share-strings'
+import { exportButtonStrings } from './export/button-strings'
 import { button, el } from '../ui/dom'
 import { icon } from '../ui/icons'
 
@@ -19,6 +20,7 @@ export interface ShellToolsOptions {
   embed: boolean
   panelOpen(): boolean
   toggleShare(): void
+  toggleExport(): void
   toggleFullscreen(): void
   togglePanel(): void
   /** The full app at the scene's current state. */
@@ -55,6 +57,17 @@ export function buildShellTools(options: ShellToolsOptions): HTMLElement[] {
   })
   shareButton.append(icon('share'), el('span', { className: 'tool-label', text: share('shareButton') }))
   tools.push(shareButton)
+  const exportText = translator(exportButtonStrings, options.lang)
+  const exportButton = button('', options.toggleExport, {
+    class: 'tool-export',
+    'aria-label': exportText('exportLabel'),
+    title: exportText('exportLabel'),
+  })
+  exportButton.append(
+    icon('download'),
+    el('span', { className: 'tool-label', text: exportText('exportButton') }),
+  )
+  tools.push(exportButton)
   const fullscreenButton = button('', options.toggleFullscreen, {
     class: 'tool-fullscreen',
     'aria-label': t('fullscreenLabel'),

@@ -156,6 +156,11 @@ export class SharedRenderer {
     }
   }
 
+  /** The views, in the order they were added (the export dialog draws them off screen, src/app/export). */
+  viewList(): readonly View[] {
+    return [...this.views]
+  }
+
   /**
    * The cameras of the views, in the order the views were added: a language switch re-mounts the scene,
    * and the person's orbit and zoom should survive it.

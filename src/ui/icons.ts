@@ -10,6 +10,8 @@ const PATHS = {
   /** Three joined dots: share. */
   share:
     'M18 5.5a2.5 2.5 0 1 1-.01 0M6 12a2.5 2.5 0 1 1-.01 0M18 18.5a2.5 2.5 0 1 1-.01 0M8.3 10.8l7.4-4.1M8.3 13.2l7.4 4.1',
+  /** An arrow into a tray: export. */
+  download: 'M12 3v12M7 10l5 5 5-5M4 20h16',
   /** Three sliders: the controls tab. */
   controls: 'M4 6h16M4 12h16M4 18h16M9 3.5v5M15 9.5v5M7 15.5v5',
   /** A page with lines: the notes tab. */

@@ -23,6 +23,7 @@ const DOCUMENTED: [key: string, action: string][] = [
   ['c', 'panel'],
   ['l', 'language'],
   ['s', 'share'],
+  ['e', 'exportDialog'],
   ['[', 'neighbour -1'],
   [']', 'neighbour 1'],
   ['?', 'help'],
@@ -49,6 +50,7 @@ function context(instance: SceneInstance | null, scene = instance !== null) {
     panel: () => void ran.push('panel'),
     language: () => void ran.push('language'),
     share: () => void ran.push('share'),
+    exportDialog: () => void ran.push('exportDialog'),
     help: () => void ran.push('help'),
     neighbour: (direction) => (ran.push(`neighbour ${direction}`), true),
   }
@@ -96,10 +98,10 @@ describe('the shell’s keys', () => {
     expect(taken).toEqual([])
   })
 
-  it('c and s wait for a scene; the others work on the home page too', () => {
+  it('c, s and e wait for a scene; the others work on the home page too', () => {
     for (const [key, action] of DOCUMENTED) {
       const { keys, ran } = context(null)
-      const needsScene = key === 'c' || key === 's'
+      const needsScene = key === 'c' || key === 's' || key === 'e'
       expect(handleKey(press(key), keys), key).toBe(!needsScene)
       expect(ran, key).toEqual(needsScene ? [] : [action])
     }
@@ -160,7 +162,7 @@ describe('a scene’s declared shortcuts', () => {
     const error = vi.spyOn(console, 'error').mockImplementation(() => {})
     reportKeyClashes('demo', greedyScene().instance)
     expect(error).toHaveBeenCalledTimes(1)
-    expect(String(error.mock.calls[0][0])).toMatch(/demo.*f, c, l, s, \[, \], \?/)
+    expect(String(error.mock.calls[0][0])).toMatch(/demo.*f, c, l, s, e, \[, \], \?/)
     error.mockClear()
     reportKeyClashes('demo', { inspect: () => null, shortcuts: [{ key: 'h', label: '' }] })
     expect(error).not.toHaveBeenCalled()

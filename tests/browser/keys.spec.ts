@@ -8,7 +8,7 @@ import { test, expect, openScene } from './fixtures'
 import { SCENE_IDS } from './scene-ids'
 
 /** The shell's keys as the help writes them (README, "Keyboard (lecture mode)"). */
-const SHELL_ROWS = ['f', 'c', 'l', 's', '[ ]', '?']
+const SHELL_ROWS = ['f', 'c', 'l', 's', 'e', '[ ]', '?']
 
 for (const id of SCENE_IDS) {
   test(`#/${id}: s opens Share, c the panel, and the help lists every shell key once`, async ({ page }) => {
@@ -24,7 +24,7 @@ for (const id of SCENE_IDS) {
         `${id}: ${rows.join(' | ')}`,
       ).toHaveLength(1)
     const words = rows.flatMap((row) => row.split(/\s+|\//)).filter(Boolean)
-    for (const key of ['f', 'c', 'l', 's', '[', ']', '?'])
+    for (const key of ['f', 'c', 'l', 's', 'e', '[', ']', '?'])
       expect(
         words.filter((word) => word === key),
         `${id}: ${key} in ${rows.join(' | ')}`,

@@ -147,6 +147,16 @@ const DEMO_SWING_DEGREES = 50
  * the same axis as before; both — the first and third angles turn together, one compensating the other, and the
  * aircraft stays still while the rings turn (one orientation, many names).
  */
+/** How long the lock demonstration runs from `start` (demoAngles is 'done' from then on): a clip of it lasts this long. */
+export function demoSeconds(start: readonly number[], order: Order, kind: AngleKind): number {
+  return (
+    toLockSeconds(lockInfo(start, order, kind)) + DEMO_SECONDS.first + DEMO_SECONDS.third + DEMO_SECONDS.both
+  )
+}
+
+/** The demonstration's turn into the lock, where the start is not already in it. */
+const toLockSeconds = (lock: LockInfo): number => (lock.distanceDegrees > 1e-9 ? DEMO_SECONDS.toLock : 0)
+
 export function demoAngles(
   start: readonly number[],
   order: Order,
@@ -154,8 +164,7 @@ export function demoAngles(
   time: number,
 ): { angles: [number, number, number]; phase: DemoPhase } {
   const lock = lockInfo(start, order, kind)
-  const needsMove = lock.distanceDegrees > 1e-9
-  const toLock = needsMove ? DEMO_SECONDS.toLock : 0
+  const toLock = toLockSeconds(lock)
   const locked: [number, number, number] = [start[0], lock.nearestDegrees, start[2]]
   const swing = (phaseTime: number, duration: number): number =>
     DEMO_SWING_DEGREES * Math.sin(Math.PI * Math.min(Math.max(phaseTime / duration, 0), 1))

@@ -1,0 +1,347 @@
+/**
+ * The export dialog (the toolbar's Export button, or `e`), written once for every scene: the figure as PNG, a
+ * clip of the scene's motion as WebM, the numbers behind the view as CSV. A scene declares only its data in its
+ * folder (src/scenes/<id>/export.ts, SceneExport in ./table.ts); the dialog draws (./figure.ts), encodes
+ * (./clip.ts), formats (./csv.ts) and downloads.
+ *
+ * It loads on first use (the shell imports it dynamically), with webm-muxer, so no scene's first frame waits for it.
+ * Whatever fails (a size the GPU cannot make, a lost context, a cancelled clip) is said in the dialog; the scene
+ * stays as it was.
+ */
+import type { Lang } from '../i18n'
+import { translator } from '../i18n'
+import type { SharedRenderer } from '../../render/renderer'
+import type { ShownScene } from '../shell-context'
+import { button, el, uniqueId } from '../../ui/controls'
+import { CLIP_FPS, ClipCancelled, canEncodeVideo, encodeClip } from './clip'
+import { formatCsv } from './csv'
+import { fileName } from './file-name'
+import { exportStrings } from './export-strings'
+import { FigureFailure, drawFigure, type FigureView } from './figure'
+import { snapshotTable } from './snapshot-table'
+import { MAX_CLIP_SECONDS, type SceneExport } from './table'
+import './export.css'
+
+/** Each scene's declaration, found in its folder: a chunk of its own, loaded when the dialog opens. */
+const declarations = import.meta.glob<{ default: SceneExport<unknown> }>('../../scenes/*/export.ts')
+
+export interface ExportDialogOptions {
+  readonly lang: Lang
+  /** The scene shown when the dialog opened. */
+  readonly scene: ShownScene
+  readonly renderer: SharedRenderer | null | undefined
+  /** The scene shown now (a clip stops when the scene is left). */
+  shown(): ShownScene | null
+}
+
+const PNG_SIZES = [null, { width: 1920, height: 1080 }, { width: 3840, height: 2160 }] as const
+const CLIP_SIZES = [null, { width: 1920, height: 1080 }] as const
+
+let open: { close(): void } | null = null
+
+/** Opens the dialog, or closes it where it is open. */
+export async function toggleExportDialog(options: ExportDialogOptions): Promise<void> {
+  if (open) return open.close()
+  const load = declarations[`../../scenes/${options.scene.entry.id}/export.ts`]
+  const declared: SceneExport<unknown> = load ? (await load()).default : {}
+  if (open || options.shown() !== options.scene) return // opened twice, or the scene left while it loaded
+  open = createExportDialog(options, declared)
+}
+
+function download(blob: Blob, name: string): void {
+  const url = URL.createObjectURL(blob)
+  const link = el('a', { attrs: { href: url, download: name } })
+  document.body.append(link)
+  link.click()
+  link.remove()
+  // The download has its own copy once it started; the address is freed after this task.
+  setTimeout(() => URL.revokeObjectURL(url), 0)
+}
+
+/** An even size (VP8 wants even sides), at least 2×2. */
+const even = (n: number): number => Math.max(2, Math.floor(n / 2) * 2)
+
+function createExportDialog(options: ExportDialogOptions, declared: SceneExport<unknown>): { close(): void } {
+  const { lang, scene } = options
+  const t = translator(exportStrings, lang)
+  const instance = scene.instance as unknown
+  const returnFocus = document.activeElement as HTMLElement | null
+  const windowSize = (): { width: number; height: number } => ({
+    width: even(options.renderer?.canvas.clientWidth || window.innerWidth),
+    height: even(options.renderer?.canvas.clientHeight || window.innerHeight),
+  })
+  const stateText = (): string => {
+    if (declared.fileState) return declared.fileState(instance)
+    try {
+      return [...scene.definition.encode(scene.state).values()].join('_')
+    } catch {
+      return ''
+    }
+  }
+  const message = el('p', { className: 'export-message', attrs: { role: 'status', 'aria-live': 'polite' } })
+  const say = (text: string, failure = false): void => {
+    message.textContent = text
+    message.classList.toggle('export-failure', failure)
+  }
+  const sayFigureFailure = (error: unknown, size: { width: number; height: number }): void => {
+    if (error instanceof FigureFailure)
+      say(error.reason === 'lost' ? t('contextLost') : t('sizeTooLarge', sizeVars(size)), true)
+    else say(t('failed', { reason: error instanceof Error ? error.message : String(error) }), true)
+  }
+
+  // ----- the views -----
+  const viewsOnScreen = (): FigureView[] => {
+    const renderer = options.renderer
+    if (!renderer) return []
+    return renderer
+      .viewList()
+      .filter((view) => scene.frame.views.contains(view.element))
+      .map((view) => {
+        const rect = view.element.getBoundingClientRect()
+        const band = view.element.parentElement?.querySelector('.view-band')
+        const caption = [view.element.getAttribute('aria-label'), band?.textContent]
+          .map((text) => (text ?? '').replace(/\s+/g, ' ').trim())
+          .filter(Boolean)
+          .join(' — ')
+        const style = getComputedStyle(view.element)
+        return {
+          view,
+          caption,
+          rect: { left: rect.left, top: rect.top },
+          background: opaque(style.backgroundColor) ?? pageBackground(),
+          captionColor: getComputedStyle(band ?? view.element).color,
+        }
+      })
+  }
+  const views = viewsOnScreen()
+  const viewSelect = el('select', { className: 'export-views', attrs: { id: uniqueId('export-views') } }, [
+    el('option', { text: t('allViews'), attrs: { value: 'all' } }),
+    ...views.map((part, index) =>
+      el('option', {
+        text: part.view.element.getAttribute('aria-label') ?? String(index + 1),
+        attrs: { value: String(index) },
+      }),
+    ),
+  ])
+  const chosenViews = (): FigureView[] => {
+    const all = viewsOnScreen()
+    if (viewSelect.value === 'all') return all
+    const one = all[Number(viewSelect.value)]
+    return one ? [one] : all
+  }
+  const sizeOptions = (sizes: readonly ({ width: number; height: number } | null)[]): HTMLOptionElement[] =>
+    sizes.map((size, index) =>
+      el('option', {
+        text: size ? `${size.width}×${size.height}` : t('windowSize', sizeVars(windowSize())),
+        attrs: { value: String(index) },
+      }),
+    )
+  const chosenSize = (select: HTMLSelectElement, sizes: typeof PNG_SIZES | typeof CLIP_SIZES) =>
+    sizes[Number(select.value)] ?? windowSize()
+
+  // ----- PNG -----
+  const pngSize = el(
+    'select',
+    { className: 'export-png-size', attrs: { id: uniqueId('export-size') } },
+    sizeOptions(PNG_SIZES),
+  )
+  pngSize.value = '1'
+  const transparent = el('input', { attrs: { type: 'checkbox', id: uniqueId('export-transparent') } })
+  const pngButton = button(t('downloadPng'), () => savePng(), { class: 'export-png' })
+  const savePng = (): void => {
+    if (recording) return say(t('busy'), true)
+    const renderer = options.renderer
+    const size = chosenSize(pngSize, PNG_SIZES)
+    if (!renderer) return say(t('contextLost'), true)
+    const canvas = document.createElement('canvas')
+    try {
+      drawFigure(renderer, chosenViews(), figureOptions(size, transparent.checked, true), canvas)
+    } catch (error) {
+      canvas.width = canvas.height = 0
+      return sayFigureFailure(error, size)
+    }
+    const name = fileName(scene.entry.id, stateText(), 'png')
+    canvas.toBlob((blob) => {
+      canvas.width = canvas.height = 0
+      if (!blob) return say(t('sizeTooLarge', sizeVars(size)), true)
+      download(blob, name)
+      say(t('done', { file: name }))
+    }, 'image/png')
+  }
+
+  // ----- WebM -----
+  const motion = declared.motion
+  const seconds = motion ? Math.min(MAX_CLIP_SECONDS, Math.max(1 / CLIP_FPS, motion.seconds(instance))) : 0
+  const frames = Math.max(1, Math.round(seconds * CLIP_FPS))
+  const clipSize = el(
+    'select',
+    { className: 'export-clip-size', attrs: { id: uniqueId('export-clip-size') } },
+    sizeOptions(CLIP_SIZES),
+  )
+  const progress = el('progress', {
+    className: 'export-progress',
+    attrs: { max: String(frames), value: '0', 'aria-label': t('clipProgress') },
+  })
+  progress.hidden = true
+  const clipButton = button(t('recordWebm'), () => void recordClip(), { class: 'export-webm' })
+  const cancelButton = button(t('cancel'), () => controller?.abort(), { class: 'export-cancel' })
+  cancelButton.hidden = true
+  let recording = false
+  let controller: AbortController | null = null
+  const clipNote = !motion
+    ? t('noMotion')
+    : !canEncodeVideo()
+      ? t('noEncoder')
+      : t('clipAbout', {
+          seconds: String(Math.round(seconds * 10) / 10).replace('.', lang === 'pl' ? ',' : '.'),
+        })
+  clipButton.disabled = !motion || !canEncodeVideo()
+  const recordClip = async (): Promise<void> => {
+    const renderer = options.renderer
+    if (!motion || recording || !renderer) return
+    const size = chosenSize(clipSize, CLIP_SIZES)
+    recording = true
+    controller = new AbortController()
+    const signal = controller.signal
+    clipButton.disabled = pngButton.disabled = true
+    cancelButton.hidden = progress.hidden = false
+    progress.value = 0
+    const clip = motion.start(instance)
+    const canvas = document.createElement('canvas')
+    const scratch = {}
+    const name = fileName(scene.entry.id, stateText(), 'webm')
+    try {
+      const blob = await encodeClip({
+        ...size,
+        frames,
+        signal,
+        draw: async (index) => {
+          await clip.at(index / CLIP_FPS)
+          if (options.shown() !== scene || closed) controller?.abort()
+          if (signal.aborted) throw new ClipCancelled()
+          drawFigure(renderer, chosenViews(), figureOptions(size, false, true), canvas, scratch)
+          return canvas
+        },
+        progress: (done) => {
+          progress.value = done
+          say(t('recording', { frame: String(done), frames: String(frames) }))
+        },
+      })
+      download(blob, name)
+      say(t('done', { file: name }))
+    } catch (error) {
+      if (error instanceof ClipCancelled || signal.aborted) say(t('cancelled'))
+      else sayFigureFailure(error, size)
+    } finally {
+      canvas.width = canvas.height = 0
+      if (options.shown() === scene) clip.restore()
+      recording = false
+      controller = null
+      clipButton.disabled = pngButton.disabled = false
+      cancelButton.hidden = progress.hidden = true
+    }
+  }
+
+  // ----- CSV -----
+  const csvButton = button(t('downloadCsv'), () => saveCsv(), { class: 'export-csv' })
+  const saveCsv = (): void => {
+    try {
+      const snapshot = scene.instance?.inspect() ?? null
+      const table = declared.table?.(instance, snapshot, lang) ?? snapshotTable(snapshot, lang)
+      const name = fileName(scene.entry.id, stateText(), 'csv')
+      // The byte order mark tells Excel the file is UTF-8 (°, ą, ‖ in the header).
+      download(new Blob(['\uFEFF', formatCsv(table, lang)], { type: 'text/csv;charset=utf-8' }), name)
+      say(t('done', { file: name }))
+    } catch (error) {
+      say(t('failed', { reason: error instanceof Error ? error.message : String(error) }), true)
+    }
+  }
+
+  // ----- the dialog -----
+  const titleId = uniqueId('export-title')
+  const field = (label: string, control: HTMLElement): HTMLElement =>
+    el('span', { className: 'export-field' }, [
+      el('label', { text: label, attrs: { for: control.id } }),
+      control,
+    ])
+  const element = el(
+    'div',
+    {
+      className: 'export-dialog',
+      attrs: { role: 'dialog', 'aria-modal': 'true', 'aria-labelledby': titleId },
+    },
+    [
+      el('h2', { text: t('title'), attrs: { id: titleId } }),
+      el('section', { className: 'export-section' }, [
+        el('h3', { text: t('figure') }),
+        el('div', { className: 'export-row' }, [
+          views.length > 1 ? field(t('whichViews'), viewSelect) : null,
+          field(t('size'), pngSize),
+          el('span', { className: 'export-field' }, [
+            transparent,
+            el('label', { text: t('transparent'), attrs: { for: transparent.id } }),
+          ]),
+        ]),
+        pngButton,
+      ]),
+      el('section', { className: 'export-section' }, [
+        el('h3', { text: t('clip') }),
+        el('p', { className: 'export-note', text: clipNote }),
+        el('div', { className: 'export-row' }, [field(t('size'), clipSize)]),
+        el('div', { className: 'export-row' }, [clipButton, progress, cancelButton]),
+      ]),
+      el('section', { className: 'export-section' }, [
+        el('h3', { text: t('table') }),
+        el('p', { className: 'export-note', text: t('tableAbout') }),
+        csvButton,
+      ]),
+      message,
+      button(t('close'), () => close(), { class: 'export-close' }),
+    ],
+  )
+  const backdrop = el('div', { className: 'export-backdrop' })
+  let closed = false
+  const close = (): void => {
+    if (closed) return
+    closed = true
+    controller?.abort()
+    element.remove()
+    backdrop.remove()
+    window.removeEventListener('hashchange', close)
+    if (open === dialog) open = null
+    returnFocus?.focus?.({ preventScroll: true })
+  }
+  element.addEventListener('keydown', (event) => {
+    if (event.key !== 'Escape') return
+    event.stopPropagation()
+    close()
+  })
+  backdrop.addEventListener('click', () => close())
+  window.addEventListener('hashchange', close)
+  document.body.append(backdrop, element)
+  pngButton.focus()
+  const dialog = { close }
+  return dialog
+}
+
+const sizeVars = (size: { width: number; height: number }): Record<string, string> => ({
+  width: String(size.width),
+  height: String(size.height),
+})
+
+function figureOptions(size: { width: number; height: number }, transparent: boolean, captions: boolean) {
+  return { ...size, transparent, captions, pageBackground: pageBackground() }
+}
+
+/** A CSS colour where it is not transparent. */
+function opaque(color: string): string | null {
+  return color === 'transparent' || /rgba\(.*,\s*0\)$/.test(color) ? null : color
+}
+
+function pageBackground(): string {
+  return (
+    opaque(getComputedStyle(document.body).backgroundColor) ??
+    opaque(getComputedStyle(document.documentElement).backgroundColor) ??
+    '#ffffff'
+  )
+}
