@@ -83,17 +83,9 @@ export class Dialogs {
   }
 
   toggleExport(): void {
-    const scene = this.view.mounted
-    if (!scene) return
+    if (!this.view.mounted) return
     import('./export/export-dialog')
-      .then(({ toggleExportDialog }) =>
-        toggleExportDialog({
-          lang: this.view.lang,
-          scene,
-          renderer: this.view.renderer,
-          shown: () => this.view.mounted,
-        }),
-      )
+      .then(({ toggleExportDialog }) => toggleExportDialog(this.view))
       .catch((error: unknown) => console.warn('export dialog failed to load', error))
   }
 }

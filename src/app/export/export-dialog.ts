@@ -11,7 +11,7 @@
 import type { Lang } from '../i18n'
 import { translator } from '../i18n'
 import type { SharedRenderer } from '../../render/renderer'
-import type { ShownScene } from '../shell-context'
+import type { ShellView, ShownScene } from '../shell-context'
 import { button, el, uniqueId } from '../../ui/controls'
 import { CLIP_FPS, ClipCancelled, canEncodeVideo, encodeClip } from './clip'
 import { formatCsv } from './csv'
@@ -25,7 +25,7 @@ import './export.css'
 /** Each scene's declaration, found in its folder: a chunk of its own, loaded when the dialog opens. */
 const declarations = import.meta.glob<{ default: SceneExport<unknown> }>('../../scenes/*/export.ts')
 
-export interface ExportDialogOptions {
+interface ExportDialogOptions {
   readonly lang: Lang
   /** The scene shown when the dialog opened. */
   readonly scene: ShownScene
@@ -39,12 +39,20 @@ const CLIP_SIZES = [null, { width: 1920, height: 1080 }] as const
 
 let open: { close(): void } | null = null
 
-/** Opens the dialog, or closes it where it is open. */
-export async function toggleExportDialog(options: ExportDialogOptions): Promise<void> {
+/** Opens the dialog for the scene the shell shows, or closes it where it is open. */
+export async function toggleExportDialog(shell: ShellView): Promise<void> {
   if (open) return open.close()
-  const load = declarations[`../../scenes/${options.scene.entry.id}/export.ts`]
+  const scene = shell.mounted
+  if (!scene) return
+  const options: ExportDialogOptions = {
+    lang: shell.lang,
+    scene,
+    renderer: shell.renderer,
+    shown: () => shell.mounted,
+  }
+  const load = declarations[`../../scenes/${scene.entry.id}/export.ts`]
   const declared: SceneExport<unknown> = load ? (await load()).default : {}
-  if (open || options.shown() !== options.scene) return // opened twice, or the scene left while it loaded
+  if (open || shell.mounted !== scene) return // opened twice, or the scene left while it loaded
   open = createExportDialog(options, declared)
 }
 
@@ -99,10 +107,7 @@ function createExportDialog(options: ExportDialogOptions, declared: SceneExport<
       .map((view) => {
         const rect = view.element.getBoundingClientRect()
         const band = view.element.parentElement?.querySelector('.view-band')
-        const caption = [view.element.getAttribute('aria-label'), band?.textContent]
-          .map((text) => (text ?? '').replace(/\s+/g, ' ').trim())
-          .filter(Boolean)
-          .join(' — ')
+        const caption = captionOf(band, view.element.getAttribute('aria-label') ?? '')
         const style = getComputedStyle(view.element)
         return {
           view,
@@ -286,7 +291,10 @@ function createExportDialog(options: ExportDialogOptions, declared: SceneExport<
       ]),
       el('section', { className: 'export-section' }, [
         el('h3', { text: t('clip') }),
-        el('p', { className: 'export-note', text: clipNote }),
+        el('p', {
+          className: `export-note${motion && canEncodeVideo() ? '' : ' export-warning'}`,
+          text: clipNote,
+        }),
         el('div', { className: 'export-row' }, [field(t('size'), clipSize)]),
         el('div', { className: 'export-row' }, [clipButton, progress, cancelButton]),
       ]),
@@ -322,6 +330,20 @@ function createExportDialog(options: ExportDialogOptions, declared: SceneExport<
   pngButton.focus()
   const dialog = { close }
   return dialog
+}
+
+/**
+ * A view's caption in the figure: its band's text as the screen shows it (the band's parts apart, "α = 10,0° (x)
+ * β = 45,0° (y)"), or where the band is empty the view's name up to its first colon or full stop (the rest of an
+ * aria-label tells how to drag, which a figure does not need).
+ */
+function captionOf(band: Element | null | undefined, label: string): string {
+  const clean = (text: string | null): string => (text ?? '').replace(/\s+/g, ' ').trim()
+  const parts = band
+    ? (band.children.length > 0 ? [...band.children] : [band]).map((e) => clean(e.textContent))
+    : []
+  const text = parts.filter(Boolean).join('   ')
+  return text || clean(label.split(/[:.]\s/)[0])
 }
 
 const sizeVars = (size: { width: number; height: number }): Record<string, string> => ({
