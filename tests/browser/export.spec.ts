@@ -82,6 +82,7 @@ function parseCsv(
   const raw = lines.map(split)
   const number = (cell: string): number | null => {
     if (cell === '') return null
+    if (!/^-?(\d|Infinity$|NaN$)/.test(cell)) return null // a text: a name, a unit
     expect(cell, 'the ASCII hyphen-minus, never the true minus').not.toContain('−')
     if (lang === 'pl') expect(cell, 'a decimal comma in Polish').not.toMatch(/\d\.\d/)
     return Number(lang === 'pl' ? cell.replace(',', '.') : cell)
@@ -316,4 +317,48 @@ test('#/moon: a size the GPU cannot make is said in the dialog, and the view sta
   expect(downloads).toEqual([])
   await page.keyboard.press('Escape')
   expect(await pixelSpread(page, '.view', { center: true })).toBeGreaterThan(5)
+})
+
+// The scale's camera drifts (and its measured vertex error with it) unless drift=0.
+for (const route of ['scale?drift=0', 'orthonormalization', 'euler', 'axis-angle', 'quaternions']) {
+  const id = route.split('?')[0]
+  test(`#/${id}: e opens the dialog; the CSV lists inspect()'s numbers, each under its path`, async ({
+    page,
+  }) => {
+    await openScene(page, route, { lang: 'pl' })
+    const shown = await inspect<unknown>(page)
+    const dialog = await openDialog(page, 'pl')
+    const download = await downloadFrom(page, () => dialog.getByRole('button', { name: /CSV/ }).click())
+    const { header, raw, rows } = parseCsv((await bytesOf(download)).toString('utf8'), 'pl')
+    expect(header).toEqual(['wielkość', 'wartość', 'jednostka'])
+    expect(rows.length).toBeGreaterThan(3)
+    const at = (path: string): unknown =>
+      path.split('.').reduce<unknown>((value, key) => (value as Record<string, unknown>)?.[key], shown)
+    raw.slice(1).forEach((row, i) => expect(rows[i][1], row[0]).toBe(at(row[0])))
+    // A quantity named in degrees has the unit °.
+    for (const row of raw.slice(1)) if (/Degrees(\.\d+)?$/.test(row[0])) expect(row[2], row[0]).toBe('°')
+  })
+}
+
+test('#/scale: a scene without motion says so, and its WebM button is off', async ({ page }) => {
+  await openScene(page, 'scale', { lang: 'en' })
+  const dialog = await openDialog(page, 'en')
+  await expect(dialog.getByText('This scene has no motion of its own to record.')).toBeVisible()
+  await expect(dialog.getByRole('button', { name: /WebM/ })).toBeDisabled()
+})
+
+test('#/euler (pl): the clip is the build step by step, three steps of 1.6 s', async ({ page }) => {
+  test.setTimeout(120_000)
+  await page.setViewportSize({ width: 640, height: 400 })
+  await openScene(page, 'euler', { lang: 'pl' })
+  const dialog = await openDialog(page, 'pl')
+  const download = await downloadFrom(
+    page,
+    () => dialog.getByRole('button', { name: /WebM/ }).click(),
+    100_000,
+  )
+  const duration = await clipDuration(page, await bytesOf(download))
+  const frames = 3 * 1.6 * 30
+  expect(duration).toBeGreaterThanOrEqual((frames - 1) / 30 - 0.001)
+  expect(duration).toBeLessThanOrEqual(frames / 30 + 0.001)
 })

@@ -83,6 +83,11 @@ export default defineScene<EulerState, EulerScene, EulerPanel>(
       progress: () => stepper.progress,
       animation: () => ({ running: stepper.running !== null, playing: Boolean(stepper.running?.playing) }),
       rendered,
+      showProgress(progress) {
+        stopAnimation()
+        stepper.progress = progress
+        render()
+      },
       actions: {
         reset: () => goTo(0, false),
         step,

@@ -282,6 +282,8 @@ export interface EulerScene extends MountedScene<EulerPanel> {
   /** The animation's progress (0…3) and whether a step animates or plays. */
   progress(): number
   animation(): { running: boolean; playing: boolean }
+  /** Shows the build at `progress` (0…3, between steps too) without changing the state: the export's clip. */
+  showProgress(progress: number): void
   /** Emitted after every redraw of the views (a change of the state or of the progress). */
   readonly rendered: Signal<[]>
   readonly actions: {
