@@ -153,7 +153,14 @@ function createExportDialog(options: ExportDialogOptions, declared: SceneExport<
   pngSize.value = '1'
   const transparent = el('input', { attrs: { type: 'checkbox', id: uniqueId('export-transparent') } })
   const pngButton = button(t('downloadPng'), () => savePng(), { class: 'export-png' })
+  /** The scene was mounted again (a language switch, a restored context) or left: this dialog is of the old one. */
+  const stale = (): boolean => {
+    if (options.shown() === scene && scene.frame.views.isConnected) return false
+    close()
+    return true
+  }
   const savePng = (): void => {
+    if (stale()) return
     if (recording) return say(t('busy'), true)
     const renderer = options.renderer
     const size = chosenSize(pngSize, PNG_SIZES)
@@ -203,7 +210,7 @@ function createExportDialog(options: ExportDialogOptions, declared: SceneExport<
   clipButton.disabled = !motion || !canEncodeVideo()
   const recordClip = async (): Promise<void> => {
     const renderer = options.renderer
-    if (!motion || recording || !renderer) return
+    if (!motion || recording || !renderer || stale()) return
     const size = chosenSize(clipSize, CLIP_SIZES)
     recording = true
     controller = new AbortController()
@@ -250,6 +257,7 @@ function createExportDialog(options: ExportDialogOptions, declared: SceneExport<
   // ----- CSV -----
   const csvButton = button(t('downloadCsv'), () => saveCsv(), { class: 'export-csv' })
   const saveCsv = (): void => {
+    if (stale()) return
     try {
       const snapshot = scene.instance?.inspect() ?? null
       const table = declared.table?.(instance, snapshot, lang) ?? snapshotTable(snapshot, lang)

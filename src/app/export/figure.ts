@@ -108,7 +108,7 @@ export function drawFigure(
   scratch: { pixels?: Uint8ClampedArray<ArrayBuffer> } = {},
 ): void {
   const { width, height } = options
-  if (renderer.contextLost) throw new FigureFailure('lost')
+  if (renderer.contextLost || parts.length === 0) throw new FigureFailure('lost')
   const cells = layout(parts, options)
   const pixels = readViews(renderer, cells, width, height, scratch)
   out.width = width
