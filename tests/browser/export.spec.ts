@@ -139,10 +139,12 @@ for (const lang of ['en', 'pl'] as const) {
   }
 }
 
-test('#/gimbal: the file is named by the scene and its angles; one view alone at the window size', async ({
+test('#/gimbal: the file is named by the scene and its angles; the window size; no GPU memory left', async ({
   page,
 }) => {
   await openScene(page, 'gimbal?angles=10,90,90', { lang: 'en' })
+  const memory = () => page.evaluate(() => window.animationLab?.memory())
+  const before = await memory()
   const dialog = await openDialog(page, 'en')
   await dialog.getByLabel('Size').first().selectOption({ index: 0 })
   const download = await downloadFrom(page, () => dialog.getByRole('button', { name: /PNG/ }).click())
@@ -151,6 +153,8 @@ test('#/gimbal: the file is named by the scene and its angles; one view alone at
   const viewport = page.viewportSize()!
   expect([image.width, image.height]).toEqual([viewport.width, viewport.height])
   expect(image.spread).toBeGreaterThan(5)
+  // The figure is drawn with what the screen has: no geometry, texture or program is left behind.
+  expect(await memory()).toEqual(before)
   // Esc closes it, and the view is drawn as before.
   await page.keyboard.press('Escape')
   await expect(dialog).toHaveCount(0)
@@ -292,6 +296,21 @@ test('#/gimbal: Cancel stops the clip, says so, saves nothing and puts the angle
   await expect(progress).toBeHidden()
   expect(downloads).toEqual([])
   await expect.poll(async () => (await inspect<{ angles: number[] }>(page)).angles).toEqual([10, 20, 30])
+})
+
+test('#/moon: one view alone fills the figure', async ({ page }) => {
+  await openScene(page, 'moon', { lang: 'en' })
+  const dialog = await openDialog(page, 'en')
+  const views = dialog.getByLabel('Views')
+  // All four views, and each alone.
+  await expect(views.locator('option')).toHaveCount(5)
+  await views.selectOption({ index: 2 })
+  const all = await decodePng(
+    page,
+    await bytesOf(await downloadFrom(page, () => dialog.getByRole('button', { name: /PNG/ }).click())),
+  )
+  expect([all.width, all.height]).toEqual([1920, 1080])
+  expect(all.spread).toBeGreaterThan(5)
 })
 
 test('#/moon: a size the GPU cannot make is said in the dialog, and the view stays', async ({ page }) => {
