@@ -51,6 +51,19 @@ async function decodePng(
   }, png.toString('base64'))
 }
 
+/** The alpha of a PNG's top-left pixel. */
+async function cornerAlpha(page: Page, png: Buffer): Promise<number> {
+  return page.evaluate(async (base64) => {
+    const bytes = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0))
+    const bitmap = await createImageBitmap(new Blob([bytes], { type: 'image/png' }), {
+      premultiplyAlpha: 'none',
+    })
+    const context = new OffscreenCanvas(1, 1).getContext('2d')!
+    context.drawImage(bitmap, 0, 0)
+    return context.getImageData(0, 0, 1, 1).data[3]
+  }, png.toString('base64'))
+}
+
 /** The CSV as cells, numbers read the way a spreadsheet in that language reads them. */
 function parseCsv(
   text: string,
@@ -155,6 +168,13 @@ test('#/gimbal: the file is named by the scene and its angles; the window size; 
   expect(image.spread).toBeGreaterThan(5)
   // The figure is drawn with what the screen has: no geometry, texture or program is left behind.
   expect(await memory()).toEqual(before)
+  // With a transparent background the corners (no object there) have alpha 0; without, 255.
+  await dialog.getByLabel('transparent background').check()
+  const clear = await bytesOf(
+    await downloadFrom(page, () => dialog.getByRole('button', { name: /PNG/ }).click()),
+  )
+  expect(await cornerAlpha(page, clear)).toBe(0)
+  expect(await cornerAlpha(page, await bytesOf(download))).toBe(255)
   // Esc closes it, and the view is drawn as before.
   await page.keyboard.press('Escape')
   await expect(dialog).toHaveCount(0)

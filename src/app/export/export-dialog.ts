@@ -341,17 +341,26 @@ function createExportDialog(options: ExportDialogOptions, declared: SceneExport<
 }
 
 /**
- * A view's caption in the figure: its band's text as the screen shows it (the band's parts apart, "α = 10,0° (x)
+ * A view's caption in the figure: its band's text as the screen shows it (its visible parts apart, "α = 10,0° (x)
  * β = 45,0° (y)"), or where the band is empty the view's name up to its first colon or full stop (the rest of an
  * aria-label tells how to drag, which a figure does not need).
  */
 function captionOf(band: Element | null | undefined, label: string): string {
   const clean = (text: string | null): string => (text ?? '').replace(/\s+/g, ' ').trim()
-  const parts = band
-    ? (band.children.length > 0 ? [...band.children] : [band]).map((e) => clean(e.textContent))
-    : []
-  const text = parts.filter(Boolean).join('   ')
+  const text = band ? visibleParts(band).map(clean).filter(Boolean).join('  ') : ''
   return text || clean(label.split(/[:.]\s/)[0])
+}
+
+/**
+ * The texts of an element's innermost parts that the screen shows: a band may hold parts the presentation hides
+ * (display: none has no boxes), and parts that CSS sets apart with no space between them in the text.
+ */
+function visibleParts(element: Element): string[] {
+  if (element.getClientRects().length === 0) return []
+  if (element.children.length === 0) return [element.textContent ?? '']
+  return [...element.childNodes].flatMap((node) =>
+    node instanceof Element ? visibleParts(node) : [node.textContent ?? ''],
+  )
 }
 
 const sizeVars = (size: { width: number; height: number }): Record<string, string> => ({

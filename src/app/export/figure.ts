@@ -110,7 +110,7 @@ export function drawFigure(
   const { width, height } = options
   if (renderer.contextLost || parts.length === 0) throw new FigureFailure('lost')
   const cells = layout(parts, options)
-  const pixels = readViews(renderer, cells, width, height, scratch)
+  const pixels = readViews(renderer, cells, options, scratch)
   out.width = width
   out.height = height
   const context = out.getContext('2d')
@@ -154,10 +154,10 @@ function drawCaption(context: CanvasRenderingContext2D, cell: Cell): void {
 function readViews(
   renderer: SharedRenderer,
   cells: readonly Cell[],
-  width: number,
-  height: number,
+  options: FigureOptions,
   scratch: { pixels?: Uint8ClampedArray<ArrayBuffer> },
 ): Uint8ClampedArray<ArrayBuffer> {
+  const { width, height } = options
   const three = renderer.three
   const gl = three.getContext()
   const ratio = three.getPixelRatio()
@@ -185,7 +185,14 @@ function readViews(
         view.camera.updateProjectionMatrix()
       }
       view.beforeRender?.(cell.width, cell.height)
-      three.render(view.scene, view.camera)
+      // A stage paints its own background (src/render/stage.ts): a transparent figure draws the scene without it.
+      const background = view.scene.background
+      if (options.transparent) view.scene.background = null
+      try {
+        three.render(view.scene, view.camera)
+      } finally {
+        view.scene.background = background
+      }
     }
     gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(pixels.buffer))
   } finally {
