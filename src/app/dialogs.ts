@@ -1,5 +1,6 @@
 /**
- * The shell's two dialogs: help (?, src/app/help-dialog.ts) and share (s, src/app/share-dialog.ts). Each
+ * The shell's dialogs: help (?, src/app/help-dialog.ts), share (s, src/app/share-dialog.ts) and export (e,
+ * src/app/export/export-dialog.ts). Each
  * loads on first use, so the shell's first chunk (read before a scene's first frame) carries neither.
  */
 import type { ShellView } from './shell-context'
@@ -79,5 +80,12 @@ export class Dialogs {
         }),
       )
       .catch((error: unknown) => console.warn('share dialog failed to load', error))
+  }
+
+  toggleExport(): void {
+    if (!this.view.mounted) return
+    import('./export/export-dialog')
+      .then(({ toggleExportDialog }) => toggleExportDialog(this.view))
+      .catch((error: unknown) => console.warn('export dialog failed to load', error))
   }
 }

@@ -20,6 +20,7 @@ export const helpStrings = defineStrings({
     keyOrbit: 'obróć kamerę (strzałki, których scena nie zajmuje; Shift + strzałka zawsze)',
     keyZoom: 'przybliż / oddal',
     keyCameraHome: 'kamera jak na początku',
+    keyExport: 'eksport: obraz PNG, film WebM, liczby CSV',
   },
   en: {
     helpTitle: 'Keyboard shortcuts',
@@ -39,6 +40,7 @@ export const helpStrings = defineStrings({
     keyOrbit: 'orbit the camera (the arrows the scene does not take; Shift + arrow always)',
     keyZoom: 'zoom in / out',
     keyCameraHome: 'the camera as it started',
+    keyExport: 'export: PNG image, WebM clip, CSV numbers',
   },
 })
 

@@ -13,6 +13,7 @@ export interface AdditionsShell {
   readonly view: ShellView
   panelOpen(): boolean
   toggleShare(): void
+  toggleExport(): void
   toggleFullscreen(): void
   togglePanel(open?: boolean): void
   /** Back to the shown scene's defaults (src/app/router.ts, resetScene). */
@@ -38,6 +39,7 @@ export async function addShellTools(shell: AdditionsShell, mounted: ShownScene):
     embed,
     panelOpen: () => shell.panelOpen(),
     toggleShare: () => shell.toggleShare(),
+    toggleExport: () => shell.toggleExport(),
     toggleFullscreen: () => shell.toggleFullscreen(),
     togglePanel: () => shell.togglePanel(),
     reset: () => shell.resetScene(),
