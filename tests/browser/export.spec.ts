@@ -401,3 +401,26 @@ test('#/euler (pl): the clip is the build step by step, three steps of 1.6 s', a
   expect(duration).toBeGreaterThanOrEqual((frames - 1) / 30 - 0.001)
   expect(duration).toBeLessThanOrEqual(frames / 30 + 0.001)
 })
+
+test('#/quaternions (en): the clip is one full turn of θ at the player’s 45°/s, and the state comes back', async ({
+  page,
+}) => {
+  test.setTimeout(180_000)
+  await page.setViewportSize({ width: 640, height: 400 })
+  await openScene(page, 'quaternions?part=algebra&thetaDeg=30', { lang: 'en' })
+  const dialog = await openDialog(page, 'en')
+  const download = await downloadFrom(
+    page,
+    () => dialog.getByRole('button', { name: /WebM/ }).click(),
+    160_000,
+  )
+  const duration = await clipDuration(page, await bytesOf(download))
+  const frames = (360 / 45) * 30 // the lecture's full turn at LIMITS.playDegreesPerSecond
+  expect(duration).toBeGreaterThanOrEqual((frames - 1) / 30 - 0.001)
+  expect(duration).toBeLessThanOrEqual(frames / 30 + 0.001)
+  // The part and θ as they were before the clip.
+  const state = (await page.evaluate(() => window.animationLab?.inspect())) as {
+    state: { part: string; thetaDegrees: number }
+  }
+  expect(state.state).toMatchObject({ part: 'algebra', thetaDegrees: 30 })
+})

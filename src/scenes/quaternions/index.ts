@@ -113,6 +113,7 @@ export default defineScene<QuaternionsState, QuaternionsScene, QuaternionsPanel>
       store,
       rotationNumbers: () => display.numbers!,
       computeSafely,
+      player,
       presets: PRESETS.map((p) =>
         t(p.label as SceneKey)
           .replace(/q_a/g, 'qa')

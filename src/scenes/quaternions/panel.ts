@@ -20,6 +20,8 @@ export interface QuaternionsScene extends MountedScene<QuaternionsPanel> {
   rotationNumbers(): RotationLab
   /** Runs a computation; an error (a bug: inputs are validated) keeps the last good screen. */
   computeSafely(run: () => void): void
+  /** θ turning on its own (space), which the export's clip pauses while it draws its frames. */
+  readonly player: { readonly playing: boolean; setPlaying(on: boolean): void }
 }
 
 /** What the scene's inspect() reads of the panel. */
