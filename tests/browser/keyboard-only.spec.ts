@@ -6,6 +6,8 @@
 import type { Page } from '@playwright/test'
 import { expect, inspect, openScene, test } from './fixtures'
 import { SCENE_IDS } from './scene-ids'
+import { DEG, angles, quat } from '../../src/math'
+import type { Order } from '../../src/math/types'
 
 /** Tab until the first view of the frame has the focus; at most `limit` presses (no keyboard trap before it). */
 async function tabToView(page: Page, limit = 80): Promise<number> {
@@ -168,3 +170,41 @@ for (const id of SCENE_IDS) {
     await expect(help).toHaveCount(0)
   })
 }
+
+test('#/interpolation: with a keyframe chosen for dragging, the arrows on the focused view turn it by 5°', async ({
+  page,
+}) => {
+  await openScene(page, 'interpolation')
+  // The panel's choice of what a drag turns, by keyboard: its select.
+  await page.getByLabel('Dragging in a view turns').selectOption('from')
+  const view = page.locator('.frame-views .view').first()
+  await view.focus()
+  const before = await state(page)
+  await page.keyboard.press('ArrowRight')
+  await expect.poll(async () => (await state(page)).fromDegrees).not.toEqual(before.fromDegrees)
+  const after = await state(page)
+  // The key was the keyframe's: t did not step, the end keyframe stayed.
+  expect(after.t).toBe(before.t)
+  expect(after.toDegrees).toEqual(before.toDegrees)
+  // One press turns the start keyframe by 5°. The angles are read back rounded to 0.1°: each of the three is off
+  // by at most 0.05°, and the three rotations' errors add at most 0.15° to the angle between the orientations.
+  const order = after.order as Order
+  const turned =
+    quat.angleBetween(
+      angles.toQuat(
+        (before.fromDegrees as number[]).map((a) => a * DEG),
+        order,
+        'fixed',
+      ),
+      angles.toQuat(
+        (after.fromDegrees as number[]).map((a) => a * DEG),
+        order,
+        'fixed',
+      ),
+    ) / DEG
+  expect(Math.abs(turned - 5)).toBeLessThanOrEqual(0.15)
+  await expect(view).toBeFocused()
+  // The help lists the keyframe's keys.
+  await page.keyboard.press('?')
+  await expect(page.getByRole('dialog')).toContainText('turn the keyframe chosen for dragging')
+})

@@ -27,6 +27,8 @@ export function interpolationKeys(
     { keys: ['a'], label: t('keyAxis'), run: () => toggle('showAxisAngle') },
     { keys: ['n'], label: t('keyNlerp'), run: () => toggle('showNlerp') },
     { keys: ['h'], label: t('keyShortest'), run: () => toggle('shortest') },
+    // Handled by the keyframe drag (./keyframe-drag.ts) on the focused view, while a keyframe is chosen.
+    { keys: [], shown: '← → ↑ ↓', label: t('keyTurnKeyframe'), run: () => false },
     {
       keys: ['Home', 'End'],
       shown: 'Home / End',

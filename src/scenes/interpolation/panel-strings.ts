@@ -39,7 +39,7 @@ export const panelStrings = defineStrings({
     dragStart: 'położenie początkowe',
     dragEnd: 'położenie końcowe',
     dragHint:
-      'Przeciągnięcie w poziomie obraca wokół pionu ekranu, w pionie wokół jego poziomu; kąty odczytuje się na nowo.',
+      'Przeciągnięcie w poziomie obraca wokół pionu ekranu, w pionie wokół jego poziomu; kąty odczytuje się na nowo. Strzałki w widoku z fokusem robią to samo, po 5°.',
     trails: 'ślady dzioba i skrzydła na sferze',
     presets: 'Przykłady',
     readoutsTitle: 'Odczyty w chwili t = {t}',
@@ -109,7 +109,7 @@ export const panelStrings = defineStrings({
     dragStart: 'the start keyframe',
     dragEnd: 'the end keyframe',
     dragHint:
-      'Dragging sideways turns about the screen’s vertical, up and down about its horizontal; the angles are read back.',
+      'Dragging sideways turns about the screen’s vertical, up and down about its horizontal; the angles are read back. With a view focused, the arrows do the same, 5° a press.',
     trails: 'trails of the nose and a wing tip on a sphere',
     presets: 'Presets',
     readoutsTitle: 'Readouts at t = {t}',

@@ -26,6 +26,8 @@ export const strings = defineStrings({
     keyNlerp: 'n: pokaż nlerp',
     keyShortest: 'h: krótszy łuk włącz / wyłącz',
     keyHome: 'Home / End: t = 0 / t = 1',
+    keyTurnKeyframe:
+      'obracają o 5° położenie wybrane do przeciągania (początkowe lub końcowe; widok z fokusem)',
   },
   en: {
     'method.lerp': 'Interpolating angles (fixed axes)',
@@ -52,6 +54,7 @@ export const strings = defineStrings({
     keyNlerp: 'n: show nlerp',
     keyShortest: 'h: shorter arc on / off',
     keyHome: 'Home / End: t = 0 / t = 1',
+    keyTurnKeyframe: 'turn the keyframe chosen for dragging (start or end) by 5° (a view focused)',
   },
 })
 
