@@ -208,3 +208,41 @@ test('#/interpolation: with a keyframe chosen for dragging, the arrows on the fo
   await page.keyboard.press('?')
   await expect(page.getByRole('dialog')).toContainText('turn the keyframe chosen for dragging')
 })
+
+test('#/quaternions: the axis knob has a keyboard handle over it; its arrows turn v̂ by 5° a press', async ({
+  page,
+}) => {
+  await openScene(page, 'quaternions?part=rotation')
+  const handle = page.getByRole('button', { name: /Axis knob v̂/ })
+  await handle.focus()
+  await expect(handle).toBeFocused()
+  // The handle sits over the knob (its centre within 2 px of the knob's on screen).
+  const knob = (await inspect<{ knob: { x: number; y: number } }>(page)).knob
+  const box = (await handle.boundingBox())!
+  expect(Math.abs(box.x + box.width / 2 - knob.x)).toBeLessThanOrEqual(2)
+  expect(Math.abs(box.y + box.height / 2 - knob.y)).toBeLessThanOrEqual(2)
+  const before = await state(page)
+  await page.keyboard.press('ArrowRight')
+  await expect.poll(async () => (await state(page)).axis).not.toEqual(before.axis)
+  const after = await state(page)
+  // The key was the knob's: θ did not step.
+  expect(after.thetaDegrees).toBe(before.thetaDegrees)
+  // One press turns the axis by 5° about the screen's vertical (the camera's up, through the centre). The axis then
+  // moves by 2·asin(sin 2.5° · sin φ), φ its angle to that vertical. The camera looks at the origin with z up
+  // (the view's stage), so its up is (r × f) with f = −position/|position| and r = f × z. Float64 rounding in the
+  // turn and in asin/acos is a few ulps with condition ≈ 1/sin 5° ≈ 11 near 5°: 1e-9° is far above it.
+  const position = ((await page.evaluate(() => window.animationLab?.cameras())) as number[][])[0]
+  const cross = (u: number[], v: number[]): number[] => [
+    u[1] * v[2] - u[2] * v[1],
+    u[2] * v[0] - u[0] * v[2],
+    u[0] * v[1] - u[1] * v[0],
+  ]
+  const unit = (v: number[]): number[] => v.map((x) => x / Math.hypot(...v))
+  const forward = unit(position.map((x) => -x))
+  const up = unit(cross(unit(cross(forward, [0, 0, 1])), forward))
+  const [a, b] = [unit(before.axis as number[]), unit(after.axis as number[])]
+  const turned = Math.acos(Math.min(1, a[0] * b[0] + a[1] * b[1] + a[2] * b[2])) / DEG
+  const expected = (2 * Math.asin(Math.sin(2.5 * DEG) * Math.hypot(...cross(a, up)))) / DEG
+  expect(Math.abs(turned - expected)).toBeLessThanOrEqual(1e-9)
+  await expect(handle).toBeFocused()
+})

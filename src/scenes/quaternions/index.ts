@@ -14,7 +14,6 @@ import { translator } from '../../app/i18n'
 import { createParameterPlayer } from '../../ui/player'
 import { createSceneState } from '../../ui/scene-state'
 import type { QuaternionsPanel, QuaternionsScene } from './panel'
-import { createRotationBand } from './band'
 import { describe } from './describe'
 import { meta } from './meta'
 import { computeSafely, createRotationDisplay } from './rotation-display'
@@ -30,7 +29,7 @@ import {
   type QuaternionsState,
 } from './state'
 import { strings, type SceneKey } from './strings'
-import { createRotationView } from './view'
+import { mountRotationCell } from './rotation-cell'
 import { snapshot } from './inspect'
 import { createPartSwitch } from './toolbar'
 import './quaternions.css'
@@ -60,18 +59,7 @@ export default defineScene<QuaternionsState, QuaternionsScene, QuaternionsPanel>
       setPart: (part) => setPart(part),
       togglePlay: () => togglePlay(),
     })
-    const rotationCell = frame.addView({ label: t('view'), className: 'quat-view' })
-    rotationCell.band.classList.add('quat-band')
-    const band = createRotationBand(t, rotationCell.band)
-
-    const view = createRotationView(
-      context.renderer,
-      rotationCell.view,
-      rotationCell.cell,
-      { point: 'p', rotated: 'qpq⁻¹', inverse: 'q⁻¹pq', axis: 'v̂', composed: 'q₂q₁', otherOrder: 'q₁q₂' },
-      bag,
-      (axis) => store.set({ axis }),
-    )
+    const { cell: rotationCell, band, view } = mountRotationCell(context, t, (axis) => store.set({ axis }))
 
     // ----- state → screen -----
     const display = createRotationDisplay(band, view)
@@ -80,8 +68,8 @@ export default defineScene<QuaternionsState, QuaternionsScene, QuaternionsPanel>
       partSwitch.show(part)
       // The part not shown leaves the views (the panel places the algebra's cell): a hidden .view would be an
       // invisible canvas for anyone looking for the scene's view (the renderer skips detached views).
-      if (part === 'algebra') rotationCell.cell.remove()
-      else if (!rotationCell.cell.isConnected) frame.views.append(rotationCell.cell)
+      if (part === 'algebra') rotationCell.remove()
+      else if (!rotationCell.isConnected) frame.views.append(rotationCell)
     }
 
     const setPart = (part: Part): void => {
@@ -136,6 +124,7 @@ export default defineScene<QuaternionsState, QuaternionsScene, QuaternionsPanel>
         { keys: ['a'], label: t('shortcutAlgebra'), run: () => setPart('algebra') },
         { keys: ['r'], label: t('shortcutRotation'), run: () => setPart('rotation') },
         { keys: [], shown: '← →', label: t('shortcutAngle'), run: () => false },
+        { keys: [], shown: '← → ↑ ↓', label: t('shortcutKnob'), run: () => false },
       ],
       inspect: (panel) =>
         snapshot({

@@ -202,6 +202,8 @@ export interface ViewLabels {
   axis: string
   composed: string
   otherOrder: string
+  /** The accessible name of the knob's keyboard handle (what its arrows do). */
+  knobHandle: string
 }
 
 interface ViewInput {
@@ -367,6 +369,7 @@ export function createRotationView(
       placeLabel(otherOrderLabel, composition.otherOrder, 0.34)
     }
     stage.requestRender()
+    placeHandle()
   }
 
   // ----- dragging the knob (mouse, pen, touch) -----
@@ -430,19 +433,63 @@ export function createRotationView(
   bag.listen(element, 'pointerup', endDrag)
   bag.listen(element, 'pointercancel', endDrag)
 
+  // ----- the knob by keyboard (WCAG 2.1.1): a focusable handle over it, whose arrows turn v̂ by 5° a press -----
+  // (← → about the screen's vertical, ↑ ↓ about its horizontal, through the centre), as a drag across the sphere.
+  const handle = document.createElement('button')
+  handle.type = 'button'
+  handle.className = 'quat-knob-handle'
+  handle.setAttribute('aria-label', labels.knobHandle)
+  handle.title = labels.knobHandle
+  listenOn.append(handle)
+  bag.add(() => handle.remove())
+  const placeHandle = (): void => {
+    const at = knobAt()
+    const box = listenOn.getBoundingClientRect()
+    handle.style.setProperty('left', `${at.x - box.left}px`)
+    handle.style.setProperty('top', `${at.y - box.top}px`)
+  }
+  const KEY_TURN = (5 * Math.PI) / 180
+  const turns: Record<string, [number, number]> = {
+    ArrowLeft: [-1, 0],
+    ArrowRight: [1, 0],
+    ArrowUp: [0, -1],
+    ArrowDown: [0, 1],
+  }
+  bag.listen(handle, 'focus', placeHandle)
+  bag.listen(handle, 'keydown', (event) => {
+    const e = event as KeyboardEvent
+    const step = turns[e.key]
+    if (!step || e.altKey || e.ctrlKey || e.metaKey) return
+    e.preventDefault()
+    e.stopPropagation() // the arrows are the knob's here: not θ's (← →) nor the camera's
+    camera.updateMatrixWorld()
+    const up = new Vector3().setFromMatrixColumn(camera.matrixWorld, 1)
+    const right = new Vector3().setFromMatrixColumn(camera.matrixWorld, 0)
+    const next = knob.position.clone().normalize()
+    next
+      .applyAxisAngle(up, step[0] * KEY_TURN)
+      .applyAxisAngle(right, step[1] * KEY_TURN)
+      .normalize()
+    onAxisDrag([next.x, next.y, next.z])
+  })
+  const knobAt = (): { x: number; y: number } => {
+    const rect = element.getBoundingClientRect()
+    camera.updateMatrixWorld()
+    scratch.copy(knob.position).project(camera)
+    return {
+      x: rect.left + ((scratch.x + 1) / 2) * rect.width,
+      y: rect.top + ((1 - scratch.y) / 2) * rect.height,
+    }
+  }
+  // The handle follows the knob: after each update, and when the camera turns.
+  stage.controls?.addEventListener('change', placeHandle)
+  bag.add(() => stage.controls?.removeEventListener('change', placeHandle))
+
   return {
     update,
     get dragging() {
       return dragging !== null
     },
-    knobClientPosition() {
-      const rect = element.getBoundingClientRect()
-      camera.updateMatrixWorld()
-      scratch.copy(knob.position).project(camera)
-      return {
-        x: rect.left + ((scratch.x + 1) / 2) * rect.width,
-        y: rect.top + ((1 - scratch.y) / 2) * rect.height,
-      }
-    },
+    knobClientPosition: knobAt,
   }
 }
