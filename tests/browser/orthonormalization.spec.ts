@@ -52,7 +52,8 @@ test('the erratum as a step: the slide’s row1 × row3 gives det −1 (a mirror
   expect(s.shown.determinant).toBeCloseTo(1, 12)
   expect(s.mirror).toBe(false)
   await expect(page.locator('.ortho-mirror')).toBeHidden()
-  expect(page.url()).not.toContain('step=') // step 3 is the default, so the URL leaves it out
+  // The address follows through the shell's throttled writer (150 ms): waited for, not read at once.
+  await expect.poll(() => page.url()).not.toContain('step=') // step 3 is the default, so the URL leaves it out
   expect(page.url()).not.toContain('method=')
 })
 
