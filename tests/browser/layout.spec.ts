@@ -320,7 +320,9 @@ for (const id of SCENE_IDS) {
 
     // The page presentation: on a phone, and at 1280×720 (the quaternion lab's algebra there: its step-by-step
     // formulas sit in two cells).
-    test('page: phone 390×844, and 1280×720 with nothing wider than its box', async ({ page }) => {
+    test('page: phone 390×844, 1280×720 at 200% (640×360), and 1280×720 with nothing wider than its box', async ({
+      page,
+    }) => {
       const pageRoute = id === 'quaternions' ? 'quaternions?part=algebra' : id
       for (const lang of ['pl', 'en'] as const) {
         await page.setViewportSize({ width: PHONE[0], height: PHONE[1] })
@@ -338,6 +340,21 @@ for (const id of SCENE_IDS) {
         expect(m.covered, `${label}: something over a view`).toEqual([])
         expect(await cramped(page, FRAME), `${label}: wider than its box`).toEqual([])
         await screenshot(page, `layout-${id}-phone-${lang}.png`)
+
+        // Text at 200% (WCAG 1.4.4): a 1280×720 window zoomed to 200% is 640×360 CSS px. Nothing is cut off or
+        // wider than its box, and nothing leaves the page sideways.
+        await page.setViewportSize({ width: 640, height: 360 })
+        const zoomed = await measure(page)
+        // The page scrolls down, never sideways: every view within the width.
+        expect(zoomed.views.length, `${id} page at 200% ${lang}: views shown`).toBeGreaterThan(0)
+        for (const v of zoomed.views) {
+          expect(v.left, `${id} page at 200% ${lang}: view left`).toBeGreaterThanOrEqual(-0.5)
+          expect(v.right, `${id} page at 200% ${lang}: view right`).toBeLessThanOrEqual(
+            zoomed.innerWidth + 0.5,
+          )
+        }
+        expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(640)
+        expect(await cramped(page, FRAME), `${id} page at 200% ${lang}: wider than its box`).toEqual([])
 
         await page.setViewportSize({ width: 1280, height: 720 })
         if (pageRoute !== routeOf(id)) await openScene(page, pageRoute, { lang })
