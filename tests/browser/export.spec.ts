@@ -6,7 +6,7 @@
  */
 import { readFile } from 'node:fs/promises'
 import type { Download, Page } from '@playwright/test'
-import { test, expect, openScene, inspect, pixelSpread } from './fixtures'
+import { test, expect, openScene, inspect, pixelSpread, decodePng } from './fixtures'
 
 type Lang = 'pl' | 'en'
 const TITLE: Record<Lang, string> = { pl: 'Eksport', en: 'Export' }
@@ -20,35 +20,6 @@ async function openDialog(page: Page, lang: Lang) {
 
 async function bytesOf(download: Download): Promise<Buffer> {
   return readFile(await download.path())
-}
-
-/** Width, height and the luminance's standard deviation of a PNG, decoded by the browser. */
-async function decodePng(
-  page: Page,
-  png: Buffer,
-): Promise<{ width: number; height: number; spread: number }> {
-  return page.evaluate(async (base64) => {
-    const bytes = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0))
-    const bitmap = await createImageBitmap(new Blob([bytes], { type: 'image/png' }))
-    const canvas = new OffscreenCanvas(bitmap.width, bitmap.height)
-    const context = canvas.getContext('2d')!
-    context.drawImage(bitmap, 0, 0)
-    const { data } = context.getImageData(0, 0, bitmap.width, bitmap.height)
-    let sum = 0
-    let sum2 = 0
-    const n = data.length / 4
-    for (let i = 0; i < data.length; i += 4) {
-      const y = 0.2126 * data[i] + 0.7152 * data[i + 1] + 0.0722 * data[i + 2]
-      sum += y
-      sum2 += y * y
-    }
-    const mean = sum / n
-    return {
-      width: bitmap.width,
-      height: bitmap.height,
-      spread: Math.sqrt(Math.max(0, sum2 / n - mean * mean)),
-    }
-  }, png.toString('base64'))
 }
 
 /** The alpha of a PNG's top-left pixel. */

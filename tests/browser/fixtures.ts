@@ -139,6 +139,14 @@ export async function pixelSpread(
   } else {
     png = await locator.screenshot()
   }
+  return (await decodePng(page, png)).spread
+}
+
+/** Width, height and the luminance's standard deviation of a PNG, decoded by the browser in `page`. */
+export async function decodePng(
+  page: Page,
+  png: Buffer,
+): Promise<{ width: number; height: number; spread: number }> {
   return page.evaluate(async (base64) => {
     const image = new Image()
     image.src = `data:image/png;base64,${base64}`
@@ -158,7 +166,11 @@ export async function pixelSpread(
       sumSquares += y * y
     }
     const mean = sum / n
-    return Math.sqrt(Math.max(0, sumSquares / n - mean * mean))
+    return {
+      width: image.width,
+      height: image.height,
+      spread: Math.sqrt(Math.max(0, sumSquares / n - mean * mean)),
+    }
   }, png.toString('base64'))
 }
 

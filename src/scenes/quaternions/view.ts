@@ -442,7 +442,10 @@ export function createRotationView(
   handle.title = labels.knobHandle
   listenOn.append(handle)
   bag.add(() => handle.remove())
+  // Only while it has the focus: it is unseen otherwise, and placing it reads the layout, which every frame of a
+  // turning θ would pay for.
   const placeHandle = (): void => {
+    if (document.activeElement !== handle) return
     const at = knobAt()
     const box = listenOn.getBoundingClientRect()
     handle.style.setProperty('left', `${at.x - box.left}px`)
