@@ -12,6 +12,7 @@ import { translator } from './i18n'
 import { formatRoute, parseRoute } from './route'
 import { shareStrings } from './share-strings'
 import { button, el, uniqueId } from '../ui/controls'
+import { openModal } from '../ui/modal'
 import './share.css'
 
 const SIZE_PRESETS = [
@@ -147,7 +148,6 @@ function copyButton(
 
 function createShareDialog(options: ShareOptions): ShareDialog {
   const t = translator(shareStrings, options.lang)
-  const returnFocus = document.activeElement as HTMLElement | null
   const link = shareLink(options.address())
 
   const linkField = el('input', {
@@ -247,16 +247,11 @@ function createShareDialog(options: ShareOptions): ShareDialog {
   const qr = el('canvas', { className: 'share-qr', attrs: { role: 'img', 'aria-label': t('qrAlt') } })
   drawQr(qr, link)
 
-  const titleId = uniqueId('share-title')
   const closeButton = button(t('close'), () => close(), { class: 'share-close' })
-  const element = el(
-    'div',
-    {
-      className: 'share-dialog',
-      attrs: { role: 'dialog', 'aria-modal': 'true', 'aria-labelledby': titleId },
-    },
-    [
-      el('h2', { text: t('title'), attrs: { id: titleId } }),
+  const modal = openModal({
+    name: 'share',
+    title: t('title'),
+    children: [
       el('div', { className: 'share-columns' }, [
         el('div', { className: 'share-main' }, [
           el('label', { text: t('link'), attrs: { for: linkField.id } }),
@@ -283,29 +278,17 @@ function createShareDialog(options: ShareOptions): ShareDialog {
       ]),
       closeButton,
     ],
-  )
-  const backdrop = el('div', { className: 'share-backdrop' })
-  const onKey = (event: KeyboardEvent): void => {
-    if (event.key === 'Escape') {
-      event.stopPropagation()
-      close()
-    }
-  }
-  backdrop.addEventListener('click', () => close())
-  element.addEventListener('keydown', onKey)
-  document.body.append(backdrop, element)
+    onClose: () => {
+      clearTimeout(previewTimer)
+      preview.src = 'about:blank'
+      if (open === dialog) open = null
+    },
+  })
   update()
   linkField.focus()
   linkField.select()
 
-  const dialog: ShareDialog = { element, close }
-  function close(): void {
-    clearTimeout(previewTimer)
-    preview.src = 'about:blank'
-    element.remove()
-    backdrop.remove()
-    if (open === dialog) open = null
-    returnFocus?.focus?.()
-  }
+  const close = (): void => modal.close()
+  const dialog: ShareDialog = { element: modal.element, close }
   return dialog
 }

@@ -51,37 +51,30 @@ export function buildShellTools(options: ShellToolsOptions): HTMLElement[] {
     tools.push(select)
   }
   // PhET's "reset all": one button, its visible word in its name (WCAG 2.5.3).
-  const resetButton = button('', options.reset, { class: 'tool-reset', title: t('resetTitle') })
-  resetButton.append(icon('reset'), el('span', { className: 'tool-label', text: t('resetButton') }))
-  resetButton.setAttribute('aria-label', t('resetButton'))
-  tools.push(resetButton)
-  const share = translator(shareStrings, options.lang)
-  // An icon, and a label that lecture and embed leave out (the toolbar must stay one row there).
-  const shareButton = button('', options.toggleShare, {
-    class: 'tool-share',
-    'aria-label': share('shareLabel'),
-    title: share('shareLabel'),
-  })
-  shareButton.append(icon('share'), el('span', { className: 'tool-label', text: share('shareButton') }))
-  tools.push(shareButton)
-  const exportText = translator(exportButtonStrings, options.lang)
-  const exportButton = button('', options.toggleExport, {
-    class: 'tool-export',
-    'aria-label': exportText('exportLabel'),
-    title: exportText('exportLabel'),
-  })
-  exportButton.append(
-    icon('download'),
-    el('span', { className: 'tool-label', text: exportText('exportButton') }),
+  tools.push(
+    toolButton('tool-reset', 'reset', options.reset, {
+      name: t('resetButton'),
+      title: t('resetTitle'),
+      label: t('resetButton'),
+    }),
   )
-  tools.push(exportButton)
-  const fullscreenButton = button('', options.toggleFullscreen, {
-    class: 'tool-fullscreen',
-    'aria-label': t('fullscreenLabel'),
-    title: t('fullscreenLabel'),
-  })
-  fullscreenButton.append(icon('fullscreen'))
-  tools.push(fullscreenButton)
+  const share = translator(shareStrings, options.lang)
+  tools.push(
+    toolButton('tool-share', 'share', options.toggleShare, {
+      name: share('shareLabel'),
+      label: share('shareButton'),
+    }),
+  )
+  const exportText = translator(exportButtonStrings, options.lang)
+  tools.push(
+    toolButton('tool-export', 'download', options.toggleExport, {
+      name: exportText('exportLabel'),
+      label: exportText('exportButton'),
+    }),
+  )
+  tools.push(
+    toolButton('tool-fullscreen', 'fullscreen', options.toggleFullscreen, { name: t('fullscreenLabel') }),
+  )
   const panelButton = button(t('panelButton'), options.togglePanel, {
     class: 'tool-panel',
     'aria-controls': `${options.sceneId}-panel`,
@@ -117,4 +110,20 @@ export function buildShellTools(options: ShellToolsOptions): HTMLElement[] {
     tools.push(link)
   }
   return tools
+}
+
+/**
+ * A toolbar button: an icon, and a visible label that lecture and embed leave out (the toolbar must stay one row
+ * there). Its accessible name is `name`, its tooltip `title` (the name where none is given).
+ */
+function toolButton(
+  className: string,
+  iconName: Parameters<typeof icon>[0],
+  onClick: () => void,
+  text: { name: string; title?: string; label?: string },
+): HTMLButtonElement {
+  const b = button('', onClick, { class: className, 'aria-label': text.name, title: text.title ?? text.name })
+  b.append(icon(iconName))
+  if (text.label) b.append(el('span', { className: 'tool-label', text: text.label }))
+  return b
 }

@@ -11,6 +11,7 @@ import { translator, type Lang } from '../app/i18n'
 import { MAX_HASH_LENGTH } from '../app/route'
 import { formatCount } from '../ui/format'
 import { button, el } from '../ui/dom'
+import { downloadBlob } from '../ui/download'
 import {
   MAX_NOTE_LENGTH,
   MAX_PATH_FILE_BYTES,
@@ -335,12 +336,7 @@ export function createPathEditor(options: PathEditorOptions): PathEditor {
   function save(): void {
     const name = 'animation-lab-path.json'
     const blob = new Blob([`${JSON.stringify(pathToFile(path), null, 2)}\n`], { type: 'application/json' })
-    const url = URL.createObjectURL(blob)
-    const anchor = el('a', { attrs: { href: url, download: name } })
-    document.body.append(anchor)
-    anchor.click()
-    anchor.remove()
-    setTimeout(() => URL.revokeObjectURL(url), 0)
+    downloadBlob(blob, name)
     say(t('pathSaved', { name }), false)
   }
 

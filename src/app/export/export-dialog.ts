@@ -13,11 +13,14 @@ import { translator } from '../i18n'
 import type { SharedRenderer } from '../../render/renderer'
 import type { ShellView, ShownScene } from '../shell-context'
 import { button, el, uniqueId } from '../../ui/controls'
+import { downloadBlob } from '../../ui/download'
+import { openModal } from '../../ui/modal'
 import { CLIP_FPS, ClipCancelled, canEncodeVideo, encodeClip } from './clip'
 import { formatCsv } from './csv'
 import { fileName } from './file-name'
 import { exportStrings } from './export-strings'
 import { FigureFailure, drawFigure, type FigureView } from './figure'
+import { figureOptions, viewsOnScreen, type ExportSize } from './views-on-screen'
 import { snapshotTable } from './snapshot-table'
 import { MAX_CLIP_SECONDS, type SceneExport } from './table'
 import './export.css'
@@ -56,16 +59,6 @@ export async function toggleExportDialog(shell: ShellView): Promise<void> {
   open = createExportDialog(options, declared)
 }
 
-function download(blob: Blob, name: string): void {
-  const url = URL.createObjectURL(blob)
-  const link = el('a', { attrs: { href: url, download: name } })
-  document.body.append(link)
-  link.click()
-  link.remove()
-  // The download has its own copy once it started; the address is freed after this task.
-  setTimeout(() => URL.revokeObjectURL(url), 0)
-}
-
 /** An even size (VP8 wants even sides), at least 2×2. */
 const even = (n: number): number => Math.max(2, Math.floor(n / 2) * 2)
 
@@ -73,8 +66,7 @@ function createExportDialog(options: ExportDialogOptions, declared: SceneExport<
   const { lang, scene } = options
   const t = translator(exportStrings, lang)
   const instance = scene.instance as unknown
-  const returnFocus = document.activeElement as HTMLElement | null
-  const windowSize = (): { width: number; height: number } => ({
+  const windowSize = (): ExportSize => ({
     width: even(options.renderer?.canvas.clientWidth || window.innerWidth),
     height: even(options.renderer?.canvas.clientHeight || window.innerHeight),
   })
@@ -91,34 +83,14 @@ function createExportDialog(options: ExportDialogOptions, declared: SceneExport<
     message.textContent = text
     message.classList.toggle('export-failure', failure)
   }
-  const sayFigureFailure = (error: unknown, size: { width: number; height: number }): void => {
+  const sayFigureFailure = (error: unknown, size: ExportSize): void => {
     if (error instanceof FigureFailure)
       say(error.reason === 'lost' ? t('contextLost') : t('sizeTooLarge', sizeVars(size)), true)
     else say(t('failed', { reason: error instanceof Error ? error.message : String(error) }), true)
   }
 
   // ----- the views -----
-  const viewsOnScreen = (): FigureView[] => {
-    const renderer = options.renderer
-    if (!renderer) return []
-    return renderer
-      .viewList()
-      .filter((view) => scene.frame.views.contains(view.element))
-      .map((view) => {
-        const rect = view.element.getBoundingClientRect()
-        const band = view.element.parentElement?.querySelector('.view-band')
-        const caption = captionOf(band, view.element.getAttribute('aria-label') ?? '')
-        const style = getComputedStyle(view.element)
-        return {
-          view,
-          caption,
-          rect: { left: rect.left, top: rect.top },
-          background: opaque(style.backgroundColor) ?? pageBackground(),
-          captionColor: getComputedStyle(band ?? view.element).color,
-        }
-      })
-  }
-  const views = viewsOnScreen()
+  const views = viewsOnScreen(options.renderer, scene.frame.views)
   const viewSelect = el('select', { className: 'export-views', attrs: { id: uniqueId('export-views') } }, [
     el('option', { text: t('allViews'), attrs: { value: 'all' } }),
     ...views.map((part, index) =>
@@ -129,12 +101,12 @@ function createExportDialog(options: ExportDialogOptions, declared: SceneExport<
     ),
   ])
   const chosenViews = (): FigureView[] => {
-    const all = viewsOnScreen()
+    const all = viewsOnScreen(options.renderer, scene.frame.views)
     if (viewSelect.value === 'all') return all
     const one = all[Number(viewSelect.value)]
     return one ? [one] : all
   }
-  const sizeOptions = (sizes: readonly ({ width: number; height: number } | null)[]): HTMLOptionElement[] =>
+  const sizeOptions = (sizes: readonly (ExportSize | null)[]): HTMLOptionElement[] =>
     sizes.map((size, index) =>
       el('option', {
         text: size ? `${size.width}×${size.height}` : t('windowSize', sizeVars(windowSize())),
@@ -176,7 +148,7 @@ function createExportDialog(options: ExportDialogOptions, declared: SceneExport<
     canvas.toBlob((blob) => {
       canvas.width = canvas.height = 0
       if (!blob) return say(t('sizeTooLarge', sizeVars(size)), true)
-      download(blob, name)
+      downloadBlob(blob, name)
       say(t('done', { file: name }))
     }, 'image/png')
   }
@@ -229,7 +201,7 @@ function createExportDialog(options: ExportDialogOptions, declared: SceneExport<
         signal,
         draw: async (index) => {
           await clip.at(index / CLIP_FPS)
-          if (options.shown() !== scene || closed) controller?.abort()
+          if (options.shown() !== scene || modal.closed) controller?.abort()
           if (signal.aborted) throw new ClipCancelled()
           drawFigure(renderer, chosenViews(), figureOptions(size, false, true), canvas, scratch)
           return canvas
@@ -239,7 +211,7 @@ function createExportDialog(options: ExportDialogOptions, declared: SceneExport<
           say(t('recording', { frame: String(done), frames: String(frames) }))
         },
       })
-      download(blob, name)
+      downloadBlob(blob, name)
       say(t('done', { file: name }))
     } catch (error) {
       if (error instanceof ClipCancelled || signal.aborted) say(t('cancelled'))
@@ -263,7 +235,7 @@ function createExportDialog(options: ExportDialogOptions, declared: SceneExport<
       const table = declared.table?.(instance, snapshot, lang) ?? snapshotTable(snapshot, lang)
       const name = fileName(scene.entry.id, stateText(), 'csv')
       // The byte order mark tells Excel the file is UTF-8 (°, ą, ‖ in the header).
-      download(new Blob(['\uFEFF', formatCsv(table, lang)], { type: 'text/csv;charset=utf-8' }), name)
+      downloadBlob(new Blob(['\uFEFF', formatCsv(table, lang)], { type: 'text/csv;charset=utf-8' }), name)
       say(t('done', { file: name }))
     } catch (error) {
       say(t('failed', { reason: error instanceof Error ? error.message : String(error) }), true)
@@ -271,20 +243,15 @@ function createExportDialog(options: ExportDialogOptions, declared: SceneExport<
   }
 
   // ----- the dialog -----
-  const titleId = uniqueId('export-title')
   const field = (label: string, control: HTMLElement): HTMLElement =>
     el('span', { className: 'export-field' }, [
       el('label', { text: label, attrs: { for: control.id } }),
       control,
     ])
-  const element = el(
-    'div',
-    {
-      className: 'export-dialog',
-      attrs: { role: 'dialog', 'aria-modal': 'true', 'aria-labelledby': titleId },
-    },
-    [
-      el('h2', { text: t('title'), attrs: { id: titleId } }),
+  const modal = openModal({
+    name: 'export',
+    title: t('title'),
+    children: [
       el('section', { className: 'export-section' }, [
         el('h3', { text: t('figure') }),
         el('div', { className: 'export-row' }, [
@@ -314,73 +281,20 @@ function createExportDialog(options: ExportDialogOptions, declared: SceneExport<
       message,
       button(t('close'), () => close(), { class: 'export-close' }),
     ],
-  )
-  const backdrop = el('div', { className: 'export-backdrop' })
-  let closed = false
-  const close = (): void => {
-    if (closed) return
-    closed = true
-    controller?.abort()
-    element.remove()
-    backdrop.remove()
-    window.removeEventListener('hashchange', close)
-    if (open === dialog) open = null
-    returnFocus?.focus?.({ preventScroll: true })
-  }
-  element.addEventListener('keydown', (event) => {
-    if (event.key !== 'Escape') return
-    event.stopPropagation()
-    close()
+    onClose: () => {
+      controller?.abort()
+      window.removeEventListener('hashchange', close)
+      if (open === dialog) open = null
+    },
   })
-  backdrop.addEventListener('click', () => close())
+  const close = (): void => modal.close()
   window.addEventListener('hashchange', close)
-  document.body.append(backdrop, element)
   pngButton.focus()
   const dialog = { close }
   return dialog
 }
 
-/**
- * A view's caption in the figure: its band's text as the screen shows it (its visible parts apart, "α = 10,0° (x)
- * β = 45,0° (y)"), or where the band is empty the view's name up to its first colon or full stop (the rest of an
- * aria-label tells how to drag, which a figure does not need).
- */
-function captionOf(band: Element | null | undefined, label: string): string {
-  const clean = (text: string | null): string => (text ?? '').replace(/\s+/g, ' ').trim()
-  const text = band ? visibleParts(band).map(clean).filter(Boolean).join('  ') : ''
-  return text || clean(label.split(/[:.]\s/)[0])
-}
-
-/**
- * The texts of an element's innermost parts that the screen shows: a band may hold parts the presentation hides
- * (display: none has no boxes), and parts that CSS sets apart with no space between them in the text.
- */
-function visibleParts(element: Element): string[] {
-  if (element.getClientRects().length === 0) return []
-  if (element.children.length === 0) return [element.textContent ?? '']
-  return [...element.childNodes].flatMap((node) =>
-    node instanceof Element ? visibleParts(node) : [node.textContent ?? ''],
-  )
-}
-
-const sizeVars = (size: { width: number; height: number }): Record<string, string> => ({
+const sizeVars = (size: ExportSize): Record<string, string> => ({
   width: String(size.width),
   height: String(size.height),
 })
-
-function figureOptions(size: { width: number; height: number }, transparent: boolean, captions: boolean) {
-  return { ...size, transparent, captions, pageBackground: pageBackground() }
-}
-
-/** A CSS colour where it is not transparent. */
-function opaque(color: string): string | null {
-  return color === 'transparent' || /rgba\(.*,\s*0\)$/.test(color) ? null : color
-}
-
-function pageBackground(): string {
-  return (
-    opaque(getComputedStyle(document.body).backgroundColor) ??
-    opaque(getComputedStyle(document.documentElement).backgroundColor) ??
-    '#ffffff'
-  )
-}
