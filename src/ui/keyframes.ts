@@ -6,7 +6,8 @@
  * the field and changes nothing. An edit calls `onChange(which, angles)` with the row's three
  * angles; `set()` shows new values without calling it.
  */
-import type { Lang } from './i18n'
+import { translator, type Lang } from './i18n'
+import { keyframeStrings } from './strings'
 import type { Order } from '../math'
 import { el, numberField, selectField, type FieldHandle } from './controls'
 import './keyframes.css'
@@ -15,36 +16,40 @@ export type Keyframe = 'from' | 'to'
 
 const ANGLE_NAMES = ['α', 'β', 'γ'] as const
 
+/** The keyframes as a scene keeps them in its state (axis–angle, interpolation). */
+export interface KeyframeState {
+  readonly fromDegrees: readonly number[]
+  readonly toDegrees: readonly number[]
+  readonly order: Order
+}
+
 export interface KeyframeRowsOptions {
   lang: Lang
-  /** The rows' names: "Start" / "End" ("Początek" / "Koniec"). */
-  names: Record<Keyframe, string>
-  from: readonly number[]
-  to: readonly number[]
+  initial: KeyframeState
   /** Angles stay within ± this many degrees. */
   limitDegrees: number
-  onChange(which: Keyframe, degrees: number[]): void
-  /** The axis order select under the rows. */
-  order: {
-    label: string
-    value: Order
-    choices: readonly Order[]
-    onChange(order: Order): void
-  }
+  /** The orders the select under the rows offers. */
+  orders: readonly Order[]
+  /** Each field changes its part of the state: `fromDegrees`, `toDegrees` or `order`. */
+  set(patch: { fromDegrees: number[] } | { toDegrees: number[] } | { order: Order }): void
 }
 
 export interface KeyframeRows {
   /** The two rows and the order select, in that order. */
   readonly elements: readonly HTMLElement[]
-  set(from: readonly number[], to: readonly number[], order: Order): void
+  /** Shows the keyframes of a new state (the fields take no focus and fire no change). */
+  set(state: KeyframeState): void
 }
 
 export function createKeyframeRows(options: KeyframeRowsOptions): KeyframeRows {
-  const current: Record<Keyframe, number[]> = { from: [...options.from], to: [...options.to] }
+  const t = translator(keyframeStrings, options.lang)
+  const names: Record<Keyframe, string> = { from: t('start'), to: t('end') }
+  const { initial } = options
+  const current: Record<Keyframe, number[]> = { from: [...initial.fromDegrees], to: [...initial.toDegrees] }
   const fields: Record<Keyframe, FieldHandle<number>[]> = { from: [], to: [] }
   const row = (which: Keyframe): HTMLElement => {
     const element = el('div', { className: `keyframe-row keyframe-${which}` }, [
-      el('span', { className: 'keyframe-name', text: options.names[which] }),
+      el('span', { className: 'keyframe-name', text: names[which] }),
     ])
     ANGLE_NAMES.forEach((name, i) => {
       const field = numberField({
@@ -58,10 +63,10 @@ export function createKeyframeRows(options: KeyframeRowsOptions): KeyframeRows {
           const next = [...current[which]]
           next[i] = value
           current[which] = next
-          options.onChange(which, [...next])
+          options.set(which === 'from' ? { fromDegrees: [...next] } : { toDegrees: [...next] })
         },
       })
-      field.input.setAttribute('aria-label', `${options.names[which]} ${name} (°)`)
+      field.input.setAttribute('aria-label', `${names[which]} ${name} (°)`)
       field.input.dataset.angle = `${which}-${i}`
       fields[which].push(field)
       element.append(field.element)
@@ -69,22 +74,22 @@ export function createKeyframeRows(options: KeyframeRowsOptions): KeyframeRows {
     return element
   }
   const orderSelect = selectField<Order>({
-    label: options.order.label,
-    value: options.order.value,
-    options: options.order.choices.map((o) => ({ value: o, label: o.split('').join('-') })),
-    onChange: options.order.onChange,
+    label: t('order'),
+    value: initial.order,
+    options: options.orders.map((o) => ({ value: o, label: o.split('').join('-') })),
+    onChange: (order) => options.set({ order }),
     className: 'keyframe-order',
   })
   return {
     elements: [row('from'), row('to'), orderSelect.element],
-    set(from, to, order) {
-      current.from = [...from]
-      current.to = [...to]
+    set(state) {
+      current.from = [...state.fromDegrees]
+      current.to = [...state.toDegrees]
       for (let i = 0; i < 3; i++) {
-        fields.from[i].set(from[i])
-        fields.to[i].set(to[i])
+        fields.from[i].set(state.fromDegrees[i])
+        fields.to[i].set(state.toDegrees[i])
       }
-      orderSelect.set(order)
+      orderSelect.set(state.order)
     },
   }
 }

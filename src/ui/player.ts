@@ -88,8 +88,8 @@ export interface TimeBarOptions {
   /** The slider's accessible name. */
   sliderLabel: string
   playLabel: string
-  onPlay(): void
-  onScrub(value: number): void
+  /** The scene's own verbs: the button toggles play, the slider scrubs. */
+  actions: { togglePlay(): void; scrub(value: number): void }
 }
 
 export interface TimeBar {
@@ -101,10 +101,10 @@ export interface TimeBar {
 
 /**
  * The toolbar's play button and the slider of a parameter in [0, 1], with its value, as #/interpolation (t)
- * and #/axis-angle (k) show them. The value is not a live region: while playing it changes every frame.
+ * and #/axis-angle (k) show them, appended to the scene's toolbar. The value is not a live region: while playing it changes every frame.
  */
-export function createTimeBar(options: TimeBarOptions): TimeBar {
-  const playButton = button(options.playLabel, () => options.onPlay(), {
+export function createTimeBar(toolbar: HTMLElement, options: TimeBarOptions): TimeBar {
+  const playButton = button(options.playLabel, () => options.actions.togglePlay(), {
     'aria-pressed': 'false',
     class: 'play-button',
   })
@@ -118,7 +118,7 @@ export function createTimeBar(options: TimeBarOptions): TimeBar {
       'aria-label': options.sliderLabel,
     },
   })
-  slider.addEventListener('input', () => options.onScrub(Number(slider.value)))
+  slider.addEventListener('input', () => options.actions.scrub(Number(slider.value)))
   const value = el('output', { className: `${options.name}-value`, attrs: { 'aria-live': 'off' } })
   const element = el('div', { className: 'time-bar' }, [
     playButton,
@@ -126,5 +126,6 @@ export function createTimeBar(options: TimeBarOptions): TimeBar {
     value,
     slider,
   ])
+  toolbar.append(element)
   return { element, playButton, slider, value }
 }

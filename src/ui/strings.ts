@@ -29,3 +29,9 @@ export const controlStrings = defineStrings({
     presets: 'Presets',
   },
 })
+
+/** The keyframe rows' words (src/ui/keyframes.ts): the slides' "początek" and "koniec". */
+export const keyframeStrings = defineStrings({
+  pl: { start: 'Początek', end: 'Koniec', order: 'Kolejność osi' },
+  en: { start: 'Start', end: 'End', order: 'Axis order' },
+})

@@ -11,6 +11,7 @@ import { PRESETS } from '../../src/scenes/axis-angle/state'
 import { strings as sceneStrings } from '../../src/scenes/axis-angle/strings'
 import { panelStrings } from '../../src/scenes/axis-angle/panel-strings'
 import { axisAngleExerciseStrings } from '../../src/scenes/axis-angle/exercise-strings'
+import { keyframeStrings } from '../../src/ui/strings'
 import { LECTURE_AXIS_TEX, exercises } from '../../src/scenes/axis-angle/exercises'
 import {
   NORMALIZE_ERR,
@@ -24,10 +25,10 @@ import {
 } from '../bounds'
 
 const langs = ['pl', 'en'] as const
-/** The scene's text: the first frame's (strings.ts) and the panel's (panel-strings.ts). */
+/** The scene's text: the first frame's (strings.ts), the panel's (panel-strings.ts) and its keyframe rows'. */
 const strings = {
-  pl: { ...sceneStrings.pl, ...panelStrings.pl },
-  en: { ...sceneStrings.en, ...panelStrings.en },
+  pl: { ...sceneStrings.pl, ...panelStrings.pl, ...keyframeStrings.pl },
+  en: { ...sceneStrings.en, ...panelStrings.en, ...keyframeStrings.en },
 }
 const allTexts = (): string[] =>
   langs.flatMap((lang) => [...Object.values(strings[lang]), ...Object.values(axisAngleExerciseStrings[lang])])

@@ -9,9 +9,6 @@ import { strings } from './strings'
 export const panelStrings = defineStrings({
   pl: {
     orientations: 'Dwa położenia kątowe (ustalone osie, kąty w stopniach)',
-    start: 'Początek',
-    end: 'Koniec',
-    order: 'Kolejność osi',
     k: 'k',
     loop: 'W pętli',
     presets: 'Przykłady',
@@ -63,9 +60,6 @@ export const panelStrings = defineStrings({
   },
   en: {
     orientations: 'Two orientations (fixed angles, in degrees)',
-    start: 'Start',
-    end: 'End',
-    order: 'Axis order',
     k: 'k',
     loop: 'Loop',
     presets: 'Presets',

@@ -77,16 +77,8 @@ function buildPanel(
   const pair = (p: AxisAnglePair): string => `${tuple(p.axis)}, ${degrees(p.angle)}`
 
   // ----- toolbar: play and k -----
-  const timeBar = createTimeBar({
-    name: 'k',
-    step: LIMITS.kSlider,
-    sliderLabel: t('k'),
-    playLabel: t('play'),
-    onPlay: () => actions.togglePlay(),
-    onScrub: (value) => actions.scrub(value),
-  })
-  const { playButton, slider: kSlider, value: kValue } = timeBar
-  frame.toolbar.append(timeBar.element)
+  const bar = { name: 'k', step: LIMITS.kSlider, sliderLabel: t('k'), playLabel: t('play'), actions }
+  const { playButton, slider: kSlider, value: kValue } = createTimeBar(frame.toolbar, bar)
 
   // ----- readouts -----
   const turnAxis = readout(t('axis'), 'big-readout turn-axis')
@@ -120,55 +112,22 @@ function buildPanel(
   const equivalentReadout = readout(t('equivalent'), 'big-readout composition-equivalent')
   const otherOrderReadout = readout(t('otherOrder'), 'composition-other')
   const naiveReadout = readout(t('naive'), 'composition-naive')
+  const section = (name: string, title: string, parts: readonly HTMLElement[]): HTMLElement =>
+    el('section', { className: `aa-section ${name}` }, [el('h2', { text: title }), ...parts])
+  const elements = (...handles: { element: HTMLElement }[]): HTMLElement[] => handles.map((h) => h.element)
+  const turnParts = elements(turnAngle, turnedBy, turnAxis, turnLongitude, turnLatitude)
+  const lectureParts = elements(thetaK, axisK, versus, maxDev, pairA, pairB, crossB, phi)
+  const composeParts = elements(equivalentReadout, productReadout, otherOrderReadout, naiveReadout)
   frame.readouts.append(
-    el('section', { className: 'aa-section turn-readouts' }, [
-      el('h2', { text: t('turnTitle') }),
-      turnAngle.element,
-      turnedBy.element,
-      turnAxis.element,
-      turnLongitude.element,
-      turnLatitude.element,
-      turnSummary,
-      turnCheck,
-    ]),
-    el('section', { className: 'aa-section lecture-readouts' }, [
-      el('h2', { text: t('lectureTitle') }),
-      thetaK.element,
-      axisK.element,
-      versus.element,
-      maxDev.element,
-      pairA.element,
-      pairB.element,
-      crossB.element,
-      phi.element,
-      lectureNote,
-      methodTable,
-    ]),
-    el('section', { className: 'aa-section compose-readouts' }, [
-      el('h2', { text: t('composeTitle') }),
-      equivalentReadout.element,
-      productReadout.element,
-      otherOrderReadout.element,
-      naiveReadout.element,
-    ]),
+    section('turn-readouts', t('turnTitle'), [...turnParts, turnSummary, turnCheck]),
+    section('lecture-readouts', t('lectureTitle'), [...lectureParts, lectureNote, methodTable]),
+    section('compose-readouts', t('composeTitle'), composeParts),
   )
 
   // ----- controls -----
-  const keyframes = createKeyframeRows({
-    lang,
-    names: { from: t('start'), to: t('end') },
-    from: initial.fromDegrees,
-    to: initial.toDegrees,
-    limitDegrees: LIMITS.angleDegrees,
-    onChange: (which, degreesValue) =>
-      actions.set(which === 'from' ? { fromDegrees: degreesValue } : { toDegrees: degreesValue }),
-    order: {
-      label: t('order'),
-      value: initial.order,
-      choices: ORDER_CHOICES,
-      onChange: (order) => actions.set({ order }),
-    },
-  })
+  const keyframeLimits = { limitDegrees: LIMITS.angleDegrees, orders: ORDER_CHOICES }
+  const keyframes = createKeyframeRows({ lang, initial, set: actions.set, ...keyframeLimits })
+
   const loopToggle = checkbox(t('loop'), initial.loop, (on) => actions.set({ loop: on }))
   const axisFields: FieldHandle<number[]>[] = []
   const angleFields: FieldHandle<number>[] = []
@@ -224,7 +183,7 @@ function buildPanel(
   return {
     playButton,
     sync(state) {
-      keyframes.set(state.fromDegrees, state.toDegrees, state.order)
+      keyframes.set(state)
       axisFields[0].set(state.firstAxis)
       axisFields[1].set(state.secondAxis)
       angleFields[0].set(state.firstAngleDegrees)

@@ -22,7 +22,7 @@ import type { SharedRenderer } from '../../app/renderer'
 import { createAxes, createLabel, createStage, withVertexColor, type Stage } from '../../render/stage'
 import { labelRect, overlaps, placeLabels } from '../../render/labels'
 import { sphereGrid } from '../../render/sphere-grid'
-import { AIRCRAFT_POINTS, createAircraft, type Aircraft } from '../../render/aircraft'
+import { AIRCRAFT_POINTS, createAircraft, type Aircraft, aircraftStageOptions } from '../../render/aircraft'
 import { toThreeQuaternion, toThreeVector } from '../../render/convert'
 import { TRAIL_POINT_STEP, WideLine, WideLineGeometry, WideLineMaterial } from '../../render/wide-line'
 import { el } from '../../ui/dom'
@@ -48,8 +48,6 @@ export const COLORS = {
   a2: 0x1b1f24,
 } as const
 const TRAIL_RADIUS = 1.7
-/** The camera frames the axes (2.3), the arrows and their labels (to about 2.4) in any aspect ratio. */
-const FIT_RADIUS = 2.7
 const NOSE_BODY = [AIRCRAFT_POINTS.noseTip.x, AIRCRAFT_POINTS.noseTip.y, AIRCRAFT_POINTS.noseTip.z]
 const CAMERA_POSITION: [number, number, number] = [5.6, 5.2, 3.4]
 /** Pixels between an arrow's label and an axis's label it steps aside from: their white outlines apart. */
@@ -149,13 +147,7 @@ export function createAxisAngleViews(options: {
       more,
     )
     bands.push({ main, more })
-    const stage = createStage(renderer, view, {
-      blendOpaque: true,
-      up: [0, 0, 1],
-      cameraPosition: CAMERA_POSITION,
-      fov: 40,
-      fitRadius: FIT_RADIUS,
-    })
+    const stage = createStage(renderer, view, aircraftStageOptions(CAMERA_POSITION))
     const axes = createAxes(2.3)
     stage.scene.add(axes)
     labels.set(stage, { axes: axes.children.filter((c): c is Sprite => c instanceof Sprite), arrows: [] })

@@ -15,9 +15,6 @@ export const FLIP_TEX = '\\langle q_1, q_2 \\rangle < 0 \\;\\Rightarrow\\; q_2 \
 export const panelStrings = defineStrings({
   pl: {
     keyframes: 'Położenia skrajne (ustalone osie, kąty w stopniach)',
-    start: 'Początek',
-    end: 'Koniec',
-    order: 'Kolejność osi',
     time: 'Czas',
     t: 't',
     speed: 'Szybkość',
@@ -85,9 +82,6 @@ export const panelStrings = defineStrings({
   },
   en: {
     keyframes: 'Keyframes (fixed angles, in degrees)',
-    start: 'Start',
-    end: 'End',
-    order: 'Axis order',
     time: 'Time',
     t: 't',
     speed: 'Speed',

@@ -10,7 +10,7 @@ import type { Signal } from '../../ui/signal'
 import { checkbox, el, numberField, selectField } from '../../ui/controls'
 import { formatQuaternion, formatTuple, formatValue } from '../../ui/format'
 import { renderFormula } from '../../ui/formula'
-import { createKeyframeRows, type Keyframe } from '../../ui/keyframes'
+import { createKeyframeRows } from '../../ui/keyframes'
 import { createTimeBar } from '../../ui/player'
 import type { SceneFrame } from '../../ui/scene-frame'
 import { DEG } from '../../math'
@@ -107,16 +107,8 @@ function buildPanel(
     })
 
   // ----- toolbar: play and t -----
-  const timeBar = createTimeBar({
-    name: 't',
-    step: LIMITS.tSlider,
-    sliderLabel: t('t'),
-    playLabel: t('play'),
-    onPlay: () => actions.togglePlay(),
-    onScrub: (value) => actions.scrub(value),
-  })
-  const { playButton, slider: tSlider, value: tValue } = timeBar
-  frame.toolbar.append(timeBar.element)
+  const bar = { name: 't', step: LIMITS.tSlider, sliderLabel: t('t'), playLabel: t('play'), actions }
+  const { playButton, slider: tSlider, value: tValue } = createTimeBar(frame.toolbar, bar)
 
   // ----- readouts: the table at t -----
   const readoutTitle = el('h2', { className: 'readouts-title' })
@@ -137,21 +129,9 @@ function buildPanel(
   frame.readouts.append(readoutTitle, readoutTable)
 
   // ----- controls -----
-  const keyframes = createKeyframeRows({
-    lang,
-    names: { from: t('start'), to: t('end') },
-    from: initial.fromDegrees,
-    to: initial.toDegrees,
-    limitDegrees: LIMITS.angleDegrees,
-    onChange: (which: Keyframe, degrees) =>
-      actions.set(which === 'from' ? { fromDegrees: degrees } : { toDegrees: degrees }),
-    order: {
-      label: t('order'),
-      value: initial.order,
-      choices: ORDER_CHOICES,
-      onChange: (order) => actions.set({ order }),
-    },
-  })
+  const keyframeLimits = { limitDegrees: LIMITS.angleDegrees, orders: ORDER_CHOICES }
+  const keyframes = createKeyframeRows({ lang, initial, set: actions.set, ...keyframeLimits })
+
   const axisToggle = checkbox(t('showAxisAngle'), initial.showAxisAngle, (on) =>
     actions.set({ showAxisAngle: on }),
   )
@@ -323,7 +303,7 @@ function buildPanel(
   return {
     playButton,
     sync(state) {
-      keyframes.set(state.fromDegrees, state.toDegrees, state.order)
+      keyframes.set(state)
       axisToggle.input.checked = state.showAxisAngle
       nlerpToggle.input.checked = state.showNlerp
       shortestToggle.input.checked = state.shortest

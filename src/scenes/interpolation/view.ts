@@ -20,7 +20,7 @@ import type { Lang } from '../../app/i18n'
 import { createStage, createAxes, type Stage } from '../../render/stage'
 import { sphereGrid } from '../../render/sphere-grid'
 import { DisposeBag, disposeObject } from '../../render/dispose'
-import { createAircraft, AIRCRAFT_POINTS, type Aircraft } from '../../render/aircraft'
+import { createAircraft, AIRCRAFT_POINTS, type Aircraft, aircraftStageOptions } from '../../render/aircraft'
 import { toThreeQuaternion } from '../../render/convert'
 import { TRAIL_POINT_STEP, WideLine, WideLineGeometry, WideLineMaterial } from '../../render/wide-line'
 import { computeLineDistances } from '../../render/wide-line-dashes'
@@ -42,8 +42,6 @@ export const METHOD_COLORS: Record<Method, { line: number; css: string; body: nu
 
 /** The trails lie on a sphere a little larger than the aircraft (nose tip at 1.35), so they stay visible. */
 const TRAIL_RADIUS = 1.85
-/** The camera frames the trail sphere and the axes (2.3 long, labels beyond) in any aspect ratio. */
-const FIT_RADIUS = 2.7
 export const NOSE_BODY = [AIRCRAFT_POINTS.noseTip.x, AIRCRAFT_POINTS.noseTip.y, AIRCRAFT_POINTS.noseTip.z]
 export const WING_BODY = [
   AIRCRAFT_POINTS.rightWingTip.x,
@@ -245,13 +243,7 @@ export function createInterpolationViews(options: {
       band.classList.add(single ? 'band-single' : 'band-overlay')
       const numbers = el('span', { className: 'view-numbers' })
       band.append(caption, numbers)
-      const stage = createStage(renderer, view, {
-        blendOpaque: true,
-        up: [0, 0, 1],
-        cameraPosition: CAMERA_POSITION,
-        fov: 40,
-        fitRadius: FIT_RADIUS,
-      })
+      const stage = createStage(renderer, view, aircraftStageOptions(CAMERA_POSITION))
       stage.scene.add(createAxes(2.3))
       stage.scene.add(
         new LineSegments(
