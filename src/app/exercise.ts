@@ -43,6 +43,19 @@ export interface ExerciseDefinition {
   create(seed: number, lang: Lang): Exercise
 }
 
+/**
+ * One answer field for each component of a vector (x, y, z; s, x, y, z …): field `ids[i]`, named `label(ids[i])`,
+ * expects `values[i]` within `tolerance`.
+ */
+export function componentAnswers<Id extends string>(
+  ids: readonly Id[],
+  label: (id: Id) => string,
+  values: ArrayLike<number>,
+  tolerance: number,
+): AnswerField[] {
+  return ids.map((id, i) => ({ id, label: label(id), expected: values[i], tolerance }))
+}
+
 /** The default check: every field within tolerance of its expected value. */
 export function checkAnswers(exercise: Exercise, values: Record<string, number>): Record<string, boolean> {
   if (exercise.check) return exercise.check(values)

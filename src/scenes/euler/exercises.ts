@@ -1,7 +1,7 @@
 /** Exercises for #/euler: Euler angles as reversed fixed angles; the nose after local turns. */
 import { angles, mat3 } from '../../math'
 import type { Order } from '../../math'
-import { pick, randomInt, seededRandom, type ExerciseDefinition } from '../../app/exercise'
+import { componentAnswers, pick, randomInt, seededRandom, type ExerciseDefinition } from '../../app/exercise'
 import { DEG, formatVec, list } from '../../app/exercise-format'
 import { translator } from '../../app/i18n'
 import { eulerExerciseStrings } from './exercise-strings'
@@ -97,12 +97,12 @@ const nose: ExerciseDefinition = {
     return {
       title: t('noseTitle'),
       prompt: [t('nosePrompt', { abc: list(abc, lang) })],
-      answers: (['noseX', 'noseY', 'noseZ'] as const).map((id, i) => ({
-        id,
-        label: t(id),
-        expected: mat3.column(angles.toMat3([a, b, c], 'xyz', 'euler'), 0)[i],
-        tolerance: 0.01,
-      })),
+      answers: componentAnswers(
+        ['noseX', 'noseY', 'noseZ'],
+        t,
+        mat3.column(angles.toMat3([a, b, c], 'xyz', 'euler'), 0),
+        0.01,
+      ),
       hints: [t('noseHint1'), t('noseHint2')],
       solution: [
         t('noseStep1', { afterZ: formatVec(afterZ, lang) }),

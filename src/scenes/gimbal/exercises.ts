@@ -1,7 +1,7 @@
 /** Exercises for #/gimbal: find a lock, predict the nose, rename a locked orientation. */
 import { angles, mat3 } from '../../math'
 import type { Order } from '../../math'
-import { pick, randomInt, seededRandom, type ExerciseDefinition } from '../../app/exercise'
+import { componentAnswers, pick, randomInt, seededRandom, type ExerciseDefinition } from '../../app/exercise'
 import { DEG, factor, formatVec, list, short } from '../../app/exercise-format'
 import { translator } from '../../app/i18n'
 import { gimbalExerciseStrings } from './exercise-strings'
@@ -70,12 +70,7 @@ const nose: ExerciseDefinition = {
     return {
       title: t('noseTitle'),
       prompt: [t('nosePrompt', { abc: list(abc, lang) })],
-      answers: (['noseX', 'noseY', 'noseZ'] as const).map((id, i) => ({
-        id,
-        label: t(id),
-        expected: direction[i],
-        tolerance: 0.01,
-      })),
+      answers: componentAnswers(['noseX', 'noseY', 'noseZ'], t, direction, 0.01),
       hints: [t('noseHint1'), t('noseHint2')],
       solution: [
         t('noseStep1'),

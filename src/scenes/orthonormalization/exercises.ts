@@ -1,6 +1,6 @@
 /** Exercises for #/orthonormalization: by rows, by columns, and the slide's erratum. */
 import { axisAngle, mat3, orthonormalize, vec3 } from '../../math'
-import { randomInt, seededRandom, type ExerciseDefinition } from '../../app/exercise'
+import { componentAnswers, randomInt, seededRandom, type ExerciseDefinition } from '../../app/exercise'
 import { DEG, formatVec, short } from '../../app/exercise-format'
 import { translator } from '../../app/i18n'
 import { orthonormalizationExerciseStrings } from './exercise-strings'
@@ -25,12 +25,7 @@ const byRows: ExerciseDefinition = {
     return {
       title: t('rowsTitle'),
       prompt: [t('rowsPrompt', { rows: rowsText(m, lang) })],
-      answers: (['x', 'y', 'z'] as const).map((id, i) => ({
-        id,
-        label: t(id),
-        expected: result[6 + i],
-        tolerance: 0.01,
-      })),
+      answers: componentAnswers(['x', 'y', 'z'], t, mat3.row(result, 2), 0.01),
       hints: [t('rowsHint1'), t('rowsHint2')],
       solution: [
         t('rowsStep1', { r1: formatVec(mat3.row(result, 0), lang) }),
@@ -49,12 +44,7 @@ const byColumns: ExerciseDefinition = {
     return {
       title: t('columnsTitle'),
       prompt: [t('columnsPrompt', { rows: rowsText(m, lang) })],
-      answers: (['x', 'y', 'z'] as const).map((id, i) => ({
-        id,
-        label: t(id),
-        expected: c3[i],
-        tolerance: 0.01,
-      })),
+      answers: componentAnswers(['x', 'y', 'z'], t, c3, 0.01),
       hints: [t('columnsHint1')],
       solution: [
         t('columnsStep1', {

@@ -1,6 +1,6 @@
 /** Exercises for #/quaternions: the product's order, the inverse, rotation by q p q⁻¹. */
 import { quat, vec3 } from '../../math'
-import { pick, randomInt, seededRandom, type ExerciseDefinition } from '../../app/exercise'
+import { componentAnswers, pick, randomInt, seededRandom, type ExerciseDefinition } from '../../app/exercise'
 import { formatQuat, formatVec } from '../../app/exercise-format'
 import { translator } from '../../app/i18n'
 import { quaternionExerciseStrings } from './exercise-strings'
@@ -14,6 +14,7 @@ function smallQuat(random: () => number): number[] {
 }
 
 const components = ['s', 'x', 'y', 'z'] as const
+const COMPONENT_KEYS = { s: 'componentS', x: 'componentX', y: 'componentY', z: 'componentZ' } as const
 
 const product: ExerciseDefinition = {
   create(seed, lang) {
@@ -28,12 +29,7 @@ const product: ExerciseDefinition = {
     return {
       title: t('productTitle'),
       prompt: [t('productPrompt', { qa: formatQuat(qa, lang), qb: formatQuat(qb, lang) })],
-      answers: components.map((c, i) => ({
-        id: c,
-        label: t(`component${c.toUpperCase()}` as 'componentS'),
-        expected: result[i],
-        tolerance: 1e-9,
-      })),
+      answers: componentAnswers(components, (c) => t(COMPONENT_KEYS[c]), result, 1e-9),
       hints: [t('productHint1'), t('productHint2')],
       solution: [
         t('productStep1', { s: result[0] }),
@@ -58,12 +54,7 @@ const inverse: ExerciseDefinition = {
     return {
       title: t('inverseTitle'),
       prompt: [t('inversePrompt', { q: formatQuat(q, lang) })],
-      answers: components.map((c, i) => ({
-        id: c,
-        label: t(`component${c.toUpperCase()}` as 'componentS'),
-        expected: result[i],
-        tolerance: 1.5e-3,
-      })),
+      answers: componentAnswers(components, (c) => t(COMPONENT_KEYS[c]), result, 1.5e-3),
       hints: [t('inverseHint1'), t('inverseHint2')],
       solution: [
         t('inverseStep1', { conj: formatQuat(quat.conjugate(q), lang) }),
