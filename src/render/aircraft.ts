@@ -26,7 +26,6 @@ import {
 } from 'three'
 import { mergeIndexed } from './merge'
 import { disposeObject } from './dispose'
-import type { StageOptions } from './stage'
 
 export const AIRCRAFT_COLORS = {
   body: 0xe8ebf0,
@@ -138,13 +137,4 @@ export function createAircraft(options: { bodyColor?: number; opacity?: number }
       disposeObject(group) // also frees anything a scene attached to it (labels, axes)
     },
   }
-}
-
-/**
- * A view of aircraft on the sphere of their trails (axis–angle, interpolation): z up, as the lecture's
- * roll-pitch-yaw frame, seen from `cameraPosition`, framed to hold the axes (2.3 long, labels beyond) and the
- * trails in any aspect ratio.
- */
-export function aircraftStageOptions(cameraPosition: [number, number, number]): StageOptions {
-  return { blendOpaque: true, up: [0, 0, 1], cameraPosition, fov: 40, fitRadius: 2.7 }
 }

@@ -154,6 +154,18 @@ function createControls(
   }
 }
 
+/**
+ * The options of a view in the lecture's roll-pitch-yaw frame (the aircraft, the gimbal, the quaternion lab): z up,
+ * seen from `cameraPosition`, framed to hold a sphere of `fitRadius` in any aspect ratio, blended as one pipeline.
+ */
+export function zUpStageOptions(
+  cameraPosition: [number, number, number],
+  fitRadius: number,
+  fov = 40,
+): StageOptions {
+  return { blendOpaque: true, up: [0, 0, 1], cameraPosition, fov, fitRadius }
+}
+
 export interface Stage {
   readonly scene: Scene
   readonly camera: PerspectiveCamera

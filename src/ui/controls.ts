@@ -11,7 +11,7 @@ import { controlStrings } from './strings'
 import { formatValue } from './format'
 import { el } from './dom'
 
-export { el, button } from './dom'
+export { el, button, scrollBox } from './dom'
 
 let nextId = 0
 /** A unique id for label/field pairs. */

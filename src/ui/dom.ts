@@ -1,6 +1,6 @@
 /**
- * The two DOM helpers everything uses, the shell's first chunk included: an element with its class, text,
- * attributes and children, and a button. The fields (src/ui/controls.ts, which re-exports these) load with
+ * The DOM helpers everything uses, the shell's first chunk included: an element with its class, text,
+ * attributes and children, a button, and a box that scrolls. The fields (src/ui/controls.ts, which re-exports these) load with
  * the panels, after a scene's first frame; nothing here ever sets innerHTML.
  */
 type Child = Node | string | null | undefined | false
@@ -27,4 +27,12 @@ export function button(
   const b = el('button', { text: label, attrs: { type: 'button', ...attrs } })
   b.addEventListener('click', onClick)
   return b
+}
+
+/**
+ * A box that scrolls sideways where its content (a wide table or formula) does not fit: focusable, so that the
+ * keyboard can scroll it too (WCAG 2.1.1), and named for a screen reader.
+ */
+export function scrollBox(className: string, name: string, content: readonly Node[]): HTMLElement {
+  return el('div', { className, attrs: { tabindex: '0', role: 'group', 'aria-label': name } }, [...content])
 }

@@ -19,10 +19,17 @@ import {
 } from 'three'
 import { mergeIndexed } from '../../render/merge'
 import type { SharedRenderer } from '../../app/renderer'
-import { createAxes, createLabel, createStage, withVertexColor, type Stage } from '../../render/stage'
+import {
+  createAxes,
+  createLabel,
+  createStage,
+  withVertexColor,
+  type Stage,
+  zUpStageOptions,
+} from '../../render/stage'
 import { labelRect, overlaps, placeLabels } from '../../render/labels'
 import { sphereGrid } from '../../render/sphere-grid'
-import { AIRCRAFT_POINTS, createAircraft, type Aircraft, aircraftStageOptions } from '../../render/aircraft'
+import { AIRCRAFT_POINTS, createAircraft, type Aircraft } from '../../render/aircraft'
 import { toThreeQuaternion, toThreeVector } from '../../render/convert'
 import { TRAIL_POINT_STEP, WideLine, WideLineGeometry, WideLineMaterial } from '../../render/wide-line'
 import { el } from '../../ui/dom'
@@ -49,6 +56,8 @@ export const COLORS = {
 } as const
 const TRAIL_RADIUS = 1.7
 const NOSE_BODY = [AIRCRAFT_POINTS.noseTip.x, AIRCRAFT_POINTS.noseTip.y, AIRCRAFT_POINTS.noseTip.z]
+/** The camera frames the axes (2.3), the arrows and their labels (to about 2.4) in any aspect ratio. */
+const FIT_RADIUS = 2.7
 const CAMERA_POSITION: [number, number, number] = [5.6, 5.2, 3.4]
 /** Pixels between an arrow's label and an axis's label it steps aside from: their white outlines apart. */
 const LABEL_GAP = 2
@@ -133,21 +142,22 @@ export function createAxisAngleViews(options: {
   /** Each stage's coordinate axis labels, and its arrows' labels that keep clear of them. */
   const labels = new Map<Stage, { axes: Sprite[]; arrows: Sprite[] }>()
 
-  const makeStage = (caption: string, short: string, label: string, className: string): Stage => {
-    const { view, band } = frame.addView({ label, className: `aa-view ${className}` })
+  /** A view, its caption long and short, and its name: the strings `<view>`, `<view>Short`, `<view>Label`. */
+  const makeStage = (key: 'viewTurn' | 'viewLecture' | 'viewCompose', className: string): Stage => {
+    const { view, band } = frame.addView({ label: t(`${key}Label`), className: `aa-view ${className}` })
     band.classList.add(`${className}-band`)
     const main = el('span', { className: 'number-line band-main' })
     const more = el('span', { className: 'band-more' })
     band.append(
       el('span', { className: 'view-caption' }, [
-        el('span', { className: 'caption-long', text: caption }),
-        el('span', { className: 'caption-short', text: short }),
+        el('span', { className: 'caption-long', text: t(key) }),
+        el('span', { className: 'caption-short', text: t(`${key}Short`) }),
       ]),
       main,
       more,
     )
     bands.push({ main, more })
-    const stage = createStage(renderer, view, aircraftStageOptions(CAMERA_POSITION))
+    const stage = createStage(renderer, view, zUpStageOptions(CAMERA_POSITION, FIT_RADIUS))
     const axes = createAxes(2.3)
     stage.scene.add(axes)
     labels.set(stage, { axes: axes.children.filter((c): c is Sprite => c instanceof Sprite), arrows: [] })
@@ -193,7 +203,7 @@ export function createAxisAngleViews(options: {
     for (const line of [trail.full, trail.done]) line.geometry.setPositions(scaled, TRAIL_POINT_STEP)
   }
 
-  const turnStage = makeStage(t('viewTurn'), t('viewTurnShort'), t('viewTurnLabel'), 'aa-view-turn')
+  const turnStage = makeStage('viewTurn', 'aa-view-turn')
   const ghostStart = addAircraft(turnStage, { bodyColor: COLORS.ghost, opacity: 0.22 })
   const ghostEnd = addAircraft(turnStage, { bodyColor: 0x5b6b82, opacity: 0.22 })
   const turning = addAircraft(turnStage, {})
@@ -201,12 +211,7 @@ export function createAxisAngleViews(options: {
   addArrows(turnStage, turnAxisArrow)
   const turnTrail = makeTrail(turnStage, COLORS.axis, 6)
 
-  const lectureStage = makeStage(
-    t('viewLecture'),
-    t('viewLectureShort'),
-    t('viewLectureLabel'),
-    'aa-view-lecture',
-  )
+  const lectureStage = makeStage('viewLecture', 'aa-view-lecture')
   const lectureCraft = addAircraft(lectureStage, { bodyColor: COLORS.lectureBody, opacity: 0.65 })
   const slerpCraft = addAircraft(lectureStage, { bodyColor: COLORS.slerpBody, opacity: 0.65 })
   const arrowA1 = createArrow(COLORS.a1, 1.75, 'A₁', '#333')
@@ -217,12 +222,7 @@ export function createAxisAngleViews(options: {
   const lectureTrail = makeTrail(lectureStage, COLORS.lecture, 6)
   const slerpTrail = makeTrail(lectureStage, COLORS.slerp, 6)
 
-  const composeStage = makeStage(
-    t('viewCompose'),
-    t('viewComposeShort'),
-    t('viewComposeLabel'),
-    'aa-view-compose',
-  )
+  const composeStage = makeStage('viewCompose', 'aa-view-compose')
   const stepwiseCraft = addAircraft(composeStage, { bodyColor: COLORS.stepwiseBody })
   const singleCraft = addAircraft(composeStage, { bodyColor: COLORS.slerpBody, opacity: 0.45 })
   const arrowFirst = createArrow(COLORS.a1, 1.75, '1', '#333')

@@ -8,7 +8,7 @@ import type { MountedScene, SceneContext } from '../../app/scene'
 import type { SceneState } from '../../ui/scene-state'
 import type { Signal } from '../../ui/signal'
 import { angles as anglesCore, DEG, quat, type Order, type Quat } from '../../math'
-import { button, el, numberField, readout, selectField, type FieldHandle } from '../../ui/controls'
+import { button, el, numberField, readout, scrollBox, selectField, type FieldHandle } from '../../ui/controls'
 import { formatDegrees, formatQuaternion, formatValue } from '../../ui/format'
 import { renderFormula } from '../../ui/formula'
 import { derivationTex, reversedOrder, rotationName, sideQuaternions, stepAxes } from './model'
@@ -247,14 +247,7 @@ export function createNotes(t: EulerTranslate) {
   return {
     elements: [
       el('h2', { text: t('derivation') }),
-      el(
-        'div',
-        {
-          className: 'euler-derivation-scroll',
-          attrs: { tabindex: '0', role: 'group', 'aria-label': t('derivation') },
-        },
-        [table],
-      ),
+      scrollBox('euler-derivation-scroll', t('derivation'), [table]),
       conclusion,
       el('h3', { text: t('namesTitle') }),
       el('ul', { className: 'euler-names' }, [

@@ -16,7 +16,7 @@ import {
 import type { SharedRenderer } from '../../app/renderer'
 import { createAircraft, type Aircraft } from '../../render/aircraft'
 import { fromThreeQuaternion, toThreeQuaternion } from '../../render/convert'
-import { AXIS_COLORS, createAxes, createStage, type Stage } from '../../render/stage'
+import { AXIS_COLORS, createAxes, createStage, type Stage, zUpStageOptions } from '../../render/stage'
 import type { Order, Quat } from '../../math'
 import { primedAxisNames, sideQuaternions, stepAxes } from './model'
 
@@ -49,13 +49,7 @@ function fadeMaterials(root: Object3D, opacity: number): void {
 }
 
 function createSideView(renderer: SharedRenderer, element: HTMLElement, local: boolean): SideView {
-  const stage = createStage(renderer, element, {
-    blendOpaque: true,
-    up: [0, 0, 1],
-    cameraPosition: [5.2, 3.6, 2.9],
-    fov: 40,
-    fitRadius: FIT_RADIUS,
-  })
+  const stage = createStage(renderer, element, zUpStageOptions([5.2, 3.6, 2.9], FIT_RADIUS))
   const globalAxes = createAxes(2.5)
   fadeMaterials(globalAxes, local ? 0.35 : 0.85)
   stage.scene.add(globalAxes)

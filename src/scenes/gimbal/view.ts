@@ -16,7 +16,7 @@ import type { SharedRenderer } from '../../app/renderer'
 import { createAircraft } from '../../render/aircraft'
 import { fromThreeQuaternion } from '../../render/convert'
 import { createGimbalRings } from '../../render/gimbal-rings'
-import { createAxes, createStage, type Stage } from '../../render/stage'
+import { createAxes, createStage, type Stage, zUpStageOptions } from '../../render/stage'
 import type { Quat } from '../../math'
 import type { Derived } from './model'
 import type { GimbalState } from './state'
@@ -53,13 +53,7 @@ export function createGimbalView(
   element: HTMLElement,
   initial: GimbalState,
 ): GimbalView {
-  const stage = createStage(renderer, element, {
-    blendOpaque: true,
-    up: [0, 0, 1],
-    cameraPosition: [6.4, 4.6, 3.6],
-    fov: 42,
-    fitRadius: FIT_RADIUS,
-  })
+  const stage = createStage(renderer, element, zUpStageOptions([6.4, 4.6, 3.6], FIT_RADIUS, 42))
   const rings = createGimbalRings(initial.order, initial.kind)
   stage.scene.add(rings.object)
   const aircraft = createAircraft()

@@ -17,10 +17,10 @@ import {
 } from 'three'
 import type { SharedRenderer } from '../../app/renderer'
 import type { Lang } from '../../app/i18n'
-import { createStage, createAxes, type Stage } from '../../render/stage'
+import { createStage, createAxes, type Stage, zUpStageOptions } from '../../render/stage'
 import { sphereGrid } from '../../render/sphere-grid'
 import { DisposeBag, disposeObject } from '../../render/dispose'
-import { createAircraft, AIRCRAFT_POINTS, type Aircraft, aircraftStageOptions } from '../../render/aircraft'
+import { createAircraft, AIRCRAFT_POINTS, type Aircraft } from '../../render/aircraft'
 import { toThreeQuaternion } from '../../render/convert'
 import { TRAIL_POINT_STEP, WideLine, WideLineGeometry, WideLineMaterial } from '../../render/wide-line'
 import { computeLineDistances } from '../../render/wide-line-dashes'
@@ -48,6 +48,8 @@ export const WING_BODY = [
   AIRCRAFT_POINTS.rightWingTip.y,
   AIRCRAFT_POINTS.rightWingTip.z,
 ]
+/** The camera frames the trail sphere and the axes (2.3 long, labels beyond) in any aspect ratio. */
+const FIT_RADIUS = 2.7
 const CAMERA_POSITION: [number, number, number] = [6.2, 2.5, 3.0]
 export type DragTarget = 'camera' | 'from' | 'to'
 
@@ -243,7 +245,7 @@ export function createInterpolationViews(options: {
       band.classList.add(single ? 'band-single' : 'band-overlay')
       const numbers = el('span', { className: 'view-numbers' })
       band.append(caption, numbers)
-      const stage = createStage(renderer, view, aircraftStageOptions(CAMERA_POSITION))
+      const stage = createStage(renderer, view, zUpStageOptions(CAMERA_POSITION, FIT_RADIUS))
       stage.scene.add(createAxes(2.3))
       stage.scene.add(
         new LineSegments(

@@ -4,7 +4,7 @@
  * of the views: the part has no 3D view, so its figures take the views' room), and the notes on i, j, k.
  */
 import { quat } from '../../math'
-import { button, el, textField, type FieldHandle, type ParseResult } from '../../ui/controls'
+import { button, el, scrollBox, textField, type FieldHandle, type ParseResult } from '../../ui/controls'
 import { renderFormula } from '../../ui/formula'
 import {
   definitionTex,
@@ -312,25 +312,18 @@ export function createAlgebraPanel(lab: Lab): AlgebraPanel {
   })
   const properties = el('section', { className: 'quat-properties' }, [
     el('h3', {}, rich(t('propertiesTitle'))),
-    el(
-      'div',
-      {
-        className: 'quat-scroll',
-        attrs: { tabindex: '0', role: 'group', 'aria-label': t('propertiesTitle').replace(/_/g, '') },
-      },
-      [
-        el('table', { className: 'data quat-property-table' }, [
-          el('thead', {}, [
-            el('tr', {}, [
-              el('th', { text: t('propertyColumn') }),
-              el('th', { text: t('sidesColumn') }),
-              el('th', { text: t('checkColumn') }),
-            ]),
+    scrollBox('quat-scroll', t('propertiesTitle').replace(/_/g, ''), [
+      el('table', { className: 'data quat-property-table' }, [
+        el('thead', {}, [
+          el('tr', {}, [
+            el('th', { text: t('propertyColumn') }),
+            el('th', { text: t('sidesColumn') }),
+            el('th', { text: t('checkColumn') }),
           ]),
-          el('tbody', {}, propertyRows),
         ]),
-      ],
-    ),
+        el('tbody', {}, propertyRows),
+      ]),
+    ]),
   ])
   let lastDefinition = ''
   const notes = [

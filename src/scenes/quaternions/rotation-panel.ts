@@ -3,7 +3,15 @@
  * the double cover), the controls (axis, angle, point, and the composition q₂q₁ with its own readouts), and the
  * legend and hint in the 3D view's caption band. The 3D view itself is ./view.ts.
  */
-import { button, checkbox, el, textField, type FieldHandle, type ParseResult } from '../../ui/controls'
+import {
+  button,
+  checkbox,
+  el,
+  scrollBox,
+  textField,
+  type FieldHandle,
+  type ParseResult,
+} from '../../ui/controls'
 import {
   displayNumber,
   displayQuaternion,
@@ -257,14 +265,7 @@ export function createRotationPanel(lab: Lab): RotationPanel {
     el('h3', { text: t('rotationMatrixTitle') }),
     symbolicMatrix,
     el('p', { text: t('rotationMatrixText') }),
-    el(
-      'div',
-      {
-        className: 'quat-scroll',
-        attrs: { tabindex: '0', role: 'group', 'aria-label': t('rotationMatrixTitle') },
-      },
-      [sandwichFormula],
-    ),
+    scrollBox('quat-scroll', t('rotationMatrixTitle'), [sandwichFormula]),
   ])
   // θ plays at 45°/s: the typeset numbers follow at most every 150 ms (KaTeX is not needed at 60 frames a second).
   let shownTex = ''

@@ -30,7 +30,7 @@ import {
 } from 'three'
 import type { SharedRenderer } from '../../app/renderer'
 import { toThreeVector } from '../../render/convert'
-import { createAxes, createStage } from '../../render/stage'
+import { createAxes, createStage, zUpStageOptions } from '../../render/stage'
 import type { DisposeBag } from '../../render/dispose'
 import { rotationCircleInto } from './rotation-model'
 
@@ -236,13 +236,7 @@ export function createRotationView(
   onAxisDrag: (axis: number[]) => void,
 ): RotationView {
   // fitRadius: the unit sphere, the axes (1.45) and their labels, for any aspect ratio.
-  const stage = createStage(renderer, element, {
-    blendOpaque: true,
-    up: [0, 0, 1],
-    cameraPosition: [3.3, 2.3, 1.9],
-    fov: 40,
-    fitRadius: 1.8,
-  })
+  const stage = createStage(renderer, element, zUpStageOptions([3.3, 2.3, 1.9], 1.8))
   bag.add(() => stage.dispose())
   const { scene, camera } = stage
   scene.add(createAxes(1.45))
