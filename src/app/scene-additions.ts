@@ -37,13 +37,7 @@ export async function addShellTools(shell: AdditionsShell, mounted: ShownScene):
     t,
     lang,
     embed,
-    panelOpen: () => shell.panelOpen(),
-    toggleShare: () => shell.toggleShare(),
-    toggleExport: () => shell.toggleExport(),
-    toggleFullscreen: () => shell.toggleFullscreen(),
-    togglePanel: () => shell.togglePanel(),
-    reset: () => shell.resetScene(),
-    appAddress: () => shell.appAddress(),
+    shell,
   })
   mounted.frame.shellTools.replaceChildren(...tools)
 }

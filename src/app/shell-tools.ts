@@ -18,19 +18,24 @@ export interface ShellToolsOptions {
   t: Translate<ShellKey>
   lang: Lang
   embed: boolean
+  /** What the buttons do (src/app/scene-additions.ts, AdditionsShell). */
+  shell: ShellToolActions
+}
+
+interface ShellToolActions {
   panelOpen(): boolean
   toggleShare(): void
   toggleExport(): void
   toggleFullscreen(): void
   togglePanel(): void
   /** Back to the scene's defaults: state, cameras, playing (a new history entry, which Back undoes). */
-  reset(): void
+  resetScene(): void
   /** The full app at the scene's current state. */
   appAddress(): string
 }
 
 export function buildShellTools(options: ShellToolsOptions): HTMLElement[] {
-  const { instance, t } = options
+  const { instance, t, shell } = options
   const tools: HTMLElement[] = []
   if (instance?.presets?.length && instance.applyPreset) {
     const placeholder = el('option', { text: `${t('presets')}…`, attrs: { value: '' } })
@@ -52,7 +57,7 @@ export function buildShellTools(options: ShellToolsOptions): HTMLElement[] {
   }
   // PhET's "reset all": one button, its visible word in its name (WCAG 2.5.3).
   tools.push(
-    toolButton('tool-reset', 'reset', options.reset, {
+    toolButton('tool-reset', 'reset', () => shell.resetScene(), {
       name: t('resetButton'),
       title: t('resetTitle'),
       label: t('resetButton'),
@@ -60,25 +65,27 @@ export function buildShellTools(options: ShellToolsOptions): HTMLElement[] {
   )
   const share = translator(shareStrings, options.lang)
   tools.push(
-    toolButton('tool-share', 'share', options.toggleShare, {
+    toolButton('tool-share', 'share', () => shell.toggleShare(), {
       name: share('shareLabel'),
       label: share('shareButton'),
     }),
   )
   const exportText = translator(exportButtonStrings, options.lang)
   tools.push(
-    toolButton('tool-export', 'download', options.toggleExport, {
+    toolButton('tool-export', 'download', () => shell.toggleExport(), {
       name: exportText('exportLabel'),
       label: exportText('exportButton'),
     }),
   )
   tools.push(
-    toolButton('tool-fullscreen', 'fullscreen', options.toggleFullscreen, { name: t('fullscreenLabel') }),
+    toolButton('tool-fullscreen', 'fullscreen', () => shell.toggleFullscreen(), {
+      name: t('fullscreenLabel'),
+    }),
   )
-  const panelButton = button(t('panelButton'), options.togglePanel, {
+  const panelButton = button(t('panelButton'), () => shell.togglePanel(), {
     class: 'tool-panel',
     'aria-controls': `${options.sceneId}-panel`,
-    'aria-expanded': String(options.panelOpen()),
+    'aria-expanded': String(shell.panelOpen()),
     title: t('panelLabel'),
   })
   tools.push(panelButton)
@@ -89,7 +96,7 @@ export function buildShellTools(options: ShellToolsOptions): HTMLElement[] {
       {
         className: 'tool-open-app',
         attrs: {
-          href: options.appAddress(),
+          href: shell.appAddress(),
           target: '_blank',
           rel: 'noopener',
           'aria-label': t('openInApp'),
@@ -103,7 +110,7 @@ export function buildShellTools(options: ShellToolsOptions): HTMLElement[] {
       ],
     )
     // The state changes after the link is made: it points at the current state when it is used.
-    const refresh = (): void => link.setAttribute('href', options.appAddress())
+    const refresh = (): void => link.setAttribute('href', shell.appAddress())
     link.addEventListener('pointerdown', refresh)
     link.addEventListener('focus', refresh)
     link.addEventListener('click', refresh)

@@ -11,6 +11,7 @@ import { DEG, mat3 } from '../../math'
 import { COMPARED, frobeniusDistance, orthonormalityErrorScaled, type Derived, type Repair } from './model'
 import type { OrthonormalizationState } from './state'
 import type { strings } from './strings'
+import { recipeLines } from './recipe-lines'
 
 type T = Translate<keyof (typeof strings)['en']>
 
@@ -127,21 +128,7 @@ export function createOrthoReadouts(frame: SceneFrame, band: HTMLElement, t: T, 
   }
   const updatePseudocode = (state: OrthonormalizationState): void => {
     const v = state.by === 'rows' ? rowSymbol : columnSymbol
-    const lengthLine =
-      state.lengthMode === 'unit'
-        ? t('pseudoLength1')
-        : state.lengthMode === 'first'
-          ? t('pseudoLengthFirst', { v })
-          : t('pseudoLengthMean', { v })
-    const lines =
-      state.method === 'gram-schmidt'
-        ? [lengthLine, t('pseudoStep1', { v }), t('pseudoGs2', { v }), t('pseudoGs3', { v })]
-        : [
-            lengthLine,
-            t('pseudoStep1', { v }),
-            t('pseudoLecture2', { v }),
-            state.method === 'lecture' ? t('pseudoLecture3', { v }) : t('pseudoSlide3', { v }),
-          ]
+    const lines = recipeLines(state, v, t('slideWrong'))
     pseudocode.replaceChildren(
       ...lines.map((text, i) =>
         el('span', {
