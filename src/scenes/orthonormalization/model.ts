@@ -116,6 +116,11 @@ function matrixOf(v: number[][], by: By): Mat3 {
   return by === 'rows' ? mat3.fromRows(v[0], v[1], v[2]) : mat3.fromColumns(v[0], v[1], v[2])
 }
 
+/** The recipe's length L: 1, the first vector's length, or the mean of the three (the slide's "L"). */
+function recipeLength(lengths: readonly number[], mode: RecipeOptions['scale']): number {
+  return mode === 'unit' ? 1 : mode === 'first' ? lengths[0] : (lengths[0] + lengths[1] + lengths[2]) / 3
+}
+
 /**
  * The matrices after 0, 1, 2 and 3 steps (index = number of steps done). Lecture, on rows (columns alike):
  * 1. row1 := normalize(row1); 2. row3 := normalize(row1 × row2); 3. row2 := normalize(row3 × row1).
@@ -127,12 +132,7 @@ function matrixOf(v: number[][], by: By): Mat3 {
 export function recipeSteps(m: ArrayLike<number>, options: RecipeOptions): Mat3[] {
   const v = vectorsOf(m, options.by)
   const lengths = v.map((u) => vec3.length(u))
-  const length =
-    options.scale === 'unit'
-      ? 1
-      : options.scale === 'first'
-        ? lengths[0]
-        : (lengths[0] + lengths[1] + lengths[2]) / 3
+  const length = recipeLength(lengths, options.scale)
   /** u / |u|, with the math core's relative parallel test: `reference` is |u| if the vectors were not parallel. */
   const unit = (u: number[], reference = 0): number[] => {
     const n = vec3.length(u)
@@ -303,12 +303,7 @@ export function derive(state: RecipeSettings): Derived {
   }
   const steps = tryOr(() => recipeSteps(m, { by: state.by, method: state.method, scale: state.lengthMode }))
   const lengths = vectorLengths(m, state.by)
-  const length =
-    state.lengthMode === 'unit'
-      ? 1
-      : state.lengthMode === 'first'
-        ? lengths[0]
-        : (lengths[0] + lengths[1] + lengths[2]) / 3
+  const length = recipeLength(lengths, state.lengthMode)
   return {
     a,
     truth,
