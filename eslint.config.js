@@ -62,7 +62,8 @@ export default tseslint.config(
               message: "A scene's model.ts and state.ts must not import three.js.",
             },
             {
-              group: ['**/render/*', '**/ui/*', './view', './panel', './index'],
+              // ui/i18n is the one ui module free of the DOM: languages, numbers (the models format with it).
+              group: ['**/render/*', '**/ui/*', '!**/ui/i18n', './view', './panel', './index'],
               message: "A scene's model.ts and state.ts must not depend on the DOM or the view.",
             },
           ],

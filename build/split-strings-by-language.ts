@@ -5,7 +5,7 @@ import type { Plugin } from 'vite'
  * Before a scene's first frame only its language's text is fetched. Each dictionary on that path (the shell's,
  * src/app/strings.ts, and every scene's strings.ts) is written as `defineStrings({ pl: {…}, en: {…} })`, where
  * the type keeps both languages' keys the same; in the built app each language's table becomes a module of
- * its own, and the dictionary an object that the shell fills with `loadLanguage(lang)` (src/app/i18n.ts)
+ * its own, and the dictionary an object that the shell fills with `loadLanguage(lang)` (src/ui/i18n.ts)
  * before the shell's chrome, before each scene's mount and before a language switch. A scene's panel-strings.ts
  * (the panel's own text, where a scene has one: src/app/panel-translator.ts) is split the same way; only the
  * panel imports it, so its table loads after the first frame, and the scene awaits `loadLanguage` for it before
@@ -15,7 +15,7 @@ import type { Plugin } from 'vite'
  */
 const SPLIT_DICTIONARY = /[\\/]src[\\/](app[\\/]|scenes[\\/][^\\/]+[\\/](panel-)?)strings\.ts$/
 const SPLIT_QUERY = '?strings='
-const I18N_MODULE = join(import.meta.dirname, '..', 'src', 'app', 'i18n.ts')
+const I18N_MODULE = join(import.meta.dirname, '..', 'src', 'ui', 'i18n.ts')
 
 interface AstNode {
   type: string

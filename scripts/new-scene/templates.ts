@@ -95,7 +95,7 @@ export const PRESETS: readonly { label: 'presetZero' | 'presetQuarter'; state: $
 ]
 `,
     [`${dir}/strings.ts`]: `/** The text of #/${id}, in Polish and English (plain literals: the build splits it by language). */
-import { defineStrings } from '../../app/i18n'
+import { defineStrings } from '../../ui/i18n'
 
 export const strings = defineStrings({
   pl: {
@@ -118,7 +118,7 @@ export type ${Name}Key = keyof (typeof strings)['en']
 `,
     [`${dir}/view.ts`]: `/** The 3D view of #/${id}: a cube on the shared renderer, turned by the state's angle. */
 import { BoxGeometry, Mesh, MeshStandardMaterial } from 'three'
-import type { SharedRenderer } from '../../app/renderer'
+import type { SharedRenderer } from '../../render/renderer'
 import { createStage } from '../../render/stage'
 import { DEG } from '../../math/units'
 import type { ${Name}State } from './state'
@@ -143,7 +143,7 @@ export function create${Name}View(renderer: SharedRenderer, element: HTMLElement
 }
 `,
     [`${dir}/panel.ts`]: `/** The panel of #/${id}: the angle's field and slider, and its readout (the frame loads it after the first frame). */
-import type { Translate } from '../../app/i18n'
+import type { Translate } from '../../ui/i18n'
 import type { MountedScene, SceneContext } from '../../app/scene'
 import { el, numberField, readout } from '../../ui/controls'
 import { formatDegrees } from '../../ui/format'
@@ -194,7 +194,7 @@ export function createPanel(context: SceneContext<${Name}State>, scene: ${Name}S
   }
 }
 `,
-    [`${dir}/exercise-strings.ts`]: `import { defineStrings } from '../../app/i18n'
+    [`${dir}/exercise-strings.ts`]: `import { defineStrings } from '../../ui/i18n'
 
 export const ${name}ExerciseStrings = defineStrings({
   pl: {
@@ -216,7 +216,7 @@ export const ${name}ExerciseStrings = defineStrings({
     [`${dir}/exercises.ts`]: `/** The exercise of #/${id}: the angle shown, in radians. */
 import { pick, seededRandom, type ExerciseDefinition } from '../../app/exercise'
 import { short } from '../../app/exercise-format'
-import { translator } from '../../app/i18n'
+import { translator } from '../../ui/i18n'
 import { ${name}ExerciseStrings } from './exercise-strings'
 
 /** An answer counts within this of the exact value (the prompt asks for about three decimals). */
@@ -246,7 +246,7 @@ export const exercises: readonly ExerciseDefinition[] = [radians]
  * frame loads after the first frame.
  */
 import { defineScene } from '../../app/scene'
-import { translator } from '../../app/i18n'
+import { translator } from '../../ui/i18n'
 import { createSceneState } from '../../ui/scene-state'
 import { describe } from './describe'
 import { meta } from './meta'
@@ -283,7 +283,7 @@ export default defineScene<${Name}State, ${Name}Scene, ${Name}Panel>(
 )
 `,
     [`${dir}/describe.ts`]: `/** #/${id}'s words for screen readers (src/app/view-descriptions.ts writes them): what the view shows now. */
-import type { Lang } from '../../app/i18n'
+import type { Lang } from '../../ui/i18n'
 import type { SceneDescription } from '../../app/scene'
 import { formatDegrees } from '../../ui/format'
 import type { ${Name}State } from './state'

@@ -6,7 +6,7 @@
  * after the restore would name objects of the old context (a WebGL warning each).
  */
 import { parseRoute } from './route'
-import type { SharedRenderer } from './renderer'
+import type { SharedRenderer } from '../render/renderer'
 import type { ShellView, ShownScene } from './shell-context'
 import { el } from '../ui/dom'
 

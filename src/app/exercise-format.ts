@@ -1,5 +1,5 @@
 /** Formatting shared by the exercises: quaternions and vectors as the lecture writes them. */
-import type { Lang } from './i18n'
+import type { Lang } from '../ui/i18n'
 import { formatValue, tupleSeparator } from '../ui/format'
 
 export { DEG } from '../math/units'

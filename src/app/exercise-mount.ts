@@ -4,7 +4,7 @@
  */
 import { createExercisePanel, type ExercisePanel, type ExerciseSelection } from './exercise-panel'
 import { MAX_SEED, type ExerciseDefinition } from './exercise'
-import type { Lang, Translate } from './i18n'
+import type { Lang, Translate } from '../ui/i18n'
 import { formatRoute, parseRoute } from './route'
 import type { ShellKey } from './strings'
 import type { SceneFrame } from '../ui/scene-frame'

@@ -1,4 +1,4 @@
-import { defineStrings } from './i18n'
+import { defineStrings } from '../ui/i18n'
 
 /** The exercise panel's text (src/app/exercise-panel.ts): it loads with the panel, both languages, after the first frame. */
 export const exercisePanelStrings = defineStrings({

@@ -9,7 +9,7 @@
  * solution and "Another variant" are not offered.
  */
 import { checkAnswers, MAX_SEED, type Exercise, type ExerciseDefinition } from './exercise'
-import { parseNumber, translator, type Lang } from './i18n'
+import { parseNumber, translator, type Lang } from '../ui/i18n'
 import { exercisePanelStrings } from './exercise-panel-strings'
 import { button, el, uniqueId } from '../ui/controls'
 import { renderFormula } from '../ui/formula'

@@ -7,7 +7,7 @@
  * exercise-strings.ts); the shell shows them below the scene (src/app/exercise-panel.ts).
  */
 import { mulberry32 } from '../math/random'
-import type { Lang } from './i18n'
+import type { Lang } from '../ui/i18n'
 
 interface AnswerField {
   id: string

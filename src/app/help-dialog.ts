@@ -2,7 +2,7 @@
  * The help dialog (?): the keys this scene has (from the key map, src/app/key-map.ts), its own shortcuts and its presets. Loaded on first use, so the
  * shell's first chunk (read before a scene's first frame) does not carry it.
  */
-import { translator, type Lang, type Translate } from './i18n'
+import { translator, type Lang, type Translate } from '../ui/i18n'
 import type { SceneInstance } from './scene'
 import { helpStrings } from './help-strings'
 import { CAMERA_KEYS, keysOfShortcut, SCENE_SLOTS, SHELL_KEYS } from './key-map'

@@ -1,4 +1,4 @@
-import { defineStrings } from './i18n'
+import { defineStrings } from '../ui/i18n'
 
 /** The help dialog's text (src/app/help-dialog.ts, with the labels of src/app/key-map.ts): it loads with the dialog, both languages, on first use. */
 export const helpStrings = defineStrings({

@@ -1,5 +1,5 @@
 /** The home page: the scenes as cards, grouped by the lecture's parts. Loaded only when it is shown. */
-import type { Lang, Translate } from './i18n'
+import type { Lang, Translate } from '../ui/i18n'
 import { SCENES, type SceneEntry } from './registry'
 import type { SceneCard } from './scene-meta'
 import type { ShellKey } from './strings'

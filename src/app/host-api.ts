@@ -21,7 +21,7 @@
  * which is read when the second ends (so the last `set` of a burst wins); the host then hears one
  * `error` of kind `rate-limited` naming how many were dropped.
  */
-import type { Lang } from './i18n'
+import type { Lang } from '../ui/i18n'
 import {
   HOST_API_VERSION,
   LANG_DEBOUNCE_MS,

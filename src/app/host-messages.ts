@@ -2,7 +2,7 @@
  * The host API's messages (src/app/host-api.ts, docs/embedding.md): their version, their bounds and the parser
  * that checks what a course page sends against its schema, without walking it (no recursion, bounded sizes).
  */
-import type { Lang } from './i18n'
+import type { Lang } from '../ui/i18n'
 import { SHELL_PARAMS } from './route'
 
 export const HOST_API_VERSION = 1

@@ -2,7 +2,7 @@
  * Language and presentation: the language switch (l, the header's button, the host's `lang`), the embed
  * and lecture modes, fullscreen (f) and the side panel (c).
  */
-import { isLang, loadLanguage, rememberLang, type Lang } from './i18n'
+import { isLang, loadLanguage, rememberLang, type Lang } from '../ui/i18n'
 import { parseRoute, type Route } from './route'
 import type { ShellView } from './shell-context'
 

@@ -1,4 +1,4 @@
-import { translator, type Lang, type Strings, type Translate } from './i18n'
+import { translator, type Lang, type Strings, type Translate } from '../ui/i18n'
 
 /**
  * A translator for a scene's panel, over two dictionaries with different keys: the scene's strings.ts (the text the

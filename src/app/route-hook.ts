@@ -8,7 +8,7 @@
  *   own (then `renderPage(main, lang)`); any other route it returns unchanged;
  * - `decorate(page, lang)` after a scene is mounted (the step's band above the frame).
  */
-import type { Lang } from './i18n'
+import type { Lang } from '../ui/i18n'
 import type { Route } from './route'
 
 export interface RouteHook {

@@ -6,7 +6,7 @@
  * changes to the shell, and the address follows through one throttled writer (src/app/url-writer.ts).
  */
 import type { Chrome } from './chrome'
-import { isLang, loadLanguage } from './i18n'
+import { isLang, loadLanguage } from '../ui/i18n'
 import { findScene, SCENES, type SceneEntry } from './registry'
 import { formatRoute, parseRoute, type Route } from './route'
 import { registeredRouteHook, type RouteHook } from './route-hook'
@@ -109,7 +109,7 @@ export class Router {
     try {
       const [module] = await Promise.all([entry.load(), shell.loadRenderer()])
       definition = module.default
-      // The scene's module is evaluated: its text in this language (src/app/i18n.ts), before mount.
+      // The scene's module is evaluated: its text in this language (src/ui/i18n.ts), before mount.
       await loadLanguage(shell.view.lang)
     } catch (error) {
       console.warn('scene failed to load', error)

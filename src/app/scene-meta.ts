@@ -1,5 +1,5 @@
 /** What the navigation and the title need of a scene, without loading it (src/scenes/<id>/meta.ts). */
-import type { Lang } from './i18n'
+import type { Lang } from '../ui/i18n'
 
 export interface SceneMeta {
   /** The route (#/<id>) and the folder's name. */

@@ -4,8 +4,8 @@
  * hand the panel to the scene's inspect(), and dispose all of it, the panel first, when the scene is left.
  */
 import { DisposeBag } from '../render/dispose'
-import { afterFirstFrame } from '../ui/after-first-frame'
-import { loadLanguage } from './i18n'
+import { afterFirstFrame } from '../render/after-first-frame'
+import { loadLanguage } from '../ui/i18n'
 import type { AnySceneDefinition, PanelModule, SceneContext, SceneInstance, SceneKey } from './scene'
 import { createViewDescriber } from './view-descriptions'
 import './accessibility.css'

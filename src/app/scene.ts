@@ -12,8 +12,8 @@
  * `createPanel` (the panel module's one export), `update` (state → view or panel), `dispose` (through the bag).
  */
 import type { DisposeBag } from '../render/dispose'
-import type { Lang } from './i18n'
-import type { SharedRenderer } from './renderer'
+import type { Lang } from '../ui/i18n'
+import type { SharedRenderer } from '../render/renderer'
 import type { SceneMeta } from './scene-meta'
 import type { SceneFrame } from '../ui/scene-frame'
 

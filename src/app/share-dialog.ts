@@ -7,8 +7,8 @@
  * no scene's first frame waits for either.
  */
 import { correction, generate } from 'lean-qr'
-import type { Lang } from './i18n'
-import { translator } from './i18n'
+import type { Lang } from '../ui/i18n'
+import { translator } from '../ui/i18n'
 import { formatRoute, parseRoute } from './route'
 import { shareStrings } from './share-strings'
 import { button, el, uniqueId } from '../ui/controls'

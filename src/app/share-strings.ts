@@ -1,4 +1,4 @@
-import { defineStrings } from './i18n'
+import { defineStrings } from '../ui/i18n'
 
 export const shareStrings = defineStrings({
   pl: {

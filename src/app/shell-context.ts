@@ -3,9 +3,9 @@
  * context-loss.ts): what is shown, in which language and presentation. The shell (src/app/shell.ts) is the
  * one that changes it; the parts read it here and ask the shell through their own small interfaces.
  */
-import type { Lang, Translate } from './i18n'
+import type { Lang, Translate } from '../ui/i18n'
 import type { SceneEntry } from './registry'
-import type { SharedRenderer } from './renderer'
+import type { SharedRenderer } from '../render/renderer'
 import type { SceneDefinition, SceneInstance } from './scene'
 import type { RunningScene } from './scene-runner'
 import type { ShellKey } from './strings'

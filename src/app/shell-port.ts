@@ -3,7 +3,7 @@
  * frame, so a page that is not embedded does not fetch it before its first frame.
  */
 import type { ShellPort } from './host-api'
-import type { Lang } from './i18n'
+import type { Lang } from '../ui/i18n'
 import type { SceneDefinition, SceneInstance } from './scene'
 
 /** The shown scene as the shell keeps it. */

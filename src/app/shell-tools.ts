@@ -1,10 +1,10 @@
 /**
  * The shell's part of a scene's toolbar: the presets menu, share, export, fullscreen, the side panel and (embedded)
- * the link out to the full app. It loads after the scene's first frame (src/ui/after-first-frame.ts), like
+ * the link out to the full app. It loads after the scene's first frame (src/render/after-first-frame.ts), like
  * the scene's own panel; the page is marked ready only once it is in place.
  */
-import type { Lang, Translate } from './i18n'
-import { translator } from './i18n'
+import type { Lang, Translate } from '../ui/i18n'
+import { translator } from '../ui/i18n'
 import type { SceneInstance } from './scene'
 import type { ShellKey } from './strings'
 import { shareStrings } from './share-strings'

@@ -10,11 +10,11 @@
  */
 import type { ExercisePanel } from './exercise-panel'
 import { releaseFirstPaint } from './first-paint'
-import { chooseLang, loadLanguage, translator, type Lang, type Translate } from './i18n'
+import { chooseLang, loadLanguage, translator, type Lang, type Translate } from '../ui/i18n'
 import { handleKey } from './key-map'
 import { safeStorage } from './language'
 import type { SceneEntry } from './registry'
-import type { SharedRenderer } from './renderer'
+import type { SharedRenderer } from '../render/renderer'
 import { parseOrigin, parseRoute, type Route } from './route'
 import type { AnySceneDefinition, SceneInstance } from './scene'
 import { runScene, type RunningScene } from './scene-runner'
@@ -73,7 +73,7 @@ export class Shell implements ShellCore {
     const origin = parseOrigin(route.shellParams.get('origin'))
     // Outside a frame the bridge would be inert: the host API loads only inside one.
     if (window.parent !== window && !origin.invalid) parts.host.connect(origin)
-    // The chrome waits for its language's text (src/app/i18n.ts, loadLanguage), fetched beside the scene's code.
+    // The chrome waits for its language's text (src/ui/i18n.ts, loadLanguage), fetched beside the scene's code.
     void loadLanguage(this.lang)
       .then(() => parts.chrome.render())
       .then(() => parts.router.showRoute())

@@ -1,4 +1,4 @@
-import { defineStrings } from './i18n'
+import { defineStrings } from '../ui/i18n'
 
 /**
  * The shell's strings: chrome, home page, notices. The help dialog's (help-strings.ts) and the exercise panel's

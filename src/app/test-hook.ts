@@ -5,7 +5,7 @@
  * installs it only in the vite mode `test`, and the build drops it otherwise.
  */
 import type { ExercisePanel } from './exercise-panel'
-import type { SharedRenderer } from './renderer'
+import type { SharedRenderer } from '../render/renderer'
 import type { SceneInstance } from './scene'
 
 export interface TestHook {

@@ -10,7 +10,7 @@
  *   the change has settled, and never while the scene plays: on pause, and at a milestone the scene names
  *   (said at once while it plays).
  */
-import type { Lang } from './i18n'
+import type { Lang } from '../ui/i18n'
 import { createLiveRegion, type LiveRegion } from './live-region'
 import type { SceneDescription } from './scene'
 import { el } from '../ui/dom'

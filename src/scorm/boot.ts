@@ -25,7 +25,7 @@ import {
   type ExerciseStore,
   type WorkRecords,
 } from '../app/exercise-storage'
-import { chooseLang, translator, type Lang, type Translate } from '../app/i18n'
+import { chooseLang, translator, type Lang, type Translate } from '../ui/i18n'
 import { SCENES } from '../app/registry'
 import { formatRoute, parseRoute } from '../app/route'
 import { button, el } from '../ui/dom'

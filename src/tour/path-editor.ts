@@ -7,7 +7,7 @@
  * (`#/tour/1?path=…`, checked against the address's length limit) or a JSON file, and comes back from a file;
  * a file that is not a path gets its message beside the control and the path stays as it was.
  */
-import { translator, type Lang } from '../app/i18n'
+import { translator, type Lang } from '../ui/i18n'
 import { MAX_HASH_LENGTH } from '../app/route'
 import { formatCount } from '../ui/format'
 import { button, el } from '../ui/dom'

@@ -9,8 +9,8 @@
  * a button, the overview) tells the others, and a window that is told moves without telling again, so
  * two windows never echo each other. With one window nothing is sent to anybody and nothing changes.
  */
-import type { Lang } from '../app/i18n'
-import { translator } from '../app/i18n'
+import type { Lang } from '../ui/i18n'
+import { translator } from '../ui/i18n'
 import { MAX_HASH_LENGTH } from '../app/route'
 import { button, el } from '../ui/dom'
 import type { PlayedStep } from './path'

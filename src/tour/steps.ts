@@ -10,7 +10,7 @@
  *
  * tests/tour/steps.test.ts decodes every step's parameters through its scene's codec.
  */
-import type { Lang } from '../app/i18n'
+import type { Lang } from '../ui/i18n'
 import type { SceneId } from '../app/registry'
 
 export type Bilingual<T = string> = Readonly<Record<Lang, T>>

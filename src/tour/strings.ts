@@ -1,4 +1,4 @@
-import { defineStrings } from '../app/i18n'
+import { defineStrings } from '../ui/i18n'
 
 /** The tour's own words: its band, the overview, the blank screen and the presenter view. */
 export const strings = defineStrings({

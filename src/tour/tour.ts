@@ -26,7 +26,7 @@
  * navigation does (the shell disposes the old instance); the band's text fades in unless the person
  * prefers reduced motion.
  */
-import { translator, type Lang, type Translate } from '../app/i18n'
+import { translator, type Lang, type Translate } from '../ui/i18n'
 import { formatRoute, parseRoute, type Route } from '../app/route'
 import { decodePathParams, encodePathParams, playedSteps, type OwnPath, type PlayedStep } from './path'
 import { createPathEditor, stepCount } from './path-editor'

@@ -12,12 +12,12 @@ import type { Order } from '../math'
 import { el, numberField, selectField, type FieldHandle } from './controls'
 import './keyframes.css'
 
-export type Keyframe = 'from' | 'to'
+type Keyframe = 'from' | 'to'
 
 const ANGLE_NAMES = ['α', 'β', 'γ'] as const
 
 /** The keyframes as a scene keeps them in its state (axis–angle, interpolation). */
-export interface KeyframeState {
+interface KeyframeState {
   readonly fromDegrees: readonly number[]
   readonly toDegrees: readonly number[]
   readonly order: Order

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest'
 import { Euler, Quaternion } from 'three'
 import { checkAnswers, seededRandom, type ExerciseDefinition } from '../../src/app/exercise'
-import { LANGS } from '../../src/app/i18n'
+import { LANGS } from '../../src/ui/i18n'
 import { SCENE_ORDER } from '../../src/app/scene-order'
 import {
   ORIENTATION_ERR,

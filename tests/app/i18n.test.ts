@@ -6,7 +6,7 @@ import {
   parseNumber,
   writeNumber,
   type Strings,
-} from '../../src/app/i18n'
+} from '../../src/ui/i18n'
 import { panelTranslator } from '../../src/app/panel-translator'
 
 // Every dictionary in the app: the shell's, the controls', each scene's strings.ts and panel-strings.ts.

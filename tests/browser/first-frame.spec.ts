@@ -148,7 +148,7 @@ for (const route of ['', 'quaternions']) {
 }
 
 /**
- * A frame clears only its views' rectangles (src/app/renderer.ts): where a view was in the last frame shown and is
+ * A frame clears only its views' rectangles (src/render/renderer.ts): where a view was in the last frame shown and is
  * not now, the canvas must be transparent because the browser cleared it after showing that frame
  * (preserveDrawingBuffer is false). Read back in the same task as the frame, before it is shown.
  */

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest'
-import { translator } from '../../src/app/i18n'
+import { translator } from '../../src/ui/i18n'
 import { MoonSimulation } from '../../src/scenes/moon/model'
 import { framesText, orbitsText, statusLines } from '../../src/scenes/moon/status'
 import { strings } from '../../src/scenes/moon/strings'

@@ -5,7 +5,7 @@ import { describe, expect, it } from 'vitest'
 import type { SceneDefinition } from '../../src/app/scene'
 import { SCENE_ORDER } from '../../src/app/scene-order'
 import { SHELL_PARAMS } from '../../src/app/route'
-import { LANGS } from '../../src/app/i18n'
+import { LANGS } from '../../src/ui/i18n'
 import { SECTIONS, SECTION_ORDER, STEPS } from '../../src/tour/steps'
 import { clampStep, tourStepNumber } from '../../src/tour/tour'
 

@@ -1,4 +1,4 @@
-import { defineStrings } from '../i18n'
+import { defineStrings } from '../../ui/i18n'
 
 /** The toolbar's Export button (src/app/shell-tools.ts), apart from the dialog's text so the toolbar stays small. */
 export const exportButtonStrings = defineStrings({

@@ -8,7 +8,7 @@
  * them for reading. Unlike the screen (src/ui/format.ts, the true minus "−"), a negative number gets the ASCII
  * hyphen-minus "-": spreadsheets parse "-0,5" as a number and "−0,5" as text.
  */
-import type { Lang } from '../i18n'
+import type { Lang } from '../../ui/i18n'
 import type { ExportCell, ExportTable } from './table'
 
 export function csvSeparator(lang: Lang): string {

@@ -8,8 +8,8 @@
  * Whatever fails (a size the GPU cannot make, a lost context, a cancelled clip) is said in the dialog; the scene
  * stays as it was.
  */
-import type { Lang } from '../i18n'
-import { translator } from '../i18n'
+import type { Lang } from '../../ui/i18n'
+import { translator } from '../../ui/i18n'
 import type { SharedRenderer } from '../../render/renderer'
 import type { ShellView, ShownScene } from '../shell-context'
 import { button, el, uniqueId } from '../../ui/controls'

@@ -1,4 +1,4 @@
-import { defineStrings } from '../i18n'
+import { defineStrings } from '../../ui/i18n'
 
 /** The export dialog's text (src/app/export/export-dialog.ts): it loads with the dialog, both languages. */
 export const exportStrings = defineStrings({

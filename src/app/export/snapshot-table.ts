@@ -3,7 +3,7 @@
  * matrix, the quaternion, the angles, the errors), one a row, named by its path ("readouts.matrix.3"), with the
  * unit its name says (…Degrees: °, …Radians: rad). The numbers are inspect()'s own.
  */
-import type { Lang } from '../i18n'
+import type { Lang } from '../../ui/i18n'
 import { readoutTable, type ExportTable } from './table'
 
 /** Units read from the end of a key, as the scenes name their quantities. */

@@ -3,7 +3,7 @@
  * src/scenes/<id>/export.ts: the table behind its view (CSV), its motion for a clip (WebM), and how its state
  * reads in a file name. The frame formats, renders, encodes and downloads; the scene only supplies data.
  */
-import type { Lang } from '../i18n'
+import type { Lang } from '../../ui/i18n'
 
 /** One column: its name in the dialog's language and its unit ('' for a count or a pure number). */
 export interface ExportColumn {

@@ -2,7 +2,7 @@
  * The text of the three views' bands (the numbers at k on each view). Apart from the panel: the views show
  * it from the first frame, and the panel loads after it (docs/scenes.md).
  */
-import type { Lang } from '../../app/i18n'
+import type { Lang } from '../../ui/i18n'
 import { formatDegrees, formatTuple } from '../../ui/format'
 import { DEG, type Quat } from '../../math'
 import type { AxisAnglePair, Composition, EulerTurn } from './model'

@@ -3,7 +3,7 @@
  * frame's order: the single turn (Euler's theorem) and how far along it is at k; the lecture's axis–angle
  * interpolation at k against slerp; the composition of the two rotations (./model.ts).
  */
-import type { Lang } from '../../app/i18n'
+import type { Lang } from '../../ui/i18n'
 import type { SceneDescription } from '../../app/scene'
 import { DEG, quat } from '../../math'
 import { formatDegrees, formatTuple, formatValue } from '../../ui/format'

@@ -2,7 +2,7 @@
 import { axisAngle, quat, vec3 } from '../../math'
 import { pick, randomInt, seededRandom, type ExerciseDefinition } from '../../app/exercise'
 import { DEG, factor, formatQuat, formatVec, short } from '../../app/exercise-format'
-import { translator } from '../../app/i18n'
+import { translator } from '../../ui/i18n'
 import { axisAngleExerciseStrings } from './exercise-strings'
 
 const trace: ExerciseDefinition = {

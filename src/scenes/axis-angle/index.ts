@@ -8,7 +8,7 @@
  * view.ts, the views' band text from bands.ts, the DOM from panel.ts (which the frame loads after the first frame: docs/scenes.md).
  */
 import { defineScene } from '../../app/scene'
-import { translator } from '../../app/i18n'
+import { translator } from '../../ui/i18n'
 import { createParameterPlayer } from '../../ui/player'
 import { createSceneState } from '../../ui/scene-state'
 import { strings } from './strings'

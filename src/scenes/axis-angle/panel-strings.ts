@@ -1,4 +1,4 @@
-import { defineStrings, type Lang, type Translate as TranslateOf } from '../../app/i18n'
+import { defineStrings, type Lang, type Translate as TranslateOf } from '../../ui/i18n'
 import { panelTranslator } from '../../app/panel-translator'
 import { strings } from './strings'
 

@@ -3,7 +3,7 @@
  * first, then the single turn and the lecture's interpolation), the controls (the two orientations,
  * the two rotations to compose) and the notes (the slide's erratum, the frame, composition).
  */
-import type { Lang } from '../../app/i18n'
+import type { Lang } from '../../ui/i18n'
 import type { MountedScene, SceneContext } from '../../app/scene'
 import type { SceneState } from '../../ui/scene-state'
 import type { ParameterPlayer } from '../../ui/player'

@@ -1,4 +1,4 @@
-import { defineStrings, type Translate as TranslateOf } from '../../app/i18n'
+import { defineStrings, type Translate as TranslateOf } from '../../ui/i18n'
 
 export const strings = defineStrings({
   pl: {

@@ -18,7 +18,7 @@ import {
   Vector3,
 } from 'three'
 import { mergeIndexed } from '../../render/merge'
-import type { SharedRenderer } from '../../app/renderer'
+import type { SharedRenderer } from '../../render/renderer'
 import {
   createAxes,
   createLabel,

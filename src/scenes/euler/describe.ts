@@ -3,7 +3,7 @@
  * frame's order (local, then global), says which of its three turns are done, about which axes and by how much,
  * and where the nose points now (./model.ts's sideQuaternions, at the state's step).
  */
-import type { Lang } from '../../app/i18n'
+import type { Lang } from '../../ui/i18n'
 import type { SceneDescription } from '../../app/scene'
 import { formatCount, formatDegrees, formatTuple } from '../../ui/format'
 import { STEP_COUNT, type EulerState } from './state'

@@ -3,7 +3,7 @@ import { angles, mat3 } from '../../math'
 import type { Order } from '../../math'
 import { componentAnswers, pick, randomInt, seededRandom, type ExerciseDefinition } from '../../app/exercise'
 import { DEG, formatVec, list } from '../../app/exercise-format'
-import { translator } from '../../app/i18n'
+import { translator } from '../../ui/i18n'
 import { eulerExerciseStrings } from './exercise-strings'
 
 const dashed = (order: string): string => order.split('').join('-')

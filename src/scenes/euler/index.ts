@@ -8,7 +8,7 @@
  * loads after the first frame: docs/scenes.md).
  */
 import { defineScene } from '../../app/scene'
-import { translator } from '../../app/i18n'
+import { translator } from '../../ui/i18n'
 import { createSceneState } from '../../ui/scene-state'
 import { createSignal } from '../../ui/signal'
 import type { EulerPanel, EulerScene } from './panel'

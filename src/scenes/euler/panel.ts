@@ -3,7 +3,7 @@
  * readouts (both quaternions, their difference, the matrix, gimbal lock) and the notes (the lecture's derivation
  * with the current step highlighted, the names of the angles). Each part returns its elements and an update.
  */
-import type { Lang, Translate } from '../../app/i18n'
+import type { Lang, Translate } from '../../ui/i18n'
 import type { MountedScene, SceneContext } from '../../app/scene'
 import type { SceneState } from '../../ui/scene-state'
 import type { Signal } from '../../ui/signal'
@@ -12,7 +12,7 @@ import { button, el, numberField, readout, scrollBox, selectField, type FieldHan
 import { formatDegrees, formatQuaternion, formatValue } from '../../ui/format'
 import { renderFormula } from '../../ui/formula'
 import { derivationTex, reversedOrder, rotationName, sideQuaternions, stepAxes } from './model'
-import { ANGLE_LIMIT_DEGREES, ORDERS, SLIDER_LIMIT_DEGREES, STEP_COUNT, type EulerState } from './state'
+import { LIMITS, ORDERS, STEP_COUNT, type EulerState } from './state'
 import type { strings } from './strings'
 
 export type EulerTranslate = Translate<keyof (typeof strings)['en']>
@@ -139,11 +139,11 @@ export function createControls(
       label: t('angle', { symbol: SYMBOLS[n], axis: initial.order[n] }),
       value: initial.angles[n],
       lang,
-      min: -ANGLE_LIMIT_DEGREES,
-      max: ANGLE_LIMIT_DEGREES,
+      min: -LIMITS.angleDegrees,
+      max: LIMITS.angleDegrees,
       digits: 2,
       unit: '°',
-      slider: { step: 1, min: -SLIDER_LIMIT_DEGREES, max: SLIDER_LIMIT_DEGREES },
+      slider: { step: 1, min: -LIMITS.sliderDegrees, max: LIMITS.sliderDegrees },
       className: 'euler-angle',
       onChange: (value) => onChange.angle(n, value),
     }),

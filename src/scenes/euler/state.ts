@@ -19,7 +19,7 @@ export interface EulerState {
 export const ORDERS: readonly Order[] = angles.ORDERS
 
 /** The one table of limits: what a field, the slider, the URL and the animation accept. */
-const LIMITS = {
+export const LIMITS = {
   /** A typed angle (and one in the URL), in degrees. */
   angleDegrees: 360,
   /** The sliders' range, in degrees (a typed value may go beyond it, up to angleDegrees). */
@@ -30,8 +30,6 @@ const LIMITS = {
   stepSeconds: 1.6,
 } as const
 
-export const ANGLE_LIMIT_DEGREES = LIMITS.angleDegrees
-export const SLIDER_LIMIT_DEGREES = LIMITS.sliderDegrees
 export const STEP_COUNT = LIMITS.steps
 export const STEP_SECONDS = LIMITS.stepSeconds
 
@@ -57,8 +55,8 @@ export function decode(params: URLSearchParams): Decoded<EulerState> {
   const read = new ParamReader(params)
   const fallback = defaults()
   const values = read.numbers('angles', fallback.angles, {
-    min: -ANGLE_LIMIT_DEGREES,
-    max: ANGLE_LIMIT_DEGREES,
+    min: -LIMITS.angleDegrees,
+    max: LIMITS.angleDegrees,
   })
   return read.result({
     angles: [values[0], values[1], values[2]],

@@ -13,7 +13,7 @@ import {
   Vector3,
   type Object3D,
 } from 'three'
-import type { SharedRenderer } from '../../app/renderer'
+import type { SharedRenderer } from '../../render/renderer'
 import { createAircraft, type Aircraft } from '../../render/aircraft'
 import { fromThreeQuaternion, toThreeQuaternion } from '../../render/convert'
 import { AXIS_COLORS, createAxes, createStage, type Stage, zUpStageOptions } from '../../render/stage'

@@ -3,7 +3,7 @@
  * shows now, from the state: the three angles in the order's sequence, the convention, where the nose points, and
  * how far the middle angle is from gimbal lock.
  */
-import type { Lang } from '../../app/i18n'
+import type { Lang } from '../../ui/i18n'
 import type { SceneDescription } from '../../app/scene'
 import { formatDegrees, formatTuple } from '../../ui/format'
 import { derive } from './model'

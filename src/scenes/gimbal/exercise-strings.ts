@@ -1,4 +1,4 @@
-import { defineStrings } from '../../app/i18n'
+import { defineStrings } from '../../ui/i18n'
 
 export const gimbalExerciseStrings = defineStrings({
   pl: {

@@ -3,7 +3,7 @@ import { angles, mat3 } from '../../math'
 import type { Order } from '../../math'
 import { componentAnswers, pick, randomInt, seededRandom, type ExerciseDefinition } from '../../app/exercise'
 import { DEG, factor, formatVec, list, short } from '../../app/exercise-format'
-import { translator } from '../../app/i18n'
+import { translator } from '../../ui/i18n'
 import { gimbalExerciseStrings } from './exercise-strings'
 
 /** How near the lock an answer must be: half a degree is what a slider can hit. */

@@ -8,7 +8,7 @@
  * wires them.
  */
 import { defineScene } from '../../app/scene'
-import { translator } from '../../app/i18n'
+import { translator } from '../../ui/i18n'
 import { createSceneState } from '../../ui/scene-state'
 import { createSignal } from '../../ui/signal'
 import { ANGLE_JUMP_DEGREES, derive, largestAngleChange, type DemoPhase, type Derived } from './model'

@@ -6,7 +6,7 @@
  * Angles are in degrees here (the UI edge) and converted to radians for the math core.
  * Lecture, "Reprezentacja z ustalonymi osiami": R = Rz(γ)·Ry(β)·Rx(α) for fixed x-y-z; "blokada przegubu".
  */
-import { formatNumber, type Lang } from '../../app/i18n'
+import { formatNumber, type Lang } from '../../ui/i18n'
 import { DEG, angles, mat3, quat, type AngleKind, type Mat3, type Order, type Quat } from '../../math'
 import type { GimbalState } from './state'
 

@@ -4,7 +4,7 @@
  * formula, the matrix and the quaternion in the readouts; the notes on the rings, on other names of a pose and on
  * interpolating angles in the notes.
  */
-import type { Lang, Translate } from '../../app/i18n'
+import type { Lang, Translate } from '../../ui/i18n'
 import type { MountedScene, SceneContext } from '../../app/scene'
 import type { SceneState } from '../../ui/scene-state'
 import type { Signal } from '../../ui/signal'

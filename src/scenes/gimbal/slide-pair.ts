@@ -3,8 +3,8 @@
  * x-y-z angles (lecture, "Reprezentacja z ustalonymi osiami"). Two small views in the notes, each with its own
  * stage; built when shown and freed when hidden, so the scene's main view and layout stay as they are.
  */
-import { translator } from '../../app/i18n'
-import type { SharedRenderer } from '../../app/renderer'
+import { translator } from '../../ui/i18n'
+import type { SharedRenderer } from '../../render/renderer'
 import type { SceneContext } from '../../app/scene'
 import { angles as anglesCore, toRadians } from '../../math'
 import { createAircraft } from '../../render/aircraft'

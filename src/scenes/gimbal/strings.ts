@@ -1,4 +1,4 @@
-import { defineStrings } from '../../app/i18n'
+import { defineStrings } from '../../ui/i18n'
 
 /** The three angles' symbols, in the order's sequence (the same in both languages). */
 export const SYMBOLS = ['α', 'β', 'γ'] as const

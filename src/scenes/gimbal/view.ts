@@ -12,7 +12,7 @@ import {
   type Object3D,
   type TorusGeometry,
 } from 'three'
-import type { SharedRenderer } from '../../app/renderer'
+import type { SharedRenderer } from '../../render/renderer'
 import { createAircraft } from '../../render/aircraft'
 import { fromThreeQuaternion } from '../../render/convert'
 import { createGimbalRings } from '../../render/gimbal-rings'

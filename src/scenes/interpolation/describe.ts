@@ -3,7 +3,7 @@
  * frame's order (one view per method side by side, or one for all of them overlaid), each saying, at the state's t,
  * the method's fixed angles and how far its aircraft is from the two keyframes (./model.ts's Interpolation.sample).
  */
-import type { Lang } from '../../app/i18n'
+import type { Lang } from '../../ui/i18n'
 import type { SceneDescription } from '../../app/scene'
 import { formatDegrees, formatTuple, formatValue } from '../../ui/format'
 import { Interpolation } from './model'

@@ -2,7 +2,7 @@
 import { angles, quat } from '../../math'
 import { pick, randomInt, seededRandom, type ExerciseDefinition } from '../../app/exercise'
 import { DEG, short, factor, list } from '../../app/exercise-format'
-import { translator } from '../../app/i18n'
+import { translator } from '../../ui/i18n'
 import { interpolationExerciseStrings } from './exercise-strings'
 
 /** Keyframes in degrees: seed 1 is the lecture's example (0, 90, 0) → (90, 45, 90). */

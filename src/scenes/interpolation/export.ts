@@ -5,7 +5,7 @@
  */
 import { defineExport } from '../../app/export/table'
 import type { ExportCell, ExportColumn } from '../../app/export/table'
-import { translator } from '../../app/i18n'
+import { translator } from '../../ui/i18n'
 import type { InterpolationScene } from './panel'
 import { METHODS } from './state'
 import { strings } from './strings'

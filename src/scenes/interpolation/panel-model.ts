@@ -4,7 +4,7 @@
  * model.ts (no three.js, no DOM), and unit-tested with it (tests/interpolation).
  */
 import { DEG, angles, quat, type Order } from '../../math'
-import type { Lang } from '../../app/i18n'
+import type { Lang } from '../../ui/i18n'
 import { Interpolation } from './model'
 import { SLIDE_FROM, SLIDE_TO } from './state'
 

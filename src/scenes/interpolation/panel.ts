@@ -2,7 +2,7 @@
  * The interpolation scene's DOM: the time bar in the toolbar (play, t), the readout table, the
  * controls (keyframes, what to show, time), and the notes (the slide's erratum, the shorter arc, the plots).
  */
-import type { Lang } from '../../app/i18n'
+import type { Lang } from '../../ui/i18n'
 import type { MountedScene, SceneContext } from '../../app/scene'
 import type { ParameterPlayer } from '../../ui/player'
 import type { SceneState } from '../../ui/scene-state'

@@ -2,7 +2,7 @@
  * The interpolation scene's two plots over t (uPlot, loaded lazily): the angular speed of each method,
  * and the angle left to the end. A dashed line marks the current t.
  */
-import type { Lang } from '../../app/i18n'
+import type { Lang } from '../../ui/i18n'
 import { el } from '../../ui/dom'
 import { formatValue } from '../../ui/format'
 import { loadUPlot } from '../../ui/plot'

@@ -15,8 +15,8 @@ import {
   SphereGeometry,
   Vector3,
 } from 'three'
-import type { SharedRenderer } from '../../app/renderer'
-import type { Lang } from '../../app/i18n'
+import type { SharedRenderer } from '../../render/renderer'
+import type { Lang } from '../../ui/i18n'
 import { createStage, createAxes, type Stage, zUpStageOptions } from '../../render/stage'
 import { sphereGrid } from '../../render/sphere-grid'
 import { DisposeBag, disposeObject } from '../../render/dispose'

@@ -3,7 +3,7 @@
  * frame's order (a, b, c, d): the frame, the angle the moon has turned through (frame × step, in whole turns and
  * degrees), the precision and the repair. The errors themselves are the simulation's, read on the panel.
  */
-import type { Lang } from '../../app/i18n'
+import type { Lang } from '../../ui/i18n'
 import type { SceneDescription } from '../../app/scene'
 import { formatCount, formatDegrees, formatValue } from '../../ui/format'
 import { METHODS, type MethodId } from './settings'

@@ -2,7 +2,7 @@
 import { mat3, precision } from '../../math'
 import { pick, randomInt, seededRandom, type ExerciseDefinition } from '../../app/exercise'
 import { DEG } from '../../app/exercise-format'
-import { translator } from '../../app/i18n'
+import { translator } from '../../ui/i18n'
 import { moonExerciseStrings } from './exercise-strings'
 
 /** The search for the 1% frame stops here; variants whose drift stays below 1% are not offered. */

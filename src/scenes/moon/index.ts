@@ -4,7 +4,7 @@
  * simulation (model.ts, pure), the four linked views (cards.ts, view.ts), the time controls (runner.ts), the panel
  * and the notes (panel.ts, notes.ts, loaded after the first frame), one state store, and signals (events.ts).
  */
-import { translator } from '../../app/i18n'
+import { translator } from '../../ui/i18n'
 import { defineScene } from '../../app/scene'
 import { createSceneState } from '../../ui/scene-state'
 // Not './model': it loads advance.ts, which waits for the first frame (runner.ts).

@@ -2,7 +2,7 @@
  * The moon scene's notes region: what the views show, the live error plot (uPlot), each method's pseudocode with
  * its current line, and the lecturer's notes on the slides.
  */
-import { formatNumber, type Lang, type Translate } from '../../app/i18n'
+import { formatNumber, type Lang, type Translate } from '../../ui/i18n'
 import { el } from '../../ui/dom'
 import { METHODS, pseudocode, type ErrorHistory, type MethodId } from './model'
 import { createErrorPlot, METHOD_COLORS } from './plot'

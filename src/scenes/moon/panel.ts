@@ -2,7 +2,7 @@
  * The moon scene's DOM: the toolbar's time buttons, each view's caption band, the readouts (the clock, the table
  * of errors, periodicity and overflow) and the controls (speed, jump, the simulation's settings). No three.js.
  */
-import { formatNumber, type Lang, type Translate } from '../../app/i18n'
+import { formatNumber, type Lang, type Translate } from '../../ui/i18n'
 import type { MountedScene, SceneContext } from '../../app/scene'
 import type { SceneFrame } from '../../ui/scene-frame'
 import type { SceneState } from '../../ui/scene-state'

@@ -2,7 +2,7 @@
  * The live log-scale plot of the errors against the frame number (uPlot, loaded on first use). It reads the
  * simulation's bounded, downsampled history; nothing here grows with the run's length.
  */
-import { formatNumber, type Lang } from '../../app/i18n'
+import { formatNumber, type Lang } from '../../ui/i18n'
 import { loadUPlot } from '../../ui/plot'
 import type { ErrorHistory, SeriesId } from './model'
 import { SERIES } from './model'

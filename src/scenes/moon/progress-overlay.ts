@@ -4,7 +4,7 @@
  * with a frame, a jump) until it ends (issue 26, defect 1: the bar in the panel sat 2000 px down, and frame 0 looked
  * like the answer). Before advance.ts has loaded, the bar has no value (indeterminate): the run is waiting, not at 0 %.
  */
-import type { Lang, Translate } from '../../app/i18n'
+import type { Lang, Translate } from '../../ui/i18n'
 import { formatNumber } from '../../ui/format'
 import type { JobKind, JobProgress } from './runner'
 import type { strings } from './strings'

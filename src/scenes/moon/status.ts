@@ -3,7 +3,7 @@
  * measured it (DIGEST §1: at 5° a frame (b)'s rounded R repeats every 72 frames, so (b)'s error stops growing; the
  * points of (a) and gl-matrix's (d) need not repeat, and their errors keep growing). Pure: no DOM.
  */
-import type { Lang, Translate } from '../../app/i18n'
+import type { Lang, Translate } from '../../ui/i18n'
 import { formatCount, formatValue } from '../../ui/format'
 import type { Periodicity } from './simulation'
 import type { MoonKey } from './strings'

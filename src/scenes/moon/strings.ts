@@ -2,7 +2,7 @@
  * The moon scene's words. Polish uses the lecture's own terms (slides "Akumulacja błędów zaokrągleń"); the
  * pseudocode stays as on the slides (in English, in both languages).
  */
-import { defineStrings } from '../../app/i18n'
+import { defineStrings } from '../../ui/i18n'
 
 export const strings = defineStrings({
   pl: {

@@ -13,7 +13,7 @@ import {
   MeshLambertMaterial,
   SphereGeometry,
 } from 'three'
-import type { SharedRenderer } from '../../app/renderer'
+import type { SharedRenderer } from '../../render/renderer'
 import { createStage, type Stage } from '../../render/stage'
 import { sphereGrid } from '../../render/sphere-grid'
 import type { MoonMesh } from './mesh'

@@ -3,7 +3,7 @@
  * draws now (M, or the recipe after 1, 2 or 3 steps; ./model.ts's derive), its rows, its orthonormality error
  * ‖MᵀM − I‖_F and its determinant.
  */
-import type { Lang } from '../../app/i18n'
+import type { Lang } from '../../ui/i18n'
 import type { SceneDescription } from '../../app/scene'
 import { mat3 } from '../../math'
 import { formatTuple, formatValue } from '../../ui/format'

@@ -2,7 +2,7 @@
 import { axisAngle, mat3, orthonormalize, vec3 } from '../../math'
 import { componentAnswers, randomInt, seededRandom, type ExerciseDefinition } from '../../app/exercise'
 import { DEG, formatVec, short } from '../../app/exercise-format'
-import { translator } from '../../app/i18n'
+import { translator } from '../../ui/i18n'
 import { orthonormalizationExerciseStrings } from './exercise-strings'
 
 /** A rotation with a few per cent of noise, rounded to two decimals so it can be typed by hand. */

@@ -13,7 +13,7 @@
  */
 import { defineScene } from '../../app/scene'
 import { createSignal } from '../../ui/signal'
-import { translator } from '../../app/i18n'
+import { translator } from '../../ui/i18n'
 import { mat3 } from '../../math'
 import { createSceneState } from '../../ui/scene-state'
 import { frobeniusDistance, orthonormalityErrorScaled, derive, COMPARED, type Repair } from './model'

@@ -3,7 +3,7 @@
  * 2. the perturbation, 3. the repair (rows or columns, method, length) and what the view draws; and the step
  * buttons in the toolbar.
  */
-import type { Lang, Translate } from '../../app/i18n'
+import type { Lang, Translate } from '../../ui/i18n'
 import type { MountedScene, SceneContext } from '../../app/scene'
 import type { SceneFrame } from '../../ui/scene-frame'
 import type { SceneState } from '../../ui/scene-state'

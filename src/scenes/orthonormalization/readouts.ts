@@ -3,7 +3,7 @@
  * view; ‖MᵀM − I‖ before and after, and det, as big readouts; and in the notes the recipe (pseudocode with the
  * current step), the erratum and the shear notes, and the tables that compare rows with columns and all repairs.
  */
-import type { Lang, Translate } from '../../app/i18n'
+import type { Lang, Translate } from '../../ui/i18n'
 import type { SceneFrame } from '../../ui/scene-frame'
 import { el } from '../../ui/controls'
 import { formatNumber } from '../../ui/format'

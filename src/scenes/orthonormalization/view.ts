@@ -24,7 +24,7 @@ import {
   type Sprite,
 } from 'three'
 import { disposeObject } from '../../render/dispose'
-import type { SharedRenderer } from '../../app/renderer'
+import type { SharedRenderer } from '../../render/renderer'
 import {
   AXIS_COLORS,
   createAxes,

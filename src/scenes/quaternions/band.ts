@@ -2,7 +2,7 @@
  * The rotation view's caption band: the legend (the colours of p, q p q⁻¹, q⁻¹ p q, the axis and, with the
  * composition on, q₂q₁ and q₁q₂) and the drag hint. Shown from the first frame; the rotation panel loads later.
  */
-import type { Translate } from '../../app/i18n'
+import type { Translate } from '../../ui/i18n'
 import { el } from '../../ui/dom'
 import type { SceneKey } from './strings'
 import { CSS_COLORS } from './view'

@@ -3,7 +3,7 @@
  * rotation part is shown; the algebra part has no 3D view): the axis, the angle, the quaternion q, where the point p
  * goes under q p q⁻¹ and q⁻¹ p q, and the composition with the second rotation when it is drawn (./rotation-model.ts).
  */
-import type { Lang } from '../../app/i18n'
+import type { Lang } from '../../ui/i18n'
 import type { SceneDescription } from '../../app/scene'
 import { DEG } from '../../math'
 import { formatDegrees, formatQuaternion, formatTuple } from '../../ui/format'

@@ -2,7 +2,7 @@
 import { quat, vec3 } from '../../math'
 import { componentAnswers, pick, randomInt, seededRandom, type ExerciseDefinition } from '../../app/exercise'
 import { formatQuat, formatVec } from '../../app/exercise-format'
-import { translator } from '../../app/i18n'
+import { translator } from '../../ui/i18n'
 import { quaternionExerciseStrings } from './exercise-strings'
 import { denoiseAll } from './model'
 

@@ -2,7 +2,7 @@
  * What the quaternion lab's two panels share: the lecture's subscripts as DOM nodes, the parser's errors as
  * sentences, a number field's text, and the lab's context (strings, the state store, the field registry).
  */
-import type { Lang, Translate } from '../../app/i18n'
+import type { Lang, Translate } from '../../ui/i18n'
 import { el, type FieldHandle } from '../../ui/controls'
 import type { SceneState } from '../../ui/scene-state'
 import { displayNumber } from './format'

@@ -3,7 +3,7 @@
  * Integers show exactly (the slide's example is all integers); other values with up to 4 decimals, or in
  * scientific notation when very large or very small; a true minus sign and, in Polish, a decimal comma.
  */
-import { formatNumber, type Lang } from '../../app/i18n'
+import { formatNumber, type Lang } from '../../ui/i18n'
 import { denoise, formatValue } from '../../ui/format'
 import type { ProductSteps } from './model'
 

@@ -10,7 +10,7 @@
  * (./band.ts) and the numbers it shows (model.ts, rotationLab) are there from the start.
  */
 import { defineScene } from '../../app/scene'
-import { translator } from '../../app/i18n'
+import { translator } from '../../ui/i18n'
 import { createParameterPlayer } from '../../ui/player'
 import { createSceneState } from '../../ui/scene-state'
 import type { QuaternionsPanel, QuaternionsScene } from './panel'

@@ -1,4 +1,4 @@
-import { defineStrings, type Lang, type Translate } from '../../app/i18n'
+import { defineStrings, type Lang, type Translate } from '../../ui/i18n'
 import { panelTranslator } from '../../app/panel-translator'
 import { strings } from './strings'
 

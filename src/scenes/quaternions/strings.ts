@@ -1,4 +1,4 @@
-import { defineStrings } from '../../app/i18n'
+import { defineStrings } from '../../ui/i18n'
 
 /**
  * The quaternion lab, in the lecture's Polish terms (kwaternion, sprzężenie, norma, kwaternion odwrotny, czysty

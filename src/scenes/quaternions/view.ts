@@ -28,7 +28,7 @@ import {
   Vector2,
   Vector3,
 } from 'three'
-import type { SharedRenderer } from '../../app/renderer'
+import type { SharedRenderer } from '../../render/renderer'
 import { toThreeVector } from '../../render/convert'
 import { createAxes, createStage, zUpStageOptions } from '../../render/stage'
 import type { DisposeBag } from '../../render/dispose'

@@ -2,7 +2,7 @@
  * #/scale's words for screen readers (src/app/view-descriptions.ts writes them): the airport's distance from the world
  * origin, where its vertices are stored, and the float32 grid they snap to there (./model.ts, float32Spacing).
  */
-import type { Lang } from '../../app/i18n'
+import type { Lang } from '../../ui/i18n'
 import type { SceneDescription } from '../../app/scene'
 import { float32Spacing, formatLength } from './model'
 import type { ScaleState } from './state'

@@ -2,7 +2,7 @@
 import { precision } from '../../math'
 import { pick, seededRandom, type ExerciseDefinition } from '../../app/exercise'
 import { short } from '../../app/exercise-format'
-import { translator } from '../../app/i18n'
+import { translator } from '../../ui/i18n'
 import { scaleExerciseStrings } from './exercise-strings'
 
 const spacing: ExerciseDefinition = {

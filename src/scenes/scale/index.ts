@@ -9,7 +9,7 @@
  * which the frame loads after the first frame: docs/scenes.md).
  */
 import { defineScene } from '../../app/scene'
-import { translator } from '../../app/i18n'
+import { translator } from '../../ui/i18n'
 import { createSceneState } from '../../ui/scene-state'
 import { float32Spacing, sliderFromDistance } from './model'
 import type { ScalePanel, ScaleScene } from './panel'

@@ -10,7 +10,7 @@
  * product and sum rounded to float32 (GLSL highp), against the exact eye-space position computed in float64.
  */
 import { precision } from '../../math'
-import { groupDigits } from '../../app/i18n'
+import { groupDigits } from '../../ui/i18n'
 
 /** The slider's range: 1 m … 10 000 km (lecture: "an area measured in thousands of kilometres"). */
 export const MIN_DISTANCE = 1

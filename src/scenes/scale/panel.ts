@@ -2,7 +2,7 @@
  * The scale scene's DOM: the caption band, the big readouts, the distance controls and the remedy switch, the
  * toolbar's drift and camera buttons, and the notes. No three.js here.
  */
-import type { Translate } from '../../app/i18n'
+import type { Translate } from '../../ui/i18n'
 import type { MountedScene, SceneContext } from '../../app/scene'
 import type { SceneState } from '../../ui/scene-state'
 import { button, el, numberField, readout } from '../../ui/controls'

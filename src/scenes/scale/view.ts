@@ -9,7 +9,7 @@
  * CPU (three.js's model-view product).
  */
 import { Matrix4, Vector3 } from 'three'
-import type { SharedRenderer } from '../../app/renderer'
+import type { SharedRenderer } from '../../render/renderer'
 import { lightsOf } from '../../render/bake-lambert'
 import { createStage } from '../../render/stage'
 import { largestCoordinate, vertexError } from './model'
