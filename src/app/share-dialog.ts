@@ -117,12 +117,10 @@ export function toggleShareDialog(options: ShareOptions): ShareDialog | null {
   return open
 }
 
+/** A button that copies a field's text and says for two seconds whether it could (`done` or `failed`). */
 function copyButton(
-  label: string,
-  done: string,
-  failed: string,
-  text: () => string,
   field: HTMLInputElement | HTMLTextAreaElement,
+  { label, done, failed }: { label: string; done: string; failed: string },
 ): HTMLButtonElement {
   let timer: ReturnType<typeof setTimeout> | undefined
   const say = (message: string): void => {
@@ -131,7 +129,7 @@ function copyButton(
     timer = setTimeout(() => (copy.textContent = label), 2000)
   }
   const copy = button(label, () => {
-    const value = text()
+    const value = field.value
     const fallback = (): void => {
       field.focus()
       field.select()
@@ -248,6 +246,7 @@ function createShareDialog(options: ShareOptions): ShareDialog {
   drawQr(qr, link)
 
   const closeButton = button(t('close'), () => close(), { class: 'share-close' })
+  const copyWords = { label: t('copy'), done: t('copied'), failed: t('copyFailed') }
   const modal = openModal({
     name: 'share',
     title: t('title'),
@@ -255,10 +254,7 @@ function createShareDialog(options: ShareOptions): ShareDialog {
       el('div', { className: 'share-columns' }, [
         el('div', { className: 'share-main' }, [
           el('label', { text: t('link'), attrs: { for: linkField.id } }),
-          el('div', { className: 'share-row' }, [
-            linkField,
-            copyButton(t('copy'), t('copied'), t('copyFailed'), () => linkField.value, linkField),
-          ]),
+          el('div', { className: 'share-row' }, [linkField, copyButton(linkField, copyWords)]),
           el('h3', { text: t('embed') }),
           el('div', { className: 'share-row' }, [
             el('label', { text: t('size'), attrs: { for: sizeSelect.id } }),
@@ -267,10 +263,7 @@ function createShareDialog(options: ShareOptions): ShareDialog {
             el('label', { text: t('language'), attrs: { for: langSelect.id } }),
             langSelect,
           ]),
-          el('div', { className: 'share-row' }, [
-            code,
-            copyButton(t('copy'), t('copied'), t('copyFailed'), () => code.value, code),
-          ]),
+          el('div', { className: 'share-row' }, [code, copyButton(code, copyWords)]),
           el('h3', { text: t('preview') }),
           previewBox,
         ]),

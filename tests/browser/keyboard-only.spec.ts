@@ -153,9 +153,14 @@ for (const id of SCENE_IDS) {
     await page.keyboard.press('+')
     await expect.poll(async () => Math.hypot(...(await camera(page)))).toBeLessThan(Math.hypot(...start))
     await page.keyboard.press('0')
+    // Home puts the camera back through OrbitControls' update: the offset to the target goes to spherical
+    // coordinates and back (sqrt, atan2, acos, sin, cos, three products, the target added), each within an ulp of
+    // the distance r, about 8 ulps in all; twice that is the bound: 16·2⁻⁵²·r a component (at the scale scene's
+    // r ≈ 10⁶, 3.6e-9; a test at 9 decimals there asked for 8.6 ulps and failed once in many runs).
+    const homeBound = 16 * Number.EPSILON * Math.hypot(...start)
     await expect
-      .poll(async () => (await camera(page)).map((v) => Number(v.toFixed(9))))
-      .toEqual(start.map((v) => Number(v.toFixed(9))))
+      .poll(async () => Math.max(...(await camera(page)).map((v, i) => Math.abs(v - start[i]))))
+      .toBeLessThanOrEqual(homeBound)
 
     await task.run(page)
     // The focus is still where the person left it: no key moved it away or trapped it.

@@ -36,12 +36,11 @@ export default defineScene<AxisAngleState, AxisAngleScene>(
   meta,
   { defaults, decode, encode, describe },
   (context, initial) => {
-    const { lang, frame } = context
-    const t = translator(strings, lang)
+    const t = translator(strings, context.lang)
     const derived = createDerived(initial)
     const { atK, turn, composition, maxDeviation } = derived
 
-    const views = createAxisAngleViews({ renderer: context.renderer, frame, t })
+    const views = createAxisAngleViews({ renderer: context.renderer, frame: context.frame, t })
     context.bag.add(() => views.dispose())
 
     const store = createSceneState<AxisAngleState>(initial, {
@@ -68,7 +67,7 @@ export default defineScene<AxisAngleState, AxisAngleScene>(
               stepwise: stepped.stepwise,
               single: stepped.single,
             })
-            views.setBands(...bandTexts(turn(), composition(), at, t, lang))
+            views.setBands(...bandTexts(turn(), composition(), at, t, context.lang))
           },
         },
       ],

@@ -26,11 +26,10 @@ export default defineScene<EulerState, EulerScene, EulerPanel>(
   { defaults, decode, encode, describe },
   (context, initial) => {
     const t = translator(strings, context.lang)
-    const frame = context.frame
 
     // ----- layout: two views with their captions, the step buttons, the panel, the notes -----
-    const local = frame.addView({ label: t('localView'), className: 'euler-view' })
-    const global = frame.addView({ label: t('globalView'), className: 'euler-view' })
+    const local = context.frame.addView({ label: t('localView'), className: 'euler-view' })
+    const global = context.frame.addView({ label: t('globalView'), className: 'euler-view' })
     local.band.classList.add('euler-band')
     global.band.classList.add('euler-band')
     const views = createEulerViews(context.renderer, local.view, global.view)

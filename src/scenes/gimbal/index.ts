@@ -31,11 +31,10 @@ export default defineScene<GimbalState, GimbalScene, GimbalPanel>(
   { defaults, decode, encode, describe },
   (context, initial) => {
     const t = translator(strings, context.lang)
-    const frame = context.frame
     let jumped = false
 
     // An image described from the state (./describe.ts); it takes pointer drags, and the scene's keys.
-    const { view: viewElement, band } = frame.addView({ label: t('view'), className: 'gimbal-view' })
+    const { view: viewElement, band } = context.frame.addView({ label: t('view'), className: 'gimbal-view' })
     const view = createGimbalView(context.renderer, viewElement, initial)
     context.bag.add(() => view.dispose())
     const rendered = createSignal<[GimbalState, Derived]>()
@@ -83,7 +82,7 @@ export default defineScene<GimbalState, GimbalScene, GimbalPanel>(
     }
 
     const drag = attachAircraftDrag({
-      container: frame.views,
+      container: context.frame.views,
       element: viewElement,
       view,
       state: () => store.value,

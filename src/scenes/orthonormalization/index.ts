@@ -32,10 +32,9 @@ export default defineScene<OrthonormalizationState, OrthonormalizationScene, Ort
   { defaults, decode, encode, describe },
   (context, initial) => {
     const t = translator(strings, context.lang)
-    const frame = context.frame
     let derived = derive(initial)
 
-    const { view: viewElement, band } = frame.addView({ label: t('view') })
+    const { view: viewElement, band } = context.frame.addView({ label: t('view') })
     const view = createOrthoView(
       context.renderer,
       viewElement,
