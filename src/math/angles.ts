@@ -51,6 +51,10 @@ interface Sequence {
   j: number
   k: number
   reversed: boolean
+  /** The index in abc of A, the angle of the first factor R_I (c for fixed angles, a for Euler angles). */
+  firstAngle: 0 | 2
+  /** The index in abc of C, the angle of the last factor R_K (a for fixed angles, c for Euler angles). */
+  lastAngle: 0 | 2
   proper: boolean
   /** +1 if (i, j, third axis) is a cyclic permutation of (x, y, z), else −1. */
   parity: 1 | -1
@@ -75,6 +79,8 @@ for (const order of ORDERS) {
       j,
       k,
       reversed: kind === 'fixed',
+      firstAngle: kind === 'fixed' ? 2 : 0,
+      lastAngle: kind === 'fixed' ? 0 : 2,
       proper: i === k,
       parity: (j - i + 3) % 3 === 1 ? 1 : -1,
       third: 3 - i - j,
@@ -111,11 +117,9 @@ export function toMat3Into<T extends Writable>(
   kind: AngleKind,
 ): T {
   const seq = sequenceOf(order, kind, 'angles.toMat3Into')
-  const a = abc[0],
-    b = abc[1],
-    c = abc[2]
-  const A = seq.reversed ? c : a,
-    C = seq.reversed ? a : c
+  const A = abc[seq.firstAngle],
+    B = abc[1],
+    C = abc[seq.lastAngle]
   // out = R_I(A)
   const ca = Math.cos(A),
     sa = Math.sin(A)
@@ -127,7 +131,7 @@ export function toMat3Into<T extends Writable>(
   out[4 * wi] = ca
   out[3 * wi + ui] = sa
   out[3 * ui + wi] = -sa
-  rightMultiplyElementary(out, seq.j, b)
+  rightMultiplyElementary(out, seq.j, B)
   rightMultiplyElementary(out, seq.k, C)
   return out
 }
@@ -164,12 +168,9 @@ export function toQuatInto<T extends Writable>(
   kind: AngleKind,
 ): T {
   const seq = sequenceOf(order, kind, 'angles.toQuatInto')
-  const a = abc[0],
-    b = abc[1],
-    c = abc[2]
-  const A = (seq.reversed ? c : a) / 2,
-    B = b / 2,
-    C = (seq.reversed ? a : c) / 2
+  const A = abc[seq.firstAngle] / 2,
+    B = abc[1] / 2,
+    C = abc[seq.lastAngle] / 2
   const ca = Math.cos(A),
     sa = Math.sin(A),
     cb = Math.cos(B),

@@ -125,13 +125,7 @@ export function apply(m: ArrayLike<number>, v: ArrayLike<number>): Vec3 {
 
 /** out = M v, allocation-free; `out` may be `v`. Unchecked. */
 export function applyInto<T extends Writable>(out: T, m: ArrayLike<number>, v: ArrayLike<number>): T {
-  const x = v[0],
-    y = v[1],
-    z = v[2]
-  out[0] = m[0] * x + m[1] * y + m[2] * z
-  out[1] = m[3] * x + m[4] * y + m[5] * z
-  out[2] = m[6] * x + m[7] * y + m[8] * z
-  return out
+  return applyByStepsInto(out, m, v, 3, 1)
 }
 
 /** out = Mᵀ v (for a rotation, the inverse rotation), allocation-free; `out` may be `v`. Unchecked. */
@@ -140,12 +134,27 @@ export function applyTransposeInto<T extends Writable>(
   m: ArrayLike<number>,
   v: ArrayLike<number>,
 ): T {
+  return applyByStepsInto(out, m, v, 1, 3)
+}
+
+/**
+ * out[r] = m[r·rowStep]·x + m[r·rowStep + columnStep]·y + m[r·rowStep + 2·columnStep]·z, summed left to right:
+ * M v with steps (3, 1) (m read by rows), Mᵀ v with (1, 3) (m read by columns). `out` may be `v`.
+ */
+function applyByStepsInto<T extends Writable>(
+  out: T,
+  m: ArrayLike<number>,
+  v: ArrayLike<number>,
+  rowStep: number,
+  columnStep: number,
+): T {
   const x = v[0],
     y = v[1],
     z = v[2]
-  out[0] = m[0] * x + m[3] * y + m[6] * z
-  out[1] = m[1] * x + m[4] * y + m[7] * z
-  out[2] = m[2] * x + m[5] * y + m[8] * z
+  for (let r = 0; r < 3; r++) {
+    const first = r * rowStep
+    out[r] = m[first] * x + m[first + columnStep] * y + m[first + 2 * columnStep] * z
+  }
   return out
 }
 

@@ -416,10 +416,20 @@ export function slerp(
   t: number,
   options: { shortest?: boolean } = {},
 ): Quat {
-  assertFinite(a, 4, 'quat.slerp', 'a')
-  assertFinite(b, 4, 'quat.slerp', 'b')
-  assertFiniteNumber(t, 'quat.slerp', 't')
+  assertInterpolationArguments(a, b, t, 'quat.slerp')
   return slerpInto([0, 0, 0, 0], a, b, t, options.shortest ?? true)
+}
+
+/** The checks of slerp and nlerp: a and b finite quaternions (4 entries), t a finite number; messages name `fn`. */
+function assertInterpolationArguments(
+  a: ArrayLike<number>,
+  b: ArrayLike<number>,
+  t: number,
+  fn: string,
+): void {
+  assertFinite(a, 4, fn, 'a')
+  assertFinite(b, 4, fn, 'b')
+  assertFiniteNumber(t, fn, 't')
 }
 
 /**
@@ -532,9 +542,7 @@ export function nlerp(
   t: number,
   options: { shortest?: boolean } = {},
 ): Quat {
-  assertFinite(a, 4, 'quat.nlerp', 'a')
-  assertFinite(b, 4, 'quat.nlerp', 'b')
-  assertFiniteNumber(t, 'quat.nlerp', 't')
+  assertInterpolationArguments(a, b, t, 'quat.nlerp')
   const an = normalize(a)
   let bn = normalize(b)
   if ((options.shortest ?? true) && an[0] * bn[0] + an[1] * bn[1] + an[2] * bn[2] + an[3] * bn[3] < 0) {
