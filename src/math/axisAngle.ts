@@ -63,7 +63,8 @@ export function toMat3(axis: ArrayLike<number>, angle: number): Mat3 {
  * accurate for nearly parallel axes. Axes need not be unit; the result's axis is unit.
  * - Parallel axes (B = 0, φ = 0): the axis stays put (lecture).
  * - Opposite axes (B = 0, φ = π): B is not determined by the formula; this uses the unit vector B = Â1 × e, with e the
- *   coordinate axis least aligned with A1, so A_k turns through a half circle (documented choice).
+ *   coordinate axis least aligned with A1 (on a tie, the first of x, y, z), so A_k turns through a half circle
+ *   (documented choice).
  * RangeError for zero axes, NaN/±Infinity.
  */
 export function interpolate(
