@@ -340,7 +340,7 @@ export function toMat3Into<T extends Writable>(out: T, q: ArrayLike<number>): T 
 
 /**
  * The unit quaternion of a rotation matrix, with s ≥ 0 (at exactly 180° s is 0 and the vector part's sign is that of
- * its largest component, unless rounding left s a hair below 0). Robust for every trace (Shepperd 1978, "Quaternion
+ * its largest component, the first of x, y, z on a tie, unless rounding left s a hair below 0). Robust for every trace (Shepperd 1978, "Quaternion
  * from rotation matrix"; Shoemake, SIGGRAPH 1987 course notes): under the square root it takes 4s² = 1 + trace when the
  * trace is positive (then |s| > ½), otherwise the largest of 4x², 4y², 4z² (= 1 + 2m_ii − trace ≥ 1), and gets the
  * other three components from sums and differences of off-diagonal pairs, so 180° turns keep full precision. The

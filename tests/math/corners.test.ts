@@ -5,8 +5,8 @@
  */
 import fc from 'fast-check'
 import { describe, expect, it } from 'vitest'
-import { axisAngle, precision, vec3 } from '../../src/math'
-import { U, axisArb, measured, real } from './helpers'
+import { angles, axisAngle, precision, quat, vec3 } from '../../src/math'
+import { U, axisArb, fromMat3Bound, measured, real } from './helpers'
 
 const MIN = Number.MIN_VALUE // 2⁻¹⁰⁷⁴, the smallest subnormal
 
@@ -141,5 +141,132 @@ describe('precision at the edges of its paths', () => {
     ])
     expect(precision.applyMat3Into([0, 0, 0], A, [1, 2, 3], id)).toEqual([14, 32, 50])
     expect(precision.applyMat3Into([0, 0, 0], A, [1, 2, 3], Math.fround)).toEqual([14, 32, 50])
+  })
+})
+
+describe('vec3.create and vec3.scale', () => {
+  it('create: [0, 0, 0] by default, else [x, y, z]', () => {
+    expect(vec3.create()).toEqual([0, 0, 0])
+    expect(vec3.create(1.5, -2, 3)).toEqual([1.5, -2, 3])
+  })
+  it('scale: λ times each component (integers, exact)', () => {
+    expect(vec3.scale([2, -3, 5], 3)).toEqual([6, -9, 15])
+  })
+})
+
+describe('quat at |q|² = 2⁻¹⁰²² exactly, the smallest it takes', () => {
+  it('[2⁻⁵¹¹, 0, 0, 0] is accepted: |q|² is 2⁻¹⁰²² exactly, a normal number', () => {
+    const q = [2 ** -511, 0, 0, 0]
+    expect(quat.normalizeInto([0, 0, 0, 0], q)).toEqual([1, 0, 0, 0])
+    expect(quat.inverse(q)).toEqual([2 ** 511, -0, -0, -0])
+    expect(quat.toMat3Into(new Array<number>(9).fill(7), q)).toEqual([1, 0, 0, 0, 1, 0, 0, 0, 1])
+  })
+})
+
+describe('quat.fromMat3 at 180° with a tie of opposite signs: the first of x, y, z is the positive one', () => {
+  // R = 2nnᵀ − I for a unit n of thirds, written in ninths: the rotation by π about n, whose quaternion is ±[0, n].
+  // Two components of n tie in size with opposite signs; the first of them (in x, y, z order) comes out positive.
+  // Tolerance as in conventions.test.ts: entries within u of R (a ninth rounded, less 1 exactly), so fromMat3Bound(u),
+  // and the reference thirds round by u/2.
+  const tol = fromMat3Bound(U) + U / 2
+  const rotationByPiAbout = (n: number[]) =>
+    [0, 1, 2].flatMap((r) => [0, 1, 2].map((c) => (2 * n[r] * n[c]) / 9 - (r === c ? 1 : 0)))
+  const cases: [string, number[]][] = [
+    ['x and y tie: n = (2, −2, 1)/3', [2, -2, 1]],
+    ['x and z tie: n = (2, −1, −2)/3', [2, -1, -2]],
+    ['y and z tie: n = (1, 2, −2)/3', [1, 2, -2]],
+  ]
+  for (const [name, n] of cases) {
+    it(name, () => {
+      const q = quat.fromMat3(rotationByPiAbout(n))
+      expect(q[0]).toBe(0)
+      for (let i = 0; i < 3; i++) expect(Math.abs(q[1 + i] - n[i] / 3)).toBeLessThanOrEqual(tol)
+    })
+  }
+})
+
+describe('quat.slerp with inputs that are not unit', () => {
+  it('scaling a and b by powers of two changes no bit of the result (their directions are used)', () => {
+    // a and b have |q|² = 1 exactly; 2a and 4b have |q|² = 4 and 16, whose square roots are exact, so normalizing
+    // them gives a and b back exactly. a·b = ½ (not orthogonal), and every component is non-zero.
+    const a = [0.5, 0.5, 0.5, 0.5],
+      b = [0.5, -0.5, 0.5, 0.5]
+    for (const t of [0, 0.25, 0.5, 0.8, 1]) {
+      const want = quat.slerp(a, b, t)
+      expect(quat.slerp([1, 1, 1, 1], [2, -2, 2, 2], t)).toEqual(want)
+      expect(quat.slerp([1, 1, 1, 1], b, t)).toEqual(want)
+      expect(quat.slerp(a, [2, -2, 2, 2], t)).toEqual(want)
+      expect(quat.slerp(a, [0.125, -0.125, 0.125, 0.125], t)).toEqual(want)
+    }
+  })
+  it('and the path is the closed form: [cos, sin] of tθ in the plane of a and b, θ = 60°', () => {
+    // cos θ = a·b = ½, so θ = π/3 and q(t) = (sin((1 − t)θ) a + sin(tθ) b) / sin θ. Both sides are a few roundings of
+    // numbers ≤ 1 divided by sin θ ≈ 0.87: 16u covers them (the code's measured bound is 10u; the reference's is
+    // two sines, a division and a sum, under 6u).
+    const a = [0.5, 0.5, 0.5, 0.5],
+      b = [0.5, -0.5, 0.5, 0.5]
+    const theta = Math.PI / 3
+    for (const t of [0.25, 0.5, 0.8]) {
+      const wa = Math.sin((1 - t) * theta) / Math.sin(theta),
+        wb = Math.sin(t * theta) / Math.sin(theta)
+      const got = quat.slerp([1, 1, 1, 1], [2, -2, 2, 2], t)
+      for (let i = 0; i < 4; i++)
+        expect(Math.abs(got[i] - (wa * a[i] + wb * b[i]))).toBeLessThanOrEqual(16 * U)
+    }
+  })
+})
+
+describe('quat.nlerp picks the hemisphere by the sign of a·b', () => {
+  const a = [0.5, 0.5, 0.5, 0.5]
+  it('a·b < 0 from a single large component of b (each component in turn): b is flipped', () => {
+    // b = (1, 1, 1, 1) with one entry set to −9: a·b = −3/√84 < 0, so the midpoint is along â − b̂.
+    // Error: b̂ (3u), the difference (u), the blend (2u) and the normalization (3u) on each side, for vectors of
+    // length ≥ 1: 16u with a margin.
+    for (let i = 1; i < 4; i++) {
+      const b = [1, 1, 1, 1]
+      b[i] = -9
+      const bn = b.map((x) => x / Math.sqrt(84))
+      const d = a.map((x, k) => x - bn[k])
+      const len = Math.hypot(...d)
+      const got = quat.nlerp(a, b, 0.5)
+      for (let k = 0; k < 4; k++) expect(Math.abs(got[k] - d[k] / len)).toBeLessThanOrEqual(16 * U)
+    }
+  })
+  it('a·b = 0 exactly: no flip (the flip is for a·b < 0 only), the midpoint is (a + b)/√2', () => {
+    const got = quat.nlerp(a, [0.5, -0.5, 0.5, -0.5], 0.5)
+    // a + b = [1, 0, 1, 0]: halved and normalized, √½ twice; √½ itself rounds by u/2, the code's blend by 3u at most.
+    for (const [k, want] of [Math.SQRT1_2, 0, Math.SQRT1_2, 0].entries())
+      expect(Math.abs(got[k] - want)).toBeLessThanOrEqual(4 * U)
+  })
+})
+
+describe('angles at exactly GIMBAL_LOCK_EPSILON from the lock: not locked (the lock is strictly below it)', () => {
+  const eps = angles.GIMBAL_LOCK_EPSILON
+  it('gimbalLock: distance ε is not locked, the next double below is', () => {
+    expect(angles.gimbalLock([0, eps, 0], 'zxz', 'euler')).toEqual({
+      distance: eps,
+      nearest: 0,
+      locked: false,
+    })
+    const below = eps * (1 - 2 ** -53)
+    expect(angles.gimbalLock([0, below, 0], 'zxz', 'euler').locked).toBe(true)
+  })
+  it('fromMat3: with cos b (Tait–Bryan) or sin b (proper) exactly ε, c is read from the matrix, not set to 0', () => {
+    // ε·(cos ½, sin ½) rounded has hypot exactly ε (checked). For Euler x-y-z row 0 of R is cos b·[cos c, −sin c, ·]
+    // (R = Rx(a)Ry(b)Rz(c)), so c = atan2(sin c, cos c) of those two entries; for Euler z-x-z row 2 is
+    // sin b·[sin c, cos c, ·]. The entries are ε·cos ½ and ε·sin ½ rounded (relative u each), atan2 adds an ulp:
+    // c within 4u of ½.
+    const c0 = 0.5
+    const p = eps * Math.cos(c0),
+      q = eps * Math.sin(c0)
+    expect(Math.hypot(p, q)).toBe(eps)
+    const tb = angles.toMat3([0.3, Math.PI / 2 - eps, c0], 'xyz', 'euler')
+    tb[0] = p
+    tb[1] = -q
+    expect(Math.abs(angles.fromMat3(tb, 'xyz', 'euler')[2] - c0)).toBeLessThanOrEqual(4 * U)
+    const proper = angles.toMat3([0.3, eps, c0], 'zxz', 'euler')
+    proper[6] = q
+    proper[7] = p
+    expect(Math.abs(angles.fromMat3(proper, 'zxz', 'euler')[2] - c0)).toBeLessThanOrEqual(4 * U)
   })
 })
