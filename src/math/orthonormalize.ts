@@ -7,7 +7,7 @@ import type { Mat3 } from './types'
 
 /**
  * Two rows (columns) count as parallel, with no orthonormal repair, when what is left of the second after
- * taking out the first (the cross product, or the Gram–Schmidt residual) is below 8ε of their lengths'
+ * taking out the first (the cross product, or the Gram–Schmidt residual) is at most 8ε of their lengths'
  * product. Why 8ε: for exactly parallel a and b (b = 3a, say) each component a_i·b_j − a_j·b_i of the cross
  * product is computed with two rounded products and one rounded difference, an error of at most
  * γ₂·2|a_i b_j| ≤ 2.01u·2|a||b|, so |a × b| ≤ √3 · 4.02u |a||b| ≈ 7u|a||b| = 3.5ε|a||b| of pure noise; the

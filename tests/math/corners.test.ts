@@ -5,7 +5,8 @@
  */
 import fc from 'fast-check'
 import { describe, expect, it } from 'vitest'
-import { angles, axisAngle, precision, quat, vec3 } from '../../src/math'
+import { angles, axisAngle, orthonormalize, precision, quat, vec3 } from '../../src/math'
+import { PARALLEL_TOLERANCE } from '../../src/math/orthonormalize'
 import { U, axisArb, fromMat3Bound, measured, real } from './helpers'
 
 const MIN = Number.MIN_VALUE // 2⁻¹⁰⁷⁴, the smallest subnormal
@@ -268,5 +269,19 @@ describe('angles at exactly GIMBAL_LOCK_EPSILON from the lock: not locked (the l
     proper[6] = q
     proper[7] = p
     expect(Math.abs(angles.fromMat3(proper, 'zxz', 'euler')[2] - c0)).toBeLessThanOrEqual(4 * U)
+  })
+})
+
+describe('orthonormalize at exactly PARALLEL_TOLERANCE', () => {
+  it('a residual of exactly 8ε of the lengths counts as parallel; one ulp more does not', () => {
+    // Row 1 = x, row 2 = (1, y, 0) with y = 8ε = 2⁻⁴⁹: row 1 × row 2 = (0, 0, y), |row 2| = hypot(1, 2⁻⁴⁹) = 1
+    // (rounded: 2⁻⁹⁹ is below half an ulp of 1), so the residual is exactly PARALLEL_TOLERANCE times the lengths.
+    const y = PARALLEL_TOLERANCE
+    expect(y).toBe(2 ** -49)
+    for (const method of ['lecture', 'gram-schmidt'] as const) {
+      expect(() => orthonormalize([1, 0, 0, 1, y, 0, 0, 0, 1], { method })).toThrow(/parallel/)
+      const m = orthonormalize([1, 0, 0, 1, y * (1 + 2 ** -52), 0, 0, 0, 1], { method })
+      expect(m).toEqual([1, 0, 0, 0, 1, 0, 0, 0, 1])
+    }
   })
 })
