@@ -151,10 +151,14 @@ function applyByStepsInto<T extends Writable>(
   const x = v[0],
     y = v[1],
     z = v[2]
-  for (let r = 0; r < 3; r++) {
-    const first = r * rowStep
-    out[r] = m[first] * x + m[first + columnStep] * y + m[first + 2 * columnStep] * z
-  }
+  // Written out (no loop over r): this is the per-frame path of applyInto and applyTransposeInto.
+  const c1 = columnStep,
+    c2 = 2 * columnStep
+  const r1 = rowStep,
+    r2 = 2 * rowStep
+  out[0] = m[0] * x + m[c1] * y + m[c2] * z
+  out[1] = m[r1] * x + m[r1 + c1] * y + m[r1 + c2] * z
+  out[2] = m[r2] * x + m[r2 + c1] * y + m[r2 + c2] * z
   return out
 }
 
