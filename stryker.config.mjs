@@ -21,8 +21,8 @@ export default {
   concurrency: 2,
   // A static mutant (a module-level constant, the orders' table of angles.ts) runs every test of tests/math, since
   // no test can be told apart by what it covers: 11% of the mutants but two thirds of the time. Left out here;
-  // docs/mutation.md says how many there are and how to test them (--ignoreStatic false).
-  ignoreStatic: true,
+  // docs/mutation.md says how many there are. MUTATE_STATIC=1 tests them too (the CLI has no way to turn the flag off).
+  ignoreStatic: process.env.MUTATE_STATIC !== '1',
   // A rerun tests only the mutants whose code or covering tests changed since the last one.
   incremental: true,
   incrementalFile: 'reports/stryker-incremental.json',
