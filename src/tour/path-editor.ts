@@ -101,7 +101,7 @@ export function createPathEditor(options: PathEditorOptions): PathEditor {
   const count = el('p', { className: 'tour-path-count' })
   const list = el('ol', { className: 'tour-path-list' })
   const live = el('p', {
-    className: 'tour-visually-hidden',
+    className: 'visually-hidden',
     attrs: { 'aria-live': 'polite', role: 'status' },
   })
   const link = el('input', {

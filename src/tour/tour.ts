@@ -380,7 +380,7 @@ export function createTour(): Tour {
   function blankScreen(): void {
     if (blank) return
     blank = el('div', { className: 'tour-blank', attrs: { role: 'status' } }, [
-      el('span', { className: 'tour-blank-label', text: t('blanked') }),
+      el('span', { className: 'visually-hidden', text: t('blanked') }),
     ])
     blank.addEventListener('click', unblank)
     document.body.append(blank)
