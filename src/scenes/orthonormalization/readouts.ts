@@ -37,8 +37,8 @@ export function createOrthoReadouts(frame: SceneFrame, band: HTMLElement, t: T, 
 
   // ----- big numbers beside the picture -----
   const big = (label: string): { element: HTMLElement; label: HTMLElement; value: HTMLElement } => {
-    const labelElement = el('div', { className: 'ortho-big-label', text: label })
-    const value = el('output', { className: 'mono ortho-big-value' })
+    const labelElement = el('div', { className: 'ortho-big-label big-readout-label', text: label })
+    const value = el('output', { className: 'mono ortho-big-value big-readout-value' })
     return { element: el('div', {}, [labelElement, value]), label: labelElement, value }
   }
   const bigBefore = big(t('bigBefore'))
@@ -47,7 +47,7 @@ export function createOrthoReadouts(frame: SceneFrame, band: HTMLElement, t: T, 
   /** Why a readout shows "—": the rows (columns) are zero or (nearly) parallel, and have no orthonormal repair. */
   const bigReason = el('p', { className: 'ortho-no-repair', attrs: { role: 'status' } })
   frame.readouts.append(
-    el('div', { className: 'ortho-big', attrs: { 'aria-live': 'polite' } }, [
+    el('div', { className: 'ortho-big big-readouts', attrs: { 'aria-live': 'polite' } }, [
       bigBefore.element,
       bigAfter.element,
       bigDet.element,

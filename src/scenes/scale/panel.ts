@@ -51,7 +51,7 @@ export function createPanel(context: SceneContext<ScaleState>, scene: ScaleScene
   const readError = readout(t('readError'), 'scale-error', { large: true })
   const readLargest = readout(t('readLargest'), 'scale-largest', { large: true })
   frame.readouts.append(
-    el('div', { className: 'scale-readouts' }, [
+    el('div', { className: 'scale-readouts big-readouts' }, [
       readDistance.element,
       readSpacing.element,
       readError.element,
