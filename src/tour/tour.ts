@@ -281,7 +281,7 @@ export function createTour(): Tour {
           el('div', { className: 'tour-overview-head-buttons' }, [editButton, closeButton]),
         ]),
         el('div', { className: 'tour-overview-body' }),
-        el('p', { className: 'tour-overview-keys', text: t('overviewKeys') }),
+        el('p', { className: 'tour-overview-keys hint', text: t('overviewKeys') }),
       ],
     )
     document.body.append(overview)

@@ -262,7 +262,7 @@ export function createNotes(t: EulerTranslate) {
         el('li', { className: 'axis-y', text: t('pitchFull') }),
         el('li', { className: 'axis-z', text: t('yawFull') }),
       ]),
-      el('p', { className: 'euler-small', text: t('localAxesNote') }),
+      el('p', { className: 'hint', text: t('localAxesNote') }),
     ],
     update(order: Order, progress: number): void {
       if (order !== shownOrder) build(order)

@@ -220,7 +220,7 @@ function buildPanel(
     el('div', { className: 'gimbal-readouts' }, [
       el('div', {}, [el('div', { className: 'readout-label', text: t('matrix') }), matrixElement]),
       quaternionReadout.element,
-      el('p', { className: 'gimbal-small', text: t('quaternionNote') }),
+      el('p', { className: 'hint', text: t('quaternionNote') }),
     ]),
   )
 
@@ -238,7 +238,7 @@ function buildPanel(
     el('section', { className: 'gimbal-notes' }, [
       el('h3', { text: t('ringsTitle') }),
       ringsText,
-      el('p', { className: 'gimbal-small', text: t('dragHint') }),
+      el('p', { className: 'hint', text: t('dragHint') }),
       otherNameReadout,
       el('details', { className: 'gimbal-names' }, [
         el('summary', { text: t('namesTitle') }),

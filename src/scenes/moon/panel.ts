@@ -184,7 +184,7 @@ function createMoonPanel(
     el('div', { className: 'moon-clock' }, [frameValue.element, angleValue.element, orbitsValue.element]),
     el('h3', { className: 'moon-readouts-title', text: t('readoutsTitle') }),
     el('div', { className: 'moon-table-box' }, [table]),
-    el('p', { className: 'moon-hint', text: t('shapeHint') }),
+    el('p', { className: 'hint', text: t('shapeHint') }),
     statusList,
   )
 

@@ -119,7 +119,7 @@ export function createPanel(context: SceneContext<ScaleState>, scene: ScaleScene
       el('strong', { text: t('explainTitle') }),
       ` ${t('explain')}`,
     ]),
-    el('p', { className: 'scale-hint', text: t('errorHint') }),
+    el('p', { className: 'hint', text: t('errorHint') }),
   )
 
   const update = (state: Readonly<ScaleState>, largest: number): void => {
