@@ -140,12 +140,12 @@ function createMoonPanel(
     bands[method].classList.add('moon-band', `moon-band-${method}`)
     bands[method].append(
       el('span', {
-        className: 'moon-title moon-title-short',
+        className: 'moon-title moon-title-short compact-only',
         text: embed ? `(${method})` : shortName(method),
         attrs: { title: methodName(method) },
       }),
       // The slide's full title, on the page (lecture, embedded and on a phone the band is one line: the notes have it).
-      el('span', { className: 'moon-title moon-title-full', text: methodName(method) }),
+      el('span', { className: 'moon-title moon-title-full page-only', text: methodName(method) }),
       magnified,
       status,
       numbers,

@@ -255,11 +255,11 @@ function createOrthoControls(
 
   // ----- the toolbar: the recipe one step at a time -----
   // Each button: its label, and a glyph that stands in for it where the toolbar is one short line (lecture, embed,
-  // phone: orthonormalization.css); the label stays the button's name.
+  // phone: .compact-only, src/styles.css); the label stays the button's name.
   const stepButton = (glyph: string, label: string, className: string, onClick: () => void): HTMLElement => {
     const b = button('', onClick, { class: `ortho-step ${className}`, title: label })
     b.append(
-      el('span', { className: 'ortho-step-glyph', text: glyph, attrs: { 'aria-hidden': 'true' } }),
+      el('span', { className: 'compact-only', text: glyph, attrs: { 'aria-hidden': 'true' } }),
       el('span', { className: 'ortho-step-text', text: label }),
     )
     return b
