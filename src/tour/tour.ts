@@ -281,7 +281,7 @@ export function createTour(): Tour {
           el('div', { className: 'tour-overview-head-buttons' }, [editButton, closeButton]),
         ]),
         el('div', { className: 'tour-overview-body' }),
-        el('p', { className: 'tour-overview-keys', text: t('overviewKeys') }),
+        el('p', { className: 'tour-overview-keys hint', text: t('overviewKeys') }),
       ],
     )
     document.body.append(overview)
@@ -380,7 +380,7 @@ export function createTour(): Tour {
   function blankScreen(): void {
     if (blank) return
     blank = el('div', { className: 'tour-blank', attrs: { role: 'status' } }, [
-      el('span', { className: 'tour-blank-label', text: t('blanked') }),
+      el('span', { className: 'visually-hidden', text: t('blanked') }),
     ])
     blank.addEventListener('click', unblank)
     document.body.append(blank)

@@ -51,7 +51,7 @@ export function createPanel(context: SceneContext<ScaleState>, scene: ScaleScene
   const readError = readout(t('readError'), 'scale-error', { large: true })
   const readLargest = readout(t('readLargest'), 'scale-largest', { large: true })
   frame.readouts.append(
-    el('div', { className: 'scale-readouts' }, [
+    el('div', { className: 'scale-readouts big-readouts' }, [
       readDistance.element,
       readSpacing.element,
       readError.element,
@@ -119,7 +119,7 @@ export function createPanel(context: SceneContext<ScaleState>, scene: ScaleScene
       el('strong', { text: t('explainTitle') }),
       ` ${t('explain')}`,
     ]),
-    el('p', { className: 'scale-hint', text: t('errorHint') }),
+    el('p', { className: 'hint', text: t('errorHint') }),
   )
 
   const update = (state: Readonly<ScaleState>, largest: number): void => {
