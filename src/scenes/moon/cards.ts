@@ -1,7 +1,7 @@
 /** #/moon's regions: a card per method in the frame's views, each with its 3D view and its caption band. */
 import type { SceneContext } from '../../app/scene'
 import type { Translate } from '../../ui/i18n'
-import { METHOD_COLORS } from './colors'
+import { METHOD_COLORS, paintMethod } from './colors'
 import type { MoonMesh } from './mesh'
 import { METHODS, type MethodId } from './settings'
 import type { MoonState } from './state'
@@ -29,6 +29,7 @@ export function mountMoonViews(
       label: t('view', { method: t(`method${method.toUpperCase()}` as 'methodA') }),
     })
     cell.cell.classList.add('moon-card', `moon-card-${method}`)
+    paintMethod(cell.cell, method)
     elements[method] = cell.view
     bands[method] = cell.band
   }

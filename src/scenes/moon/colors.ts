@@ -8,3 +8,9 @@ export const METHOD_COLORS: Record<MethodId, string> = {
   c: '#009E73',
   d: '#CC79A7',
 }
+
+/** Gives an element its method's colour as `--method` (its border, its title's colour: moon.css). */
+export function paintMethod<E extends HTMLElement>(element: E, method: MethodId): E {
+  element.style.setProperty('--method', METHOD_COLORS[method])
+  return element
+}

@@ -6,6 +6,7 @@ import { formatNumber, type Lang, type Translate } from '../../ui/i18n'
 import { el } from '../../ui/dom'
 import { METHODS, pseudocode, type ErrorHistory, type MethodId } from './model'
 import { createErrorPlot, METHOD_COLORS } from './plot'
+import { paintMethod } from './colors'
 import type { MoonState } from './state'
 import type { MoonKey } from './strings'
 
@@ -77,10 +78,11 @@ export function createMoonNotes(
       attrs: { 'aria-label': t('pseudocode', { method: shortName(method) }) },
     })
     codeBlocks[method] = code
-    return el('details', { className: `moon-code moon-code-${method}`, attrs: { open: '' } }, [
+    const details = el('details', { className: `moon-code moon-code-${method}`, attrs: { open: '' } }, [
       el('summary', { className: 'moon-code-title', text: t(`method${method.toUpperCase()}` as 'methodA') }),
       code,
     ])
+    return paintMethod(details, method)
   })
 
   notes.append(

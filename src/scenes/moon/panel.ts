@@ -10,6 +10,7 @@ import { button, el, numberField, readout, selectField } from '../../ui/controls
 import { METHODS, type Measurement, type MethodId, type MoonSimulation } from './model'
 import type { MoonEvents } from './events'
 import { createMoonNotes } from './notes'
+import { paintMethod } from './colors'
 import type { JobKind, JobProgress, MoonRunner } from './runner'
 import { FIELD_KEYS, LIMITS, MAGNIFICATIONS, type MoonState } from './state'
 import { statusLines } from './status'
@@ -173,7 +174,10 @@ function createMoonPanel(
       METHODS.map((method) => {
         cells[method] = [0, 1, 2, 3].map(() => el('td', { className: 'mono' }))
         return el('tr', { className: `moon-row-${method}` }, [
-          el('th', { className: `moon-method-${method}`, text: `(${method})`, attrs: { scope: 'row' } }),
+          paintMethod(
+            el('th', { className: `moon-method-${method}`, text: `(${method})`, attrs: { scope: 'row' } }),
+            method,
+          ),
           ...cells[method],
         ])
       }),
