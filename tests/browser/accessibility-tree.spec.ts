@@ -81,3 +81,14 @@ for (const id of SCENE_IDS) {
     })
   }
 }
+
+test('embedded, the scene keeps its heading for a screen reader, with no box on screen', async ({ page }) => {
+  await page.setViewportSize({ width: 640, height: 400 })
+  await openScene(page, 'gimbal?embed=1', { lang: 'pl' })
+  // In the accessibility tree (display: none would take it out), by its name: the scene's title.
+  const heading = page.getByRole('heading', { level: 1, name: 'Ustalone osie i blokada przegubu' })
+  await expect(heading).toHaveCount(1)
+  // Visually hidden: a box of at most 1×1 px, clipped.
+  const box = await heading.boundingBox()
+  expect(box && box.width <= 1 && box.height <= 1).toBe(true)
+})
