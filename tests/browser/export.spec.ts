@@ -357,38 +357,40 @@ test('#/scale: a scene without motion says so, and its WebM button is off', asyn
   await expect(dialog.getByRole('button', { name: /WebM/ })).toBeDisabled()
 })
 
-test('#/euler (pl): the clip is the build step by step, three steps of 1.6 s', async ({ page }) => {
-  test.setTimeout(120_000)
+/** Opens `route` at 640×400, records its clip with the dialog's WebM button, and gives the file's duration in s. */
+async function recordedClipSeconds(page: Page, route: string, lang: Lang, timeout: number): Promise<number> {
   await page.setViewportSize({ width: 640, height: 400 })
-  await openScene(page, 'euler', { lang: 'pl' })
-  const dialog = await openDialog(page, 'pl')
+  await openScene(page, route, { lang })
+  const dialog = await openDialog(page, lang)
   const download = await downloadFrom(
     page,
     () => dialog.getByRole('button', { name: /WebM/ }).click(),
-    100_000,
+    timeout,
   )
-  const duration = await clipDuration(page, await bytesOf(download))
-  const frames = 3 * 1.6 * 30
+  return clipDuration(page, await bytesOf(download))
+}
+
+/**
+ * A clip of `frames` frames at 30 fps lasts frames/30 s, or (frames − 1)/30 where the container's duration ends at
+ * the last frame's timestamp; ±1 ms for WebM's millisecond timestamps.
+ */
+function expectClipOfFrames(duration: number, frames: number): void {
   expect(duration).toBeGreaterThanOrEqual((frames - 1) / 30 - 0.001)
   expect(duration).toBeLessThanOrEqual(frames / 30 + 0.001)
+}
+
+test('#/euler (pl): the clip is the build step by step, three steps of 1.6 s', async ({ page }) => {
+  test.setTimeout(120_000)
+  const duration = await recordedClipSeconds(page, 'euler', 'pl', 100_000)
+  expectClipOfFrames(duration, 3 * 1.6 * 30)
 })
 
 test('#/quaternions (en): the clip is one full turn of θ at the player’s 45°/s, and the state comes back', async ({
   page,
 }) => {
   test.setTimeout(180_000)
-  await page.setViewportSize({ width: 640, height: 400 })
-  await openScene(page, 'quaternions?part=algebra&thetaDeg=30', { lang: 'en' })
-  const dialog = await openDialog(page, 'en')
-  const download = await downloadFrom(
-    page,
-    () => dialog.getByRole('button', { name: /WebM/ }).click(),
-    160_000,
-  )
-  const duration = await clipDuration(page, await bytesOf(download))
-  const frames = (360 / 45) * 30 // the lecture's full turn at LIMITS.playDegreesPerSecond
-  expect(duration).toBeGreaterThanOrEqual((frames - 1) / 30 - 0.001)
-  expect(duration).toBeLessThanOrEqual(frames / 30 + 0.001)
+  const duration = await recordedClipSeconds(page, 'quaternions?part=algebra&thetaDeg=30', 'en', 160_000)
+  expectClipOfFrames(duration, (360 / 45) * 30) // the lecture's full turn at LIMITS.playDegreesPerSecond
   // The part and θ as they were before the clip.
   const state = (await page.evaluate(() => window.animationLab?.inspect())) as {
     state: { part: string; thetaDegrees: number }

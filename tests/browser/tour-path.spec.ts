@@ -121,14 +121,10 @@ test('own notes: on screen in the band, presenter-only ones in the presenter vie
   page,
   context,
 }) => {
-  const query = new URLSearchParams([
-    ['path', 'moon-float32,fixed-gimbal-lock'],
-    ['note', 'moon-float32,s,Zapytać, ile bitów ma float32.'],
-    ['note', 'fixed-gimbal-lock,p,Najpierw niech zgadną.'],
-    ['lang', 'pl'],
-  ])
-  await page.goto(`./#/tour/1?${query}`)
-  await atPosition(page, 1, 'moon-float32')
+  const query = await openOwnPath(page, ['moon-float32', 'fixed-gimbal-lock'], {
+    'moon-float32': 's,Zapytać, ile bitów ma float32.',
+    'fixed-gimbal-lock': 'p,Najpierw niech zgadną.',
+  })
   await expect(page.locator('.tour-own-note')).toContainText('Zapytać, ile bitów ma float32.')
   await page.keyboard.press('PageDown')
   await atPosition(page, 2, 'fixed-gimbal-lock')
@@ -162,6 +158,25 @@ test('own notes: on screen in the band, presenter-only ones in the presenter vie
 })
 
 /** Opens the overview's path editor. */
+/**
+ * Opens the tour in Polish at an own path (`path=` the ids) with own notes (`note=` id, then "s" on screen or "p"
+ * presenter-only, then the text), at its first step; gives the address's query.
+ */
+async function openOwnPath(
+  page: Page,
+  ids: string[],
+  notes: Record<string, string>,
+): Promise<URLSearchParams> {
+  const query = new URLSearchParams([
+    ['path', ids.join(',')],
+    ...Object.entries(notes).map(([id, note]) => ['note', `${id},${note}`]),
+    ['lang', 'pl'],
+  ])
+  await page.goto(`./#/tour/1?${query}`)
+  await atPosition(page, 1, ids[0])
+  return query
+}
+
 async function openEditor(page: Page, name: string): Promise<void> {
   await page.keyboard.press('g')
   await page.getByRole('button', { name }).click()
@@ -227,14 +242,10 @@ test('the editor picks steps, reorders them by keyboard, buttons and drag, and p
 test('an own path survives link → JSON file → link; a file that is not a path is refused beside the control', async ({
   page,
 }, testInfo) => {
-  const query = new URLSearchParams([
-    ['path', 'quat-hamilton-1843,moon-c-fresh-matrix,slerp-angle-wraps'],
-    ['note', 'moon-c-fresh-matrix,s,Ułamki, przecinki & znaki: 50% — ąęłńóśźż'],
-    ['note', 'slerp-angle-wraps,p,Druga linia\nniżej'],
-    ['lang', 'pl'],
-  ])
-  await page.goto(`./#/tour/1?${query}`)
-  await atPosition(page, 1, 'quat-hamilton-1843')
+  const query = await openOwnPath(page, ['quat-hamilton-1843', 'moon-c-fresh-matrix', 'slerp-angle-wraps'], {
+    'moon-c-fresh-matrix': 's,Ułamki, przecinki & znaki: 50% — ąęłńóśźż',
+    'slerp-angle-wraps': 'p,Druga linia\nniżej',
+  })
   await openEditor(page, 'Własna ścieżka…')
   const link = page.locator('.tour-path-link')
   await expect(link).toHaveValue(/#\/tour\/1\?path=quat-hamilton-1843,moon-c-fresh-matrix,slerp-angle-wraps/)
