@@ -12,7 +12,7 @@ import { translator } from '../ui/i18n'
 import { formatRoute, parseRoute } from './route'
 import { shareStrings } from './share-strings'
 import { button, el, uniqueId } from '../ui/controls'
-import { openModal } from '../ui/modal'
+import { openModal, type Modal } from '../ui/modal'
 import './share.css'
 
 const SIZE_PRESETS = [
@@ -100,15 +100,10 @@ export interface ShareOptions {
   title: string
 }
 
-export interface ShareDialog {
-  readonly element: HTMLElement
-  close(): void
-}
-
-let open: ShareDialog | null = null
+let open: Modal | null = null
 
 /** Opens the dialog, or closes it when it is open (the `s` key toggles). */
-export function toggleShareDialog(options: ShareOptions): ShareDialog | null {
+export function toggleShareDialog(options: ShareOptions): Modal | null {
   if (open) {
     open.close()
     return null
@@ -144,7 +139,7 @@ function copyButton(
   return copy
 }
 
-function createShareDialog(options: ShareOptions): ShareDialog {
+function createShareDialog(options: ShareOptions): Modal {
   const t = translator(shareStrings, options.lang)
   const link = shareLink(options.address())
 
@@ -245,7 +240,7 @@ function createShareDialog(options: ShareOptions): ShareDialog {
   const qr = el('canvas', { className: 'share-qr', attrs: { role: 'img', 'aria-label': t('qrAlt') } })
   drawQr(qr, link)
 
-  const closeButton = button(t('close'), () => close(), { class: 'share-close' })
+  const closeButton = button(t('close'), () => modal.close(), { class: 'share-close' })
   const copyWords = { label: t('copy'), done: t('copied'), failed: t('copyFailed') }
   const modal = openModal({
     name: 'share',
@@ -274,14 +269,12 @@ function createShareDialog(options: ShareOptions): ShareDialog {
     onClose: () => {
       clearTimeout(previewTimer)
       preview.src = 'about:blank'
-      if (open === dialog) open = null
+      if (open === modal) open = null
     },
   })
   update()
   linkField.focus()
   linkField.select()
 
-  const close = (): void => modal.close()
-  const dialog: ShareDialog = { element: modal.element, close }
-  return dialog
+  return modal
 }

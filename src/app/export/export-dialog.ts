@@ -14,7 +14,7 @@ import type { SharedRenderer } from '../../render/renderer'
 import type { ShellView, ShownScene } from '../shell-context'
 import { button, el, uniqueId } from '../../ui/controls'
 import { downloadBlob } from '../../ui/download'
-import { openModal } from '../../ui/modal'
+import { openModal, type Modal } from '../../ui/modal'
 import { CLIP_FPS, ClipCancelled, canEncodeVideo, encodeClip } from './clip'
 import { formatCsv } from './csv'
 import { fileName } from './file-name'
@@ -40,7 +40,7 @@ interface ExportDialogOptions {
 const PNG_SIZES = [null, { width: 1920, height: 1080 }, { width: 3840, height: 2160 }] as const
 const CLIP_SIZES = [null, { width: 1920, height: 1080 }] as const
 
-let open: { close(): void } | null = null
+let open: Modal | null = null
 
 /** Opens the dialog for the scene the shell shows, or closes it where it is open. */
 export async function toggleExportDialog(shell: ShellView): Promise<void> {
@@ -62,7 +62,7 @@ export async function toggleExportDialog(shell: ShellView): Promise<void> {
 /** An even size (VP8 wants even sides), at least 2×2. */
 const even = (n: number): number => Math.max(2, Math.floor(n / 2) * 2)
 
-function createExportDialog(options: ExportDialogOptions, declared: SceneExport<unknown>): { close(): void } {
+function createExportDialog(options: ExportDialogOptions, declared: SceneExport<unknown>): Modal {
   const { lang, scene } = options
   const t = translator(exportStrings, lang)
   const instance = scene.instance as unknown
@@ -128,7 +128,7 @@ function createExportDialog(options: ExportDialogOptions, declared: SceneExport<
   /** The scene was mounted again (a language switch, a restored context) or left: this dialog is of the old one. */
   const stale = (): boolean => {
     if (options.shown() === scene && scene.frame.views.isConnected) return false
-    close()
+    modal.close()
     return true
   }
   const savePng = (): void => {
@@ -279,19 +279,17 @@ function createExportDialog(options: ExportDialogOptions, declared: SceneExport<
         csvButton,
       ]),
       message,
-      button(t('close'), () => close(), { class: 'export-close' }),
+      button(t('close'), () => modal.close(), { class: 'export-close' }),
     ],
     onClose: () => {
       controller?.abort()
-      window.removeEventListener('hashchange', close)
-      if (open === dialog) open = null
+      window.removeEventListener('hashchange', modal.close)
+      if (open === modal) open = null
     },
   })
-  const close = (): void => modal.close()
-  window.addEventListener('hashchange', close)
+  window.addEventListener('hashchange', modal.close)
   pngButton.focus()
-  const dialog = { close }
-  return dialog
+  return modal
 }
 
 const sizeVars = (size: ExportSize): Record<string, string> => ({

@@ -5,8 +5,8 @@
 import { formatNumber, type Lang, type Translate } from '../../ui/i18n'
 import { el } from '../../ui/dom'
 import { METHODS, pseudocode, type ErrorHistory, type MethodId } from './model'
-import { createErrorPlot, METHOD_COLORS } from './plot'
-import { paintMethod } from './colors'
+import { createErrorPlot } from './plot'
+import { METHOD_COLORS, paintMethod } from './colors'
 import type { MoonState } from './state'
 import type { MoonKey } from './strings'
 

@@ -114,4 +114,3 @@ function powerOfTenLabel(v: number): string {
 }
 
 // The methods' colours are in ./colors.ts: the views need them from the first frame, the plot only later.
-export { METHOD_COLORS } from './colors'
