@@ -34,10 +34,13 @@ test('the erratum as a step: the slide’s row1 × row3 gives det −1 (a mirror
 }) => {
   await openScene(page, 'orthonormalization?step=2', { lang: 'pl' })
   await page.locator('select').filter({ hasText: 'dosłownie ze slajdu' }).selectOption('slide-literal')
+  // Each change is waited for in inspect(), not read at once (the panel applies it in its own handler).
+  await expect.poll(async () => (await inspect<Snapshot>(page)).state.method).toBe('slide-literal')
   let s = await inspect<Snapshot>(page)
   expect(s.shown.step).toBe(2)
   expect(s.mirror).toBe(false)
   await page.getByRole('button', { name: 'Krok ▶' }).click()
+  await expect.poll(async () => (await inspect<Snapshot>(page)).shown.step).toBe(3)
   s = await inspect<Snapshot>(page)
   expect(s.shown.step).toBe(3)
   expect(s.shown.determinant).toBeCloseTo(-1, 12)
@@ -48,6 +51,7 @@ test('the erratum as a step: the slide’s row1 × row3 gives det −1 (a mirror
   await settle(page)
   await screenshot(page, 'orthonormalization-erratum-pl.png')
   await page.locator('select').filter({ hasText: 'dosłownie ze slajdu' }).selectOption('lecture')
+  await expect.poll(async () => (await inspect<Snapshot>(page)).state.method).toBe('lecture')
   s = await inspect<Snapshot>(page)
   expect(s.shown.determinant).toBeCloseTo(1, 12)
   expect(s.mirror).toBe(false)
