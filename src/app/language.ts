@@ -2,7 +2,7 @@
  * Language and presentation: the language switch (l, the header's button, the host's `lang`), the embed
  * and lecture modes, fullscreen (f) and the side panel (c).
  */
-import { isLang, loadLanguage, rememberLang, type Lang } from '../ui/i18n'
+import { isLang, loadLanguage, preferLanguage, rememberLang, type Lang } from '../ui/i18n'
 import { parseRoute, type Route } from './route'
 import type { ShellView } from './shell-context'
 
@@ -35,6 +35,7 @@ export class Presentation {
         const next = to ?? (this.shell.view.lang === 'pl' ? 'en' : 'pl')
         if (next === this.shell.view.lang) return
         await loadLanguage(next)
+        preferLanguage(next) // the scenes opened from now on fetch this language's text with their code
         this.applyLanguage(next)
       })
       .catch((error: unknown) => console.error('language switch failed', error))

@@ -10,7 +10,7 @@
  */
 import type { ExercisePanel } from './exercise-panel'
 import { releaseFirstPaint } from './first-paint'
-import { chooseLang, loadLanguage, translator, type Lang, type Translate } from '../ui/i18n'
+import { chooseLang, loadLanguage, preferLanguage, translator, type Lang, type Translate } from '../ui/i18n'
 import { handleKey } from './key-map'
 import { safeStorage } from './language'
 import type { SceneEntry } from './registry'
@@ -73,6 +73,9 @@ export class Shell implements ShellCore {
     const origin = parseOrigin(route.shellParams.get('origin'))
     // Outside a frame the bridge would be inert: the host API loads only inside one.
     if (window.parent !== window && !origin.invalid) parts.host.connect(origin)
+    // Each dictionary fetches its table in this language as soon as its module is evaluated: the scene's text arrives
+    // beside the scene's code, not in a round trip of its own after it, before the first frame.
+    preferLanguage(this.lang)
     // The chrome waits for its language's text (src/ui/i18n.ts, loadLanguage), fetched beside the scene's code.
     void loadLanguage(this.lang)
       .then(() => parts.chrome.render())

@@ -86,6 +86,12 @@ export class SharedRenderer {
       // The app makes the context itself and hands it to three.js: where there is none, three.js never
       // tries (it would log a console error before the app could show its own message).
       const canvas = document.createElement('canvas')
+      // Its drawing buffer made at the size it will have (100vw × 100vh, the viewport's) at once: made at 300×150 and
+      // resized, it was allocated twice, and with software GL the second allocation (multisampled) took 20–35 ms
+      // before the first frame. The ResizeObserver corrects it where the CSS size turns out other.
+      const ratio = Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO)
+      canvas.width = Math.max(1, Math.floor(window.innerWidth * ratio))
+      canvas.height = Math.max(1, Math.floor(window.innerHeight * ratio))
       const context = canvas.getContext('webgl2', { antialias: true, alpha: true })
       if (!context) return null
       return new SharedRenderer(canvas, context)
@@ -100,7 +106,9 @@ export class SharedRenderer {
     this.canvas.setAttribute('aria-hidden', 'true')
     document.body.appendChild(this.canvas)
     this.three = new WebGLRenderer({ canvas: this.canvas, context, antialias: true, alpha: true })
-    this.three.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO))
+    // The size the canvas was made with (its CSS size is the viewport's), so that nothing is allocated again.
+    const ratio = Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO)
+    this.three.setDrawingBufferSize(canvas.width / ratio, canvas.height / ratio, ratio)
     this.three.setScissorTest(true)
     // One frame draws several views: its counts are summed over them (renderNow resets them).
     this.three.info.autoReset = false

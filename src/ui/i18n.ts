@@ -20,7 +20,28 @@ export function defineStrings<K extends string>(strings: Strings<K>): Strings<K>
 type TableLoader = () => Promise<{ default: Record<string, string> }>
 
 /** Dictionaries whose languages load on demand, and how to load each language's table. */
-const lazyDictionaries: { strings: Partial<Strings<string>>; load: Record<Lang, TableLoader> }[] = []
+const lazyDictionaries: {
+  strings: Partial<Strings<string>>
+  load: Record<Lang, TableLoader>
+  /** A table on its way (asked for by `preferLanguage` or `loadLanguage`). */
+  loading: Partial<Record<Lang, Promise<void>>>
+}[] = []
+/** The language whose table each dictionary starts to fetch as soon as its module is evaluated. */
+let preferred: Lang | null = null
+
+function fetchTable(dictionary: (typeof lazyDictionaries)[number], lang: Lang): Promise<void> {
+  const { strings, load, loading } = dictionary
+  if (strings[lang]) return Promise.resolve()
+  return (loading[lang] ??= load[lang]().then(
+    (module) => {
+      strings[lang] ??= module.default
+    },
+    (error: unknown) => {
+      delete loading[lang] // a later call tries again
+      throw error
+    },
+  ))
+}
 
 /**
  * What `defineStrings(…)` becomes in the built app (build/split-strings-by-language.ts): a dictionary
@@ -29,7 +50,10 @@ const lazyDictionaries: { strings: Partial<Strings<string>>; load: Record<Lang, 
  */
 export function lazyStrings(load: Record<Lang, TableLoader>): Strings<string> {
   const strings: Partial<Strings<string>> = {}
-  lazyDictionaries.push({ strings, load })
+  const dictionary = { strings, load, loading: {} }
+  lazyDictionaries.push(dictionary)
+  // Its table is fetched beside the rest of the scene's code, not after it (loadLanguage awaits the same promise).
+  if (preferred) fetchTable(dictionary, preferred).catch(() => undefined)
   return strings as Strings<string>
 }
 
@@ -40,13 +64,16 @@ export function lazyStrings(load: Record<Lang, TableLoader>): Strings<string> {
  * nothing to load.
  */
 export async function loadLanguage(lang: Lang): Promise<void> {
-  await Promise.all(
-    lazyDictionaries
-      .filter(({ strings }) => !strings[lang])
-      .map(async ({ strings, load }) => {
-        strings[lang] ??= (await load[lang]()).default
-      }),
-  )
+  await Promise.all(lazyDictionaries.map((dictionary) => fetchTable(dictionary, lang)))
+}
+
+/**
+ * The page's language, told as early as it is known: every dictionary evaluated from now on starts to fetch its
+ * table in `lang` at once, and those evaluated already start now. A language switch calls `loadLanguage` as before.
+ */
+export function preferLanguage(lang: Lang): void {
+  preferred = lang
+  for (const dictionary of lazyDictionaries) fetchTable(dictionary, lang).catch(() => undefined)
 }
 
 /**
