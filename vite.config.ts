@@ -4,6 +4,7 @@ import { viteSingleFile } from 'vite-plugin-singlefile'
 import { CONTENT_SECURITY_POLICY } from './build/content-security-policy'
 import { subsetKatexFonts } from './build/katex-font-subset'
 import { trimKatex } from './build/katex-trim'
+import { dropUnusedKatexFonts } from './build/katex-unused-fonts'
 import { keepOnlyWoff2 } from './build/katex-woff2-only'
 import { preloadOnlyWhatIsMissing } from './build/preload-only-what-is-missing'
 import { splitStringsByLanguage } from './build/split-strings-by-language'
@@ -41,12 +42,13 @@ export default defineConfig(({ mode }) => {
     plugins: single
       ? [
           keepOnlyWoff2(),
+          dropUnusedKatexFonts(),
           trimKatex(),
           staticImportsInOneFile(),
           viteSingleFile({ removeViteModuleLoader: true }),
           subsetKatexFonts(),
         ]
-      : [keepOnlyWoff2(), splitStringsByLanguage(), preload.plugin],
+      : [keepOnlyWoff2(), dropUnusedKatexFonts(), splitStringsByLanguage(), preload.plugin],
     server: { host: '127.0.0.1' },
     preview: {
       host: '127.0.0.1',

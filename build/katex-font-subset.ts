@@ -2,18 +2,12 @@ import { readFile, writeFile } from 'node:fs/promises'
 import { join } from 'node:path'
 import type { Plugin } from 'vite'
 import { KATEX_CHARACTERS_OF, KATEX_DROPPED_FONTS, KATEX_KEPT_CHARACTERS } from './katex-fonts'
+import { katexFontName } from './katex-unused-fonts'
 
 /** The Size fonts keep every glyph they have (their pieces are chosen at run time): only their hinting goes. */
 const EVERY_BMP_CHARACTER = Array.from({ length: 0xffff }, (_, i) => String.fromCharCode(i + 1))
   .filter((c) => !/[\ud800-\udfff]/.test(c))
   .join('')
-
-/** KaTeX's file name for the font of one @font-face rule: `KaTeX_Main-Bold`, `KaTeX_Math-Italic`, … */
-function fontName(family: string, style: string, weight: string): string {
-  const bold = weight === '700'
-  const italic = style === 'italic'
-  return `${family}-${bold ? (italic ? 'BoldItalic' : 'Bold') : italic ? 'Italic' : 'Regular'}`
-}
 
 /**
  * Cuts the KaTeX fonts inlined in one HTML page (the single file's index.html) to what the app's formulas use
@@ -29,18 +23,15 @@ export async function subsetKatexFontsInHtml(html: string): Promise<string> {
   let out = html
   const faces = [...html.matchAll(/@font-face\{[^}]*\}/g)].map((match) => match[0])
   for (const face of faces) {
-    const family = /font-family:\s*(KaTeX_\w+)/.exec(face)?.[1]
-    if (!family) continue
-    const style = /font-style:\s*(\w+)/.exec(face)?.[1] ?? 'normal'
-    const weight = /font-weight:\s*(\d+)/.exec(face)?.[1] ?? '400'
-    const name = fontName(family, style, weight)
-    if (KATEX_DROPPED_FONTS.test(name) || (family === 'KaTeX_Math' && weight === '700')) {
+    const name = katexFontName(face)
+    if (!name) continue
+    if (KATEX_DROPPED_FONTS.test(name)) {
       out = out.replace(face, '')
       continue
     }
     const data = /base64,([A-Za-z0-9+/=]+)/.exec(face)?.[1]
     if (!data) continue
-    const characters = family.startsWith('KaTeX_Size')
+    const characters = name.startsWith('KaTeX_Size')
       ? EVERY_BMP_CHARACTER
       : (KATEX_CHARACTERS_OF[name] ?? KATEX_KEPT_CHARACTERS)
     const subset = await subsetFont(Buffer.from(data, 'base64'), characters, {
