@@ -20,10 +20,12 @@ import {
 } from './history'
 import { transformBits, transformFloat32, transformFloat64 } from './kernels'
 import { errorsAgainstExact } from './measurement'
-import { CENTRE } from './mesh'
 import { orthonormalityError, orthonormalizeInPlace } from './repair'
 import { transformPointsInto } from './rounding'
-import { installAdvance, MAX_STORED_CYCLE, type Advance, type MoonSimulation } from './simulation'
+import type { AdvanceRequest } from './advance-request'
+import { commitAdvance, type AdvancePart, type AdvanceResult } from './advance-result'
+import { CENTRE, type MoonMesh } from './mesh'
+import { installAdvance, MAX_STORED_CYCLE, MoonSimulation, type Advance } from './simulation'
 import {
   iteratePoint,
   multiplyRoundedInto,
@@ -63,12 +65,19 @@ const CYCLE_CHECK_FRAMES = 64
  * frames at low precision quick. A point that overflows is parked as lost. (b) and (d) only carry R from frame to
  * frame; their points (and (c)'s) are computed at the frames that are looked at: the sampled frames and the last one.
  * The results are the same as running the slide's loops frame by frame (the tests check it bit for bit).
+ *
+ * A job may do a part only (`part`): the points [from, to) of (a), and the matrices or not. The points do not
+ * interact, so two parts run side by side (in two workers) and their results merge (mergeAdvanceResults) into the
+ * whole job's, bit for bit.
  */
 export class AdvanceJob implements Advance {
   readonly start: number
   readonly target: number
   done = false
   private readonly sim: MoonSimulation
+  private readonly part: AdvancePart
+  /** (a)'s points of this part, a view into nextA (the plain loop runs over them while every one is active). */
+  private readonly partA: Float64Array
   private readonly nextA: Float64Array
   private readonly nextB = new Float64Array(9)
   private readonly nextD: Float32Array
@@ -100,11 +109,18 @@ export class AdvanceJob implements Advance {
   private readonly scratch = new Float64Array(9)
   private readonly scratchE = new Float64Array(2)
 
-  constructor(sim: MoonSimulation, target: number, record: boolean) {
+  constructor(
+    sim: MoonSimulation,
+    target: number,
+    record: boolean,
+    part: AdvancePart = { from: 0, to: sim.mesh.pointCount, matrices: true },
+  ) {
     this.sim = sim
+    this.part = part
     this.start = sim.frame
     this.target = target
     this.nextA = new Float64Array(sim.pointsA)
+    this.partA = this.nextA.subarray(3 * part.from, 3 * part.to)
     this.nextB.set(sim.matrixB)
     this.nextD = new Float32Array(sim.matrixD)
     this.overflowA = sim.overflow.a
@@ -127,13 +143,14 @@ export class AdvanceJob implements Advance {
     this.matrixFrame = this.start
     this.frameA = this.start
     const a = sim.scratchA
-    for (let p = 0; p < sim.mesh.pointCount; p++) {
-      a.active[p] = p
+    for (let p = part.from; p < part.to; p++) {
+      a.active[p - part.from] = p
       a.parkedAt[p] = -1
       a.brentPower[p] = 0 // 0: not armed yet
     }
-    this.activeCount = sim.mesh.pointCount
-    if (this.target === this.start) this.phase = 'matrices'
+    this.activeCount = part.to - part.from
+    this.resolvePoint = part.from
+    if (this.target === this.start) this.phase = part.matrices ? 'matrices' : 'done'
   }
 
   /** 0…1. */
@@ -142,7 +159,10 @@ export class AdvanceJob implements Advance {
     const span = Math.max(1, this.target - this.start)
     // (a) dominates the work; resolving the parked points and the matrices are quick.
     if (this.phase === 'a') return 0.85 * ((this.frameA - this.start) / span)
-    if (this.phase === 'resolve') return 0.85 + 0.1 * (this.resolvePoint / this.sim.mesh.pointCount)
+    if (this.phase === 'resolve') {
+      const { from, to } = this.part
+      return 0.85 + 0.1 * ((this.resolvePoint - from) / Math.max(1, to - from))
+    }
     return 0.95 + 0.05 * ((this.matrixFrame - this.start) / span)
   }
 
@@ -217,9 +237,10 @@ export class AdvanceJob implements Advance {
       if (this.allActive) {
         // Until a point is parked every point is active, in order: the plain loop, without the index list.
         for (let k = 0; k < steps; k++) {
-          if (r.mode === 0) transformFloat64(next, m, next)
-          else if (r.mode === 1) transformFloat32(next, m, next)
-          else transformBits(next, m, next, r.splitter, r.round)
+          const part = this.partA
+          if (r.mode === 0) transformFloat64(part, m, part)
+          else if (r.mode === 1) transformFloat32(part, m, part)
+          else transformBits(part, m, part, r.splitter, r.round)
         }
       } else if (r.mode === 0) stepPointsFloat64(next, a.active, count, m, steps)
       else if (r.mode === 1) stepPointsFloat32(next, a.active, count, m, steps)
@@ -316,7 +337,7 @@ export class AdvanceJob implements Advance {
     const frames = this.sampleFrames
     const buffer = sim.cycleBuffer
     const r = sim.rounding
-    const n = sim.mesh.pointCount
+    const n = this.part.to
     const target = this.target
     let work = 0
     while (work < budget && this.resolvePoint < n) {
@@ -361,7 +382,7 @@ export class AdvanceJob implements Advance {
       next[i + 1] = point[1]
       next[i + 2] = point[2]
     }
-    if (this.resolvePoint >= n) this.phase = 'matrices'
+    if (this.resolvePoint >= n) this.phase = this.part.matrices ? 'matrices' : 'done'
     return Math.max(work, 1)
   }
 
@@ -442,24 +463,30 @@ export class AdvanceJob implements Advance {
     values[row + S_ORTHO_D] = orthonormalityError(this.scratch)
   }
 
-  private commit(): void {
-    const sim = this.sim
-    sim.pointsA.set(this.nextA)
-    sim.matrixB.set(this.nextB)
-    sim.matrixD.set(this.nextD)
-    sim.frame = this.target
-    sim.overflow.a = this.overflowA
-    sim.overflow.b = this.overflowB
-    sim.overflow.d = this.overflowD
-    if (this.target > this.start && this.allPeriodic && this.longestCycle > 0)
-      sim.periodicity.a = this.longestCycle
-    if (this.brentB.period !== null) sim.periodicity.b = this.brentB.period
-    if (this.brentD.period !== null) sim.periodicity.d = this.brentD.period
-    const row = new Float64Array(SERIES.length)
-    for (let j = 0; j < this.sampleFrames.length; j++) {
-      for (let s = 0; s < SERIES.length; s++) row[s] = this.sampleValues[j * SERIES.length + s]
-      sim.history.push(this.sampleFrames[j], row)
+  /**
+   * What the job computed, as plain data (a worker posts it); once run() has returned true, it is also what
+   * was committed to the simulation.
+   */
+  result(): AdvanceResult {
+    return {
+      start: this.start,
+      target: this.target,
+      part: this.part,
+      pointsA: this.nextA,
+      matrixB: this.nextB,
+      matrixD: this.nextD,
+      overflow: { a: this.overflowA, b: this.overflowB, d: this.overflowD },
+      longestCycle: this.longestCycle,
+      allPeriodic: this.allPeriodic,
+      periodB: this.brentB.period,
+      periodD: this.brentD.period,
+      sampleFrames: this.sampleFrames,
+      sampleValues: this.sampleValues,
     }
+  }
+
+  private commit(): void {
+    commitAdvance(this.sim, this.result())
     this.phase = 'done'
     this.done = true
   }
@@ -510,6 +537,35 @@ function brentStep<T extends Float64Array | Float32Array>(state: BrentState<T>, 
     state.power *= 2
     state.lambda = 0
   }
+}
+
+/** Point-steps between two progress reports (about 10 ms of work). */
+const REPORT_UNITS = 1_000_000
+
+/** Runs a request to its end, telling `progress` how far it got now and then. */
+export function runAdvanceRequest(
+  request: AdvanceRequest,
+  progress: (fraction: number) => void = () => {},
+): AdvanceResult {
+  const points = request.mesh.points
+  const mesh: MoonMesh = {
+    points,
+    pointCount: points.length / 3,
+    triangles: new Uint32Array(0),
+    drawnTriangles: new Uint32Array(0),
+    orbitRadius: request.mesh.orbitRadius,
+    moonRadius: request.mesh.moonRadius,
+  }
+  const sim = new MoonSimulation(request.settings, mesh)
+  sim.frame = request.frame
+  sim.pointsA.set(request.pointsA)
+  sim.matrixB.set(request.matrixB)
+  sim.matrixD.set(request.matrixD)
+  Object.assign(sim.overflow, request.overflow)
+  sim.history.stride = request.stride
+  const job = new AdvanceJob(sim, request.target, true, request.part)
+  while (!job.run(REPORT_UNITS)) progress(job.progress)
+  return job.result()
 }
 
 installAdvance(AdvanceJob)

@@ -3,10 +3,31 @@
  * (never more than SLICE_MS at a time), show their progress and can be cancelled. No three.js, no DOM building:
  * the scene is told what to show through the host.
  *
+ * A long jump or seek (more than OFF_THREAD_WORK point-steps) runs in workers (remote-advance.ts): the main thread
+ * only shows its progress, and cancelling terminates them. Where workers cannot run, it runs here in slices.
+ *
  * The advancing code (advance.ts) loads after the scene's first frame: a job asked for before it is there (a seek to
  * the address's frame, play or a step at once) waits for it, showing no progress, and starts when it arrives.
  */
+import type { RemoteAdvance } from './remote-advance'
 import { canAdvance, type Advance, type MoonSimulation } from './simulation'
+
+/** remote-advance.ts, loaded with the first long run (the first frame needs none). */
+let workers: typeof import('./remote-advance') | null = null
+let workersLoading: Promise<unknown> | null = null
+/** Workers can run here, as far as is known (none in node; a failed one says so through remote-advance.ts). */
+let workersAvailable = typeof Worker !== 'undefined'
+
+function loadWorkers(): void {
+  workersLoading ??= import('./remote-advance').then(
+    async (module) => {
+      await module.workersReady
+      workers = module
+    },
+    () => (workersAvailable = false),
+  )
+}
+const canAdvanceInWorkers = (): boolean => workersAvailable && (workers?.canAdvanceInWorkers() ?? true)
 
 /**
  * Work per animation frame (60 fps frames are 16.7 ms): while playing, the views must still be drawn; during a
@@ -16,6 +37,11 @@ const SLICE_MS = 8
 const JUMP_SLICE_MS = 14
 /** Point-steps between two looks at the clock. */
 const SLICE_UNITS = 20_000
+/**
+ * A jump or seek longer than this many point-steps (frames × points; 10⁷ is about 100 ms here) goes to workers:
+ * starting them costs some tens of milliseconds, which a shorter run does not earn back.
+ */
+const OFF_THREAD_WORK = 100_000
 
 export type JobKind = 'play' | 'jump' | 'seek' | 'step'
 
@@ -66,26 +92,45 @@ export interface MoonRunner {
   dispose(): void
 }
 
-/** An advance of `sim` to `target`, started once advance.ts has loaded (it works on copies, as AdvanceJob does). */
+/**
+ * An advance of `sim` to `target`: in workers when `offThread` and they can run, else here once advance.ts has
+ * loaded (both work on copies, as AdvanceJob does).
+ */
 class Job implements JobProgress {
   private job: Advance | null = null
+  private remote: RemoteAdvance | null = null
   constructor(
     private readonly sim: MoonSimulation,
     private readonly requested: number,
-  ) {}
+    private readonly offThread: boolean,
+  ) {
+    if (offThread) loadWorkers()
+  }
+  /** The work is done in workers (or waits for remote-advance.ts): nothing to run here. */
+  get inWorkers(): boolean {
+    return this.offThread && (this.remote ? !this.remote.failed : canAdvanceInWorkers())
+  }
   get done(): boolean {
-    return this.job?.done ?? false
+    return (this.inWorkers ? this.remote?.done : this.job?.done) ?? false
   }
   get progress(): number {
-    return this.job?.progress ?? 0
+    return (this.inWorkers ? this.remote?.progress : this.job?.progress) ?? 0
   }
   get target(): number {
-    return this.job?.target ?? this.requested
+    return this.remote?.target ?? this.job?.target ?? this.requested
   }
-  /** Runs about `units` point-steps; true once done. Call only when canAdvance(). */
+  /** Runs about `units` point-steps here (none when in workers); true once done. Call only when canAdvance() or inWorkers. */
   run(units: number): boolean {
+    if (this.inWorkers) {
+      if (!this.remote && workers) this.remote = workers.advanceInWorkers(this.sim, this.requested)
+      if (!this.remote || !this.remote.failed) return this.remote?.done ?? false
+    }
+    if (!canAdvance()) return false
     this.job ??= this.sim.advance(this.requested)
     return this.job.run(units)
+  }
+  cancel(): void {
+    this.remote?.cancel()
   }
 }
 
@@ -104,10 +149,12 @@ export function createMoonRunner(host: RunnerHost): MoonRunner {
   const tick = (): void => {
     if (disposed) return
     if (!job && playing) startJob(host.simulation().frame + host.speed(), 'play')
-    if (job && canAdvance()) {
+    if (job && !job.inWorkers && !canAdvance()) void host.loadAdvance() // a worker failed: on here
+    if (job && (job.inWorkers || canAdvance())) {
       const deadline =
         performance.now() + (jobKind === 'jump' || jobKind === 'seek' ? JUMP_SLICE_MS : SLICE_MS)
-      while (!job.run(SLICE_UNITS) && performance.now() < deadline);
+      if (job.inWorkers) job.run(0)
+      else while (!job.run(SLICE_UNITS) && performance.now() < deadline);
       if (job.done) {
         const kind = jobKind
         job = null
@@ -137,14 +184,22 @@ export function createMoonRunner(host: RunnerHost): MoonRunner {
   }
 
   const startJob = (target: number, kind: JobKind): void => {
-    if (!canAdvance()) void host.loadAdvance()
-    job = new Job(host.simulation(), Math.min(target, host.maxFrame))
+    const sim = host.simulation()
+    const to = Math.min(target, host.maxFrame)
+    const offThread =
+      (kind === 'jump' || kind === 'seek') &&
+      canAdvanceInWorkers() &&
+      (to - sim.frame) * sim.mesh.pointCount > OFF_THREAD_WORK
+    if (!offThread && !canAdvance()) void host.loadAdvance()
+    job?.cancel()
+    job = new Job(sim, to, offThread)
     jobKind = kind
     host.progress(job, jobKind)
     ensureLoop()
   }
 
   const drop = (): void => {
+    job?.cancel()
     job = null
     jobKind = null
     host.progress(null, null)
@@ -169,6 +224,7 @@ export function createMoonRunner(host: RunnerHost): MoonRunner {
     step(direction) {
       if (job && jobKind !== 'play') return
       setPlaying(false)
+      job?.cancel()
       job = null
       jobKind = null
       const sim = host.simulation()
@@ -213,6 +269,7 @@ export function createMoonRunner(host: RunnerHost): MoonRunner {
     },
     dispose() {
       disposed = true
+      job?.cancel()
       job = null
       stopAnimation()
     },
