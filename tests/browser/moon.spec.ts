@@ -190,3 +190,44 @@ test('issue 14: the slide’s full titles on screen; periodicity per method, mea
   await page.locator('.moon-card').first().scrollIntoViewIfNeeded()
   await screenshot(page, 'moon-titles-periodicity-pl.png', { fullPage: true })
 })
+
+test('issue 27: a long seek runs in workers; where none can start, on the main thread, to the same numbers', async ({
+  page,
+}) => {
+  // From the page's first script on, each animation frame notes where the running job's work is done.
+  await page.addInitScript(() => {
+    const seen: boolean[] = []
+    ;(window as unknown as { inWorkers: boolean[] }).inWorkers = seen
+    const look = (): void => {
+      const busy = (window.animationLab?.inspect() as { busy?: { inWorkers: boolean } | null } | null)?.busy
+      if (busy && !seen.includes(busy.inWorkers)) seen.push(busy.inWorkers)
+      requestAnimationFrame(look)
+    }
+    requestAnimationFrame(look)
+  })
+  const route = 'moon?precision=float32&step=5&repair=0&frame=100000'
+  const run = async (): Promise<{ where: boolean[]; s: Snapshot }> => {
+    await page.goto('about:blank')
+    await openScene(page, route)
+    await idle(page)
+    const where = await page.evaluate(() => (window as unknown as { inWorkers: boolean[] }).inWorkers)
+    return { where, s: await inspect<Snapshot>(page) }
+  }
+  const inWorkers = await run()
+  expect(inWorkers.where).toEqual([true])
+  expect(inWorkers.s.frame).toBe(100_000)
+  // A page whose policy or browser refuses workers: the constructor throws. No console error, the same numbers.
+  await page.addInitScript(() => {
+    window.Worker = class {
+      constructor() {
+        throw new DOMException('workers are refused here', 'SecurityError')
+      }
+    } as unknown as typeof Worker
+  })
+  const here = await run()
+  // (Meant for workers until the first one fails to start, then here.)
+  expect(here.where.at(-1)).toBe(false)
+  expect(here.s.errors).toEqual(inWorkers.s.errors)
+  expect(here.s.history).toEqual(inWorkers.s.history)
+  expect(here.s.frame).toBe(100_000)
+})

@@ -19,7 +19,7 @@ async function atStep(page: Page, n: number): Promise<void> {
 
 interface MoonSnapshot {
   frame: number
-  busy: { kind: string; progress: number; target: number } | null
+  busy: { kind: string; progress: number; target: number; inWorkers: boolean } | null
 }
 
 /** From the page's first script on, each animation frame notes whether views were drawn, the frame and the veil. */
@@ -88,12 +88,42 @@ for (const n of [6, 7]) {
   })
 }
 
-test('PageDown during a moon run moves on at once and cancels the run', async ({ page }) => {
+test('PageDown during a moon run moves on at once and cancels the run: its workers are terminated', async ({
+  page,
+}) => {
   await page.setViewportSize({ width: 1024, height: 768 })
+  await recordFrames(page)
+  // Counts the workers the page starts and terminates.
+  await page.addInitScript(() => {
+    const counts = { started: 0, terminated: 0 }
+    ;(window as unknown as { workerCounts: typeof counts }).workerCounts = counts
+    const Native = window.Worker
+    window.Worker = class extends Native {
+      constructor(url: string | URL, options?: WorkerOptions) {
+        super(url, options)
+        counts.started++
+      }
+      override terminate(): void {
+        counts.terminated++
+        super.terminate()
+      }
+    }
+  })
+  const counts = () =>
+    page.evaluate(
+      () => (window as unknown as { workerCounts: { started: number; terminated: number } }).workerCounts,
+    )
   await page.goto('./#/tour/7?lang=en')
   await atStep(page, 7)
+  // The run has started in workers (a condition, not a time: the veil is up and the workers are there).
+  await page.waitForFunction(
+    () =>
+      (window.animationLab?.inspect() as unknown as MoonSnapshot).busy !== null &&
+      (window as unknown as { workerCounts: { started: number } }).workerCounts.started > 0,
+  )
   const busy = await page.evaluate(() => (window.animationLab?.inspect() as unknown as MoonSnapshot).busy)
   expect(busy, 'step 7 is still computing when it is ready').not.toBeNull()
+  expect(busy!.inWorkers).toBe(true)
   await page.keyboard.press('PageDown')
   await atStep(page, 8)
   // The new step is a fresh moon from frame 0, not the old run carried on.
@@ -101,6 +131,14 @@ test('PageDown during a moon run moves on at once and cancels the run', async ({
   expect(after.frame).toBe(0)
   expect(after.busy).toBeNull()
   await expect(page.locator('.moon-busy:visible')).toHaveCount(0)
+  // Every worker started was terminated, and the run never reached its frame: it was cancelled, not finished.
+  const { started, terminated } = await counts()
+  expect(started).toBeGreaterThan(0)
+  expect(terminated).toBe(started)
+  const samples = await page.evaluate(
+    () => (window as unknown as { samples: { frame: number | null }[] }).samples,
+  )
+  expect(samples.some((s) => s.frame === 720_000)).toBe(false)
 })
 
 test('a layout change that moves the views without resizing them draws them again where they are', async ({

@@ -38,10 +38,11 @@ const JUMP_SLICE_MS = 14
 /** Point-steps between two looks at the clock. */
 const SLICE_UNITS = 20_000
 /**
- * A jump or seek longer than this many point-steps (frames × points; 10⁷ is about 100 ms here) goes to workers:
- * starting them costs some tens of milliseconds, which a shorter run does not earn back.
+ * A jump or seek longer than this many point-steps (frames × points: 200 frames of the 2523-point moon, some tens of
+ * milliseconds with its samples) goes to workers; a shorter one (a step back, a few frames) runs here, where it
+ * needs no worker to start.
  */
-const OFF_THREAD_WORK = 100_000
+const OFF_THREAD_WORK = 500_000
 
 export type JobKind = 'play' | 'jump' | 'seek' | 'step'
 
@@ -74,7 +75,8 @@ export interface RunnerHost {
 
 export interface MoonRunner {
   readonly playing: boolean
-  readonly busy: { kind: JobKind | null; progress: number; target: number } | null
+  /** The running job; `inWorkers`: its work is done off the main thread. */
+  readonly busy: { kind: JobKind | null; progress: number; target: number; inWorkers: boolean } | null
   togglePlay(): void
   step(direction: 1 | -1): void
   /** Back to frame 0 and paused. */
@@ -210,7 +212,9 @@ export function createMoonRunner(host: RunnerHost): MoonRunner {
       return playing
     },
     get busy() {
-      return job ? { kind: jobKind, progress: job.progress, target: job.target } : null
+      return job
+        ? { kind: jobKind, progress: job.progress, target: job.target, inWorkers: job.inWorkers }
+        : null
     },
     togglePlay() {
       // While a seek reaches the state's frame (an address, a preset, the scene mounted again after a language
