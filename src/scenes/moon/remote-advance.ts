@@ -22,8 +22,8 @@ type WorkerConstructor = new (options?: { name?: string }) => Worker
  * The worker's code: a file of its own beside the app's (the Content-Security-Policy allows workers from 'self'
  * only, not from blob: or data: URLs); in the single file, the code inside it, started from a blob: URL (a page
  * opened from file:// may not start a worker from a file). The build keeps only the branch of its mode. The
- * specifiers are template literals because build/static-imports-in-one-file.ts makes every quoted import('…')
- * static in the single file, which would bundle the worker's file there too.
+ * specifiers are template literals because build/static-imports-in-one-file.ts makes every dynamic import with a
+ * quoted specifier static in the single file, which would bundle the worker's file there too.
  */
 const workerModule: Promise<{ default: WorkerConstructor }> =
   import.meta.env.MODE === 'single'
