@@ -32,7 +32,7 @@ const workerModule: Promise<{ default: WorkerConstructor }> =
 let AdvanceWorker: WorkerConstructor | null = null
 
 /** Resolves once the worker's constructor is there (a failure to load it makes the workers unavailable). */
-export const workersReady: Promise<void> = workerModule.then(
+const workersReady: Promise<void> = workerModule.then(
   (module) => void (AdvanceWorker = module.default),
   () => void (workersWork = false),
 )
@@ -102,23 +102,31 @@ export function advanceInWorkers(sim: MoonSimulation, requested: number): Remote
     stop()
   }
 
-  try {
-    if (!AdvanceWorker) throw new Error('no worker')
-    const Constructor = AdvanceWorker
-    parts.forEach((part, index) => {
-      const worker = new Constructor({ name: `moon-advance-${index + 1}` })
-      workers.push(worker)
-      worker.addEventListener('message', (event: MessageEvent<AdvanceReply>) => receive(index, event.data))
-      worker.addEventListener('error', (event) => {
-        event.preventDefault()
-        fail()
+  const requests = parts.map((part) => advanceRequest(sim, target, part))
+  const begin = (Constructor: WorkerConstructor): void => {
+    try {
+      requests.forEach((request, index) => {
+        const worker = new Constructor({ name: `moon-advance-${index + 1}` })
+        workers.push(worker)
+        worker.addEventListener('message', (event: MessageEvent<AdvanceReply>) => receive(index, event.data))
+        worker.addEventListener('error', (event) => {
+          event.preventDefault()
+          fail()
+        })
+        worker.addEventListener('messageerror', fail)
+        worker.postMessage(request)
       })
-      worker.addEventListener('messageerror', fail)
-      worker.postMessage(advanceRequest(sim, target, part))
-    })
-  } catch {
-    fail()
+    } catch {
+      fail()
+    }
   }
+  if (AdvanceWorker) begin(AdvanceWorker)
+  else
+    void workersReady.then(() => {
+      if (state !== 'running') return
+      if (AdvanceWorker) begin(AdvanceWorker)
+      else fail()
+    })
 
   return {
     start,

@@ -3,31 +3,15 @@
  * (never more than SLICE_MS at a time), show their progress and can be cancelled. No three.js, no DOM building:
  * the scene is told what to show through the host.
  *
- * A long jump or seek (more than OFF_THREAD_WORK point-steps) runs in workers (remote-advance.ts): the main thread
- * only shows its progress, and cancelling terminates them. Where workers cannot run, it runs here in slices.
+ * A long jump or seek (more than OFF_THREAD_WORK point-steps) runs in workers (remote-advance.ts), started the moment
+ * it is asked for (a tour step's seek: while the scene's first frame is drawn, not after): the main thread only shows
+ * its progress, and cancelling terminates them. Where workers cannot run, it runs here in slices.
  *
  * The advancing code (advance.ts) loads after the scene's first frame: a job asked for before it is there (a seek to
  * the address's frame, play or a step at once) waits for it, showing no progress, and starts when it arrives.
  */
-import type { RemoteAdvance } from './remote-advance'
+import * as workers from './remote-advance'
 import { canAdvance, type Advance, type MoonSimulation } from './simulation'
-
-/** remote-advance.ts, loaded with the first long run (the first frame needs none). */
-let workers: typeof import('./remote-advance') | null = null
-let workersLoading: Promise<unknown> | null = null
-/** Workers can run here, as far as is known (none in node; a failed one says so through remote-advance.ts). */
-let workersAvailable = typeof Worker !== 'undefined'
-
-function loadWorkers(): void {
-  workersLoading ??= import('./remote-advance').then(
-    async (module) => {
-      await module.workersReady
-      workers = module
-    },
-    () => (workersAvailable = false),
-  )
-}
-const canAdvanceInWorkers = (): boolean => workersAvailable && (workers?.canAdvanceInWorkers() ?? true)
 
 /**
  * Work per animation frame (60 fps frames are 16.7 ms): while playing, the views must still be drawn; during a
@@ -100,17 +84,17 @@ export interface MoonRunner {
  */
 class Job implements JobProgress {
   private job: Advance | null = null
-  private remote: RemoteAdvance | null = null
+  private remote: workers.RemoteAdvance | null = null
   constructor(
     private readonly sim: MoonSimulation,
     private readonly requested: number,
     private readonly offThread: boolean,
   ) {
-    if (offThread) loadWorkers()
+    if (offThread) this.remote = workers.advanceInWorkers(sim, requested)
   }
   /** The work is done in workers (or waits for remote-advance.ts): nothing to run here. */
   get inWorkers(): boolean {
-    return this.offThread && (this.remote ? !this.remote.failed : canAdvanceInWorkers())
+    return this.offThread && this.remote !== null && !this.remote.failed
   }
   get done(): boolean {
     return (this.inWorkers ? this.remote?.done : this.job?.done) ?? false
@@ -123,10 +107,7 @@ class Job implements JobProgress {
   }
   /** Runs about `units` point-steps here (none when in workers); true once done. Call only when canAdvance() or inWorkers. */
   run(units: number): boolean {
-    if (this.inWorkers) {
-      if (!this.remote && workers) this.remote = workers.advanceInWorkers(this.sim, this.requested)
-      if (!this.remote || !this.remote.failed) return this.remote?.done ?? false
-    }
+    if (this.inWorkers) return this.remote!.done
     if (!canAdvance()) return false
     this.job ??= this.sim.advance(this.requested)
     return this.job.run(units)
@@ -190,7 +171,7 @@ export function createMoonRunner(host: RunnerHost): MoonRunner {
     const to = Math.min(target, host.maxFrame)
     const offThread =
       (kind === 'jump' || kind === 'seek') &&
-      canAdvanceInWorkers() &&
+      workers.canAdvanceInWorkers() &&
       (to - sim.frame) * sim.mesh.pointCount > OFF_THREAD_WORK
     if (!offThread && !canAdvance()) void host.loadAdvance()
     job?.cancel()
