@@ -17,6 +17,14 @@ async function atStep(page: Page, n: number): Promise<void> {
   )
 }
 
+interface Sample {
+  drawn: number
+  frame: number | null
+  veil: boolean
+  table: string | null
+  step: string | null
+}
+
 interface MoonSnapshot {
   frame: number
   busy: { kind: string; progress: number; target: number; inWorkers: boolean } | null
@@ -25,7 +33,13 @@ interface MoonSnapshot {
 /** From the page's first script on, each animation frame notes whether views were drawn, the frame and the veil. */
 async function recordFrames(page: Page): Promise<void> {
   await page.addInitScript(() => {
-    const samples: { drawn: number; frame: number | null; veil: boolean }[] = []
+    const samples: {
+      drawn: number
+      frame: number | null
+      veil: boolean
+      table: string | null
+      step: string | null
+    }[] = []
     ;(window as unknown as { samples: typeof samples }).samples = samples
     const look = (): void => {
       const lab = window.animationLab
@@ -33,7 +47,10 @@ async function recordFrames(page: Page): Promise<void> {
         (element) => !element.hidden && element.getBoundingClientRect().height > 0,
       )
       const state = lab?.inspect() as { frame?: number } | null | undefined
-      samples.push({ drawn: lab?.framesRendered() ?? 0, frame: state?.frame ?? null, veil })
+      // The readouts' table (which steps 5–7 point at) says whether its numbers are the answer yet.
+      const table = document.querySelector('.moon-table-box')?.getAttribute('aria-busy') ?? null
+      const step = document.querySelector<HTMLElement>('.tour-band')?.dataset.step ?? null
+      samples.push({ drawn: lab?.framesRendered() ?? 0, frame: state?.frame ?? null, veil, table, step })
       requestAnimationFrame(look)
     }
     requestAnimationFrame(look)
@@ -80,13 +97,50 @@ for (const n of [6, 7]) {
     }
     const samples = await page.evaluate(
       () =>
-        (window as unknown as { samples: { drawn: number; frame: number | null; veil: boolean }[] }).samples,
+        (
+          window as unknown as {
+            samples: Sample[]
+          }
+        ).samples,
     )
     const stale = samples.filter((s) => s.drawn > 0 && s.frame !== null && s.frame !== target && !s.veil)
     expect(samples.filter((s) => s.drawn > 0).length).toBeGreaterThan(0)
     expect(stale, 'frames drawn that showed a stale frame without the veil').toEqual([])
+    // While the views are veiled the table is marked busy (faded), and not once they show the final frame.
+    expect(samples.filter((s) => s.veil && s.table === 'false')).toEqual([])
+    expect(samples.filter((s) => !s.veil && s.frame === target && s.table === 'true')).toEqual([])
   })
 }
+
+test('arriving at moon steps 2–7 with PageDown: from each step’s first frame on, the veil or the final frame', async ({
+  page,
+}) => {
+  test.setTimeout(180_000)
+  await page.setViewportSize({ width: 1024, height: 768 })
+  await recordFrames(page)
+  await page.goto('./#/tour/1?lang=en')
+  await atStep(page, 1)
+  for (let n = 2; n <= 7; n++) {
+    await page.keyboard.press('PageDown')
+    await atStep(page, n)
+    const target = Number(new URLSearchParams(STEPS[n - 1].params).get('frame'))
+    await page.waitForFunction(
+      (target) => {
+        const state = window.animationLab?.inspect() as unknown as MoonSnapshot
+        return state.busy === null && state.frame === target
+      },
+      target,
+      { timeout: 150_000 },
+    )
+    const samples = await page.evaluate(
+      (n) => (window as unknown as { samples: Sample[] }).samples.filter((s) => s.step === String(n)),
+      n,
+    )
+    const stale = samples.filter((s) => s.frame !== null && s.frame !== target && !s.veil)
+    expect(samples.length, `step ${n} was seen`).toBeGreaterThan(0)
+    expect(stale, `step ${n}: frames that showed a stale frame without the veil`).toEqual([])
+  }
+})
 
 test('PageDown during a moon run moves on at once and cancels the run: its workers are terminated', async ({
   page,

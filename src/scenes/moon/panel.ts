@@ -184,10 +184,12 @@ function createMoonPanel(
     ),
   ])
   const statusList = el('div', { className: 'moon-status' })
+  /** The readouts' table: faded and aria-busy while a long run computes the frame it will show (issue 27). */
+  const tableBox = el('div', { className: 'moon-table-box' }, [table])
   frame.readouts.append(
     el('div', { className: 'moon-clock' }, [frameValue.element, angleValue.element, orbitsValue.element]),
     el('h3', { className: 'moon-readouts-title', text: t('readoutsTitle') }),
-    el('div', { className: 'moon-table-box' }, [table]),
+    tableBox,
     el('p', { className: 'hint', text: t('shapeHint') }),
     statusList,
   )
@@ -335,7 +337,10 @@ function createMoonPanel(
     },
     progress(job, kind) {
       if (job) cancelledText.textContent = ''
-      if (!job || kind === 'play' || kind === 'step') {
+      const long = job !== null && (kind === 'seek' || kind === 'jump')
+      tableBox.classList.toggle('moon-stale', long)
+      tableBox.setAttribute('aria-busy', String(long))
+      if (!job || !long) {
         progressRow.hidden = true
         return
       }
