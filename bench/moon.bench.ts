@@ -17,9 +17,13 @@ import {
   pointsInFastRange,
   rotationYRounded,
   rounding,
+  runAdvanceRequest,
   transformPointsInto,
   type PrecisionKind,
+  type SimulationSettings,
 } from '../src/scenes/moon/model'
+import { advanceRequest } from '../src/scenes/moon/advance-request'
+import { advanceParts } from '../src/scenes/moon/advance-result'
 import { compare, type Candidate } from './harness'
 
 const STEP = 0.37
@@ -165,4 +169,45 @@ console.log('\n  goal                            ratio   goal   ')
 for (const [name, ratio, goal] of goals) {
   const verdict = ratio >= goal ? 'pass' : 'FAIL'
   console.log(`  ${name.padEnd(30)}  ${ratio.toFixed(2)}×  ≥ ${goal}×  ${verdict}`)
+}
+
+// ----- The tour's long runs (issue 27): the whole advance on one thread against its two parts, as the workers run
+// them (each part timed alone, in CPU time; on two cores the slower part is the wall time, plus the workers' start).
+const TOUR_RUNS: [string, SimulationSettings, number][] = [
+  ['step 5: float64, 72 000', tourSettings('float64'), 72_000],
+  ['step 6: float32, 72 000', tourSettings('float32'), 72_000],
+  ['step 7: float32, 720 000', tourSettings('float32'), 720_000],
+]
+function tourSettings(precision: PrecisionKind): SimulationSettings {
+  return { precision, bits: 8, stepDegrees: 5, repairEvery: 0, repairBy: 'rows' }
+}
+const cpuMs = (run: () => void): number => {
+  const start = process.cpuUsage()
+  run()
+  const used = process.cpuUsage(start)
+  return (used.user + used.system) / 1000
+}
+const parts = advanceParts(n, 2)
+console.log(
+  '\n  tour run                    one thread   part 1   part 2 (+ matrices)   slower part / one thread',
+)
+for (const [name, settings, frames] of TOUR_RUNS) {
+  const rounds = 3
+  const whole: number[] = []
+  const byPart: number[][] = [[], []]
+  for (let round = 0; round < rounds; round++) {
+    whole.push(cpuMs(() => new MoonSimulation(settings, mesh).advanceNow(frames)))
+    parts.forEach((part, i) => {
+      const request = advanceRequest(new MoonSimulation(settings, mesh), frames, part)
+      byPart[i].push(cpuMs(() => runAdvanceRequest(request)))
+    })
+  }
+  const median = (values: number[]): number =>
+    [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)]
+  const [one, first, second] = [median(whole), median(byPart[0]), median(byPart[1])]
+  console.log(
+    `  ${name.padEnd(26)}  ${one.toFixed(0).padStart(7)} ms  ${first.toFixed(0).padStart(4)} ms  ${second
+      .toFixed(0)
+      .padStart(4)} ms                  ${(Math.max(first, second) / one).toFixed(2)}×`,
+  )
 }

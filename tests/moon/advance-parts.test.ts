@@ -8,6 +8,7 @@ import fc from 'fast-check'
 import { describe, expect, it } from 'vitest'
 import { advanceRequest } from '../../src/scenes/moon/advance-request'
 import {
+  advanceParts,
   commitAdvance,
   mergeAdvanceResults,
   type AdvancePart,
@@ -51,7 +52,7 @@ function advanceInParts(sim: MoonSimulation, target: number, parts: AdvancePart[
   commitAdvance(sim, mergeAdvanceResults(results))
 }
 
-/** Two parts split at `at` (the matrices with the second), or one part for all. */
+/** Two parts split at `at` (the matrices with the second), or one part for all (as advanceParts splits, anywhere). */
 function split(mesh: MoonMesh, at: number): AdvancePart[] {
   const n = mesh.pointCount
   if (at <= 0 || at >= n) return [{ from: 0, to: n, matrices: true }]
@@ -127,7 +128,7 @@ describe('an advance in parts, as the workers run it', () => {
     const moon = createMoonMesh()
     const parts = new MoonSimulation(s, moon)
     const whole = new MoonSimulation(s, moon)
-    advanceInParts(parts, 8000, split(moon, Math.round(moon.pointCount * 0.55)))
+    advanceInParts(parts, 8000, advanceParts(moon.pointCount, 2))
     whole.advanceNow(8000)
     expect(whole.scratchA.parkedAt.some((frame) => frame >= 0)).toBe(true)
     expectSameState(parts, whole)

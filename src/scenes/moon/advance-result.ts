@@ -19,6 +19,23 @@ export interface AdvancePart {
   readonly matrices: boolean
 }
 
+/**
+ * The share of the points that go to the part without the matrices: the matrices (R ← R·Rdy a frame for (b) and
+ * (d), and the sampled frames' points of (b), (c), (d)) cost about what a tenth of (a)'s points do (the tour's runs
+ * in bench/moon.bench.ts, which times the two parts).
+ */
+const SHARE_WITHOUT_MATRICES = 0.55
+
+/** An advance of `pointCount` points in `count` parts (1 or 2): the matrices with the last. */
+export function advanceParts(pointCount: number, count: 1 | 2): AdvancePart[] {
+  if (count === 1) return [{ from: 0, to: pointCount, matrices: true }]
+  const split = Math.round(pointCount * SHARE_WITHOUT_MATRICES)
+  return [
+    { from: 0, to: split, matrices: false },
+    { from: split, to: pointCount, matrices: true },
+  ]
+}
+
 export interface AdvanceResult {
   readonly start: number
   readonly target: number

@@ -8,7 +8,7 @@
  * A worker that cannot start (a build or a browser without it, a policy that forbids it) or that fails makes the
  * advance `failed`, never an error on the console: the runner then runs the same advance on the main thread.
  */
-import { commitAdvance, mergeAdvanceResults, type AdvancePart, type AdvanceResult } from './advance-result'
+import { advanceParts, commitAdvance, mergeAdvanceResults, type AdvanceResult } from './advance-result'
 import type { AdvanceReply } from './advance-request'
 import { advanceRequest } from './advance-request'
 import type { Advance, MoonSimulation } from './simulation'
@@ -44,14 +44,8 @@ export interface RemoteAdvance extends Advance {
   cancel(): void
 }
 
-/**
- * The share of the points that go to the part without the matrices: the matrices (R ← R·Rdy a frame for (b) and
- * (d), and the sampled frames' points of (b), (c), (d)) cost about what 10 % of (a)'s points do (bench/moon.bench.ts).
- */
-const SHARE_WITHOUT_MATRICES = 0.55
-
 /** Worker threads to use: two where the machine has two cores or more. */
-function workerCount(): number {
+function workerCount(): 1 | 2 {
   const cores = typeof navigator === 'undefined' ? 1 : (navigator.hardwareConcurrency ?? 1)
   return cores >= 2 ? 2 : 1
 }
@@ -64,14 +58,7 @@ export function canAdvanceInWorkers(): boolean {
 export function advanceInWorkers(sim: MoonSimulation, requested: number): RemoteAdvance {
   const start = sim.frame
   const target = Math.max(start, Math.floor(requested))
-  const n = sim.mesh.pointCount
-  const parts: AdvancePart[] =
-    workerCount() === 2
-      ? [
-          { from: 0, to: Math.round(n * SHARE_WITHOUT_MATRICES), matrices: false },
-          { from: Math.round(n * SHARE_WITHOUT_MATRICES), to: n, matrices: true },
-        ]
-      : [{ from: 0, to: n, matrices: true }]
+  const parts = advanceParts(sim.mesh.pointCount, workerCount())
   const workers: Worker[] = []
   const progress = parts.map(() => 0)
   const results: (AdvanceResult | null)[] = parts.map(() => null)

@@ -180,16 +180,13 @@ export function iteratePoint(
   p[2] = z
 }
 
-/** The splitting constant of the k-bit product below, so that its rounder is one function, made once. */
-let _splitter = 1
-const splitBySplitter = (v: number): number => split(v, _splitter)
-
 /**
- * out = a·b (row-major 3×3) rounded as precision.multiplyMat3Into(out, a, b, r.round), bit for bit: float64 is the
- * math core's plain product, float32 rounds with Math.fround, and k bits with entries in the fast range round by
- * Veltkamp splitting, which equals r.round there (kernels.ts): entries in the fast range keep every product within
- * [2^−116, 2^100]. One product a frame (R ← R·Rdy), so a call a rounding costs nothing worth a copy of the loop.
- * Allocation-free; out may be a or b.
+ * out = a·b (row-major 3×3) rounded as precision.multiplyMat3Into(out, a, b, r.round), bit for bit: each entry
+ * ((a_i0·b_0j + a_i1·b_1j) + a_i2·b_2j), every product and sum rounded. float64 is the math core's plain product,
+ * float32 rounds with Math.fround, and k bits with entries in the fast range round by Veltkamp splitting, which equals
+ * r.round there (kernels.ts): entries in the fast range keep every product within [2^−116, 2^100]. One product a
+ * frame (R ← R·Rdy), 720 000 of them in the tour's longest run: written out, with the rounding inlined, it costs a
+ * fifth of the math core's loop through a rounding function. Allocation-free; out may be a or b.
  */
 export function multiplyRoundedInto(
   out: Float64Array,
@@ -198,10 +195,74 @@ export function multiplyRoundedInto(
   r: Rounding,
 ): Float64Array {
   if (r.mode === 0) return mat3.multiplyInto(out, a, b)
-  if (r.mode === 2 && entriesInFastRange(a) && entriesInFastRange(b)) {
-    _splitter = r.splitter
-    return precision.multiplyMat3Into(out, a, b, splitBySplitter)
-  }
-  // float32 (r.round is Math.fround), or k bits outside the fast range.
+  if (r.mode === 1) return multiplyFloat32Into(out, a, b)
+  if (entriesInFastRange(a) && entriesInFastRange(b)) return multiplyBitsInto(out, a, b, r.splitter)
+  // k bits outside the fast range.
   return precision.multiplyMat3Into(out, a, b, r.round)
+}
+
+function multiplyFloat32Into(out: Float64Array, a: Float64Array, b: Float64Array): Float64Array {
+  const f = Math.fround
+  // Indexed, not destructured: destructuring a typed array runs its iterator, on every call.
+  const a0 = a[0],
+    a1 = a[1],
+    a2 = a[2],
+    a3 = a[3],
+    a4 = a[4],
+    a5 = a[5],
+    a6 = a[6],
+    a7 = a[7],
+    a8 = a[8]
+  const b0 = b[0],
+    b1 = b[1],
+    b2 = b[2],
+    b3 = b[3],
+    b4 = b[4],
+    b5 = b[5],
+    b6 = b[6],
+    b7 = b[7],
+    b8 = b[8]
+  out[0] = f(f(f(a0 * b0) + f(a1 * b3)) + f(a2 * b6))
+  out[1] = f(f(f(a0 * b1) + f(a1 * b4)) + f(a2 * b7))
+  out[2] = f(f(f(a0 * b2) + f(a1 * b5)) + f(a2 * b8))
+  out[3] = f(f(f(a3 * b0) + f(a4 * b3)) + f(a5 * b6))
+  out[4] = f(f(f(a3 * b1) + f(a4 * b4)) + f(a5 * b7))
+  out[5] = f(f(f(a3 * b2) + f(a4 * b5)) + f(a5 * b8))
+  out[6] = f(f(f(a6 * b0) + f(a7 * b3)) + f(a8 * b6))
+  out[7] = f(f(f(a6 * b1) + f(a7 * b4)) + f(a8 * b7))
+  out[8] = f(f(f(a6 * b2) + f(a7 * b5)) + f(a8 * b8))
+  return out
+}
+
+/** The same with a k-bit mantissa (C = 2^(52 − k) + 1), for entries in the fast range. */
+function multiplyBitsInto(out: Float64Array, a: Float64Array, b: Float64Array, C: number): Float64Array {
+  // Indexed, not destructured: destructuring a typed array runs its iterator, on every call.
+  const a0 = a[0],
+    a1 = a[1],
+    a2 = a[2],
+    a3 = a[3],
+    a4 = a[4],
+    a5 = a[5],
+    a6 = a[6],
+    a7 = a[7],
+    a8 = a[8]
+  const b0 = b[0],
+    b1 = b[1],
+    b2 = b[2],
+    b3 = b[3],
+    b4 = b[4],
+    b5 = b[5],
+    b6 = b[6],
+    b7 = b[7],
+    b8 = b[8]
+  out[0] = split(split(split(a0 * b0, C) + split(a1 * b3, C), C) + split(a2 * b6, C), C)
+  out[1] = split(split(split(a0 * b1, C) + split(a1 * b4, C), C) + split(a2 * b7, C), C)
+  out[2] = split(split(split(a0 * b2, C) + split(a1 * b5, C), C) + split(a2 * b8, C), C)
+  out[3] = split(split(split(a3 * b0, C) + split(a4 * b3, C), C) + split(a5 * b6, C), C)
+  out[4] = split(split(split(a3 * b1, C) + split(a4 * b4, C), C) + split(a5 * b7, C), C)
+  out[5] = split(split(split(a3 * b2, C) + split(a4 * b5, C), C) + split(a5 * b8, C), C)
+  out[6] = split(split(split(a6 * b0, C) + split(a7 * b3, C), C) + split(a8 * b6, C), C)
+  out[7] = split(split(split(a6 * b1, C) + split(a7 * b4, C), C) + split(a8 * b7, C), C)
+  out[8] = split(split(split(a6 * b2, C) + split(a7 * b5, C), C) + split(a8 * b8, C), C)
+  return out
 }
