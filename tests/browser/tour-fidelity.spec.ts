@@ -17,15 +17,29 @@ async function atStep(page: Page, n: number): Promise<void> {
   )
 }
 
+interface Sample {
+  drawn: number
+  frame: number | null
+  veil: boolean
+  table: string | null
+  step: string | null
+}
+
 interface MoonSnapshot {
   frame: number
-  busy: { kind: string; progress: number; target: number } | null
+  busy: { kind: string; progress: number; target: number; inWorkers: boolean } | null
 }
 
 /** From the page's first script on, each animation frame notes whether views were drawn, the frame and the veil. */
 async function recordFrames(page: Page): Promise<void> {
   await page.addInitScript(() => {
-    const samples: { drawn: number; frame: number | null; veil: boolean }[] = []
+    const samples: {
+      drawn: number
+      frame: number | null
+      veil: boolean
+      table: string | null
+      step: string | null
+    }[] = []
     ;(window as unknown as { samples: typeof samples }).samples = samples
     const look = (): void => {
       const lab = window.animationLab
@@ -33,7 +47,10 @@ async function recordFrames(page: Page): Promise<void> {
         (element) => !element.hidden && element.getBoundingClientRect().height > 0,
       )
       const state = lab?.inspect() as { frame?: number } | null | undefined
-      samples.push({ drawn: lab?.framesRendered() ?? 0, frame: state?.frame ?? null, veil })
+      // The readouts' table (which steps 5–7 point at) says whether its numbers are the answer yet.
+      const table = document.querySelector('.moon-table-box')?.getAttribute('aria-busy') ?? null
+      const step = document.querySelector<HTMLElement>('.tour-band')?.dataset.step ?? null
+      samples.push({ drawn: lab?.framesRendered() ?? 0, frame: state?.frame ?? null, veil, table, step })
       requestAnimationFrame(look)
     }
     requestAnimationFrame(look)
@@ -80,20 +97,87 @@ for (const n of [6, 7]) {
     }
     const samples = await page.evaluate(
       () =>
-        (window as unknown as { samples: { drawn: number; frame: number | null; veil: boolean }[] }).samples,
+        (
+          window as unknown as {
+            samples: Sample[]
+          }
+        ).samples,
     )
     const stale = samples.filter((s) => s.drawn > 0 && s.frame !== null && s.frame !== target && !s.veil)
     expect(samples.filter((s) => s.drawn > 0).length).toBeGreaterThan(0)
     expect(stale, 'frames drawn that showed a stale frame without the veil').toEqual([])
+    // While the views are veiled the table is marked busy (faded), and not once they show the final frame.
+    expect(samples.filter((s) => s.veil && s.table === 'false')).toEqual([])
+    expect(samples.filter((s) => !s.veil && s.frame === target && s.table === 'true')).toEqual([])
   })
 }
 
-test('PageDown during a moon run moves on at once and cancels the run', async ({ page }) => {
+test('arriving at moon steps 2–7 with PageDown: from each step’s first frame on, the veil or the final frame', async ({
+  page,
+}) => {
+  test.setTimeout(180_000)
   await page.setViewportSize({ width: 1024, height: 768 })
+  await recordFrames(page)
+  await page.goto('./#/tour/1?lang=en')
+  await atStep(page, 1)
+  for (let n = 2; n <= 7; n++) {
+    await page.keyboard.press('PageDown')
+    await atStep(page, n)
+    const target = Number(new URLSearchParams(STEPS[n - 1].params).get('frame'))
+    await page.waitForFunction(
+      (target) => {
+        const state = window.animationLab?.inspect() as unknown as MoonSnapshot
+        return state.busy === null && state.frame === target
+      },
+      target,
+      { timeout: 150_000 },
+    )
+    const samples = await page.evaluate(
+      (n) => (window as unknown as { samples: Sample[] }).samples.filter((s) => s.step === String(n)),
+      n,
+    )
+    const stale = samples.filter((s) => s.frame !== null && s.frame !== target && !s.veil)
+    expect(samples.length, `step ${n} was seen`).toBeGreaterThan(0)
+    expect(stale, `step ${n}: frames that showed a stale frame without the veil`).toEqual([])
+  }
+})
+
+test('PageDown during a moon run moves on at once and cancels the run: its workers are terminated', async ({
+  page,
+}) => {
+  await page.setViewportSize({ width: 1024, height: 768 })
+  await recordFrames(page)
+  // Counts the workers the page starts and terminates.
+  await page.addInitScript(() => {
+    const counts = { started: 0, terminated: 0 }
+    ;(window as unknown as { workerCounts: typeof counts }).workerCounts = counts
+    const Native = window.Worker
+    window.Worker = class extends Native {
+      constructor(url: string | URL, options?: WorkerOptions) {
+        super(url, options)
+        counts.started++
+      }
+      override terminate(): void {
+        counts.terminated++
+        super.terminate()
+      }
+    }
+  })
+  const counts = () =>
+    page.evaluate(
+      () => (window as unknown as { workerCounts: { started: number; terminated: number } }).workerCounts,
+    )
   await page.goto('./#/tour/7?lang=en')
   await atStep(page, 7)
+  // The run has started in workers (a condition, not a time: the veil is up and the workers are there).
+  await page.waitForFunction(
+    () =>
+      (window.animationLab?.inspect() as unknown as MoonSnapshot).busy !== null &&
+      (window as unknown as { workerCounts: { started: number } }).workerCounts.started > 0,
+  )
   const busy = await page.evaluate(() => (window.animationLab?.inspect() as unknown as MoonSnapshot).busy)
   expect(busy, 'step 7 is still computing when it is ready').not.toBeNull()
+  expect(busy!.inWorkers).toBe(true)
   await page.keyboard.press('PageDown')
   await atStep(page, 8)
   // The new step is a fresh moon from frame 0, not the old run carried on.
@@ -101,6 +185,14 @@ test('PageDown during a moon run moves on at once and cancels the run', async ({
   expect(after.frame).toBe(0)
   expect(after.busy).toBeNull()
   await expect(page.locator('.moon-busy:visible')).toHaveCount(0)
+  // Every worker started was terminated, and the run never reached its frame: it was cancelled, not finished.
+  const { started, terminated } = await counts()
+  expect(started).toBeGreaterThan(0)
+  expect(terminated).toBe(started)
+  const samples = await page.evaluate(
+    () => (window as unknown as { samples: { frame: number | null }[] }).samples,
+  )
+  expect(samples.some((s) => s.frame === 720_000)).toBe(false)
 })
 
 test('a layout change that moves the views without resizing them draws them again where they are', async ({
