@@ -9,8 +9,10 @@
  *
  * Everything of one kind is merged into one geometry with vertex colours (four draw calls for the whole world). The
  * flat-faced parts (ground, markings, buildings, mat, ruler) have the stage's Lambert lighting baked into their vertex
- * colours and draw with MeshBasicMaterial (src/render/bake-lambert.ts: exact for flat faces, and the lights and the
- * airport never turn); the curved ones (tower, parked aircraft, the person) keep MeshLambertMaterial.
+ * colours (src/render/bake-lambert.ts: exact for flat faces, and the lights and the airport never turn), converted to
+ * the canvas's sRGB once, and draw with PrelitMaterial (src/render/prelit.ts: no colour conversion a fragment, the
+ * same picture: each of their faces is one colour); the curved ones (tower, parked aircraft, the person) keep
+ * MeshLambertMaterial.
  */
 import {
   BoxGeometry,
@@ -22,7 +24,6 @@ import {
   Group,
   Matrix4,
   Mesh,
-  MeshBasicMaterial,
   MeshLambertMaterial,
   PlaneGeometry,
   SphereGeometry,
@@ -32,6 +33,7 @@ import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js'
 import { createAircraft } from '../../render/aircraft'
 import { bakeLambert, type BakedLights } from '../../render/bake-lambert'
 import { disposeObject } from '../../render/dispose'
+import { PrelitMaterial, toOutputColors } from '../../render/prelit'
 import { writeVertexBuffer } from './model'
 
 const WORLD_COLORS = {
@@ -296,12 +298,12 @@ export function createAirport(lights: BakedLights): Airport {
   const group = new Group()
   group.name = 'airport'
   const lit = new MeshLambertMaterial({ vertexColors: true })
-  const baked = new MeshBasicMaterial({ vertexColors: true })
+  const baked = new PrelitMaterial()
   const part = (pieces: BufferGeometry[], bake = false): WorldPart => {
     const geometry = merge(pieces)
     if (bake) {
-      bakeLambert(geometry, lights)
-      geometry.deleteAttribute('normal') // MeshBasicMaterial does not read it
+      toOutputColors(bakeLambert(geometry, lights))
+      geometry.deleteAttribute('normal') // PrelitMaterial does not read it
     }
     const positions = geometry.getAttribute('position') as BufferAttribute
     const local = new Float32Array(positions.array as Float32Array)
