@@ -16,6 +16,11 @@
  * buffer anywhere in the app). The lines that remain are LineMaterial's, in its order, so the same pixels come
  * out (checked by screenshots of #/axis-angle and #/interpolation before and after, pl/en, 1280×720 and a
  * 640×400 embed).
+ *
+ * The one colour is handed to the shader already in the canvas's colour space (sRGB, converted once on the CPU), where
+ * LineMaterial converts it at every fragment (three pow() each, which software GL evaluates as long polynomials,
+ * src/render/prelit.ts). A uniform is the same at every fragment, so the output is the same; the app draws only into
+ * the canvas, whose colour space is sRGB.
  */
 import {
   BufferGeometry,
@@ -222,7 +227,10 @@ void main() {
 }
 `
 
-/** LineMaterial's fragment shader, likewise (round caps by discarding outside the unit disc; dashes). */
+/**
+ * LineMaterial's fragment shader, likewise (round caps by discarding outside the unit disc; dashes), with `diffuse`
+ * in sRGB already: no colour-space conversion, and no tone mapping (none is set anywhere in the app).
+ */
 const FRAGMENT = /* glsl */ `
 uniform vec3 diffuse;
 uniform float opacity;
@@ -247,8 +255,6 @@ void main() {
     if (len2 > 1.0) discard;
   }
   gl_FragColor = vec4(diffuseColor.rgb, alpha);
-  #include <tonemapping_fragment>
-  #include <colorspace_fragment>
   #include <premultiplied_alpha_fragment>
 }
 `
@@ -272,7 +278,8 @@ export class WideLineMaterial extends ShaderMaterial {
     const resolution = new Vector2()
     super({
       uniforms: {
-        diffuse: { value: new Color(parameters.color) },
+        // three's working colour space is linear; the canvas's is sRGB (see the top of this file).
+        diffuse: { value: new Color(parameters.color).convertLinearToSRGB() },
         opacity: { value: parameters.opacity ?? 1 },
         linewidth: { value: parameters.linewidth },
         resolution: { value: resolution },

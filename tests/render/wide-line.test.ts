@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest'
-import { QUAD_VERTICES, WideLineGeometry } from '../../src/render/wide-line'
+import { QUAD_VERTICES, WideLineGeometry, WideLineMaterial } from '../../src/render/wide-line'
 
 /** n points along a helix (no two alike), as [x0, y0, z0, x1, …]. */
 const helix = (n: number): Float32Array =>
@@ -61,5 +61,25 @@ describe('WideLineGeometry drawn through every step-th point', () => {
     expect(vertices(geometry)).toEqual([...Array(10).keys()].map((i) => point(points, i)))
     geometry.pointsDrawn = 4
     expect(geometry.drawRange.count).toBe(4 * PER_SEGMENT)
+  })
+})
+
+/**
+ * The material hands its colour to the shader in the canvas's sRGB, and the shader writes it as it is: the bytes on the
+ * screen are the hex colour's own. three's round trip (sRGB hex → linear → sRGB, in float64 with the exponent 0.41666
+ * for 1/2.4) moves a channel by under 1e−5 (1.055 · Δp / (e · p) ≈ 6.2e−6 of the exponent, a few ulps besides), far
+ * from the half step of 1/510 where a byte would round differently.
+ */
+describe('WideLineMaterial colour', () => {
+  it('is the hex colour as sRGB bytes, with no conversion left to the fragment shader', () => {
+    for (const hex of [0x7b2cbf, 0x1f5fbf, 0xc2410c, 0x010203, 0xfefdfc]) {
+      const material = new WideLineMaterial({ color: hex, linewidth: 2 })
+      const diffuse = material.uniforms.diffuse.value as { r: number; g: number; b: number }
+      const bytes = [(hex >> 16) & 255, (hex >> 8) & 255, hex & 255]
+      ;[diffuse.r, diffuse.g, diffuse.b].forEach((value, c) => {
+        expect(Math.abs(value - bytes[c] / 255)).toBeLessThan(1e-5)
+      })
+      expect(material.fragmentShader).not.toMatch(/colorspace_fragment|tonemapping_fragment/)
+    }
   })
 })
