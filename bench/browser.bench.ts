@@ -13,8 +13,9 @@
  *   formulas, plots, exercises) do not count; chunks that arrive earlier count whatever a manifest says.
  * - First frame: the 'first-frame' mark's time (the first frame drawn with a view), after a fresh load.
  * - Frame cost: renderNow() + a 1-pixel readPixels (which waits for the GPU), with the scene playing
- *   where it can (space), at 1280×720 and in lecture mode at 1920×1080. A frame that drew no view is
- *   reported as such: it cannot be compared.
+ *   where it can (space), at 1280×720 and in lecture mode at 1920×1080, against the cube's frame measured just
+ *   before and just after the scene (their mean; the table's cube row is the median of all). A frame that drew no
+ *   view is reported as such: it cannot be compared.
  *
  * The table also gives the draw calls, triangles and line segments of a 1280×720 frame and the number of shader
  * programs: software GL's cost grows with pixels × MSAA samples, vertices and draw calls (an instanced draw
@@ -226,17 +227,33 @@ try {
     first.cube.push(await firstFrame(page, cubeUrl, cubeDir))
     for (const id of SCENE_IDS) (first[id] ??= []).push(await firstFrame(page, sceneUrl(id), appDir))
   }
+  // Each scene's frame is set against the cube measured just before and just after it (the mean of the two), so
+  // that a change in the machine's load during the run hits a scene and its reference alike.
   const cost: Record<string, Cost> = {}
   const lecture: Record<string, Cost> = {}
+  const cubeFor: Record<string, number> = {}
+  const cubeForLecture: Record<string, number> = {}
   const cubeCosts: number[] = []
-  cubeCosts.push((await frameCost(page, cubeUrl, false)).total)
-  for (const id of SCENE_IDS) cost[id] = await frameCost(page, sceneUrl(id, '', TEST_APP_PORT), true)
-  cubeCosts.push((await frameCost(page, cubeUrl, false)).total)
+  const cubeLecture: number[] = []
+  let cubeBefore = (await frameCost(page, cubeUrl, false)).total
+  cubeCosts.push(cubeBefore)
+  for (const id of SCENE_IDS) {
+    cost[id] = await frameCost(page, sceneUrl(id, '', TEST_APP_PORT), true)
+    const cubeAfter = (await frameCost(page, cubeUrl, false)).total
+    cubeCosts.push(cubeAfter)
+    cubeFor[id] = (cubeBefore + cubeAfter) / 2
+    cubeBefore = cubeAfter
+  }
   await page.setViewportSize({ width: 1920, height: 1080 })
-  const cubeLecture = [(await frameCost(page, cubeUrl, false)).total]
-  for (const id of SCENE_IDS)
+  cubeBefore = (await frameCost(page, cubeUrl, false)).total
+  cubeLecture.push(cubeBefore)
+  for (const id of SCENE_IDS) {
     lecture[id] = await frameCost(page, sceneUrl(id, '&lecture=1', TEST_APP_PORT), true)
-  cubeLecture.push((await frameCost(page, cubeUrl, false)).total)
+    const cubeAfter = (await frameCost(page, cubeUrl, false)).total
+    cubeLecture.push(cubeAfter)
+    cubeForLecture[id] = (cubeBefore + cubeAfter) / 2
+    cubeBefore = cubeAfter
+  }
   await page.setViewportSize({ width: 1280, height: 720 })
   const tourMs: number[] = []
   for (let n = 1; n <= STEPS.length; n++)
@@ -245,8 +262,8 @@ try {
 
   const cubeKb = median(first.cube.map((f) => f.kb))
   const cubeFirst = median(first.cube.map((f) => f.ms))
-  const cubeFrame = (cubeCosts[0] + cubeCosts[1]) / 2
-  const cubeFrameLecture = (cubeLecture[0] + cubeLecture[1]) / 2
+  const cubeFrame = median(cubeCosts)
+  const cubeFrameLecture = median(cubeLecture)
   const pad = (text: string, width: number): string => text.padStart(width)
   console.log('\nLoad, first frame and frame cost against a hello-cube three.js page (same vite, same run)')
   console.log("  JS gzip kB, 1st frame ms: the users' build (dist/, performance.mark('first-frame'))")
@@ -293,12 +310,12 @@ try {
   for (const id of SCENE_IDS) {
     row(id, 'load (JS before 1st frame)', GOALS.load, median(first[id].map((f) => f.kb)) / cubeKb)
     row(id, 'first frame', GOALS.firstFrame, median(first[id].map((f) => f.ms)) / cubeFirst)
-    row(id, 'frame, 1280×720', GOALS.frame, cost[id].total / cubeFrame, cost[id].views > 0)
+    row(id, 'frame, 1280×720', GOALS.frame, cost[id].total / cubeFor[id], cost[id].views > 0)
     row(
       id,
       'frame, lecture 1920×1080',
       GOALS.frame,
-      lecture[id].total / cubeFrameLecture,
+      lecture[id].total / cubeForLecture[id],
       lecture[id].views > 0,
     )
   }
