@@ -229,31 +229,20 @@ try {
   }
   // Each scene's frame is set against the cube measured just before and just after it (the mean of the two), so
   // that a change in the machine's load during the run hits a scene and its reference alike.
-  const cost: Record<string, Cost> = {}
-  const lecture: Record<string, Cost> = {}
-  const cubeFor: Record<string, number> = {}
-  const cubeForLecture: Record<string, number> = {}
-  const cubeCosts: number[] = []
-  const cubeLecture: number[] = []
-  let cubeBefore = (await frameCost(page, cubeUrl, false)).total
-  cubeCosts.push(cubeBefore)
-  for (const id of SCENE_IDS) {
-    cost[id] = await frameCost(page, sceneUrl(id, '', TEST_APP_PORT), true)
-    const cubeAfter = (await frameCost(page, cubeUrl, false)).total
-    cubeCosts.push(cubeAfter)
-    cubeFor[id] = (cubeBefore + cubeAfter) / 2
-    cubeBefore = cubeAfter
+  const costsAt = async (extra: string) => {
+    const scenes: Record<string, Cost> = {}
+    const cubeFor: Record<string, number> = {}
+    const cube = [(await frameCost(page, cubeUrl, false)).total]
+    for (const id of SCENE_IDS) {
+      scenes[id] = await frameCost(page, sceneUrl(id, extra, TEST_APP_PORT), true)
+      cube.push((await frameCost(page, cubeUrl, false)).total)
+      cubeFor[id] = (cube.at(-2)! + cube.at(-1)!) / 2
+    }
+    return { scenes, cubeFor, cube }
   }
+  const { scenes: cost, cubeFor, cube: cubeCosts } = await costsAt('')
   await page.setViewportSize({ width: 1920, height: 1080 })
-  cubeBefore = (await frameCost(page, cubeUrl, false)).total
-  cubeLecture.push(cubeBefore)
-  for (const id of SCENE_IDS) {
-    lecture[id] = await frameCost(page, sceneUrl(id, '&lecture=1', TEST_APP_PORT), true)
-    const cubeAfter = (await frameCost(page, cubeUrl, false)).total
-    cubeLecture.push(cubeAfter)
-    cubeForLecture[id] = (cubeBefore + cubeAfter) / 2
-    cubeBefore = cubeAfter
-  }
+  const { scenes: lecture, cubeFor: cubeForLecture, cube: cubeLecture } = await costsAt('&lecture=1')
   await page.setViewportSize({ width: 1280, height: 720 })
   const tourMs: number[] = []
   for (let n = 1; n <= STEPS.length; n++)

@@ -25,18 +25,8 @@ import {
   type MoonMesh,
   type SimulationSettings,
 } from '../../src/scenes/moon/model'
+import { settings, small } from './fixtures'
 import { literal } from './literal'
-
-const settings = (overrides: Partial<SimulationSettings> = {}): SimulationSettings => ({
-  precision: 'float64',
-  bits: 8,
-  stepDegrees: 5,
-  repairEvery: 0,
-  repairBy: 'rows',
-  ...overrides,
-})
-
-const small = createMoonMesh(1, 0.2, 4, 6)
 
 /** Advances `sim` to `target` in `parts`, each through a request and a reply copied as a worker's messages are. */
 function advanceInParts(sim: MoonSimulation, target: number, parts: AdvancePart[]): void {

@@ -13,6 +13,7 @@ import {
   orthonormalizeInPlace,
   type SimulationSettings,
 } from '../../src/scenes/moon/model'
+import { settings, small } from './fixtures'
 import { DEG, literal, ry } from './literal'
 
 const U = 2 ** -53 // float64's unit roundoff (Higham's u; tests/math/helpers.ts)
@@ -32,16 +33,6 @@ const A_PER_FRAME = 5.9
 const B_PER_FRAME = 9.2
 /** Mesh points are at most 1.2 from the origin (orbit radius 1, moon radius 0.2); errors are relative to r = 1. */
 const P_MAX = 1.2
-const settings = (overrides: Partial<SimulationSettings> = {}): SimulationSettings => ({
-  precision: 'float64',
-  bits: 8,
-  stepDegrees: 5,
-  repairEvery: 0,
-  repairBy: 'rows',
-  ...overrides,
-})
-
-const small = createMoonMesh(1, 0.2, 4, 6)
 const moon = createMoonMesh()
 
 /**
