@@ -23,6 +23,9 @@ export const KATEX_KEPT_CHARACTERS = [
   'ˆˇ˘˙˚˜¯\u0300\u0301\u0302\u0303\u0304\u0306\u0307\u0308\u030a\u030c\u20d7',
 ].join('')
 
+/** A module id of KaTeX's stylesheet (what the KaTeX CSS plugins of the build transform). */
+export const isKatexStylesheet = (id: string): boolean => id.includes('katex') && id.endsWith('.css')
+
 /** Fonts that hold letters only: KaTeX takes nothing else from them. */
 const LETTERS = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz'
 

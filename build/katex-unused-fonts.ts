@@ -1,5 +1,5 @@
 import type { Plugin } from 'vite'
-import { KATEX_DROPPED_FONTS } from './katex-fonts'
+import { isKatexStylesheet, KATEX_DROPPED_FONTS } from './katex-fonts'
 
 /** One @font-face rule of KaTeX's stylesheet. */
 const FONT_FACE = /@font-face\{[^}]*\}/g
@@ -25,7 +25,7 @@ export function dropUnusedKatexFonts(): Plugin {
     name: 'animation-lab:katex-unused-fonts',
     enforce: 'pre',
     transform(code, id) {
-      if (!id.includes('katex') || !id.endsWith('.css')) return null
+      if (!isKatexStylesheet(id)) return null
       return code.replace(FONT_FACE, (face) => {
         const name = katexFontName(face)
         return name && KATEX_DROPPED_FONTS.test(name) ? '' : face

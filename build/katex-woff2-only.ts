@@ -1,4 +1,5 @@
 import type { Plugin } from 'vite'
+import { isKatexStylesheet } from './katex-fonts'
 
 /** A font source other than woff2 in KaTeX's @font-face rules, with the comma before it. */
 const NOT_WOFF2_SOURCE = /,\s*url\([^)]*\.(woff|ttf)\)\s*format\(["'](woff|truetype)["']\)/g
@@ -14,7 +15,7 @@ export function keepOnlyWoff2(): Plugin {
     name: 'animation-lab:katex-woff2-only',
     enforce: 'pre',
     transform(code, id) {
-      if (!id.includes('katex') || !id.endsWith('.css')) return null
+      if (!isKatexStylesheet(id)) return null
       return code.replace(NOT_WOFF2_SOURCE, '')
     },
   }

@@ -22,6 +22,9 @@ import { WebGLRenderer, PerspectiveCamera, type Camera, type Scene } from 'three
 /** Above 2 the extra pixels cost fill rate on a lecture-hall laptop and are not seen from the back row. */
 const MAX_PIXEL_RATIO = 2
 
+/** The device pixel ratio the canvas is drawn at (capped at MAX_PIXEL_RATIO). */
+const pixelRatio = (): number => Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO)
+
 export interface View {
   /** The element whose on-screen rectangle the view fills; it receives the pointer events. */
   readonly element: HTMLElement
@@ -89,7 +92,7 @@ export class SharedRenderer {
       // Its drawing buffer made at the size it will have (100vw × 100vh, the viewport's) at once: made at 300×150 and
       // resized, it was allocated twice, and with software GL the second allocation (multisampled) took 20–35 ms
       // before the first frame. The ResizeObserver corrects it where the CSS size turns out other.
-      const ratio = Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO)
+      const ratio = pixelRatio()
       canvas.width = Math.max(1, Math.floor(window.innerWidth * ratio))
       canvas.height = Math.max(1, Math.floor(window.innerHeight * ratio))
       const context = canvas.getContext('webgl2', { antialias: true, alpha: true })
@@ -107,7 +110,7 @@ export class SharedRenderer {
     document.body.appendChild(this.canvas)
     this.three = new WebGLRenderer({ canvas: this.canvas, context, antialias: true, alpha: true })
     // The size the canvas was made with (its CSS size is the viewport's), so that nothing is allocated again.
-    const ratio = Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO)
+    const ratio = pixelRatio()
     this.three.setDrawingBufferSize(canvas.width / ratio, canvas.height / ratio, ratio)
     this.three.setScissorTest(true)
     // One frame draws several views: its counts are summed over them (renderNow resets them).
@@ -350,7 +353,7 @@ export class SharedRenderer {
     const width = this.canvas.clientWidth
     const height = this.canvas.clientHeight
     if (width === 0 || height === 0) return
-    this.three.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO))
+    this.three.setPixelRatio(pixelRatio())
     this.three.setSize(width, height, false)
     this.renderNow()
   }

@@ -236,8 +236,8 @@ export class AdvanceJob implements Advance {
       const steps = until - f
       if (this.allActive) {
         // Until a point is parked every point is active, in order: the plain loop, without the index list.
+        const part = this.partA
         for (let k = 0; k < steps; k++) {
-          const part = this.partA
           if (r.mode === 0) transformFloat64(part, m, part)
           else if (r.mode === 1) transformFloat32(part, m, part)
           else transformBits(part, m, part, r.splitter, r.round)

@@ -9,8 +9,7 @@
  * advance `failed`, never an error on the console: the runner then runs the same advance on the main thread.
  */
 import { advanceParts, commitAdvance, mergeAdvanceResults, type AdvanceResult } from './advance-result'
-import type { AdvanceReply } from './advance-request'
-import { advanceRequest } from './advance-request'
+import { advanceRequest, type AdvanceReply } from './advance-request'
 import type { Advance, MoonSimulation } from './simulation'
 
 /** Workers exist here (not in node, not where a policy or a build made one fail before). */

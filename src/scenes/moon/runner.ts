@@ -136,8 +136,8 @@ export function createMoonRunner(host: RunnerHost): MoonRunner {
     if (job && (job.inWorkers || canAdvance())) {
       const deadline =
         performance.now() + (jobKind === 'jump' || jobKind === 'seek' ? JUMP_SLICE_MS : SLICE_MS)
-      if (job.inWorkers) job.run(0)
-      else while (!job.run(SLICE_UNITS) && performance.now() < deadline);
+      // In workers there is nothing to run here: `done` says when their result is committed.
+      if (!job.inWorkers) while (!job.run(SLICE_UNITS) && performance.now() < deadline);
       if (job.done) {
         const kind = jobKind
         job = null
