@@ -1,5 +1,5 @@
 import { defineConfig } from '@playwright/test'
-import { CHROMIUM_ARGS, findChromium } from './tests/browser/chromium'
+import { CHROMIUM_TEST_ARGS, findChromium } from './tests/browser/chromium'
 
 // Overridable so that several people (or helpers) can test at once on one machine:
 // PW_PORT=4181 DIST_DIR=/tmp/dist-x npx playwright test tests/browser/x.spec.ts
@@ -38,7 +38,7 @@ export default defineConfig({
   use: {
     baseURL: `http://127.0.0.1:${PORT}/`,
     viewport: { width: 1280, height: 720 },
-    launchOptions: { executablePath: chromiumOrExit(), args: CHROMIUM_ARGS },
+    launchOptions: { executablePath: chromiumOrExit(), args: CHROMIUM_TEST_ARGS },
     serviceWorkers: 'block',
     // Screenshots to look at are taken with SCREENSHOTS=1 (tests/browser/fixtures.ts screenshot); a failure gets one.
     screenshot: 'only-on-failure',

@@ -1,7 +1,10 @@
 /**
- * axe with the WCAG 2.0 and 2.1 A and AA rules (issue 24) on every scene, in both languages and in every
- * presentation: the page, the lecture (?lecture=1) and the embed (?embed=1). One browser page per scene and language;
- * the presentations are reached by navigating it, so each test loads the app once.
+ * axe on every scene, in both languages and in every presentation: the page, the lecture (?lecture=1) and the embed
+ * (?embed=1). One browser page per scene and language; the presentations are reached by navigating it, so each test
+ * loads the app once. Each axe run has every rule, and two things fail it:
+ * - any violation of a WCAG 2.0 or 2.1 A or AA rule (issue 24), whatever its impact;
+ * - a serious or critical violation of any other rule (axe's best practices; these were platform.spec.ts's own axe
+ *   runs, one per scene in English, before they were folded in here).
  */
 import AxeBuilder from '@axe-core/playwright'
 import { expect, openScene, test } from './fixtures'
@@ -13,6 +16,12 @@ const PRESENTATIONS = [
   { name: 'embed', params: 'embed=1' },
   { name: 'lecture', params: 'lecture=1' },
 ] as const
+
+/** A violation this spec fails on: any of a WCAG 2.x A/AA rule, and a serious or critical one of any other rule. */
+function failsHere(violation: { tags: string[]; impact?: string | null }): boolean {
+  if (violation.tags.some((tag) => WCAG_21_AA.includes(tag))) return true
+  return violation.impact === 'serious' || violation.impact === 'critical'
+}
 
 for (const id of SCENE_IDS) {
   for (const lang of ['pl', 'en'] as const) {
@@ -35,13 +44,10 @@ for (const id of SCENE_IDS) {
           await expect(page.locator('html')).toHaveClass(new RegExp(`\\b${presentation.name}\\b`))
         // label-content-name-mismatch (2.5.3, label in name) is one of axe's experimental rules: asked for by name.
         const results = await new AxeBuilder({ page })
-          .options({
-            runOnly: { type: 'tag', values: WCAG_21_AA },
-            rules: { 'label-content-name-mismatch': { enabled: true } },
-          })
+          .options({ rules: { 'label-content-name-mismatch': { enabled: true } } })
           .exclude('.shared-canvas')
           .analyze()
-        for (const violation of results.violations)
+        for (const violation of results.violations.filter(failsHere))
           found.push(
             `${presentation.name}: ${violation.id} (${violation.impact}): ${violation.help} — ${violation.nodes
               .map((node) => node.target.join(' '))

@@ -31,3 +31,16 @@ export const CHROMIUM_ARGS = [
   '--no-first-run',
   '--disable-quic',
 ]
+
+/**
+ * The tests' flags: those above, with the page rasterized and composited on the CPU. Debian's chromium turns GPU
+ * rasterization on (/etc/chromium.d), and under SwiftShader both it and GPU compositing run every page frame through
+ * the software GL that WebGL already loads. On the CPU instead, a run of four scene spec files took 50–51 s against
+ * 59–61 s, in two workers, with every test passing. WebGL itself still runs on SwiftShader. The bench keeps
+ * CHROMIUM_ARGS, so that its figures stay comparable with earlier runs.
+ */
+export const CHROMIUM_TEST_ARGS = [
+  ...CHROMIUM_ARGS,
+  '--disable-gpu-rasterization',
+  '--disable-gpu-compositing',
+]

@@ -27,8 +27,12 @@ for (const id of SCENE_IDS) {
   test(`#/${id} survives a lost WebGL context and renders again`, async ({ page }) => {
     const warnings: string[] = []
     page.on('console', (message) => {
-      if (message.type() === 'warning' && /WebGL|GL_|context/i.test(message.text()))
-        warnings.push(message.text())
+      if (message.type() !== 'warning' || !/WebGL|GL_|context/i.test(message.text())) return
+      // The tests composite on the CPU (chromium.ts, CHROMIUM_TEST_ARGS), so the browser reads the canvas back each
+      // frame, and ANGLE notes that as a performance matter. It is not about the lost context.
+      if (/GL Driver Message \(OpenGL, Performance, .*GPU stall due to ReadPixels/.test(message.text()))
+        return
+      warnings.push(message.text())
     })
     await openScene(page, id)
     const hasView = (await page.locator('.view').count()) > 0
@@ -130,15 +134,12 @@ test('the single-file build renders from file:// with no network request', async
   expect(katexWarnings).toEqual([])
 })
 
-const axePages = ['', ...SCENE_IDS]
-for (const id of axePages) {
-  test(`axe finds no serious or critical accessibility violation on #/${id}`, async ({ page }) => {
-    if (id) await openScene(page, id)
-    else await page.goto('./#/?lang=en')
-    const results = await new AxeBuilder({ page }).exclude('.shared-canvas').analyze()
-    const serious = results.violations
-      .filter((v) => v.impact === 'serious' || v.impact === 'critical')
-      .map((v) => `${v.id}: ${v.help} (${v.nodes.map((n) => n.target.join(' ')).join(', ')})`)
-    expect(serious).toEqual([])
-  })
-}
+// Each scene's own axe runs are in axe-wcag.spec.ts (every rule, both languages, every presentation).
+test('axe finds no serious or critical accessibility violation on the home page #/', async ({ page }) => {
+  await page.goto('./#/?lang=en')
+  const results = await new AxeBuilder({ page }).exclude('.shared-canvas').analyze()
+  const serious = results.violations
+    .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+    .map((v) => `${v.id}: ${v.help} (${v.nodes.map((n) => n.target.join(' ')).join(', ')})`)
+  expect(serious).toEqual([])
+})
