@@ -23,6 +23,9 @@ interface Sample {
   veil: boolean
   table: string | null
   step: string | null
+  /** Where view (a)'s veil was while shown: inside the view's rectangle and on screen; and what it said. */
+  veilInView: boolean | null
+  veilText: string | null
 }
 
 interface MoonSnapshot {
@@ -39,6 +42,8 @@ async function recordFrames(page: Page): Promise<void> {
       veil: boolean
       table: string | null
       step: string | null
+      veilInView: boolean | null
+      veilText: string | null
     }[] = []
     ;(window as unknown as { samples: typeof samples }).samples = samples
     const look = (): void => {
@@ -50,7 +55,26 @@ async function recordFrames(page: Page): Promise<void> {
       // The readouts' table (which steps 5–7 point at) says whether its numbers are the answer yet.
       const table = document.querySelector('.moon-table-box')?.getAttribute('aria-busy') ?? null
       const step = document.querySelector<HTMLElement>('.tour-band')?.dataset.step ?? null
-      samples.push({ drawn: lab?.framesRendered() ?? 0, frame: state?.frame ?? null, veil, table, step })
+      // View (a)'s veil, read in the same frame as the rest: a check made after the fact can find the run ended.
+      const veilA = document.querySelector<HTMLElement>('.moon-card-a .moon-busy')
+      const viewA = document.querySelector<HTMLElement>('.moon-card-a .view')
+      let veilInView: boolean | null = null
+      let veilText: string | null = null
+      if (veilA && viewA && !veilA.hidden) {
+        const v = veilA.getBoundingClientRect()
+        const w = viewA.getBoundingClientRect()
+        veilInView = v.height > 0 && v.top >= w.top - 1 && v.bottom <= Math.min(w.bottom, innerHeight) + 1
+        veilText = veilA.textContent
+      }
+      samples.push({
+        drawn: lab?.framesRendered() ?? 0,
+        frame: state?.frame ?? null,
+        veil,
+        table,
+        step,
+        veilInView,
+        veilText,
+      })
       requestAnimationFrame(look)
     }
     requestAnimationFrame(look)
@@ -67,16 +91,7 @@ for (const n of [6, 7]) {
     const target = Number(new URLSearchParams(STEPS[n - 1].params).get('frame'))
     await page.goto(`./#/tour/${n}?lang=pl`)
     await atStep(page, n)
-    // The veil lies over the views: inside a view's rectangle, on screen, with the frame it is computing.
     const veil = page.locator('.moon-card-a .moon-busy')
-    if ((await page.evaluate(() => (window.animationLab?.inspect() as { busy: unknown }).busy)) !== null) {
-      await expect(veil).toBeVisible()
-      const veilBox = (await veil.boundingBox())!
-      const viewBox = (await page.locator('.moon-card-a .view').boundingBox())!
-      expect(veilBox.y).toBeGreaterThanOrEqual(viewBox.y - 1)
-      expect(veilBox.y + veilBox.height).toBeLessThanOrEqual(Math.min(viewBox.y + viewBox.height, 768) + 1)
-      await expect(veil).toContainText(target.toLocaleString('pl-PL').replace(/\s/g, '\u202f'))
-    }
     if (n === 6) {
       await page.waitForFunction(
         (target) => (window.animationLab?.inspect() as { frame: number }).frame === target,
@@ -105,6 +120,12 @@ for (const n of [6, 7]) {
     )
     const stale = samples.filter((s) => s.drawn > 0 && s.frame !== null && s.frame !== target && !s.veil)
     expect(samples.filter((s) => s.drawn > 0).length).toBeGreaterThan(0)
+    // In every frame the veil was shown, it lay over view (a), on screen, with the frame it is computing. Step 7's
+    // run is still going here, so its veil was seen; step 6's may have ended before the page's first frame.
+    const veiled = samples.filter((s) => s.veilText !== null)
+    if (n === 7) expect(veiled.length).toBeGreaterThan(0)
+    const targetText = target.toLocaleString('pl-PL').replace(/\s/g, '\u202f')
+    expect(veiled.filter((s) => !s.veilInView || !s.veilText!.includes(targetText))).toEqual([])
     expect(stale, 'frames drawn that showed a stale frame without the veil').toEqual([])
     // While the views are veiled the table is marked busy (faded), and not once they show the final frame.
     expect(samples.filter((s) => s.veil && s.table === 'false')).toEqual([])
