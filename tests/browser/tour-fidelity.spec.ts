@@ -23,8 +23,8 @@ interface Sample {
   veil: boolean
   table: string | null
   step: string | null
-  /** Where view (a)'s veil was while shown: inside the view's rectangle and on screen; and what it said. */
-  veilInView: boolean | null
+  /** While view (a)'s veil was shown: its top and bottom, the view's, the window's height, and what it said. */
+  veilBox: { top: number; bottom: number; viewTop: number; viewBottom: number; innerHeight: number } | null
   veilText: string | null
 }
 
@@ -42,7 +42,13 @@ async function recordFrames(page: Page): Promise<void> {
       veil: boolean
       table: string | null
       step: string | null
-      veilInView: boolean | null
+      veilBox: {
+        top: number
+        bottom: number
+        viewTop: number
+        viewBottom: number
+        innerHeight: number
+      } | null
       veilText: string | null
     }[] = []
     ;(window as unknown as { samples: typeof samples }).samples = samples
@@ -58,12 +64,12 @@ async function recordFrames(page: Page): Promise<void> {
       // View (a)'s veil, read in the same frame as the rest: a check made after the fact can find the run ended.
       const veilA = document.querySelector<HTMLElement>('.moon-card-a .moon-busy')
       const viewA = document.querySelector<HTMLElement>('.moon-card-a .view')
-      let veilInView: boolean | null = null
+      let veilBox = null
       let veilText: string | null = null
       if (veilA && viewA && !veilA.hidden) {
         const v = veilA.getBoundingClientRect()
         const w = viewA.getBoundingClientRect()
-        veilInView = v.height > 0 && v.top >= w.top - 1 && v.bottom <= Math.min(w.bottom, innerHeight) + 1
+        veilBox = { top: v.top, bottom: v.bottom, viewTop: w.top, viewBottom: w.bottom, innerHeight }
         veilText = veilA.textContent
       }
       samples.push({
@@ -72,7 +78,7 @@ async function recordFrames(page: Page): Promise<void> {
         veil,
         table,
         step,
-        veilInView,
+        veilBox,
         veilText,
       })
       requestAnimationFrame(look)
@@ -125,7 +131,19 @@ for (const n of [6, 7]) {
     const veiled = samples.filter((s) => s.veilText !== null)
     if (n === 7) expect(veiled.length).toBeGreaterThan(0)
     const targetText = target.toLocaleString('pl-PL').replace(/\s/g, '\u202f')
-    expect(veiled.filter((s) => !s.veilInView || !s.veilText!.includes(targetText))).toEqual([])
+    const boxes = veiled.map((s) => s.veilBox!)
+    expect(
+      boxes.filter((b) => b.top < b.viewTop - 1 || b.bottom <= b.top),
+      'veil above view (a), or of no height',
+    ).toEqual([])
+    expect(
+      boxes.filter((b) => b.bottom > Math.min(b.viewBottom, b.innerHeight) + 1),
+      'veil below view (a) or off screen',
+    ).toEqual([])
+    expect(
+      veiled.filter((s) => !s.veilText!.includes(targetText)).map((s) => s.veilText),
+      'veil without the frame it computes',
+    ).toEqual([])
     expect(stale, 'frames drawn that showed a stale frame without the veil').toEqual([])
     // While the views are veiled the table is marked busy (faded), and not once they show the final frame.
     expect(samples.filter((s) => s.veil && s.table === 'false')).toEqual([])
