@@ -25,7 +25,7 @@ function failsHere(violation: { tags: string[]; impact?: string | null }): boole
 
 for (const id of SCENE_IDS) {
   for (const lang of ['pl', 'en'] as const) {
-    test(`#/${id} (${lang}): no WCAG 2.1 A/AA violation in the page, lecture and embed presentations`, async ({
+    test(`#/${id} (${lang}): no WCAG 2.1 A/AA violation, nor a serious best-practice one, in the page, lecture and embed presentations`, async ({
       page,
     }) => {
       const found: string[] = []

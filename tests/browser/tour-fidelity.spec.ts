@@ -36,21 +36,7 @@ interface MoonSnapshot {
 /** From the page's first script on, each animation frame notes whether views were drawn, the frame and the veil. */
 async function recordFrames(page: Page): Promise<void> {
   await page.addInitScript(() => {
-    const samples: {
-      drawn: number
-      frame: number | null
-      veil: boolean
-      table: string | null
-      step: string | null
-      veilBox: {
-        top: number
-        bottom: number
-        viewTop: number
-        viewBottom: number
-        innerHeight: number
-      } | null
-      veilText: string | null
-    }[] = []
+    const samples: Sample[] = []
     ;(window as unknown as { samples: typeof samples }).samples = samples
     const look = (): void => {
       const lab = window.animationLab
