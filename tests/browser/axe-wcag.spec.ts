@@ -5,8 +5,10 @@
  * - any violation of a WCAG 2.0 or 2.1 A or AA rule (issue 24), whatever its impact;
  * - a serious or critical violation of any other rule (axe's best practices; these were platform.spec.ts's own axe
  *   runs, one per scene in English, before they were folded in here).
+ * The home page is checked the same way, in both languages.
  */
 import AxeBuilder from '@axe-core/playwright'
+import type { Page } from '@playwright/test'
 import { expect, openScene, test } from './fixtures'
 import { SCENE_IDS } from './scene-ids'
 
@@ -22,6 +24,33 @@ function failsHere(violation: { tags: string[]; impact?: string | null }): boole
   if (violation.tags.some((tag) => WCAG_21_AA.includes(tag))) return true
   return violation.impact === 'serious' || violation.impact === 'critical'
 }
+
+/** axe on the page as it is now, every rule: the violations this spec fails on, a line each. */
+async function violationsHere(page: Page): Promise<string[]> {
+  // label-content-name-mismatch (2.5.3, label in name) is one of axe's experimental rules: asked for by name.
+  // The shared canvas is the renderer's drawing surface (aria-hidden); the views over it are the images.
+  const results = await new AxeBuilder({ page })
+    .options({ rules: { 'label-content-name-mismatch': { enabled: true } } })
+    .exclude('.shared-canvas')
+    .analyze()
+  return results.violations
+    .filter(failsHere)
+    .map(
+      (violation) =>
+        `${violation.id} (${violation.impact}): ${violation.help} — ${violation.nodes
+          .map((node) => node.target.join(' '))
+          .join(', ')}`,
+    )
+}
+
+for (const lang of ['pl', 'en'] as const)
+  test(`the home page #/ (${lang}): no WCAG 2.1 A/AA violation, nor a serious best-practice one`, async ({
+    page,
+  }) => {
+    await page.goto(`./#/?lang=${lang}`)
+    await expect(page.locator('.scene-card').first()).toBeVisible()
+    expect(await violationsHere(page)).toEqual([])
+  })
 
 for (const id of SCENE_IDS) {
   for (const lang of ['pl', 'en'] as const) {
@@ -39,20 +68,9 @@ for (const id of SCENE_IDS) {
             id,
           )
         }
-        // The shared canvas is the renderer's drawing surface (aria-hidden); the views over it are the images.
         if (presentation.name !== 'page')
           await expect(page.locator('html')).toHaveClass(new RegExp(`\\b${presentation.name}\\b`))
-        // label-content-name-mismatch (2.5.3, label in name) is one of axe's experimental rules: asked for by name.
-        const results = await new AxeBuilder({ page })
-          .options({ rules: { 'label-content-name-mismatch': { enabled: true } } })
-          .exclude('.shared-canvas')
-          .analyze()
-        for (const violation of results.violations.filter(failsHere))
-          found.push(
-            `${presentation.name}: ${violation.id} (${violation.impact}): ${violation.help} — ${violation.nodes
-              .map((node) => node.target.join(' '))
-              .join(', ')}`,
-          )
+        for (const violation of await violationsHere(page)) found.push(`${presentation.name}: ${violation}`)
       }
       expect(found).toEqual([])
     })

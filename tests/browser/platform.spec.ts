@@ -1,11 +1,10 @@
 /**
  * The platform every scene stands on: context loss, no WebGL, the single-file build, the
- * strict Content-Security-Policy, accessibility, lecture mode.
+ * strict Content-Security-Policy, lecture mode (axe: axe-wcag.spec.ts).
  */
 import { existsSync } from 'node:fs'
 import { resolve } from 'node:path'
 import { pathToFileURL } from 'node:url'
-import AxeBuilder from '@axe-core/playwright'
 import { SCENE_IDS } from './scene-ids'
 import { test, expect, openScene, pixelSpread } from './fixtures'
 
@@ -132,14 +131,4 @@ test('the single-file build renders from file:// with no network request', async
   }
   expect(requests).toEqual([])
   expect(katexWarnings).toEqual([])
-})
-
-// Each scene's own axe runs are in axe-wcag.spec.ts (every rule, both languages, every presentation).
-test('axe finds no serious or critical accessibility violation on the home page #/', async ({ page }) => {
-  await page.goto('./#/?lang=en')
-  const results = await new AxeBuilder({ page }).exclude('.shared-canvas').analyze()
-  const serious = results.violations
-    .filter((v) => v.impact === 'serious' || v.impact === 'critical')
-    .map((v) => `${v.id}: ${v.help} (${v.nodes.map((n) => n.target.join(' ')).join(', ')})`)
-  expect(serious).toEqual([])
 })

@@ -23,9 +23,17 @@ interface Sample {
   veil: boolean
   table: string | null
   step: string | null
-  /** While view (a)'s veil was shown: its top and bottom, the view's, the window's height, and what it said. */
-  veilBox: { top: number; bottom: number; viewTop: number; viewBottom: number; innerHeight: number } | null
-  veilText: string | null
+  /** View (a)'s veil, where it was shown: its top and bottom, the view's, the window's height, and what it said. */
+  veilA: VeilSeen | null
+}
+
+interface VeilSeen {
+  top: number
+  bottom: number
+  viewTop: number
+  viewBottom: number
+  innerHeight: number
+  text: string
 }
 
 interface MoonSnapshot {
@@ -50,13 +58,12 @@ async function recordFrames(page: Page): Promise<void> {
       // View (a)'s veil, read in the same frame as the rest: a check made after the fact can find the run ended.
       const veilA = document.querySelector<HTMLElement>('.moon-card-a .moon-busy')
       const viewA = document.querySelector<HTMLElement>('.moon-card-a .view')
-      let veilBox = null
-      let veilText: string | null = null
+      let seen: VeilSeen | null = null
       if (veilA && viewA && !veilA.hidden) {
         const v = veilA.getBoundingClientRect()
         const w = viewA.getBoundingClientRect()
-        veilBox = { top: v.top, bottom: v.bottom, viewTop: w.top, viewBottom: w.bottom, innerHeight }
-        veilText = veilA.textContent
+        const text = veilA.textContent ?? ''
+        seen = { top: v.top, bottom: v.bottom, viewTop: w.top, viewBottom: w.bottom, innerHeight, text }
       }
       samples.push({
         drawn: lab?.framesRendered() ?? 0,
@@ -64,8 +71,7 @@ async function recordFrames(page: Page): Promise<void> {
         veil,
         table,
         step,
-        veilBox,
-        veilText,
+        veilA: seen,
       })
       requestAnimationFrame(look)
     }
@@ -114,20 +120,19 @@ for (const n of [6, 7]) {
     expect(samples.filter((s) => s.drawn > 0).length).toBeGreaterThan(0)
     // In every frame the veil was shown, it lay over view (a), on screen, with the frame it is computing. Step 7's
     // run is still going here, so its veil was seen; step 6's may have ended before the page's first frame.
-    const veiled = samples.filter((s) => s.veilText !== null)
+    const veiled = samples.flatMap((s) => (s.veilA ? [s.veilA] : []))
     if (n === 7) expect(veiled.length).toBeGreaterThan(0)
     const targetText = target.toLocaleString('pl-PL').replace(/\s/g, '\u202f')
-    const boxes = veiled.map((s) => s.veilBox!)
     expect(
-      boxes.filter((b) => b.top < b.viewTop - 1 || b.bottom <= b.top),
+      veiled.filter((b) => b.top < b.viewTop - 1 || b.bottom <= b.top),
       'veil above view (a), or of no height',
     ).toEqual([])
     expect(
-      boxes.filter((b) => b.bottom > Math.min(b.viewBottom, b.innerHeight) + 1),
+      veiled.filter((b) => b.bottom > Math.min(b.viewBottom, b.innerHeight) + 1),
       'veil below view (a) or off screen',
     ).toEqual([])
     expect(
-      veiled.filter((s) => !s.veilText!.includes(targetText)).map((s) => s.veilText),
+      veiled.filter((b) => !b.text.includes(targetText)).map((b) => b.text),
       'veil without the frame it computes',
     ).toEqual([])
     expect(stale, 'frames drawn that showed a stale frame without the veil').toEqual([])
