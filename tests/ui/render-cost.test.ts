@@ -83,6 +83,40 @@ describe('sphereGrid', () => {
     })
   }
 
+  // Every other line (lineEvery 2): the oracle is again three's EdgesGeometry of SphereGeometry(r, 24, 12), kept where a
+  // segment lies on an even meridian or an even parallel. Its points are put on the lattice by their own angles,
+  // three's parametrization inverted: colatitude θ = acos(y/r), longitude φ = atan2(z, −x) (SphereGeometry puts a point at
+  // (−r·cos φ·sin θ, r·cos θ, r·sin φ·sin θ)). The steps are 15° = 0.26 rad; float32 points of values ≤ 1.7 move the
+  // angles by under 1e-6 rad, so rounding to the nearest step cannot pick a wrong line.
+  it('24 × 12, every other line: the segments of the full grid on even meridians and parallels, nothing else', () => {
+    const radius = 1.7
+    const step = Math.PI / 12
+    const lattice = (p: ArrayLike<number>, k: number): { j: number; i: number } => {
+      const theta = Math.acos(Math.max(-1, Math.min(1, p[k + 1] / radius)))
+      const phi = Math.atan2(p[k + 2], -p[k])
+      return { j: Math.round(theta / step), i: ((Math.round(phi / step) % 24) + 24) % 24 }
+    }
+    const key = (p: ArrayLike<number>, s: number): string => {
+      const end = (k: number): string =>
+        [p[k], p[k + 1], p[k + 2]].map((v) => (Math.round(v * 1e6) / 1e6 + 0).toFixed(6)).join(',')
+      return [end(6 * s), end(6 * s + 3)].sort().join(' ')
+    }
+    const all = new EdgesGeometry(new SphereGeometry(radius, 24, 12), 0.5).getAttribute('position').array
+    const expected: string[] = []
+    for (let s = 0; s < all.length / 6; s++) {
+      const a = lattice(all, 6 * s)
+      const b = lattice(all, 6 * s + 3)
+      // A parallel's segment keeps its colatitude; a meridian's changes it, and its longitude is the non-pole end's.
+      const onEven = a.j === b.j ? a.j % 2 === 0 : (a.j === 0 || a.j === 12 ? b : a).i % 2 === 0
+      if (onEven) expected.push(key(all, s))
+    }
+    const thinned = sphereGrid(radius, 24, 12, 2).getAttribute('position').array
+    const ours = Array.from({ length: thinned.length / 6 }, (_, s) => key(thinned, s)).sort()
+    expect(ours).toEqual(expected.sort())
+    // 12 meridians of 12 segments and 5 parallels of 24: under half of the 552 segments of the full grid.
+    expect(ours.length).toBe(12 * 12 + 5 * 24)
+  })
+
   it('has fewer segments than the wireframe it replaces (24 × 12: the quads’ diagonals are gone)', () => {
     const wireframe = new WireframeGeometry(new SphereGeometry(1, 24, 12)).getAttribute('position').count / 2
     const grid = sphereGrid(1, 24, 12).getAttribute('position').count / 2

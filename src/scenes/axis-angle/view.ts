@@ -9,8 +9,6 @@ import {
   ConeGeometry,
   CylinderGeometry,
   Group,
-  LineBasicMaterial,
-  LineSegments,
   Mesh,
   MeshLambertMaterial,
   Quaternion,
@@ -28,7 +26,7 @@ import {
   zUpStageOptions,
 } from '../../render/stage'
 import { labelRect, overlaps, placeLabels } from '../../render/labels'
-import { sphereGrid } from '../../render/sphere-grid'
+import { guideSphere } from '../../render/sphere-grid'
 import { AIRCRAFT_POINTS, createAircraft, type Aircraft } from '../../render/aircraft'
 import { toThreeQuaternion, toThreeVector } from '../../render/convert'
 import { TRAIL_POINT_STEP, WideLine, WideLineGeometry, WideLineMaterial } from '../../render/wide-line'
@@ -161,12 +159,7 @@ export function createAxisAngleViews(options: {
     const axes = createAxes(2.3)
     stage.scene.add(axes)
     labels.set(stage, { axes: axes.children.filter((c): c is Sprite => c instanceof Sprite), arrows: [] })
-    stage.scene.add(
-      new LineSegments(
-        sphereGrid(TRAIL_RADIUS, 24, 12),
-        new LineBasicMaterial({ color: 0x8a94a6, transparent: true, opacity: 0.14, depthWrite: false }),
-      ),
-    )
+    stage.scene.add(guideSphere(TRAIL_RADIUS, 0.14))
     const fit = stage.view.beforeRender
     stage.view.beforeRender = (width, height) => {
       fit?.(width, height)

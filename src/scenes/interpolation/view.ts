@@ -6,19 +6,11 @@
  *
  * Dragging in a view turns the start or the end keyframe when the panel asks for it.
  */
-import {
-  LineBasicMaterial,
-  LineSegments,
-  Mesh,
-  MeshBasicMaterial,
-  Quaternion,
-  SphereGeometry,
-  Vector3,
-} from 'three'
+import { Mesh, MeshBasicMaterial, Quaternion, SphereGeometry, Vector3 } from 'three'
 import type { SharedRenderer } from '../../render/renderer'
 import type { Lang } from '../../ui/i18n'
 import { createStage, createAxes, type Stage, zUpStageOptions } from '../../render/stage'
-import { sphereGrid } from '../../render/sphere-grid'
+import { guideSphere } from '../../render/sphere-grid'
 import { DisposeBag, disposeObject } from '../../render/dispose'
 import { createAircraft, AIRCRAFT_POINTS, type Aircraft } from '../../render/aircraft'
 import { toThreeQuaternion } from '../../render/convert'
@@ -247,12 +239,7 @@ export function createInterpolationViews(options: {
       band.append(caption, numbers)
       const stage = createStage(renderer, view, zUpStageOptions(CAMERA_POSITION, FIT_RADIUS))
       stage.scene.add(createAxes(2.3))
-      stage.scene.add(
-        new LineSegments(
-          sphereGrid(TRAIL_RADIUS, 24, 12),
-          new LineBasicMaterial({ color: 0x8a94a6, transparent: true, opacity: 0.16, depthWrite: false }),
-        ),
-      )
+      stage.scene.add(guideSphere(TRAIL_RADIUS, 0.16))
       const record: ViewRecord = {
         stage,
         cell,
