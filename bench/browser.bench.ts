@@ -14,8 +14,9 @@
  * - First frame: the 'first-frame' mark's time (the first frame drawn with a view), after a fresh load.
  * - Frame cost: renderNow() + a 1-pixel readPixels (which waits for the GPU), with the scene playing
  *   where it can (space), at 1280×720 and in lecture mode at 1920×1080, against the cube's frame measured just
- *   before and just after the scene (their mean; the table's cube row is the median of all). A frame that drew no
- *   view is reported as such: it cannot be compared.
+ *   before and just after the scene (their mean; the table's cube row is the median of all), in FRAME_RUNS interleaved
+ *   rounds, of which the round with the median ratio is reported. A frame that drew no view is reported as such: it
+ *   cannot be compared.
  *
  * The table also gives the draw calls, triangles and line segments of a 1280×720 frame and the number of shader
  * programs: software GL's cost grows with pixels × MSAA samples, vertices and draw calls (an instanced draw
@@ -42,6 +43,8 @@ const CUBE_PORT = 4392
 const TEST_APP_PORT = 4393
 const FIRST_FRAME_RUNS = 5
 const FRAMES = 40
+/** Interleaved rounds of every scene's frame cost; the median ratio is reported (see costsAt). */
+const FRAME_RUNS = 3
 /** Where a scene's first part has no 3D view, the bench opens the part that has one. */
 const ROUTE: Record<string, string> = { quaternions: 'quaternions?part=rotation' }
 /** Issue 27's goals: ratios to the hello cube, a tour step's final content in ms, a SCORM zip in bytes (0.8 MB). */
@@ -228,15 +231,26 @@ try {
     for (const id of SCENE_IDS) (first[id] ??= []).push(await firstFrame(page, sceneUrl(id), appDir))
   }
   // Each scene's frame is set against the cube measured just before and just after it (the mean of the two), so
-  // that a change in the machine's load during the run hits a scene and its reference alike.
+  // that a change in the machine's load during the run hits a scene and its reference alike. A single such ratio
+  // moved by up to ±25% between rounds of one run (axis-angle at 1280×720: 1.84–2.91 in five rounds), so each scene is
+  // measured in FRAME_RUNS interleaved rounds and the round of the median ratio is the one reported, cube and all.
   const costsAt = async (extra: string) => {
+    const rounds: Record<string, { cost: Cost; cube: number }[]> = {}
+    const cube = [(await frameCost(page, cubeUrl, false)).total]
+    for (let run = 0; run < FRAME_RUNS; run++) {
+      for (const id of SCENE_IDS) {
+        const scene = await frameCost(page, sceneUrl(id, extra, TEST_APP_PORT), true)
+        cube.push((await frameCost(page, cubeUrl, false)).total)
+        ;(rounds[id] ??= []).push({ cost: scene, cube: (cube.at(-2)! + cube.at(-1)!) / 2 })
+      }
+    }
     const scenes: Record<string, Cost> = {}
     const cubeFor: Record<string, number> = {}
-    const cube = [(await frameCost(page, cubeUrl, false)).total]
     for (const id of SCENE_IDS) {
-      scenes[id] = await frameCost(page, sceneUrl(id, extra, TEST_APP_PORT), true)
-      cube.push((await frameCost(page, cubeUrl, false)).total)
-      cubeFor[id] = (cube.at(-2)! + cube.at(-1)!) / 2
+      const byRatio = [...rounds[id]].sort((a, b) => a.cost.total / a.cube - b.cost.total / b.cube)
+      const middle = byRatio[Math.floor(byRatio.length / 2)]
+      scenes[id] = middle.cost
+      cubeFor[id] = middle.cube
     }
     return { scenes, cubeFor, cube }
   }
