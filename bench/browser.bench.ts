@@ -14,8 +14,9 @@
  * - First frame: the 'first-frame' mark's time (the first frame drawn with a view), after a fresh load.
  * - Frame cost: renderNow() + a 1-pixel readPixels (which waits for the GPU), with the scene playing
  *   where it can (space), at 1280×720 and in lecture mode at 1920×1080, against the cube's frame measured just
- *   before and just after the scene (their mean; the table's cube row is the median of all), in FRAME_RUNS interleaved
- *   rounds, of which the round with the median ratio is reported. A frame that drew no view is reported as such: it
+ *   before and just after the scene (their mean; the table's cube row is the median of all), in
+ *   FRAME_COST_ROUNDS interleaved rounds, of which the round with the median ratio is reported (this part of
+ *   the run takes that many times as long). A scene with a round that drew no view is reported as such: it
  *   cannot be compared.
  *
  * The table also gives the draw calls, triangles and line segments of a 1280×720 frame and the number of shader
@@ -41,10 +42,10 @@ import { STEPS } from '../src/tour/steps'
 const APP_PORT = 4391
 const CUBE_PORT = 4392
 const TEST_APP_PORT = 4393
-const FIRST_FRAME_RUNS = 5
+const FIRST_FRAME_COST_ROUNDS = 5
 const FRAMES = 40
 /** Interleaved rounds of every scene's frame cost; the median ratio is reported (see costsAt). */
-const FRAME_RUNS = 3
+const FRAME_COST_ROUNDS = 3
 /** Where a scene's first part has no 3D view, the bench opens the part that has one. */
 const ROUTE: Record<string, string> = { quaternions: 'quaternions?part=rotation' }
 /** Issue 27's goals: ratios to the hello cube, a tour step's final content in ms, a SCORM zip in bytes (0.8 MB). */
@@ -122,7 +123,10 @@ async function waitForServer(port: number): Promise<void> {
   throw new Error(`preview server on ${port} did not start`)
 }
 
-const median = (values: number[]): number => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)]
+/** The item whose key is the median (the upper middle one of an even count). */
+const medianBy = <T>(items: readonly T[], key: (item: T) => number): T =>
+  [...items].sort((a, b) => key(a) - key(b))[Math.floor(items.length / 2)]
+const median = (values: number[]): number => medianBy(values, (value) => value)
 
 /** Waits for the first frame with a view: the User Timing mark every build sets (src/render/renderer.ts). */
 async function drawn(page: Page): Promise<void> {
@@ -226,37 +230,45 @@ try {
 
   // Interleave the cube and the scenes, so drift in the machine's speed hits them alike.
   const first: Record<string, { ms: number; kb: number }[]> = { cube: [] }
-  for (let run = 0; run < FIRST_FRAME_RUNS; run++) {
+  for (let run = 0; run < FIRST_FRAME_COST_ROUNDS; run++) {
     first.cube.push(await firstFrame(page, cubeUrl, cubeDir))
     for (const id of SCENE_IDS) (first[id] ??= []).push(await firstFrame(page, sceneUrl(id), appDir))
   }
-  // Each scene's frame is set against the cube measured just before and just after it (the mean of the two), so
-  // that a change in the machine's load during the run hits a scene and its reference alike. A single such ratio
-  // moved by up to ±25% between rounds of one run (axis-angle at 1280×720: 1.84–2.91 in five rounds), so each scene is
-  // measured in FRAME_RUNS interleaved rounds and the round of the median ratio is the one reported, cube and all.
+  // Each scene's frame is set against the cube measured just before and just after it (the mean of the two),
+  // so that a change in the machine's load during the run hits a scene and its reference alike. A single such
+  // ratio moved by up to a factor of 1.6 between rounds of one run (axis-angle at 1280×720: 1.84–2.91 in five rounds),
+  // so each scene is measured in FRAME_COST_ROUNDS interleaved rounds and the round of the median ratio is
+  // the one reported, cube and all.
   const costsAt = async (extra: string) => {
-    const rounds: Record<string, { cost: Cost; cube: number }[]> = {}
+    const rounds: Record<string, { cost: Cost; reference: number }[]> = {}
     const cube = [(await frameCost(page, cubeUrl, false)).total]
-    for (let run = 0; run < FRAME_RUNS; run++) {
+    for (let round = 0; round < FRAME_COST_ROUNDS; round++) {
       for (const id of SCENE_IDS) {
         const scene = await frameCost(page, sceneUrl(id, extra, TEST_APP_PORT), true)
         cube.push((await frameCost(page, cubeUrl, false)).total)
-        ;(rounds[id] ??= []).push({ cost: scene, cube: (cube.at(-2)! + cube.at(-1)!) / 2 })
+        ;(rounds[id] ??= []).push({ cost: scene, reference: (cube.at(-2)! + cube.at(-1)!) / 2 })
       }
     }
     const scenes: Record<string, Cost> = {}
     const cubeFor: Record<string, number> = {}
+    /** Whether every round drew a view: a round that drew none cannot be compared, and fails the scene. */
+    const drewEveryRound: Record<string, boolean> = {}
     for (const id of SCENE_IDS) {
-      const byRatio = [...rounds[id]].sort((a, b) => a.cost.total / a.cube - b.cost.total / b.cube)
-      const middle = byRatio[Math.floor(byRatio.length / 2)]
+      const middle = medianBy(rounds[id], (r) => r.cost.total / r.reference)
       scenes[id] = middle.cost
-      cubeFor[id] = middle.cube
+      cubeFor[id] = middle.reference
+      drewEveryRound[id] = rounds[id].every((r) => r.cost.views > 0)
     }
-    return { scenes, cubeFor, cube }
+    return { scenes, cubeFor, cube, drewEveryRound }
   }
-  const { scenes: cost, cubeFor, cube: cubeCosts } = await costsAt('')
+  const { scenes: cost, cubeFor, cube: cubeCosts, drewEveryRound } = await costsAt('')
   await page.setViewportSize({ width: 1920, height: 1080 })
-  const { scenes: lecture, cubeFor: cubeForLecture, cube: cubeLecture } = await costsAt('&lecture=1')
+  const {
+    scenes: lecture,
+    cubeFor: cubeForLecture,
+    cube: cubeLecture,
+    drewEveryRound: drewEveryRoundLecture,
+  } = await costsAt('&lecture=1')
   await page.setViewportSize({ width: 1280, height: 720 })
   const tourMs: number[] = []
   for (let n = 1; n <= STEPS.length; n++)
@@ -271,7 +283,10 @@ try {
   console.log('\nLoad, first frame and frame cost against a hello-cube three.js page (same vite, same run)')
   console.log("  JS gzip kB, 1st frame ms: the users' build (dist/, performance.mark('first-frame'))")
   console.log(
-    '  frame ms, views, lecture ms, calls, triangles, lines, progs: the test build (dist-test/, its hook)',
+    '  frame ms, views, lecture ms, calls, triangles, lines, progs: the test build (dist-test/, its hook), each from the',
+  )
+  console.log(
+    "  round of the scene's median ratio; the cube's frame ms are the median of all its measurements",
   )
   console.log(
     `  ${'page'.padEnd(22)}${pad('JS gzip kB', 11)}${pad('1st frame ms', 13)}${pad('frame ms', 10)}${pad('views', 6)}` +
@@ -313,13 +328,13 @@ try {
   for (const id of SCENE_IDS) {
     row(id, 'load (JS before 1st frame)', GOALS.load, median(first[id].map((f) => f.kb)) / cubeKb)
     row(id, 'first frame', GOALS.firstFrame, median(first[id].map((f) => f.ms)) / cubeFirst)
-    row(id, 'frame, 1280×720', GOALS.frame, cost[id].total / cubeFor[id], cost[id].views > 0)
+    row(id, 'frame, 1280×720', GOALS.frame, cost[id].total / cubeFor[id], drewEveryRound[id])
     row(
       id,
       'frame, lecture 1920×1080',
       GOALS.frame,
       lecture[id].total / cubeForLecture[id],
-      lecture[id].views > 0,
+      drewEveryRoundLecture[id],
     )
   }
   // The tour's steps: the slowest, and every step over its goal.

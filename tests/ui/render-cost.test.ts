@@ -58,6 +58,16 @@ describe('sphereGrid', () => {
     })
   }
 
+  // A segment as its two ends rounded to 1e-6 (the points are float32 of values ≤ 1.7: 2⁻²³·1.7 ≈ 2e-7 apart at most
+  // between two roundings of one point, and distinct lattice points are ≥ 0.2 apart), ends sorted; `s` counts segments.
+  const segmentKey = (p: ArrayLike<number>, s: number): string => {
+    const end = (k: number): string =>
+      [p[k], p[k + 1], p[k + 2]].map((v) => (Math.round(v * 1e6) / 1e6 + 0).toFixed(6)).join(',')
+    return [end(6 * s), end(6 * s + 3)].sort().join(' ')
+  }
+  const segmentKeys = (p: ArrayLike<number>): string[] =>
+    Array.from({ length: p.length / 6 }, (_, s) => segmentKey(p, s)).sort()
+
   // The oracle: three's EdgesGeometry of the same SphereGeometry keeps exactly the grid lines (a quad of the UV
   // sphere is planar, so its diagonal turns by 0° up to rounding, ~1e-7 rad; a grid line turns by ≥ 1.96° for
   // w ≤ 24, h ≤ 12), at a threshold between the two (0.5°). The two must hold the same segments.
@@ -67,39 +77,28 @@ describe('sphereGrid', () => {
   ] as const) {
     it(`${w} × ${h}: the same segments as three's EdgesGeometry of SphereGeometry(r, ${w}, ${h})`, () => {
       const radius = 1.7
-      // A segment as its two ends rounded to 1e-6 (the points are float32 of values ≤ 1.7: 2⁻²³·1.7 ≈ 2e-7 apart
-      // at most between two roundings of one point, and distinct lattice points are ≥ 0.2 apart), ends sorted.
-      const key = (p: ArrayLike<number>, i: number): string => {
-        const end = (k: number): string =>
-          [p[k], p[k + 1], p[k + 2]].map((v) => (Math.round(v * 1e6) / 1e6 + 0).toFixed(6)).join(',')
-        return [end(3 * i), end(3 * i + 3)].sort().join(' ')
-      }
-      const segments = (p: ArrayLike<number>): string[] =>
-        Array.from({ length: p.length / 6 }, (_, s) => key(p, 2 * s)).sort()
-      const ours = segments(sphereGrid(radius, w, h).getAttribute('position').array)
+      const ours = segmentKeys(sphereGrid(radius, w, h).getAttribute('position').array)
       const sphere = new SphereGeometry(radius, w, h)
-      const theirs = segments(new EdgesGeometry(sphere, 0.5).getAttribute('position').array)
+      const theirs = segmentKeys(new EdgesGeometry(sphere, 0.5).getAttribute('position').array)
       expect(ours).toEqual(theirs)
     })
   }
 
-  // Every other line (lineEvery 2): the oracle is again three's EdgesGeometry of SphereGeometry(r, 24, 12), kept where a
-  // segment lies on an even meridian or an even parallel. Its points are put on the lattice by their own angles,
-  // three's parametrization inverted: colatitude θ = acos(y/r), longitude φ = atan2(z, −x) (SphereGeometry puts a point at
-  // (−r·cos φ·sin θ, r·cos θ, r·sin φ·sin θ)). The steps are 15° = 0.26 rad; float32 points of values ≤ 1.7 move the
-  // angles by under 1e-6 rad, so rounding to the nearest step cannot pick a wrong line.
+  // Every other line (lineEvery 2): the oracle is again three's EdgesGeometry of SphereGeometry(r, 24, 12),
+  // kept where a segment lies on an even meridian or an even parallel. Its points are put on the lattice by
+  // their own angles, three's parametrization inverted: colatitude θ = acos(y/r), longitude φ = atan2(z, −x)
+  // (SphereGeometry puts a point at (−r·cos φ·sin θ, r·cos θ, r·sin φ·sin θ)). Both steps are 15° (0.26 rad),
+  // π/12 and 2π/24. On the rings (sin θ ≥ sin 15°) float32 points of values ≤ 1.7 move the angles by at most
+  // 2.3e-7 rad; at a pole y/r rounds to ±1 (clamped, so θ is exact) and its longitude is not used. Rounding
+  // to the nearest step cannot pick a wrong line.
   it('24 × 12, every other line: the segments of the full grid on even meridians and parallels, nothing else', () => {
     const radius = 1.7
-    const step = Math.PI / 12
+    const colatitudeStep = Math.PI / 12
+    const longitudeStep = (2 * Math.PI) / 24
     const lattice = (p: ArrayLike<number>, k: number): { j: number; i: number } => {
       const theta = Math.acos(Math.max(-1, Math.min(1, p[k + 1] / radius)))
       const phi = Math.atan2(p[k + 2], -p[k])
-      return { j: Math.round(theta / step), i: ((Math.round(phi / step) % 24) + 24) % 24 }
-    }
-    const key = (p: ArrayLike<number>, s: number): string => {
-      const end = (k: number): string =>
-        [p[k], p[k + 1], p[k + 2]].map((v) => (Math.round(v * 1e6) / 1e6 + 0).toFixed(6)).join(',')
-      return [end(6 * s), end(6 * s + 3)].sort().join(' ')
+      return { j: Math.round(theta / colatitudeStep), i: ((Math.round(phi / longitudeStep) % 24) + 24) % 24 }
     }
     const all = new EdgesGeometry(new SphereGeometry(radius, 24, 12), 0.5).getAttribute('position').array
     const expected: string[] = []
@@ -108,13 +107,19 @@ describe('sphereGrid', () => {
       const b = lattice(all, 6 * s + 3)
       // A parallel's segment keeps its colatitude; a meridian's changes it, and its longitude is the non-pole end's.
       const onEven = a.j === b.j ? a.j % 2 === 0 : (a.j === 0 || a.j === 12 ? b : a).i % 2 === 0
-      if (onEven) expected.push(key(all, s))
+      if (onEven) expected.push(segmentKey(all, s))
     }
-    const thinned = sphereGrid(radius, 24, 12, 2).getAttribute('position').array
-    const ours = Array.from({ length: thinned.length / 6 }, (_, s) => key(thinned, s)).sort()
+    const ours = segmentKeys(sphereGrid(radius, 24, 12, 2).getAttribute('position').array)
     expect(ours).toEqual(expected.sort())
     // 12 meridians of 12 segments and 5 parallels of 24: under half of the 552 segments of the full grid.
     expect(ours.length).toBe(12 * 12 + 5 * 24)
+  })
+
+  it('refuses a lineEvery that is not a whole number dividing both segment counts', () => {
+    // 5 divides neither 24 nor 12; 8 divides 24 but not 12 (its one parallel, at 120°, would not be evenly spaced from the poles).
+    for (const lineEvery of [0, -2, 1.5, 5, 8, Number.NaN, Number.POSITIVE_INFINITY])
+      expect(() => sphereGrid(1, 24, 12, lineEvery), String(lineEvery)).toThrow(RangeError)
+    expect(sphereGrid(1, 24, 12, 3).getAttribute('position').count / 2).toBe(8 * 12 + 3 * 24)
   })
 
   it('has fewer segments than the wireframe it replaces (24 × 12: the quads’ diagonals are gone)', () => {
