@@ -162,12 +162,10 @@ uniform vec2 resolution;
 attribute vec3 instanceStart;
 attribute vec3 instanceEnd;
 varying vec2 vUv;
-#ifdef USE_DASH
 uniform float dashScale;
 attribute float instanceDistanceStart;
 attribute float instanceDistanceEnd;
 varying float vLineDistance;
-#endif
 float trimSegmentAlpha(const in vec4 start, const in vec4 end) {
   float a = projectionMatrix[2][2];
   float b = projectionMatrix[3][2];
@@ -178,30 +176,22 @@ void main() {
   float aspect = resolution.x / resolution.y;
   vec4 start = modelViewMatrix * vec4(instanceStart, 1.0);
   vec4 end = modelViewMatrix * vec4(instanceEnd, 1.0);
-#ifdef USE_DASH
   float lineDistanceStart = dashScale * instanceDistanceStart;
   float lineDistanceEnd = dashScale * instanceDistanceEnd;
-#endif
   vUv = uv;
   bool perspective = (projectionMatrix[2][3] == -1.0);
   if (perspective) {
     if (start.z < 0.0 && end.z >= 0.0) {
       float alpha = trimSegmentAlpha(start, end);
       end.xyz = mix(start.xyz, end.xyz, alpha);
-#ifdef USE_DASH
       lineDistanceEnd = mix(lineDistanceStart, lineDistanceEnd, alpha);
-#endif
     } else if (end.z < 0.0 && start.z >= 0.0) {
       float alpha = trimSegmentAlpha(end, start);
       start.xyz = mix(end.xyz, start.xyz, alpha);
-#ifdef USE_DASH
       lineDistanceStart = mix(lineDistanceEnd, lineDistanceStart, alpha);
-#endif
     }
   }
-#ifdef USE_DASH
   vLineDistance = (position.y < 0.5) ? lineDistanceStart : lineDistanceEnd;
-#endif
   vec4 clipStart = projectionMatrix * start;
   vec4 clipEnd = projectionMatrix * end;
   vec3 ndcStart = clipStart.xyz / clipStart.w;
@@ -235,19 +225,18 @@ const FRAGMENT = /* glsl */ `
 uniform vec3 diffuse;
 uniform float opacity;
 varying vec2 vUv;
-#ifdef USE_DASH
+uniform bool dashed;
 uniform float dashOffset;
 uniform float dashSize;
 uniform float gapSize;
 varying float vLineDistance;
-#endif
 void main() {
   float alpha = opacity;
   vec4 diffuseColor = vec4(diffuse, alpha);
-#ifdef USE_DASH
-  if (vUv.y < -1.0 || vUv.y > 1.0) discard;
-  if (mod(vLineDistance + dashOffset, dashSize + gapSize) > dashSize) discard;
-#endif
+  if (dashed) {
+    if (vUv.y < -1.0 || vUv.y > 1.0) discard;
+    if (mod(vLineDistance + dashOffset, dashSize + gapSize) > dashSize) discard;
+  }
   if (abs(vUv.y) > 1.0) {
     float a = vUv.x;
     float b = (vUv.y > 0.0) ? vUv.y - 1.0 : vUv.y + 1.0;
@@ -287,8 +276,10 @@ export class WideLineMaterial extends ShaderMaterial {
         dashOffset: { value: 0 },
         dashSize: { value: parameters.dashed?.dashSize ?? 1 },
         gapSize: { value: parameters.dashed?.gapSize ?? 1 },
+        // A uniform, not LineMaterial's USE_DASH define: dashed and solid lines share one shader program, one compile
+        // fewer before #/interpolation's first frame (it draws both).
+        dashed: { value: Boolean(parameters.dashed) },
       },
-      defines: parameters.dashed ? { USE_DASH: '' } : {},
       vertexShader: VERTEX,
       fragmentShader: FRAGMENT,
       transparent: parameters.transparent ?? false,

@@ -2,19 +2,19 @@
  * The shader programs a scene compiles for its first frame. Software WebGL (SwiftShader) compiles and links each
  * in 80–135 ms before that frame can show, so each scene keeps to one lit program, one unlit program (meshes and
  * lines: stage.ts shareUnlitProgram) and one for its labels, plus its wide lines' where it draws them
- * (src/render/wide-line.ts; #/interpolation draws them dashed and solid, two programs). A new material type or
+ * (src/render/wide-line.ts; dashed and solid ones share it). A new material type or
  * parameter (DoubleSide, a map, an opaque variant next to the blended ones…) in the first frame shows up here.
  */
 import { test, expect } from './fixtures'
 import { SCENE_IDS } from './scene-ids'
 import { MAX_HOLD_MS } from '../../src/app/first-paint'
 
-/** Lit + unlit + labels; moon and scale have no labels; wide lines add one program, dashed ones another. */
+/** Lit + unlit + labels; moon and scale have no labels; wide lines, dashed or solid, add one program. */
 const PROGRAMS: Record<string, number> = {
   moon: 2,
   scale: 2,
   'axis-angle': 4,
-  interpolation: 5,
+  interpolation: 4,
 }
 const ROUTE: Record<string, string> = { quaternions: 'quaternions?part=rotation' }
 
