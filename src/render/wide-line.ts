@@ -15,7 +15,8 @@
  * in the first frame's JavaScript); none of them is used here (no fog, clipping planes or logarithmic depth
  * buffer anywhere in the app). The lines that remain are LineMaterial's, in its order, so the same pixels come
  * out (checked by screenshots of #/axis-angle and #/interpolation before and after, pl/en, 1280×720 and a
- * 640×400 embed).
+ * 640×400 embed). Its dashes are chosen by a uniform instead of its USE_DASH define, so that dashed and solid
+ * lines are one program; the dash code runs only where the uniform is set.
  *
  * The one colour is handed to the shader already in the canvas's colour space (sRGB, converted once on the CPU), where
  * LineMaterial converts it at every fragment (three pow() each, which software GL evaluates as long polynomials,
@@ -284,6 +285,9 @@ export class WideLineMaterial extends ShaderMaterial {
       fragmentShader: FRAGMENT,
       transparent: parameters.transparent ?? false,
     })
+    // Solid lines have no dash distances: attribute 0 must be one every line has (a disabled attribute 0 makes desktop
+    // OpenGL emulate it, with a warning). Set here: three's setValues skips a property that starts undefined.
+    this.index0AttributeName = 'position'
     this.resolution = resolution
   }
 }

@@ -83,3 +83,25 @@ describe('WideLineMaterial colour', () => {
     }
   })
 })
+
+describe('WideLineMaterial', () => {
+  // three.js keys a compiled program by the shader text, the defines and the material's parameters
+  // (WebGLPrograms.getProgramCacheKey): dashed and solid lines must differ only in their uniforms' values.
+  it('gives dashed and solid lines the same shaders and defines, the dashes in a uniform', () => {
+    const solid = new WideLineMaterial({ color: 0x1f5fbf, linewidth: 6 })
+    const dashed = new WideLineMaterial({
+      color: 0x1f5fbf,
+      linewidth: 2.5,
+      dashed: { dashSize: 0.08, gapSize: 0.06 },
+      transparent: true,
+      opacity: 0.8,
+    })
+    expect(dashed.vertexShader).toBe(solid.vertexShader)
+    expect(dashed.fragmentShader).toBe(solid.fragmentShader)
+    expect(dashed.defines).toEqual(solid.defines)
+    expect(dashed.customProgramCacheKey()).toBe(solid.customProgramCacheKey())
+    expect([solid.index0AttributeName, dashed.index0AttributeName]).toEqual(['position', 'position'])
+    expect([solid.uniforms.dashed.value, dashed.uniforms.dashed.value]).toEqual([false, true])
+    expect([dashed.uniforms.dashSize.value, dashed.uniforms.gapSize.value]).toEqual([0.08, 0.06])
+  })
+})
