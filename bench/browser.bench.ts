@@ -42,7 +42,7 @@ import { STEPS } from '../src/tour/steps'
 const APP_PORT = 4391
 const CUBE_PORT = 4392
 const TEST_APP_PORT = 4393
-const FIRST_FRAME_COST_ROUNDS = 5
+const FIRST_FRAME_RUNS = 5
 const FRAMES = 40
 /** Interleaved rounds of every scene's frame cost; the median ratio is reported (see costsAt). */
 const FRAME_COST_ROUNDS = 3
@@ -182,6 +182,14 @@ interface Cost {
   programs: number
 }
 
+/** A scene's frame cost as the bench reports it: the round of its median ratio to the cube. */
+interface ReportedFrame {
+  cost: Cost
+  ratio: number
+  /** A round that drew no view cannot be compared, and fails the scene. */
+  drewEveryRound: boolean
+}
+
 async function frameCost(page: Page, url: string, play: boolean): Promise<Cost> {
   await page.goto('about:blank')
   await page.goto(url)
@@ -230,7 +238,7 @@ try {
 
   // Interleave the cube and the scenes, so drift in the machine's speed hits them alike.
   const first: Record<string, { ms: number; kb: number }[]> = { cube: [] }
-  for (let run = 0; run < FIRST_FRAME_COST_ROUNDS; run++) {
+  for (let run = 0; run < FIRST_FRAME_RUNS; run++) {
     first.cube.push(await firstFrame(page, cubeUrl, cubeDir))
     for (const id of SCENE_IDS) (first[id] ??= []).push(await firstFrame(page, sceneUrl(id), appDir))
   }
@@ -240,7 +248,10 @@ try {
   // so each scene is measured in FRAME_COST_ROUNDS interleaved rounds and the round of the median ratio is
   // the one reported, cube and all.
   const costsAt = async (extra: string) => {
-    const rounds: Record<string, { cost: Cost; reference: number }[]> = {}
+    /** A round's cost of one scene, and its cube reference (the mean of the cube just before and after). */
+    type Round = { cost: Cost; reference: number }
+    const ratioOf = (round: Round): number => round.cost.total / round.reference
+    const rounds: Record<string, Round[]> = {}
     const cube = [(await frameCost(page, cubeUrl, false)).total]
     for (let round = 0; round < FRAME_COST_ROUNDS; round++) {
       for (const id of SCENE_IDS) {
@@ -249,26 +260,20 @@ try {
         ;(rounds[id] ??= []).push({ cost: scene, reference: (cube.at(-2)! + cube.at(-1)!) / 2 })
       }
     }
-    const scenes: Record<string, Cost> = {}
-    const cubeFor: Record<string, number> = {}
-    /** Whether every round drew a view: a round that drew none cannot be compared, and fails the scene. */
-    const drewEveryRound: Record<string, boolean> = {}
+    const scenes: Record<string, ReportedFrame> = {}
     for (const id of SCENE_IDS) {
-      const middle = medianBy(rounds[id], (r) => r.cost.total / r.reference)
-      scenes[id] = middle.cost
-      cubeFor[id] = middle.reference
-      drewEveryRound[id] = rounds[id].every((r) => r.cost.views > 0)
+      const middle = medianBy(rounds[id], ratioOf)
+      scenes[id] = {
+        cost: middle.cost,
+        ratio: ratioOf(middle),
+        drewEveryRound: rounds[id].every((round) => round.cost.views > 0),
+      }
     }
-    return { scenes, cubeFor, cube, drewEveryRound }
+    return { scenes, cube }
   }
-  const { scenes: cost, cubeFor, cube: cubeCosts, drewEveryRound } = await costsAt('')
+  const frames = await costsAt('')
   await page.setViewportSize({ width: 1920, height: 1080 })
-  const {
-    scenes: lecture,
-    cubeFor: cubeForLecture,
-    cube: cubeLecture,
-    drewEveryRound: drewEveryRoundLecture,
-  } = await costsAt('&lecture=1')
+  const lectureFrames = await costsAt('&lecture=1')
   await page.setViewportSize({ width: 1280, height: 720 })
   const tourMs: number[] = []
   for (let n = 1; n <= STEPS.length; n++)
@@ -277,8 +282,8 @@ try {
 
   const cubeKb = median(first.cube.map((f) => f.kb))
   const cubeFirst = median(first.cube.map((f) => f.ms))
-  const cubeFrame = median(cubeCosts)
-  const cubeFrameLecture = median(cubeLecture)
+  const cubeFrame = median(frames.cube)
+  const cubeFrameLecture = median(lectureFrames.cube)
   const pad = (text: string, width: number): string => text.padStart(width)
   console.log('\nLoad, first frame and frame cost against a hello-cube three.js page (same vite, same run)')
   console.log("  JS gzip kB, 1st frame ms: the users' build (dist/, performance.mark('first-frame'))")
@@ -300,12 +305,14 @@ try {
   for (const id of SCENE_IDS) {
     const kb = median(first[id].map((f) => f.kb))
     const ms = median(first[id].map((f) => f.ms))
+    const cost = frames.scenes[id].cost
+    const lecture = lectureFrames.scenes[id].cost
     console.log(
       `  ${('#/' + id).padEnd(22)}${pad(kb.toFixed(1), 11)}${pad(ms.toFixed(0), 13)}` +
-        `${pad(cost[id].total.toFixed(2), 10)}${pad(String(cost[id].views), 6)}` +
-        `${pad(lecture[id].total.toFixed(2), 11)}${pad(String(lecture[id].views), 6)}` +
-        `${pad(String(cost[id].calls), 7)}${pad(String(cost[id].triangles), 10)}` +
-        `${pad(String(cost[id].lines), 7)}${pad(String(cost[id].programs), 6)}`,
+        `${pad(cost.total.toFixed(2), 10)}${pad(String(cost.views), 6)}` +
+        `${pad(lecture.total.toFixed(2), 11)}${pad(String(lecture.views), 6)}` +
+        `${pad(String(cost.calls), 7)}${pad(String(cost.triangles), 10)}` +
+        `${pad(String(cost.lines), 7)}${pad(String(cost.programs), 6)}`,
     )
   }
 
@@ -328,14 +335,10 @@ try {
   for (const id of SCENE_IDS) {
     row(id, 'load (JS before 1st frame)', GOALS.load, median(first[id].map((f) => f.kb)) / cubeKb)
     row(id, 'first frame', GOALS.firstFrame, median(first[id].map((f) => f.ms)) / cubeFirst)
-    row(id, 'frame, 1280×720', GOALS.frame, cost[id].total / cubeFor[id], drewEveryRound[id])
-    row(
-      id,
-      'frame, lecture 1920×1080',
-      GOALS.frame,
-      lecture[id].total / cubeForLecture[id],
-      drewEveryRoundLecture[id],
-    )
+    const { ratio, drewEveryRound } = frames.scenes[id]
+    row(id, 'frame, 1280×720', GOALS.frame, ratio, drewEveryRound)
+    const lecture = lectureFrames.scenes[id]
+    row(id, 'frame, lecture 1920×1080', GOALS.frame, lecture.ratio, lecture.drewEveryRound)
   }
   // The tour's steps: the slowest, and every step over its goal.
   const slowest = tourMs.indexOf(Math.max(...tourMs))
